@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.21)
+project(derivcheck VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Proof-checker for the derivations on lecture slides")
+
+# derivcheck's own tests are built only when it is the top-level project, so that a course
+# repository can vendor it with add_subdirectory without paying for them.
+if(PROJECT_IS_TOP_LEVEL)
+  option(DERIVCHECK_BUILD_TESTS "Build derivcheck's own test suite" ON)
+else()
+  option(DERIVCHECK_BUILD_TESTS "Build derivcheck's own test suite" OFF)
+endif()
+option(DERIVCHECK_WERROR "Treat compiler warnings as errors (the CI preset turns this on)" OFF)
+option(DERIVCHECK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+find_package(PkgConfig REQUIRED)
+# Debian ships GiNaC and CLN with pkg-config files only (no CMake config).
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(pugixml REQUIRED)
+find_library(FLINT_LIBRARY flint REQUIRED)
+find_path(FLINT_INCLUDE_DIR flint/fmpq_mpoly.h REQUIRED)
+add_library(derivcheck_flint INTERFACE)
+target_link_libraries(derivcheck_flint INTERFACE ${FLINT_LIBRARY})
+target_include_directories(derivcheck_flint SYSTEM INTERFACE ${FLINT_INCLUDE_DIR})
+
+include(cmake/DerivcheckWarnings.cmake)
+
+add_subdirectory(src)
+
+if(DERIVCHECK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

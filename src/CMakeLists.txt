@@ -1,0 +1,3 @@
+# One target per layer; each links only the layers below it, so a wrong include fails to link.
+add_subdirectory(core)
+add_subdirectory(numeric)

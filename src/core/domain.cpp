@@ -1,0 +1,58 @@
+#include "core/domain.h"
+
+#include <algorithm>
+
+namespace dc::core {
+
+namespace {
+bool contains(const std::vector<GiNaC::ex>& v, const GiNaC::ex& e) {
+  return std::any_of(v.begin(), v.end(), [&](const GiNaC::ex& x) { return x.is_equal(e); });
+}
+}  // namespace
+
+void Domain::require_nonzero(const GiNaC::ex& e) {
+  if (is_a<GiNaC::numeric>(e)) return;  // a non-zero constant needs no condition; zero is caught by the evaluator
+  if (!contains(nonzero, e)) nonzero.push_back(e);
+}
+
+void Domain::require_nonnegative(const GiNaC::ex& e) {
+  if (is_a<GiNaC::numeric>(e)) return;
+  if (!contains(nonnegative, e)) nonnegative.push_back(e);
+}
+
+void Domain::merge(const Domain& other) {
+  for (const auto& e : other.nonzero) require_nonzero(e);
+  for (const auto& e : other.nonnegative) require_nonnegative(e);
+}
+
+std::vector<GiNaC::ex> nonzero_conditions(const Domain& d) {
+  std::vector<GiNaC::ex> factors;
+  auto add_factor = [&](GiNaC::ex f) {
+    if (is_a<GiNaC::numeric>(f)) return;
+    // a factor and its negative vanish together: keep one sign
+    if (is_a<GiNaC::mul>(f) || is_a<GiNaC::add>(f)) {
+      GiNaC::ex neg = GiNaC::expand(-f);
+      if (contains(factors, neg)) return;
+    }
+    if (!contains(factors, f)) factors.push_back(f);
+  };
+  for (const auto& e : d.nonzero) {
+    GiNaC::ex n = GiNaC::normal(e);
+    // a quotient is non-zero where its numerator is (its denominator was recorded on its own)
+    GiNaC::ex f = GiNaC::factor(GiNaC::expand(n.numer()));
+    GiNaC::exvector parts;
+    if (is_a<GiNaC::mul>(f)) {
+      for (size_t i = 0; i < f.nops(); ++i) parts.push_back(f.op(i));
+    } else {
+      parts.push_back(f);
+    }
+    for (auto p : parts) {
+      if (is_a<GiNaC::power>(p) && p.op(1).info(GiNaC::info_flags::posint)) p = p.op(0);
+      add_factor(GiNaC::expand(p));
+    }
+  }
+  std::sort(factors.begin(), factors.end(), GiNaC::ex_is_less());
+  return factors;
+}
+
+}  // namespace dc::core

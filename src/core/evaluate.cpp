@@ -1,0 +1,129 @@
+#include "core/evaluate.h"
+
+#include <map>
+
+#include "core/algebra.h"
+
+namespace dc::core {
+
+namespace {
+
+class Evaluator {
+ public:
+  Evaluator(Domain& d, const Limits& l) : domain_(d), limits_(l) {}
+
+  Value eval(const Term& t) {
+    if (auto it = memo_.find(&t); it != memo_.end()) return it->second;
+    Value v = compute(t);
+    memo_.emplace(&t, v);
+    return v;
+  }
+
+ private:
+  GiNaC::ex scalar(const TermPtr& t) { return eval(*t).s(); }
+
+  GiNaC::ex nonzero_divisor(const GiNaC::ex& s) {
+    if (GiNaC::expand(s).is_zero()) throw EvalError("division by zero");
+    return s;
+  }
+
+  Value compute(const Term& t) {
+    namespace A = alg;
+    const auto& a = t.args;
+    switch (t.op) {
+      case Op::number:
+      case Op::symbol: return Value::scalar(t.atom);
+      case Op::pi: return Value::scalar(GiNaC::Pi);
+      case Op::vector_lit: return Value::vector(scalar(a[0]), scalar(a[1]), scalar(a[2]));
+      case Op::matrix_lit: {
+        std::vector<GiNaC::ex> e;
+        for (const auto& x : a) e.push_back(scalar(x));
+        return Value::matrix(t.type.rows, t.type.cols, std::move(e));
+      }
+      case Op::pair: return A::pair(eval(*a[0]), eval(*a[1]));
+      case Op::add: return A::add(eval(*a[0]), eval(*a[1]));
+      case Op::sub: return A::sub(eval(*a[0]), eval(*a[1]));
+      case Op::neg: return A::neg(eval(*a[0]));
+      case Op::scale: return A::scale(scalar(a[0]), eval(*a[1]));
+      case Op::div: return A::divide(eval(*a[0]), nonzero_divisor(scalar(a[1])), domain_);
+      case Op::matmul: return A::matmul(eval(*a[0]), eval(*a[1]));
+      case Op::hamilton: return A::hamilton(eval(*a[0]), eval(*a[1]));
+      case Op::power: return power(t);
+      case Op::transpose: return A::transpose(eval(*a[0]));
+      case Op::dot: return Value::scalar(A::dot(eval(*a[0]), eval(*a[1])));
+      case Op::cross: return A::cross(eval(*a[0]), eval(*a[1]));
+      case Op::skew: return A::skew(eval(*a[0]));
+      case Op::normalize: {
+        Value x = eval(*a[0]);
+        nonzero_divisor(A::norm2(x));
+        return A::normalize(x, domain_);
+      }
+      case Op::pure: return A::pure(eval(*a[0]));
+      case Op::promote: return A::promote(eval(*a[0]));
+      case Op::conj: return A::conj(eval(*a[0]));
+      case Op::inv: {
+        Value q = eval(*a[0]);
+        nonzero_divisor(A::norm2(q));
+        return A::inv(q, domain_);
+      }
+      case Op::re: return A::re(eval(*a[0]));
+      case Op::vec: return A::vec(eval(*a[0]));
+      case Op::norm: return Value::scalar(A::norm(eval(*a[0]), domain_));
+      case Op::norm2: return Value::scalar(A::norm2(eval(*a[0])));
+      case Op::det: return Value::scalar(A::det(eval(*a[0])));
+      case Op::trace: return Value::scalar(A::trace(eval(*a[0])));
+      case Op::identity: return A::identity(t.type.rows);
+      case Op::sin: return Value::scalar(GiNaC::sin(scalar(a[0])));
+      case Op::cos: return Value::scalar(GiNaC::cos(scalar(a[0])));
+      case Op::tan: {
+        const GiNaC::ex x = scalar(a[0]);
+        domain_.require_nonzero(GiNaC::cos(x));
+        return Value::scalar(GiNaC::tan(x));
+      }
+      case Op::sqrt: {
+        const GiNaC::ex x = scalar(a[0]);
+        domain_.require_nonnegative(x);
+        return Value::scalar(GiNaC::sqrt(x));
+      }
+      case Op::abs: return Value::scalar(GiNaC::abs(scalar(a[0])));
+      case Op::matrix_of: {
+        try {
+          return A::matrix_of(eval(*a[0]), eval(*a[1]));
+        } catch (const A::NotLinear& e) {
+          throw EvalError(std::string("matrix_of: ") + e.what());
+        }
+      }
+    }
+    throw std::logic_error("evaluate: unknown op");
+  }
+
+  Value power(const Term& t) {
+    const long n = t.n;
+    const long mag = n < 0 ? -n : n;
+    if (mag > limits_.max_exponent)
+      throw LimitError("exponent " + std::to_string(n) + " exceeds the limit of " +
+                       std::to_string(limits_.max_exponent));
+    Value base = eval(*t.args[0]);
+    const bool atomic = base.type.is_scalar() && (is_a<GiNaC::symbol>(base.s()) || is_a<GiNaC::numeric>(base.s()));
+    if (!atomic && mag > limits_.max_symbolic_exponent)
+      throw LimitError("exponent " + std::to_string(n) + " of a compound expression exceeds the limit of " +
+                       std::to_string(limits_.max_symbolic_exponent));
+    if (n < 0) {
+      if (base.type.is_scalar()) nonzero_divisor(base.s());
+      if (base.type.is_quaternion()) nonzero_divisor(alg::norm2(base));
+    }
+    return alg::power(base, n, domain_);
+  }
+
+  Domain& domain_;
+  const Limits& limits_;
+  std::map<const Term*, Value> memo_;
+};
+
+}  // namespace
+
+Value evaluate(const Term& t, Domain& domain, const Limits& limits) {
+  return Evaluator(domain, limits).eval(t);
+}
+
+}  // namespace dc::core

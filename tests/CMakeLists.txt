@@ -1,0 +1,15 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+# One test binary per module keeps link times short on a 2-core machine.
+function(derivcheck_unit_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} Catch2::Catch2WithMain)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  derivcheck_target_settings(${name})
+  catch_discover_tests(${name} TEST_PREFIX "${name}: "
+                       PROPERTIES ENVIRONMENT "DERIVCHECK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+add_subdirectory(unit)
