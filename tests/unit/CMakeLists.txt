@@ -4,3 +4,4 @@ derivcheck_unit_test(test_core
 derivcheck_unit_test(test_numeric
   SOURCES numeric/twin_test.cpp
   LIBS derivcheck::numeric)
+add_subdirectory(search)

@@ -1,0 +1,1 @@
+# untrusted search (Groebner bases with cofactors); filled in by its own change
