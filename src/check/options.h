@@ -1,0 +1,15 @@
+#pragma once
+#include <cstdint>
+
+#include "core/evaluate.h"
+
+namespace dc::check {
+
+struct CheckOptions {
+  std::uint64_t seed = 1;      // every randomized search is seeded; reports print the seed
+  unsigned samples = 24;       // exact points tried when looking for a counterexample
+  unsigned twin_points = 6;    // random points at which the Eigen twin confirms a proof
+  core::Limits limits;
+};
+
+}  // namespace dc::check

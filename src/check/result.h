@@ -1,0 +1,85 @@
+#pragma once
+// The result tree of a run: files, blocks, steps, with every fact a report needs. Console,
+// JSON, JUnit and LaTeX are renderings of this one model; none of them re-checks anything.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/verdict.h"
+#include "diag/diagnostic.h"
+#include "sema/program.h"
+#include "syntax/ast.h"
+
+namespace dc::check {
+
+/// One coordinate of a counterexample, e.g. {"x", "[1, 0, 2]"} or {"lam", "-1/2"}.
+struct Assignment {
+  std::string name, value;
+};
+
+struct Counterexample {
+  std::vector<Assignment> point;
+  std::vector<std::string> lhs, rhs;  // the two sides' components there, exact
+  bool exact = true;                  // false: the sides differ numerically only (irrational point)
+};
+
+struct CrossCheck {
+  unsigned points = 0;       // points at which the Eigen twin was compared
+  double max_difference = 0; // largest relative difference seen
+  bool agrees = true;        // the twin's evidence is consistent with the verdict
+};
+
+struct StepResult {
+  unsigned index = 0;           // 1-based step of the block
+  unsigned line = 0, column = 0;
+  std::string lhs_text, rhs_text;  // the source text of the two sides
+  core::Verdict verdict = core::Verdict::unknown;
+  std::vector<std::string> nonzero;      // "q0^2+q1^2+q2^2+q3^2 != 0" conditions of a proof
+  std::vector<std::string> nonnegative;  // arguments of sqrt assumed >= 0
+  std::vector<std::string> used;         // assumptions/claims the proof needed
+  std::vector<std::string> cited;        // what the author cited with `by`
+  std::vector<std::vector<std::string>> certificate;  // cofactors per component (when used)
+  std::optional<Counterexample> counterexample;
+  std::vector<std::string> residual;     // lhs - rhs per component, when not proved
+  std::string message;                   // for limit/unknown: why; for a hint: what would fix it
+  std::vector<std::string> hints;        // e.g. "holds if |q| = 1"
+  CrossCheck cross_check;
+  double seconds = 0;
+};
+
+struct BlockResult {
+  std::string name, title, kind;  // kind: "claim" or "derivation"
+  unsigned line = 0;
+  syntax::Expectation expect = syntax::Expectation::proved;
+  bool well_typed = true;
+  bool met = false;  // the block's verdicts meet its expectation
+  std::vector<StepResult> steps;
+};
+
+/// What the front end made of a file, kept for renderers that follow the source (LaTeX).
+struct ParsedFile {
+  diag::SourceFile source;
+  syntax::File ast;
+  sema::Program program;
+};
+
+struct FileResult {
+  std::string path, title, source;
+  std::shared_ptr<const ParsedFile> parsed;  // null when the file could not be read
+  std::vector<BlockResult> blocks;
+  std::vector<diag::Diagnostic> diagnostics;
+  std::vector<std::string> rendered_diagnostics;  // text with source line and caret
+  bool bad_input = false;      // parse/type errors (exit 65)
+  std::vector<std::string> internal_errors;  // exact and numeric paths disagree (exit 70)
+  double seconds = 0;
+};
+
+struct RunResult {
+  std::vector<FileResult> files;
+  std::uint64_t seed = 0;
+  std::string version;
+  double seconds = 0;
+};
+
+}  // namespace dc::check

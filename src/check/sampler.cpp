@@ -1,0 +1,101 @@
+#include "check/sampler.h"
+
+#include <array>
+#include <map>
+
+namespace dc::check {
+
+namespace {
+
+// Triples and quadruples with square sums: |x| and |q| stay rational at these points.
+constexpr std::array<std::array<int, 3>, 6> kTriples = {{{1, 2, 2}, {2, 3, 6}, {1, 4, 8}, {4, 4, 7}, {2, 6, 9}, {6, 6, 7}}};
+constexpr std::array<std::array<int, 4>, 5> kQuadruples = {{{1, 1, 1, 1}, {1, 2, 2, 4}, {2, 4, 5, 6}, {1, 1, 3, 5}, {2, 2, 4, 5}}};
+
+void collect_angles(const GiNaC::ex& e, bool inside, std::set<GiNaC::ex, GiNaC::ex_is_less>& out) {
+  if (is_a<GiNaC::symbol>(e)) {
+    if (inside) out.insert(e);
+    return;
+  }
+  bool trig = false;
+  if (is_a<GiNaC::function>(e)) {
+    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    trig = name == "sin" || name == "cos" || name == "tan";
+  }
+  for (size_t i = 0; i < e.nops(); ++i) collect_angles(e.op(i), inside || trig, out);
+}
+
+}  // namespace
+
+std::set<GiNaC::ex, GiNaC::ex_is_less> angle_symbols(const std::vector<GiNaC::ex>& exprs) {
+  std::set<GiNaC::ex, GiNaC::ex_is_less> out;
+  for (const auto& e : exprs) collect_angles(e, false, out);
+  return out;
+}
+
+GiNaC::numeric Sampler::small_rational() {
+  static constexpr std::array<int, 7> dens = {1, 1, 1, 2, 3, 4, 5};
+  const int den = dens[below(dens.size())];
+  const int num = int(below(9)) - 4;
+  return GiNaC::numeric(num, den);
+}
+
+ExactPoint Sampler::point(unsigned n, const std::vector<GiNaC::symbol>& symbols,
+                          const std::set<GiNaC::ex, GiNaC::ex_is_less>& angles) {
+  ExactPoint p;
+  const bool pythagorean = n % 2 == 1;  // alternate: generic rationals, then rational norms
+  std::map<std::string, std::array<GiNaC::numeric, 4>> group_values;
+  for (const auto& s : symbols) {
+    if (angles.count(s)) {
+      // multiples of pi/6 and pi/4 (also their halves): exact sines and cosines
+      static constexpr std::array<std::pair<int, int>, 10> kAngles = {
+          {{1, 3}, {1, 2}, {2, 3}, {1, 4}, {1, 6}, {3, 4}, {5, 6}, {-1, 3}, {4, 3}, {-3, 4}}};
+      const auto [num, den] = kAngles[(n + below(kAngles.size())) % kAngles.size()];
+      p[s] = GiNaC::numeric(num, den) * GiNaC::Pi;
+      continue;
+    }
+    const sema::SymbolInfo* info = program_.symbol_info(s);
+    if (pythagorean && info) {
+      // which tuple the symbol takes its value from, and where: vector and quaternion
+      // components by index; plain reals four at a time in declaration order (q0..q3 of a
+      // quaternion written (q0, [q1, q2, q3]) then get a rational norm too)
+      std::string key;
+      unsigned pos = 0;
+      bool quat = true;
+      if (info->group_kind != sema::SymbolInfo::Group::none) {
+        key = info->group;
+        pos = unsigned(std::stoul(info->name.substr(info->group.size())));
+        quat = info->group_kind == sema::SymbolInfo::Group::quaternion;
+        if (!quat) pos -= 1;
+      } else {
+        unsigned idx = 0;
+        for (const auto& other : program_.symbols) {
+          if (other.symbol.is_equal(s)) break;
+          if (other.group_kind == sema::SymbolInfo::Group::none) ++idx;
+        }
+        key = "#" + std::to_string(idx / 4);
+        pos = idx % 4;
+      }
+      auto [it, fresh] = group_values.try_emplace(key);
+      auto& vals = it->second;
+      if (fresh) {  // draw the group's values once: a permuted, signed, scaled tuple
+        std::array<int, 4> t{};
+        if (quat) {
+          t = kQuadruples[below(kQuadruples.size())];
+        } else {
+          const auto& tr = kTriples[below(kTriples.size())];
+          t = {tr[0], tr[1], tr[2], 0};
+        }
+        const unsigned len = quat ? 4 : 3;
+        for (unsigned i = len; i > 1; --i) std::swap(t[i - 1], t[below(i)]);
+        const GiNaC::numeric scale(1, 1 + int(below(3)));
+        for (unsigned i = 0; i < 4; ++i) vals[i] = GiNaC::numeric(below(2) ? t[i] : -t[i]) * scale;
+      }
+      p[s] = vals[pos % 4];
+      continue;
+    }
+    p[s] = n == 0 ? GiNaC::numeric(int(below(5)) - 2) : small_rational();
+  }
+  return p;
+}
+
+}  // namespace dc::check

@@ -1,0 +1,40 @@
+#pragma once
+// Exact sample points for refutation. Untrusted: a point only ever serves as a counterexample
+// after the two sides have been evaluated there exactly.
+//
+// Points are chosen so that exact evaluation stays rational where it can: vectors and
+// quaternions often get components whose squares sum to a square (so |x| is rational), and
+// symbols inside sin/cos/tan get angles whose sines and cosines GiNaC knows exactly.
+#include <ginac/ginac.h>
+
+#include <cstdint>
+#include <random>
+#include <set>
+#include <vector>
+
+#include "sema/program.h"
+
+namespace dc::check {
+
+using ExactPoint = GiNaC::exmap;  // symbol -> exact value
+
+class Sampler {
+ public:
+  Sampler(const sema::Program& program, std::uint64_t seed) : program_(program), rng_(seed) {}
+
+  /// The n-th sample point for the given symbols (those not listed are left alone). `angles`
+  /// are the symbols that occur inside trigonometric functions.
+  ExactPoint point(unsigned n, const std::vector<GiNaC::symbol>& symbols, const std::set<GiNaC::ex, GiNaC::ex_is_less>& angles);
+
+ private:
+  GiNaC::numeric small_rational();
+  std::uint64_t below(std::uint64_t n) { return rng_() % n; }
+
+  const sema::Program& program_;
+  std::mt19937_64 rng_;
+};
+
+/// The symbols occurring inside sin, cos or tan in any of the expressions.
+std::set<GiNaC::ex, GiNaC::ex_is_less> angle_symbols(const std::vector<GiNaC::ex>& exprs);
+
+}  // namespace dc::check

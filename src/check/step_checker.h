@@ -1,0 +1,21 @@
+#pragma once
+// Checks one step (or claim): the strongest verdict the strategies reach, with its evidence,
+// cross-checked by the Eigen twin. Strategies search; only core::prove_* say `proved`.
+#include "check/options.h"
+#include "check/result.h"
+#include "sema/program.h"
+
+namespace dc::check {
+
+/// A user error found while evaluating (division by zero, matrix_of of a non-linear vector).
+struct StepInputError : std::runtime_error {
+  StepInputError(diag::Code c, const std::string& what) : std::runtime_error(what), code(c) {}
+  diag::Code code;
+};
+
+/// Checks lhs = rhs under the assumptions in force. Throws StepInputError for bad input.
+/// result.cross_check.agrees == false means the exact and numeric paths disagree: a bug.
+StepResult check_step(const core::TermPtr& lhs, const core::TermPtr& rhs, const sema::Program& program,
+                      const std::vector<sema::Assumption>& assumptions, const CheckOptions& options);
+
+}  // namespace dc::check

@@ -1,0 +1,36 @@
+#pragma once
+// A source file held in memory, and spans into it. Every AST node carries a span so that every
+// diagnostic and every report line can point at the text the author wrote.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dc::diag {
+
+struct Span {
+  std::uint32_t begin = 0, end = 0;  // byte offsets, end exclusive
+  Span to(Span other) const { return {begin, other.end > end ? other.end : end}; }
+};
+
+struct Location {
+  unsigned line = 1, column = 1;  // 1-based; columns count characters (UTF-8 code points)
+};
+
+class SourceFile {
+ public:
+  SourceFile(std::string path, std::string text);
+
+  const std::string& path() const { return path_; }
+  const std::string& text() const { return text_; }
+  std::string_view slice(Span s) const;
+  Location location(std::uint32_t offset) const;
+  /// The full text of a 1-based line, without its newline.
+  std::string_view line_text(unsigned line) const;
+
+ private:
+  std::string path_, text_;
+  std::vector<std::uint32_t> line_starts_;
+};
+
+}  // namespace dc::diag

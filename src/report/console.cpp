@@ -1,0 +1,124 @@
+#include "report/console.h"
+
+#include <algorithm>
+#include <map>
+
+namespace dc::report {
+
+namespace {
+
+using core::Verdict;
+
+struct Style {
+  bool on;
+  std::string green() const { return on ? "\033[32m" : ""; }
+  std::string red() const { return on ? "\033[31m" : ""; }
+  std::string yellow() const { return on ? "\033[33m" : ""; }
+  std::string dim() const { return on ? "\033[2m" : ""; }
+  std::string bold() const { return on ? "\033[1m" : ""; }
+  std::string reset() const { return on ? "\033[0m" : ""; }
+};
+
+std::string join(const std::vector<std::string>& v, const std::string& sep) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
+  return s;
+}
+
+std::string mark(Verdict v, const Style& st) {
+  switch (v) {
+    case Verdict::proved: return st.green() + "\u2713" + st.reset();
+    case Verdict::refuted: return st.red() + "\u2717" + st.reset();
+    case Verdict::unknown: return st.yellow() + "?" + st.reset();
+    case Verdict::limit: return st.yellow() + "!" + st.reset();
+  }
+  return "?";
+}
+
+std::string vector_text(const std::vector<std::string>& c) {
+  if (c.size() == 1) return c[0];
+  if (c.size() == 4) return "(" + c[0] + ", [" + c[1] + ", " + c[2] + ", " + c[3] + "])";
+  return "[" + join(c, ", ") + "]";
+}
+
+void print_step(std::ostream& out, const check::StepResult& s, const check::BlockResult& b, const Style& st,
+                const ConsoleOptions& opt) {
+  out << "      " << mark(s.verdict, st) << " ";
+  if (b.kind == "derivation") out << "step " << s.index << ", ";
+  out << "line " << s.line << ": " << core::verdict_name(s.verdict);
+  if (s.counterexample && !s.counterexample->exact) out << " (numerically)";
+  std::vector<std::string> conds = s.nonzero;
+  conds.insert(conds.end(), s.nonnegative.begin(), s.nonnegative.end());
+  if (!s.used.empty()) out << ", using " << join(s.used, ", ");
+  if (!conds.empty()) out << st.dim() << " where " << join(conds, ", ") << st.reset();
+  out << "\n";
+  if (!s.message.empty() && s.verdict != Verdict::proved) out << "          " << s.message << "\n";
+  for (const auto& h : s.hints) out << "          " << h << "\n";
+  if (opt.certificates && !s.certificate.empty()) {
+    for (std::size_t k = 0; k < s.certificate.size(); ++k)
+      out << "          certificate[" << k << "]: " << join(s.certificate[k], "; ") << "\n";
+  }
+  if (s.counterexample) {
+    const auto& ce = *s.counterexample;
+    std::vector<std::string> pts;
+    for (const auto& a : ce.point) pts.push_back(a.name + " = " + a.value);
+    out << "          at " << (pts.empty() ? std::string("any point") : join(pts, ", ")) << "\n";
+    out << "          left side:  " << s.lhs_text << " = " << vector_text(ce.lhs) << "\n";
+    out << "          right side: " << s.rhs_text << " = " << vector_text(ce.rhs) << "\n";
+  }
+  if (s.verdict != Verdict::proved && !s.residual.empty()) {
+    std::string r = vector_text(s.residual);
+    if (r.size() > 400) r = r.substr(0, 400) + " ...";
+    out << "          residual (left - right): " << r << "\n";
+  }
+}
+
+}  // namespace
+
+std::string summary_line(const check::RunResult& run) {
+  std::size_t blocks = 0, met = 0, bad = 0;
+  std::map<Verdict, std::size_t> steps;
+  for (const auto& f : run.files) {
+    bad += f.bad_input;
+    for (const auto& b : f.blocks) {
+      ++blocks;
+      met += b.met;
+      for (const auto& s : b.steps) ++steps[s.verdict];
+    }
+  }
+  std::string s = std::to_string(run.files.size()) + (run.files.size() == 1 ? " file, " : " files, ") +
+                  std::to_string(blocks) + (blocks == 1 ? " block: " : " blocks: ") + std::to_string(met) +
+                  " as expected, " + std::to_string(blocks - met) + " not; steps: " +
+                  std::to_string(steps[Verdict::proved]) + " proved, " + std::to_string(steps[Verdict::refuted]) +
+                  " refuted, " + std::to_string(steps[Verdict::unknown]) + " unknown, " +
+                  std::to_string(steps[Verdict::limit]) + " limit";
+  if (bad) s += "; " + std::to_string(bad) + (bad == 1 ? " file" : " files") + " with errors";
+  return s + " (seed " + std::to_string(run.seed) + ")";
+}
+
+void print_console(std::ostream& out, const check::RunResult& run, const ConsoleOptions& opt) {
+  const Style st{opt.color};
+  for (const auto& f : run.files) {
+    for (const auto& d : f.rendered_diagnostics) out << d;
+    const bool all_met = !f.bad_input && std::all_of(f.blocks.begin(), f.blocks.end(), [](const auto& b) { return b.met; });
+    if (opt.quiet && all_met && f.internal_errors.empty()) continue;
+    out << st.bold() << f.path << st.reset();
+    if (!f.title.empty()) out << ": " << f.title;
+    out << "\n";
+    for (const auto& b : f.blocks) {
+      if (opt.quiet && b.met) continue;
+      out << "  " << (b.met ? st.green() + "\u2713" : st.red() + "\u2717") << st.reset() << " " << b.kind << " "
+          << st.bold() << b.name << st.reset();
+      if (!b.title.empty()) out << " \"" << b.title << "\"";
+      if (b.expect == syntax::Expectation::refuted) out << st.dim() << " (expect refuted)" << st.reset();
+      if (!b.well_typed) out << ": not checked (errors above)";
+      else if (!b.met) out << (b.expect == syntax::Expectation::refuted ? ": NOT REFUTED" : ": NOT PROVED");
+      out << "\n";
+      for (const auto& s : b.steps) print_step(out, s, b, st, opt);
+    }
+    for (const auto& e : f.internal_errors) out << st.red() << "internal error: " << st.reset() << e << "\n";
+  }
+  out << "summary: " << summary_line(run) << "\n";
+}
+
+}  // namespace dc::report

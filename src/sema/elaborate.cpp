@@ -1,0 +1,569 @@
+#include "sema/elaborate.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "diag/render.h"
+#include "sema/builtins.h"
+#include "syntax/parser.h"
+
+namespace dc::sema {
+
+using core::Op;
+using core::Term;
+using core::TermPtr;
+using core::Type;
+using diag::Code;
+using syntax::Expr;
+using K = syntax::Expr::Kind;
+
+GiNaC::numeric parse_number(std::string_view lit) {
+  GiNaC::numeric value = 0, scale = 1;
+  bool frac = false;
+  for (char c : lit) {
+    if (c == '.') {
+      frac = true;
+      continue;
+    }
+    value = value * 10 + (c - '0');
+    if (frac) scale *= 10;
+  }
+  return value / scale;
+}
+
+namespace {
+
+struct TypeError {};  // unwinds to the statement; the diagnostic is in the sink
+
+struct Binding {
+  enum class Kind { value, def } kind = Kind::value;
+  TermPtr term;                       // value
+  const syntax::Def* def = nullptr;   // def
+  syntax::Span declared;
+  bool generic_vector = false;        // a `vector p` of fresh symbols (usable as matrix_of's variable)
+};
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t prev = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cur = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, prev + (a[i - 1] != b[j - 1])});
+      prev = cur;
+    }
+  }
+  return row[b.size()];
+}
+
+class Elaborator {
+ public:
+  Elaborator(const syntax::SourceFile& src, diag::Sink& sink) : src_(src), sink_(sink) {}
+
+  Program run(const syntax::File& file) {
+    prog_.ast = &file;
+    for (const auto& item : file.items) {
+      try {
+        std::visit([&](const auto& x) { item_(x); }, item);
+      } catch (const TypeError&) {
+      }
+    }
+    return std::move(prog_);
+  }
+
+ private:
+  // ---------------- statements ----------------
+  void item_(const syntax::Meta& m) { (m.key == "title" ? prog_.title : prog_.source) = m.value; }
+
+  void item_(const syntax::Declaration& d) {
+    using DK = syntax::Declaration::Kind;
+    if (d.init) {
+      const syntax::Name& n = d.names[0];
+      check_new_name(n);
+      TermPtr t = elab(*d.init);
+      const Type want = d.kind == DK::vector ? Type::vector() : Type::quaternion();
+      if (d.kind == DK::quaternion && t->type.is_scalar()) t = promote(t);
+      if (!(t->type == want))
+        error(Code::shape_mismatch, d.init->span,
+              "'" + n.text + "' is declared a " + want.name() + " but its value is a " + t->type.name());
+      bind(n, Binding{Binding::Kind::value, t, nullptr, n.span});
+      return;
+    }
+    for (const auto& n : d.names) {
+      try {
+        check_new_name(n);
+        switch (d.kind) {
+          case DK::real:
+            if (is_component_name(n.text))
+              error(Code::duplicate_name, n.span,
+                    "'" + n.text + "' is already a component of a declared vector or quaternion");
+            bind(n, {Binding::Kind::value, new_symbol(n, n.text, "", SymbolInfo::Group::none), nullptr, n.span}); break;
+          case DK::vector: {
+            std::vector<TermPtr> c;
+            for (int i = 1; i <= 3; ++i) c.push_back(new_symbol(n, n.text + std::to_string(i), n.text, SymbolInfo::Group::vector));
+            bind(n, {Binding::Kind::value, Term::make(Op::vector_lit, Type::vector(), c), nullptr, n.span, true});
+            break;
+          }
+          case DK::quaternion: {
+            std::vector<TermPtr> c;
+            for (int i = 0; i <= 3; ++i) c.push_back(new_symbol(n, n.text + std::to_string(i), n.text, SymbolInfo::Group::quaternion));
+            TermPtr v = Term::make(Op::vector_lit, Type::vector(), {c[1], c[2], c[3]});
+            bind(n, {Binding::Kind::value, Term::make(Op::pair, Type::quaternion(), {c[0], v}), nullptr, n.span});
+            break;
+          }
+        }
+      } catch (const TypeError&) {
+      }
+    }
+  }
+
+  void item_(const syntax::Let& l) {
+    check_new_name(l.name);
+    TermPtr t = elab(*l.value);
+    bind(l.name, {Binding::Kind::value, t, nullptr, l.name.span});
+  }
+
+  void item_(const syntax::Def& d) {
+    check_new_name(d.name);
+    std::set<std::string> seen;
+    for (const auto& p : d.params) {
+      if (!seen.insert(p.text).second) error(Code::duplicate_name, p.span, "parameter '" + p.text + "' appears twice");
+      if (find_builtin(p.text))
+        error(Code::reserved_name, p.span, "'" + p.text + "' is a built-in function and cannot be a parameter");
+    }
+    bind(d.name, {Binding::Kind::def, nullptr, &d, d.name.span});
+  }
+
+  void item_(const syntax::Notation& n) {
+    if (!env_.count(n.name.text) && !facts_.count(n.name.text) && !is_component_name(n.name.text))
+      error(Code::unknown_name, n.name.span, "notation for unknown name '" + n.name.text + "'",
+            {"declare the name before giving it a notation"});
+    prog_.notation[n.name.text] = n.tex;
+  }
+
+  void item_(const syntax::Assume& a) {
+    check_new_fact(a.name);
+    prog_.assumptions.push_back(assumption(a));
+  }
+
+  void item_(const syntax::Block& b) {
+    check_new_fact(b.name);
+    CheckedBlock cb;
+    cb.ast = &b;
+    const std::size_t errors_before = sink_.error_count();
+    std::map<std::string, Assumption> local;
+    for (const auto& a : b.assumes) {
+      try {
+        if (local.count(a.name.text) || facts_.count(a.name.text))
+          error(Code::duplicate_name, a.name.span, "assumption '" + a.name.text + "' is already defined");
+        cb.assumptions.push_back(assumption(a));
+        local.emplace(a.name.text, cb.assumptions.back());
+      } catch (const TypeError&) {
+      }
+    }
+    std::vector<TermPtr> terms;
+    for (const auto& s : b.steps) {
+      try {
+        terms.push_back(elab(*s.expr));
+        for (const auto& c : s.by)
+          if (!facts_.count(c.text) && !local.count(c.text))
+            error(Code::unknown_citation, c.span, "'" + c.text + "' is not an assumption or claim", suggest_fact(c.text));
+      } catch (const TypeError&) {
+        terms.push_back(nullptr);
+      }
+    }
+    for (std::size_t i = 1; i < b.steps.size(); ++i) {
+      if (!terms[i - 1] || !terms[i]) continue;
+      auto [l, r] = unify_sides(terms[i - 1], terms[i]);
+      if (!(l->type == r->type)) {
+        sink_.error(Code::shape_mismatch, b.steps[i].span,
+                    "the two sides have different shapes: " + terms[i - 1]->type.name() + " and " + terms[i]->type.name(),
+                    {"the side before '=' is at " + diag::position(src_, b.steps[i - 1].span)});
+        continue;
+      }
+      cb.steps.push_back({l, r, &b.steps[i - 1], &b.steps[i], unsigned(i)});
+    }
+    cb.well_typed = sink_.error_count() == errors_before && cb.steps.size() + 1 == b.steps.size();
+    facts_.emplace(b.name.text, b.name.span);
+    prog_.blocks.push_back(std::move(cb));
+  }
+
+  Assumption assumption(const syntax::Assume& a) {
+    using RK = syntax::Relation::Kind;
+    TermPtr l = elab(*a.relation.lhs), r = elab(*a.relation.rhs);
+    std::tie(l, r) = unify_sides(l, r);
+    if (!(l->type == r->type))
+      error(Code::shape_mismatch, a.relation.span,
+            "the two sides have different shapes: " + l->type.name() + " and " + r->type.name());
+    if (a.relation.kind != RK::eq && a.relation.kind != RK::ne && !l->type.is_scalar())
+      error(Code::shape_mismatch, a.relation.span, "an inequality compares scalars, not a " + l->type.name());
+    facts_.emplace(a.name.text, a.name.span);
+    return {a.name.text, a.relation.kind, l, r, &a};
+  }
+
+  // Equations compare equal shapes; a scalar meets a quaternion as (s, 0), and the literal 0
+  // stands for the zero of any shape.
+  std::pair<TermPtr, TermPtr> unify_sides(TermPtr l, TermPtr r) {
+    if (l->type.is_quaternion() && r->type.is_scalar()) r = promote(r);
+    if (r->type.is_quaternion() && l->type.is_scalar()) l = promote(l);
+    if (is_zero_literal(*l) && !r->type.is_scalar()) l = zero_like(r);
+    if (is_zero_literal(*r) && !l->type.is_scalar()) r = zero_like(l);
+    return {l, r};
+  }
+
+  static bool is_zero_literal(const Term& t) { return t.op == Op::number && t.atom.is_zero(); }
+  TermPtr zero_like(const TermPtr& t) { return Term::make(Op::scale, t->type, {number(0), t}); }
+
+  // ---------------- names ----------------
+  void check_new_name(const syntax::Name& n) {
+    if (find_builtin(n.text))
+      error(Code::reserved_name, n.span, "'" + n.text + "' is a built-in and cannot be redefined");
+    if (auto it = env_.find(n.text); it != env_.end())
+      error(Code::duplicate_name, n.span, "'" + n.text + "' is already declared",
+            {"first declared at " + diag::position(src_, it->second.declared)});
+  }
+
+  void check_new_fact(const syntax::Name& n) {
+    if (auto it = facts_.find(n.text); it != facts_.end())
+      error(Code::duplicate_name, n.span, "a block or assumption named '" + n.text + "' already exists",
+            {"first defined at " + diag::position(src_, it->second)});
+  }
+
+  bool is_component_name(const std::string& s) const {
+    return std::any_of(prog_.symbols.begin(), prog_.symbols.end(), [&](const SymbolInfo& i) { return i.name == s; });
+  }
+
+  void bind(const syntax::Name& n, Binding b) { env_[n.text] = std::move(b); }
+
+  TermPtr new_symbol(const syntax::Name& at, const std::string& name, const std::string& group, SymbolInfo::Group kind) {
+    if (is_component_name(name))
+      error(Code::duplicate_name, at.span, "'" + at.text + "' would create the symbol '" + name + "', which is already declared");
+    // TeX: q1 -> q_{1}; lam -> \lambda is left to `notation`
+    std::string tex = name;
+    if (!group.empty()) tex = group + "_{" + name.substr(group.size()) + "}";
+    GiNaC::symbol s(name, tex);
+    prog_.symbols.push_back({name, s, group, kind});
+    return Term::make(Op::symbol, Type::scalar(), {}, s);
+  }
+
+  std::vector<std::string> suggest(const std::string& name) {
+    std::string best;
+    std::size_t best_d = 3;
+    auto consider = [&](std::string_view cand) {
+      const std::size_t d = edit_distance(name, cand);
+      if (d < best_d && d < std::max<std::size_t>(2, name.size() / 2 + 1)) best_d = d, best = std::string(cand);
+    };
+    for (const auto& [n, b] : env_) consider(n);
+    for (const auto& b : builtins()) consider(b.name);
+    if (best.empty()) return {};
+    return {"did you mean '" + best + "'?"};
+  }
+
+  std::vector<std::string> suggest_fact(const std::string& name) {
+    for (const auto& [n, s] : facts_)
+      if (edit_distance(n, name) <= 2) return {"did you mean '" + n + "'?"};
+    return {"assumptions and claims must be defined before they are cited"};
+  }
+
+  // ---------------- expressions ----------------
+  [[noreturn]] void error(Code c, syntax::Span s, std::string msg, std::vector<std::string> notes = {}) {
+    sink_.error(c, s, std::move(msg), std::move(notes));
+    throw TypeError{};
+  }
+
+  static TermPtr number(const GiNaC::numeric& n) { return Term::make(Op::number, Type::scalar(), {}, n); }
+  static TermPtr promote(const TermPtr& s) { return Term::make(Op::promote, Type::quaternion(), {s}); }
+
+  TermPtr elab(const Expr& e) {
+    switch (e.kind) {
+      case K::number: return number(parse_number(e.text));
+      case K::name: return name(e);
+      case K::call: return call(e);
+      case K::group: return elab(*e.args[0]);
+      case K::neg: {
+        TermPtr a = elab(*e.args[0]);
+        if (a->op == Op::number) return number(-GiNaC::ex_to<GiNaC::numeric>(a->atom));
+        return Term::make(Op::neg, a->type, {a});
+      }
+      case K::add:
+      case K::sub: return additive(e);
+      case K::mul: return product(e);
+      case K::div: {
+        TermPtr a = elab(*e.args[0]), b = elab(*e.args[1]);
+        if (!b->type.is_scalar())
+          error(Code::division_by_non_scalar, e.args[1]->span, "cannot divide by a " + b->type.name(),
+                {"'/' divides by scalars only; for a quaternion use *inv(q), for a matrix its inverse"});
+        if (b->op == Op::number && b->atom.is_zero()) error(Code::division_by_zero, e.args[1]->span, "division by zero");
+        if (a->op == Op::number && b->op == Op::number)
+          return number(GiNaC::ex_to<GiNaC::numeric>(a->atom) / GiNaC::ex_to<GiNaC::numeric>(b->atom));
+        return Term::make(Op::div, a->type, {a, b});
+      }
+      case K::power: return power(e);
+      case K::transpose: {
+        TermPtr a = elab(*e.args[0]);
+        if (!a->type.is_matrix())
+          error(Code::shape_mismatch, e.span, "cannot transpose a " + a->type.name(),
+                {"^T applies to vectors and matrices"});
+        return Term::make(Op::transpose, Type::matrix(a->type.cols, a->type.rows), {a});
+      }
+      case K::vector: {
+        if (e.args.size() != 3)
+          error(Code::shape_mismatch, e.span,
+                "a vector has 3 components, found " + std::to_string(e.args.size()));
+        std::vector<TermPtr> c;
+        for (const auto& a : e.args) c.push_back(scalar_arg(*a, "a vector component"));
+        return Term::make(Op::vector_lit, Type::vector(), c);
+      }
+      case K::matrix: {
+        if (e.args.size() != 3)
+          error(Code::shape_mismatch, e.span, "a matrix here has 3 rows, found " + std::to_string(e.args.size()));
+        std::vector<TermPtr> c;
+        for (const auto& row : e.args) {
+          if (row->kind != K::vector || row->args.size() != 3)
+            error(Code::shape_mismatch, row->span, "each row of a matrix is written [a, b, c]");
+          for (const auto& a : row->args) c.push_back(scalar_arg(*a, "a matrix entry"));
+        }
+        return Term::make(Op::matrix_lit, Type::matrix(3, 3), c);
+      }
+      case K::pair: {
+        TermPtr s = elab(*e.args[0]), v = elab(*e.args[1]);
+        if (!s->type.is_scalar())
+          error(Code::shape_mismatch, e.args[0]->span, "the first part of a quaternion (s, v) is a scalar, found a " + s->type.name());
+        if (is_zero_literal(*v)) v = Term::make(Op::vector_lit, Type::vector(), {number(0), number(0), number(0)});
+        if (!v->type.is_vector())
+          error(Code::shape_mismatch, e.args[1]->span, "the second part of a quaternion (s, v) is a vector, found a " + v->type.name());
+        return Term::make(Op::pair, Type::quaternion(), {s, v});
+      }
+      case K::bars: {
+        TermPtr a = elab(*e.args[0]);
+        if (a->type.is_matrix() && !a->type.is_vector())
+          error(Code::shape_mismatch, e.span, "|...| of a " + a->type.name() + " is not defined",
+                {"|x| is the norm of a vector or quaternion, or the absolute value of a scalar; use det() for a determinant"});
+        return Term::make(Op::norm, Type::scalar(), {a});
+      }
+    }
+    throw std::logic_error("elaborate: unknown expression kind");
+  }
+
+  TermPtr scalar_arg(const Expr& e, std::string_view what) {
+    TermPtr t = elab(e);
+    if (!t->type.is_scalar()) error(Code::shape_mismatch, e.span, std::string(what) + " must be a scalar, found a " + t->type.name());
+    return t;
+  }
+
+  TermPtr name(const Expr& e) {
+    if (auto it = params_.find(e.text); it != params_.end() && !params_stack_.empty()) return it->second;
+    if (const Builtin* b = find_builtin(e.text)) {
+      if (b->arity >= 0)
+        error(Code::wrong_arity, e.span, "'" + e.text + "' is a function", {"call it: " + std::string(b->signature)});
+      if (b->op == Op::identity) return Term::make(Op::identity, Type::matrix(3, 3));
+      return Term::make(Op::pi, Type::scalar());
+    }
+    auto it = env_.find(e.text);
+    if (it == env_.end()) {
+      if (e.text == "T") error(Code::unknown_name, e.span, "unknown name 'T'", {"transpose is written x^T"});
+      error(Code::unknown_name, e.span, "unknown name '" + e.text + "'", suggest(e.text));
+    }
+    if (it->second.kind == Binding::Kind::def)
+      error(Code::not_a_function, e.span, "'" + e.text + "' is a definition and needs its arguments",
+            {"call it: " + e.text + "(...)"});
+    return it->second.term;
+  }
+
+  TermPtr additive(const Expr& e) {
+    TermPtr a = elab(*e.args[0]), b = elab(*e.args[1]);
+    if (a->type.is_quaternion() && b->type.is_scalar()) b = promote(b);
+    if (b->type.is_quaternion() && a->type.is_scalar()) a = promote(a);
+    const bool sub = e.kind == K::sub;
+    if (!(a->type == b->type))
+      error(Code::shape_mismatch, e.span,
+            std::string("cannot ") + (sub ? "subtract a " : "add a ") + b->type.name() + (sub ? " from a " : " to a ") + a->type.name());
+    if (a->op == Op::number && b->op == Op::number) {
+      const auto x = GiNaC::ex_to<GiNaC::numeric>(a->atom), y = GiNaC::ex_to<GiNaC::numeric>(b->atom);
+      return number(sub ? x - y : x + y);
+    }
+    return Term::make(sub ? Op::sub : Op::add, a->type, {a, b});
+  }
+
+  TermPtr product(const Expr& e) {
+    TermPtr a = elab(*e.args[0]), b = elab(*e.args[1]);
+    const Type &ta = a->type, &tb = b->type;
+    if (ta.is_scalar() && tb.is_scalar() && a->op == Op::number && b->op == Op::number)
+      return number(GiNaC::ex_to<GiNaC::numeric>(a->atom) * GiNaC::ex_to<GiNaC::numeric>(b->atom));
+    if (ta.is_scalar()) return Term::make(Op::scale, tb, {a, b});
+    if (tb.is_scalar()) return Term::make(Op::scale, ta, {b, a});
+    if (ta.is_quaternion() && tb.is_quaternion()) return Term::make(Op::hamilton, Type::quaternion(), {a, b});
+    if (ta.is_matrix() && tb.is_matrix()) {
+      if (ta.cols == tb.rows) {
+        const Type r = (ta.rows == 1 && tb.cols == 1) ? Type::scalar() : Type::matrix(ta.rows, tb.cols);
+        return Term::make(Op::matmul, r, {a, b});
+      }
+      if (ta.is_vector() && tb.is_vector())
+        error(Code::shape_mismatch, e.span, "cannot multiply a vector by a vector",
+              {"use dot(x, y) for the scalar product, cross(x, y) for the vector product, x*y^T for the outer product, "
+               "or pure(x)*pure(y) for the quaternion product"});
+      error(Code::shape_mismatch, e.span, "cannot multiply a " + ta.name() + " by a " + tb.name(),
+            {"the number of columns on the left must equal the number of rows on the right"});
+    }
+    if (ta.is_quaternion() || tb.is_quaternion()) {
+      const bool left_vec = ta.is_vector(), right_vec = tb.is_vector();
+      error(Code::shape_mismatch, e.span, "cannot multiply a " + ta.name() + " by a " + tb.name(),
+            {(left_vec || right_vec) ? "a vector takes part in a quaternion product as pure(x) = (0, x)"
+                                     : "quaternions multiply with quaternions and scalars"});
+    }
+    error(Code::shape_mismatch, e.span, "cannot multiply a " + ta.name() + " by a " + tb.name());
+  }
+
+  std::optional<long> integer_constant(const Expr& e) {
+    if (e.kind == K::group) return integer_constant(*e.args[0]);
+    if (e.kind == K::neg) {
+      auto v = integer_constant(*e.args[0]);
+      if (v) return -*v;
+      return std::nullopt;
+    }
+    if (e.kind != K::number) return std::nullopt;
+    const GiNaC::numeric n = parse_number(e.text);
+    if (!n.is_integer()) return std::nullopt;
+    if (abs(n) > GiNaC::numeric(1000000000)) return 1000000001L;  // the evaluator reports the limit
+    return n.to_long();
+  }
+
+  TermPtr power(const Expr& e) {
+    TermPtr base = elab(*e.args[0]);
+    const auto n = integer_constant(*e.args[1]);
+    if (!n)
+      error(Code::non_integer_power, e.args[1]->span, "the exponent must be an integer constant",
+            {"use sqrt() for square roots; x^(1/2) is not supported"});
+    const Type& t = base->type;
+    if (t.is_matrix() && !t.is_square()) {
+      if (t.is_vector())
+        error(Code::shape_mismatch, e.span, "cannot raise a vector to a power",
+              {"use dot(x, x) or |x|^2 for the squared norm, or pure(x)^" + std::to_string(*n) + " for the quaternion power"});
+      error(Code::shape_mismatch, e.span, "only square matrices have powers");
+    }
+    if (t.is_matrix() && *n < 0)
+      error(Code::shape_mismatch, e.args[1]->span, "negative powers of matrices are not supported");
+    if (base->op == Op::number && base->atom.is_zero() && *n < 0) error(Code::division_by_zero, e.span, "division by zero");
+    return Term::make(Op::power, t, {base}, 0, *n);
+  }
+
+  TermPtr call(const Expr& e) {
+    if (const Builtin* b = find_builtin(e.text)) return builtin_call(e, *b);
+    auto it = env_.find(e.text);
+    if (it == env_.end()) error(Code::unknown_name, e.span.to(e.span), "unknown function '" + e.text + "'", suggest(e.text));
+    if (it->second.kind != Binding::Kind::def)
+      error(Code::not_a_function, e.span, "'" + e.text + "' is a " + it->second.term->type.name() + ", not a function",
+            {"write a product with '*': " + e.text + "*(...)"});
+    const syntax::Def& d = *it->second.def;
+    if (d.params.size() != e.args.size())
+      error(Code::wrong_arity, e.span,
+            "'" + e.text + "' takes " + std::to_string(d.params.size()) + " argument" + (d.params.size() == 1 ? "" : "s") +
+                ", found " + std::to_string(e.args.size()),
+            {"defined at " + diag::position(src_, d.span)});
+    if (std::find(params_stack_.begin(), params_stack_.end(), &d) != params_stack_.end())
+      error(Code::recursive_definition, e.span, "definition '" + e.text + "' refers to itself",
+            {"definitions are expanded in place and cannot recurse"});
+    std::map<std::string, TermPtr> args;
+    for (std::size_t i = 0; i < d.params.size(); ++i) args[d.params[i].text] = elab(*e.args[i]);
+    // the body sees its parameters and the file's names, not the caller's parameters
+    auto saved = std::move(params_);
+    params_ = std::move(args);
+    params_stack_.push_back(&d);
+    struct Restore {
+      Elaborator& el;
+      std::map<std::string, TermPtr> saved;
+      ~Restore() {
+        el.params_ = std::move(saved);
+        el.params_stack_.pop_back();
+      }
+    } restore{*this, std::move(saved)};
+    if (params_stack_.size() > 64) error(Code::recursive_definition, e.span, "definitions nested too deeply");
+    return elab(*d.body);
+  }
+
+  TermPtr builtin_call(const Expr& e, const Builtin& b) {
+    if (b.arity < 0) {
+      if (!e.args.empty()) error(Code::wrong_arity, e.span, "'" + std::string(b.name) + "' takes no arguments");
+      return b.op == Op::identity ? Term::make(Op::identity, Type::matrix(3, 3)) : Term::make(Op::pi, Type::scalar());
+    }
+    if (int(e.args.size()) != b.arity)
+      error(Code::wrong_arity, e.span,
+            "'" + std::string(b.name) + "' takes " + std::to_string(b.arity) + " argument" + (b.arity == 1 ? "" : "s") +
+                ", found " + std::to_string(e.args.size()),
+            {std::string(b.signature)});
+    std::vector<TermPtr> a;
+    for (const auto& x : e.args) a.push_back(elab(*x));
+    auto need = [&](std::size_t i, bool ok, const char* what) {
+      if (!ok)
+        error(Code::shape_mismatch, e.args[i]->span,
+              "'" + std::string(b.name) + "' expects " + what + ", found a " + a[i]->type.name(), {std::string(b.signature)});
+    };
+    auto make = [&](Type t) { return Term::make(b.op, t, a); };
+    switch (b.op) {
+      case Op::dot:
+        need(0, a[0]->type.is_vector(), "a vector");
+        need(1, a[1]->type.is_vector(), "a vector");
+        return make(Type::scalar());
+      case Op::cross:
+        need(0, a[0]->type.is_vector(), "a vector");
+        need(1, a[1]->type.is_vector(), "a vector");
+        return make(Type::vector());
+      case Op::skew: need(0, a[0]->type.is_vector(), "a vector"); return make(Type::matrix(3, 3));
+      case Op::normalize:
+        need(0, a[0]->type.is_vector() || a[0]->type.is_quaternion(), "a vector or quaternion");
+        return make(a[0]->type);
+      case Op::pure: need(0, a[0]->type.is_vector(), "a vector"); return make(Type::quaternion());
+      case Op::conj:
+      case Op::inv:
+      case Op::re:
+      case Op::vec: {
+        if (a[0]->type.is_scalar()) a[0] = promote(a[0]);
+        need(0, a[0]->type.is_quaternion(), "a quaternion");
+        const Type t = b.op == Op::re ? Type::scalar() : b.op == Op::vec ? Type::vector() : Type::quaternion();
+        return make(t);
+      }
+      case Op::norm:
+      case Op::norm2:
+        need(0, a[0]->type.is_scalar() || a[0]->type.is_vector() || a[0]->type.is_quaternion(),
+             "a vector, quaternion or scalar");
+        return make(Type::scalar());
+      case Op::det:
+      case Op::trace: need(0, a[0]->type.is_square(), "a square matrix"); return make(Type::scalar());
+      case Op::sin:
+      case Op::cos:
+      case Op::tan:
+      case Op::sqrt:
+      case Op::abs: need(0, a[0]->type.is_scalar(), "a scalar"); return make(Type::scalar());
+      case Op::matrix_of: {
+        need(0, a[0]->type.is_vector(), "a vector");
+        const Expr& p = *e.args[1];
+        auto it = env_.find(p.text);
+        if (p.kind != K::name || it == env_.end() || !it->second.generic_vector)
+          error(Code::shape_mismatch, p.span, "the second argument of matrix_of must be a declared vector such as 'vector p'",
+                {"matrix_of(e, p) is the matrix M with e = M p"});
+        return make(Type::matrix(3, 3));
+      }
+      default: break;
+    }
+    throw std::logic_error("elaborate: builtin without typing rule");
+  }
+
+  const syntax::SourceFile& src_;
+  diag::Sink& sink_;
+  Program prog_;
+  std::map<std::string, Binding> env_;
+  std::map<std::string, syntax::Span> facts_;  // blocks and assumptions, for citations
+  std::map<std::string, TermPtr> params_;
+  std::vector<const syntax::Def*> params_stack_;
+};
+
+}  // namespace
+
+Program elaborate(const syntax::File& file, const syntax::SourceFile& source, diag::Sink& sink) {
+  return Elaborator(source, sink).run(file);
+}
+
+}  // namespace dc::sema

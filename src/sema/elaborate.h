@@ -1,0 +1,16 @@
+#pragma once
+// The type checker: resolves names, checks shapes, inlines `let` and `def`, and turns every
+// block into typed core terms. Errors go to the sink with the span of the culprit; a block with
+// an error is marked not well-typed and the rest of the file is still checked.
+#include "diag/diagnostic.h"
+#include "sema/program.h"
+#include "syntax/ast.h"
+
+namespace dc::sema {
+
+Program elaborate(const syntax::File& file, const syntax::SourceFile& source, diag::Sink& sink);
+
+/// The exact rational value of a number literal: "0.25" is 1/4, never a float.
+GiNaC::numeric parse_number(std::string_view literal);
+
+}  // namespace dc::sema

@@ -1,0 +1,126 @@
+#pragma once
+// The abstract syntax of a derivation file. It follows the source closely (grouping
+// parentheses are kept) so that LaTeX can be printed the way the author wrote it; every node
+// has a span.
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "diag/source.h"
+
+namespace dc::syntax {
+
+using diag::Span;
+using diag::SourceFile;
+
+struct Expr;
+using ExprPtr = std::shared_ptr<Expr>;
+
+struct Expr {
+  enum class Kind {
+    number,     // text: the literal ("1", "0.5")
+    name,       // text: the name
+    call,       // text: the function; args: the arguments
+    neg,        // args[0]
+    add, sub, mul, div,  // args[0] op args[1]
+    power,      // args[0] ^ args[1]
+    transpose,  // args[0]^T
+    vector,     // [a, b, c]
+    matrix,     // [[...], [...]]: args are the rows (each a vector node)
+    pair,       // (s, v)
+    group,      // ( e )
+    bars,       // | e |
+  };
+  Kind kind;
+  Span span;
+  std::string text;
+  std::vector<ExprPtr> args;
+
+  static ExprPtr make(Kind k, Span s, std::vector<ExprPtr> args = {}, std::string text = {}) {
+    return std::make_shared<Expr>(Expr{k, s, std::move(text), std::move(args)});
+  }
+};
+
+struct Name {
+  std::string text;
+  Span span;
+};
+
+/// title "..." / source "..."
+struct Meta {
+  std::string key, value;
+  Span span;
+};
+
+/// real a, b / vector p, x / vector v = [..] / quaternion q = (q0, v)
+struct Declaration {
+  enum class Kind { real, vector, quaternion };
+  Kind kind;
+  std::vector<Name> names;
+  ExprPtr init;  // only with a single name
+  Span span;
+};
+
+struct Let {
+  Name name;
+  ExprPtr value;
+  Span span;
+};
+
+struct Def {
+  Name name;
+  std::vector<Name> params;
+  ExprPtr body;
+  Span span;
+};
+
+struct Notation {
+  Name name;
+  std::string tex;
+  Span tex_span, span;
+};
+
+/// lhs = rhs, lhs != 0, lhs > 0, lhs >= 0 (assumptions)
+struct Relation {
+  enum class Kind { eq, ne, gt, ge, lt, le };
+  Kind kind;
+  ExprPtr lhs, rhs;
+  Span span;
+};
+
+struct Assume {
+  Name name;
+  Relation relation;
+  Span span;
+};
+
+/// One expression of a chain, with the facts cited for the step that ends in it.
+struct Step {
+  ExprPtr expr;
+  std::vector<Name> by;
+  Span span;
+};
+
+enum class Expectation { proved, refuted };
+
+struct Block {
+  enum class Kind { claim, derivation };
+  Kind kind;
+  Name name;
+  std::string title;
+  std::optional<Expectation> expect;
+  Span expect_span;
+  std::vector<Assume> assumes;
+  std::vector<Step> steps;  // steps[0] is the start; each later one is checked against the one before
+  Span span;
+};
+
+using Item = std::variant<Meta, Declaration, Let, Def, Notation, Assume, Block>;
+
+struct File {
+  std::vector<Item> items;
+};
+
+}  // namespace dc::syntax

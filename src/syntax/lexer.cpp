@@ -1,0 +1,164 @@
+#include "syntax/lexer.h"
+
+namespace dc::syntax {
+
+std::string_view describe(Tok t) {
+  switch (t) {
+    case Tok::eof: return "end of file";
+    case Tok::newline: return "end of line";
+    case Tok::ident: return "a name";
+    case Tok::number: return "a number";
+    case Tok::string: return "a string";
+    case Tok::lparen: return "'('";
+    case Tok::rparen: return "')'";
+    case Tok::lbracket: return "'['";
+    case Tok::rbracket: return "']'";
+    case Tok::comma: return "','";
+    case Tok::colon: return "':'";
+    case Tok::bar: return "'|'";
+    case Tok::equals: return "'='";
+    case Tok::not_equals: return "'!='";
+    case Tok::greater: return "'>'";
+    case Tok::greater_equal: return "'>='";
+    case Tok::less: return "'<'";
+    case Tok::less_equal: return "'<='";
+    case Tok::plus: return "'+'";
+    case Tok::minus: return "'-'";
+    case Tok::star: return "'*'";
+    case Tok::slash: return "'/'";
+    case Tok::caret: return "'^'";
+    case Tok::invalid: return "an invalid character";
+  }
+  return "a token";
+}
+
+namespace {
+
+bool ident_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+bool ident_char(char c) { return ident_start(c) || (c >= '0' && c <= '9'); }
+bool digit(char c) { return c >= '0' && c <= '9'; }
+
+// Length of the UTF-8 sequence starting at s[i] (1 for invalid bytes), so an invalid character
+// is reported once, with a caret under the whole character.
+std::size_t utf8_length(std::string_view s, std::size_t i) {
+  const unsigned char c = static_cast<unsigned char>(s[i]);
+  std::size_t n = c >= 0xF0 && c < 0xF8 ? 4 : c >= 0xE0 ? 3 : c >= 0xC0 ? 2 : 1;
+  if (i + n > s.size()) return 1;
+  for (std::size_t k = 1; k < n; ++k)
+    if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 1;
+  return n;
+}
+
+}  // namespace
+
+std::vector<Token> lex(const SourceFile& file, diag::Sink& sink) {
+  const std::string_view s = file.text();
+  std::vector<Token> out;
+  std::size_t i = 0;
+  auto push = [&](Tok k, std::size_t b, std::size_t e) {
+    out.push_back({k, {std::uint32_t(b), std::uint32_t(e)}, s.substr(b, e - b)});
+  };
+  while (i < s.size()) {
+    const char c = s[i];
+    const std::size_t b = i;
+    if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
+      ++i;
+    } else if (c == '\n') {
+      push(Tok::newline, b, ++i);
+    } else if (c == '#') {
+      while (i < s.size() && s[i] != '\n') ++i;
+    } else if (ident_start(c)) {
+      while (i < s.size() && ident_char(s[i])) ++i;
+      push(Tok::ident, b, i);
+    } else if (digit(c) || (c == '.' && i + 1 < s.size() && digit(s[i + 1]))) {
+      while (i < s.size() && digit(s[i])) ++i;
+      if (i < s.size() && s[i] == '.') {
+        ++i;
+        while (i < s.size() && digit(s[i])) ++i;
+      }
+      if (i < s.size() && ident_start(s[i])) {  // "2x" or "1e5": say so instead of two tokens
+        while (i < s.size() && ident_char(s[i])) ++i;
+        sink.error(diag::Code::invalid_number, {std::uint32_t(b), std::uint32_t(i)},
+                   "invalid number '" + std::string(s.substr(b, i - b)) + "'",
+                   {"write a product with '*' (2*x); numbers are exact decimals or fractions (1/1000)"});
+        push(Tok::invalid, b, i);
+      } else {
+        push(Tok::number, b, i);
+      }
+    } else if (c == '"') {
+      ++i;
+      bool closed = false;
+      while (i < s.size() && s[i] != '\n') {
+        if (s[i] == '\\' && i + 1 < s.size() && s[i + 1] != '\n') {
+          i += 2;
+          continue;
+        }
+        if (s[i] == '"') {
+          closed = true;
+          ++i;
+          break;
+        }
+        ++i;
+      }
+      if (!closed) {
+        sink.error(diag::Code::unterminated_string, {std::uint32_t(b), std::uint32_t(i)}, "unterminated string",
+                   {"strings end with '\"' on the same line"});
+        push(Tok::invalid, b, i);
+      } else {
+        push(Tok::string, b, i);
+      }
+    } else {
+      Tok k = Tok::invalid;
+      std::size_t len = 1;
+      switch (c) {
+        case '(': k = Tok::lparen; break;
+        case ')': k = Tok::rparen; break;
+        case '[': k = Tok::lbracket; break;
+        case ']': k = Tok::rbracket; break;
+        case ',': k = Tok::comma; break;
+        case ':': k = Tok::colon; break;
+        case '|': k = Tok::bar; break;
+        case '=': k = Tok::equals; break;
+        case '+': k = Tok::plus; break;
+        case '-': k = Tok::minus; break;
+        case '*': k = Tok::star; break;
+        case '/': k = Tok::slash; break;
+        case '^': k = Tok::caret; break;
+        case '!':
+          if (i + 1 < s.size() && s[i + 1] == '=') k = Tok::not_equals, len = 2;
+          break;
+        case '>':
+          k = Tok::greater;
+          if (i + 1 < s.size() && s[i + 1] == '=') k = Tok::greater_equal, len = 2;
+          break;
+        case '<':
+          k = Tok::less;
+          if (i + 1 < s.size() && s[i + 1] == '=') k = Tok::less_equal, len = 2;
+          break;
+        default: break;
+      }
+      if (k == Tok::invalid && s.substr(i, 3) == "\xE2\x88\x92") k = Tok::minus, len = 3;  // U+2212 minus sign
+      if (k == Tok::invalid) {
+        len = utf8_length(s, i);
+        sink.error(diag::Code::invalid_character, {std::uint32_t(b), std::uint32_t(b + len)},
+                   "invalid character in input");
+      }
+      i += len;
+      push(k, b, i);
+    }
+  }
+  push(Tok::eof, s.size(), s.size());
+  return out;
+}
+
+std::string string_value(std::string_view t) {
+  std::string out;
+  if (t.size() < 2) return out;
+  for (std::size_t i = 1; i + 1 < t.size(); ++i) {
+    if (t[i] == '\\' && i + 2 < t.size() && (t[i + 1] == '"' || t[i + 1] == '\\')) ++i;
+    out += t[i];
+  }
+  return out;
+}
+
+}  // namespace dc::syntax

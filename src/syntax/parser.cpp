@@ -1,0 +1,498 @@
+#include "syntax/parser.h"
+
+#include <array>
+
+#include "diag/render.h"
+#include "syntax/lexer.h"
+
+namespace dc::syntax {
+
+namespace {
+
+using diag::Code;
+using K = Expr::Kind;
+
+constexpr std::array kStatementKeywords = {"title", "source", "real", "vector", "quaternion", "let",
+                                           "def", "notation", "assume", "claim", "derivation"};
+constexpr std::array kOtherKeywords = {"end", "by", "expect"};
+
+bool is_statement_keyword(std::string_view w) {
+  for (auto k : kStatementKeywords)
+    if (w == k) return true;
+  return false;
+}
+
+struct SyntaxError {};  // unwinds to the nearest recovery point; the diagnostic is already in the sink
+
+class Parser {
+ public:
+  Parser(const SourceFile& f, diag::Sink& sink, const ParseLimits& limits)
+      : file_(f), sink_(sink), limits_(limits), toks_(lex(f, sink)) {}
+
+  File parse_file() {
+    File out;
+    bool reported_junk = false;  // one "expected a declaration" per run of junk lines
+    while (true) {
+      skip_newlines();
+      const Token& t = peek();
+      if (t.kind == Tok::eof) break;
+      if (t.kind == Tok::ident && is_statement_keyword(t.text)) {
+        reported_junk = false;
+        try {
+          out.items.push_back(statement());
+        } catch (const SyntaxError&) {
+          sync_to_statement();
+        }
+        continue;
+      }
+      if (!reported_junk) {
+        if (t.kind == Tok::ident && t.text == "end")
+          sink_.error(Code::unexpected_token, t.span, "'end' without a block to close");
+        else if (t.kind != Tok::invalid)
+          sink_.error(Code::unknown_statement, t.span, "expected a declaration or a block, found " + found(t),
+                      {"statements start with title, source, real, vector, quaternion, let, def, notation, "
+                       "assume, claim or derivation"});
+        reported_junk = true;
+      }
+      skip_line();
+    }
+    return out;
+  }
+
+ private:
+  // ---- tokens ----
+  const Token& peek() {
+    if (depth_ > 0)
+      while (toks_[pos_].kind == Tok::newline) ++pos_;
+    return toks_[pos_];
+  }
+  const Token& next() {
+    const Token& t = peek();
+    if (t.kind != Tok::eof) ++pos_;
+    last_ = t.span;
+    return t;
+  }
+  bool at(Tok k) { return peek().kind == k; }
+  bool at_word(std::string_view w) { return peek().kind == Tok::ident && peek().text == w; }
+  bool accept(Tok k) {
+    if (!at(k)) return false;
+    next();
+    return true;
+  }
+  std::string found(const Token& t) {
+    if (t.kind == Tok::ident || t.kind == Tok::number) return "'" + std::string(t.text) + "'";
+    return std::string(describe(t.kind));
+  }
+  [[noreturn]] void fail(Code c, Span s, std::string msg, std::vector<std::string> notes = {}) {
+    sink_.error(c, s, std::move(msg), std::move(notes));
+    throw SyntaxError{};
+  }
+  [[noreturn]] void expected(std::string_view what) {
+    const Token& t = peek();
+    fail(Code::unexpected_token, t.span, "expected " + std::string(what) + ", found " + found(t));
+  }
+  const Token& expect(Tok k, std::string_view what = {}) {
+    if (!at(k)) expected(what.empty() ? describe(k) : what);
+    return next();
+  }
+  Name name(std::string_view what = "a name") {
+    const Token& t = peek();
+    if (t.kind != Tok::ident) expected(what);
+    if (is_keyword(t.text)) fail(Code::reserved_name, t.span, "'" + std::string(t.text) + "' is a keyword and cannot name anything");
+    next();
+    return {std::string(t.text), t.span};
+  }
+  void skip_newlines() {
+    while (toks_[pos_].kind == Tok::newline) ++pos_;
+  }
+  void skip_line() {
+    depth_ = 0;
+    while (toks_[pos_].kind != Tok::newline && toks_[pos_].kind != Tok::eof) ++pos_;
+  }
+  void end_of_line() {
+    if (at(Tok::eof)) return;
+    if (!at(Tok::newline)) expected("end of line");
+    next();
+  }
+  void sync_to_statement() {
+    depth_ = 0;
+    while (true) {
+      skip_line();
+      skip_newlines();
+      const Token& t = toks_[pos_];
+      if (t.kind == Tok::eof || (t.kind == Tok::ident && is_statement_keyword(t.text))) return;
+    }
+  }
+  Span from(Span begin) const { return begin.to(last_); }
+
+  // ---- statements ----
+  Item statement() {
+    const Token kw = next();
+    const Span b = kw.span;
+    const std::string_view w = kw.text;
+    if (w == "title" || w == "source") {
+      const Token& s = expect(Tok::string, "a string");
+      Meta m{std::string(w), string_value(s.text), from(b)};
+      end_of_line();
+      return m;
+    }
+    if (w == "real" || w == "vector" || w == "quaternion") {
+      Declaration d;
+      d.kind = w == "real" ? Declaration::Kind::real : w == "vector" ? Declaration::Kind::vector : Declaration::Kind::quaternion;
+      d.names.push_back(name());
+      while (accept(Tok::comma)) d.names.push_back(name());
+      if (accept(Tok::equals)) {
+        if (d.names.size() != 1)
+          fail(Code::unexpected_token, last_, "only a single name can be given a value",
+               {"declare the others on a line of their own"});
+        if (d.kind == Declaration::Kind::real)
+          fail(Code::unexpected_token, last_, "a real symbol cannot be given a value",
+               {"use 'let NAME = expr' for an abbreviation"});
+        d.init = expression();
+      }
+      d.span = from(b);
+      end_of_line();
+      return d;
+    }
+    if (w == "let") {
+      Let l;
+      l.name = name();
+      expect(Tok::equals);
+      l.value = expression();
+      l.span = from(b);
+      end_of_line();
+      return l;
+    }
+    if (w == "def") {
+      Def d;
+      d.name = name();
+      expect(Tok::lparen);
+      ++depth_;
+      if (!at(Tok::rparen)) {
+        d.params.push_back(name("a parameter name"));
+        while (accept(Tok::comma)) d.params.push_back(name("a parameter name"));
+      }
+      expect(Tok::rparen);
+      --depth_;
+      expect(Tok::equals);
+      d.body = expression();
+      d.span = from(b);
+      end_of_line();
+      return d;
+    }
+    if (w == "notation") {
+      Notation n;
+      n.name = name();
+      const Token& s = expect(Tok::string, "a string with the LaTeX for the name");
+      n.tex = string_value(s.text);
+      n.tex_span = s.span;
+      n.span = from(b);
+      end_of_line();
+      return n;
+    }
+    if (w == "assume") {
+      Assume a = assume_rest(b);
+      end_of_line();
+      return a;
+    }
+    return block(kw);
+  }
+
+  Assume assume_rest(Span b) {
+    Assume a;
+    a.name = name("the assumption's name");
+    expect(Tok::colon);
+    a.relation = relation();
+    a.span = from(b);
+    return a;
+  }
+
+  Relation relation() {
+    Relation r;
+    r.lhs = expression();
+    const Token& op = peek();
+    switch (op.kind) {
+      case Tok::equals: r.kind = Relation::Kind::eq; break;
+      case Tok::not_equals: r.kind = Relation::Kind::ne; break;
+      case Tok::greater: r.kind = Relation::Kind::gt; break;
+      case Tok::greater_equal: r.kind = Relation::Kind::ge; break;
+      case Tok::less: r.kind = Relation::Kind::lt; break;
+      case Tok::less_equal: r.kind = Relation::Kind::le; break;
+      default: expected("'=', '!=', '>', '>=', '<' or '<='");
+    }
+    next();
+    r.rhs = expression();
+    r.span = r.lhs->span.to(r.rhs->span);
+    return r;
+  }
+
+  Block block(const Token& kw) {
+    Block blk;
+    blk.kind = kw.text == "claim" ? Block::Kind::claim : Block::Kind::derivation;
+    blk.name = name("the block's name");
+    if (at(Tok::string)) blk.title = string_value(next().text);
+    expect(Tok::colon, "':' after the block's name and title");
+    blk.span = from(kw.span);
+    end_of_line();
+    bool in_chain = false;
+    while (true) {
+      skip_newlines();
+      const Token& t = peek();
+      if (t.kind == Tok::eof) {
+        sink_.error(Code::unclosed_block, blk.name.span, "block '" + blk.name.text + "' is not closed",
+                    {"add 'end' on a line of its own"});
+        break;
+      }
+      if (t.kind == Tok::ident && t.text == "end") {
+        next();
+        blk.span = from(kw.span);
+        try {
+          end_of_line();
+        } catch (const SyntaxError&) {
+          skip_line();
+        }
+        break;
+      }
+      if (t.kind == Tok::ident && is_statement_keyword(t.text) && t.text != "assume") {
+        sink_.error(Code::unclosed_block, blk.name.span, "block '" + blk.name.text + "' is not closed",
+                    {"add 'end' before the next block or declaration"});
+        break;  // recover: the keyword starts the next statement
+      }
+      try {
+        block_line(blk, in_chain);
+      } catch (const SyntaxError&) {
+        skip_line();
+      }
+    }
+    if (blk.steps.size() == 1)
+      sink_.error(Code::unexpected_token, blk.steps[0].span,
+                  std::string(blk.kind == Block::Kind::claim ? "a claim" : "a derivation") + " needs at least one '='",
+                  {"write 'lhs = rhs'"});
+    if (blk.steps.empty() && !sink_.has_errors())
+      sink_.error(Code::unexpected_token, blk.name.span, "block '" + blk.name.text + "' has no equation");
+    return blk;
+  }
+
+  void block_line(Block& blk, bool& in_chain) {
+    const Token& t = peek();
+    if (t.kind == Tok::ident && t.text == "expect") {
+      const Span b = next().span;
+      const Token& v = peek();
+      if (v.kind == Tok::ident && (v.text == "refuted" || v.text == "proved")) {
+        next();
+        blk.expect = v.text == "refuted" ? Expectation::refuted : Expectation::proved;
+        blk.expect_span = from(b);
+      } else {
+        fail(Code::invalid_expectation, v.span, "expected 'proved' or 'refuted' after 'expect', found " + found(v));
+      }
+      end_of_line();
+      return;
+    }
+    if (t.kind == Tok::ident && t.text == "assume") {
+      const Span b = next().span;
+      blk.assumes.push_back(assume_rest(b));
+      end_of_line();
+      return;
+    }
+    if (t.kind == Tok::equals) {
+      if (!in_chain) fail(Code::unexpected_token, t.span, "a step starts with '=' but there is nothing before it");
+      next();
+      blk.steps.push_back(step());
+    } else {
+      if (in_chain)
+        fail(Code::unexpected_token, t.span, "expected '=' to start the next step, found " + found(t),
+             {"each step of a derivation starts a line with '='"});
+      blk.steps.push_back(step());
+      in_chain = true;
+    }
+    // a claim may be written on one line: lhs = rhs
+    while (at(Tok::equals)) {
+      next();
+      blk.steps.push_back(step());
+    }
+    end_of_line();
+  }
+
+  Step step() {
+    Step s;
+    s.expr = expression();
+    s.span = s.expr->span;
+    if (at_word("by")) {
+      next();
+      s.by.push_back(name("the name of an assumption or claim"));
+      while (accept(Tok::comma)) s.by.push_back(name("the name of an assumption or claim"));
+    }
+    return s;
+  }
+
+  // ---- expressions ----
+  struct Nest {
+    Parser& p;
+    explicit Nest(Parser& parser) : p(parser) {
+      if (++p.nesting_ > p.limits_.max_nesting) {
+        p.nesting_ = 0;
+        p.fail(Code::nesting_too_deep, p.peek().span,
+               "expression nested too deeply (more than " + std::to_string(p.limits_.max_nesting) + " levels)");
+      }
+    }
+    ~Nest() {
+      if (p.nesting_ > 0) --p.nesting_;
+    }
+  };
+
+  ExprPtr expression() {
+    Nest n(*this);
+    ExprPtr lhs = term();
+    while (at(Tok::plus) || at(Tok::minus)) {
+      const K k = next().kind == Tok::plus ? K::add : K::sub;
+      ExprPtr rhs = term();
+      lhs = Expr::make(k, lhs->span.to(rhs->span), {lhs, rhs});
+    }
+    return lhs;
+  }
+
+  ExprPtr term() {
+    ExprPtr lhs = unary();
+    while (at(Tok::star) || at(Tok::slash)) {
+      const K k = next().kind == Tok::star ? K::mul : K::div;
+      ExprPtr rhs = unary();
+      lhs = Expr::make(k, lhs->span.to(rhs->span), {lhs, rhs});
+    }
+    return lhs;
+  }
+
+  ExprPtr unary() {
+    Nest n(*this);
+    if (at(Tok::minus)) {
+      const Span b = next().span;
+      ExprPtr e = unary();
+      return Expr::make(K::neg, b.to(e->span), {e});
+    }
+    if (at(Tok::plus)) {
+      next();
+      return unary();
+    }
+    return postfix();
+  }
+
+  ExprPtr postfix() {
+    ExprPtr e = primary();
+    while (at(Tok::caret)) {
+      next();
+      if (at_word("T")) {
+        next();
+        e = Expr::make(K::transpose, from(e->span), {e});
+        continue;
+      }
+      ExprPtr exponent;
+      if (at(Tok::minus)) {
+        const Span b = next().span;
+        ExprPtr inner = primary();
+        exponent = Expr::make(K::neg, b.to(inner->span), {inner});
+      } else {
+        exponent = primary();
+      }
+      e = Expr::make(K::power, e->span.to(exponent->span), {e, exponent});
+    }
+    return e;
+  }
+
+  ExprPtr primary() {
+    Nest n(*this);
+    const Token& t = peek();
+    switch (t.kind) {
+      case Tok::number: next(); return Expr::make(K::number, t.span, {}, std::string(t.text));
+      case Tok::ident: {
+        if (is_keyword(t.text) && t.text != "vector")
+          fail(Code::unexpected_token, t.span, "expected an expression, found the keyword '" + std::string(t.text) + "'");
+        next();
+        const Token id = t;
+        if (at(Tok::lparen) && toks_[pos_].kind == Tok::lparen) {  // a call: '(' right after the name
+          next();
+          ++depth_;
+          std::vector<ExprPtr> args;
+          if (!at(Tok::rparen)) {
+            args.push_back(expression());
+            while (accept(Tok::comma)) args.push_back(expression());
+          }
+          close(Tok::rparen, id.span);
+          return Expr::make(K::call, from(id.span), std::move(args), std::string(id.text));
+        }
+        return Expr::make(K::name, id.span, {}, std::string(id.text));
+      }
+      case Tok::lparen: {
+        const Span b = next().span;
+        ++depth_;
+        std::vector<ExprPtr> parts{expression()};
+        while (accept(Tok::comma)) parts.push_back(expression());
+        close(Tok::rparen, b);
+        if (parts.size() == 1) return Expr::make(K::group, from(b), std::move(parts));
+        if (parts.size() != 2)
+          fail(Code::unexpected_token, from(b), "a quaternion is written as a pair (scalar, vector)",
+               {"found " + std::to_string(parts.size()) + " parts; a vector is written [a, b, c]"});
+        return Expr::make(K::pair, from(b), std::move(parts));
+      }
+      case Tok::lbracket: {
+        const Span b = next().span;
+        ++depth_;
+        std::vector<ExprPtr> elems;
+        if (!at(Tok::rbracket)) {
+          elems.push_back(expression());
+          while (accept(Tok::comma)) elems.push_back(expression());
+        }
+        close(Tok::rbracket, b);
+        const bool rows = !elems.empty() && elems[0]->kind == K::vector &&
+                          file_.slice(elems[0]->span).substr(0, 1) == "[";
+        return Expr::make(rows ? K::matrix : K::vector, from(b), std::move(elems));
+      }
+      case Tok::bar: {
+        const Span b = next().span;
+        ++depth_;
+        ExprPtr e = expression();
+        close(Tok::bar, b);
+        return Expr::make(K::bars, from(b), {e});
+      }
+      case Tok::rparen:
+      case Tok::rbracket:
+        fail(Code::unbalanced_bracket, t.span, "unexpected " + std::string(describe(t.kind)) + " without a matching opening bracket");
+      case Tok::invalid: throw SyntaxError{};  // already reported by the lexer
+      default: expected("an expression");
+    }
+  }
+
+  void close(Tok k, Span opened) {
+    if (!at(k)) {
+      const Token& t = peek();
+      sink_.error(Code::unbalanced_bracket, t.span,
+                  "expected " + std::string(describe(k)) + " to close the bracket opened at " +
+                      diag::position(file_, opened) + ", found " + found(t));
+      throw SyntaxError{};
+    }
+    next();
+    --depth_;
+  }
+
+  const SourceFile& file_;
+  diag::Sink& sink_;
+  ParseLimits limits_;
+  std::vector<Token> toks_;
+  std::size_t pos_ = 0;
+  int depth_ = 0;
+  unsigned nesting_ = 0;
+  Span last_;
+};
+
+}  // namespace
+
+bool is_keyword(std::string_view w) {
+  if (is_statement_keyword(w)) return true;
+  for (auto k : kOtherKeywords)
+    if (w == k) return true;
+  return false;
+}
+
+File parse(const SourceFile& file, diag::Sink& sink, const ParseLimits& limits) {
+  return Parser(file, sink, limits).parse_file();
+}
+
+}  // namespace dc::syntax
