@@ -27,6 +27,22 @@ bool block_met(const BlockResult& b) {
   return true;
 }
 
+// Source text on one line: a step written over several lines is shown with single spaces.
+std::string one_line(std::string_view text) {
+  std::string out;
+  bool space = false;
+  for (char c : text) {
+    if (c == ' ' || c == '\n' || c == '\t' || c == '\r') {
+      space = !out.empty();
+      continue;
+    }
+    if (space) out += ' ';
+    space = false;
+    out += c;
+  }
+  return out;
+}
+
 std::vector<std::string> names(const std::vector<syntax::Name>& ns) {
   std::vector<std::string> out;
   for (const auto& n : ns) out.push_back(n.text);
@@ -71,8 +87,8 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
         const auto loc = src.location(st.to->span.begin);
         r.line = loc.line;
         r.column = loc.column;
-        r.lhs_text = std::string(src.slice(st.from->expr->span));
-        r.rhs_text = std::string(src.slice(st.to->expr->span));
+        r.lhs_text = one_line(src.slice(st.from->expr->span));
+        r.rhs_text = one_line(src.slice(st.to->expr->span));
         r.cited = names(st.to->by);
         if (!r.cross_check.agrees) {
           fr.internal_errors.push_back(diag::position(src, st.to->span) + ": the exact verdict '" +

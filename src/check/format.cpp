@@ -1,5 +1,6 @@
 #include "check/format.h"
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 
@@ -11,25 +12,160 @@ std::string to_text(const GiNaC::ex& e) {
   return os.str();
 }
 
-std::vector<std::string> component_texts(const core::Value& v) {
+std::string join_value(const core::Type& t, const std::vector<std::string>& c) {
+  if (t.is_scalar()) return c.at(0);
+  if (t.is_quaternion()) return "(" + c[0] + ", [" + c[1] + ", " + c[2] + ", " + c[3] + "])";
+  auto row = [&](unsigned r) {
+    std::string s = "[";
+    for (unsigned j = 0; j < t.cols; ++j) s += (j ? ", " : "") + c[r * t.cols + j];
+    return s + "]";
+  };
+  if (t.is_vector()) return "[" + c[0] + ", " + c[1] + ", " + c[2] + "]";
+  if (t.rows == 1) return row(0);
+  std::string s = "[";
+  for (unsigned r = 0; r < t.rows; ++r) s += (r ? ", " : "") + row(r);
+  return s + "]";
+}
+
+TextPrinter::TextPrinter(const sema::Program& program) : program_(program) {}
+
+std::vector<std::string> TextPrinter::components(const core::Value& v) const {
   std::vector<std::string> out;
-  for (const auto& c : v.c) out.push_back(to_text(c));
+  for (const auto& c : v.c) out.push_back(print(c));
   return out;
 }
 
-std::string to_text(const core::Value& v) {
-  const auto c = component_texts(v);
-  if (v.type.is_scalar()) return c[0];
-  if (v.type.is_quaternion()) return "(" + c[0] + ", [" + c[1] + ", " + c[2] + ", " + c[3] + "])";
-  auto row = [&](unsigned r) {
-    std::string s = "[";
-    for (unsigned j = 0; j < v.type.cols; ++j) s += (j ? ", " : "") + c[r * v.type.cols + j];
-    return s + "]";
+std::string TextPrinter::print(const core::Value& v) const { return join_value(v.type, components(v)); }
+
+int TextPrinter::rank(const GiNaC::ex& atom) const {
+  if (is_a<GiNaC::symbol>(atom)) {
+    int i = 0;
+    for (const auto& s : program_.symbols) {
+      if (atom.is_equal(s.symbol)) return i;
+      ++i;
+    }
+    return i;  // an undeclared symbol: after the declared ones
+  }
+  return int(program_.symbols.size()) + 1;  // sqrt(...), sin(...): after every symbol
+}
+
+namespace {
+
+bool needs_parens(const std::string& s) {
+  int depth = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    if (c == '(' || c == '[') ++depth;
+    else if (c == ')' || c == ']') --depth;
+    else if (depth == 0 && i > 0 && (c == '+' || (c == '-' && s[i - 1] == ' '))) return true;
+  }
+  return false;
+}
+
+std::string wrap(const std::string& s) { return needs_parens(s) ? "(" + s + ")" : s; }
+
+}  // namespace
+
+std::string TextPrinter::print_atom(const GiNaC::ex& e) const {
+  if (is_a<GiNaC::symbol>(e) || is_a<GiNaC::numeric>(e) || is_a<GiNaC::constant>(e)) return to_text(e);
+  if (is_a<GiNaC::power>(e)) {
+    const GiNaC::ex b = e.op(0), x = e.op(1);
+    if (x.is_equal(GiNaC::ex(GiNaC::numeric(1, 2)))) return "sqrt(" + print(b) + ")";
+    const std::string base = print(b), ex = to_text(x);
+    const bool simple = is_a<GiNaC::symbol>(b) || (is_a<GiNaC::numeric>(b) && GiNaC::ex_to<GiNaC::numeric>(b).is_pos_integer());
+    return (simple ? base : "(" + base + ")") + "^" + (is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_integer() &&
+                                                              GiNaC::ex_to<GiNaC::numeric>(x).is_positive() ? ex : "(" + ex + ")");
+  }
+  if (is_a<GiNaC::function>(e)) {
+    std::string s = GiNaC::ex_to<GiNaC::function>(e).get_name() + "(";
+    for (size_t i = 0; i < e.nops(); ++i) s += (i ? ", " : "") + print(e.op(i));
+    return s + ")";
+  }
+  return to_text(e);
+}
+
+std::string TextPrinter::print_polynomial(const GiNaC::ex& poly) const {
+  struct TermText {
+    GiNaC::numeric coeff;
+    std::vector<std::pair<int, long>> key;  // (rank, exponent) sorted by rank
+    long degree = 0;
+    std::string factors;
   };
-  if (v.type.is_vector()) return "[" + c[0] + ", " + c[1] + ", " + c[2] + "]";
-  std::string s = "[";
-  for (unsigned r = 0; r < v.type.rows; ++r) s += (r ? ", " : "") + row(r);
-  return s + "]";
+  std::vector<TermText> terms;
+  const GiNaC::ex p = GiNaC::expand(poly);
+  auto add_term = [&](const GiNaC::ex& t) {
+    TermText tt{1, {}, 0, ""};
+    std::vector<std::pair<std::pair<int, std::string>, GiNaC::ex>> fs;  // ((rank, text), factor)
+    auto factor = [&](const GiNaC::ex& f) {
+      if (is_a<GiNaC::numeric>(f)) {
+        tt.coeff *= GiNaC::ex_to<GiNaC::numeric>(f);
+        return;
+      }
+      GiNaC::ex base = f;
+      long n = 1;
+      if (is_a<GiNaC::power>(f) && is_a<GiNaC::symbol>(f.op(0)) && is_a<GiNaC::numeric>(f.op(1)) &&
+          GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_pos_integer()) {
+        base = f.op(0);
+        n = GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_long();
+      }
+      const int r = rank(base);
+      const std::string text = is_a<GiNaC::symbol>(base) ? to_text(base) + (n > 1 ? "^" + std::to_string(n) : "") : print_atom(f);
+      fs.push_back({{r, text}, f});
+      if (is_a<GiNaC::symbol>(base)) {
+        tt.key.push_back({r, n});
+        tt.degree += n;
+      } else {
+        tt.key.push_back({r, 1});
+      }
+    };
+    if (is_a<GiNaC::mul>(t)) {
+      for (size_t i = 0; i < t.nops(); ++i) factor(t.op(i));
+    } else {
+      factor(t);
+    }
+    std::sort(fs.begin(), fs.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::sort(tt.key.begin(), tt.key.end());
+    for (const auto& f : fs) tt.factors += (tt.factors.empty() ? "" : "*") + f.first.second;
+    terms.push_back(std::move(tt));
+  };
+  if (is_a<GiNaC::add>(p)) {
+    for (size_t i = 0; i < p.nops(); ++i) add_term(p.op(i));
+  } else {
+    add_term(p);
+  }
+  // declared order first (more of an earlier symbol first), then higher degree first; constants last
+  std::stable_sort(terms.begin(), terms.end(), [](const TermText& a, const TermText& b) {
+    const std::size_t n = std::min(a.key.size(), b.key.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (a.key[i].first != b.key[i].first) return a.key[i].first < b.key[i].first;
+      if (a.key[i].second != b.key[i].second) return a.key[i].second > b.key[i].second;
+    }
+    if (a.key.size() != b.key.size()) return a.key.size() > b.key.size();
+    return a.factors < b.factors;
+  });
+  std::string out;
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    const auto& t = terms[i];
+    const bool neg = t.coeff.is_negative();
+    const GiNaC::numeric mag = neg ? -t.coeff : t.coeff;
+    std::string body;
+    if (t.factors.empty()) body = to_text(mag);
+    else if (mag.is_equal(1)) body = t.factors;
+    else body = to_text(mag) + "*" + t.factors;
+    if (i == 0) out += (neg ? "-" : "") + body;
+    else out += (neg ? " - " : " + ") + body;
+  }
+  return out.empty() ? "0" : out;
+}
+
+std::string TextPrinter::print(const GiNaC::ex& e) const {
+  if (is_a<GiNaC::numeric>(e)) return to_text(e);
+  const GiNaC::ex n = GiNaC::normal(e);
+  const GiNaC::ex nd = GiNaC::numer_denom(n);
+  const GiNaC::ex num = nd.op(0), den = nd.op(1);
+  const std::string top = print_polynomial(num);
+  if (den.is_equal(GiNaC::ex(1))) return top;
+  return wrap(top) + "/" + wrap(print_polynomial(den));
 }
 
 std::vector<Assignment> describe_point(const ExactPoint& p, const sema::Program& program) {

@@ -1,5 +1,7 @@
 #pragma once
-// Printing exact expressions and points for reports (plain text, GiNaC's syntax).
+// Printing exact expressions and points for reports (plain text). Polynomials are printed with
+// their terms in a stable order, the one the file declared its symbols in (then by degree),
+// so the same input always prints the same way and reads like the slides: q0^2 + q1^2 - ...
 #include <ginac/ginac.h>
 
 #include <string>
@@ -8,18 +10,34 @@
 #include "check/result.h"
 #include "check/sampler.h"
 #include "core/value.h"
+#include "sema/program.h"
 
 namespace dc::check {
 
+class TextPrinter {
+ public:
+  explicit TextPrinter(const sema::Program& program);
+
+  std::string print(const GiNaC::ex& e) const;
+  /// A value as the author would write it: a scalar, [a, b, c], (w, [x, y, z]) or [[...], ...].
+  std::string print(const core::Value& v) const;
+  std::vector<std::string> components(const core::Value& v) const;
+
+ private:
+  std::string print_polynomial(const GiNaC::ex& e) const;
+  std::string print_atom(const GiNaC::ex& e) const;
+  int rank(const GiNaC::ex& atom) const;
+
+  const sema::Program& program_;
+};
+
+/// GiNaC's own printing, for values outside any program.
 std::string to_text(const GiNaC::ex& e);
-
-/// A value as the author would write it: a scalar, [a, b, c], (w, [x, y, z]) or [[...], ...].
-std::string to_text(const core::Value& v);
-
-/// The components of a value, each printed.
-std::vector<std::string> component_texts(const core::Value& v);
 
 /// The point grouped the way the file declared it: x = [1, 0, 2] rather than x1, x2, x3.
 std::vector<Assignment> describe_point(const ExactPoint& p, const sema::Program& program);
+
+/// A value's shape and its printed components joined the way TextPrinter::print(Value) does.
+std::string join_value(const core::Type& type, const std::vector<std::string>& components);
 
 }  // namespace dc::check

@@ -21,6 +21,7 @@ struct Assignment {
 struct Counterexample {
   std::vector<Assignment> point;
   std::vector<std::string> lhs, rhs;  // the two sides' components there, exact
+  std::string lhs_value, rhs_value;   // the same, written as values: [1, 0, 2], (w, [x, y, z]), [[...]]
   bool exact = true;                  // false: the sides differ numerically only (irrational point)
 };
 
@@ -41,7 +42,9 @@ struct StepResult {
   std::vector<std::string> cited;        // what the author cited with `by`
   std::vector<std::vector<std::string>> certificate;  // cofactors per component (when used)
   std::optional<Counterexample> counterexample;
+  std::string type;                      // shape of both sides: "scalar", "vector", "3x3 matrix", "quaternion"
   std::vector<std::string> residual;     // lhs - rhs per component, when not proved
+  std::string residual_value;            // the same, written as a value
   std::string message;                   // for limit/unknown: why; for a hint: what would fix it
   std::vector<std::string> hints;        // e.g. "holds if |q| = 1"
   CrossCheck cross_check;

@@ -24,10 +24,10 @@ std::vector<GiNaC::symbol> all_symbols(const core::Term& a, const core::Term& b)
   return s;
 }
 
-void record_theorem(StepResult& r, const core::Theorem& t) {
+void record_theorem(StepResult& r, const core::Theorem& t, const TextPrinter& pr) {
   r.verdict = Verdict::proved;
-  for (const auto& e : t.nonzero()) r.nonzero.push_back(to_text(e) + " != 0");
-  for (const auto& e : t.nonnegative()) r.nonnegative.push_back(to_text(e) + " >= 0");
+  for (const auto& e : t.nonzero()) r.nonzero.push_back(pr.print(e) + " != 0");
+  for (const auto& e : t.nonnegative()) r.nonnegative.push_back(pr.print(e) + " >= 0");
   r.used = t.hypotheses();
 }
 
@@ -94,13 +94,16 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
     throw StepInputError(what.rfind("matrix_of", 0) == 0 ? diag::Code::not_linear : diag::Code::division_by_zero, what);
   }
   const auto symbols = all_symbols(*lhs_t, *rhs_t);
+  const TextPrinter printer(program);
+  r.type = lhs.type.name();
 
   // 1. exact: the difference is zero as a rational function
   if (auto t = core::prove_equal(lhs, rhs, domain)) {
-    record_theorem(r, *t);
+    record_theorem(r, *t, printer);
     r.cross_check = twin_agrees(*lhs_t, *rhs_t, symbols, domain, options.seed, options.twin_points);
   } else {
-    for (const auto& d : core::normal_difference(lhs, rhs)) r.residual.push_back(to_text(d));
+    for (const auto& d : core::normal_difference(lhs, rhs)) r.residual.push_back(printer.print(d));
+    r.residual_value = join_value(lhs.type, r.residual);
     // 2. refutation: an exact point inside the domain where the sides differ
     std::vector<GiNaC::ex> all = lhs.c;
     all.insert(all.end(), rhs.c.begin(), rhs.c.end());
@@ -126,8 +129,10 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
       Counterexample ce;
       ce.point = describe_point(p, program);
       const core::Value lp = at_point(lhs, p), rp = at_point(rhs, p);
-      ce.lhs = component_texts(lp);
-      ce.rhs = component_texts(rp);
+      ce.lhs = printer.components(lp);
+      ce.rhs = printer.components(rp);
+      ce.lhs_value = join_value(lp.type, ce.lhs);
+      ce.rhs_value = join_value(rp.type, ce.rhs);
       bool exact = true;
       for (std::size_t i = 0; i < lhs.c.size(); ++i) is_zero_at(lhs.c[i] - rhs.c[i], p, exact);
       ce.exact = exact;

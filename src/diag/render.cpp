@@ -10,10 +10,14 @@ namespace {
 // characters, invalid UTF-8 lead bytes) are shown as '?'. Long lines are cut around the caret.
 std::string printable(std::string_view line) {
   std::string out;
-  for (unsigned char ch : line) {
-    if (ch == '\t') out += ' ';
-    else if (ch < 0x20 || ch == 0x7f || ch == 0xff || ch == 0xfe) out += '?';
-    else out += char(ch);
+  for (std::size_t i = 0; i < line.size();) {
+    const std::size_t n = utf8_char_length(line, i);
+    const unsigned char ch = static_cast<unsigned char>(line[i]);
+    if (n == 1 && ch >= 0x80) out += '?';  // not valid UTF-8: one '?' per character, as columns count
+    else if (ch == '\t') out += ' ';
+    else if (ch < 0x20 || ch == 0x7f) out += '?';
+    else out.append(line.substr(i, n));
+    i += n;
   }
   return out;
 }
@@ -55,13 +59,11 @@ std::string render(const Diagnostic& d, const SourceFile& file, bool color) {
   std::string prefix;
   if (text.size() > max_shown) {  // show a window around the culprit
     std::size_t byte = 0;
-    for (unsigned c = 0; byte < text.size() && c < (col > 40 ? col - 40 : 0); ++byte)
-      if ((static_cast<unsigned char>(text[byte]) & 0xC0) != 0x80) ++c;
+    for (unsigned c = 0; byte < text.size() && c < (col > 40 ? col - 40 : 0); ++c) byte += utf8_char_length(text, byte);
     const unsigned skipped = col > 40 ? col - 40 : 0;
     text = text.substr(byte);
     std::size_t keep = 0;
-    for (unsigned c = 0; keep < text.size() && c < max_shown; ++keep)
-      if ((static_cast<unsigned char>(text[keep]) & 0xC0) != 0x80) ++c;
+    for (unsigned c = 0; keep < text.size() && c < max_shown; ++c) keep += utf8_char_length(text, keep);
     text = (skipped ? "..." : "") + text.substr(0, keep) + "...";
     col = col - skipped + (skipped ? 3 : 0);
     width = std::min(width, max_shown);

@@ -4,6 +4,15 @@
 
 namespace dc::diag {
 
+std::size_t utf8_char_length(std::string_view s, std::size_t i) {
+  const unsigned char ch = static_cast<unsigned char>(s[i]);
+  const std::size_t n = ch < 0x80 ? 1 : (ch >= 0xC2 && ch < 0xE0) ? 2 : (ch >= 0xE0 && ch < 0xF0) ? 3 : (ch >= 0xF0 && ch < 0xF5) ? 4 : 0;
+  if (n == 0 || i + n > s.size()) return 1;
+  for (std::size_t k = 1; k < n; ++k)
+    if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 1;
+  return n;
+}
+
 SourceFile::SourceFile(std::string path, std::string text) : path_(std::move(path)), text_(std::move(text)) {
   line_starts_.push_back(0);
   for (std::uint32_t i = 0; i < text_.size(); ++i)
@@ -21,8 +30,7 @@ Location SourceFile::location(std::uint32_t offset) const {
   const auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
   const unsigned line = unsigned(it - line_starts_.begin());
   unsigned column = 1;
-  for (std::uint32_t i = line_starts_[line - 1]; i < offset; ++i)
-    if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++column;
+  for (std::size_t i = line_starts_[line - 1]; i < offset; ++column) i += utf8_char_length(text_, i);
   return {line, column};
 }
 

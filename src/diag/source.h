@@ -17,6 +17,10 @@ struct Location {
   unsigned line = 1, column = 1;  // 1-based; columns count characters (UTF-8 code points)
 };
 
+/// Length of the character at s[i]: a valid UTF-8 sequence, or 1 for a byte that is not part of
+/// one. Columns, carets and the lexer all step through text with this, so they agree.
+std::size_t utf8_char_length(std::string_view s, std::size_t i);
+
 class SourceFile {
  public:
   SourceFile(std::string path, std::string text);

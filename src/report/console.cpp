@@ -35,16 +35,10 @@ std::string mark(Verdict v, const Style& st) {
   return "?";
 }
 
-std::string vector_text(const std::vector<std::string>& c) {
-  if (c.size() == 1) return c[0];
-  if (c.size() == 4) return "(" + c[0] + ", [" + c[1] + ", " + c[2] + ", " + c[3] + "])";
-  return "[" + join(c, ", ") + "]";
-}
-
 void print_step(std::ostream& out, const check::StepResult& s, const check::BlockResult& b, const Style& st,
                 const ConsoleOptions& opt) {
   out << "      " << mark(s.verdict, st) << " ";
-  if (b.kind == "derivation") out << "step " << s.index << ", ";
+  if (b.kind == "derivation" || b.steps.size() > 1) out << "step " << s.index << ", ";
   out << "line " << s.line << ": " << core::verdict_name(s.verdict);
   if (s.counterexample && !s.counterexample->exact) out << " (numerically)";
   std::vector<std::string> conds = s.nonzero;
@@ -63,11 +57,11 @@ void print_step(std::ostream& out, const check::StepResult& s, const check::Bloc
     std::vector<std::string> pts;
     for (const auto& a : ce.point) pts.push_back(a.name + " = " + a.value);
     out << "          at " << (pts.empty() ? std::string("any point") : join(pts, ", ")) << "\n";
-    out << "          left side:  " << s.lhs_text << " = " << vector_text(ce.lhs) << "\n";
-    out << "          right side: " << s.rhs_text << " = " << vector_text(ce.rhs) << "\n";
+    out << "          left side:  " << s.lhs_text << " = " << ce.lhs_value << "\n";
+    out << "          right side: " << s.rhs_text << " = " << ce.rhs_value << "\n";
   }
   if (s.verdict != Verdict::proved && !s.residual.empty()) {
-    std::string r = vector_text(s.residual);
+    std::string r = s.residual_value;
     if (r.size() > 400) r = r.substr(0, 400) + " ...";
     out << "          residual (left - right): " << r << "\n";
   }

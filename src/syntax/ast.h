@@ -37,9 +37,12 @@ struct Expr {
   Span span;
   std::string text;
   std::vector<ExprPtr> args;
+  unsigned height = 1;  // of the tree below; the parser bounds it so no later pass recurses too deep
 
   static ExprPtr make(Kind k, Span s, std::vector<ExprPtr> args = {}, std::string text = {}) {
-    return std::make_shared<Expr>(Expr{k, s, std::move(text), std::move(args)});
+    unsigned h = 0;
+    for (const auto& a : args) h = a->height > h ? a->height : h;
+    return std::make_shared<Expr>(Expr{k, s, std::move(text), std::move(args), h + 1});
   }
 };
 

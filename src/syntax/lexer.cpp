@@ -38,17 +38,6 @@ bool ident_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z
 bool ident_char(char c) { return ident_start(c) || (c >= '0' && c <= '9'); }
 bool digit(char c) { return c >= '0' && c <= '9'; }
 
-// Length of the UTF-8 sequence starting at s[i] (1 for invalid bytes), so an invalid character
-// is reported once, with a caret under the whole character.
-std::size_t utf8_length(std::string_view s, std::size_t i) {
-  const unsigned char c = static_cast<unsigned char>(s[i]);
-  std::size_t n = c >= 0xF0 && c < 0xF8 ? 4 : c >= 0xE0 ? 3 : c >= 0xC0 ? 2 : 1;
-  if (i + n > s.size()) return 1;
-  for (std::size_t k = 1; k < n; ++k)
-    if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 1;
-  return n;
-}
-
 }  // namespace
 
 std::vector<Token> lex(const SourceFile& file, diag::Sink& sink) {
@@ -139,9 +128,17 @@ std::vector<Token> lex(const SourceFile& file, diag::Sink& sink) {
       }
       if (k == Tok::invalid && s.substr(i, 3) == "\xE2\x88\x92") k = Tok::minus, len = 3;  // U+2212 minus sign
       if (k == Tok::invalid) {
-        len = utf8_length(s, i);
+        // one diagnostic for a run of invalid characters (binary junk would otherwise give one
+        // per byte)
+        len = diag::utf8_char_length(s, i);
+        auto is_junk = [&](std::size_t at) {
+          const char d = s[at];
+          return !(d == ' ' || d == '\t' || d == '\n' || d == '\r' || d == '#' || d == '"' || ident_char(d) ||
+                   std::string_view("()[],:|=+-*/^!<>.").find(d) != std::string_view::npos);
+        };
+        while (i + len < s.size() && is_junk(i + len)) len += diag::utf8_char_length(s, i + len);
         sink.error(diag::Code::invalid_character, {std::uint32_t(b), std::uint32_t(b + len)},
-                   "invalid character in input");
+                   len == diag::utf8_char_length(s, i) ? "invalid character in input" : "invalid characters in input");
       }
       i += len;
       push(k, b, i);

@@ -340,13 +340,23 @@ class Parser {
     }
   };
 
+  // Long chains (x + x + ... + x) are built iteratively but make deep trees; later passes
+  // recurse over them, so their height is bounded here with a diagnostic instead of a crash.
+  ExprPtr bounded(ExprPtr e) {
+    if (e->height > limits_.max_height)
+      fail(Code::nesting_too_deep, e->span,
+           "expression too long: more than " + std::to_string(limits_.max_height) + " operations in a row",
+           {"split it with 'let' abbreviations"});
+    return e;
+  }
+
   ExprPtr expression() {
     Nest n(*this);
     ExprPtr lhs = term();
     while (at(Tok::plus) || at(Tok::minus)) {
       const K k = next().kind == Tok::plus ? K::add : K::sub;
       ExprPtr rhs = term();
-      lhs = Expr::make(k, lhs->span.to(rhs->span), {lhs, rhs});
+      lhs = bounded(Expr::make(k, lhs->span.to(rhs->span), {lhs, rhs}));
     }
     return lhs;
   }
@@ -356,7 +366,7 @@ class Parser {
     while (at(Tok::star) || at(Tok::slash)) {
       const K k = next().kind == Tok::star ? K::mul : K::div;
       ExprPtr rhs = unary();
-      lhs = Expr::make(k, lhs->span.to(rhs->span), {lhs, rhs});
+      lhs = bounded(Expr::make(k, lhs->span.to(rhs->span), {lhs, rhs}));
     }
     return lhs;
   }

@@ -8,7 +8,8 @@
 namespace dc::syntax {
 
 struct ParseLimits {
-  unsigned max_nesting = 200;  // brackets, unary minus and powers inside one expression
+  unsigned max_nesting = 200;   // brackets, unary minus and powers inside one expression
+  unsigned max_height = 3000;   // operations on the longest path of one expression (long sums)
 };
 
 File parse(const SourceFile& file, diag::Sink& sink, const ParseLimits& limits = {});
