@@ -13,3 +13,7 @@ function(derivcheck_unit_test name)
 endfunction()
 
 add_subdirectory(unit)
+add_subdirectory(golden)
+
+# The main job, as README's quick start runs it: the bundled corpus meets every expectation.
+add_test(NAME corpus/derivations COMMAND derivcheck check --quiet ${PROJECT_SOURCE_DIR}/derivations)

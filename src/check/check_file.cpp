@@ -1,5 +1,6 @@
 #include "check/check_file.h"
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -103,8 +104,11 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
     br.met = block_met(br);
     fr.blocks.push_back(std::move(br));
   }
+  // in source order, whichever pass found them
   fr.diagnostics = sink.all();
-  for (const auto& d : sink.all()) fr.rendered_diagnostics.push_back(diag::render(d, src));
+  std::stable_sort(fr.diagnostics.begin(), fr.diagnostics.end(),
+                   [](const diag::Diagnostic& a, const diag::Diagnostic& b) { return a.span.begin < b.span.begin; });
+  for (const auto& d : fr.diagnostics) fr.rendered_diagnostics.push_back(diag::render(d, src));
   if (sink.dropped() > 0)
     fr.rendered_diagnostics.push_back(path + ": note: " + std::to_string(sink.dropped()) + " more diagnostics not shown\n");
   fr.bad_input = sink.has_errors();

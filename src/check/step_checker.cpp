@@ -1,8 +1,10 @@
 #include "check/step_checker.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "check/cross_check.h"
+#include "check/exact_zero.h"
 #include "check/format.h"
 #include "check/sampler.h"
 #include "core/evaluate.h"
@@ -26,8 +28,12 @@ std::vector<GiNaC::symbol> all_symbols(const core::Term& a, const core::Term& b)
 
 void record_theorem(StepResult& r, const core::Theorem& t, const TextPrinter& pr) {
   r.verdict = Verdict::proved;
+  // sorted as printed: GiNaC's own order of expressions depends on hash seeds that vary
+  // between runs, and reports must be the same bytes every time
   for (const auto& e : t.nonzero()) r.nonzero.push_back(pr.print(e) + " != 0");
   for (const auto& e : t.nonnegative()) r.nonnegative.push_back(pr.print(e) + " >= 0");
+  std::sort(r.nonzero.begin(), r.nonzero.end());
+  std::sort(r.nonnegative.begin(), r.nonnegative.end());
   r.used = t.hypotheses();
 }
 
@@ -45,6 +51,7 @@ bool is_zero_at(const GiNaC::ex& e, const ExactPoint& at, bool& exact) {
     exact = exact && GiNaC::ex_to<GiNaC::numeric>(v).is_rational();
     return v.is_zero();
   }
+  if (const auto z = exact_is_zero(v)) return *z;  // sums of rational multiples of square roots
   exact = false;
   GiNaC::Digits = 60;
   const GiNaC::ex f = GiNaC::evalf(v);

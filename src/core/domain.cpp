@@ -51,8 +51,7 @@ std::vector<GiNaC::ex> nonzero_conditions(const Domain& d) {
       add_factor(GiNaC::expand(p));
     }
   }
-  std::sort(factors.begin(), factors.end(), GiNaC::ex_is_less());
-  return factors;
+  return factors;  // in the order found; reports sort them as printed
 }
 
 }  // namespace dc::core

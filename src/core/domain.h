@@ -17,8 +17,8 @@ struct Domain {
   void merge(const Domain& other);
 };
 
-/// The distinct non-constant irreducible factors of the recorded divisors, in a stable order:
-/// the conditions a report shows ("q0^2+q1^2+q2^2+q3^2 != 0").
+/// The distinct non-constant irreducible factors of the recorded divisors: the conditions a
+/// report shows ("q0^2+q1^2+q2^2+q3^2 != 0").
 std::vector<GiNaC::ex> nonzero_conditions(const Domain& d);
 
 }  // namespace dc::core

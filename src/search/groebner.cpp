@@ -121,18 +121,37 @@ struct Source {
 struct Element {
   Poly p;  // monic
   Exp lm;
+  ulong sugar;  // the degree p would have if the input were homogenised
   std::vector<Source> sources;
 };
 
 struct Pair {
   std::size_t a, b;
   Exp lcm;
-  ulong degree;
+  ulong degree;  // of lcm
+  ulong sugar;
   std::size_t seq;  // creation order, to break ties first-in first-out
 };
 
-// Buchberger's algorithm with the Gebauer-Moeller installation of Buchberger's two criteria and
-// the normal selection strategy (smallest lcm degree first).
+ulong total_degree(const Poly& p) {
+  const slong d = fmpq_mpoly_total_degree_si(p.get(), p.ctx());
+  return d < 0 ? 0 : static_cast<ulong>(d);
+}
+
+// Whether a term of p other than the leading one is divisible by the monomial m.
+bool tail_divisible(const Poly& p, const Exp& m) {
+  Exp e(m.size());
+  for (slong i = 1; i < fmpq_mpoly_length(p.get(), p.ctx()); ++i) {
+    if (fmpq_mpoly_term_exp_fits_ui(p.get(), i, p.ctx()) == 0) return true;
+    fmpq_mpoly_get_term_exp_ui(e.data(), p.get(), i, p.ctx());
+    if (divides(m, e)) return true;
+  }
+  return false;
+}
+
+// Buchberger's algorithm with the Gebauer-Moeller installation of Buchberger's two criteria,
+// the sugar selection strategy, and a basis kept inter-reduced: over Q, reducing by unreduced
+// tails lets the coefficients of intermediate polynomials grow to thousands of digits.
 class Engine {
  public:
   Engine(const PolyRing& ring, std::size_t ngens, const Budget& budget, const Deadline& deadline)
@@ -141,7 +160,7 @@ class Engine {
   void add_generator(std::size_t i, const Poly& g) {
     std::vector<Source> sources;
     sources.push_back({true, i, one()});
-    insert(g, std::move(sources));
+    insert(g, total_degree(g), std::move(sources));
   }
 
   void run() {
@@ -150,6 +169,7 @@ class Engine {
       deadline_.check();
       if (reduced++ >= budget_.max_pairs) throw OutOfBudget{};
       const auto best = std::min_element(pairs_.begin(), pairs_.end(), [](const Pair& x, const Pair& y) {
+        if (x.sugar != y.sugar) return x.sugar < y.sugar;
         return x.degree != y.degree ? x.degree < y.degree : x.seq < y.seq;
       });
       const Pair pair = *best;
@@ -162,11 +182,11 @@ class Engine {
       sources.push_back({false, pair.a, std::move(ma)});
       fmpq_mpoly_neg(mb.get(), mb.get(), ring_.ctx());
       sources.push_back({false, pair.b, std::move(mb)});
-      insert(s, std::move(sources));
+      insert(s, pair.sugar, std::move(sources));
     }
   }
 
-  /// The current basis (a Groebner basis once run() returned): minimal, each element monic.
+  /// The current basis (a Groebner basis once run() returned): reduced, each element monic.
   std::vector<const Poly*> basis() const {
     std::vector<const Poly*> out;
     for (const std::size_t i : active_) out.push_back(&elements_[i].p);
@@ -220,43 +240,85 @@ class Engine {
     return p;
   }
 
-  // Reduces p (= sum of its sources) by the basis and, if something is left, adds it.
-  void insert(const Poly& p, std::vector<Source> sources) {
-    deadline_.check();
+  // Divides p by the basis, optionally leaving one basis element out; the quotients become
+  // sources (negated), so the remainder stays expressed in earlier elements.
+  Poly reduce(const Poly& p, std::vector<Source>& sources, std::size_t skip = static_cast<std::size_t>(-1)) {
+    std::vector<std::size_t> by;
+    std::vector<const Poly*> divisors;
+    for (const std::size_t i : active_)
+      if (i != skip) {
+        by.push_back(i);
+        divisors.push_back(&elements_[i].p);
+      }
     std::vector<Poly> q;
-    Poly r = divrem(p, basis(), q);
-    if (r.is_zero()) return;
-    if (elements_.size() >= budget_.max_basis) throw OutOfBudget{};
+    Poly r = divrem(p, divisors, q);
     for (std::size_t j = 0; j < q.size(); ++j) {
       if (q[j].is_zero()) continue;
       fmpq_mpoly_neg(q[j].get(), q[j].get(), ring_.ctx());
-      sources.push_back({false, active_[j], std::move(q[j])});
+      sources.push_back({false, by[j], std::move(q[j])});
     }
+    return r;
+  }
+
+  // Appends an element; r must be non-zero.
+  std::size_t push(Poly r, ulong sugar, std::vector<Source> sources) {
     Rational inv;
     fmpq_mpoly_get_term_coeff_fmpq(inv.get(), r.get(), 0, ring_.ctx());
     fmpq_inv(inv.get(), inv.get());
     scale(r, inv.get());
     for (auto& s : sources) scale(s.mult, inv.get());
     Exp lm = leading_exp(r);
-    const bool unit = r.is_unit();
-    elements_.push_back({std::move(r), std::move(lm), std::move(sources)});
+    elements_.push_back({std::move(r), std::move(lm), sugar, std::move(sources)});
     reps_.emplace_back();
-    update(elements_.size() - 1);
-    if (unit) pairs_.clear();  // the ideal is everything; every S-polynomial reduces to 0 by 1
+    return elements_.size() - 1;
+  }
+
+  // Reduces p (= sum of its sources) by the basis and, if something is left, adds it.
+  void insert(const Poly& p, ulong sugar, std::vector<Source> sources) {
+    deadline_.check();
+    Poly r = reduce(p, sources);
+    if (r.is_zero()) return;
+    if (added_++ >= budget_.max_basis) throw OutOfBudget{};
+    const bool unit = r.is_unit();
+    const std::size_t h = push(std::move(r), sugar, std::move(sources));
+    update(h);
+    if (unit) {
+      pairs_.clear();  // the ideal is everything; every S-polynomial reduces to 0 by 1
+      return;
+    }
+    // Keep the other elements' tails reduced by h. Their leading monomials stay (h is reduced
+    // by them, and those LM(h) divides have left the basis), so the pairs queued for the old
+    // version serve the new one as they are.
+    for (std::size_t& g : active_) {
+      if (g == h || !tail_divisible(elements_[g].p, elements_[h].lm)) continue;
+      deadline_.check();
+      std::vector<Source> from;
+      from.push_back({false, g, one()});
+      Poly t = reduce(elements_[g].p, from, g);
+      const std::size_t old = g;
+      const std::size_t fresh = push(std::move(t), elements_[old].sugar, std::move(from));
+      g = fresh;
+      for (auto& pair : pairs_) {
+        if (pair.a == old) pair.a = fresh;
+        if (pair.b == old) pair.b = fresh;
+      }
+    }
   }
 
   // Gebauer-Moeller: install h, dropping the pairs Buchberger's criteria make redundant.
   void update(std::size_t h) {
     const Exp& lh = elements_[h].lm;
+    const ulong hdeg = degree(lh);
     std::vector<Pair> fresh;
     for (const std::size_t g : active_) {
       Exp m = lcm(elements_[g].lm, lh);
       const ulong d = degree(m);
-      fresh.push_back({g, h, std::move(m), d, 0});
+      const ulong sugar = std::max(elements_[g].sugar + (d - degree(elements_[g].lm)), elements_[h].sugar + (d - hdeg));
+      fresh.push_back({g, h, std::move(m), d, sugar, 0});
     }
     // Chain criterion among the new pairs: (h, g) is redundant if another new pair's lcm
-    // properly divides its lcm (of equal ones, one survives). Pairs with coprime leading
-    // monomials are kept at this stage, since they may make others redundant.
+    // divides its lcm (of equal ones, one survives). Pairs with coprime leading monomials are
+    // kept at this stage, since they may make others redundant.
     std::vector<Pair> kept;
     for (std::size_t i = 0; i < fresh.size(); ++i) {
       const Pair& p = fresh[i];
@@ -289,10 +351,11 @@ class Engine {
   std::size_t ngens_;
   const Budget& budget_;
   const Deadline& deadline_;
-  std::vector<Element> elements_;
+  std::vector<Element> elements_;  // every polynomial ever made, old versions included
   std::vector<std::optional<std::vector<Poly>>> reps_;  // cofactors of elements_, made on demand
   std::vector<std::size_t> active_;
   std::vector<Pair> pairs_;
+  std::size_t added_ = 0;  // genuinely new elements, what Budget::max_basis counts
   std::size_t next_seq_ = 0;
 };
 

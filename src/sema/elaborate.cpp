@@ -186,7 +186,7 @@ class Elaborator {
       }
       cb.steps.push_back({l, r, &b.steps[i - 1], &b.steps[i], unsigned(i)});
     }
-    cb.well_typed = sink_.error_count() == errors_before && cb.steps.size() + 1 == b.steps.size();
+    cb.well_typed = !b.has_errors && sink_.error_count() == errors_before && cb.steps.size() + 1 == b.steps.size();
     facts_.emplace(b.name.text, b.name.span);
     prog_.blocks.push_back(std::move(cb));
   }

@@ -118,6 +118,7 @@ struct Block {
   std::vector<Assume> assumes;
   std::vector<Step> steps;  // steps[0] is the start; each later one is checked against the one before
   Span span;
+  bool has_errors = false;  // the parser reported an error inside the block: it is not checked
 };
 
 using Item = std::variant<Meta, Declaration, Let, Def, Notation, Assume, Block>;

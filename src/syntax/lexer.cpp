@@ -137,8 +137,24 @@ std::vector<Token> lex(const SourceFile& file, diag::Sink& sink) {
                    std::string_view("()[],:|=+-*/^!<>.").find(d) != std::string_view::npos);
         };
         while (i + len < s.size() && is_junk(i + len)) len += diag::utf8_char_length(s, i + len);
+        std::vector<std::string> notes;
+        const std::string_view ch = s.substr(i, len);
+        static constexpr std::pair<std::string_view, std::string_view> kMath[] = {
+            {"\xC3\x97", "write cross(x, y) for the cross product"},
+            {"\xC2\xB7", "write dot(x, y) for the scalar product"},
+            {"\xE2\x8B\x85", "write dot(x, y) for the scalar product"},
+            {"\xE1\xB5\x80", "write x^T for the transpose"},
+            {"\xC2\xB2", "write x^2 for a square"},
+            {"\xC2\xB3", "write x^3 for a cube"},
+            {"\xE2\x80\x96", "write |x| for a norm"},
+        };
+        for (const auto& [u, note] : kMath)
+          if (ch.substr(0, u.size()) == u) notes.push_back(std::string(note));
+        if (notes.empty() && static_cast<unsigned char>(s[i]) >= 0x80 && len == diag::utf8_char_length(s, i))
+          notes.push_back("the language is written in ASCII; the LaTeX output uses the notation you declare");
         sink.error(diag::Code::invalid_character, {std::uint32_t(b), std::uint32_t(b + len)},
-                   len == diag::utf8_char_length(s, i) ? "invalid character in input" : "invalid characters in input");
+                   len == diag::utf8_char_length(s, i) ? "invalid character in input" : "invalid characters in input",
+                   std::move(notes));
       }
       i += len;
       push(k, b, i);

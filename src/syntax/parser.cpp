@@ -22,7 +22,13 @@ bool is_statement_keyword(std::string_view w) {
   return false;
 }
 
-struct SyntaxError {};  // unwinds to the nearest recovery point; the diagnostic is already in the sink
+// Unwinds to the nearest recovery point; the diagnostic is already in the sink. Constructing
+// one counts it, so a block knows whether anything inside it went wrong (including a lexical
+// error the lexer reported before parsing began).
+inline thread_local std::size_t syntax_errors_thrown = 0;
+struct SyntaxError {
+  SyntaxError() { ++syntax_errors_thrown; }
+};
 
 class Parser {
  public:
@@ -89,6 +95,7 @@ class Parser {
   }
   [[noreturn]] void expected(std::string_view what) {
     const Token& t = peek();
+    if (t.kind == Tok::invalid) throw SyntaxError{};  // the lexer has reported it
     fail(Code::unexpected_token, t.span, "expected " + std::string(what) + ", found " + found(t));
   }
   const Token& expect(Tok k, std::string_view what = {}) {
@@ -234,6 +241,8 @@ class Parser {
     expect(Tok::colon, "':' after the block's name and title");
     blk.span = from(kw.span);
     end_of_line();
+    const std::size_t errors_before = sink_.error_count(), thrown_before = syntax_errors_thrown;
+    auto block_failed = [&] { return sink_.error_count() != errors_before || syntax_errors_thrown != thrown_before; };
     bool in_chain = false;
     while (true) {
       skip_newlines();
@@ -264,12 +273,15 @@ class Parser {
         skip_line();
       }
     }
+    blk.has_errors = block_failed();
+    if (blk.has_errors) return blk;
     if (blk.steps.size() == 1)
       sink_.error(Code::unexpected_token, blk.steps[0].span,
                   std::string(blk.kind == Block::Kind::claim ? "a claim" : "a derivation") + " needs at least one '='",
                   {"write 'lhs = rhs'"});
-    if (blk.steps.empty() && !sink_.has_errors())
+    if (blk.steps.empty())
       sink_.error(Code::unexpected_token, blk.name.span, "block '" + blk.name.text + "' has no equation");
+    blk.has_errors = block_failed();
     return blk;
   }
 

@@ -5,3 +5,12 @@ derivcheck_unit_test(test_numeric
   SOURCES numeric/twin_test.cpp
   LIBS derivcheck::numeric)
 add_subdirectory(search)
+derivcheck_unit_test(test_corpus
+  SOURCES corpus/corpus_test.cpp
+  LIBS derivcheck::check)
+derivcheck_unit_test(test_syntax
+  SOURCES syntax/parser_test.cpp
+  LIBS derivcheck::syntax)
+derivcheck_unit_test(test_check
+  SOURCES check/checker_test.cpp
+  LIBS derivcheck::check)
