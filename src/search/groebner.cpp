@@ -30,18 +30,6 @@ class Deadline {
   double seconds_;
 };
 
-class Rational {
- public:
-  Rational() { fmpq_init(q_); }
-  ~Rational() { fmpq_clear(q_); }
-  Rational(const Rational&) = delete;
-  Rational& operator=(const Rational&) = delete;
-  fmpq* get() { return q_; }
-
- private:
-  fmpq_t q_;
-};
-
 // Exponent vectors of leading monomials, in the ring's variable order.
 using Exp = std::vector<ulong>;
 
@@ -210,9 +198,9 @@ class Engine {
     // Sources only ever name earlier elements, so ascending order has every input ready.
     for (std::size_t i = 0; i < elements_.size(); ++i) {
       if (!needed[i]) continue;
-      deadline_.check();
       std::vector<Poly> rep(ngens_, Poly(ring_));
       for (const auto& s : elements_[i].sources) {
+        deadline_.check();  // these products are where a hard ideal spends its time
         if (s.generator) {
           rep[s.index] += s.mult;
           continue;

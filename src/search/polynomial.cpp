@@ -15,19 +15,6 @@ struct FlintFree {
   void operator()(char* s) const { flint_free(s); }
 };
 
-// RAII for the fmpq scratch values below.
-class Rational {
- public:
-  Rational() { fmpq_init(q_); }
-  ~Rational() { fmpq_clear(q_); }
-  Rational(const Rational&) = delete;
-  Rational& operator=(const Rational&) = delete;
-  fmpq* get() { return q_; }
-
- private:
-  fmpq_t q_;
-};
-
 // An exponent vector as fmpz, in the pointer-array form FLINT's *_exp_fmpz functions take.
 struct Exponents {
   explicit Exponents(std::size_t n) : values(n), ptrs(n) {

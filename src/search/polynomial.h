@@ -74,6 +74,20 @@ class Poly {
   fmpq_mpoly_t p_;
 };
 
+/// An fmpq_t scratch value that clears itself.
+class Rational {
+ public:
+  Rational() { fmpq_init(q_); }
+  ~Rational() { fmpq_clear(q_); }
+  Rational(const Rational&) = delete;
+  Rational& operator=(const Rational&) = delete;
+  fmpq* get() { return q_; }
+  const fmpq* get() const { return q_; }
+
+ private:
+  fmpq_t q_;
+};
+
 /// The polynomial an expression denotes, or nullopt if it is not a polynomial with rational
 /// coefficients in the ring's symbols: other symbols, sqrt and other non-integer or negative
 /// powers, functions, constants such as Pi, floating-point or complex numbers. The expression
