@@ -16,8 +16,11 @@ namespace {
 
 using core::Verdict;
 
-bool block_met(const BlockResult& b) {
+bool block_met(const BlockResult& b, bool strict) {
   if (!b.well_typed || b.steps.empty()) return false;
+  if (strict)
+    for (const auto& s : b.steps)
+      if (!s.uncited.empty()) return false;
   if (b.expect == syntax::Expectation::refuted) {
     for (const auto& s : b.steps)
       if (s.verdict == Verdict::refuted) return true;
@@ -40,6 +43,34 @@ std::string one_line(std::string_view text) {
     if (space) out += ' ';
     space = false;
     out += c;
+  }
+  return out;
+}
+
+bool mentions_all(const core::Term& step, const core::Term& value) {
+  const auto have = core::symbols_of(step);
+  for (const auto& s : core::symbols_of(value))
+    if (std::none_of(have.begin(), have.end(), [&](const GiNaC::symbol& h) { return h.is_equal(s); })) return false;
+  return true;
+}
+
+// Conditions worth trying when a step fails: file-level assumptions it did not cite, and unit
+// length of each vector and quaternion the step is about.
+std::vector<Candidate> candidates_for(const sema::Program& prog, const sema::CheckedStep& st,
+                                      const std::vector<sema::Assumption>& in_force) {
+  std::vector<Candidate> out;
+  for (const auto& a : prog.assumptions)
+    if (std::none_of(in_force.begin(), in_force.end(), [&](const sema::Assumption& b) { return b.name == a.name; }))
+      out.push_back({"assumption '" + a.name + "' is cited (by " + a.name + ")", a});
+  for (const auto& nv : prog.named_values) {
+    if (out.size() >= 8) break;
+    if (!mentions_all(*st.lhs, *nv.term) && !mentions_all(*st.rhs, *nv.term)) continue;
+    sema::Assumption unit;
+    unit.name = "|" + nv.name + "| = 1";
+    unit.relation = syntax::Relation::Kind::eq;
+    unit.lhs = core::Term::make(core::Op::norm2, core::Type::scalar(), {nv.term});
+    unit.rhs = core::Term::make(core::Op::number, core::Type::scalar(), {}, 1);
+    out.push_back({unit.name, unit});
   }
   return out;
 }
@@ -77,8 +108,14 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
     if (cb.well_typed) {
       for (const auto& st : cb.steps) {
         StepResult r;
+        // in force: the block's assumptions, and the file-level ones the step cites
+        std::vector<sema::Assumption> premises = cb.assumptions;
+        std::vector<std::string> file_level_cited;
+        for (const auto& c : st.to->by)
+          for (const auto& a : prog.assumptions)
+            if (a.name == c.text) premises.push_back(a), file_level_cited.push_back(a.name);
         try {
-          r = check_step(st.lhs, st.rhs, prog, cb.assumptions, options);
+          r = check_step(st.lhs, st.rhs, prog, premises, candidates_for(prog, st, premises), options);
         } catch (const StepInputError& e) {
           sink.error(e.code, st.to->span, e.what());
           br.well_typed = false;
@@ -91,6 +128,22 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
         r.lhs_text = one_line(src.slice(st.from->expr->span));
         r.rhs_text = one_line(src.slice(st.to->expr->span));
         r.cited = names(st.to->by);
+        if (r.verdict == Verdict::proved) {
+          for (const auto& u : r.used)
+            if (std::find(r.cited.begin(), r.cited.end(), u) == r.cited.end()) {
+              sink.warning(diag::Code::uncited_assumption, st.to->span,
+                           "this step needs the assumption '" + u + "' but does not cite it",
+                           {"add 'by " + u + "' at the end of the step"});
+              r.uncited.push_back(u);
+            }
+          for (const auto& c : st.to->by) {
+            const bool is_assumption =
+                std::any_of(premises.begin(), premises.end(), [&](const sema::Assumption& a) { return a.name == c.text; });
+            if (is_assumption && std::find(r.used.begin(), r.used.end(), c.text) == r.used.end())
+              sink.add({diag::Severity::note, diag::Code::unneeded_citation, "this step cites '" + c.text + "' but does not need it",
+                        c.span, {}});
+          }
+        }
         if (!r.cross_check.agrees) {
           fr.internal_errors.push_back(diag::position(src, st.to->span) + ": the exact verdict '" +
                                        std::string(core::verdict_name(r.verdict)) +
@@ -101,7 +154,7 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
         br.steps.push_back(std::move(r));
       }
     }
-    br.met = block_met(br);
+    br.met = block_met(br, options.strict);
     fr.blocks.push_back(std::move(br));
   }
   // in source order, whichever pass found them

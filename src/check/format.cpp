@@ -72,7 +72,8 @@ std::string TextPrinter::print_atom(const GiNaC::ex& e) const {
     const GiNaC::ex b = e.op(0), x = e.op(1);
     if (x.is_equal(GiNaC::ex(GiNaC::numeric(1, 2)))) return "sqrt(" + print(b) + ")";
     const std::string base = print(b), ex = to_text(x);
-    const bool simple = is_a<GiNaC::symbol>(b) || (is_a<GiNaC::numeric>(b) && GiNaC::ex_to<GiNaC::numeric>(b).is_pos_integer());
+    const bool simple = is_a<GiNaC::symbol>(b) || is_a<GiNaC::function>(b) ||
+                        (is_a<GiNaC::numeric>(b) && GiNaC::ex_to<GiNaC::numeric>(b).is_pos_integer());
     return (simple ? base : "(" + base + ")") + "^" + (is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_integer() &&
                                                               GiNaC::ex_to<GiNaC::numeric>(x).is_positive() ? ex : "(" + ex + ")");
   }

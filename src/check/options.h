@@ -9,6 +9,7 @@ struct CheckOptions {
   std::uint64_t seed = 1;      // every randomized search is seeded; reports print the seed
   unsigned samples = 24;       // exact points tried when looking for a counterexample
   unsigned twin_points = 6;    // random points at which the Eigen twin confirms a proof
+  bool strict = false;         // a step that needs an assumption it does not cite fails
   core::Limits limits;
 };
 

@@ -40,6 +40,7 @@ struct StepResult {
   std::vector<std::string> nonnegative;  // arguments of sqrt assumed >= 0
   std::vector<std::string> used;         // assumptions/claims the proof needed
   std::vector<std::string> cited;        // what the author cited with `by`
+  std::vector<std::string> uncited;      // used but not cited (warning W401; --strict: a failure)
   std::vector<std::vector<std::string>> certificate;  // cofactors per component (when used)
   std::optional<Counterexample> counterexample;
   std::string type;                      // shape of both sides: "scalar", "vector", "3x3 matrix", "quaternion"

@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <chrono>
 
+#include "check/constrained_sampler.h"
 #include "check/cross_check.h"
-#include "check/exact_zero.h"
 #include "check/format.h"
+#include "check/premise_search.h"
 #include "check/sampler.h"
 #include "core/evaluate.h"
 #include "core/theorem.h"
@@ -16,48 +17,19 @@ namespace {
 
 using core::Verdict;
 
-std::vector<GiNaC::symbol> all_symbols(const core::Term& a, const core::Term& b) {
-  auto s = core::symbols_of(a);
-  for (const auto& x : core::symbols_of(b)) {
-    bool dup = false;
-    for (const auto& y : s) dup = dup || y.is_equal(x);
-    if (!dup) s.push_back(x);
-  }
+std::vector<GiNaC::symbol> all_symbols(const std::vector<const core::Term*>& terms) {
+  std::vector<GiNaC::symbol> s;
+  for (const core::Term* t : terms)
+    for (const auto& x : core::symbols_of(*t)) {
+      bool dup = false;
+      for (const auto& y : s) dup = dup || y.is_equal(x);
+      if (!dup) s.push_back(x);
+    }
   return s;
 }
 
-void record_theorem(StepResult& r, const core::Theorem& t, const TextPrinter& pr) {
-  r.verdict = Verdict::proved;
-  // sorted as printed: GiNaC's own order of expressions depends on hash seeds that vary
-  // between runs, and reports must be the same bytes every time
-  for (const auto& e : t.nonzero()) r.nonzero.push_back(pr.print(e) + " != 0");
-  for (const auto& e : t.nonnegative()) r.nonnegative.push_back(pr.print(e) + " >= 0");
-  std::sort(r.nonzero.begin(), r.nonzero.end());
-  std::sort(r.nonnegative.begin(), r.nonnegative.end());
-  r.used = t.hypotheses();
-}
-
-// The value of an exact expression at a point, if it is a real number there. Irrational values
-// (sqrt(2), sin(pi/5)) stay symbolic in GiNaC and are decided numerically at high precision.
-struct PointValue {
-  bool defined = true;  // false: outside the domain (a divisor is zero, a root's argument negative)
-  bool exact = true;    // the value is a rational number
-  bool zero = true;
-};
-
-bool is_zero_at(const GiNaC::ex& e, const ExactPoint& at, bool& exact) {
-  const GiNaC::ex v = GiNaC::normal(GiNaC::expand(e.subs(at)));
-  if (is_a<GiNaC::numeric>(v)) {
-    exact = exact && GiNaC::ex_to<GiNaC::numeric>(v).is_rational();
-    return v.is_zero();
-  }
-  if (const auto z = exact_is_zero(v)) return *z;  // sums of rational multiples of square roots
-  exact = false;
-  GiNaC::Digits = 60;
-  const GiNaC::ex f = GiNaC::evalf(v);
-  GiNaC::Digits = 17;
-  if (!is_a<GiNaC::numeric>(f)) return true;  // cannot tell: do not use as a counterexample
-  return GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(f)) < GiNaC::numeric(1, 1000000) * GiNaC::numeric(1, 1000000000);
+core::Value at_point(const core::Value& v, const ExactPoint& p) {
+  return core::map_components(v, [&](const GiNaC::ex& e) { return GiNaC::normal(GiNaC::expand(e.subs(p))); });
 }
 
 bool defined_at(const core::Domain& d, const ExactPoint& at) {
@@ -76,22 +48,129 @@ bool defined_at(const core::Domain& d, const ExactPoint& at) {
   return true;
 }
 
-core::Value at_point(const core::Value& v, const ExactPoint& p) {
-  return core::map_components(v, [&](const GiNaC::ex& e) { return GiNaC::normal(GiNaC::expand(e.subs(p))); });
+core::Premise::Relation relation_of(syntax::Relation::Kind k) {
+  using R = core::Premise::Relation;
+  switch (k) {
+    case syntax::Relation::Kind::eq: return R::eq;
+    case syntax::Relation::Kind::ne: return R::ne;
+    case syntax::Relation::Kind::gt: return R::gt;
+    case syntax::Relation::Kind::ge: return R::ge;
+    case syntax::Relation::Kind::lt: return R::lt;
+    case syntax::Relation::Kind::le: return R::le;
+  }
+  return R::eq;
+}
+
+// A premise evaluated exactly, in both the core's form and the sampler's.
+struct Evaluated {
+  core::Premise premise;
+  std::vector<Condition> conditions;
+};
+
+Evaluated evaluate_premise(const sema::Assumption& a, core::Domain& domain, const core::Limits& limits) {
+  Evaluated e;
+  e.premise.name = a.name;
+  e.premise.relation = relation_of(a.relation);
+  e.premise.lhs = core::evaluate(*a.lhs, domain, limits);
+  e.premise.rhs = core::evaluate(*a.rhs, domain, limits);
+  using CK = Condition::Kind;
+  for (size_t i = 0; i < e.premise.lhs.c.size(); ++i) {
+    const GiNaC::ex d = e.premise.lhs.c[i] - e.premise.rhs.c[i];
+    switch (a.relation) {
+      case syntax::Relation::Kind::eq: e.conditions.push_back({CK::zero, d}); break;
+      case syntax::Relation::Kind::ne: e.conditions.push_back({CK::nonzero, d}); break;
+      case syntax::Relation::Kind::gt: e.conditions.push_back({CK::positive, d}); break;
+      case syntax::Relation::Kind::ge: e.conditions.push_back({CK::nonnegative, d}); break;
+      case syntax::Relation::Kind::lt: e.conditions.push_back({CK::positive, -d}); break;
+      case syntax::Relation::Kind::le: e.conditions.push_back({CK::nonnegative, -d}); break;
+    }
+  }
+  return e;
+}
+
+// Proves lhs = rhs under exactly these premises, or nullopt.
+std::optional<core::Theorem> prove_under(const core::Value& lhs, const core::Value& rhs, const core::Domain& domain,
+                                         const std::vector<core::Premise>& premises, bool& hit_limit, bool& inconsistent,
+                                         std::vector<core::ZeroProof>* proofs_out = nullptr,
+                                         std::vector<GiNaC::ex>* generators_out = nullptr) {
+  const core::Setting setting = core::make_setting(lhs, rhs, premises);
+  const ProofSearch found = search_zero_proofs(setting);
+  hit_limit = hit_limit || found.hit_limit;
+  inconsistent = inconsistent || found.inconsistent;
+  if (!found.proofs) return std::nullopt;
+  auto t = core::prove_under_premises(setting, domain, *found.proofs);
+  if (t && proofs_out) *proofs_out = *found.proofs;
+  if (t && generators_out) *generators_out = setting.generators();
+  return t;
+}
+
+// A sum of even powers with positive coefficients: a condition e >= 0 not worth printing.
+bool obviously_nonnegative(const GiNaC::ex& e) {
+  const GiNaC::ex x = GiNaC::expand(e);
+  auto term_ok = [](const GiNaC::ex& t) {
+    if (is_a<GiNaC::numeric>(t)) return !GiNaC::ex_to<GiNaC::numeric>(t).is_negative();
+    GiNaC::ex rest = t;
+    if (is_a<GiNaC::mul>(t)) {
+      for (size_t i = 0; i < t.nops(); ++i) {
+        const GiNaC::ex f = t.op(i);
+        if (is_a<GiNaC::numeric>(f)) {
+          if (GiNaC::ex_to<GiNaC::numeric>(f).is_negative()) return false;
+        } else if (!(is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) && GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_even())) {
+          return false;
+        }
+      }
+      return true;
+    }
+    return is_a<GiNaC::power>(rest) && is_a<GiNaC::numeric>(rest.op(1)) && GiNaC::ex_to<GiNaC::numeric>(rest.op(1)).is_even();
+  };
+  if (is_a<GiNaC::add>(x)) {
+    for (size_t i = 0; i < x.nops(); ++i)
+      if (!term_ok(x.op(i))) return false;
+    return true;
+  }
+  return term_ok(x);
+}
+
+void record_theorem(StepResult& r, const core::Theorem& t, const TextPrinter& pr) {
+  r.verdict = Verdict::proved;
+  // sorted as printed: GiNaC's own order of expressions depends on hash seeds that vary
+  // between runs, and reports must be the same bytes every time
+  for (const auto& e : t.nonzero()) r.nonzero.push_back(pr.print(e) + " != 0");
+  for (const auto& e : t.nonnegative())
+    if (!obviously_nonnegative(e)) r.nonnegative.push_back(pr.print(e) + " >= 0");
+  std::sort(r.nonzero.begin(), r.nonzero.end());
+  std::sort(r.nonnegative.begin(), r.nonnegative.end());
+  r.used = t.hypotheses();
+}
+
+void certificate_texts(StepResult& r, const std::vector<core::ZeroProof>& proofs) {
+  for (const auto& p : proofs) {
+    std::vector<std::string> row;
+    if (p.kind == core::ZeroProof::Kind::ideal) {
+      for (const auto& c : p.cofactors) row.push_back(to_text(c));
+    } else if (p.kind == core::ZeroProof::Kind::factor) {
+      row.push_back("factor " + to_text(p.factor) + " (cofactor " + to_text(p.cofactor) + ")");
+    } else {
+      row.push_back("sign: " + to_text(p.t) + " = " + to_text(p.u));
+    }
+    r.certificate.push_back(row);
+  }
 }
 
 }  // namespace
 
 StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, const sema::Program& program,
-                      const std::vector<sema::Assumption>& assumptions, const CheckOptions& options) {
-  (void)assumptions;
+                      const std::vector<sema::Assumption>& premise_terms, const std::vector<Candidate>& candidates,
+                      const CheckOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   StepResult r;
   core::Domain domain;
   core::Value lhs, rhs;
+  std::vector<Evaluated> premises;
   try {
     lhs = core::evaluate(*lhs_t, domain, options.limits);
     rhs = core::evaluate(*rhs_t, domain, options.limits);
+    for (const auto& a : premise_terms) premises.push_back(evaluate_premise(a, domain, options.limits));
   } catch (const core::LimitError& e) {
     r.verdict = Verdict::limit;
     r.message = e.what();
@@ -100,39 +179,80 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
     const std::string what = e.what();
     throw StepInputError(what.rfind("matrix_of", 0) == 0 ? diag::Code::not_linear : diag::Code::division_by_zero, what);
   }
-  const auto symbols = all_symbols(*lhs_t, *rhs_t);
+  std::vector<const core::Term*> terms{lhs_t.get(), rhs_t.get()};
+  for (const auto& a : premise_terms) terms.push_back(a.lhs.get()), terms.push_back(a.rhs.get());
+  const auto symbols = all_symbols(terms);
   const TextPrinter printer(program);
   r.type = lhs.type.name();
 
-  // 1. exact: the difference is zero as a rational function
-  if (auto t = core::prove_equal(lhs, rhs, domain)) {
-    record_theorem(r, *t, printer);
-    r.cross_check = twin_agrees(*lhs_t, *rhs_t, symbols, domain, options.seed, options.twin_points);
-  } else {
-    for (const auto& d : core::normal_difference(lhs, rhs)) r.residual.push_back(printer.print(d));
-    r.residual_value = join_value(lhs.type, r.residual);
-    // 2. refutation: an exact point inside the domain where the sides differ
-    std::vector<GiNaC::ex> all = lhs.c;
-    all.insert(all.end(), rhs.c.begin(), rhs.c.end());
-    const auto angles = angle_symbols(all);
-    Sampler sampler(program, options.seed);
-    std::optional<ExactPoint> numeric_witness;
-    for (unsigned n = 0; n < options.samples; ++n) {
-      const ExactPoint p = sampler.point(n, symbols, angles);
-      if (!defined_at(domain, p)) continue;
+  std::vector<core::Premise> core_premises;
+  std::vector<Condition> conditions;
+  for (const auto& p : premises) {
+    core_premises.push_back(p.premise);
+    conditions.insert(conditions.end(), p.conditions.begin(), p.conditions.end());
+  }
+  std::vector<GiNaC::ex> all = lhs.c;
+  all.insert(all.end(), rhs.c.begin(), rhs.c.end());
+  for (const auto& c : conditions) all.push_back(c.e);
+  const auto angles = angle_symbols(all);
+  ConstrainedSampler sampler(program, options.seed, conditions);
+
+  // A counterexample: an exact point inside the domain, satisfying every premise, where the
+  // sides differ. Tried on a few points first (cheap), the rest after the proof attempts.
+  std::optional<ExactPoint> witness;
+  bool witness_exact = false;
+  auto search_points = [&](unsigned from, unsigned to) {
+    for (unsigned n = from; n < to && !(witness && witness_exact); ++n) {
+      const auto p = sampler.point(n, symbols, angles);
+      if (!p || !defined_at(domain, *p)) continue;
       bool exact = true, differs = false;
       for (std::size_t i = 0; i < lhs.c.size(); ++i)
-        if (!is_zero_at(lhs.c[i] - rhs.c[i], p, exact)) differs = true;
+        if (!is_zero_at(lhs.c[i] - rhs.c[i], *p, exact)) differs = true;
       if (!differs) continue;
-      if (!exact) {
-        if (!numeric_witness) numeric_witness = p;
-        continue;
-      }
-      numeric_witness = p;
-      break;
+      if (!witness || exact) witness = *p, witness_exact = exact;
     }
-    if (numeric_witness) {
-      const ExactPoint& p = *numeric_witness;
+  };
+  const unsigned screen = std::min(3u, options.samples);
+  search_points(0, screen);
+
+  bool hit_limit = false, inconsistent = false;
+  if (!(witness && witness_exact)) {
+    if (auto exact = core::prove_equal(lhs, rhs, domain)) {
+      record_theorem(r, *exact, printer);
+    } else {
+      std::vector<core::ZeroProof> proofs;
+      auto t = prove_under(lhs, rhs, domain, core_premises, hit_limit, inconsistent, &proofs);
+      if (t) {
+        // a minimal set of premises: drop each one the proof does not need
+        std::vector<core::Premise> needed;
+        for (const auto& p : core_premises)
+          if (std::find(t->hypotheses().begin(), t->hypotheses().end(), p.name) != t->hypotheses().end())
+            needed.push_back(p);
+        for (std::size_t i = 0; i < needed.size();) {
+          std::vector<core::Premise> fewer = needed;
+          fewer.erase(fewer.begin() + long(i));
+          bool lim = false, inc = false;
+          std::vector<core::ZeroProof> fewer_proofs;
+          if (auto t2 = prove_under(lhs, rhs, domain, fewer, lim, inc, &fewer_proofs)) {
+            needed = fewer;
+            t = t2;
+            proofs = fewer_proofs;
+          } else {
+            ++i;
+          }
+        }
+        record_theorem(r, *t, printer);
+        if (!t->hypotheses().empty()) certificate_texts(r, proofs);
+      }
+    }
+  }
+
+  if (r.verdict != Verdict::proved) {
+    for (const auto& d : core::normal_difference(lhs, rhs)) r.residual.push_back(printer.print(d));
+    r.residual_value = join_value(lhs.type, r.residual);
+    if (!(witness && witness_exact)) search_points(screen, options.samples);
+    if (witness) {
+      const ExactPoint& p = *witness;
       Counterexample ce;
       ce.point = describe_point(p, program);
       const core::Value lp = at_point(lhs, p), rp = at_point(rhs, p);
@@ -140,18 +260,43 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
       ce.rhs = printer.components(rp);
       ce.lhs_value = join_value(lp.type, ce.lhs);
       ce.rhs_value = join_value(rp.type, ce.rhs);
-      bool exact = true;
-      for (std::size_t i = 0; i < lhs.c.size(); ++i) is_zero_at(lhs.c[i] - rhs.c[i], p, exact);
-      ce.exact = exact;
+      ce.exact = witness_exact;
       r.counterexample = ce;
       r.verdict = Verdict::refuted;
       r.cross_check = twin_confirms_difference(*lhs_t, *rhs_t, p, lp, rp);
     } else {
-      r.verdict = Verdict::unknown;
-      r.message = "not proved, and no counterexample found at " + std::to_string(options.samples) + " points";
-      r.cross_check = twin_agrees(*lhs_t, *rhs_t, symbols, domain, options.seed, options.twin_points);
+      r.verdict = hit_limit ? Verdict::limit : Verdict::unknown;
+      r.message = inconsistent ? "the assumptions in force contradict each other"
+                  : hit_limit ? "the proof search ran out of its budget"
+                              : "not proved, and no counterexample found at " + std::to_string(options.samples) + " points";
       r.cross_check.agrees = true;  // unknown makes no claim for the twin to contradict
     }
+    // would it hold under a condition the author did not state?
+    for (const auto& c : candidates) {
+      core::Domain d2 = domain;
+      std::vector<core::Premise> more = core_premises;
+      try {
+        more.push_back(evaluate_premise(c.premise, d2, options.limits).premise);
+      } catch (const std::exception&) {
+        continue;
+      }
+      bool lim = false, inc = false;
+      if (prove_under(lhs, rhs, d2, more, lim, inc) && !inc) {
+        r.hints.push_back(std::string(r.verdict == Verdict::refuted ? "refuted in general; " : "") + "holds if " + c.label);
+        break;  // the first that works: the file's own assumptions come first
+      }
+    }
+  } else {
+    // the twin samples where the claim is meant to hold: points satisfying the premises
+    ConstrainedSampler twin_sampler(program, options.seed + 1, conditions);
+    unsigned next = 0;
+    auto draw = [&](std::uint64_t) -> std::optional<GiNaC::exmap> {
+      for (unsigned tries = 0; tries < 8; ++tries)
+        if (auto p = twin_sampler.point(next++, symbols, angles)) return *p;
+      return std::nullopt;
+    };
+    r.cross_check = twin_agrees(*lhs_t, *rhs_t, symbols, domain, options.seed, options.twin_points,
+                                conditions.empty() ? std::function<std::optional<GiNaC::exmap>(std::uint64_t)>() : draw);
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

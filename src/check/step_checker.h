@@ -13,9 +13,17 @@ struct StepInputError : std::runtime_error {
   diag::Code code;
 };
 
-/// Checks lhs = rhs under the assumptions in force. Throws StepInputError for bad input.
+/// A condition tried when a step fails: "holds if |q| = 1" (label), as an assumption.
+struct Candidate {
+  std::string label;
+  sema::Assumption premise;
+};
+
+/// Checks lhs = rhs under the premises in force. When it fails, tries each candidate
+/// condition and reports those under which it would hold. Throws StepInputError for bad input.
 /// result.cross_check.agrees == false means the exact and numeric paths disagree: a bug.
 StepResult check_step(const core::TermPtr& lhs, const core::TermPtr& rhs, const sema::Program& program,
-                      const std::vector<sema::Assumption>& assumptions, const CheckOptions& options);
+                      const std::vector<sema::Assumption>& premises, const std::vector<Candidate>& candidates,
+                      const CheckOptions& options);
 
 }  // namespace dc::check

@@ -48,6 +48,8 @@ std::vector<GiNaC::ex> nonzero_conditions(const Domain& d) {
     }
     for (auto p : parts) {
       if (is_a<GiNaC::power>(p) && p.op(1).info(GiNaC::info_flags::posint)) p = p.op(0);
+      // sqrt(e) != 0 iff e != 0
+      if (is_a<GiNaC::power>(p) && p.op(1).is_equal(GiNaC::ex(GiNaC::numeric(1, 2)))) p = p.op(0);
       add_factor(GiNaC::expand(p));
     }
   }

@@ -82,6 +82,8 @@ class Evaluator {
       }
       case Op::sqrt: {
         const GiNaC::ex x = scalar(a[0]);
+        if (is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_negative())
+          throw EvalError("square root of a negative number");
         domain_.require_nonnegative(x);
         return Value::scalar(GiNaC::sqrt(x));
       }

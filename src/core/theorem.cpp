@@ -1,5 +1,6 @@
 #include "core/theorem.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace dc::core {
@@ -43,6 +44,159 @@ std::optional<Theorem> prove_by_certificate(const Value& lhs, const Value& rhs, 
     for (const auto& row : certificate) used = used || !row[i].is_zero();
     if (used) t.hypotheses_.push_back(hypotheses[i].name);
   }
+  return t;
+}
+
+}  // namespace dc::core
+
+namespace dc::core {
+
+namespace {
+
+std::vector<GiNaC::ex> component_differences(const Value& lhs, const Value& rhs) {
+  std::vector<GiNaC::ex> d;
+  for (size_t i = 0; i < lhs.c.size(); ++i) d.push_back(lhs.c[i] - rhs.c[i]);
+  return d;
+}
+
+void add_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& out) {
+  if (is_a<GiNaC::symbol>(e)) {
+    for (const auto& s : out)
+      if (e.is_equal(s)) return;
+    out.push_back(GiNaC::ex_to<GiNaC::symbol>(e));
+    return;
+  }
+  for (size_t i = 0; i < e.nops(); ++i) add_symbols(e.op(i), out);
+}
+
+// u >= 0 by a syntactic argument: a non-negative number, a variable that is a root or an
+// absolute value, a premise's expression, an even power, or a sum or product of such terms.
+bool provably_nonnegative(const GiNaC::ex& u, const Setting& s, std::vector<int>& used) {
+  const GiNaC::ex e = GiNaC::expand(u);
+  if (is_a<GiNaC::numeric>(e)) return GiNaC::ex_to<GiNaC::numeric>(e).is_real() && !GiNaC::ex_to<GiNaC::numeric>(e).is_negative();
+  for (const auto& v : s.nonnegative_variables())
+    if (e.is_equal(v)) return true;
+  for (size_t i = 0; i < s.nonnegative().size(); ++i)
+    if (GiNaC::expand(e - s.nonnegative()[i]).is_zero()) {
+      used.push_back(s.nonnegative_premise()[i]);
+      return true;
+    }
+  if (is_a<GiNaC::power>(e) && is_a<GiNaC::numeric>(e.op(1)) && GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_even())
+    return true;
+  if (is_a<GiNaC::power>(e) && is_a<GiNaC::numeric>(e.op(1)) && GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_pos_integer())
+    return provably_nonnegative(e.op(0), s, used);
+  if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) {
+    std::vector<int> local;
+    for (size_t i = 0; i < e.nops(); ++i)
+      if (!provably_nonnegative(e.op(i), s, local)) return false;
+    used.insert(used.end(), local.begin(), local.end());
+    return true;
+  }
+  return false;
+}
+
+// Checks that p vanishes on the premises' real solutions, per the proof. Records the
+// premises it relied on.
+bool verify_zero(const GiNaC::ex& p, const ZeroProof& proof, const Setting& s, std::vector<int>& used, int depth = 0) {
+  if (depth > 8) return false;
+  switch (proof.kind) {
+    case ZeroProof::Kind::ideal: {
+      const auto& g = s.generators();
+      if (proof.cofactors.size() != g.size() + proof.lemmas.size()) return false;
+      for (const auto& [l, lp] : proof.lemmas)
+        if (!lp || !verify_zero(l, *lp, s, used, depth + 1)) return false;
+      GiNaC::ex rest = GiNaC::expand(p);
+      for (size_t i = 0; i < g.size(); ++i) rest -= proof.cofactors[i] * g[i];
+      for (size_t j = 0; j < proof.lemmas.size(); ++j) rest -= proof.cofactors[g.size() + j] * proof.lemmas[j].first;
+      if (!GiNaC::expand(rest).is_zero()) return false;
+      for (size_t i = 0; i < g.size(); ++i)
+        if (!proof.cofactors[i].is_zero() && s.generator_premise()[i] >= 0) used.push_back(s.generator_premise()[i]);
+      return true;
+    }
+    case ZeroProof::Kind::factor: {
+      if (!proof.sub || proof.factor.is_zero()) return false;
+      if (!GiNaC::expand(p - proof.cofactor * proof.factor).is_zero()) return false;
+      return verify_zero(proof.factor, *proof.sub, s, used, depth + 1);
+    }
+    case ZeroProof::Kind::sign: {
+      if (!proof.sub || !is_a<GiNaC::symbol>(proof.t)) return false;
+      bool t_nonneg = false;
+      for (const auto& v : s.nonnegative_variables()) t_nonneg = t_nonneg || proof.t.is_equal(v);
+      if (!t_nonneg || proof.u.has(proof.t)) return false;
+      const GiNaC::ex diff = proof.t - proof.u;
+      if (!GiNaC::expand(p - diff).is_zero() && !GiNaC::expand(p + diff).is_zero()) return false;
+      std::vector<int> local;
+      if (!provably_nonnegative(proof.u, s, local)) return false;
+      if (!verify_zero(GiNaC::expand(proof.t * proof.t - proof.u * proof.u), *proof.sub, s, local, depth + 1)) return false;
+      used.insert(used.end(), local.begin(), local.end());
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+GiNaC::ex Setting::translate(const GiNaC::ex& e) const { return abstraction_.translate(e); }
+
+Setting make_setting(const Value& lhs, const Value& rhs, const std::vector<Premise>& premises) {
+  using R = Premise::Relation;
+  std::vector<GiNaC::ex> all = component_differences(lhs, rhs);
+  for (const auto& p : premises)
+    for (const auto& d : component_differences(p.lhs, p.rhs)) all.push_back(d);
+  Setting s(all);
+  s.premises_ = premises;
+  for (const auto& d : component_differences(lhs, rhs)) {
+    const GiNaC::ex n = GiNaC::normal(s.abstraction_.translate(GiNaC::normal(d)));
+    const GiNaC::ex nd = GiNaC::numer_denom(n);
+    s.targets_.push_back(GiNaC::expand(nd.op(0)));
+    s.denominators_.push_back(nd.op(1));
+  }
+  for (size_t i = 0; i < premises.size(); ++i) {
+    const auto& p = premises[i];
+    for (const auto& d : component_differences(p.lhs, p.rhs)) {
+      const GiNaC::ex n = GiNaC::normal(s.abstraction_.translate(GiNaC::normal(d)));
+      const GiNaC::ex nd = GiNaC::numer_denom(n);
+      if (p.relation == R::eq) {
+        s.generators_.push_back(GiNaC::expand(nd.op(0)));
+        s.generator_premise_.push_back(int(i));
+      } else if (p.relation == R::ge || p.relation == R::gt || p.relation == R::le || p.relation == R::lt) {
+        // e >= 0 with e = lhs - rhs (or rhs - lhs for <=, <); only usable when e is a polynomial
+        if (nd.op(1).is_equal(GiNaC::ex(1))) {
+          const bool flip = p.relation == R::le || p.relation == R::lt;
+          s.nonnegative_.push_back(GiNaC::expand(flip ? -nd.op(0) : nd.op(0)));
+          s.nonnegative_premise_.push_back(int(i));
+        }
+      }
+    }
+  }
+  for (const auto& r : s.abstraction_.relations()) {
+    s.generators_.push_back(r);
+    s.generator_premise_.push_back(-1);
+  }
+  s.nonnegative_vars_ = s.abstraction_.nonnegative();
+  for (const auto& t : s.targets_) add_symbols(t, s.variables_);
+  for (const auto& g : s.generators_) add_symbols(g, s.variables_);
+  return s;
+}
+
+std::optional<Theorem> prove_under_premises(const Setting& setting, const Domain& domain,
+                                            const std::vector<ZeroProof>& proofs) {
+  if (proofs.size() != setting.targets().size()) return std::nullopt;
+  std::vector<int> used;
+  for (size_t k = 0; k < proofs.size(); ++k)
+    if (!verify_zero(setting.targets()[k], proofs[k], setting, used)) return std::nullopt;
+  Domain cleared = domain;
+  // the numerators were cleared of these denominators: back in terms of the original atoms
+  GiNaC::exmap back;
+  for (const auto& v : setting.abstraction().variables()) back[v.var] = v.atom;
+  for (const auto& d : setting.denominators()) cleared.require_nonzero(d.subs(back));
+  Theorem t;
+  t.nonzero_ = nonzero_conditions(cleared);
+  t.nonnegative_ = domain.nonnegative;
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  for (int i : used) t.hypotheses_.push_back(setting.premises()[size_t(i)].name);
   return t;
 }
 

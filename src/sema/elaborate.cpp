@@ -90,6 +90,7 @@ class Elaborator {
         error(Code::shape_mismatch, d.init->span,
               "'" + n.text + "' is declared a " + want.name() + " but its value is a " + t->type.name());
       bind(n, Binding{Binding::Kind::value, t, nullptr, n.span});
+      prog_.named_values.push_back({n.text, t});
       return;
     }
     for (const auto& n : d.names) {
@@ -105,6 +106,7 @@ class Elaborator {
             std::vector<TermPtr> c;
             for (int i = 1; i <= 3; ++i) c.push_back(new_symbol(n, n.text + std::to_string(i), n.text, SymbolInfo::Group::vector));
             bind(n, {Binding::Kind::value, Term::make(Op::vector_lit, Type::vector(), c), nullptr, n.span, true});
+            prog_.named_values.push_back({n.text, env_[n.text].term});
             break;
           }
           case DK::quaternion: {
@@ -112,6 +114,7 @@ class Elaborator {
             for (int i = 0; i <= 3; ++i) c.push_back(new_symbol(n, n.text + std::to_string(i), n.text, SymbolInfo::Group::quaternion));
             TermPtr v = Term::make(Op::vector_lit, Type::vector(), {c[1], c[2], c[3]});
             bind(n, {Binding::Kind::value, Term::make(Op::pair, Type::quaternion(), {c[0], v}), nullptr, n.span});
+            prog_.named_values.push_back({n.text, env_[n.text].term});
             break;
           }
         }
@@ -147,6 +150,7 @@ class Elaborator {
   void item_(const syntax::Assume& a) {
     check_new_fact(a.name);
     prog_.assumptions.push_back(assumption(a));
+    facts_.emplace(a.name.text, a.name.span);  // file-level facts are cited by name
   }
 
   void item_(const syntax::Block& b) {
@@ -200,7 +204,6 @@ class Elaborator {
             "the two sides have different shapes: " + l->type.name() + " and " + r->type.name());
     if (a.relation.kind != RK::eq && a.relation.kind != RK::ne && !l->type.is_scalar())
       error(Code::shape_mismatch, a.relation.span, "an inequality compares scalars, not a " + l->type.name());
-    facts_.emplace(a.name.text, a.name.span);
     return {a.name.text, a.relation.kind, l, r, &a};
   }
 

@@ -40,8 +40,16 @@ struct CheckedBlock {
   std::vector<CheckedStep> steps;
 };
 
+/// A declared vector or quaternion, by name (for conditions such as |q| = 1 that the checker
+/// tries when a step fails in general).
+struct NamedValue {
+  std::string name;
+  core::TermPtr term;
+};
+
 struct Program {
   const syntax::File* ast = nullptr;
+  std::vector<NamedValue> named_values;       // vectors and quaternions, in declaration order
   std::string title, source;
   std::vector<SymbolInfo> symbols;            // in declaration order
   std::map<std::string, std::string> notation;  // name -> raw TeX

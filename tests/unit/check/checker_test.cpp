@@ -73,7 +73,7 @@ TEST_CASE("norms at Pythagorean points refute exactly", "[check]") {
 }
 
 TEST_CASE("what is neither proved nor refuted is unknown, and unknown is not a pass", "[check]") {
-  const auto r = run("real x\nclaim c:\n  sqrt(x^2) = abs(x)\nend\n");
+  const auto r = run("real x, y\nclaim c:\n  assume s: x^2 + y^2 = 0\n  x = 0 by s\nend\n");
   CHECK(first_step(r).verdict == Verdict::unknown);
   CHECK_FALSE(r.blocks[0].met);
 }

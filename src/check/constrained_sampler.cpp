@@ -1,0 +1,305 @@
+#include "check/constrained_sampler.h"
+
+#include <map>
+
+#include "check/exact_zero.h"
+
+namespace dc::check {
+
+namespace {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+using SymSet = std::set<ex, GiNaC::ex_is_less>;
+
+void symbols_in(const ex& e, SymSet& out) {
+  if (is_a<GiNaC::symbol>(e)) out.insert(e);
+  for (size_t i = 0; i < e.nops(); ++i) symbols_in(e.op(i), out);
+}
+
+std::optional<numeric> as_rational(const ex& e) {
+  const ex v = GiNaC::normal(GiNaC::expand(e));
+  if (!is_a<numeric>(v) || !GiNaC::ex_to<numeric>(v).is_rational()) return std::nullopt;
+  return GiNaC::ex_to<numeric>(v);
+}
+
+std::optional<numeric> rational_sqrt(const numeric& r) {
+  if (r.is_negative()) return std::nullopt;
+  const ex s = GiNaC::sqrt(ex(r));
+  if (is_a<numeric>(s) && GiNaC::ex_to<numeric>(s).is_rational()) return GiNaC::ex_to<numeric>(s);
+  return std::nullopt;
+}
+
+// numerator of g as an expanded polynomial-like expression
+ex numerator(const ex& g) { return GiNaC::expand(GiNaC::numer(GiNaC::normal(g))); }
+
+// sum a*v_i^2 - r over distinct symbols v_i: returns the symbols and r/a
+bool sphere(const ex& g, std::vector<ex>& vars, numeric& radius2) {
+  const ex n = numerator(g);
+  if (!is_a<GiNaC::add>(n)) return false;
+  std::optional<numeric> a;
+  numeric constant = 0;
+  for (size_t i = 0; i < n.nops(); ++i) {
+    const ex t = n.op(i);
+    if (is_a<numeric>(t)) {
+      constant += GiNaC::ex_to<numeric>(t);
+      continue;
+    }
+    numeric c = 1;
+    ex rest = t;
+    if (is_a<GiNaC::mul>(t) && t.nops() == 2 && is_a<numeric>(t.op(1))) c = GiNaC::ex_to<numeric>(t.op(1)), rest = t.op(0);
+    if (!is_a<GiNaC::power>(rest) || !is_a<GiNaC::symbol>(rest.op(0)) || !rest.op(1).is_equal(ex(2))) return false;
+    if (a && !(*a == c)) return false;
+    a = c;
+    vars.push_back(rest.op(0));
+  }
+  if (!a || vars.empty()) return false;
+  radius2 = -constant / *a;
+  return radius2.is_positive();
+}
+
+// sum a_i b_i with a and b disjoint symbol triples: returns the pair
+bool bilinear_dot(const ex& g, std::vector<ex>& a, std::vector<ex>& b) {
+  const ex n = numerator(g);
+  if (!is_a<GiNaC::add>(n) || n.nops() != 3) return false;
+  for (size_t i = 0; i < 3; ++i) {
+    const ex t = n.op(i);
+    if (!is_a<GiNaC::mul>(t) || t.nops() != 2 || !is_a<GiNaC::symbol>(t.op(0)) || !is_a<GiNaC::symbol>(t.op(1))) return false;
+    a.push_back(t.op(0));
+    b.push_back(t.op(1));
+  }
+  return true;
+}
+
+}  // namespace
+
+bool is_zero_at(const ex& e, const ExactPoint& at, bool& exact) {
+  const ex v = GiNaC::normal(GiNaC::expand(e.subs(at)));
+  if (is_a<numeric>(v)) {
+    exact = exact && GiNaC::ex_to<numeric>(v).is_rational();
+    return v.is_zero();
+  }
+  if (const auto z = exact_is_zero(v)) return *z;  // sums of rational multiples of square roots
+  exact = false;
+  GiNaC::Digits = 60;
+  const ex f = GiNaC::evalf(v);
+  GiNaC::Digits = 17;
+  if (!is_a<numeric>(f)) return true;  // cannot tell: never use the point as a witness
+  return GiNaC::abs(GiNaC::ex_to<numeric>(f)) < numeric(1, 1000000) * numeric(1, 1000000000);
+}
+
+std::vector<Condition> conditions_of(const std::vector<std::pair<std::vector<ex>, int>>& sides) {
+  std::vector<Condition> out;
+  for (const auto& [diffs, kind] : sides)
+    for (const auto& d : diffs) out.push_back({Condition::Kind(kind), d});
+  return out;
+}
+
+ConstrainedSampler::ConstrainedSampler(const sema::Program& program, std::uint64_t seed, std::vector<Condition> conditions)
+    : program_(program), base_(program, seed), rng_(seed ^ 0x5bd1e995u), conditions_(std::move(conditions)) {
+  // spheres first, then orthogonality, then the rest: a condition solved for one symbol locks
+  // the others it mentions, so the most constraining shapes must be placed before
+  auto rank = [](const Condition& c) {
+    if (c.kind != Condition::Kind::zero) return 3;
+    std::vector<ex> v, a, b;
+    numeric r2;
+    if (sphere(c.e, v, r2)) return 0;
+    if (bilinear_dot(c.e, a, b)) return 1;
+    return 2;
+  };
+  std::stable_sort(conditions_.begin(), conditions_.end(),
+                   [&](const Condition& x, const Condition& y) { return rank(x) < rank(y); });
+}
+
+numeric ConstrainedSampler::small_rational() {
+  static constexpr int dens[] = {1, 2, 3, 4, 5};
+  return numeric(int(rng_() % 9) - 4, dens[rng_() % 5]);
+}
+
+// Vectors under unit-length and orthogonality conditions: columns of R(q) for a random
+// rational q, which are rational and orthonormal; scaled where a sphere has another radius.
+void ConstrainedSampler::frame(ExactPoint& p, SymSet& locked) {
+  std::vector<std::vector<ex>> groups;
+  std::map<std::string, numeric> radius;  // by the first symbol's name
+  auto group_index = [&](const std::vector<ex>& g) -> int {
+    for (size_t i = 0; i < groups.size(); ++i) {
+      SymSet a(groups[i].begin(), groups[i].end()), b(g.begin(), g.end());
+      if (a == b) return int(i);
+    }
+    return -1;
+  };
+  bool any_orthogonal = false;
+  for (const auto& c : conditions_) {
+    if (c.kind != Condition::Kind::zero) continue;
+    std::vector<ex> vars, a, b;
+    numeric r2;
+    if (sphere(c.e, vars, r2) && vars.size() == 3) {
+      if (group_index(vars) < 0) groups.push_back(vars);
+      radius[GiNaC::ex_to<GiNaC::symbol>(groups[size_t(group_index(vars))][0]).get_name()] = r2;
+    } else if (bilinear_dot(c.e, a, b)) {
+      any_orthogonal = true;
+      if (group_index(a) < 0) groups.push_back(a);
+      if (group_index(b) < 0) groups.push_back(b);
+    }
+  }
+  if (!any_orthogonal || groups.size() > 3) return;
+  // a rational rotation: q with small integer components, R = M / |q|^2
+  numeric q[4];
+  for (auto& x : q) x = numeric(int(rng_() % 7) - 3);
+  if ((q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).is_zero()) q[0] = 1;
+  const numeric w = q[0], x = q[1], y = q[2], z = q[3], n2 = w * w + x * x + y * y + z * z;
+  const numeric R[3][3] = {{w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y)},
+                           {2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x)},
+                           {2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z}};
+  for (size_t gi = 0; gi < groups.size(); ++gi) {
+    // the group's components are matched to x1, x2, x3 by name order
+    std::vector<ex> g = groups[gi];
+    std::sort(g.begin(), g.end(), [](const ex& l, const ex& r) {
+      return GiNaC::ex_to<GiNaC::symbol>(l).get_name() < GiNaC::ex_to<GiNaC::symbol>(r).get_name();
+    });
+    numeric scale = 1;
+    if (auto it = radius.find(GiNaC::ex_to<GiNaC::symbol>(groups[gi][0]).get_name()); it != radius.end()) {
+      const auto s = rational_sqrt(it->second);
+      if (!s) return;
+      scale = *s;
+    } else {
+      scale = numeric(1 + int(rng_() % 3));
+    }
+    for (size_t k = 0; k < 3; ++k) {
+      p[g[k]] = scale * R[k][gi] / n2;
+      locked.insert(g[k]);
+    }
+  }
+}
+
+bool ConstrainedSampler::solve(const ex& g, ExactPoint& p, SymSet& locked) {
+  bool exact = true;
+  if (is_zero_at(g, p, exact) && exact) {
+    symbols_in(g, locked);
+    return true;
+  }
+  SymSet syms;
+  symbols_in(g, syms);
+  std::vector<ex> free;
+  for (const auto& s : syms)
+    if (!locked.count(s)) free.push_back(s);
+  if (free.empty()) return false;
+
+  // a sphere in free symbols
+  std::vector<ex> vars;
+  numeric r2;
+  if (sphere(g, vars, r2)) {
+    bool all_free = true;
+    for (const auto& v : vars) all_free = all_free && !locked.count(v);
+    const auto r = rational_sqrt(r2);
+    if (all_free && r) {
+      // stereographic: (2a_1, ..., 2a_{m-1}, 1 - sum a^2) / (1 + sum a^2)
+      std::vector<numeric> a(vars.size() - 1);
+      numeric s2 = 0;
+      for (auto& ai : a) ai = small_rational(), s2 += ai * ai;
+      std::vector<numeric> pt;
+      for (const auto& ai : a) pt.push_back(2 * ai / (1 + s2));
+      pt.push_back((1 - s2) / (1 + s2));
+      for (size_t i = pt.size(); i > 1; --i) std::swap(pt[i - 1], pt[rng_() % i]);
+      for (size_t i = 0; i < vars.size(); ++i) {
+        p[vars[i]] = *r * pt[i];
+        locked.insert(vars[i]);
+      }
+      return true;
+    }
+  }
+  // trigonometric: cos(k a) - r or sin(k a) - r with a free angle a
+  const ex n = GiNaC::expand(g);
+  for (const auto& v : free) {
+    GiNaC::exset found;
+    if (!n.find(GiNaC::cos(GiNaC::wild()), found) && !n.find(GiNaC::sin(GiNaC::wild()), found)) break;
+    for (const auto& f : found) {
+      if (!f.op(0).has(v)) continue;
+      const ex k = GiNaC::expand(f.op(0) / v);
+      if (!is_a<numeric>(k)) continue;
+      const GiNaC::symbol tmp("%trig");
+      const ex h = GiNaC::expand(n.subs(f == tmp));
+      if (h.has(v) || h.degree(tmp) != 1) continue;
+      ExactPoint others = p;
+      others.erase(v);
+      const auto r = as_rational(-(h.coeff(tmp, 0) / h.coeff(tmp, 1)).subs(others));
+      if (!r || GiNaC::abs(*r) > 1) continue;
+      const bool is_cos = GiNaC::ex_to<GiNaC::function>(f).get_name() == "cos";
+      p[v] = (is_cos ? GiNaC::acos(ex(*r)) : GiNaC::asin(ex(*r))) / k;
+      symbols_in(g, locked);
+      return true;
+    }
+  }
+  // linear or quadratic in one free symbol (with a square discriminant)
+  const ex num = numerator(g);
+  for (const auto& v : free) {
+    const int deg = num.degree(v);
+    if (deg < 1 || deg > 2) continue;
+    ExactPoint others = p;
+    others.erase(v);
+    const ex poly = GiNaC::expand(num.subs(others));
+    const auto a = as_rational(poly.coeff(v, deg)), b = as_rational(poly.coeff(v, deg - 1));
+    if (!a || !b || a->is_zero()) continue;
+    if (deg == 1) {
+      p[v] = -*b / *a;
+    } else {
+      const auto c = as_rational(poly.coeff(v, 0));
+      if (!c) continue;
+      const auto root = rational_sqrt(*b * *b - 4 * *a * *c);
+      if (!root) continue;
+      p[v] = (-*b + (rng_() % 2 ? *root : -*root)) / (2 * *a);
+    }
+    symbols_in(g, locked);
+    return true;
+  }
+  return false;
+}
+
+std::optional<ExactPoint> ConstrainedSampler::point(unsigned n, const std::vector<GiNaC::symbol>& symbols,
+                                                    const std::set<ex, GiNaC::ex_is_less>& angles) {
+  std::vector<GiNaC::symbol> all = symbols;
+  SymSet have(symbols.begin(), symbols.end());
+  for (const auto& c : conditions_) {
+    SymSet s;
+    symbols_in(c.e, s);
+    for (const auto& x : s)
+      if (have.insert(x).second) all.push_back(GiNaC::ex_to<GiNaC::symbol>(x));
+  }
+  ExactPoint p = base_.point(n, all, angles);
+  SymSet locked;
+  frame(p, locked);
+  for (const auto& c : conditions_)
+    if (c.kind == Condition::Kind::zero && !solve(c.e, p, locked)) return std::nullopt;
+  if (!satisfies(p)) return std::nullopt;
+  return p;
+}
+
+bool ConstrainedSampler::satisfies(const ExactPoint& p) const {
+  for (const auto& c : conditions_) {
+    bool exact = true;
+    const bool zero = is_zero_at(c.e, p, exact);
+    switch (c.kind) {
+      case Condition::Kind::zero:
+        if (!zero || !exact) return false;
+        break;
+      case Condition::Kind::nonzero:
+        if (zero) return false;
+        break;
+      case Condition::Kind::positive:
+      case Condition::Kind::nonnegative: {
+        if (zero) {
+          if (c.kind == Condition::Kind::positive) return false;
+          break;
+        }
+        GiNaC::Digits = 60;
+        const ex f = GiNaC::evalf(c.e.subs(p));
+        GiNaC::Digits = 17;
+        if (!is_a<numeric>(f) || !GiNaC::ex_to<numeric>(f).is_real() || GiNaC::ex_to<numeric>(f).is_negative()) return false;
+        break;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace dc::check

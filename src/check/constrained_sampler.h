@@ -1,0 +1,54 @@
+#pragma once
+// Exact sample points that satisfy the assumptions in force, so that a counterexample under
+// assumptions really is one (and the Eigen cross-check samples where the claim is meant to
+// hold). Untrusted: every point is verified exactly against every assumption before use.
+//
+// Constructions: vectors constrained by unit length and orthogonality become columns of a
+// rational rotation matrix (the rotation of a random rational quaternion: rational and
+// orthonormal); other sphere conditions get stereographic rational points; a condition linear
+// in a free symbol is solved for it; cos(k a) = r and sin(k a) = r are solved for the angle
+// a; a quadratic with a square discriminant is solved exactly.
+#include <cstdint>
+#include <optional>
+#include <random>
+
+#include "check/sampler.h"
+#include "sema/program.h"
+
+namespace dc::check {
+
+struct Condition {
+  enum class Kind { zero, nonzero, positive, nonnegative } kind;
+  GiNaC::ex e;  // e = 0, e != 0, e > 0, e >= 0
+};
+
+/// The conditions a list of assumptions imposes, componentwise, as expressions in symbols.
+std::vector<Condition> conditions_of(const std::vector<std::pair<std::vector<GiNaC::ex>, int>>& sides);
+
+class ConstrainedSampler {
+ public:
+  ConstrainedSampler(const sema::Program& program, std::uint64_t seed, std::vector<Condition> conditions);
+
+  /// The n-th attempt; nullopt when this attempt could not satisfy every condition exactly.
+  std::optional<ExactPoint> point(unsigned n, const std::vector<GiNaC::symbol>& symbols,
+                                  const std::set<GiNaC::ex, GiNaC::ex_is_less>& angles);
+
+  /// Every condition holds exactly at p.
+  bool satisfies(const ExactPoint& p) const;
+
+ private:
+  bool solve(const GiNaC::ex& g, ExactPoint& p, std::set<GiNaC::ex, GiNaC::ex_is_less>& locked);
+  void frame(ExactPoint& p, std::set<GiNaC::ex, GiNaC::ex_is_less>& locked);
+  GiNaC::numeric small_rational();
+
+  const sema::Program& program_;
+  Sampler base_;
+  std::mt19937_64 rng_;
+  std::vector<Condition> conditions_;
+};
+
+/// The value of an exact expression at a point is zero (decided exactly where possible).
+/// `exact` is cleared when only a numeric test at high precision was possible.
+bool is_zero_at(const GiNaC::ex& e, const ExactPoint& at, bool& exact);
+
+}  // namespace dc::check

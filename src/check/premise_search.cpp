@@ -1,0 +1,146 @@
+#include "check/premise_search.h"
+
+namespace dc::check {
+
+namespace {
+
+using core::ZeroProof;
+
+struct Searcher {
+  const core::Setting& s;
+  const search::Budget& budget;
+  bool hit_limit = false;
+  // derived equations t = u (sign cases) usable as extra generators
+  std::vector<std::pair<GiNaC::ex, std::shared_ptr<const ZeroProof>>> lemmas;
+
+  std::optional<ZeroProof> ideal(const GiNaC::ex& f, bool with_lemmas = false) {
+    std::vector<GiNaC::ex> gens = s.generators();
+    if (with_lemmas)
+      for (const auto& l : lemmas) gens.push_back(l.first);
+    const auto r = search::ideal_membership(f, gens, s.variables(), budget);
+    if (r.status == search::Membership::limit) hit_limit = true;
+    if (r.status != search::Membership::member) return std::nullopt;
+    ZeroProof p;
+    p.kind = ZeroProof::Kind::ideal;
+    p.cofactors = r.cofactors;
+    if (with_lemmas) p.lemmas = lemmas;
+    return p;
+  }
+
+  // t = u for a non-negative variable t and a non-negative u with t^2 = u^2: candidates for u
+  // are the premises' non-negative expressions, the other non-negative variables, and 1
+  void derive_lemmas() {
+    std::vector<GiNaC::ex> us = s.nonnegative();
+    for (const auto& v : s.nonnegative_variables()) us.push_back(v);
+    us.push_back(1);
+    for (const auto& t : s.nonnegative_variables())
+      for (const auto& u : us) {
+        if (u.is_equal(t) || u.has(t)) continue;
+        auto sub = ideal(GiNaC::expand(t * t - u * u));
+        if (!sub) continue;
+        ZeroProof p;
+        p.kind = ZeroProof::Kind::sign;
+        p.t = t;
+        p.u = u;
+        p.sub = std::make_shared<const ZeroProof>(*sub);
+        lemmas.push_back({GiNaC::expand(t - u), std::make_shared<const ZeroProof>(p)});
+        break;
+      }
+  }
+
+  // f = +-(t - u) with t a non-negative variable: prove t^2 - u^2 vanishes
+  std::optional<ZeroProof> sign(const GiNaC::ex& f) {
+    for (const auto& t : s.nonnegative_variables()) {
+      if (f.degree(t) != 1) continue;
+      const GiNaC::ex a = f.coeff(t, 1);
+      if (!(a.is_equal(GiNaC::ex(1)) || a.is_equal(GiNaC::ex(-1)))) continue;
+      const GiNaC::ex u = GiNaC::expand(-(f - a * t) / a);  // f = a (t - u)
+      if (u.has(t)) continue;
+      auto sub = ideal(GiNaC::expand(t * t - u * u));
+      if (!sub) continue;
+      ZeroProof p;
+      p.kind = ZeroProof::Kind::sign;
+      p.t = t;
+      p.u = u;
+      p.sub = std::make_shared<const ZeroProof>(*sub);
+      return p;
+    }
+    return std::nullopt;
+  }
+
+  std::optional<ZeroProof> prove(const GiNaC::ex& target) {
+    const GiNaC::ex f = GiNaC::expand(target);
+    if (f.is_zero()) {
+      ZeroProof p;
+      p.cofactors.assign(s.generators().size(), 0);
+      return p;
+    }
+    if (auto p = ideal(f)) return p;
+    if (auto p = sign(f)) return p;
+    if (!lemmas.empty())
+      if (auto p = ideal(f, true)) return p;
+    // one factor that vanishes is enough
+    const GiNaC::ex fac = GiNaC::factor(f);
+    if (!is_a<GiNaC::mul>(fac) && !is_a<GiNaC::power>(fac)) return std::nullopt;
+    GiNaC::exvector factors;
+    if (is_a<GiNaC::mul>(fac))
+      for (size_t i = 0; i < fac.nops(); ++i) factors.push_back(fac.op(i));
+    else
+      factors.push_back(fac);
+    for (GiNaC::ex g : factors) {
+      if (is_a<GiNaC::numeric>(g)) continue;
+      if (is_a<GiNaC::power>(g) && is_a<GiNaC::numeric>(g.op(1))) g = g.op(0);
+      g = GiNaC::expand(g);
+      std::optional<ZeroProof> sub = ideal(g);
+      if (!sub) sub = sign(g);
+      if (!sub) continue;
+      GiNaC::ex h;
+      if (!GiNaC::divide(f, g, h)) continue;
+      ZeroProof p;
+      p.kind = ZeroProof::Kind::factor;
+      p.factor = g;
+      p.cofactor = GiNaC::expand(h);
+      p.sub = std::make_shared<const ZeroProof>(*sub);
+      return p;
+    }
+    return std::nullopt;
+  }
+};
+
+}  // namespace
+
+ProofSearch search_zero_proofs(const core::Setting& setting, const search::Budget& budget) {
+  ProofSearch out;
+  Searcher searcher{setting, budget, false, {}};
+  try {
+    // premises that contradict each other prove anything: say so instead
+    if (!setting.generators().empty()) {
+      const auto one = search::ideal_membership(1, setting.generators(), setting.variables(), budget);
+      if (one.status == search::Membership::member) {
+        out.inconsistent = true;
+        return out;
+      }
+    }
+    std::vector<ZeroProof> proofs;
+    bool derived = false;
+    for (const auto& t : setting.targets()) {
+      if (!derived && !setting.nonnegative_variables().empty() && !GiNaC::expand(t).is_zero()) {
+        searcher.derive_lemmas();
+        derived = true;
+      }
+      auto p = searcher.prove(t);
+      if (!p) {
+        out.hit_limit = searcher.hit_limit;
+        return out;
+      }
+      proofs.push_back(std::move(*p));
+    }
+    out.proofs = std::move(proofs);
+  } catch (const std::invalid_argument&) {
+    // not polynomial after translation (an atom the abstraction left alone): no proof here
+  }
+  out.hit_limit = searcher.hit_limit;
+  return out;
+}
+
+}  // namespace dc::check

@@ -1,0 +1,22 @@
+#pragma once
+// Untrusted search for ZeroProofs (core/zero_proof.h) under premises: ideal membership by a
+// Groebner basis with cofactors (search/groebner.h), then a factor of the target that
+// vanishes, then the sign case t = u for a root t and a non-negative u. The core checks
+// whatever this proposes.
+#include <optional>
+#include <vector>
+
+#include "core/theorem.h"
+#include "search/groebner.h"
+
+namespace dc::check {
+
+struct ProofSearch {
+  std::optional<std::vector<core::ZeroProof>> proofs;  // one per target, when all were found
+  bool hit_limit = false;                              // some search ran out of budget
+  bool inconsistent = false;                           // the premises generate the unit ideal
+};
+
+ProofSearch search_zero_proofs(const core::Setting& setting, const search::Budget& budget = {});
+
+}  // namespace dc::check

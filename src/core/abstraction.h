@@ -1,0 +1,56 @@
+#pragma once
+// Turning expressions with roots, absolute values and trigonometric functions into
+// polynomials (or rational functions) in fresh variables, with the relations those variables
+// satisfy by definition:
+//   sqrt(e) -> t   with  t^2 = e,  t >= 0        abs(e) -> t  with  t^2 = e^2,  t >= 0
+//   sin/cos(n phi) -> polynomials in c = cos(phi), s = sin(phi)   with  c^2 + s^2 = 1
+// where phi is one base angle per angle symbol: the largest common divisor of the multiples
+// the symbol occurs with (theta and theta/2 give phi = theta/2, so cos(theta) = c^2 - s^2).
+//
+// Why this is sound: at any real point where the originals are defined, giving every new
+// variable the value of the atom it replaces satisfies every relation, and each translated
+// expression then has the value of the original. So an identity that follows from the
+// relations (and the hypotheses, translated the same way) holds for the originals. Anything
+// not recognised becomes a free variable, which is sound too (an identity for all values of a
+// variable holds for the value of the atom).
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+namespace dc::core {
+
+struct AbstractVariable {
+  GiNaC::symbol var;
+  GiNaC::ex atom;  // what it stands for: sqrt(e), abs(e), cos(theta/2), sin(theta/2), ...
+  enum class Kind { root, absolute, cosine, sine, opaque } kind;
+  GiNaC::ex argument;  // e of sqrt/abs; the base angle of cosine/sine
+};
+
+class Abstraction {
+ public:
+  /// Prepares the translation of these expressions (and of any other built only from the same
+  /// atoms): collects the angle symbols and their base angles.
+  explicit Abstraction(const std::vector<GiNaC::ex>& all);
+
+  /// The expression with every atom replaced; polynomial or rational in symbols and new variables.
+  GiNaC::ex translate(const GiNaC::ex& e);
+
+  const std::vector<AbstractVariable>& variables() const { return vars_; }
+  /// Polynomials that vanish by the definition of the new variables.
+  std::vector<GiNaC::ex> relations() const;
+  /// The new variables that are >= 0 by definition (roots and absolute values).
+  std::vector<GiNaC::symbol> nonnegative() const;
+  /// True if the expression needed no new variables.
+  bool trivial() const { return vars_.empty(); }
+
+ private:
+  GiNaC::ex translate_trig(bool sine, const GiNaC::ex& arg);
+  GiNaC::ex variable_for(const GiNaC::ex& atom, AbstractVariable::Kind kind, const GiNaC::ex& argument);
+  std::pair<GiNaC::ex, GiNaC::ex> cos_sin_of_base(const GiNaC::ex& base);  // (c, s) variables
+
+  std::vector<AbstractVariable> vars_;
+  GiNaC::exmap angle_base_;  // angle symbol -> its base multiple (a rational)
+};
+
+}  // namespace dc::core

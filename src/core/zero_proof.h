@@ -1,0 +1,28 @@
+#pragma once
+// Certificates that a polynomial vanishes wherever the hypotheses hold. They are produced by
+// untrusted search (check/, search/) and checked by the core (theorem.cpp) with nothing but
+// expansion and a syntactic non-negativity test:
+//   ideal   p = sum_i c_i g_i + sum_j d_j l_j      (g_i: hypotheses and definitional relations;
+//                                                   l_j: lemmas, each with its own proof)
+//   factor  p = h f, and f vanishes                 (one factor of a product is enough)
+//   sign    p = +-(t - u), t >= 0 by definition, u >= 0 provably, and t^2 - u^2 vanishes
+//           (then (t - u)(t + u) = 0 with t + u >= 0, and t + u = 0 forces t = u = 0)
+#include <ginac/ginac.h>
+
+#include <memory>
+#include <vector>
+
+namespace dc::core {
+
+struct ZeroProof {
+  enum class Kind { ideal, factor, sign } kind = Kind::ideal;
+  std::vector<GiNaC::ex> cofactors;  // ideal: one per generator (hypotheses first, then relations),
+                                     // then one per lemma
+  std::vector<std::pair<GiNaC::ex, std::shared_ptr<const ZeroProof>>> lemmas;  // ideal: l_j and its proof
+  GiNaC::ex cofactor;                // factor: h
+  GiNaC::ex factor;                  // factor: f
+  GiNaC::ex t, u;                    // sign
+  std::shared_ptr<const ZeroProof> sub;  // factor: proof for f; sign: proof for t^2 - u^2
+};
+
+}  // namespace dc::core
