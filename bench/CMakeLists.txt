@@ -1,0 +1,7 @@
+# Benchmarks (not tests: they are not registered with CTest). Run them with scripts/bench.
+find_package(Catch2 2.13 REQUIRED)
+add_executable(bench_derivcheck checker_bench.cpp)
+target_compile_definitions(bench_derivcheck PRIVATE CATCH_CONFIG_ENABLE_BENCHMARKING CATCH_CONFIG_MAIN
+                                                    DERIVCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_derivcheck PRIVATE derivcheck::check Catch2::Catch2)
+derivcheck_target_settings(bench_derivcheck)
