@@ -4,7 +4,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "check/format.h"
 #include "check/step_checker.h"
+#include "core/evaluate.h"
 #include "diag/render.h"
 #include "sema/elaborate.h"
 #include "syntax/parser.h"
@@ -86,6 +88,30 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
     }
     br.met = block_met(br);
     fr.blocks.push_back(std::move(br));
+  }
+  // emit blocks: the value is computed here so that renderers only print
+  for (const auto& ce : prog.emits) {
+    if (!ce.term) continue;
+    EmitResult er;
+    er.name = ce.ast->name.text;
+    er.line = src.location(ce.ast->span.begin).line;
+    core::Domain domain;
+    try {
+      er.value = core::evaluate(*ce.term, domain, options.limits);
+    } catch (const core::LimitError& e) {
+      sink.error(diag::Code::size_limit, ce.ast->value->span, std::string("cannot compute the value: ") + e.what());
+      continue;
+    } catch (const core::EvalError& e) {
+      const std::string what = e.what();
+      sink.error(what.rfind("matrix_of", 0) == 0 ? diag::Code::not_linear : diag::Code::division_by_zero,
+                 ce.ast->value->span, what,
+                 what.rfind("matrix_of", 0) == 0
+                     ? std::vector<std::string>{"matrix_of(e, p) is the matrix M with e = M p; e must be linear in p"}
+                     : std::vector<std::string>{});
+      continue;
+    }
+    for (const auto& c : core::nonzero_conditions(domain)) er.nonzero.push_back(to_text(c) + " != 0");
+    fr.emits.push_back(std::move(er));
   }
   fr.diagnostics = sink.all();
   for (const auto& d : sink.all()) fr.rendered_diagnostics.push_back(diag::render(d, src));

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/value.h"
 #include "core/verdict.h"
 #include "diag/diagnostic.h"
 #include "sema/program.h"
@@ -57,6 +58,14 @@ struct BlockResult {
   std::vector<StepResult> steps;
 };
 
+/// The value of an `emit` block, computed exactly (LaTeX prints it; nothing is claimed about it).
+struct EmitResult {
+  std::string name;
+  unsigned line = 0;
+  core::Value value;
+  std::vector<std::string> nonzero;  // where the value is defined: "q0^2+q1^2+q2^2+q3^2 != 0"
+};
+
 /// What the front end made of a file, kept for renderers that follow the source (LaTeX).
 struct ParsedFile {
   diag::SourceFile source;
@@ -68,6 +77,7 @@ struct FileResult {
   std::string path, title, source;
   std::shared_ptr<const ParsedFile> parsed;  // null when the file could not be read
   std::vector<BlockResult> blocks;
+  std::vector<EmitResult> emits;  // in file order, one per well-typed emit
   std::vector<diag::Diagnostic> diagnostics;
   std::vector<std::string> rendered_diagnostics;  // text with source line and caret
   bool bad_input = false;      // parse/type errors (exit 65)

@@ -6,6 +6,7 @@
 
 #include "diag/render.h"
 #include "sema/builtins.h"
+#include "sema/raw_tex.h"
 #include "syntax/parser.h"
 
 namespace dc::sema {
@@ -89,7 +90,7 @@ class Elaborator {
       if (!(t->type == want))
         error(Code::shape_mismatch, d.init->span,
               "'" + n.text + "' is declared a " + want.name() + " but its value is a " + t->type.name());
-      bind(n, Binding{Binding::Kind::value, t, nullptr, n.span});
+      bind(n, Binding{Binding::Kind::value, t, nullptr, n.span}, true);
       return;
     }
     for (const auto& n : d.names) {
@@ -100,18 +101,18 @@ class Elaborator {
             if (is_component_name(n.text))
               error(Code::duplicate_name, n.span,
                     "'" + n.text + "' is already a component of a declared vector or quaternion");
-            bind(n, {Binding::Kind::value, new_symbol(n, n.text, "", SymbolInfo::Group::none), nullptr, n.span}); break;
+            bind(n, {Binding::Kind::value, new_symbol(n, n.text, "", SymbolInfo::Group::none), nullptr, n.span}, true); break;
           case DK::vector: {
             std::vector<TermPtr> c;
             for (int i = 1; i <= 3; ++i) c.push_back(new_symbol(n, n.text + std::to_string(i), n.text, SymbolInfo::Group::vector));
-            bind(n, {Binding::Kind::value, Term::make(Op::vector_lit, Type::vector(), c), nullptr, n.span, true});
+            bind(n, {Binding::Kind::value, Term::make(Op::vector_lit, Type::vector(), c), nullptr, n.span, true}, true);
             break;
           }
           case DK::quaternion: {
             std::vector<TermPtr> c;
             for (int i = 0; i <= 3; ++i) c.push_back(new_symbol(n, n.text + std::to_string(i), n.text, SymbolInfo::Group::quaternion));
             TermPtr v = Term::make(Op::vector_lit, Type::vector(), {c[1], c[2], c[3]});
-            bind(n, {Binding::Kind::value, Term::make(Op::pair, Type::quaternion(), {c[0], v}), nullptr, n.span});
+            bind(n, {Binding::Kind::value, Term::make(Op::pair, Type::quaternion(), {c[0], v}), nullptr, n.span}, true);
             break;
           }
         }
@@ -138,10 +139,84 @@ class Elaborator {
   }
 
   void item_(const syntax::Notation& n) {
+    check_raw_tex_string(n.tex, n.tex_span, "notation");
     if (!env_.count(n.name.text) && !facts_.count(n.name.text) && !is_component_name(n.name.text))
       error(Code::unknown_name, n.name.span, "notation for unknown name '" + n.name.text + "'",
             {"declare the name before giving it a notation"});
-    prog_.notation[n.name.text] = n.tex;
+    if (n.function.text.empty()) {
+      prog_.notation[n.name.text] = n.tex;
+      return;
+    }
+    // notation pure(p) "\mathbf{p}": the one-argument builtin applied to exactly that name
+    const Builtin* b = find_builtin(n.function.text);
+    if (!b || b->arity != 1)
+      error(Code::invalid_notation, n.function.span,
+            "a notation can be given to a one-argument built-in applied to a name, not to '" + n.function.text + "'",
+            {"for example: notation pure(p) \"\\mathbf{p}\""});
+    if (!env_.count(n.name.text) || env_.at(n.name.text).kind != Binding::Kind::value)
+      error(Code::unknown_name, n.name.span, "notation for unknown name '" + n.name.text + "'",
+            {"declare the name before giving it a notation"});
+    prog_.notation[n.function.text + "(" + n.name.text + ")"] = n.tex;
+  }
+
+  // Raw TeX is pasted into generated documents: refuse what could read or write files (E213).
+  void check_raw_tex_string(const std::string& value, syntax::Span token, const char* what) {
+    if (auto p = check_raw_tex(value)) {
+      const syntax::Span at = span_in_string(src_.slice(token), token, p->offset, p->length);
+      error(Code::invalid_notation, at, "invalid " + std::string(what) + " string: " + p->message, p->notes);
+    }
+  }
+
+  void check_new_output(const syntax::Name& n) {
+    check_new_fact(n);
+    if (auto it = outputs_.find(n.text); it != outputs_.end())
+      error(Code::duplicate_name, n.span, "a block, emit or table named '" + n.text + "' already exists",
+            {"first defined at " + diag::position(src_, it->second)});
+    outputs_.emplace(n.text, n.span);
+  }
+
+  void item_(const syntax::Emit& e) {
+    CheckedEmit ce;
+    ce.ast = &e;
+    try {
+      check_new_output(e.name);
+      check_raw_tex_string(e.title, e.title_span, "emit title");
+      ce.term = elab(*e.value);
+    } catch (const TypeError&) {
+      ce.term = nullptr;
+    }
+    ce.notation = prog_.notation;
+    prog_.emits.push_back(std::move(ce));
+  }
+
+  void item_(const syntax::Table& t) {
+    CheckedTable ct;
+    ct.ast = &t;
+    ct.notation = prog_.notation;
+    try {
+      check_new_output(t.name);
+    } catch (const TypeError&) {
+    }
+    for (const auto& r : t.rows) {
+      std::size_t i = 0;
+      while (i < prog_.blocks.size() && prog_.blocks[i].ast->name.text != r.text) ++i;
+      if (i < prog_.blocks.size()) {
+        ct.rows.push_back(i);
+        continue;
+      }
+      std::vector<std::string> notes;
+      if (facts_.count(r.text)) notes.push_back("'" + r.text + "' is an assumption; a table lists claims and derivations");
+      else notes = suggest_block(r.text);
+      sink_.error(Code::unknown_citation, r.span, "'" + r.text + "' is not a claim or derivation defined before the table",
+                  notes);
+    }
+    prog_.tables.push_back(std::move(ct));
+  }
+
+  std::vector<std::string> suggest_block(const std::string& name) {
+    for (const auto& b : prog_.blocks)
+      if (edit_distance(b.ast->name.text, name) <= 2) return {"did you mean '" + b.ast->name.text + "'?"};
+    return {"a table lists claims and derivations defined above it"};
   }
 
   void item_(const syntax::Assume& a) {
@@ -150,9 +225,10 @@ class Elaborator {
   }
 
   void item_(const syntax::Block& b) {
-    check_new_fact(b.name);
+    check_new_output(b.name);
     CheckedBlock cb;
     cb.ast = &b;
+    cb.notation = prog_.notation;
     const std::size_t errors_before = sink_.error_count();
     std::map<std::string, Assumption> local;
     for (const auto& a : b.assumes) {
@@ -236,7 +312,10 @@ class Elaborator {
     return std::any_of(prog_.symbols.begin(), prog_.symbols.end(), [&](const SymbolInfo& i) { return i.name == s; });
   }
 
-  void bind(const syntax::Name& n, Binding b) { env_[n.text] = std::move(b); }
+  void bind(const syntax::Name& n, Binding b, bool declared = false) {
+    if (b.kind == Binding::Kind::value) prog_.names.push_back({n.text, b.term, declared});
+    env_[n.text] = std::move(b);
+  }
 
   TermPtr new_symbol(const syntax::Name& at, const std::string& name, const std::string& group, SymbolInfo::Group kind) {
     if (is_component_name(name))
@@ -556,6 +635,7 @@ class Elaborator {
   Program prog_;
   std::map<std::string, Binding> env_;
   std::map<std::string, syntax::Span> facts_;  // blocks and assumptions, for citations
+  std::map<std::string, syntax::Span> outputs_;  // blocks, emits and tables: one fragment file each
   std::map<std::string, TermPtr> params_;
   std::vector<const syntax::Def*> params_stack_;
 };

@@ -3,6 +3,7 @@
 // block its steps as pairs of typed terms ready for the checker.
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/term.h"
@@ -33,22 +34,55 @@ struct CheckedStep {
   unsigned index = 0;                  // 1-based step number in the block
 };
 
+/// Notations are in force from their line on, until the name is given another one (a lecture
+/// switches notation too: "explicitly, using q_0 = q"); every rendered item keeps the table that
+/// was in force where it stands. Keys are names ("q") or one-argument calls ("pure(p)").
+using NotationTable = std::map<std::string, std::string>;
+
 struct CheckedBlock {
   const syntax::Block* ast = nullptr;
   bool well_typed = true;
   std::vector<Assumption> assumptions;  // in force for every step
   std::vector<CheckedStep> steps;
+  NotationTable notation;               // in force at the block
+};
+
+/// A name the file bound to a value (declared or `let`), with its term: printers need its shape.
+struct NamedValue {
+  std::string name;
+  core::TermPtr term;
+  bool declared = false;  // `real`/`vector`/`quaternion` (fresh symbols or an initial value), not `let`
+};
+
+/// emit NAME "tex" = expr
+struct CheckedEmit {
+  const syntax::Emit* ast = nullptr;
+  core::TermPtr term;  // null when the expression had an error
+  NotationTable notation;
+};
+
+/// table NAME "title": rows
+struct CheckedTable {
+  const syntax::Table* ast = nullptr;
+  std::vector<std::size_t> rows;  // indices into Program::blocks
+  NotationTable notation;
 };
 
 struct Program {
   const syntax::File* ast = nullptr;
   std::string title, source;
   std::vector<SymbolInfo> symbols;            // in declaration order
-  std::map<std::string, std::string> notation;  // name -> raw TeX
+  NotationTable notation;                      // name -> raw TeX, as at the end of the file
   std::vector<Assumption> assumptions;        // file level, cited with `by`
   std::vector<CheckedBlock> blocks;
+  std::vector<NamedValue> names;              // in binding order
+  std::vector<CheckedEmit> emits;
+  std::vector<CheckedTable> tables;
 
   const SymbolInfo* symbol_info(const GiNaC::symbol& s) const;
+  const NamedValue* named_value(std::string_view name) const;
+  /// A file-level or block-level assumption by name (block may be null).
+  const Assumption* assumption(std::string_view name, const CheckedBlock* block) const;
 };
 
 }  // namespace dc::sema

@@ -76,8 +76,11 @@ struct Def {
   Span span;
 };
 
+/// notation NAME "tex" / notation F(NAME) "tex" (F a one-argument builtin, as in pure(p)).
+/// The string is raw TeX: the one place a file may write TeX (validated by sema/raw_tex.h).
 struct Notation {
   Name name;
+  Name function;  // empty text: a notation for the name itself
   std::string tex;
   Span tex_span, span;
 };
@@ -117,7 +120,24 @@ struct Block {
   Span span;
 };
 
-using Item = std::variant<Meta, Declaration, Let, Def, Notation, Assume, Block>;
+/// emit NAME "tex" = expr: compute the value of expr and print it as `tex = value` (LaTeX).
+struct Emit {
+  Name name;
+  std::string title;  // raw TeX, validated like a notation string
+  Span title_span;
+  ExprPtr value;
+  Span span;
+};
+
+/// table NAME "title": block, block, ...: a table of earlier claims/derivations (LaTeX).
+struct Table {
+  Name name;
+  std::string title;  // plain text, escaped when printed
+  std::vector<Name> rows;
+  Span span;
+};
+
+using Item = std::variant<Meta, Declaration, Let, Def, Notation, Assume, Block, Emit, Table>;
 
 struct File {
   std::vector<Item> items;

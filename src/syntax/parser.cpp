@@ -12,8 +12,9 @@ namespace {
 using diag::Code;
 using K = Expr::Kind;
 
-constexpr std::array kStatementKeywords = {"title", "source", "real", "vector", "quaternion", "let",
-                                           "def", "notation", "assume", "claim", "derivation"};
+constexpr std::array kStatementKeywords = {"title", "source", "real",   "vector",     "quaternion",
+                                           "let",   "def",    "notation", "assume",     "claim",
+                                           "derivation", "emit", "table"};
 constexpr std::array kOtherKeywords = {"end", "by", "expect"};
 
 bool is_statement_keyword(std::string_view w) {
@@ -51,7 +52,7 @@ class Parser {
         else if (t.kind != Tok::invalid)
           sink_.error(Code::unknown_statement, t.span, "expected a declaration or a block, found " + found(t),
                       {"statements start with title, source, real, vector, quaternion, let, def, notation, "
-                       "assume, claim or derivation"});
+                       "assume, claim, derivation, emit or table"});
         reported_junk = true;
       }
       skip_line();
@@ -183,6 +184,14 @@ class Parser {
     if (w == "notation") {
       Notation n;
       n.name = name();
+      // notation pure(p) "\mathbf{p}": a notation for a function applied to a name
+      if (at(Tok::lparen) && toks_[pos_].kind == Tok::lparen) {
+        n.function = n.name;
+        next();
+        ++depth_;
+        n.name = name("the name the function is applied to");
+        close(Tok::rparen, n.function.span);
+      }
       const Token& s = expect(Tok::string, "a string with the LaTeX for the name");
       n.tex = string_value(s.text);
       n.tex_span = s.span;
@@ -194,6 +203,29 @@ class Parser {
       Assume a = assume_rest(b);
       end_of_line();
       return a;
+    }
+    if (w == "emit") {
+      Emit e;
+      e.name = name("the emitted value's name");
+      const Token& s = expect(Tok::string, "a string with the LaTeX shown left of the value");
+      e.title = string_value(s.text);
+      e.title_span = s.span;
+      expect(Tok::equals);
+      e.value = expression();
+      e.span = from(b);
+      end_of_line();
+      return e;
+    }
+    if (w == "table") {
+      Table t;
+      t.name = name("the table's name");
+      if (at(Tok::string)) t.title = string_value(next().text);
+      expect(Tok::colon, "':' after the table's name and title");
+      t.rows.push_back(name("the name of a claim or derivation"));
+      while (accept(Tok::comma)) t.rows.push_back(name("the name of a claim or derivation"));
+      t.span = from(b);
+      end_of_line();
+      return t;
     }
     return block(kw);
   }
