@@ -2,13 +2,18 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <filesystem>
 #include <iostream>
+#include <map>
 #include <unistd.h>
 
 #include "check/check_file.h"
 #include "cli/exit_codes.h"
 #include "cli/inputs.h"
+#include "report/atomic_file.h"
 #include "report/console.h"
+#include "report/latex/latex_document.h"
+#include "sema/raw_tex.h"
 
 namespace {
 
@@ -22,8 +27,7 @@ constexpr const char* kExitCodes =
     "  65  bad input: parse, type or evaluation errors, or an unreadable file\n"
     "  70  internal error: the exact verdict and the Eigen cross-check disagree\n";
 
-int run_check(const std::vector<std::string>& paths, const dc::check::CheckOptions& options,
-              const dc::report::ConsoleOptions& console) {
+dc::check::RunResult check_all(const std::vector<std::string>& paths, const dc::check::CheckOptions& options) {
   using namespace dc;
   check::RunResult run;
   run.seed = options.seed;
@@ -31,8 +35,12 @@ int run_check(const std::vector<std::string>& paths, const dc::check::CheckOptio
   const auto start = std::chrono::steady_clock::now();
   for (const auto& p : cli::collect_inputs(paths)) run.files.push_back(check::check_file(p, options));
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  report::print_console(std::cout, run, console);
+  return run;
+}
 
+// The exit code of a run, the same for every subcommand.
+int exit_code(const dc::check::RunResult& run) {
+  using namespace dc;
   bool internal = false, bad = false, unmet = false;
   for (const auto& f : run.files) {
     internal = internal || !f.internal_errors.empty();
@@ -46,6 +54,82 @@ int run_check(const std::vector<std::string>& paths, const dc::check::CheckOptio
   if (internal) return cli::internal_error;
   if (bad) return cli::bad_input;
   return unmet ? cli::not_met : cli::ok;
+}
+
+int run_check(const std::vector<std::string>& paths, const dc::check::CheckOptions& options,
+              const dc::report::ConsoleOptions& console) {
+  const auto run = check_all(paths, options);
+  dc::report::print_console(std::cout, run, console);
+  return exit_code(run);
+}
+
+struct LatexArgs {
+  std::string out;
+  bool standalone = false;
+  std::string env = "align*";
+  std::string mark = "\\overset{*}{=}";
+};
+
+// derivcheck latex: check, then typeset from the result tree. Nothing is written unless every
+// file was read, parsed and type-checked and the exact and numeric paths agreed; each file is
+// written atomically.
+int run_latex(const std::vector<std::string>& paths, const dc::check::CheckOptions& options, const LatexArgs& args,
+              dc::report::ConsoleOptions console) {
+  namespace fs = std::filesystem;
+  using namespace dc;
+  if (auto p = sema::check_raw_tex(args.mark)) {
+    std::cerr << "derivcheck: error: invalid --mark: " << p->message << "\n";
+    return cli::usage;
+  }
+  std::error_code ec;
+  if (args.standalone && fs::is_directory(args.out, ec)) {
+    std::cerr << "derivcheck: error: -o " << args.out << " is a directory; --standalone writes one .tex file\n";
+    return cli::usage;
+  }
+  if (!args.standalone && fs::exists(args.out, ec) && !fs::is_directory(args.out, ec)) {
+    std::cerr << "derivcheck: error: -o " << args.out
+              << " is a file; without --standalone derivcheck writes one fragment per block into a directory\n";
+    return cli::usage;
+  }
+  const auto run = check_all(paths, options);
+  console.quiet = true;
+  report::print_console(std::cout, run, console);
+  const int code = exit_code(run);
+  if (code != cli::ok && code != cli::not_met) {
+    std::cerr << "derivcheck: no LaTeX written\n";
+    return code;
+  }
+  report::latex::LatexOptions opt;
+  opt.standalone = args.standalone;
+  opt.env = args.env;
+  opt.mark = args.mark;
+  opt.version = kVersion;
+  try {
+    if (args.standalone) {
+      report::write_atomically(args.out, report::latex::render_document(run, opt));
+      std::cout << "wrote " << args.out << "\n";
+    } else {
+      const auto files = report::latex::render_fragments(run, opt);
+      std::map<std::string, int> seen;
+      for (const auto& f : files)
+        if (++seen[f.name] == 2) {
+          std::cerr << "derivcheck: error: two inputs would both write " << f.name
+                    << " (input files with the same name); no LaTeX written\n";
+          return cli::usage;
+        }
+      fs::create_directories(args.out);
+      for (const auto& f : files) report::write_atomically(fs::path(args.out) / f.name, f.text);
+      std::cout << "wrote " << files.size() << (files.size() == 1 ? " fragment" : " fragments") << " to " << args.out
+                << "\n";
+    }
+  } catch (const report::WriteError& e) {
+    std::cerr << "derivcheck: error: " << e.what() << " [E502]\n";
+    return cli::bad_input;
+  } catch (const fs::filesystem_error& e) {
+    std::cerr << "derivcheck: error: cannot write " << args.out << ": " << e.code().message() << " [E502]\n";
+    return cli::bad_input;
+  }
+  return code;
 }
 
 }  // namespace
@@ -68,6 +152,20 @@ int main(int argc, char** argv) {
   check->add_flag("--certificate", console.certificates, "print the cofactors of proofs that used assumptions");
   check->footer(kExitCodes);
 
+  LatexArgs latex_args;
+  std::vector<std::string> latex_paths;
+  CLI::App* latex = app.add_subcommand("latex", "check the given .deriv files and typeset them in LaTeX, in their notation");
+  latex->add_option("paths", latex_paths, "files or directories")->required();
+  latex->add_option("-o,--output", latex_args.out,
+                    "with --standalone: the .tex file; otherwise the directory for one fragment per block")
+      ->required();
+  latex->add_flag("--standalone", latex_args.standalone, "write one document that compiles as is");
+  latex->add_option("--env", latex_args.env, "the math environment of each block: align* (default) or aligned")
+      ->check(CLI::IsMember({"align*", "aligned"}));
+  latex->add_option("--mark", latex_args.mark, "the TeX for a step that needed an assumption (default \\overset{*}{=})");
+  latex->add_option("--seed", options.seed, "seed of every randomized search");
+  latex->footer(std::string(kExitCodes) + "Nothing is written when the exit code is 65 or 70; files are written atomically.\n");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -77,6 +175,7 @@ int main(int argc, char** argv) {
   console.color = color == "always" || (color == "auto" && isatty(STDOUT_FILENO));
   try {
     if (*check) return run_check(paths, options, console);
+    if (*latex) return run_latex(latex_paths, options, latex_args, console);
   } catch (const std::exception& e) {
     std::cerr << "derivcheck: internal error: " << e.what() << "\n";
     return dc::cli::internal_error;

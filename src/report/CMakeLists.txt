@@ -1,5 +1,13 @@
 # Renderings of the result tree.
-add_library(derivcheck_report console.cpp)
+add_library(derivcheck_report
+  console.cpp
+  atomic_file.cpp
+  latex/escape.cpp
+  latex/tex_text.cpp
+  latex/tex_names.cpp
+  latex/tex_expr.cpp
+  latex/tex_poly.cpp
+  latex/latex_document.cpp)
 add_library(derivcheck::report ALIAS derivcheck_report)
 target_link_libraries(derivcheck_report PUBLIC derivcheck::check)
 derivcheck_target_settings(derivcheck_report)

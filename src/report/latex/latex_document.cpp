@@ -1,0 +1,387 @@
+#include "report/latex/latex_document.h"
+
+#include <filesystem>
+#include <set>
+
+#include "report/latex/escape.h"
+#include "report/latex/tex_expr.h"
+#include "report/latex/tex_poly.h"
+#include "report/latex/tex_text.h"
+
+namespace dc::report::latex {
+
+namespace {
+
+using core::Verdict;
+
+const char* const kRefutedMark = "\\overset{\\times}{\\neq}";
+const char* const kUnknownMark = "\\overset{?}{=}";
+
+std::string join(const std::vector<std::string>& v, const std::string& sep) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
+  return s;
+}
+
+// A rendered item of a file: a block, an emit or a table.
+struct Piece {
+  std::string name;     // the block's name: the fragment file is <stem>-<name>.tex
+  std::string kind;     // "derivation", "claim", "emit", "table"
+  std::string heading;  // escaped text for the standalone document; empty: none
+  std::string body;     // the TeX
+};
+
+// The printers a file's items share, with the notation in force at one item.
+struct Printers {
+  Printers(const sema::Program& p, const sema::NotationTable& n)
+      : names(p, n), poly(names, known_squares(p, names)) {}
+  TexNames names;
+  TexPoly poly;
+};
+
+class FileRenderer {
+ public:
+  FileRenderer(const check::FileResult& file, const LatexOptions& options)
+      : file_(file), opt_(options), prog_(file.parsed->program) {}
+
+  std::vector<Piece> pieces() {
+    std::vector<Piece> out;
+    for (const auto& item : file_.parsed->ast.items) {
+      if (const auto* b = std::get_if<syntax::Block>(&item)) {
+        if (const auto* cb = checked_block(*b)) out.push_back(block(*cb));
+      } else if (const auto* e = std::get_if<syntax::Emit>(&item)) {
+        for (const auto& ce : prog_.emits)
+          if (ce.ast == e) {
+            if (auto p = emit(ce)) out.push_back(*p);
+          }
+      } else if (const auto* t = std::get_if<syntax::Table>(&item)) {
+        for (const auto& ct : prog_.tables)
+          if (ct.ast == t) out.push_back(table(ct));
+      }
+    }
+    return out;
+  }
+
+ private:
+  const sema::CheckedBlock* checked_block(const syntax::Block& b) const {
+    for (const auto& cb : prog_.blocks)
+      if (cb.ast == &b) return &cb;
+    return nullptr;
+  }
+
+  const check::BlockResult* block_result(const std::string& name) const {
+    for (const auto& br : file_.blocks)
+      if (br.name == name) return &br;
+    return nullptr;
+  }
+
+  static const check::StepResult* step_result(const check::BlockResult* br, unsigned index) {
+    if (!br) return nullptr;
+    for (const auto& s : br->steps)
+      if (s.index == index) return &s;
+    return nullptr;
+  }
+
+  std::string mark_for(const check::StepResult* s) const {
+    if (!s) return kUnknownMark;
+    switch (s->verdict) {
+      case Verdict::proved: return s->used.empty() ? "=" : opt_.mark;
+      case Verdict::refuted: return kRefutedMark;
+      case Verdict::unknown:
+      case Verdict::limit: return kUnknownMark;
+    }
+    return kUnknownMark;
+  }
+
+  // The symbol that introduces the list of assumptions: * for \overset{*}{=}.
+  std::string note_symbol() const {
+    const std::string& m = opt_.mark;
+    const std::string head = "\\overset{";
+    if (m.rfind(head, 0) == 0) {
+      int depth = 1;
+      for (std::size_t i = head.size(); i < m.size(); ++i) {
+        if (m[i] == '{') ++depth;
+        if (m[i] == '}' && --depth == 0) return "${}^{" + m.substr(head.size(), i - head.size()) + "}$";
+      }
+    }
+    return "$" + m + "$";
+  }
+
+  // ---- exact strings of the result tree back to TeX ----
+  std::optional<GiNaC::ex> parse_exact(const std::string& text) const {
+    GiNaC::symtab table;
+    for (const auto& s : prog_.symbols) table[s.name] = s.symbol;
+    try {
+      GiNaC::parser reader(table, true);
+      return reader(text);
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+  }
+
+  std::string exact_tex(const std::string& text, const Printers& pr, bool named = false) const {
+    if (auto e = parse_exact(text)) {
+      if (named && !GiNaC::is_a<GiNaC::numeric>(*e)) return pr.poly.named_polynomial(GiNaC::expand(*e));
+      return pr.poly.scalar(*e);
+    }
+    return "\\text{" + escape_text(text) + "}";
+  }
+
+  // "[1, 0, -2]" and "(1, [0, 0, 1])" as the describe_point of check/format.h writes them
+  std::string point_value_tex(std::string_view text, const Printers& pr) const {
+    auto trim = [](std::string_view s) {
+      while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+      while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+      return s;
+    };
+    text = trim(text);
+    if (text.size() >= 2 && (text.front() == '[' || text.front() == '(')) {
+      const bool vec = text.front() == '[';
+      std::vector<std::string> parts;
+      int depth = 0;
+      std::size_t start = 1;
+      for (std::size_t i = 1; i + 1 < text.size(); ++i) {
+        if (text[i] == '[' || text[i] == '(') ++depth;
+        if (text[i] == ']' || text[i] == ')') --depth;
+        if (text[i] == ',' && depth == 0) {
+          parts.push_back(point_value_tex(text.substr(start, i - start), pr));
+          start = i + 1;
+        }
+      }
+      parts.push_back(point_value_tex(text.substr(start, text.size() - 1 - start), pr));
+      return vec ? "[" + join(parts, ", ") + "]^{\\mathsf{T}}" : "(" + join(parts, ", ") + ")";
+    }
+    return exact_tex(std::string(text), pr);
+  }
+
+  std::string components_tex(const std::vector<std::string>& c, const Printers& pr) const {
+    std::vector<std::string> t;
+    for (const auto& x : c) t.push_back(exact_tex(x, pr));
+    if (t.size() == 1) return t[0];
+    if (t.size() == 3) return "[" + join(t, ", ") + "]^{\\mathsf{T}}";
+    if (t.size() == 4) return "(" + t[0] + ", [" + t[1] + ", " + t[2] + ", " + t[3] + "]^{\\mathsf{T}})";
+    if (t.size() == 9) {
+      std::string s = "\\left[\\begin{smallmatrix} ";
+      for (std::size_t i = 0; i < 9; ++i) s += (i == 0 ? "" : i % 3 == 0 ? " \\\\ " : " & ") + t[i];
+      return s + " \\end{smallmatrix}\\right]";
+    }
+    return "[" + join(t, ", ") + "]";
+  }
+
+  std::string point_name_tex(const std::string& name, const Printers& pr) const {
+    if (prog_.named_value(name)) return pr.names.name(name);
+    for (const auto& s : prog_.symbols)
+      if (s.name == name) return pr.names.symbol(s.symbol);
+    return default_name_tex(name, core::Type::scalar());
+  }
+
+  // "q0^2+v1^2 != 0" -> |\mathbf{q}|^2 \neq 0
+  std::string condition_tex(const std::string& text, const Printers& pr) const {
+    for (const auto& [op, tex] : {std::pair<std::string, std::string>{" != ", " \\neq "}, {" >= ", " \\geq "}}) {
+      const auto at = text.rfind(op);
+      if (at == std::string::npos) continue;
+      return exact_tex(text.substr(0, at), pr, true) + tex + exact_tex(text.substr(at + op.size()), pr);
+    }
+    return exact_tex(text, pr);
+  }
+
+  // ---- statements of facts, for the notes and tables ----
+  std::string fact_tex(const std::string& name, const sema::CheckedBlock* in, const Printers& pr) const {
+    if (const sema::Assumption* a = prog_.assumption(name, in); a && a->ast)
+      return "$" + tex_relation(a->ast->relation, pr.names) + "$";
+    for (const auto& cb : prog_.blocks)
+      if (cb.ast->name.text == name && cb.ast->steps.size() >= 2)
+        return "$" + tex_expr(*cb.ast->steps.front().expr, pr.names) + " = " +
+               tex_expr(*cb.ast->steps.back().expr, pr.names) + "$";
+    return escape_text(name);
+  }
+
+  std::vector<std::string> used_facts(const check::BlockResult* br) const {
+    std::vector<std::string> out;
+    if (!br) return out;
+    for (const auto& s : br->steps)
+      if (s.verdict == Verdict::proved)
+        for (const auto& u : s.used)
+          if (std::find(out.begin(), out.end(), u) == out.end()) out.push_back(u);
+    return out;
+  }
+
+  std::string conditions_note(const std::vector<std::string>& nonzero, const std::vector<std::string>& nonnegative,
+                              const Printers& pr) const {
+    std::vector<std::string> conds;
+    std::set<std::string> seen;
+    for (const auto* list : {&nonzero, &nonnegative})
+      for (const auto& c : *list)
+        if (seen.insert(c).second) conds.push_back("$" + condition_tex(c, pr) + "$");
+    if (conds.empty()) return {};
+    return "where " + join(conds, ", ");
+  }
+
+  // The math lines and the notes under them, in the chosen environment.
+  std::string display(const std::vector<std::string>& lines, const std::vector<std::string>& notes) const {
+    std::string s;
+    const bool aligned = opt_.env == "aligned";
+    if (aligned && opt_.standalone) s += "\\[\n";
+    s += "\\begin{" + opt_.env + "}\n";
+    for (std::size_t i = 0; i < lines.size(); ++i) s += "  " + lines[i] + (i + 1 < lines.size() || (aligned && !notes.empty()) ? " \\\\\n" : "\n");
+    if (aligned)
+      for (std::size_t i = 0; i < notes.size(); ++i)
+        s += "  &\\text{\\footnotesize " + notes[i] + "}" + (i + 1 < notes.size() ? " \\\\\n" : "\n");
+    s += "\\end{" + opt_.env + "}\n";
+    if (aligned && opt_.standalone) s += "\\]\n";
+    if (!aligned)
+      for (const auto& n : notes) s += "{\\footnotesize\\noindent " + n + "\\par}\n";
+    return s;
+  }
+
+  Piece block(const sema::CheckedBlock& cb) {
+    const syntax::Block& b = *cb.ast;
+    const Printers pr(prog_, cb.notation);
+    const check::BlockResult* br = block_result(b.name.text);
+    Piece p{b.name.text, b.kind == syntax::Block::Kind::claim ? "claim" : "derivation",
+            escape_text(b.title.empty() ? b.name.text : b.title), {}};
+    std::vector<std::string> lines, notes;
+    std::vector<std::string> nonzero, nonnegative;
+    const bool single = b.steps.size() == 2;
+    for (std::size_t i = 1; i < b.steps.size(); ++i) {
+      const check::StepResult* s = step_result(br, static_cast<unsigned>(i));
+      const std::string rhs = tex_expr(*b.steps[i].expr, pr.names);
+      const std::string rel = "&" + mark_for(s) + " " + rhs;
+      lines.push_back(i == 1 ? tex_expr(*b.steps[0].expr, pr.names) + " " + rel : rel);
+      if (!s) continue;
+      const std::string which = single ? std::string("This does not hold") : "Step " + std::to_string(i) + " does not hold";
+      if (s->verdict == Verdict::proved) {
+        nonzero.insert(nonzero.end(), s->nonzero.begin(), s->nonzero.end());
+        nonnegative.insert(nonnegative.end(), s->nonnegative.begin(), s->nonnegative.end());
+      } else if (s->verdict == Verdict::refuted && s->counterexample) {
+        const auto& ce = *s->counterexample;
+        std::vector<std::string> at;
+        for (const auto& a : ce.point) at.push_back("$" + point_name_tex(a.name, pr) + " = " + point_value_tex(a.value, pr) + "$");
+        notes.push_back("$\\times$~" + which + (ce.exact ? "" : " (numerically)") + ": at " +
+                        (at.empty() ? std::string("every point") : join(at, ", ")) + " the left side is $" +
+                        components_tex(ce.lhs, pr) + "$ and the right side $" + components_tex(ce.rhs, pr) + "$.");
+      } else if (s->verdict == Verdict::refuted) {
+        notes.push_back("$\\times$~" + which + ".");
+      } else {
+        notes.push_back("?~" + (single ? std::string("Not proved") : "Step " + std::to_string(i) + " is not proved") +
+                        (s->message.empty() ? std::string(".") : ": " + escape_text(s->message) + "."));
+      }
+    }
+    std::vector<std::string> facts;
+    for (const auto& u : used_facts(br)) facts.push_back(fact_tex(u, &cb, pr));
+    if (!facts.empty()) notes.insert(notes.begin(), note_symbol() + "~" + join(facts, ", "));
+    if (auto c = conditions_note(nonzero, nonnegative, pr); !c.empty()) notes.push_back(c);
+    p.body = display(lines, notes);
+    return p;
+  }
+
+  std::optional<Piece> emit(const sema::CheckedEmit& ce) {
+    const check::EmitResult* er = nullptr;
+    for (const auto& e : file_.emits)
+      if (e.name == ce.ast->name.text) er = &e;
+    if (!er) return std::nullopt;
+    const Printers pr(prog_, ce.notation);
+    std::vector<std::string> notes;
+    if (auto c = conditions_note(er->nonzero, {}, pr); !c.empty()) notes.push_back(c);
+    return Piece{ce.ast->name.text, "emit", {}, display({ce.ast->title + " &= " + pr.poly.value(er->value)}, notes)};
+  }
+
+  Piece table(const sema::CheckedTable& ct) {
+    const Printers pr(prog_, ct.notation);
+    Piece p{ct.ast->name.text, "table", escape_text(ct.ast->title.empty() ? ct.ast->name.text : ct.ast->title), {}};
+    std::string s = "\\begin{center}\n\\begin{tabular}{@{}llll@{}}\n\\toprule\nRule & Formula & Assumptions & \\\\\n\\midrule\n";
+    for (std::size_t row : ct.rows) {
+      const sema::CheckedBlock& cb = prog_.blocks[row];
+      const syntax::Block& b = *cb.ast;
+      const check::BlockResult* br = block_result(b.name.text);
+      bool all_proved = br && !br->steps.empty(), refuted = false;
+      if (br)
+        for (const auto& st : br->steps) {
+          all_proved = all_proved && st.verdict == Verdict::proved;
+          refuted = refuted || st.verdict == Verdict::refuted;
+        }
+      std::string formula;
+      if (b.kind == syntax::Block::Kind::claim) {
+        formula = tex_expr(*b.steps[0].expr, pr.names);
+        for (std::size_t i = 1; i < b.steps.size(); ++i) {
+          const check::StepResult* st = step_result(br, static_cast<unsigned>(i));
+          const std::string rel = !st ? kUnknownMark
+                                  : st->verdict == Verdict::proved ? "="
+                                  : st->verdict == Verdict::refuted ? "\\neq" : kUnknownMark;
+          formula += " " + rel + " " + tex_expr(*b.steps[i].expr, pr.names);
+        }
+      } else {
+        formula = tex_expr(*b.steps.front().expr, pr.names) + " " + (all_proved ? "=" : kUnknownMark) + " " +
+                  tex_expr(*b.steps.back().expr, pr.names);
+      }
+      std::vector<std::string> assumptions;
+      for (const auto& a : cb.assumptions)
+        if (a.ast) assumptions.push_back("$" + tex_relation(a.ast->relation, pr.names) + "$");
+      for (const auto& u : used_facts(br)) {
+        const std::string f = fact_tex(u, &cb, pr);
+        if (std::find(assumptions.begin(), assumptions.end(), f) == assumptions.end()) assumptions.push_back(f);
+      }
+      const std::string verdict = all_proved ? "$\\checkmark$" : refuted ? "$\\times$" : "?";
+      s += escape_text(b.title.empty() ? b.name.text : b.title) + " & $" + formula + "$ & " + join(assumptions, ", ") +
+           " & " + verdict + " \\\\\n";
+    }
+    s += "\\bottomrule\n\\end{tabular}\n\\end{center}\n";
+    p.body = s;
+    return p;
+  }
+
+  const check::FileResult& file_;
+  const LatexOptions& opt_;
+  const sema::Program& prog_;
+};
+
+std::string header(const LatexOptions& opt, const std::string& what) {
+  return "% " + comment_text(what) + "\n% Generated by derivcheck " + comment_text(opt.version) +
+         " (derivcheck latex): do not edit, regenerate.\n";
+}
+
+std::string stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
+
+}  // namespace
+
+std::string render_document(const check::RunResult& run, const LatexOptions& options) {
+  LatexOptions opt = options;
+  opt.standalone = true;
+  std::string s = header(opt, "The derivations of " + std::to_string(run.files.size()) +
+                                  (run.files.size() == 1 ? " file" : " files") + ", checked and typeset.");
+  s += "\\documentclass[11pt]{article}\n"
+       "\\usepackage[a4paper,margin=2cm]{geometry}\n"
+       "\\usepackage{amsmath}\n"
+       "\\usepackage{amssymb}\n"
+       "\\usepackage{booktabs}\n"
+       "\\setlength{\\parindent}{0pt}\n"
+       "\\begin{document}\n";
+  for (const auto& f : run.files) {
+    if (!f.parsed) continue;
+    s += "\n% " + comment_text(f.path) + "\n";
+    s += "\\section*{" + escape_text(f.title.empty() ? stem(f.path) : f.title) + "}\n";
+    if (!f.source.empty()) s += "{\\small " + escape_text(f.source) + "\\par}\n";
+    for (const auto& p : FileRenderer(f, opt).pieces()) {
+      if (!p.heading.empty()) s += "\\subsection*{" + p.heading + "}\n";
+      s += p.body;
+    }
+  }
+  s += "\n\\end{document}\n";
+  return s;
+}
+
+std::vector<TexFile> render_fragments(const check::RunResult& run, const LatexOptions& options) {
+  LatexOptions opt = options;
+  opt.standalone = false;
+  std::vector<TexFile> out;
+  for (const auto& f : run.files) {
+    if (!f.parsed) continue;
+    for (const auto& p : FileRenderer(f, opt).pieces()) {
+      const std::string what = p.kind + " " + p.name + " of " + f.path + "; needs \\usepackage{" + kFragmentPackages + "}";
+      out.push_back({stem(f.path) + "-" + p.name + ".tex", header(opt, what) + p.body});
+    }
+  }
+  return out;
+}
+
+}  // namespace dc::report::latex

@@ -1,0 +1,237 @@
+#include "report/latex/tex_expr.h"
+
+#include "report/latex/tex_text.h"
+#include "sema/builtins.h"
+
+namespace dc::report::latex {
+
+namespace {
+
+using syntax::Expr;
+using K = syntax::Expr::Kind;
+
+// binding strength, loosest first
+enum Prec { sum = 1, infix = 2, product = 3, postfix = 4, atom = 5 };
+
+struct Printed {
+  std::string tex;
+  int prec = atom;
+  bool leading_minus = false;  // the text starts with a unary minus
+  bool open_function = false;  // \sin\theta, \det M: a juxtaposed factor after it needs a thin space
+};
+
+const Expr& strip(const Expr& e) { return e.kind == K::group ? strip(*e.args[0]) : e; }
+
+bool starts_with_digit(std::string_view s) { return !s.empty() && s[0] >= '0' && s[0] <= '9'; }
+bool ends_with_digit(std::string_view s) { return !s.empty() && s.back() >= '0' && s.back() <= '9'; }
+
+// whether x ends in \overline{...}
+bool ends_with_overline(std::string_view x) {
+  if (x.empty() || x.back() != '}') return false;
+  int depth = 0;
+  for (std::size_t i = x.size(); i > 0; --i) {
+    const char c = x[i - 1];
+    if (c == '}') ++depth;
+    if (c == '{' && --depth == 0) {
+      constexpr std::string_view head = "\\overline";
+      return i - 1 >= head.size() && x.substr(i - 1 - head.size(), head.size()) == head;
+    }
+  }
+  return false;
+}
+
+class Printer {
+ public:
+  explicit Printer(const TexNames& names) : names_(names) {}
+
+  Printed print(const Expr& e) {
+    switch (e.kind) {
+      case K::number: return {e.text};
+      case K::name: return {names_.name(e.text)};
+      case K::group: return print(*e.args[0]);
+      case K::neg: {
+        Printed a = print(*e.args[0]);
+        if (a.prec < infix || a.leading_minus) a = wrap(a);
+        return {"-" + a.tex, a.prec < product ? a.prec : int(product), true};
+      }
+      case K::add:
+      case K::sub: {
+        Printed l = print(*e.args[0]), r = print(*e.args[1]);
+        const bool sub_op = e.kind == K::sub;
+        if (r.leading_minus || (sub_op && r.prec <= sum)) r = wrap(r);
+        return {l.tex + (sub_op ? " - " : " + ") + r.tex, sum, l.leading_minus};
+      }
+      case K::mul: return juxtaposed(print(*e.args[0]), print(*e.args[1]));
+      case K::div: {
+        const Printed n = print(*e.args[0]), d = print(*e.args[1]);
+        return {"\\frac{" + n.tex + "}{" + d.tex + "}", postfix};
+      }
+      case K::power: {
+        const Expr& base = strip(*e.args[0]);
+        const std::string exponent = print(*e.args[1]).tex;
+        if (base.kind == K::call && is_trig(base.text) && base.args.size() == 1 && !call_notation(base))
+          return trig(base, exponent);  // \sin^2\theta
+        return {script_base(print(*e.args[0])) + "^" + braced(exponent), postfix};
+      }
+      case K::transpose: {
+        const Expr& base = strip(*e.args[0]);
+        if (base.kind == K::vector) return {"[" + list(base.args) + "]"};  // [a, b, c]^T^T: the row
+        return {script_base(print(*e.args[0])) + "^{\\mathsf{T}}", postfix};
+      }
+      case K::vector: return {"[" + list(e.args) + "]^{\\mathsf{T}}", postfix};
+      case K::matrix: {
+        std::string s = "\\begin{bmatrix} ";
+        for (std::size_t r = 0; r < e.args.size(); ++r) {
+          if (r) s += " \\\\ ";
+          for (std::size_t c = 0; c < e.args[r]->args.size(); ++c)
+            s += (c ? " & " : "") + print(*e.args[r]->args[c]).tex;
+        }
+        return {s + " \\end{bmatrix}"};
+      }
+      case K::pair: return {parens(list(e.args))};
+      case K::bars: return {bars(print(*e.args[0]).tex)};
+      case K::call: return call(e);
+    }
+    return {"?"};
+  }
+
+ private:
+  static Printed wrap(const Printed& p) { return {parens(p.tex)}; }
+
+  static std::string braced(const std::string& s) { return s.size() == 1 ? s : "{" + s + "}"; }
+
+  // the base of a superscript: parenthesised unless an atom; braced when it has a superscript
+  // of its own (a notation such as "x^*")
+  static std::string script_base(const Printed& p) {
+    if (p.prec < atom) return parens(p.tex);
+    if (has_top_level(p.tex, '^')) return "{" + p.tex + "}";
+    return p.tex;
+  }
+
+  std::string list(const std::vector<syntax::ExprPtr>& xs) {
+    std::string s;
+    for (std::size_t i = 0; i < xs.size(); ++i) s += (i ? ", " : "") + print(*xs[i]).tex;
+    return s;
+  }
+
+  Printed juxtaposed(Printed l, Printed r) {
+    if (l.prec < product) l = wrap(l);
+    if (r.prec < product || r.leading_minus) r = wrap(r);
+    std::string sep;
+    if (starts_with_digit(r.tex) || (ends_with_digit(l.tex) && r.tex.rfind("\\frac", 0) == 0)) sep = " \\cdot ";
+    else if (l.open_function) sep = "\\,";
+    // two overlines side by side would read as one: \overline{x}\,\overline{y}, not conj(xy)
+    else if (r.tex.rfind("\\overline", 0) == 0 && ends_with_overline(l.tex)) sep = "\\,";
+    Printed p{sep.empty() ? juxtapose(l.tex, r.tex) : l.tex + sep + r.tex, product, l.leading_minus};
+    p.open_function = r.open_function;
+    return p;
+  }
+
+  Printed infix_op(const Expr& a, const Expr& b, const char* op) {
+    Printed l = print(a), r = print(b);
+    if (l.prec < product) l = wrap(l);
+    if (r.prec < product || r.leading_minus) r = wrap(r);
+    return {l.tex + " " + op + " " + r.tex, infix, l.leading_minus};
+  }
+
+  static bool is_trig(std::string_view f) { return f == "sin" || f == "cos" || f == "tan"; }
+
+  // \sin\theta, \sin\frac{\theta}{2}, \sin(a + b)
+  Printed trig(const Expr& call_expr, const std::string& exponent) {
+    const Printed a = print(*call_expr.args[0]);
+    std::string head = "\\" + call_expr.text;
+    if (!exponent.empty()) head += "^" + braced(exponent);
+    if (a.prec >= postfix && !a.leading_minus && (a.prec == atom || a.tex.rfind("\\frac", 0) == 0)) {
+      Printed p{juxtapose(head, a.tex), product};
+      p.open_function = true;
+      return p;
+    }
+    return {head + parens(a.tex), atom};
+  }
+
+  const Expr* name_argument(const Expr& call_expr) {
+    if (call_expr.args.size() != 1) return nullptr;
+    const Expr& a = strip(*call_expr.args[0]);
+    return a.kind == K::name ? &a : nullptr;
+  }
+
+  std::optional<std::string> call_notation(const Expr& call_expr) {
+    if (const Expr* a = name_argument(call_expr)) return names_.call(call_expr.text, a->text);
+    return std::nullopt;
+  }
+
+  Printed call(const Expr& e) {
+    if (auto n = call_notation(e)) return {*n};
+    const sema::Builtin* b = sema::find_builtin(e.text);
+    if (!b) {  // a `def`
+      return {names_.function(e.text) + parens(list(e.args))};
+    }
+    if (b->arity < 0 || e.args.empty()) return {names_.name(e.text)};
+    auto arg = [&](std::size_t i) { return print(*e.args[i]); };
+    using core::Op;
+    switch (b->op) {
+      case Op::dot: return infix_op(*e.args[0], *e.args[1], "\\cdot");
+      case Op::cross: return infix_op(*e.args[0], *e.args[1], "\\times");
+      case Op::skew: {
+        const Printed a = arg(0);
+        if (a.prec == atom && !has_top_level(a.tex, '_') && !is_tall(a.tex)) return {"S_{" + a.tex + "}"};
+        return {"S" + parens(a.tex)};
+      }
+      case Op::normalize: return {"N" + parens(arg(0).tex)};
+      case Op::pure: return {parens("0, " + arg(0).tex)};
+      case Op::conj: return {"\\overline{" + arg(0).tex + "}"};
+      case Op::inv: return {script_base(arg(0)) + "^{-1}", postfix};
+      case Op::re: return {"\\operatorname{re}" + parens(arg(0).tex)};
+      case Op::vec: return {"\\operatorname{vec}" + parens(arg(0).tex)};
+      case Op::norm:
+      case Op::abs: return {bars(arg(0).tex)};
+      case Op::norm2: return {bars(arg(0).tex) + "^2", postfix};
+      case Op::sqrt: return {"\\sqrt{" + arg(0).tex + "}"};
+      case Op::sin:
+      case Op::cos:
+      case Op::tan: return trig(e, "");
+      case Op::det:
+      case Op::trace: {
+        const Printed a = arg(0);
+        const std::string head = b->op == Op::det ? "\\det" : "\\operatorname{tr}";
+        if (a.prec == atom && !is_tall(a.tex)) {
+          Printed p{juxtapose(head, a.tex), product};
+          p.open_function = true;
+          return p;
+        }
+        return {head + parens(a.tex)};
+      }
+      case Op::matrix_of: {
+        // the matrix M with e = M p is the Jacobian of the (linear) e with respect to p
+        return {"\\frac{\\partial}{\\partial " + arg(1).tex + "}" + parens(arg(0).tex), product};
+      }
+      default: break;
+    }
+    return {"\\operatorname{" + std::string(b->name) + "}" + parens(list(e.args))};
+  }
+
+  const TexNames& names_;
+};
+
+}  // namespace
+
+std::string tex_expr(const syntax::Expr& e, const TexNames& names) { return Printer(names).print(e).tex; }
+
+std::string tex_relation_op(syntax::Relation::Kind k) {
+  using RK = syntax::Relation::Kind;
+  switch (k) {
+    case RK::eq: return "=";
+    case RK::ne: return "\\neq";
+    case RK::gt: return ">";
+    case RK::ge: return "\\geq";
+    case RK::lt: return "<";
+    case RK::le: return "\\leq";
+  }
+  return "=";
+}
+
+std::string tex_relation(const syntax::Relation& r, const TexNames& names) {
+  return tex_expr(*r.lhs, names) + " " + tex_relation_op(r.kind) + " " + tex_expr(*r.rhs, names);
+}
+
+}  // namespace dc::report::latex
