@@ -263,8 +263,9 @@ class FileRenderer {
       } else if (s->verdict == Verdict::refuted) {
         notes.push_back("$\\times$~" + which + ".");
       } else {
-        notes.push_back("?~" + (single ? std::string("Not proved") : "Step " + std::to_string(i) + " is not proved") +
-                        (s->message.empty() ? std::string(".") : ": " + escape_text(s->message) + "."));
+        std::string why = s->message.empty() ? std::string("not proved") : s->message;
+        if (why[0] >= 'a' && why[0] <= 'z' && single) why[0] = static_cast<char>(why[0] - 'a' + 'A');
+        notes.push_back("?~" + (single ? std::string() : "Step " + std::to_string(i) + ": ") + escape_text(why) + ".");
       }
     }
     std::vector<std::string> facts;
@@ -321,6 +322,13 @@ class FileRenderer {
         const std::string f = fact_tex(u, &cb, pr);
         if (std::find(assumptions.begin(), assumptions.end(), f) == assumptions.end()) assumptions.push_back(f);
       }
+      // where the rule is defined: the divisors its proof needed non-zero
+      std::set<std::string> seen;
+      if (br)
+        for (const auto& st : br->steps)
+          for (const auto* list : {&st.nonzero, &st.nonnegative})
+            for (const auto& c : *list)
+              if (seen.insert(c).second) assumptions.push_back("$" + condition_tex(c, pr) + "$");
       const std::string verdict = all_proved ? "$\\checkmark$" : refuted ? "$\\times$" : "?";
       s += escape_text(b.title.empty() ? b.name.text : b.title) + " & $" + formula + "$ & " + join(assumptions, ", ") +
            " & " + verdict + " \\\\\n";

@@ -13,6 +13,14 @@ namespace dc::report::latex {
 namespace {
 
 using GiNaC::ex;
+
+// whether e contains no symbol (a constant such as sqrt(2) or pi)
+bool has_no_symbol(const ex& e) {
+  if (GiNaC::is_a<GiNaC::symbol>(e)) return false;
+  for (std::size_t i = 0; i < e.nops(); ++i)
+    if (!has_no_symbol(e.op(i))) return false;
+  return true;
+}
 using GiNaC::ex_to;
 using GiNaC::is_a;
 using GiNaC::numeric;
@@ -45,14 +53,20 @@ struct TexPoly::Term {
     std::size_t rank = 0;  // declared symbol order; other atoms after every symbol
     std::string key;       // tie-break among other atoms: their TeX
     bool scalar = true;    // a plain real, the scalar part of a quaternion, or a function
+    bool constant = false; // no symbol inside (sqrt(2), pi): printed with the coefficient
   };
   numeric coeff = 1;
   std::vector<Factor> factors;
 
   long degree() const {
     long d = 0;
-    for (const auto& f : factors) d += f.exp;
+    for (const auto& f : factors) d += f.constant ? 0 : f.exp;
     return d;
+  }
+  std::size_t variables() const {
+    std::size_t n = 0;
+    for (const auto& f : factors) n += !f.constant;
+    return n;
   }
   long scalar_degree() const {
     long d = 0;
@@ -84,6 +98,7 @@ std::vector<TexPoly::Term> TexPoly::terms(const ex& expanded) const {
     } else {
       bool open = false;
       f.key = atom(a, open);
+      if (has_no_symbol(a)) f.constant = true, f.rank = 0;
     }
     t.factors.push_back(std::move(f));
   };
@@ -111,13 +126,14 @@ std::vector<TexPoly::Term> TexPoly::terms(const ex& expanded) const {
     out.push_back(std::move(t));
   }
   auto factor_less = [](const Term::Factor& a, const Term::Factor& b) {
+    if (a.constant != b.constant) return a.constant;
     return a.rank != b.rank ? a.rank < b.rank : a.key < b.key;
   };
   for (auto& t : out) std::sort(t.factors.begin(), t.factors.end(), factor_less);
   // the monomial order documented in tex_poly.h
   std::stable_sort(out.begin(), out.end(), [&](const Term& a, const Term& b) {
     if (a.degree() != b.degree()) return a.degree() > b.degree();
-    const bool pa = a.factors.size() == 1, pb = b.factors.size() == 1;
+    const bool pa = a.variables() == 1, pb = b.variables() == 1;
     if (pa != pb) return pa;
     if (!pa && a.scalar_degree() != b.scalar_degree()) return a.scalar_degree() < b.scalar_degree();
     for (std::size_t i = 0; i < a.factors.size() && i < b.factors.size(); ++i) {
@@ -219,16 +235,14 @@ std::string TexPoly::polynomial(const ex& expanded) const {
   const auto ts = terms(expanded);
   if (ts.size() < 2) return sum(expanded);
   numeric num_gcd = 0, den_lcm = 1;
-  bool all_negative = true;
   for (const auto& t : ts) {
     if (!t.coeff.is_rational()) return sum(expanded);
     num_gcd = GiNaC::gcd(num_gcd, GiNaC::abs(t.coeff.numer()));
     den_lcm = GiNaC::lcm(den_lcm, t.coeff.denom());
-    all_negative = all_negative && t.coeff.is_negative();
   }
   numeric content = num_gcd / den_lcm;
   if (content == 1) return sum(expanded);
-  if (all_negative) content = -content;
+  if (ts[0].coeff.is_negative()) content = -content;  // the first term inside is positive: -2(a + b)
   const std::string inner = sum(GiNaC::expand(expanded / content));
   std::string c = tex_number(content);
   if (c == "-1") c = "-";
