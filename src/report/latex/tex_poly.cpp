@@ -173,7 +173,11 @@ std::string TexPoly::atom(const ex& a, bool& open_function) const {
   }
   if (is_a<GiNaC::power>(a) && is_a<numeric>(a.op(1))) {
     const numeric n = ex_to<numeric>(a.op(1));
-    if (n == numeric(1, 2)) return "\\sqrt{" + scalar(a.op(0)) + "}";
+    if (n == numeric(1, 2)) {
+      for (const auto& k : known_)  // sqrt(|x|^2) is |x|
+        if (GiNaC::expand(a.op(0) - k.value).is_zero()) return k.tex;
+      return "\\sqrt{" + scalar(a.op(0)) + "}";
+    }
     std::string base = is_a<GiNaC::symbol>(a.op(0)) || (is_a<numeric>(a.op(0)) && ex_to<numeric>(a.op(0)).is_pos_integer())
                            ? scalar(a.op(0))
                            : parens(scalar(a.op(0)));

@@ -39,6 +39,8 @@ TEST_CASE("a shared denominator goes in front and is recognised as |q|^2", "[lat
   const std::string d = "quaternion g\n";
   CHECK(value_of(d, "inv(g)") == "\\frac{1}{|\\mathbf{g}|^2}\\left(g_0,\\ \\begin{bmatrix} -g_1 \\\\ -g_2 \\\\ -g_3 \\end{bmatrix}\\right)");
   CHECK(value_of(d, "1/norm2(g)") == "\\frac{1}{|\\mathbf{g}|^2}");
+  CHECK(value_of("vector x\n", "N(x)") ==
+        "\\frac{1}{|\\boldsymbol{x}|}\\begin{bmatrix} x_1 \\\\ x_2 \\\\ x_3 \\end{bmatrix}");
   CHECK(value_of(d, "2/norm2(g)^2") == "\\frac{2}{|\\mathbf{g}|^4}");
   CHECK(value_of("real a, b\n", "[a/2, b/2, 0]") == "\\frac{1}{2}\\begin{bmatrix} a \\\\ b \\\\ 0 \\end{bmatrix}");
   CHECK(value_of("real a, b\n", "[a/2, b/3, 1]") ==
