@@ -35,7 +35,8 @@ find_package(pugixml REQUIRED)
 find_library(FLINT_LIBRARY flint REQUIRED)
 find_path(FLINT_INCLUDE_DIR flint/fmpq_mpoly.h REQUIRED)
 add_library(derivcheck_flint INTERFACE)
-target_link_libraries(derivcheck_flint INTERFACE ${FLINT_LIBRARY})
+find_library(GMP_LIBRARY gmp REQUIRED)  # FLINT's inline functions call GMP; Debian's libflint does not pull it in
+target_link_libraries(derivcheck_flint INTERFACE ${FLINT_LIBRARY} ${GMP_LIBRARY})
 target_include_directories(derivcheck_flint SYSTEM INTERFACE ${FLINT_INCLUDE_DIR})
 
 include(cmake/DerivcheckWarnings.cmake)

@@ -5,7 +5,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "check/format.h"
 #include "check/step_checker.h"
+#include "core/evaluate.h"
 #include "diag/render.h"
 #include "sema/elaborate.h"
 #include "syntax/parser.h"
@@ -62,8 +64,9 @@ std::vector<Candidate> candidates_for(const sema::Program& prog, const sema::Che
   for (const auto& a : prog.assumptions)
     if (std::none_of(in_force.begin(), in_force.end(), [&](const sema::Assumption& b) { return b.name == a.name; }))
       out.push_back({"assumption '" + a.name + "' is cited (by " + a.name + ")", a});
-  for (const auto& nv : prog.named_values) {
+  for (const auto& nv : prog.names) {
     if (out.size() >= 8) break;
+    if (!nv.declared || !(nv.term->type.is_vector() || nv.term->type.is_quaternion())) continue;
     if (!mentions_all(*st.lhs, *nv.term) && !mentions_all(*st.rhs, *nv.term)) continue;
     sema::Assumption unit;
     unit.name = "|" + nv.name + "| = 1";
@@ -156,6 +159,32 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
     }
     br.met = block_met(br, options.strict);
     fr.blocks.push_back(std::move(br));
+  }
+  // emit blocks: the value is computed here so that renderers only print
+  for (const auto& ce : prog.emits) {
+    if (!ce.term) continue;
+    EmitResult er;
+    er.name = ce.ast->name.text;
+    er.line = src.location(ce.ast->span.begin).line;
+    core::Domain domain;
+    try {
+      er.value = core::evaluate(*ce.term, domain, options.limits);
+    } catch (const core::LimitError& e) {
+      sink.error(diag::Code::size_limit, ce.ast->value->span, std::string("cannot compute the value: ") + e.what());
+      continue;
+    } catch (const core::EvalError& e) {
+      const std::string what = e.what();
+      sink.error(what.rfind("matrix_of", 0) == 0 ? diag::Code::not_linear : diag::Code::division_by_zero,
+                 ce.ast->value->span, what,
+                 what.rfind("matrix_of", 0) == 0
+                     ? std::vector<std::string>{"matrix_of(e, p) is the matrix M with e = M p; e must be linear in p"}
+                     : std::vector<std::string>{});
+      continue;
+    }
+    const TextPrinter printer(prog);
+    for (const auto& c : core::nonzero_conditions(domain)) er.nonzero.push_back(printer.print(c) + " != 0");
+    std::sort(er.nonzero.begin(), er.nonzero.end());  // as printed: GiNaC's order varies between runs
+    fr.emits.push_back(std::move(er));
   }
   // in source order, whichever pass found them
   fr.diagnostics = sink.all();

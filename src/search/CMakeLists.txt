@@ -2,8 +2,5 @@
 # certificates; only derivcheck::core decides whether they prove anything.
 add_library(derivcheck_search polynomial.cpp groebner.cpp)
 add_library(derivcheck::search ALIAS derivcheck_search)
-# FLINT's inline functions call GMP directly, and Debian's libflint.so does not carry GMP along
-# for its users, so the link needs it named.
-find_library(DERIVCHECK_GMP_LIBRARY gmp REQUIRED)
-target_link_libraries(derivcheck_search PUBLIC derivcheck::core derivcheck_flint ${DERIVCHECK_GMP_LIBRARY})
+target_link_libraries(derivcheck_search PUBLIC derivcheck::core derivcheck_flint)
 derivcheck_target_settings(derivcheck_search)

@@ -14,3 +14,7 @@ derivcheck_unit_test(test_syntax
 derivcheck_unit_test(test_check
   SOURCES check/checker_test.cpp
   LIBS derivcheck::check)
+derivcheck_unit_test(test_latex
+  SOURCES latex/tex_expr_test.cpp latex/tex_poly_test.cpp latex/rq_test.cpp latex/escape_test.cpp
+          latex/golden_test.cpp latex/emit_test.cpp
+  LIBS derivcheck::report)
