@@ -74,7 +74,7 @@ bool bilinear_dot(const ex& g, std::vector<ex>& a, std::vector<ex>& b) {
 }  // namespace
 
 bool is_zero_at(const ex& e, const ExactPoint& at, bool& exact) {
-  const ex v = GiNaC::normal(GiNaC::expand(e.subs(at)));
+  const ex v = GiNaC::normal(GiNaC::expand(substitute(e, at)));
   if (is_a<numeric>(v)) {
     exact = exact && GiNaC::ex_to<numeric>(v).is_rational();
     return v.is_zero();
@@ -222,10 +222,21 @@ bool ConstrainedSampler::solve(const ex& g, ExactPoint& p, SymSet& locked) {
       if (h.has(v) || h.degree(tmp) != 1) continue;
       ExactPoint others = p;
       others.erase(v);
-      const auto r = as_rational(-(h.coeff(tmp, 0) / h.coeff(tmp, 1)).subs(others));
+      const auto r = as_rational(-substitute(h.coeff(tmp, 0) / h.coeff(tmp, 1), others));
       if (!r || GiNaC::abs(*r) > 1) continue;
       const bool is_cos = GiNaC::ex_to<GiNaC::function>(f).get_name() == "cos";
-      p[v] = (is_cos ? GiNaC::acos(ex(*r)) : GiNaC::asin(ex(*r))) / k;
+      // either branch: an angle in [0, pi] or in [-pi, 0] (resp. [-pi/2, pi/2] or beyond), so that
+      // a claim that needs a sign condition such as sin(a) >= 0 meets both signs
+      const bool other_branch = rng_() % 2;
+      const ex base = is_cos ? GiNaC::acos(ex(*r)) : GiNaC::asin(ex(*r));
+      p[v] = (other_branch ? (is_cos ? -base : GiNaC::Pi - base) : base) / k;
+      // the exact cosine and sine of k a, as substitutions of their own: GiNaC would evaluate
+      // sin(acos(r)) in floating point
+      const ex other = GiNaC::sqrt(ex(1 - *r * *r));
+      const ex sign = (is_cos ? (other_branch ? -1 : 1) : (other_branch ? -1 : 1));
+      const ex kv = GiNaC::expand(k * v);
+      p[GiNaC::cos(kv)] = is_cos ? ex(*r) : sign * other;
+      p[GiNaC::sin(kv)] = is_cos ? sign * other : ex(*r);
       symbols_in(g, locked);
       return true;
     }
@@ -237,12 +248,20 @@ bool ConstrainedSampler::solve(const ex& g, ExactPoint& p, SymSet& locked) {
     if (deg < 1 || deg > 2) continue;
     ExactPoint others = p;
     others.erase(v);
-    const ex poly = GiNaC::expand(num.subs(others));
+    const ex poly = GiNaC::expand(substitute(num, others));
+    if (deg == 1) {
+      // the solution may be irrational (cos(pi/4) in the coefficients): any exact real number
+      const ex a1 = GiNaC::normal(poly.coeff(v, 1)), b1 = GiNaC::normal(poly.coeff(v, 0));
+      const ex f = GiNaC::evalf(a1);
+      if (!is_a<numeric>(f) || !GiNaC::ex_to<numeric>(f).is_real() || GiNaC::ex_to<numeric>(f).is_zero()) continue;
+      if (!is_a<numeric>(GiNaC::evalf(b1))) continue;
+      p[v] = GiNaC::normal(-b1 / a1);
+      symbols_in(g, locked);
+      return true;
+    }
     const auto a = as_rational(poly.coeff(v, deg)), b = as_rational(poly.coeff(v, deg - 1));
     if (!a || !b || a->is_zero()) continue;
-    if (deg == 1) {
-      p[v] = -*b / *a;
-    } else {
+    {
       const auto c = as_rational(poly.coeff(v, 0));
       if (!c) continue;
       const auto root = rational_sqrt(*b * *b - 4 * *a * *c);
@@ -292,7 +311,7 @@ bool ConstrainedSampler::satisfies(const ExactPoint& p) const {
           break;
         }
         GiNaC::Digits = 60;
-        const ex f = GiNaC::evalf(c.e.subs(p));
+        const ex f = GiNaC::evalf(substitute(c.e, p));
         GiNaC::Digits = 17;
         if (!is_a<numeric>(f) || !GiNaC::ex_to<numeric>(f).is_real() || GiNaC::ex_to<numeric>(f).is_negative()) return false;
         break;

@@ -21,17 +21,18 @@ double to_double(const GiNaC::ex& e) {
 
 numeric::Point to_point(const GiNaC::exmap& at) {
   numeric::Point p;
-  for (const auto& [s, v] : at) p[s] = to_double(v);
+  for (const auto& [s, v] : at)
+    if (is_a<GiNaC::symbol>(s)) p[s] = to_double(v);  // cos(a)/sin(a) entries are for exact evaluation only
   return p;
 }
 
 bool inside(const core::Domain& d, const GiNaC::exmap& at) {
   for (const auto& e : d.nonzero) {
-    const double v = to_double(e.subs(at));
+    const double v = to_double(substitute(e, at));
     if (!std::isfinite(v) || std::fabs(v) < 1e-3) return false;
   }
   for (const auto& e : d.nonnegative) {
-    const double v = to_double(e.subs(at));
+    const double v = to_double(substitute(e, at));
     if (!std::isfinite(v) || v < 1e-9) return false;
   }
   return true;

@@ -75,10 +75,11 @@ struct Searcher {
       p.cofactors.assign(s.generators().size(), 0);
       return p;
     }
-    if (auto p = ideal(f)) return p;
+    // with lemmas (derived t = u) in the ideal when there are any: one Groebner run, not two
+    if (auto p = ideal(f, !lemmas.empty())) return p;
     if (auto p = sign(f)) return p;
-    if (!lemmas.empty())
-      if (auto p = ideal(f, true)) return p;
+    // factoring is expensive for large polynomials, and pays off only for small ones
+    if (f.nops() > 400) return std::nullopt;
     // one factor that vanishes is enough
     const GiNaC::ex fac = GiNaC::factor(f);
     if (!is_a<GiNaC::mul>(fac) && !is_a<GiNaC::power>(fac)) return std::nullopt;

@@ -26,6 +26,13 @@ void collect_angles(const GiNaC::ex& e, bool inside, std::set<GiNaC::ex, GiNaC::
 
 }  // namespace
 
+GiNaC::ex substitute(const GiNaC::ex& e, const ExactPoint& p) {
+  GiNaC::exmap functions, symbols;
+  for (const auto& [k, v] : p) (is_a<GiNaC::symbol>(k) ? symbols : functions)[k] = v;
+  const GiNaC::ex first = functions.empty() ? e : e.subs(functions);
+  return first.subs(symbols);
+}
+
 std::set<GiNaC::ex, GiNaC::ex_is_less> angle_symbols(const std::vector<GiNaC::ex>& exprs) {
   std::set<GiNaC::ex, GiNaC::ex_is_less> out;
   for (const auto& e : exprs) collect_angles(e, false, out);

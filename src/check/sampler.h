@@ -16,7 +16,12 @@
 
 namespace dc::check {
 
-using ExactPoint = GiNaC::exmap;  // symbol -> exact value
+using ExactPoint = GiNaC::exmap;  // symbol -> exact value; also cos(a)/sin(a) -> exact value
+
+/// e at the point. Entries for cos(a) and sin(a) go first: GiNaC substitutes bottom-up, so
+/// after a -> acos(r) the node cos(a) would no longer match, and sin(acos(r)) would be
+/// evaluated in floating point.
+GiNaC::ex substitute(const GiNaC::ex& e, const ExactPoint& p);
 
 class Sampler {
  public:

@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 
 #include "check/constrained_sampler.h"
 #include "check/cross_check.h"
 #include "check/format.h"
 #include "check/premise_search.h"
 #include "check/sampler.h"
+#include "core/abstraction.h"
 #include "core/evaluate.h"
 #include "core/theorem.h"
 
@@ -16,6 +19,19 @@ namespace dc::check {
 namespace {
 
 using core::Verdict;
+
+// DERIVCHECK_TRACE=1 prints how long each phase of each step took (to stderr): for finding
+// what makes a file slow.
+struct Trace {
+  bool on = std::getenv("DERIVCHECK_TRACE") != nullptr;
+  std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
+  void phase(const char* what) {
+    if (!on) return;
+    const auto now = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "  %-24s %8.3f s\n", what, std::chrono::duration<double>(now - last).count());
+    last = now;
+  }
+};
 
 std::vector<GiNaC::symbol> all_symbols(const std::vector<const core::Term*>& terms) {
   std::vector<GiNaC::symbol> s;
@@ -29,7 +45,7 @@ std::vector<GiNaC::symbol> all_symbols(const std::vector<const core::Term*>& ter
 }
 
 core::Value at_point(const core::Value& v, const ExactPoint& p) {
-  return core::map_components(v, [&](const GiNaC::ex& e) { return GiNaC::normal(GiNaC::expand(e.subs(p))); });
+  return core::map_components(v, [&](const GiNaC::ex& e) { return GiNaC::normal(GiNaC::expand(substitute(e, p))); });
 }
 
 bool defined_at(const core::Domain& d, const ExactPoint& at) {
@@ -39,7 +55,7 @@ bool defined_at(const core::Domain& d, const ExactPoint& at) {
   }
   for (const auto& e : d.nonnegative) {
     GiNaC::Digits = 30;
-    const GiNaC::ex f = GiNaC::evalf(e.subs(at));
+    const GiNaC::ex f = GiNaC::evalf(substitute(e, at));
     GiNaC::Digits = 17;
     if (!is_a<GiNaC::numeric>(f) || !GiNaC::ex_to<GiNaC::numeric>(f).is_real() ||
         GiNaC::ex_to<GiNaC::numeric>(f).is_negative())
@@ -131,6 +147,23 @@ bool obviously_nonnegative(const GiNaC::ex& e) {
   return term_ok(x);
 }
 
+// Is there, among a few sample points satisfying the conditions, one where the sides differ?
+// A cheap screen before an expensive proof attempt that would then fail anyway.
+bool differs_somewhere(const core::Value& lhs, const core::Value& rhs, const core::Domain& domain,
+                       const sema::Program& program, std::uint64_t seed, const std::vector<Condition>& conditions,
+                       const std::vector<GiNaC::symbol>& symbols, const std::set<GiNaC::ex, GiNaC::ex_is_less>& angles) {
+  ConstrainedSampler sampler(program, seed, conditions);
+  for (unsigned n = 0; n < 8; ++n) {
+    const auto p = sampler.point(n, symbols, angles);
+    if (!p || !defined_at(domain, *p)) continue;
+    for (std::size_t i = 0; i < lhs.c.size(); ++i) {
+      bool exact = true;
+      if (!is_zero_at(lhs.c[i] - rhs.c[i], *p, exact)) return true;
+    }
+  }
+  return false;
+}
+
 void record_theorem(StepResult& r, const core::Theorem& t, const TextPrinter& pr) {
   r.verdict = Verdict::proved;
   // sorted as printed: GiNaC's own order of expressions depends on hash seeds that vary
@@ -199,6 +232,22 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
 
   // A counterexample: an exact point inside the domain, satisfying every premise, where the
   // sides differ. Tried on a few points first (cheap), the rest after the proof attempts.
+  // The differences with every sin/cos written in terms of one base angle per symbol (cos 2a
+  // as cos^2 a - sin^2 a): at a point a = acos(r), GiNaC then evaluates them to algebraic
+  // numbers that exact_is_zero decides, where sin(2 acos(r)) would stay opaque.
+  std::vector<GiNaC::ex> point_diffs;
+  {
+    std::vector<GiNaC::ex> diffs;
+    for (std::size_t i = 0; i < lhs.c.size(); ++i) diffs.push_back(lhs.c[i] - rhs.c[i]);
+    std::vector<GiNaC::ex> everything = diffs;  // the premises' angles take part in the base angles
+    for (const auto& c : conditions) everything.push_back(c.e);
+    core::Abstraction trig(everything);
+    GiNaC::exmap back;
+    std::vector<GiNaC::ex> translated;
+    for (const auto& d : diffs) translated.push_back(trig.translate(d));
+    for (const auto& v : trig.variables()) back[v.var] = v.atom;
+    for (const auto& t : translated) point_diffs.push_back(t.subs(back));
+  }
   std::optional<ExactPoint> witness;
   bool witness_exact = false;
   auto search_points = [&](unsigned from, unsigned to) {
@@ -206,22 +255,27 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
       const auto p = sampler.point(n, symbols, angles);
       if (!p || !defined_at(domain, *p)) continue;
       bool exact = true, differs = false;
-      for (std::size_t i = 0; i < lhs.c.size(); ++i)
-        if (!is_zero_at(lhs.c[i] - rhs.c[i], *p, exact)) differs = true;
+      for (const auto& d : point_diffs)
+        if (!is_zero_at(d, *p, exact)) differs = true;
       if (!differs) continue;
       if (!witness || exact) witness = *p, witness_exact = exact;
     }
   };
+  Trace trace;
+  trace.phase("evaluate");
   const unsigned screen = std::min(3u, options.samples);
   search_points(0, screen);
+  trace.phase("screen");
 
   bool hit_limit = false, inconsistent = false;
   if (!(witness && witness_exact)) {
     if (auto exact = core::prove_equal(lhs, rhs, domain)) {
       record_theorem(r, *exact, printer);
     } else {
+      trace.phase("prove_equal");
       std::vector<core::ZeroProof> proofs;
       auto t = prove_under(lhs, rhs, domain, core_premises, hit_limit, inconsistent, &proofs);
+      trace.phase("prove_under");
       if (t) {
         // a minimal set of premises: drop each one the proof does not need
         std::vector<core::Premise> needed;
@@ -231,8 +285,18 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
         for (std::size_t i = 0; i < needed.size();) {
           std::vector<core::Premise> fewer = needed;
           fewer.erase(fewer.begin() + long(i));
+          std::vector<Condition> fewer_conditions;
+          for (const auto& ev : premises)
+            for (const auto& f : fewer)
+              if (ev.premise.name == f.name) fewer_conditions.insert(fewer_conditions.end(), ev.conditions.begin(), ev.conditions.end());
           bool lim = false, inc = false;
           std::vector<core::ZeroProof> fewer_proofs;
+          // a counterexample without it shows the premise is needed: no proof attempt then
+          if (differs_somewhere(lhs, rhs, domain, program, options.seed, fewer_conditions, symbols, angles)) {
+            ++i;
+            continue;
+          }
+
           if (auto t2 = prove_under(lhs, rhs, domain, fewer, lim, inc, &fewer_proofs)) {
             needed = fewer;
             t = t2;
@@ -241,6 +305,7 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
             ++i;
           }
         }
+        trace.phase("minimize");
         record_theorem(r, *t, printer);
         if (!t->hypotheses().empty()) certificate_texts(r, proofs);
       }
@@ -250,7 +315,9 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
   if (r.verdict != Verdict::proved) {
     for (const auto& d : core::normal_difference(lhs, rhs)) r.residual.push_back(printer.print(d));
     r.residual_value = join_value(lhs.type, r.residual);
+    trace.phase("residual");
     if (!(witness && witness_exact)) search_points(screen, options.samples);
+    trace.phase("search");
     if (witness) {
       const ExactPoint& p = *witness;
       Counterexample ce;
@@ -275,11 +342,15 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
     for (const auto& c : candidates) {
       core::Domain d2 = domain;
       std::vector<core::Premise> more = core_premises;
+      std::vector<Condition> more_conditions = conditions;
       try {
-        more.push_back(evaluate_premise(c.premise, d2, options.limits).premise);
+        const Evaluated extra = evaluate_premise(c.premise, d2, options.limits);
+        more.push_back(extra.premise);
+        more_conditions.insert(more_conditions.end(), extra.conditions.begin(), extra.conditions.end());
       } catch (const std::exception&) {
         continue;
       }
+      if (differs_somewhere(lhs, rhs, d2, program, options.seed, more_conditions, symbols, angles)) continue;
       bool lim = false, inc = false;
       if (prove_under(lhs, rhs, d2, more, lim, inc) && !inc) {
         r.hints.push_back(std::string(r.verdict == Verdict::refuted ? "refuted in general; " : "") + "holds if " + c.label);
@@ -298,6 +369,7 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
     r.cross_check = twin_agrees(*lhs_t, *rhs_t, symbols, domain, options.seed, options.twin_points,
                                 conditions.empty() ? std::function<std::optional<GiNaC::exmap>(std::uint64_t)>() : draw);
   }
+  trace.phase("hints / cross-check");
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
