@@ -1,7 +1,8 @@
 #include "report/console.h"
 
 #include <algorithm>
-#include <map>
+
+#include "report/summary.h"
 
 namespace dc::report {
 
@@ -35,12 +36,6 @@ std::string mark(Verdict v, const Style& st) {
   return "?";
 }
 
-std::string vector_text(const std::vector<std::string>& c) {
-  if (c.size() == 1) return c[0];
-  if (c.size() == 4) return "(" + c[0] + ", [" + c[1] + ", " + c[2] + ", " + c[3] + "])";
-  return "[" + join(c, ", ") + "]";
-}
-
 void print_step(std::ostream& out, const check::StepResult& s, const check::BlockResult& b, const Style& st,
                 const ConsoleOptions& opt) {
   out << "      " << mark(s.verdict, st) << " ";
@@ -63,11 +58,11 @@ void print_step(std::ostream& out, const check::StepResult& s, const check::Bloc
     std::vector<std::string> pts;
     for (const auto& a : ce.point) pts.push_back(a.name + " = " + a.value);
     out << "          at " << (pts.empty() ? std::string("any point") : join(pts, ", ")) << "\n";
-    out << "          left side:  " << s.lhs_text << " = " << vector_text(ce.lhs) << "\n";
-    out << "          right side: " << s.rhs_text << " = " << vector_text(ce.rhs) << "\n";
+    out << "          left side:  " << s.lhs_text << " = " << value_text(ce.lhs) << "\n";
+    out << "          right side: " << s.rhs_text << " = " << value_text(ce.rhs) << "\n";
   }
   if (s.verdict != Verdict::proved && !s.residual.empty()) {
-    std::string r = vector_text(s.residual);
+    std::string r = value_text(s.residual);
     if (r.size() > 400) r = r.substr(0, 400) + " ...";
     out << "          residual (left - right): " << r << "\n";
   }
@@ -75,25 +70,35 @@ void print_step(std::ostream& out, const check::StepResult& s, const check::Bloc
 
 }  // namespace
 
+std::string value_text(const std::vector<std::string>& c) {
+  if (c.size() == 1) return c[0];
+  if (c.size() == 4) return "(" + c[0] + ", [" + c[1] + ", " + c[2] + ", " + c[3] + "])";
+  return "[" + join(c, ", ") + "]";
+}
+
 std::string summary_line(const check::RunResult& run) {
-  std::size_t blocks = 0, met = 0, bad = 0;
-  std::map<Verdict, std::size_t> steps;
-  for (const auto& f : run.files) {
-    bad += f.bad_input;
-    for (const auto& b : f.blocks) {
-      ++blocks;
-      met += b.met;
-      for (const auto& s : b.steps) ++steps[s.verdict];
-    }
-  }
-  std::string s = std::to_string(run.files.size()) + (run.files.size() == 1 ? " file, " : " files, ") +
-                  std::to_string(blocks) + (blocks == 1 ? " block: " : " blocks: ") + std::to_string(met) +
-                  " as expected, " + std::to_string(blocks - met) + " not; steps: " +
-                  std::to_string(steps[Verdict::proved]) + " proved, " + std::to_string(steps[Verdict::refuted]) +
-                  " refuted, " + std::to_string(steps[Verdict::unknown]) + " unknown, " +
-                  std::to_string(steps[Verdict::limit]) + " limit";
-  if (bad) s += "; " + std::to_string(bad) + (bad == 1 ? " file" : " files") + " with errors";
+  const Summary n = summarize(run);
+  std::string s = std::to_string(n.files) + (n.files == 1 ? " file, " : " files, ") + std::to_string(n.blocks) +
+                  (n.blocks == 1 ? " block: " : " blocks: ") + std::to_string(n.blocks_met) + " as expected, " +
+                  std::to_string(n.blocks - n.blocks_met) + " not; steps: " + std::to_string(n.proved) +
+                  " proved, " + std::to_string(n.refuted) + " refuted, " + std::to_string(n.unknown) +
+                  " unknown, " + std::to_string(n.limit) + " limit";
+  if (n.files_with_errors)
+    s += "; " + std::to_string(n.files_with_errors) + (n.files_with_errors == 1 ? " file" : " files") +
+         " with errors";
   return s + " (seed " + std::to_string(run.seed) + ")";
+}
+
+void print_block(std::ostream& out, const check::BlockResult& b, const ConsoleOptions& opt) {
+  const Style st{opt.color};
+  out << "  " << (b.met ? st.green() + "\u2713" : st.red() + "\u2717") << st.reset() << " " << b.kind << " "
+      << st.bold() << b.name << st.reset();
+  if (!b.title.empty()) out << " \"" << b.title << "\"";
+  if (b.expect == syntax::Expectation::refuted) out << st.dim() << " (expect refuted)" << st.reset();
+  if (!b.well_typed) out << ": not checked (errors above)";
+  else if (!b.met) out << (b.expect == syntax::Expectation::refuted ? ": NOT REFUTED" : ": NOT PROVED");
+  out << "\n";
+  for (const auto& s : b.steps) print_step(out, s, b, st, opt);
 }
 
 void print_console(std::ostream& out, const check::RunResult& run, const ConsoleOptions& opt) {
@@ -107,14 +112,7 @@ void print_console(std::ostream& out, const check::RunResult& run, const Console
     out << "\n";
     for (const auto& b : f.blocks) {
       if (opt.quiet && b.met) continue;
-      out << "  " << (b.met ? st.green() + "\u2713" : st.red() + "\u2717") << st.reset() << " " << b.kind << " "
-          << st.bold() << b.name << st.reset();
-      if (!b.title.empty()) out << " \"" << b.title << "\"";
-      if (b.expect == syntax::Expectation::refuted) out << st.dim() << " (expect refuted)" << st.reset();
-      if (!b.well_typed) out << ": not checked (errors above)";
-      else if (!b.met) out << (b.expect == syntax::Expectation::refuted ? ": NOT REFUTED" : ": NOT PROVED");
-      out << "\n";
-      for (const auto& s : b.steps) print_step(out, s, b, st, opt);
+      print_block(out, b, opt);
     }
     for (const auto& e : f.internal_errors) out << st.red() << "internal error: " << st.reset() << e << "\n";
   }

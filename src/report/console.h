@@ -2,6 +2,8 @@
 // The console rendering of a run: a line per block and per step with a mark and the verdict,
 // the conditions a proof used, and for a refuted step the counterexample and residual.
 #include <ostream>
+#include <string>
+#include <vector>
 
 #include "check/result.h"
 
@@ -15,7 +17,15 @@ struct ConsoleOptions {
 
 void print_console(std::ostream& out, const check::RunResult& run, const ConsoleOptions& options);
 
+/// One block as print_console shows it: its line and the lines of its steps. The JUnit report
+/// puts this text in the block's <system-out>, so that CI shows what the console shows.
+void print_block(std::ostream& out, const check::BlockResult& block, const ConsoleOptions& options);
+
 /// "3 files, 12 blocks: 12 as expected, 0 not; ..." — also used by other reports.
 std::string summary_line(const check::RunResult& run);
+
+/// A value from its components as the checker prints them: a scalar as itself, a quaternion as
+/// "(s, [x, y, z])", anything else as "[a, b, ...]". Shared so every report writes values alike.
+std::string value_text(const std::vector<std::string>& components);
 
 }  // namespace dc::report
