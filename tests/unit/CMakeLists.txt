@@ -4,4 +4,7 @@ derivcheck_unit_test(test_core
 derivcheck_unit_test(test_numeric
   SOURCES numeric/twin_test.cpp
   LIBS derivcheck::numeric)
+derivcheck_unit_test(test_report
+  SOURCES report/atomic_file_test.cpp
+  LIBS derivcheck::report)
 add_subdirectory(search)
