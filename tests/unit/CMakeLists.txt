@@ -5,6 +5,6 @@ derivcheck_unit_test(test_numeric
   SOURCES numeric/twin_test.cpp
   LIBS derivcheck::numeric)
 derivcheck_unit_test(test_report
-  SOURCES report/atomic_file_test.cpp
-  LIBS derivcheck::report)
+  SOURCES report/json_report_test.cpp report/atomic_file_test.cpp
+  LIBS derivcheck::report nlohmann_json::nlohmann_json)
 add_subdirectory(search)

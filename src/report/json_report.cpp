@@ -1,0 +1,146 @@
+#include "report/json_report.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "report/summary.h"
+
+namespace dc::report {
+
+namespace {
+
+// Insertion order, so that the document reads in the order docs/report-format.md describes it
+// ("format" first) and is the same on every run.
+using Json = nlohmann::ordered_json;
+
+std::string_view severity_name(diag::Severity s) {
+  switch (s) {
+    case diag::Severity::error: return "error";
+    case diag::Severity::warning: return "warning";
+    case diag::Severity::note: return "note";
+  }
+  return "error";
+}
+
+/// A double as JSON: nlohmann would silently write NaN and infinities as null anyway; saying so
+/// here makes it a documented case ("max_difference": null) rather than an accident.
+Json number(double d) { return std::isfinite(d) ? Json(d) : Json(nullptr); }
+
+Json strings(const std::vector<std::string>& v) {
+  Json a = Json::array();
+  for (const auto& s : v) a.push_back(s);
+  return a;
+}
+
+Json diagnostic(const diag::Diagnostic& d, const check::FileResult& f) {
+  Json j;
+  j["code"] = std::string(diag::code_name(d.code));
+  j["severity"] = severity_name(d.severity);
+  j["message"] = d.message;
+  // An unreadable file has no text to point into.
+  if (f.parsed) {
+    const auto at = f.parsed->source.location(d.span.begin);
+    j["line"] = at.line;
+    j["column"] = at.column;
+  } else {
+    j["line"] = nullptr;
+    j["column"] = nullptr;
+  }
+  j["notes"] = strings(d.notes);
+  return j;
+}
+
+Json counterexample(const check::Counterexample& ce) {
+  Json j;
+  Json point = Json::array();
+  for (const auto& a : ce.point) point.push_back(Json{{"name", a.name}, {"value", a.value}});
+  j["point"] = std::move(point);
+  j["lhs"] = strings(ce.lhs);
+  j["rhs"] = strings(ce.rhs);
+  j["exact"] = ce.exact;
+  return j;
+}
+
+Json step(const check::StepResult& s) {
+  Json j;
+  j["index"] = s.index;
+  j["line"] = s.line;
+  j["column"] = s.column;
+  j["lhs_text"] = s.lhs_text;
+  j["rhs_text"] = s.rhs_text;
+  j["verdict"] = std::string(core::verdict_name(s.verdict));
+  j["nonzero"] = strings(s.nonzero);
+  j["nonnegative"] = strings(s.nonnegative);
+  j["used"] = strings(s.used);
+  j["cited"] = strings(s.cited);
+  Json cert = Json::array();
+  for (const auto& c : s.certificate) cert.push_back(strings(c));
+  j["certificate"] = std::move(cert);
+  j["counterexample"] = s.counterexample ? counterexample(*s.counterexample) : Json(nullptr);
+  j["residual"] = strings(s.residual);
+  j["message"] = s.message;
+  j["hints"] = strings(s.hints);
+  j["cross_check"] = Json{{"points", s.cross_check.points},
+                          {"max_difference", number(s.cross_check.max_difference)},
+                          {"agrees", s.cross_check.agrees}};
+  j["seconds"] = number(s.seconds);
+  return j;
+}
+
+Json block(const check::BlockResult& b) {
+  Json j;
+  j["name"] = b.name;
+  j["title"] = b.title;
+  j["kind"] = b.kind;
+  j["line"] = b.line;
+  j["expect"] = b.expect == syntax::Expectation::refuted ? "refuted" : "proved";
+  j["well_typed"] = b.well_typed;
+  j["met"] = b.met;
+  Json steps = Json::array();
+  for (const auto& s : b.steps) steps.push_back(step(s));
+  j["steps"] = std::move(steps);
+  return j;
+}
+
+Json file(const check::FileResult& f) {
+  Json j;
+  j["path"] = f.path;
+  j["title"] = f.title;
+  j["source"] = f.source;
+  j["bad_input"] = f.bad_input;
+  j["seconds"] = number(f.seconds);
+  Json diags = Json::array();
+  for (const auto& d : f.diagnostics) diags.push_back(diagnostic(d, f));
+  j["diagnostics"] = std::move(diags);
+  Json blocks = Json::array();
+  for (const auto& b : f.blocks) blocks.push_back(block(b));
+  j["blocks"] = std::move(blocks);
+  j["internal_errors"] = strings(f.internal_errors);
+  return j;
+}
+
+}  // namespace
+
+std::string json_report(const check::RunResult& run) {
+  const Summary n = summarize(run);
+  Json j;
+  j["format"] = "derivcheck-report";
+  j["format_version"] = json_format_version;
+  j["version"] = run.version;
+  j["seed"] = run.seed;
+  j["seconds"] = number(run.seconds);
+  j["summary"] = Json{{"files", n.files},
+                      {"files_with_errors", n.files_with_errors},
+                      {"blocks", n.blocks},
+                      {"blocks_met", n.blocks_met},
+                      {"blocks_not_met", n.blocks - n.blocks_met},
+                      {"steps", Json{{"proved", n.proved}, {"refuted", n.refuted}, {"unknown", n.unknown},
+                                     {"limit", n.limit}}},
+                      {"internal_errors", n.internal_errors}};
+  Json files = Json::array();
+  for (const auto& f : run.files) files.push_back(file(f));
+  j["files"] = std::move(files);
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+}  // namespace dc::report
