@@ -8,22 +8,48 @@
 #include "check/check_file.h"
 #include "cli/exit_codes.h"
 #include "cli/inputs.h"
+#include "cli/report_request.h"
+#include "diag/codes.h"
+#include "report/atomic_file.h"
 #include "report/console.h"
 
 namespace {
 
 constexpr const char* kVersion = "0.1.0";
 
-constexpr const char* kExitCodes =
+constexpr const char* kFooter =
+    "Reports (--report, repeatable; docs/report-format.md):\n"
+    "  json=FILE   the whole result tree as JSON (schema: docs/report.schema.json)\n"
+    "  junit=FILE  JUnit XML for CI test views: a testsuite per file, a testcase per block\n"
+    "  Reports are written after checking, for every run, each atomically: a run that fails\n"
+    "  leaves the old file or none, never part of one.\n"
+    "\n"
     "Exit codes:\n"
     "  0   every block met its expectation\n"
     "  1   some block did not (a step not proved, or an expected refutation missing)\n"
     "  2   usage error\n"
-    "  65  bad input: parse, type or evaluation errors, or an unreadable file\n"
+    "  65  bad input: parse, type or evaluation errors, or an unreadable file;\n"
+    "      or a report that could not be written (E502)\n"
     "  70  internal error: the exact verdict and the Eigen cross-check disagree\n";
 
+/// Writes every requested report; false if any could not be written (each failure is printed,
+/// and the others are still written).
+bool write_reports(const dc::check::RunResult& run, const std::vector<dc::cli::ReportRequest>& reports) {
+  bool ok = true;
+  for (const auto& r : reports) {
+    try {
+      dc::report::write_atomically(r.file, dc::cli::render_report(r.kind, run));
+    } catch (const dc::report::WriteError& e) {
+      std::cerr << "derivcheck: error: " << e.what() << " [" << dc::diag::code_name(dc::diag::Code::cannot_write)
+                << "]\n";
+      ok = false;
+    }
+  }
+  return ok;
+}
+
 int run_check(const std::vector<std::string>& paths, const dc::check::CheckOptions& options,
-              const dc::report::ConsoleOptions& console) {
+              const dc::report::ConsoleOptions& console, const std::vector<dc::cli::ReportRequest>& reports) {
   using namespace dc;
   check::RunResult run;
   run.seed = options.seed;
@@ -32,6 +58,7 @@ int run_check(const std::vector<std::string>& paths, const dc::check::CheckOptio
   for (const auto& p : cli::collect_inputs(paths)) run.files.push_back(check::check_file(p, options));
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   report::print_console(std::cout, run, console);
+  const bool written = write_reports(run, reports);
 
   bool internal = false, bad = false, unmet = false;
   for (const auto& f : run.files) {
@@ -44,7 +71,7 @@ int run_check(const std::vector<std::string>& paths, const dc::check::CheckOptio
     return cli::bad_input;
   }
   if (internal) return cli::internal_error;
-  if (bad) return cli::bad_input;
+  if (bad || !written) return cli::bad_input;
   return unmet ? cli::not_met : cli::ok;
 }
 
@@ -59,6 +86,7 @@ int main(int argc, char** argv) {
   dc::report::ConsoleOptions console;
   std::string color = "auto";
   std::vector<std::string> paths;
+  std::vector<std::string> report_specs;
 
   CLI::App* check = app.add_subcommand("check", "check every step of the given .deriv files (directories: recursively)");
   check->add_option("paths", paths, "files or directories")->required();
@@ -66,7 +94,18 @@ int main(int argc, char** argv) {
   check->add_flag("--quiet,-q", console.quiet, "print only blocks that did not meet their expectation, and the summary");
   check->add_option("--color", color, "auto, always or never")->check(CLI::IsMember({"auto", "always", "never"}));
   check->add_flag("--certificate", console.certificates, "print the cofactors of proofs that used assumptions");
-  check->footer(kExitCodes);
+  // A validator, so that a bad KIND is a usage error with CLI11's usual message and exit code.
+  const CLI::Validator report_spec(
+      [](std::string& spec) {
+        const auto r = dc::cli::parse_report_request(spec);
+        return std::holds_alternative<std::string>(r) ? std::get<std::string>(r) : std::string();
+      },
+      "");
+  check->add_option("--report", report_specs, "also write a report: json=FILE or junit=FILE (repeatable)")
+      ->type_name("KIND=FILE")
+      ->allow_extra_args(false)  // one KIND=FILE per --report, so it cannot swallow the paths
+      ->check(report_spec);
+  check->footer(kFooter);
 
   try {
     app.parse(argc, argv);
@@ -74,9 +113,16 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : dc::cli::usage;
   }
+  std::vector<dc::cli::ReportRequest> reports;
+  for (const auto& spec : report_specs)
+    reports.push_back(std::get<dc::cli::ReportRequest>(dc::cli::parse_report_request(spec)));
+  if (const std::string e = dc::cli::check_distinct_files(reports); !e.empty()) {
+    std::cerr << "derivcheck: error: " << e << "\n";
+    return dc::cli::usage;
+  }
   console.color = color == "always" || (color == "auto" && isatty(STDOUT_FILENO));
   try {
-    if (*check) return run_check(paths, options, console);
+    if (*check) return run_check(paths, options, console, reports);
   } catch (const std::exception& e) {
     std::cerr << "derivcheck: internal error: " << e.what() << "\n";
     return dc::cli::internal_error;
