@@ -144,12 +144,11 @@ std::string step_details(const check::StepResult& s) {
   return t;
 }
 
-/// The <failure> of a well-typed block that did not meet its expectation.
+/// The <failure> of a block that was checked (it has steps) but did not meet its expectation.
 void add_failure(pugi::xml_node tc, const check::BlockResult& b) {
   std::string message, type, details;
   if (b.expect == syntax::Expectation::refuted) {
-    message = b.steps.empty() ? "expected a refutation, but no step was checked"
-                              : "expected a refutation, but no step was refuted";
+    message = "expected a refutation, but no step was refuted";
     type = "not_refuted";
     for (const auto& s : b.steps) details += step_details(s);
   } else {
@@ -163,8 +162,9 @@ void add_failure(pugi::xml_node tc, const check::BlockResult& b) {
       details += step_details(s);
     }
     if (wrong > 1) message += " (and " + std::to_string(wrong - 1) + " more steps not proved)";
-    if (wrong == 0) message = "no step was checked", type = "unknown";
   }
+  // Every step proved yet not met: the model says so, the report must not contradict it.
+  if (message.empty()) message = "the block did not meet its expectation", type = "not_met";
   auto failure = tc.append_child("failure");
   set(failure, "message", message);
   set(failure, "type", type);
@@ -257,7 +257,9 @@ Counts add_suite(pugi::xml_node root, const check::RunResult& run, const check::
     for (const auto& s : b.steps) seconds += s.seconds;
     auto tc = add_testcase(suite, f, classname, b.name, b.line, seconds);
     ++n.tests;
-    if (!b.well_typed) {
+    // A block without steps was not checked either: the parser dropped its only step (and said
+    // so), even if what remained elaborated without errors.
+    if (!b.well_typed || b.steps.empty()) {
       auto error = tc.append_child("error");
       set(error, "message", "not checked: the block has errors");
       set(error, "type", "not_checked");

@@ -3,11 +3,11 @@
 // of arbitrary bytes.
 #include <catch2/catch.hpp>
 
-#include <cstring>
 #include <pugixml.hpp>
 
 #include "report/fixtures.h"
 #include "report/junit_report.h"
+#include "support/xml_chars.h"
 
 namespace {
 
@@ -41,35 +41,6 @@ std::size_t count(pugi::xml_node parent, const char* name) {
 }
 
 unsigned attr(pugi::xml_node n, const char* name) { return n.attribute(name).as_uint(~0u); }
-
-/// The first reason the text is not UTF-8 made of XML 1.0 characters (also in character
-/// references), or "". pugixml's parser accepts much that strict parsers (expat, libxml2)
-/// reject, so the test checks this itself.
-std::string xml_char_problem(const std::string& s) {
-  const auto allowed = [](unsigned long c) {
-    return c == 0x9 || c == 0xA || c == 0xD || (c >= 0x20 && c <= 0xD7FF) || (c >= 0xE000 && c <= 0xFFFD) ||
-           (c >= 0x10000 && c <= 0x10FFFF);
-  };
-  for (std::size_t i = 0; i < s.size();) {
-    const auto b = static_cast<unsigned char>(s[i]);
-    std::size_t len = b < 0x80 ? 1 : (b & 0xE0) == 0xC0 ? 2 : (b & 0xF0) == 0xE0 ? 3 : (b & 0xF8) == 0xF0 ? 4 : 0;
-    if (len == 0 || i + len > s.size()) return "bad UTF-8 lead byte at " + std::to_string(i);
-    unsigned long c = len == 1 ? b : b & (0x7Fu >> len);
-    for (std::size_t k = 1; k < len; ++k) {
-      const auto t = static_cast<unsigned char>(s[i + k]);
-      if ((t & 0xC0) != 0x80) return "bad UTF-8 continuation at " + std::to_string(i + k);
-      c = (c << 6) | (t & 0x3Fu);
-    }
-    if (!allowed(c)) return "character " + std::to_string(c) + " at " + std::to_string(i);
-    i += len;
-  }
-  for (auto at = s.find("&#"); at != std::string::npos; at = s.find("&#", at + 2)) {
-    const bool hex = at + 2 < s.size() && s[at + 2] == 'x';
-    const unsigned long c = std::strtoul(s.c_str() + at + (hex ? 3 : 2), nullptr, hex ? 16 : 10);
-    if (!allowed(c)) return "reference to character " + std::to_string(c) + " at " + std::to_string(at);
-  }
-  return "";
-}
 
 }  // namespace
 
@@ -213,7 +184,7 @@ TEST_CASE("the JUnit failure carries hints, inexactness and internal errors", "[
 
 TEST_CASE("the JUnit report is XML 1.0 even for a file of arbitrary bytes", "[junit]") {
   const auto p = parse(dc::test::run_of({dc::test::bytes_file(), dc::test::sample_run().files[0]}));
-  CHECK(xml_char_problem(p->text).empty());
+  CHECK(dc::test::xml_char_problem(p->text).empty());
   CHECK(p->text.find("\xEF\xBF\xBD") != std::string::npos);  // U+FFFD in place of the bytes
   CHECK(p->text.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>", 0) == 0);
   // The checker's own output (check marks, quotes, angle brackets) survives unchanged.
@@ -239,4 +210,20 @@ TEST_CASE("JUnit classnames are paths without .deriv, with dots for slashes", "[
   CHECK(junit_classname("/abs//path.deriv") == "abs.path");
   CHECK(junit_classname("notes.txt") == "notes.txt");
   CHECK(junit_classname("x.y.deriv") == "x.y");
+}
+
+TEST_CASE("a block whose only step the parser dropped is an error, not a failure", "[junit]") {
+  // "a claim needs at least one '='": the block elaborates, but has nothing to check.
+  const auto f = dc::check::check_source("nostep.deriv", "real a\nclaim c:\n  a\nend\n", dc::test::options());
+  REQUIRE(f.blocks.size() == 1);
+  REQUIRE(f.blocks[0].steps.empty());
+  const auto p = parse(dc::test::run_of({f}));
+  const auto suite = p->doc.child("testsuites").child("testsuite");
+  const auto tc = case_named(suite, "c");
+  CHECK_FALSE(tc.child("failure"));
+  REQUIRE(tc.child("error"));
+  CHECK(std::string(tc.child("error").attribute("type").value()) == "not_checked");
+  CHECK(std::string(tc.child("error").child_value()).find("needs at least one '='") != std::string::npos);
+  CHECK(attr(suite, "errors") == 2);  // (input) and c
+  CHECK(attr(suite, "failures") == 0);
 }
