@@ -13,3 +13,4 @@ function(derivcheck_unit_test name)
 endfunction()
 
 add_subdirectory(unit)
+add_subdirectory(cli)  # end to end through the derivcheck binary

@@ -229,3 +229,12 @@ TEST_CASE("the JSON report is an indented document ending in a newline", "[json]
   CHECK(text.back() == '\n');
   CHECK(text.rfind("{\n  \"format\": \"derivcheck-report\",", 0) == 0);  // "format" comes first
 }
+
+TEST_CASE("the example in docs/report-format.md is valid against the schema", "[json]") {
+  const std::string doc = dc::test::read_file(dc::test::source_dir() / "docs" / "report-format.md");
+  const auto begin = doc.find("```json\n");
+  REQUIRE(begin != std::string::npos);
+  const auto end = doc.find("```", begin + 8);
+  REQUIRE(end != std::string::npos);
+  require_valid(json::parse(doc.substr(begin + 8, end - begin - 8)));
+}

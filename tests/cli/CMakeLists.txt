@@ -1,0 +1,25 @@
+# End to end: the derivcheck binary's --report writes JSON and JUnit that parse and validate.
+add_executable(report_probe report_probe.cpp)
+target_link_libraries(report_probe PRIVATE nlohmann_json::nlohmann_json pugixml::pugixml)
+target_include_directories(report_probe PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
+derivcheck_target_settings(report_probe)
+
+add_test(NAME "cli: --report writes JSON and JUnit reports"
+         COMMAND ${CMAKE_COMMAND} -DDERIVCHECK=$<TARGET_FILE:derivcheck> -DPROBE=$<TARGET_FILE:report_probe>
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/report_cli
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/report_cli_test.cmake)
+
+# The real JSON Schema validator and a strict XML parser, where this machine has them (Debian's
+# python3 has no jsonschema, so CI may not; the C++ checks above always run).
+find_program(DERIVCHECK_PYTHON3 NAMES python3)
+if(DERIVCHECK_PYTHON3)
+  execute_process(COMMAND ${DERIVCHECK_PYTHON3} -c "import jsonschema" RESULT_VARIABLE no_jsonschema
+                  OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(DERIVCHECK_PYTHON3 AND no_jsonschema EQUAL 0)
+  add_test(NAME "cli: reports validate with python jsonschema and expat"
+           COMMAND ${DERIVCHECK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_python_check.py $<TARGET_FILE:derivcheck>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_python)
+else()
+  message(STATUS "python3 with jsonschema not found: the reports are validated by the C++ checks only")
+endif()
