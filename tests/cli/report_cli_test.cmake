@@ -74,7 +74,14 @@ expect_rc("check bytes.deriv" 65)
 expect_report(json "${WORK_DIR}/bytes.json" "files=1 blocks=1 met=0")
 expect_report(junit "${WORK_DIR}/bytes.xml" "tests=2 failures=0 errors=2")
 
-# 4. An unknown report kind is a usage error, before anything is checked or written.
+# 4. A run that finds no .deriv file still writes (empty) reports.
+file(MAKE_DIRECTORY "${WORK_DIR}/empty")
+derivcheck(check --report "json=${WORK_DIR}/none.json" --report "junit=${WORK_DIR}/none.xml" "${WORK_DIR}/empty")
+expect_rc("check an empty directory" 65)
+expect_report(json "${WORK_DIR}/none.json" "files=0 blocks=0 met=0")
+expect_report(junit "${WORK_DIR}/none.xml" "tests=0 failures=0 errors=0")
+
+# 5. An unknown report kind is a usage error, before anything is checked or written.
 derivcheck(check --report "xml=${WORK_DIR}/x.xml" "${fixtures}/reports/mixed.deriv")
 expect_rc("--report xml=" 2)
 if(NOT err MATCHES "unknown report kind 'xml'" OR EXISTS "${WORK_DIR}/x.xml" OR NOT out STREQUAL "")
@@ -83,7 +90,7 @@ endif()
 derivcheck(check --report "json" "${fixtures}/reports/mixed.deriv")
 expect_rc("--report json (no file)" 2)
 
-# 5. A report that cannot be written: E502 and exit 65; the other report is still written.
+# 6. A report that cannot be written: E502 and exit 65; the other report is still written.
 derivcheck(check --report "json=${WORK_DIR}/missing/r.json" --report "junit=${WORK_DIR}/written.xml"
            "${fixtures}/reports/mixed.deriv")
 expect_rc("--report into a missing directory" 65)
