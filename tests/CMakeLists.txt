@@ -18,3 +18,4 @@ add_subdirectory(golden)
 # The main job, as README's quick start runs it: the bundled corpus meets every expectation.
 add_test(NAME corpus/derivations COMMAND derivcheck check --quiet ${PROJECT_SOURCE_DIR}/derivations)
 add_subdirectory(latex)
+add_subdirectory(cli)  # end to end through the derivcheck binary

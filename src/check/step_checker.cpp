@@ -312,6 +312,22 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
     }
   }
 
+  if (r.verdict == Verdict::proved) {
+    // a premise e != 0 discharges the condition e != 0 of the proof: it is used, and the
+    // condition is no longer shown as open
+    for (const auto& ev : premises) {
+      if (ev.premise.relation != core::Premise::Relation::ne) continue;
+      for (const auto& c : ev.conditions) {
+        const std::string printed = printer.print(GiNaC::normal(c.e)) + " != 0";
+        const std::string negated = printer.print(GiNaC::normal(-c.e)) + " != 0";
+        const auto it = std::find_if(r.nonzero.begin(), r.nonzero.end(),
+                                     [&](const std::string& x) { return x == printed || x == negated; });
+        if (it == r.nonzero.end()) continue;
+        r.nonzero.erase(it);
+        if (std::find(r.used.begin(), r.used.end(), ev.premise.name) == r.used.end()) r.used.push_back(ev.premise.name);
+      }
+    }
+  }
   if (r.verdict != Verdict::proved) {
     for (const auto& d : core::normal_difference(lhs, rhs)) r.residual.push_back(printer.print(d));
     r.residual_value = join_value(lhs.type, r.residual);

@@ -1,6 +1,10 @@
-# Renderings of the result tree.
+# Renderings of the result tree (console, JSON, JUnit, LaTeX), and writing them to files
+# atomically.
 add_library(derivcheck_report
   console.cpp
+  summary.cpp
+  json_report.cpp
+  junit_report.cpp
   atomic_file.cpp
   latex/escape.cpp
   latex/tex_text.cpp
@@ -9,5 +13,6 @@ add_library(derivcheck_report
   latex/tex_poly.cpp
   latex/latex_document.cpp)
 add_library(derivcheck::report ALIAS derivcheck_report)
-target_link_libraries(derivcheck_report PUBLIC derivcheck::check)
+target_link_libraries(derivcheck_report PUBLIC derivcheck::check
+                                        PRIVATE nlohmann_json::nlohmann_json pugixml::pugixml)
 derivcheck_target_settings(derivcheck_report)
