@@ -89,7 +89,7 @@ std::vector<TexPoly::Term> TexPoly::terms(const ex& expanded) const {
       const auto& s = ex_to<GiNaC::symbol>(a);
       if (const sema::SymbolInfo* info = names_.program().symbol_info(s)) {
         f.rank = static_cast<std::size_t>(info - syms.data());
-        f.scalar = info->group_kind == sema::SymbolInfo::Group::none ||
+        f.scalar = (info->group_kind == sema::SymbolInfo::Group::none && !is_vector_component(s)) ||
                    (info->group_kind == sema::SymbolInfo::Group::quaternion && info->name.substr(info->group.size()) == "0");
       } else {
         f.rank = syms.size();
@@ -277,6 +277,18 @@ std::pair<ex, ex> fraction(const ex& e, const std::function<bool(const ex&)>& le
 }
 
 }  // namespace
+
+bool TexPoly::is_vector_component(const GiNaC::symbol& s) const {
+  for (const auto& nv : names_.program().names) {
+    if (!nv.declared || !nv.term) continue;
+    const core::Term* v = nv.term.get();
+    if (v->op == core::Op::pair) v = v->args[1].get();  // quaternion (s, v): its vector part
+    if (v->op != core::Op::vector_lit) continue;
+    for (const auto& c : v->args)
+      if (c->op == core::Op::symbol && c->atom.is_equal(s)) return true;
+  }
+  return false;
+}
 
 std::string TexPoly::scalar(const ex& e) const {
   auto leading_negative = [&](const ex& p) {

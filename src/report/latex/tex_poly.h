@@ -54,6 +54,9 @@ class TexPoly {
  private:
   std::string sum(const GiNaC::ex& expanded) const;  // the terms, ordered, without factoring
   std::string atom(const GiNaC::ex& a, bool& open_function) const;
+  /// A plain real that is a component of a declared vector (q1 in vector v = [q1, q2, q3]):
+  /// ordered like a vector's component, not like a scalar such as q0.
+  bool is_vector_component(const GiNaC::symbol& s) const;
 
   struct Term;
   std::vector<Term> terms(const GiNaC::ex& expanded) const;
