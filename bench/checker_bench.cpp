@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "check/check_file.h"
 
@@ -41,10 +43,62 @@ TEST_CASE("check the bundled corpus", "[bench][corpus]") {
   };
 }
 
+std::string corpus_block(const std::string& file, const std::vector<std::string>& blocks) {
+  // the file's declarations and the one block: a single workload from the corpus
+  std::ifstream in(fs::path(DERIVCHECK_SOURCE_DIR) / "derivations" / file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  std::string head, body;
+  std::istringstream lines(text);
+  std::string line;
+  bool in_block = false, seen_block = false;
+  while (std::getline(lines, line)) {
+    const bool starts = line.rfind("claim ", 0) == 0 || line.rfind("derivation ", 0) == 0 ||
+                        line.rfind("emit ", 0) == 0 || line.rfind("table ", 0) == 0;
+    if (starts) {
+      seen_block = true;
+      in_block = false;
+      for (const auto& block : blocks)
+        in_block = in_block || line.find(" " + block + " ") != std::string::npos || line.find(" " + block + ":") != std::string::npos;
+    }
+    if (in_block) body += line + "\n";
+    else if (!seen_block) head += line + "\n";
+    if (in_block && line == "end") in_block = false;
+  }
+  return head + body;
+}
+
+TEST_CASE("the q p conj(q) derivation with its |q| = 1 line", "[bench][qpq]") {
+  const std::string src = corpus_block("rotation_unit.deriv", {"outer", "qpq"});
+  dc::check::CheckOptions options;
+  for (const auto& b : dc::check::check_source("qpq.deriv", src, options).blocks) REQUIRE(b.met);
+  BENCHMARK("rotation_unit.deriv: qpq (6 steps)") { return dc::check::check_source("qpq.deriv", src, options).blocks.size(); };
+}
+
+TEST_CASE("the axis-angle identity", "[bench][axis-angle]") {
+  const std::string src = corpus_block("rotation_unit.deriv", {"axis_angle"});
+  dc::check::CheckOptions options;
+  for (const auto& b : dc::check::check_source("aa.deriv", src, options).blocks) REQUIRE(b.met);
+  BENCHMARK("rotation_unit.deriv: axis_angle") { return dc::check::check_source("aa.deriv", src, options).blocks.size(); };
+}
+
 TEST_CASE("R(q1 ... qk) = R(q1) ... R(qk)", "[bench][composition]") {
   dc::check::CheckOptions options;
   for (int k = 2; k <= 3; ++k) {
     const std::string src = composition_claim(k);
+    REQUIRE(dc::check::check_source("bench.deriv", src, options).blocks[0].met);
+    BENCHMARK("k = " + std::to_string(k)) { return dc::check::check_source("bench.deriv", src, options).blocks[0].met; };
+  }
+}
+
+// k = 4..6: opt-in ([.] hides them from a plain run); GiNaC's normal() dominates and grows
+// steeply with k (see the note on the side-conditions issue).
+TEST_CASE("R(q1 ... qk) = R(q1) ... R(qk), large k", "[.][bench][composition-large]") {
+  dc::check::CheckOptions options;
+  for (int k = 4; k <= 6; ++k) {
+    const std::string src = composition_claim(k);
+    REQUIRE(dc::check::check_source("bench.deriv", src, options).blocks[0].met);
     BENCHMARK("k = " + std::to_string(k)) { return dc::check::check_source("bench.deriv", src, options).blocks[0].met; };
   }
 }

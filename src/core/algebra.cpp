@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "core/rational_identity.h"
+
 namespace dc::core::alg {
 
 namespace {
@@ -188,26 +190,37 @@ Value power(const Value& base, long n, Domain& d) {
   return r;
 }
 
+namespace {
+
+// e is identically zero as a function (rational functions by FLINT, the rest by normal()).
+bool identically_zero(const ex& e) {
+  if (const auto z = equal_rational_functions(e, 0)) return *z;
+  return GiNaC::normal(GiNaC::expand(e)).is_zero();
+}
+
+}  // namespace
+
 Value matrix_of(const Value& e, const Value& p) {
   require(e.type.is_vector() && p.type.is_vector(), "matrix_of");
   for (const auto& pi : p.c)
     if (!is_a<GiNaC::symbol>(pi)) throw NotLinear("the variable vector must consist of symbols");
+  // M_ij = d e_i / d p_j, and e = M p must hold with M free of p: then e is linear and
+  // homogeneous in p. Derivatives keep the expressions as they are (no normal form needed).
   Value m = zero(Type::matrix(3, 3));
+  GiNaC::exmap at_zero;
+  for (const auto& pk : p.c) at_zero[pk] = 0;
   for (unsigned i = 0; i < 3; ++i) {
-    const ex n = GiNaC::normal(e.c[i]);
-    const ex num = GiNaC::expand(n.numer()), den = n.denom();
-    ex rest = num;
+    ex rest = e.c[i];
     for (unsigned j = 0; j < 3; ++j) {
-      if (den.has(p.c[j])) throw NotLinear("the expression depends on the variable non-polynomially");
-      if (num.degree(p.c[j]) > 1) throw NotLinear("the expression is not linear in the variable");
-      const ex cij = num.coeff(p.c[j], 1);
+      const GiNaC::symbol& pj = GiNaC::ex_to<GiNaC::symbol>(p.c[j]);
+      const ex cij = e.c[i].diff(pj);
       for (unsigned k = 0; k < 3; ++k)
-        if (cij.has(p.c[k])) throw NotLinear("the expression is not linear in the variable");
-      m.at(i, j) = GiNaC::normal(cij / den);
-      rest -= cij * p.c[j];
+        if (!identically_zero(cij.diff(GiNaC::ex_to<GiNaC::symbol>(p.c[k]))))
+          throw NotLinear("the expression is not linear in the variable");
+      m.at(i, j) = cij.subs(at_zero);  // independent of p, so p = 0 changes nothing but the form
+      rest -= m.at(i, j) * pj;
     }
-    if (!GiNaC::expand(rest).is_zero())
-      throw NotLinear("the expression has a part that does not depend on the variable");
+    if (!identically_zero(rest)) throw NotLinear("the expression has a part that does not depend on the variable");
   }
   return m;
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/rational_identity.h"
+
 namespace dc::core {
 
 std::vector<GiNaC::ex> normal_difference(const Value& lhs, const Value& rhs) {
@@ -15,8 +17,14 @@ std::vector<GiNaC::ex> normal_difference(const Value& lhs, const Value& rhs) {
 
 std::optional<Theorem> prove_equal(const Value& lhs, const Value& rhs, const Domain& domain) {
   if (!(lhs.type == rhs.type)) return std::nullopt;
-  for (const auto& d : normal_difference(lhs, rhs))
-    if (!d.is_zero()) return std::nullopt;
+  for (size_t i = 0; i < lhs.c.size(); ++i) {
+    // the fast path for rational functions (FLINT); GiNaC's normal() for everything else
+    if (const auto same = equal_rational_functions(lhs.c[i], rhs.c[i])) {
+      if (!*same) return std::nullopt;
+      continue;
+    }
+    if (!GiNaC::normal(GiNaC::expand(lhs.c[i] - rhs.c[i])).is_zero()) return std::nullopt;
+  }
   Theorem t;
   t.nonzero_ = nonzero_conditions(domain);
   t.nonnegative_ = domain.nonnegative;

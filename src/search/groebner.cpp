@@ -7,9 +7,17 @@
 #include <string>
 #include <utility>
 
-#include "search/polynomial.h"
+#include "core/polynomial.h"
 
 namespace dc::search {
+
+// FLINT polynomials and their conversion live in the core (which uses them for fast exact
+// identity checks); the search only computes with them.
+using core::Poly;
+using core::PolyRing;
+using core::Rational;
+using core::to_ex;
+using core::to_poly;
 
 namespace {
 

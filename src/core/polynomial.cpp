@@ -1,4 +1,4 @@
-#include "search/polynomial.h"
+#include "core/polynomial.h"
 
 #include <climits>
 #include <memory>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
-namespace dc::search {
+namespace dc::core {
 
 namespace {
 
@@ -218,4 +218,4 @@ GiNaC::ex to_ex(const Poly& p) {
   return GiNaC::add(terms);
 }
 
-}  // namespace dc::search
+}  // namespace dc::core

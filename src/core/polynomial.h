@@ -15,7 +15,7 @@
 #include <optional>
 #include <vector>
 
-namespace dc::search {
+namespace dc::core {
 
 /// The ring Q[vars] under degrevlex with vars[0] > vars[1] > ...; owns the FLINT context.
 /// Every Poly keeps a pointer to its ring, so a ring must outlive its polynomials (it can be
@@ -99,4 +99,4 @@ std::optional<Poly> to_poly(const GiNaC::ex& e, const PolyRing& ring);
 /// The expanded GiNaC expression of a polynomial, in the ring's symbols.
 GiNaC::ex to_ex(const Poly& p);
 
-}  // namespace dc::search
+}  // namespace dc::core
