@@ -12,7 +12,7 @@
 
 namespace {
 
-constexpr const char* kVersion = "0.1.0";
+constexpr const char* kVersion = DERIVCHECK_VERSION;
 
 constexpr const char* kExitCodes =
     "Exit codes:\n"
