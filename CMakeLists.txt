@@ -42,6 +42,10 @@ include(cmake/DerivcheckWarnings.cmake)
 
 add_subdirectory(src)
 
+# derivcheck_add_tests(), for our own corpus and for a course repository that vendors derivcheck
+# with add_subdirectory (functions are global, so it is defined for the caller too).
+include(cmake/DerivcheckTests.cmake)
+
 if(DERIVCHECK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -15,5 +15,6 @@ endfunction()
 add_subdirectory(unit)
 add_subdirectory(golden)
 
-# The main job, as README's quick start runs it: the bundled corpus meets every expectation.
-add_test(NAME corpus/derivations COMMAND derivcheck check --quiet ${PROJECT_SOURCE_DIR}/derivations)
+# The main job, as a course repository's CI runs it: every file of the bundled corpus meets its
+# expectations, one test per file, through the same function the installed package provides.
+derivcheck_add_tests(DIRECTORY ${PROJECT_SOURCE_DIR}/derivations LABELS corpus)
