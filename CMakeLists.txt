@@ -11,6 +11,8 @@ else()
 endif()
 option(DERIVCHECK_WERROR "Treat compiler warnings as errors (the CI preset turns this on)" OFF)
 option(DERIVCHECK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# A course repository that vendors derivcheck installs its own things, not derivcheck.
+option(DERIVCHECK_INSTALL "Install the derivcheck binary and its CMake package" ${PROJECT_IS_TOP_LEVEL})
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -45,6 +47,9 @@ add_subdirectory(src)
 # derivcheck_add_tests(), for our own corpus and for a course repository that vendors derivcheck
 # with add_subdirectory (functions are global, so it is defined for the caller too).
 include(cmake/DerivcheckTests.cmake)
+if(DERIVCHECK_INSTALL)
+  include(cmake/DerivcheckPackage.cmake)
+endif()
 
 if(DERIVCHECK_BUILD_TESTS)
   enable_testing()
