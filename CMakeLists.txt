@@ -23,7 +23,13 @@ endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  # CCACHE_NOHASHDIR: with -g, ccache would hash the build directory, so the package test's
+  # second build of these sources (a course repository that vendors derivcheck, in a temporary
+  # directory) could not reuse this build's objects; sources are named by absolute path, so
+  # nothing else differs. The price: an object reused across build directories records the
+  # other one as its compilation directory in the debug info (source paths are relative to the
+  # source root anyway, by -ffile-prefix-map).
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_NOHASHDIR=1 ${CCACHE_PROGRAM})
 endif()
 
 find_package(PkgConfig REQUIRED)
