@@ -18,3 +18,6 @@ add_subdirectory(golden)
 # The main job, as a course repository's CI runs it: every file of the bundled corpus meets its
 # expectations, one test per file, through the same function the installed package provides.
 derivcheck_add_tests(DIRECTORY ${PROJECT_SOURCE_DIR}/derivations LABELS corpus)
+
+# The installed package and the add_subdirectory route, end to end with examples/course-repo.
+add_subdirectory(package)
