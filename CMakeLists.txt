@@ -62,6 +62,8 @@ if(DERIVCHECK_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(PROJECT_IS_TOP_LEVEL)
+# The benchmarks are built on Catch2 like the tests: a build for installing only (a course's CI,
+# DERIVCHECK_BUILD_TESTS=OFF) then needs neither.
+if(PROJECT_IS_TOP_LEVEL AND DERIVCHECK_BUILD_TESTS)
   add_subdirectory(bench)
 endif()
