@@ -54,6 +54,10 @@ int main(int argc, char** argv) {
   CLI::App app{"derivcheck: proves or refutes every line of the derivations on your slides"};
   app.set_version_flag("--version", std::string("derivcheck ") + kVersion);
   app.require_subcommand(1);
+  app.footer("Exit codes and options: derivcheck check --help.\n"
+             "In CI: `cmake --install` installs a CMake package; with find_package(derivcheck) a\n"
+             "CMakeLists.txt calls derivcheck_add_tests(DIRECTORY <dir>) for one CTest test per\n"
+             ".deriv file (docs/ci.md).");
 
   dc::check::CheckOptions options;
   dc::report::ConsoleOptions console;
