@@ -8,9 +8,9 @@
 #    test's failure names the step and its line.
 # 3. add_subdirectory: the same course with derivcheck vendored from SOURCE_DIR; `ctest -N`
 #    lists the course's tests only (derivcheck's own are not built), and the results are the same.
-# Where the installed derivcheck has `check --report` (from the reports branch on), the step
-# is looked for in the JUnit file; before that, REPORT junit is dropped from the copied
-# CMakeLists.txt and the step is looked for in the test's console output.
+# Where the installed derivcheck has `check --report`, the step is looked for in the JUnit file
+# (and in the console output). A derivcheck without it (older than this test) gets REPORT junit
+# dropped from the copied CMakeLists.txt, and the step is looked for in the console output only.
 # Everything happens in a temporary directory, removed on success and kept on failure.
 set -euo pipefail
 
