@@ -11,6 +11,8 @@ else()
 endif()
 option(DERIVCHECK_WERROR "Treat compiler warnings as errors (the CI preset turns this on)" OFF)
 option(DERIVCHECK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# A course repository that vendors derivcheck installs its own things, not derivcheck.
+option(DERIVCHECK_INSTALL "Install the derivcheck binary and its CMake package" ${PROJECT_IS_TOP_LEVEL})
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,7 +23,13 @@ endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  # CCACHE_NOHASHDIR: with -g, ccache would hash the build directory, so the package test's
+  # second build of these sources (a course repository that vendors derivcheck, in a temporary
+  # directory) could not reuse this build's objects; sources are named by absolute path, so
+  # nothing else differs. The price: an object reused across build directories records the
+  # other one as its compilation directory in the debug info (source paths are relative to the
+  # source root anyway, by -ffile-prefix-map).
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_NOHASHDIR=1 ${CCACHE_PROGRAM})
 endif()
 
 find_package(PkgConfig REQUIRED)
@@ -43,11 +51,20 @@ include(cmake/DerivcheckWarnings.cmake)
 
 add_subdirectory(src)
 
+# derivcheck_add_tests(), for our own corpus and for a course repository that vendors derivcheck
+# with add_subdirectory (functions are global, so it is defined for the caller too).
+include(cmake/DerivcheckTests.cmake)
+if(DERIVCHECK_INSTALL)
+  include(cmake/DerivcheckPackage.cmake)
+endif()
+
 if(DERIVCHECK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
 
-if(PROJECT_IS_TOP_LEVEL)
+# The benchmarks are built on Catch2 like the tests: a build for installing only (a course's CI,
+# DERIVCHECK_BUILD_TESTS=OFF) then needs neither.
+if(PROJECT_IS_TOP_LEVEL AND DERIVCHECK_BUILD_TESTS)
   add_subdirectory(bench)
 endif()

@@ -15,7 +15,12 @@ endfunction()
 add_subdirectory(unit)
 add_subdirectory(golden)
 
-# The main job, as README's quick start runs it: the bundled corpus meets every expectation.
-add_test(NAME corpus/derivations COMMAND derivcheck check --quiet ${PROJECT_SOURCE_DIR}/derivations)
+# The main job, as a course repository's CI runs it: every file of the bundled corpus meets its
+# expectations, one test per file, through the same function the installed package provides.
+derivcheck_add_tests(DIRECTORY ${PROJECT_SOURCE_DIR}/derivations REPORT junit LABELS corpus)
+
+# The installed package and the add_subdirectory route, end to end with examples/course-repo.
+add_subdirectory(package)
+
 add_subdirectory(latex)
 add_subdirectory(cli)  # end to end through the derivcheck binary
