@@ -173,6 +173,16 @@ void ConstrainedSampler::frame(ExactPoint& p, SymSet& locked) {
 }
 
 bool ConstrainedSampler::solve(const ex& g, ExactPoint& p, SymSet& locked) {
+  // GiNaC's degree() and coeff() throw on non-polynomial shapes (a root of the symbol, say):
+  // such a condition is simply not solved here, and the attempt moves on
+  try {
+    return solve_shapes(g, p, locked);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+bool ConstrainedSampler::solve_shapes(const ex& g, ExactPoint& p, SymSet& locked) {
   bool exact = true;
   if (is_zero_at(g, p, exact) && exact) {
     symbols_in(g, locked);

@@ -38,6 +38,7 @@ class ConstrainedSampler {
 
  private:
   bool solve(const GiNaC::ex& g, ExactPoint& p, std::set<GiNaC::ex, GiNaC::ex_is_less>& locked);
+  bool solve_shapes(const GiNaC::ex& g, ExactPoint& p, std::set<GiNaC::ex, GiNaC::ex_is_less>& locked);
   void frame(ExactPoint& p, std::set<GiNaC::ex, GiNaC::ex_is_less>& locked);
   GiNaC::numeric small_rational();
 

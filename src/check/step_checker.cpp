@@ -108,7 +108,7 @@ Evaluated evaluate_premise(const sema::Assumption& a, core::Domain& domain, cons
 std::optional<core::Theorem> prove_under(const core::Value& lhs, const core::Value& rhs, const core::Domain& domain,
                                          const std::vector<core::Premise>& premises, bool& hit_limit, bool& inconsistent,
                                          std::vector<core::ZeroProof>* proofs_out = nullptr,
-                                         std::vector<GiNaC::ex>* generators_out = nullptr) {
+                                         std::vector<std::string>* labels_out = nullptr) {
   const core::Setting setting = core::make_setting(lhs, rhs, premises);
   const ProofSearch found = search_zero_proofs(setting);
   hit_limit = hit_limit || found.hit_limit;
@@ -116,7 +116,14 @@ std::optional<core::Theorem> prove_under(const core::Value& lhs, const core::Val
   if (!found.proofs) return std::nullopt;
   auto t = core::prove_under_premises(setting, domain, *found.proofs);
   if (t && proofs_out) *proofs_out = *found.proofs;
-  if (t && generators_out) *generators_out = setting.generators();
+  if (t && labels_out) {
+    // what each generator is, for printing certificates: a premise by name, or a relation
+    labels_out->clear();
+    for (std::size_t i = 0; i < setting.generators().size(); ++i) {
+      const int k = setting.generator_premise()[i];
+      labels_out->push_back(k >= 0 ? setting.premises()[std::size_t(k)].name : "(" + to_text(setting.generators()[i]) + ")");
+    }
+  }
   return t;
 }
 
@@ -176,11 +183,17 @@ void record_theorem(StepResult& r, const core::Theorem& t, const TextPrinter& pr
   r.used = t.hypotheses();
 }
 
-void certificate_texts(StepResult& r, const std::vector<core::ZeroProof>& proofs) {
+void certificate_texts(StepResult& r, const std::vector<core::ZeroProof>& proofs, const std::vector<std::string>& labels) {
   for (const auto& p : proofs) {
     std::vector<std::string> row;
     if (p.kind == core::ZeroProof::Kind::ideal) {
-      for (const auto& c : p.cofactors) row.push_back(to_text(c));
+      // lhs - rhs = sum of cofactor * generator: the non-zero terms, each with its generator
+      for (std::size_t i = 0; i < p.cofactors.size(); ++i) {
+        if (p.cofactors[i].is_zero()) continue;
+        const std::string label = i < labels.size() ? labels[i] : "lemma " + to_text(p.lemmas[i - labels.size()].first);
+        row.push_back("(" + to_text(p.cofactors[i]) + ") * " + label);
+      }
+      if (row.empty()) row.push_back("0");
     } else if (p.kind == core::ZeroProof::Kind::factor) {
       row.push_back("factor " + to_text(p.factor) + " (cofactor " + to_text(p.cofactor) + ")");
     } else {
@@ -274,7 +287,8 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
     } else {
       trace.phase("prove_equal");
       std::vector<core::ZeroProof> proofs;
-      auto t = prove_under(lhs, rhs, domain, core_premises, hit_limit, inconsistent, &proofs);
+      std::vector<std::string> labels;
+      auto t = prove_under(lhs, rhs, domain, core_premises, hit_limit, inconsistent, &proofs, &labels);
       trace.phase("prove_under");
       if (t) {
         // a minimal set of premises: drop each one the proof does not need
@@ -291,23 +305,25 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
               if (ev.premise.name == f.name) fewer_conditions.insert(fewer_conditions.end(), ev.conditions.begin(), ev.conditions.end());
           bool lim = false, inc = false;
           std::vector<core::ZeroProof> fewer_proofs;
+          std::vector<std::string> fewer_labels;
           // a counterexample without it shows the premise is needed: no proof attempt then
           if (differs_somewhere(lhs, rhs, domain, program, options.seed, fewer_conditions, symbols, angles)) {
             ++i;
             continue;
           }
 
-          if (auto t2 = prove_under(lhs, rhs, domain, fewer, lim, inc, &fewer_proofs)) {
+          if (auto t2 = prove_under(lhs, rhs, domain, fewer, lim, inc, &fewer_proofs, &fewer_labels)) {
             needed = fewer;
             t = t2;
             proofs = fewer_proofs;
+            labels = fewer_labels;
           } else {
             ++i;
           }
         }
         trace.phase("minimize");
         record_theorem(r, *t, printer);
-        if (!t->hypotheses().empty()) certificate_texts(r, proofs);
+        if (!t->hypotheses().empty()) certificate_texts(r, proofs, labels);
       }
     }
   }

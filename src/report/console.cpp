@@ -96,7 +96,14 @@ void print_block(std::ostream& out, const check::BlockResult& b, const ConsoleOp
   if (!b.title.empty()) out << " \"" << b.title << "\"";
   if (b.expect == syntax::Expectation::refuted) out << st.dim() << " (expect refuted)" << st.reset();
   if (!b.well_typed) out << ": not checked (errors above)";
-  else if (!b.met) out << (b.expect == syntax::Expectation::refuted ? ": NOT REFUTED" : ": NOT PROVED");
+  else if (!b.met) {
+    const bool all_proved = !b.steps.empty() && std::all_of(b.steps.begin(), b.steps.end(), [](const auto& s) {
+      return s.verdict == core::Verdict::proved;
+    });
+    if (b.expect == syntax::Expectation::refuted) out << ": NOT REFUTED";
+    else if (all_proved) out << ": NOT MET (--strict: a step needs an assumption it does not cite)";
+    else out << ": NOT PROVED";
+  }
   out << "\n";
   for (const auto& s : b.steps) print_step(out, s, b, st, opt);
 }

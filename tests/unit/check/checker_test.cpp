@@ -2,6 +2,9 @@
 // counterexamples inside the domain, limits, unknown, and the Eigen cross-check.
 #include <catch2/catch.hpp>
 
+#include <map>
+#include <sstream>
+
 #include "check/check_file.h"
 #include "check/exact_zero.h"
 #include "diag/render.h"
@@ -140,4 +143,111 @@ TEST_CASE("the whole pipeline survives random input", "[check][fuzz]") {
     for (const auto& b : r.blocks)
       if (!b.well_typed) CHECK(r.bad_input);
   }
+}
+
+TEST_CASE("only the last line of the slide-20 derivation needs |q| = 1", "[check][premises]") {
+  const auto r = run(R"(real q0, q1, q2, q3
+vector v = [q1, q2, q3]
+vector p, x
+quaternion q = (q0, v)
+assume unit: norm2(q) = 1
+claim outer:
+  x*x^T = S(x)^2 + |x|^2*I3
+end
+derivation qpq:
+    q*pure(p)*conj(q)
+  = (q0, v)*(0, p)*(q0, -v)
+  = (0, (q0^2*I3 + 2*q0*S(v) + v*v^T + S(v)^2)*p)
+  = (0, (I3 + 2*q0*S(v) + 2*S(v)^2)*p) by unit, outer
+end
+)");
+  REQUIRE(r.blocks.size() == 2);
+  const auto& steps = r.blocks[1].steps;
+  REQUIRE(steps.size() == 3);
+  for (const auto& s : steps) CHECK(s.verdict == Verdict::proved);
+  CHECK(steps[0].used.empty());
+  CHECK(steps[1].used.empty());
+  CHECK(steps[2].used == std::vector<std::string>{"unit"});
+  CHECK_FALSE(steps[2].certificate.empty());
+}
+
+TEST_CASE("a step that needs an uncited assumption warns, and fails with --strict", "[check][premises]") {
+  const std::string src = "vector n\nclaim c:\n  assume unit: norm2(n) = 1\n  pure(n)*pure(n) = -1\nend\n";
+  const auto r = run(src);
+  REQUIRE(r.blocks.size() == 1);
+  CHECK(r.blocks[0].met);
+  CHECK(r.blocks[0].steps[0].uncited == std::vector<std::string>{"unit"});
+  bool warned = false;
+  for (const auto& d : r.diagnostics) warned = warned || d.code == diag::Code::uncited_assumption;
+  CHECK(warned);
+  check::CheckOptions strict;
+  strict.strict = true;
+  CHECK_FALSE(check::check_source("t.deriv", src, strict).blocks[0].met);
+}
+
+TEST_CASE("a twin under assumptions is refuted at a point that satisfies them", "[check][premises]") {
+  // unit x, unit z, x orthogonal to z: the counterexample must be an orthonormal pair
+  const auto r = run(R"(vector x, z
+claim c:
+  assume ux: norm2(x) = 1
+  assume uz: norm2(z) = 1
+  assume perpendicular: dot(x, z) = 0
+  pure(x)*pure(z) = pure(z)*pure(x) by ux, uz, perpendicular
+end
+)");
+  const auto& s = first_step(r);
+  REQUIRE(s.verdict == Verdict::refuted);
+  REQUIRE(s.counterexample);
+  CHECK(s.counterexample->exact);
+  // re-check the point independently: parse [a, b, c] values and test the assumptions exactly
+  std::map<std::string, std::vector<GiNaC::ex>> vecs;
+  for (const auto& a : s.counterexample->point) {
+    std::string v = a.value.substr(1, a.value.size() - 2);
+    std::vector<GiNaC::ex> comps;
+    std::stringstream ss(v);
+    std::string part;
+    GiNaC::parser reader;
+    while (std::getline(ss, part, ',')) comps.push_back(reader(part));
+    vecs[a.name] = comps;
+  }
+  REQUIRE(vecs.count("x"));
+  REQUIRE(vecs.count("z"));
+  const auto& x = vecs["x"];
+  const auto& z = vecs["z"];
+  CHECK(GiNaC::expand(x[0] * x[0] + x[1] * x[1] + x[2] * x[2] - 1).is_zero());
+  CHECK(GiNaC::expand(z[0] * z[0] + z[1] * z[1] + z[2] * z[2] - 1).is_zero());
+  CHECK(GiNaC::expand(x[0] * z[0] + x[1] * z[1] + x[2] * z[2]).is_zero());
+}
+
+TEST_CASE("a failing step says which condition would make it hold", "[check][premises]") {
+  const auto r = run("quaternion q\nvector p\nclaim c:\n  q*pure(p)*conj(q) = q*pure(p)*inv(q)\nend\n");
+  const auto& s = first_step(r);
+  REQUIRE(s.verdict == Verdict::refuted);
+  REQUIRE(s.hints.size() == 1);
+  CHECK(s.hints[0] == "refuted in general; holds if |q| = 1");
+}
+
+TEST_CASE("trigonometric identities are decided through base angles", "[check][trig]") {
+  CHECK(first_step(run("real t\nclaim c:\n  cos(t) = 1 - 2*sin(t/2)^2\nend\n")).verdict == Verdict::proved);
+  CHECK(first_step(run("real t\nclaim c:\n  cos(t) = 1 - 2*cos(t/2)^2\nend\n")).verdict == Verdict::refuted);
+  CHECK(first_step(run("real t\nclaim c:\n  sin(t)^2 + cos(t)^2 = 1\nend\n")).verdict == Verdict::proved);
+  CHECK(first_step(run("real a, b\nclaim c:\n  sin(a + b) = sin(a)*cos(b) + cos(a)*sin(b)\nend\n")).verdict == Verdict::proved);
+}
+
+TEST_CASE("roots: sqrt(lam^2) = lam is refuted, and proved under lam >= 0", "[check][roots]") {
+  CHECK(first_step(run("real lam\nclaim c:\n  sqrt(lam^2) = lam\nend\n")).verdict == Verdict::refuted);
+  CHECK(first_step(run("real lam\nclaim c:\n  assume pos: lam >= 0\n  sqrt(lam^2) = lam by pos\nend\n")).verdict ==
+        Verdict::proved);
+  CHECK(first_step(run("vector x\nclaim c:\n  |N(x)| = 1\nend\n")).verdict == Verdict::proved);
+}
+
+TEST_CASE("regression: an assumption written with |q| (a root) is usable and samplable", "[check][premises][regression]") {
+  // used to stop with exit 70: GiNaC's degree() threw on the root while sampling points
+  const auto r = run("real q0, q1, q2, q3\nvector v = [q1, q2, q3]\nquaternion q = (q0, v)\nassume unit: |q| = 1\n"
+                     "claim c:\n  q0^2 + dot(v, v) = 1 by unit\nend\n"
+                     "claim d:\n  expect refuted\n  q0^2 - dot(v, v) = 1 by unit\nend\n");
+  REQUIRE(r.blocks.size() == 2);
+  CHECK(r.internal_errors.empty());
+  CHECK(r.blocks[0].met);
+  CHECK(r.blocks[1].met);
 }
