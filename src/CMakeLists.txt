@@ -1,5 +1,5 @@
 # One target per layer; each links only the layers below it, so a wrong include fails to link.
-#   core -> numeric -> diag -> syntax -> sema -> search/check -> report -> cli
+#   core -> numeric -> diag -> syntax -> sema -> search/check -> report -> expand -> cli
 add_subdirectory(core)
 add_subdirectory(numeric)
 add_subdirectory(search)
@@ -8,4 +8,5 @@ add_subdirectory(syntax)
 add_subdirectory(sema)
 add_subdirectory(check)
 add_subdirectory(report)
+add_subdirectory(expand)
 add_subdirectory(cli)

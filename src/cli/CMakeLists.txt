@@ -1,4 +1,4 @@
 # The derivcheck executable: options and exit codes only.
 add_executable(derivcheck main.cpp inputs.cpp)
-target_link_libraries(derivcheck PRIVATE derivcheck::report CLI11::CLI11)
+target_link_libraries(derivcheck PRIVATE derivcheck::report derivcheck::expand CLI11::CLI11)
 derivcheck_target_settings(derivcheck)

@@ -3,13 +3,16 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <unistd.h>
 
 #include "check/check_file.h"
 #include "cli/exit_codes.h"
 #include "cli/inputs.h"
+#include "expand/expand.h"
 #include "report/atomic_file.h"
 #include "report/console.h"
 #include "report/latex/latex_document.h"
@@ -132,6 +135,58 @@ int run_latex(const std::vector<std::string>& paths, const dc::check::CheckOptio
   return code;
 }
 
+struct ExpandArgs {
+  std::string file, expr, target, emit = "deriv", out, name, title;
+};
+
+// derivcheck expand: generate the steps (untrusted), check them in-process with the file's
+// declarations, print the block (or its LaTeX). Exit 0 only if every generated step is proved.
+int run_expand(const ExpandArgs& args, const dc::check::CheckOptions& options) {
+  using namespace dc;
+  std::ifstream in(args.file, std::ios::binary);
+  if (!in.is_open()) {
+    std::cerr << args.file << ": error: cannot read file [E501]\n";
+    return cli::bad_input;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  std::string target = args.target;
+  if (target.rfind("matrix-of ", 0) == 0) target = target.substr(10);
+  else if (target.rfind("matrix_of ", 0) == 0) target = target.substr(10);
+  else if (!target.empty()) {
+    std::cerr << "derivcheck: error: --target expects 'matrix-of NAME', found '" << args.target << "'\n";
+    return cli::usage;
+  }
+  expand::Outcome out;
+  try {
+    out = expand::expand_in_file(args.file, ss.str(), {args.expr, target, args.name, args.title}, options);
+  } catch (const expand::ExpandError& e) {
+    std::cerr << "derivcheck: expand: error: " << e.what() << "\n";
+    return cli::bad_input;
+  }
+  const auto& r = out.result();
+  unsigned proved = 0;
+  for (const auto& st : r.steps) {
+    if (st.verdict == core::Verdict::proved) ++proved;
+    else
+      std::cerr << "derivcheck: expand: step " << st.index << " (line " << st.line << " after appending): "
+                << core::verdict_name(st.verdict) << (st.message.empty() ? "" : ": " + st.message) << "\n";
+  }
+  for (const auto& d : out.checked.rendered_diagnostics) std::cerr << d;
+  std::cerr << "derivcheck: expand: derivcheck check " << (out.proved ? "accepted" : "did NOT accept") << " the generated derivation '"
+            << out.name << "': " << proved << " of " << r.steps.size() << " steps proved (seed " << options.seed << ")\n";
+  const std::string text = args.emit == "latex" ? out.latex : out.block;
+  try {
+    if (args.out.empty()) std::cout << text;
+    else report::write_atomically(args.out, text);
+  } catch (const report::WriteError& e) {
+    std::cerr << "derivcheck: error: " << e.what() << " [E502]\n";
+    return cli::bad_input;
+  }
+  if (!out.checked.internal_errors.empty()) return cli::internal_error;
+  return out.proved ? cli::ok : cli::not_met;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -166,6 +221,22 @@ int main(int argc, char** argv) {
   latex->add_option("--seed", options.seed, "seed of every randomized search");
   latex->footer(std::string(kExitCodes) + "Nothing is written when the exit code is 65 or 70; files are written atomically.\n");
 
+  ExpandArgs expand_args;
+  CLI::App* expand = app.add_subcommand(
+      "expand", "rewrite a quaternion product in small named steps, print it as a derivation, and check it");
+  expand->add_option("file", expand_args.file, "the .deriv file whose declarations, claims and assumptions are used")->required();
+  expand->add_option("--expr", expand_args.expr, "the expression, e.g. 'q*pure(p)*conj(q)'")->required();
+  expand->add_option("--target", expand_args.target, "'matrix-of p': bring the vector part to the form (M) p");
+  expand->add_option("--emit", expand_args.emit, "deriv (default): the block in the file language; latex: its LaTeX")
+      ->check(CLI::IsMember({"deriv", "latex"}));
+  expand->add_option("-o,--output", expand_args.out, "write to this file (atomically) instead of stdout");
+  expand->add_option("--name", expand_args.name, "the generated block's name (default: expansion)");
+  expand->add_option("--title", expand_args.title, "the generated block's title");
+  expand->add_option("--seed", options.seed, "seed of the checker's randomized search");
+  expand->footer("Exit codes:\n  0   every generated step was proved\n  1   some step was not\n  2   usage error\n"
+                 "  65  bad input: the file has errors, or the expression cannot be expanded\n"
+                 "  70  internal error\n");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -176,6 +247,7 @@ int main(int argc, char** argv) {
   try {
     if (*check) return run_check(paths, options, console);
     if (*latex) return run_latex(latex_paths, options, latex_args, console);
+    if (*expand) return run_expand(expand_args, options);
   } catch (const std::exception& e) {
     std::cerr << "derivcheck: internal error: " << e.what() << "\n";
     return dc::cli::internal_error;

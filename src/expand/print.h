@@ -1,0 +1,13 @@
+#pragma once
+// Source text for syntax trees: the inverse of the parser, with as few parentheses as the
+// grammar needs (`a - (b + c)` keeps them, `a + b*c` needs none). Group nodes print as the
+// parentheses they stand for, so print(parse(print(e))) == print(e).
+#include <string>
+
+#include "syntax/ast.h"
+
+namespace dc::expand {
+
+std::string print_expr(const syntax::Expr& e);
+
+}  // namespace dc::expand
