@@ -159,7 +159,7 @@ int run_expand(const ExpandArgs& args, const dc::check::CheckOptions& options) {
   }
   expand::Outcome out;
   try {
-    out = expand::expand_in_file(args.file, ss.str(), {args.expr, target, args.name, args.title}, options);
+    out = expand::expand_in_file(args.file, ss.str(), {args.expr, target, args.name, args.title, kVersion}, options);
   } catch (const expand::ExpandError& e) {
     std::cerr << "derivcheck: expand: error: " << e.what() << "\n";
     return cli::bad_input;

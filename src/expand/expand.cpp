@@ -47,11 +47,17 @@ struct Signed {
   std::vector<ExprPtr> factors;  // a product, left to right
 };
 
+// -(a*b) as (-a)*b, which prints as -a*b
+ExprPtr negate_leftmost(const ExprPtr& x) {
+  if (x->kind == K::mul || x->kind == K::div) return mk(x->kind, {negate_leftmost(x->args[0]), x->args[1]});
+  return mk(K::neg, {x});
+}
+
 ExprPtr product_of(const std::vector<ExprPtr>& f, bool negate_first) {
   ExprPtr out;
   for (std::size_t i = 0; i < f.size(); ++i) {
     ExprPtr x = f[i];
-    if (i == 0 && negate_first) x = mk(K::neg, {x});
+    if (i == 0 && negate_first) x = negate_leftmost(x);
     out = out ? mul_e(out, x) : x;
   }
   return out;
@@ -169,13 +175,13 @@ VSum combine(const VSum& in) {
 struct MMono {
   enum class Kind { identity, skew, skew2, outer } kind;
   std::string a, b;
-  MonoPtr row;  // outer: the monomial of b^T
+  MonoPtr col, row;  // outer: col row^T
   std::string key() const {
     switch (kind) {
       case Kind::identity: return "I";
       case Kind::skew: return "S" + a;
       case Kind::skew2: return "SS" + a + "," + b;
-      case Kind::outer: return "O" + a + "," + expand::key(*row);
+      case Kind::outer: return "O" + expand::key(*col) + "," + expand::key(*row);
     }
     return {};
   }
@@ -527,8 +533,16 @@ class Expander {
       else if (f->kind == K::power) s.factors.push_back(pow_e(mk(K::bars, {f->args[0]->args[0]}), 2 * n));  // |x|^2^n
       else s.factors.push_back(n < 0 ? mk(K::power, {f, mk(K::neg, {mk(K::number, {}, std::to_string(-n))})}) : pow_e(f, n));
     }
-    s.factors.insert(s.factors.end(), tail.begin(), tail.end());
+    for (const auto& x : tail) flatten_product(x, s.factors);
     return s;
+  }
+  static void flatten_product(const ExprPtr& x, std::vector<ExprPtr>& out) {
+    if (x->kind == K::mul) {
+      flatten_product(x->args[0], out);
+      flatten_product(x->args[1], out);
+      return;
+    }
+    out.push_back(x);
   }
   ExprPtr sum_s(const SSum& s) {
     std::vector<Signed> terms;
@@ -547,7 +561,7 @@ class Expander {
       case MMono::Kind::skew2:
         if (m.a == m.b) return pow_e(call_e("S", {name_e(m.a)}), 2);
         return mul_e(call_e("S", {name_e(m.a)}), call_e("S", {name_e(m.b)}));
-      case MMono::Kind::outer: return mul_e(name_e(m.a), mk(K::transpose, {mono_e(*m.row)}));
+      case MMono::Kind::outer: return mul_e(mono_e(*m.col), mk(K::transpose, {mono_e(*m.row)}));
     }
     return nullptr;
   }
@@ -593,14 +607,14 @@ class Expander {
     std::vector<std::string> by, rules;
     MSum out;
     for (const auto& t : ms) {
-      if (t.m.kind == MMono::Kind::outer && is_atom(*t.m.row) && t.m.row->atom == t.m.a) {
+      if (t.m.kind == MMono::Kind::outer && is_atom(*t.m.row) && is_atom(*t.m.col) && t.m.row->atom == t.m.col->atom) {
         const std::string c = outer_claim();
         if (!c.empty() && std::find(by.begin(), by.end(), c) == by.end()) by.push_back(c);
         if (rules.empty()) rules.push_back("x x^T = S_x^2 + |x|^2 I3");
-        out.push_back({t.c, {MMono::Kind::skew2, t.m.a, t.m.a, nullptr}});
+        out.push_back({t.c, {MMono::Kind::skew2, t.m.col->atom, t.m.col->atom, nullptr, nullptr}});
         SSum c2 = t.c;
         for (auto& x : c2) x = times(x, dot_mono(t.m.row, t.m.row)[0]);
-        out.push_back({c2, {MMono::Kind::identity, "", "", nullptr}});
+        out.push_back({c2, {MMono::Kind::identity, "", "", nullptr, nullptr}});
         continue;
       }
       out.push_back(t);
@@ -631,12 +645,12 @@ class Expander {
       return std::string();
     };
     const std::string pk = mentions_p(t.s);
-    if (is_atom(m)) {
-      if (m.atom == p) {
-        if (!pk.empty()) fail();
-        return {{t.s}, {MMono::Kind::identity, "", "", nullptr}};
-      }
-      if (pk.empty() || t.s.f.at(pk) != 1) fail();
+    if (is_atom(m) && m.atom == p) {
+      if (!pk.empty()) fail();
+      return {{t.s}, {MMono::Kind::identity, "", "", nullptr, nullptr}};
+    }
+    if (!pk.empty()) {
+      if (t.s.f.at(pk) != 1 || mentions(m, p)) fail();
       STerm rest = t.s;
       rest.f.erase(pk);
       if (!mentions_p(rest).empty()) fail();
@@ -645,21 +659,25 @@ class Expander {
       if (pk[0] == '1') {
         const std::string other = names[0] == p ? names[1] : names[0];
         if (other == p) fail();
-        return {{rest}, {MMono::Kind::outer, m.atom, "", atom_m(other)}};
+        return {{rest}, {MMono::Kind::outer, "", "", t.m, atom_m(other)}};
       }
       // a triple product in sorted order x.(y x z), p among them: rotate p to the front
       while (names[0] != p) std::rotate(names.begin(), names.begin() + 1, names.end());
-      return {{rest}, {MMono::Kind::outer, m.atom, "", cross_m(atom_m(names[1]), atom_m(names[2]))}};
+      return {{rest}, {MMono::Kind::outer, "", "", t.m, cross_m(atom_m(names[1]), atom_m(names[2]))}};
     }
-    if (!pk.empty()) fail();
+    if (is_atom(m)) fail();
     if (is_atom(*m.l) && is_atom(*m.r)) {
-      if (m.r->atom == p) return {{t.s}, {MMono::Kind::skew, m.l->atom, "", nullptr}};
-      if (m.l->atom == p) return {{neg(SSum{t.s})}, {MMono::Kind::skew, m.r->atom, "", nullptr}};
+      if (m.r->atom == p) return {{t.s}, {MMono::Kind::skew, m.l->atom, "", nullptr, nullptr}};
+      if (m.l->atom == p) return {{neg(SSum{t.s})}, {MMono::Kind::skew, m.r->atom, "", nullptr, nullptr}};
       fail();
     }
     if (is_atom(*m.l) && !is_atom(*m.r) && is_atom(*m.r->l) && is_atom(*m.r->r) && m.r->r->atom == p)
-      return {{t.s}, {MMono::Kind::skew2, m.l->atom, m.r->l->atom, nullptr}};
+      return {{t.s}, {MMono::Kind::skew2, m.l->atom, m.r->l->atom, nullptr, nullptr}};
     return fail();
+  }
+
+  static bool mentions(const Mono& m, const std::string& p) {
+    return is_atom(m) ? m.atom == p : mentions(*m.l, p) || mentions(*m.r, p);
   }
 
   // the vectors of a dot or triple product factor's key "1:a,b" / "2:a,b,c"
@@ -860,6 +878,7 @@ Outcome expand_in_file(const std::string& path, const std::string& text, const R
   check::RunResult run;
   run.files.push_back(out.checked);
   report::latex::LatexOptions lo;
+  lo.version = request.version;
   const std::string want = std::filesystem::path(path).stem().string() + "-" + out.name + ".tex";
   for (const auto& f : report::latex::render_fragments(run, lo))
     if (f.name == want) out.latex = f.text;

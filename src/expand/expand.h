@@ -47,6 +47,7 @@ struct Request {
   std::string target;  // "" or the vector of matrix_of
   std::string name;    // the block's name; "" picks one that is free ("expansion", "expansion2", ...)
   std::string title;
+  std::string version;  // derivcheck's, for the LaTeX header comment
 };
 
 struct Outcome {
