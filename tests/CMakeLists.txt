@@ -18,3 +18,7 @@ add_subdirectory(golden)
 # The main job, as README's quick start runs it: the bundled corpus meets every expectation.
 add_test(NAME corpus/derivations COMMAND derivcheck check --quiet ${PROJECT_SOURCE_DIR}/derivations)
 add_subdirectory(latex)
+
+# derivcheck expand end to end (exit codes, -o, --emit latex against the golden files).
+add_test(NAME golden_expand_cli
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/expand/cli_test.sh $<TARGET_FILE:derivcheck> ${PROJECT_SOURCE_DIR})

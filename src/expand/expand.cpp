@@ -63,7 +63,10 @@ ExprPtr product_of(const std::vector<ExprPtr>& f, bool negate_first) {
   return out;
 }
 
-ExprPtr sum_of(const std::vector<Signed>& terms) {
+ExprPtr sum_of(std::vector<Signed> terms) {
+  // a positive term first: p - 2*dot(p, n)*n rather than -2*dot(p, n)*n + p
+  const auto first_positive = std::find_if(terms.begin(), terms.end(), [](const Signed& t) { return !t.negative; });
+  if (first_positive != terms.end()) std::rotate(terms.begin(), first_positive, first_positive + 1);
   ExprPtr out;
   for (const auto& t : terms) {
     if (!out) {
@@ -205,6 +208,13 @@ class Expander {
         if (d->kind == syntax::Declaration::Kind::quaternion && d->init && strip(d->init)->kind == K::pair)
           quaternions_[d->names[0].text] = strip(d->init);
     if (!target_.empty() && types_[target_] != 'v') throw ExpandError("the target '" + target_ + "' is not a declared vector");
+  }
+
+  std::string normal(const Expr& e) {
+    const char t = type_of(e);
+    if (t == 's') return print_expr(*sum_s(combine(scal(e))));
+    if (t == 'v') return print_expr(*sum_v(combine(vec(e))));
+    throw ExpandError("'" + print_expr(e) + "' is neither a scalar nor a vector");
   }
 
   std::vector<Step> run(const Expr& e) {
@@ -805,6 +815,11 @@ class Expander {
 std::vector<Step> expand_steps(const syntax::File& file, const sema::Program& program, const syntax::Expr& e,
                                const ExpandOptions& options) {
   return Expander(file, program, options).run(e);
+}
+
+std::string normal_form(const syntax::File& file, const sema::Program& program, const syntax::Expr& e,
+                        const ExpandOptions& options) {
+  return Expander(file, program, options).normal(e);
 }
 
 std::string format_block(const std::vector<Step>& steps, const std::string& name, const std::string& title) {

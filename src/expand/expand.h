@@ -36,6 +36,12 @@ struct ExpandOptions {
 std::vector<Step> expand_steps(const syntax::File& file, const sema::Program& program, const syntax::Expr& e,
                                const ExpandOptions& options);
 
+/// The vector-algebra normal form of a scalar or vector expression on abstract vectors, like
+/// terms combined, printed (for the rule tests): cross(a, a) -> 0, cross(a, cross(b, c)) ->
+/// dot(a, c)*b - dot(a, b)*c (kept as a x (b x p) towards a target p).
+std::string normal_form(const syntax::File& file, const sema::Program& program, const syntax::Expr& e,
+                        const ExpandOptions& options);
+
 /// `derivation NAME "title":` … `end`, one step per line with `# rule` comments.
 std::string format_block(const std::vector<Step>& steps, const std::string& name, const std::string& title);
 
