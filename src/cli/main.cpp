@@ -12,6 +12,7 @@
 #include "check/check_file.h"
 #include "cli/exit_codes.h"
 #include "cli/inputs.h"
+#include "expand/blocks.h"
 #include "expand/expand.h"
 #include "report/atomic_file.h"
 #include "report/console.h"
@@ -36,7 +37,8 @@ dc::check::RunResult check_all(const std::vector<std::string>& paths, const dc::
   run.seed = options.seed;
   run.version = kVersion;
   const auto start = std::chrono::steady_clock::now();
-  for (const auto& p : cli::collect_inputs(paths)) run.files.push_back(check::check_file(p, options));
+  // expand blocks are replaced by their generated derivations, which are then checked
+  for (const auto& p : cli::collect_inputs(paths)) run.files.push_back(expand::check_file_with_expansions(p, options));
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }

@@ -6,6 +6,7 @@
 #include <regex>
 
 #include "check/check_file.h"
+#include "expand/blocks.h"
 #include "expand/expand.h"
 #include "expand/print.h"
 #include "support/golden.h"
@@ -211,4 +212,42 @@ TEST_CASE("expand refuses what its rules do not cover", "[expand][errors]") {
   refuses("q*pure(p)*conj(q)", "x");  // not linear in x... x does not occur: the p terms have no matrix form
   CHECK_THROWS_AS(dc::expand::expand_in_file("e.deriv", "vector x\nvector x\n", {"pure(x)*pure(x)", "", "", "", ""}, CheckOptions{}),
                   dc::expand::ExpandError);  // the file has errors
+}
+
+TEST_CASE("expand blocks in files are replaced by the generated derivation and checked", "[expand][blocks]") {
+  const std::string file = "tests/golden/expand/block.deriv";
+  const std::string text = dc::test::read_text(dc::test::source_dir() / file);
+  REQUIRE(dc::expand::has_expand_blocks(text));
+  const auto r = dc::expand::check_source_with_expansions(file, text, CheckOptions{});
+  for (const auto& d : r.rendered_diagnostics) INFO(d);
+  REQUIRE_FALSE(r.bad_input);
+  REQUIRE(r.blocks.size() == 3);
+  CHECK(r.blocks[1].name == "qpq");
+  CHECK(r.blocks[1].kind == "derivation");
+  CHECK(r.blocks[1].steps.size() == 6);
+  for (const auto& b : r.blocks) CHECK(b.met);
+  // line numbers after the block are those of the file as written
+  CHECK(r.blocks[2].line == 19);
+  CHECK(r.blocks[1].line == 15);
+}
+
+TEST_CASE("a malformed or unexpandable expand block is bad input", "[expand][blocks]") {
+  const std::string head = "vector p, x\nquaternion g\nreal a\n";
+  auto bad = [&](const std::string& body, const std::string& code) {
+    INFO(body);
+    const auto r = dc::expand::check_source_with_expansions("b.deriv", head + body, CheckOptions{});
+    CHECK(r.bad_input);
+    bool found = false;
+    for (const auto& d : r.rendered_diagnostics) found = found || d.find("[" + code + "]") != std::string::npos;
+    CHECK(found);
+  };
+  bad("expand e:\n  g*pure(p)\nend\n", "E302");                 // a generic quaternion has no pair to unfold
+  bad("expand e:\n  pure(x)*pure(p)\n", "E101");                // not closed
+  bad("expand e: pure(x)*pure(p)\nend\n", "E101");              // the expression goes on its own line
+  bad("expand e:\n  pure(x)*pure(p) towards matrix_of a\nend\n", "E302");  // the target is not a vector
+  // a wrong generated step would be refuted like any other: the checker is the judge
+  const auto ok = dc::expand::check_source_with_expansions("b.deriv", head + "expand e:\n  pure(x)*pure(p)\nend\n", CheckOptions{});
+  CHECK_FALSE(ok.bad_input);
+  CHECK(ok.blocks.at(0).met);
+  CHECK_FALSE(dc::expand::has_expand_blocks(head + "claim c:\n  a = a\nend\n"));
 }
