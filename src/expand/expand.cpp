@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "check/check_file.h"
+#include "expand/blocks.h"
 #include "diag/render.h"
 #include "expand/print.h"
 #include "report/latex/latex_document.h"
@@ -851,7 +852,7 @@ syntax::ExprPtr parse_expression(const std::string& text) {
 
 Outcome expand_in_file(const std::string& path, const std::string& text, const Request& request,
                        const check::CheckOptions& options) {
-  check::FileResult base = check::check_source(path, text, options);
+  check::FileResult base = check_source_with_expansions(path, text, options);
   if (base.bad_input || !base.parsed) {
     std::string msg = path + " has errors; fix them before expanding in it";
     for (const auto& d : base.rendered_diagnostics) msg += "\n" + d;
@@ -876,7 +877,7 @@ Outcome expand_in_file(const std::string& path, const std::string& text, const R
   std::string combined = text;
   if (!combined.empty() && combined.back() != '\n') combined += '\n';
   combined += "\n" + out.block;
-  out.checked = check::check_source(path, combined, options);
+  out.checked = check_source_with_expansions(path, combined, options);
   bool found = false;
   for (std::size_t i = 0; i < out.checked.blocks.size(); ++i)
     if (out.checked.blocks[i].name == out.name) out.block_index = i, found = true;
