@@ -597,12 +597,11 @@ class Expander {
     VSum cv = combine(vv);
     push(steps, pair_e(sum_s(cs), sum_v(cv)), "combine like terms", {});
     std::vector<std::string> by;
-    SSum s2 = cs;
+    const SSum s2 = unit_rewrite_sum(cs, by);  // |x|^2 -> 1, s^2 + |w|^2 -> 1
     VSum v2 = cv;
-    for (auto& t : s2) t = unit_rewrite(t, by);
     for (auto& t : v2) t.s = unit_rewrite(t.s, by);
     v2 = combine(v2);
-    if (!by.empty()) push(steps, pair_e(sum_s(combine(s2)), sum_v(v2)), "assumption " + join(by, ", "), by);
+    if (!by.empty()) push(steps, pair_e(sum_s(s2), sum_v(v2)), "assumption " + join(by, ", "), by);
   }
 
   void finish_matrix(std::vector<Step>& steps, const SSum& s, const VSum& v) {

@@ -37,5 +37,17 @@ expect 65 expand "$tmp/missing.deriv" --expr 'pure(x)*pure(x)'
 expect 2 expand derivations/rotation_unit.deriv --expr 'q*q' --target 'towards p'
 expect 2 expand derivations/rotation_unit.deriv --expr 'q*q' --emit pdf
 
+# the LaTeX compiles (as tests/latex/compile.sh compiles the latex golden files)
+if command -v pdflatex >/dev/null; then
+  for f in qpq reflection two_reflections; do
+    printf '\\documentclass{article}\\usepackage{amsmath,amssymb,booktabs}\\usepackage[margin=1cm,landscape]{geometry}\n\\begin{document}\n\\input{%s}\n\\end{document}\n' \
+      "$PWD/tests/golden/expand/$f.tex" >"$tmp/$f-doc.tex"
+    (cd "$tmp" && pdflatex -no-shell-escape -interaction=nonstopmode -halt-on-error "$f-doc.tex" >/dev/null 2>&1) ||
+      fail "tests/golden/expand/$f.tex does not compile"
+  done
+else
+  fail "pdflatex not found; run scripts/install-deps.sh"
+fi
+
 [ "$fails" = 0 ] && echo "expand cli: all passed"
 exit "$fails"

@@ -143,6 +143,14 @@ TEST_CASE("rules: x x^T = S_x^2 + |x|^2 I3 and |q| = 1 are cited where used", "[
   CHECK(last.find("(0, (I3 + 2*q0*S(v) + 2*S(v)^2)*p) by unit, outer") != std::string::npos);
 }
 
+TEST_CASE("rules: |q| = 1 as s^2 + |w|^2 = 1 on the scalar part", "[expand][rules]") {
+  const std::string file = kHeader + "assume unit: norm2(q) = 1\n";
+  const auto out = dc::expand::expand_in_file("unit.deriv", file, {"q*conj(q)", "", "", "", ""}, CheckOptions{});
+  INFO(out.block);
+  CHECK(out.proved);
+  CHECK(out.block.find("= (1, 0) by unit") != std::string::npos);
+}
+
 TEST_CASE("golden: expand q p conj(q) reproduces slide 20 and is checked", "[expand][golden]") {
   const auto out = expand("derivations/rotation_unit.deriv", "q*pure(p)*conj(q)", "p");
   INFO(out.block);
