@@ -23,6 +23,9 @@ using syntax::ExprPtr;
 using K = Expr::Kind;
 using GiNaC::numeric;
 
+constexpr std::size_t kMaxTerms = 2000;  // beyond this the steps are too long to read (or check quickly)
+
+
 // ---------------- building syntax trees ----------------
 ExprPtr mk(K k, std::vector<ExprPtr> args = {}, std::string text = {}) { return Expr::make(k, {}, std::move(args), std::move(text)); }
 ExprPtr name_e(const std::string& n) { return mk(K::name, {}, n); }
@@ -125,12 +128,14 @@ std::string fkey(const STerm& t) {
   return s;
 }
 SSum times(const SSum& a, const SSum& b) {
+  if (a.size() * b.size() > kMaxTerms) throw ExpandError("the expansion grows beyond " + std::to_string(kMaxTerms) + " terms");
   SSum r;
   for (const auto& x : a)
     for (const auto& y : b) r.push_back(times(x, y));
   return r;
 }
 VSum times(const SSum& a, const VSum& b) {
+  if (a.size() * b.size() > kMaxTerms) throw ExpandError("the expansion grows beyond " + std::to_string(kMaxTerms) + " terms");
   VSum r;
   for (const auto& x : a)
     for (const auto& y : b) r.push_back({times(x, y.s), y.m});
@@ -147,6 +152,7 @@ std::vector<T> neg(std::vector<T> v) {
 template <class T>
 std::vector<T> cat(std::vector<T> a, const std::vector<T>& b) {
   a.insert(a.end(), b.begin(), b.end());
+  if (a.size() > kMaxTerms) throw ExpandError("the expansion grows beyond " + std::to_string(kMaxTerms) + " terms");
   return a;
 }
 
@@ -585,6 +591,7 @@ class Expander {
       }
       terms.push_back({false, {mk(K::group, {sum_s(t.c)}), mmono_e(t.m)}});
     }
+    if (terms.empty()) return mk(K::number, {}, "0");
     return mul_e(sum_of(terms), name_e(target_));
   }
 
@@ -601,7 +608,7 @@ class Expander {
     VSum v2 = cv;
     for (auto& t : v2) t.s = unit_rewrite(t.s, by);
     v2 = combine(v2);
-    if (!by.empty()) push(steps, pair_e(sum_s(s2), sum_v(v2)), "assumption " + join(by, ", "), by);
+    if (!by.empty()) push(steps, pair_e(sum_s(s2), sum_v(v2)), assumption_rules(by), by);
   }
 
   void finish_matrix(std::vector<Step>& steps, const SSum& s, const VSum& v) {
@@ -620,7 +627,7 @@ class Expander {
       if (t.m.kind == MMono::Kind::outer && is_atom(*t.m.row) && is_atom(*t.m.col) && t.m.row->atom == t.m.col->atom) {
         const std::string c = outer_claim();
         if (!c.empty() && std::find(by.begin(), by.end(), c) == by.end()) by.push_back(c);
-        if (rules.empty()) rules.push_back("x x^T = S_x^2 + |x|^2 I3");
+        if (rules.empty()) rules.push_back("x x^T = S_x^2 + |x|^2 I3" + (c.empty() ? std::string() : " (" + c + ")"));
         out.push_back({t.c, {MMono::Kind::skew2, t.m.col->atom, t.m.col->atom, nullptr, nullptr}});
         SSum c2 = t.c;
         for (auto& x : c2) x = times(x, dot_mono(t.m.row, t.m.row)[0]);
@@ -632,7 +639,7 @@ class Expander {
     out = collect(out);
     std::vector<std::string> assumed;
     for (auto& t : out) t.c = unit_rewrite_sum(t.c, assumed);
-    for (const auto& a : assumed) rules.push_back(a);
+    if (!assumed.empty()) rules.push_back(assumption_rules(assumed));
     out = collect(out);
     std::vector<std::string> cites = assumed;
     for (const auto& b : by) cites.push_back(b);
@@ -745,6 +752,15 @@ class Expander {
       if (x && x->kind == K::name) out.push_back({x->text, a.name});
     }
     return out;
+  }
+
+  // "|q| = 1 (unit)" for the assumptions cited
+  std::string assumption_rules(const std::vector<std::string>& names) const {
+    std::vector<std::string> out;
+    for (const auto& n : names)
+      for (const auto& [x, name] : units())
+        if (name == n) out.push_back("|" + x + "| = 1 (" + n + ")");
+    return join(out, "; ");
   }
 
   // |x|^2 = 1 for a unit vector x
