@@ -3,7 +3,9 @@
 // slides with golden files, and a wrong rule that the checker must catch.
 #include <catch2/catch.hpp>
 
-#include <regex>
+#include <random>
+
+#include "core/evaluate.h"
 
 #include "check/check_file.h"
 #include "expand/blocks.h"
@@ -52,12 +54,43 @@ Verdict verdict_of(const std::string& lhs, const std::string& rhs, const std::st
   return r.blocks[1].steps[0].verdict;
 }
 
-// A rule instance: the normal form is the expected text, and the checker proves input = output.
+// Every step of the block of a checked file, evaluated in components at random integer points
+// (independently of the checker's proof): both sides agree exactly.
+void agree_at_random_points(const dc::check::FileResult& r, const std::string& block, unsigned points = 5) {
+  REQUIRE(r.parsed);
+  const auto& prog = r.parsed->program;
+  std::mt19937 rng(20);
+  std::uniform_int_distribution<int> coord(-9, 9);
+  for (unsigned k = 0; k < points; ++k) {
+    GiNaC::exmap at;
+    for (const auto& s : prog.symbols) at[s.symbol] = coord(rng);
+    for (const auto& b : prog.blocks) {
+      if (b.ast->name.text != block) continue;
+      for (const auto& st : b.steps) {
+        dc::core::Domain d1, d2;
+        const auto l = dc::core::evaluate(*st.lhs, d1), rr = dc::core::evaluate(*st.rhs, d2);
+        REQUIRE(l.c.size() == rr.c.size());
+        // where an assumption is used the sides agree on its surface only: skip those steps
+        if (!st.to->by.empty()) continue;
+        for (std::size_t i = 0; i < l.c.size(); ++i) {
+          INFO("block " << b.ast->name.text << ", step " << st.index << ", component " << i);
+          CHECK((l.c[i] - rr.c[i]).subs(at).expand().is_zero());
+        }
+      }
+    }
+  }
+}
+
+// A rule instance: the normal form is the expected text, the checker proves input = output,
+// and the two agree in components at random points.
 void rule(const std::string& input, const std::string& expected, const std::string& target = {}) {
   INFO(input);
   const std::string got = normal(input, target);
   CHECK(got == expected);
   CHECK(verdict_of(input, got) == Verdict::proved);
+  agree_at_random_points(dc::check::check_source("rule.deriv", kHeader + "claim rule:\n  " + input + " = " + got + "\nend\n",
+                                                 CheckOptions{}),
+                         "rule");
 }
 
 std::string reprint(const std::string& text) { return dc::expand::print_expr(*dc::expand::parse_expression(text)); }
@@ -133,6 +166,7 @@ TEST_CASE("rules: the matrix form, collect, x x^T and |q| = 1, each step checked
     INFO(out.block);
     CHECK(out.proved);
     CHECK(out.result().steps.size() >= 2);
+    agree_at_random_points(out.checked, out.name, 2);
   }
 }
 
@@ -156,6 +190,7 @@ TEST_CASE("golden: expand q p conj(q) reproduces slide 20 and is checked", "[exp
   INFO(out.block);
   CHECK(out.proved);
   CHECK(out.result().met);
+  agree_at_random_points(out.checked, out.name);
   dc::test::check_golden("tests/golden/expand/qpq.deriv", out.block);
   dc::test::check_golden("tests/golden/expand/qpq.tex", out.latex);
 }
@@ -165,6 +200,7 @@ TEST_CASE("golden: expand the reflection n p n", "[expand][golden]") {
   INFO(out.block);
   CHECK(out.proved);
   CHECK(out.block.find("= (0, p - 2*dot(p, n)*n) by unit_n") != std::string::npos);
+  agree_at_random_points(out.checked, out.name);
   dc::test::check_golden("tests/golden/expand/reflection.deriv", out.block);
   dc::test::check_golden("tests/golden/expand/reflection.tex", out.latex);
 }
@@ -173,6 +209,7 @@ TEST_CASE("golden: expand two reflections m n p n m towards matrix_of p", "[expa
   const auto out = expand("derivations/reflections.deriv", "pure(m)*pure(n)*pure(p)*pure(n)*pure(m)", "p");
   INFO(out.block);
   CHECK(out.proved);
+  agree_at_random_points(out.checked, out.name, 2);
   dc::test::check_golden("tests/golden/expand/two_reflections.deriv", out.block);
   dc::test::check_golden("tests/golden/expand/two_reflections.tex", out.latex);
 }
