@@ -186,6 +186,7 @@ int run_expand(const ExpandArgs& args, const dc::check::CheckOptions& options) {
     return cli::bad_input;
   }
   if (!out.checked.internal_errors.empty()) return cli::internal_error;
+  if (out.checked.bad_input) return cli::bad_input;  // e.g. --name of an existing block
   return out.proved ? cli::ok : cli::not_met;
 }
 

@@ -34,6 +34,7 @@ expect 65 expand derivations/rotation_unit.deriv --expr 'q*g'
 printf 'vector x\nvector x\n' >"$tmp/bad.deriv"
 expect 65 expand "$tmp/bad.deriv" --expr 'pure(x)*pure(x)'
 expect 65 expand "$tmp/missing.deriv" --expr 'pure(x)*pure(x)'
+expect 65 expand derivations/rotation_unit.deriv --expr 'q*pure(p)*conj(q)' --name qpq   # the name is taken
 expect 2 expand derivations/rotation_unit.deriv --expr 'q*q' --target 'towards p'
 expect 2 expand derivations/rotation_unit.deriv --expr 'q*q' --emit pdf
 
