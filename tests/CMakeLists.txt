@@ -24,3 +24,7 @@ add_subdirectory(package)
 
 add_subdirectory(latex)
 add_subdirectory(cli)  # end to end through the derivcheck binary
+
+# derivcheck expand end to end (exit codes, -o, --emit latex against the golden files).
+add_test(NAME golden_expand_cli
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/expand/cli_test.sh $<TARGET_FILE:derivcheck> ${PROJECT_SOURCE_DIR})
