@@ -36,14 +36,9 @@ struct Searcher {
     for (const auto& t : s.nonnegative_variables())
       for (const auto& u : us) {
         if (u.is_equal(t) || u.has(t)) continue;
-        auto sub = ideal(GiNaC::expand(t * t - u * u));
-        if (!sub) continue;
-        ZeroProof p;
-        p.kind = ZeroProof::Kind::sign;
-        p.t = t;
-        p.u = u;
-        p.sub = std::make_shared<const ZeroProof>(*sub);
-        lemmas.push_back({GiNaC::expand(t - u), std::make_shared<const ZeroProof>(p)});
+        auto p = sign_case(t, u);
+        if (!p) continue;
+        lemmas.push_back({GiNaC::expand(t - u), std::make_shared<const ZeroProof>(*p)});
         break;
       }
   }
@@ -56,16 +51,21 @@ struct Searcher {
       if (!(a.is_equal(GiNaC::ex(1)) || a.is_equal(GiNaC::ex(-1)))) continue;
       const GiNaC::ex u = GiNaC::expand(-(f - a * t) / a);  // f = a (t - u)
       if (u.has(t)) continue;
-      auto sub = ideal(GiNaC::expand(t * t - u * u));
-      if (!sub) continue;
-      ZeroProof p;
-      p.kind = ZeroProof::Kind::sign;
-      p.t = t;
-      p.u = u;
-      p.sub = std::make_shared<const ZeroProof>(*sub);
-      return p;
+      if (auto p = sign_case(t, u)) return p;
     }
     return std::nullopt;
+  }
+
+  // t = u by the sign case, when t^2 - u^2 vanishes (the core checks that u >= 0)
+  std::optional<ZeroProof> sign_case(const GiNaC::ex& t, const GiNaC::ex& u) {
+    auto sub = ideal(GiNaC::expand(t * t - u * u));
+    if (!sub) return std::nullopt;
+    ZeroProof p;
+    p.kind = ZeroProof::Kind::sign;
+    p.t = t;
+    p.u = u;
+    p.sub = std::make_shared<const ZeroProof>(*sub);
+    return p;
   }
 
   std::optional<ZeroProof> prove(const GiNaC::ex& target) {
