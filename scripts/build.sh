@@ -10,6 +10,9 @@ case "$preset" in
   *) dir="$root/build-$preset" ;;
 esac
 bash "$root/scripts/install-deps.sh"
+# under the sanitizers, test discovery runs the test binaries at build time: CLN's and GiNaC's
+# start-up allocations are suppressed there as in the test runs (tests/lsan.supp)
+if [ "$preset" = asan ]; then export LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0"; fi
 if [ ! -f "$dir/build.ninja" ]; then
   cmake --preset "$preset" -S "$root" >/dev/null
 fi
