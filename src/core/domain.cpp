@@ -36,10 +36,7 @@ std::vector<GiNaC::ex> nonzero_conditions(const Domain& d) {
     }
     if (!contains(factors, f)) factors.push_back(f);
   };
-  for (const auto& e : d.nonzero) {
-    GiNaC::ex n = GiNaC::normal(e);
-    // a quotient is non-zero where its numerator is (its denominator was recorded on its own)
-    GiNaC::ex f = GiNaC::factor(GiNaC::expand(n.numer()));
+  auto add_parts = [&](const GiNaC::ex& f) {
     GiNaC::exvector parts;
     if (is_a<GiNaC::mul>(f)) {
       for (size_t i = 0; i < f.nops(); ++i) parts.push_back(f.op(i));
@@ -52,6 +49,32 @@ std::vector<GiNaC::ex> nonzero_conditions(const Domain& d) {
       if (is_a<GiNaC::power>(p) && p.op(1).is_equal(GiNaC::ex(GiNaC::numeric(1, 2)))) p = p.op(0);
       add_factor(GiNaC::expand(p));
     }
+  };
+  // Small divisors are factored; GiNaC's factor() is far too slow for large ones (the squared
+  // norm of a product of five quaternions), which are instead divided by the factors already
+  // found (|g h|^2 = |g|^2 |h|^2), and what remains is kept as it is.
+  constexpr size_t kFactorable = 64;
+  std::vector<GiNaC::ex> large;
+  for (const auto& e : d.nonzero) {
+    const GiNaC::ex n = GiNaC::expand(GiNaC::normal(e).numer());
+    const size_t terms = is_a<GiNaC::add>(n) ? n.nops() : 1;
+    if (terms <= kFactorable) add_parts(GiNaC::factor(n));
+    else large.push_back(n);
+  }
+  for (GiNaC::ex n : large) {
+    bool divided = true;
+    while (divided && !is_a<GiNaC::numeric>(n)) {
+      divided = false;
+      for (const auto& f : factors) {
+        GiNaC::ex q;
+        if (!is_a<GiNaC::numeric>(f) && GiNaC::divide(n, f, q)) {
+          n = GiNaC::expand(q);
+          divided = true;
+          break;
+        }
+      }
+    }
+    if (!is_a<GiNaC::numeric>(n)) add_factor(n);
   }
   return factors;  // in the order found; reports sort them as printed
 }

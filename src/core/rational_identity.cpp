@@ -1,5 +1,8 @@
 #include "core/rational_identity.h"
 
+#include <unordered_map>
+#include <unordered_set>
+
 #include "core/polynomial.h"
 
 namespace dc::core {
@@ -10,8 +13,15 @@ struct Fraction {
   Poly num, den;
 };
 
-void collect_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& out, bool& ok) {
-  if (!ok) return;
+struct ExHash {
+  std::size_t operator()(const GiNaC::ex& e) const { return e.gethash(); }
+};
+
+// The symbols of e, and whether e is a rational function in them. Each distinct node is
+// visited once: the expressions are DAGs with much sharing.
+void collect_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& out, bool& ok,
+                     std::unordered_set<GiNaC::ex, ExHash, GiNaC::ex_is_equal>& seen) {
+  if (!ok || !seen.insert(e).second) return;
   if (is_a<GiNaC::symbol>(e)) {
     for (const auto& s : out)
       if (e.is_equal(s)) return;
@@ -27,11 +37,11 @@ void collect_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& out, bool& 
       ok = false;
       return;
     }
-    collect_symbols(e.op(0), out, ok);
+    collect_symbols(e.op(0), out, ok, seen);
     return;
   }
   if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) {
-    for (size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out, ok);
+    for (size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out, ok, seen);
     return;
   }
   ok = false;  // functions, constants such as pi, anything else
@@ -41,7 +51,17 @@ class Converter {
  public:
   explicit Converter(const PolyRing& ring) : ring_(ring) {}
 
+  // GiNaC shares subexpressions (a product of quaternions refers to each factor's components
+  // many times): converting each distinct node once keeps the work linear in the DAG's size
   std::optional<Fraction> convert(const GiNaC::ex& e) {
+    if (auto it = memo_.find(e); it != memo_.end()) return it->second;
+    auto f = compute(e);
+    if (f && !is_a<GiNaC::numeric>(e) && !is_a<GiNaC::symbol>(e)) memo_.emplace(e, *f);
+    return f;
+  }
+
+ private:
+  std::optional<Fraction> compute(const GiNaC::ex& e) {
     if (is_a<GiNaC::numeric>(e) || is_a<GiNaC::symbol>(e)) {
       auto p = to_poly(e, ring_);
       if (!p) return std::nullopt;
@@ -85,7 +105,6 @@ class Converter {
     return std::nullopt;
   }
 
- private:
   Poly one() {
     auto p = to_poly(1, ring_);
     return std::move(*p);
@@ -100,6 +119,7 @@ class Converter {
     return result;
   }
   const PolyRing& ring_;
+  std::unordered_map<GiNaC::ex, Fraction, ExHash, GiNaC::ex_is_equal> memo_;
 };
 
 }  // namespace
@@ -107,8 +127,9 @@ class Converter {
 std::optional<bool> equal_rational_functions(const GiNaC::ex& a, const GiNaC::ex& b) {
   std::vector<GiNaC::symbol> vars;
   bool ok = true;
-  collect_symbols(a, vars, ok);
-  collect_symbols(b, vars, ok);
+  std::unordered_set<GiNaC::ex, ExHash, GiNaC::ex_is_equal> seen;
+  collect_symbols(a, vars, ok, seen);
+  collect_symbols(b, vars, ok, seen);
   if (!ok) return std::nullopt;
   const PolyRing ring(vars);
   Converter c(ring);
