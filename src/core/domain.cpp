@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/factor.h"
+
 namespace dc::core {
 
 namespace {
@@ -50,31 +52,19 @@ std::vector<GiNaC::ex> nonzero_conditions(const Domain& d) {
       add_factor(GiNaC::expand(p));
     }
   };
-  // Small divisors are factored; GiNaC's factor() is far too slow for large ones (the squared
-  // norm of a product of five quaternions), which are instead divided by the factors already
-  // found (|g h|^2 = |g|^2 |h|^2), and what remains is kept as it is.
+  // rational functions: FLINT's factorisation, checked (factor.h)
+  const auto flint = numerator_factors(d.nonzero);
+  for (std::size_t i = 0; i < d.nonzero.size(); ++i)
+    if (flint[i])
+      for (const auto& f : *flint[i]) add_factor(f);
+  // the rest (roots, sin and cos ...): GiNaC's factor(), far too slow on large expressions,
+  // which are kept whole instead
   constexpr size_t kFactorable = 64;
-  std::vector<GiNaC::ex> large;
-  for (const auto& e : d.nonzero) {
-    const GiNaC::ex n = GiNaC::expand(GiNaC::normal(e).numer());
+  for (std::size_t i = 0; i < d.nonzero.size(); ++i) {
+    if (flint[i]) continue;
+    const GiNaC::ex n = GiNaC::expand(GiNaC::normal(d.nonzero[i]).numer());
     const size_t terms = is_a<GiNaC::add>(n) ? n.nops() : 1;
-    if (terms <= kFactorable) add_parts(GiNaC::factor(n));
-    else large.push_back(n);
-  }
-  for (GiNaC::ex n : large) {
-    bool divided = true;
-    while (divided && !is_a<GiNaC::numeric>(n)) {
-      divided = false;
-      for (const auto& f : factors) {
-        GiNaC::ex q;
-        if (!is_a<GiNaC::numeric>(f) && GiNaC::divide(n, f, q)) {
-          n = GiNaC::expand(q);
-          divided = true;
-          break;
-        }
-      }
-    }
-    if (!is_a<GiNaC::numeric>(n)) add_factor(n);
+    add_parts(terms <= kFactorable ? GiNaC::factor(n) : n);
   }
   return factors;  // in the order found; reports sort them as printed
 }

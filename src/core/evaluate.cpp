@@ -3,6 +3,7 @@
 #include <map>
 
 #include "core/algebra.h"
+#include "core/rational_identity.h"
 
 namespace dc::core {
 
@@ -23,7 +24,10 @@ class Evaluator {
   GiNaC::ex scalar(const TermPtr& t) { return eval(*t).s(); }
 
   GiNaC::ex nonzero_divisor(const GiNaC::ex& s) {
-    if (GiNaC::expand(s).is_zero()) throw EvalError("division by zero");
+    // FLINT decides rational functions without GiNaC's expand (slow on the squared norm of a
+    // product of quaternions)
+    const auto zero = equal_rational_functions(s, 0);
+    if (zero ? *zero : GiNaC::expand(s).is_zero()) throw EvalError("division by zero");
     return s;
   }
 

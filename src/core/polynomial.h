@@ -1,9 +1,10 @@
 #pragma once
-// Exact polynomials for the untrusted search: GiNaC expressions that are polynomials with rational
-// coefficients in an ordered list of symbols, moved into FLINT's sparse fmpq_mpoly, where
-// Groebner-basis arithmetic is orders of magnitude faster than on GiNaC trees. Nothing here is
-// trusted: whatever the search derives is handed back as GiNaC expressions and re-checked by the
-// core.
+// Exact polynomials: GiNaC expressions that are polynomials with rational coefficients in an
+// ordered list of symbols, moved into FLINT's sparse fmpq_mpoly, where multiplication and
+// Groebner-basis arithmetic are orders of magnitude faster than on GiNaC trees. The core uses
+// them for exact identities (rational_identity.h) and for factoring divisors (factor.h); the
+// untrusted search for its Groebner bases, whose results go back to the core as GiNaC
+// expressions and are checked there.
 //
 // GiNaC comes first: FLINT defines `ulong` as a macro, which must not leak into GiNaC's headers.
 #include <ginac/ginac.h>

@@ -1,0 +1,98 @@
+#include "core/fraction.h"
+
+namespace dc::core {
+
+void collect_rational_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& out, bool& ok, ExSet& seen) {
+  if (!ok || !seen.insert(e).second) return;
+  if (is_a<GiNaC::symbol>(e)) {
+    for (const auto& s : out)
+      if (e.is_equal(s)) return;
+    out.push_back(GiNaC::ex_to<GiNaC::symbol>(e));
+    return;
+  }
+  if (is_a<GiNaC::numeric>(e)) {
+    ok = GiNaC::ex_to<GiNaC::numeric>(e).is_rational();
+    return;
+  }
+  if (is_a<GiNaC::power>(e)) {
+    if (!is_a<GiNaC::numeric>(e.op(1)) || !GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer()) {
+      ok = false;
+      return;
+    }
+    collect_rational_symbols(e.op(0), out, ok, seen);
+    return;
+  }
+  if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) {
+    for (size_t i = 0; i < e.nops(); ++i) collect_rational_symbols(e.op(i), out, ok, seen);
+    return;
+  }
+  ok = false;  // functions, constants such as pi, anything else
+}
+
+std::optional<Fraction> FractionConverter::convert(const GiNaC::ex& e) {
+  if (auto it = memo_.find(e); it != memo_.end()) return it->second;
+  auto f = compute(e);
+  if (f && !is_a<GiNaC::numeric>(e) && !is_a<GiNaC::symbol>(e)) memo_.emplace(e, *f);
+  return f;
+}
+
+std::optional<Fraction> FractionConverter::compute(const GiNaC::ex& e) {
+  if (is_a<GiNaC::numeric>(e) || is_a<GiNaC::symbol>(e)) {
+    auto p = to_poly(e, ring_);
+    if (!p) return std::nullopt;
+    return Fraction{std::move(*p), one()};
+  }
+  if (is_a<GiNaC::add>(e)) {
+    std::optional<Fraction> sum;
+    for (size_t i = 0; i < e.nops(); ++i) {
+      auto t = convert(e.op(i));
+      if (!t) return std::nullopt;
+      if (!sum) {
+        sum = std::move(t);
+      } else if (sum->den == t->den) {
+        sum->num += t->num;
+      } else {
+        sum = Fraction{sum->num * t->den + t->num * sum->den, sum->den * t->den};
+      }
+    }
+    return sum;
+  }
+  if (is_a<GiNaC::mul>(e)) {
+    Fraction prod{one(), one()};
+    for (size_t i = 0; i < e.nops(); ++i) {
+      auto f = convert(e.op(i));
+      if (!f) return std::nullopt;
+      prod = Fraction{prod.num * f->num, f->den == one() ? prod.den : prod.den * f->den};
+    }
+    return prod;
+  }
+  if (is_a<GiNaC::power>(e)) {
+    auto b = convert(e.op(0));
+    if (!b) return std::nullopt;
+    long n = GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_long();
+    if (n < 0) {
+      if (b->num.is_zero()) return std::nullopt;  // division by the zero polynomial
+      std::swap(b->num, b->den);
+      n = -n;
+    }
+    return Fraction{power(b->num, n), power(b->den, n)};
+  }
+  return std::nullopt;
+}
+
+Poly FractionConverter::one() const {
+  auto p = to_poly(1, ring_);
+  return std::move(*p);
+}
+
+Poly FractionConverter::power(const Poly& base, long n) const {
+  Poly result = one(), b = base;
+  while (n > 0) {
+    if (n & 1) result = result * b;
+    n >>= 1;
+    if (n) b = b * b;
+  }
+  return result;
+}
+
+}  // namespace dc::core

@@ -1,0 +1,48 @@
+#pragma once
+// Rational functions as fractions of FLINT polynomials, computed without any gcd: the common
+// ground of the core's fast identity check (rational_identity.h) and of the factoring of
+// divisors into side conditions (factor.h). A fraction num/den denotes the expression wherever
+// den != 0; nothing is cancelled, so equal denominators are recognised and kept as they are.
+#include "core/polynomial.h"
+
+#include <optional>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+namespace dc::core {
+
+struct Fraction {
+  Poly num, den;
+};
+
+struct ExHash {
+  std::size_t operator()(const GiNaC::ex& e) const { return e.gethash(); }
+};
+using ExSet = std::unordered_set<GiNaC::ex, ExHash, GiNaC::ex_is_equal>;
+
+/// Adds the symbols of e to out (once each) and clears ok unless e is a rational function with
+/// rational coefficients in symbols. Each distinct node is visited once (seen): the expressions
+/// are DAGs with much sharing.
+void collect_rational_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& out, bool& ok, ExSet& seen);
+
+/// Converts expressions of one ring to fractions, each distinct subexpression once: a product
+/// of quaternions refers to each factor's components many times, and converting every node
+/// once keeps the work linear in the size of the DAG.
+class FractionConverter {
+ public:
+  explicit FractionConverter(const PolyRing& ring) : ring_(ring) {}
+  /// nullopt if e is not a rational function in the ring's symbols, or divides by the zero
+  /// polynomial.
+  std::optional<Fraction> convert(const GiNaC::ex& e);
+
+ private:
+  std::optional<Fraction> compute(const GiNaC::ex& e);
+  Poly one() const;
+  Poly power(const Poly& base, long n) const;
+
+  const PolyRing& ring_;
+  std::unordered_map<GiNaC::ex, Fraction, ExHash, GiNaC::ex_is_equal> memo_;
+};
+
+}  // namespace dc::core
