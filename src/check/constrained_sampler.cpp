@@ -1,5 +1,6 @@
 #include "check/constrained_sampler.h"
 
+#include <algorithm>
 #include <map>
 
 #include "check/exact_zero.h"
@@ -10,7 +11,7 @@ namespace {
 
 using GiNaC::ex;
 using GiNaC::numeric;
-using SymSet = std::set<ex, GiNaC::ex_is_less>;
+using SymSet = SymbolSet;
 
 void symbols_in(const ex& e, SymSet& out) {
   if (is_a<GiNaC::symbol>(e)) out.insert(e);
@@ -54,6 +55,7 @@ bool sphere(const ex& g, std::vector<ex>& vars, numeric& radius2) {
     vars.push_back(rest.op(0));
   }
   if (!a || vars.empty()) return false;
+  std::sort(vars.begin(), vars.end(), ByName());  // the order of GiNaC's sum is not reproducible
   radius2 = -constant / *a;
   return radius2.is_positive();
 }
@@ -65,9 +67,18 @@ bool bilinear_dot(const ex& g, std::vector<ex>& a, std::vector<ex>& b) {
   for (size_t i = 0; i < 3; ++i) {
     const ex t = n.op(i);
     if (!is_a<GiNaC::mul>(t) || t.nops() != 2 || !is_a<GiNaC::symbol>(t.op(0)) || !is_a<GiNaC::symbol>(t.op(1))) return false;
-    a.push_back(t.op(0));
-    b.push_back(t.op(1));
+    // x1*z1 or z1*x1: GiNaC's order of the factors is not reproducible, names are
+    const bool swap = ByName()(t.op(1), t.op(0));
+    a.push_back(swap ? t.op(1) : t.op(0));
+    b.push_back(swap ? t.op(0) : t.op(1));
   }
+  // and the terms by the first triple's names, so that a[i] and b[i] stay paired
+  std::vector<std::size_t> idx{0, 1, 2};
+  std::sort(idx.begin(), idx.end(), [&](std::size_t i, std::size_t j) { return ByName()(a[i], a[j]); });
+  std::vector<ex> a2, b2;
+  for (const auto i : idx) a2.push_back(a[i]), b2.push_back(b[i]);
+  a = std::move(a2);
+  b = std::move(b2);
   return true;
 }
 

@@ -37,9 +37,9 @@ class ConstrainedSampler {
   bool satisfies(const ExactPoint& p) const;
 
  private:
-  bool solve(const GiNaC::ex& g, ExactPoint& p, std::set<GiNaC::ex, GiNaC::ex_is_less>& locked);
-  bool solve_shapes(const GiNaC::ex& g, ExactPoint& p, std::set<GiNaC::ex, GiNaC::ex_is_less>& locked);
-  void frame(ExactPoint& p, std::set<GiNaC::ex, GiNaC::ex_is_less>& locked);
+  bool solve(const GiNaC::ex& g, ExactPoint& p, SymbolSet& locked);
+  bool solve_shapes(const GiNaC::ex& g, ExactPoint& p, SymbolSet& locked);
+  void frame(ExactPoint& p, SymbolSet& locked);
   GiNaC::numeric small_rational();
 
   const sema::Program& program_;

@@ -173,15 +173,19 @@ std::vector<Assignment> describe_point(const ExactPoint& p, const sema::Program&
   std::vector<Assignment> out;
   std::map<std::string, std::vector<std::pair<std::string, std::string>>> groups;
   std::vector<std::string> order;
+  // a sum such as Pi - acos(38/51) in the TextPrinter's reproducible order of terms (GiNaC's
+  // changes from run to run); numbers, roots and products GiNaC prints the same every time
+  const TextPrinter printer(program);
+  auto value_text = [&](const GiNaC::ex& v) { return is_a<GiNaC::add>(v) ? printer.print(v) : to_text(v); };
   for (const auto& info : program.symbols) {
     auto it = p.find(info.symbol);
     if (it == p.end()) continue;
     if (info.group_kind == sema::SymbolInfo::Group::none) {
-      out.push_back({info.name, to_text(it->second)});
+      out.push_back({info.name, value_text(it->second)});
       continue;
     }
     if (!groups.count(info.group)) order.push_back(info.group);
-    groups[info.group].push_back({info.name, to_text(it->second)});
+    groups[info.group].push_back({info.name, value_text(it->second)});
   }
   for (const auto& g : order) {
     const auto& members = groups[g];

@@ -18,6 +18,15 @@ namespace dc::check {
 
 using ExactPoint = GiNaC::exmap;  // symbol -> exact value; also cos(a)/sin(a) -> exact value
 
+/// Symbols by name (other expressions after them, in GiNaC's order). GiNaC's own order hashes
+/// the addresses of type descriptors, which move from run to run with address-space layout
+/// randomisation: a sampler that drew values in that order would give different points, and
+/// even different verdicts, for the same seed.
+struct ByName {
+  bool operator()(const GiNaC::ex& a, const GiNaC::ex& b) const;
+};
+using SymbolSet = std::set<GiNaC::ex, ByName>;
+
 /// e at the point. Entries for cos(a) and sin(a) go first: GiNaC substitutes bottom-up, so
 /// after a -> acos(r) the node cos(a) would no longer match, and sin(acos(r)) would be
 /// evaluated in floating point.

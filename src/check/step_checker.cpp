@@ -108,7 +108,8 @@ Evaluated evaluate_premise(const sema::Assumption& a, core::Domain& domain, cons
 std::optional<core::Theorem> prove_under(const core::Value& lhs, const core::Value& rhs, const core::Domain& domain,
                                          const std::vector<core::Premise>& premises, bool& hit_limit, bool& inconsistent,
                                          std::vector<core::ZeroProof>* proofs_out = nullptr,
-                                         std::vector<std::string>* labels_out = nullptr) {
+                                         std::vector<std::string>* labels_out = nullptr,
+                                         const TextPrinter* printer = nullptr) {
   const core::Setting setting = core::make_setting(lhs, rhs, premises);
   const ProofSearch found = search_zero_proofs(setting);
   hit_limit = hit_limit || found.hit_limit;
@@ -121,7 +122,7 @@ std::optional<core::Theorem> prove_under(const core::Value& lhs, const core::Val
     labels_out->clear();
     for (std::size_t i = 0; i < setting.generators().size(); ++i) {
       const int k = setting.generator_premise()[i];
-      labels_out->push_back(k >= 0 ? setting.premises()[std::size_t(k)].name : "(" + to_text(setting.generators()[i]) + ")");
+      labels_out->push_back(k >= 0 ? setting.premises()[std::size_t(k)].name : "(" + (printer ? printer->print(setting.generators()[i]) : to_text(setting.generators()[i])) + ")");
     }
   }
   return t;
@@ -183,21 +184,23 @@ void record_theorem(StepResult& r, const core::Theorem& t, const TextPrinter& pr
   r.used = t.hypotheses();
 }
 
-void certificate_texts(StepResult& r, const std::vector<core::ZeroProof>& proofs, const std::vector<std::string>& labels) {
+// printed with the TextPrinter: its term order is reproducible, GiNaC's is not
+void certificate_texts(StepResult& r, const std::vector<core::ZeroProof>& proofs, const std::vector<std::string>& labels,
+                       const TextPrinter& printer) {
   for (const auto& p : proofs) {
     std::vector<std::string> row;
     if (p.kind == core::ZeroProof::Kind::ideal) {
       // lhs - rhs = sum of cofactor * generator: the non-zero terms, each with its generator
       for (std::size_t i = 0; i < p.cofactors.size(); ++i) {
         if (p.cofactors[i].is_zero()) continue;
-        const std::string label = i < labels.size() ? labels[i] : "lemma " + to_text(p.lemmas[i - labels.size()].first);
-        row.push_back("(" + to_text(p.cofactors[i]) + ") * " + label);
+        const std::string label = i < labels.size() ? labels[i] : "lemma " + printer.print(p.lemmas[i - labels.size()].first);
+        row.push_back("(" + printer.print(p.cofactors[i]) + ") * " + label);
       }
       if (row.empty()) row.push_back("0");
     } else if (p.kind == core::ZeroProof::Kind::factor) {
-      row.push_back("factor " + to_text(p.factor) + " (cofactor " + to_text(p.cofactor) + ")");
+      row.push_back("factor " + printer.print(p.factor) + " (cofactor " + printer.print(p.cofactor) + ")");
     } else {
-      row.push_back("sign: " + to_text(p.t) + " = " + to_text(p.u));
+      row.push_back("sign: " + printer.print(p.t) + " = " + printer.print(p.u));
     }
     r.certificate.push_back(row);
   }
@@ -288,7 +291,7 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
       trace.phase("prove_equal");
       std::vector<core::ZeroProof> proofs;
       std::vector<std::string> labels;
-      auto t = prove_under(lhs, rhs, domain, core_premises, hit_limit, inconsistent, &proofs, &labels);
+      auto t = prove_under(lhs, rhs, domain, core_premises, hit_limit, inconsistent, &proofs, &labels, &printer);
       trace.phase("prove_under");
       if (t) {
         // a minimal set of premises: drop each one the proof does not need
@@ -312,7 +315,7 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
             continue;
           }
 
-          if (auto t2 = prove_under(lhs, rhs, domain, fewer, lim, inc, &fewer_proofs, &fewer_labels)) {
+          if (auto t2 = prove_under(lhs, rhs, domain, fewer, lim, inc, &fewer_proofs, &fewer_labels, &printer)) {
             needed = fewer;
             t = t2;
             proofs = fewer_proofs;
@@ -323,7 +326,7 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
         }
         trace.phase("minimize");
         record_theorem(r, *t, printer);
-        if (!t->hypotheses().empty()) certificate_texts(r, proofs, labels);
+        if (!t->hypotheses().empty()) certificate_texts(r, proofs, labels, printer);
       }
     }
   }

@@ -185,6 +185,11 @@ Setting make_setting(const Value& lhs, const Value& rhs, const std::vector<Premi
   s.nonnegative_vars_ = s.abstraction_.nonnegative();
   for (const auto& t : s.targets_) add_symbols(t, s.variables_);
   for (const auto& g : s.generators_) add_symbols(g, s.variables_);
+  // by name: GiNaC's order of the terms, in which they were found, changes from run to run
+  // (it hashes type addresses), and the search's monomial order follows this list
+  std::sort(s.variables_.begin(), s.variables_.end(), [](const GiNaC::symbol& a, const GiNaC::symbol& b) {
+    return a.get_name() != b.get_name() ? a.get_name() < b.get_name() : a.compare(b) < 0;
+  });
   return s;
 }
 

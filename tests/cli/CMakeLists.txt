@@ -23,3 +23,8 @@ if(DERIVCHECK_PYTHON3 AND no_jsonschema EQUAL 0)
 else()
   message(STATUS "python3 with jsonschema not found: the reports are validated by the C++ checks only")
 endif()
+
+add_test(NAME "cli: the same seed gives the same report in every run"
+         COMMAND ${CMAKE_COMMAND} -DDERIVCHECK=$<TARGET_FILE:derivcheck> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/reproducible
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/reproducible_test.cmake)
