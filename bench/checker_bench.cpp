@@ -92,8 +92,8 @@ TEST_CASE("R(q1 ... qk) = R(q1) ... R(qk)", "[bench][composition]") {
   }
 }
 
-// k = 4..6: opt-in ([.] hides them from a plain run); GiNaC's normal() dominates and grows
-// steeply with k (see the note on the side-conditions issue).
+// k = 4..6: opt-in ([.] hides them from a plain run: k = 6 takes seconds); FLINT's polynomial
+// products dominate (the product has 4^k-term components) and grow steeply with k.
 TEST_CASE("R(q1 ... qk) = R(q1) ... R(qk), large k", "[.][bench][composition-large]") {
   dc::check::CheckOptions options;
   for (int k = 4; k <= 6; ++k) {
