@@ -72,11 +72,7 @@ std::vector<std::optional<std::vector<GiNaC::ex>>> numerator_factors(const std::
     rational[i] = ok;
     if (ok) vars = std::move(mine);
   }
-  // by name: GiNaC's own order of symbols changes from run to run (it hashes type addresses),
-  // and the sign FLINT gives a factor (positive leading coefficient) depends on the order
-  std::sort(vars.begin(), vars.end(), [](const GiNaC::symbol& a, const GiNaC::symbol& b) {
-    return a.get_name() != b.get_name() ? a.get_name() < b.get_name() : a.compare(b) < 0;
-  });
+  sort_by_name(vars);  // the sign FLINT gives a factor depends on the ring's order
   const PolyRing ring(vars);
   FractionConverter converter(ring);
   std::vector<std::optional<Poly>> nums(es.size());

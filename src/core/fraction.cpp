@@ -1,5 +1,7 @@
 #include "core/fraction.h"
 
+#include <algorithm>
+
 namespace dc::core {
 
 void collect_rational_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& out, bool& ok, ExSet& seen) {
@@ -27,6 +29,12 @@ void collect_rational_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& ou
     return;
   }
   ok = false;  // functions, constants such as pi, anything else
+}
+
+void sort_by_name(std::vector<GiNaC::symbol>& vars) {
+  std::sort(vars.begin(), vars.end(), [](const GiNaC::symbol& a, const GiNaC::symbol& b) {
+    return a.get_name() != b.get_name() ? a.get_name() < b.get_name() : a.compare(b) < 0;
+  });
 }
 
 std::optional<Fraction> FractionConverter::convert(const GiNaC::ex& e) {
@@ -93,6 +101,33 @@ Poly FractionConverter::power(const Poly& base, long n) const {
     if (n) b = b * b;
   }
   return result;
+}
+
+std::optional<std::pair<GiNaC::ex, GiNaC::ex>> reduced_fraction(const GiNaC::ex& e) {
+  std::vector<GiNaC::symbol> vars;
+  bool ok = true;
+  ExSet seen;
+  collect_rational_symbols(e, vars, ok, seen);
+  if (!ok) return std::nullopt;
+  sort_by_name(vars);
+  const PolyRing ring(vars);
+  FractionConverter converter(ring);
+  auto f = converter.convert(e);
+  if (!f || f->den.is_zero()) return std::nullopt;
+  if (f->num.is_zero()) return std::make_pair(GiNaC::ex(0), GiNaC::ex(1));
+  Poly g(ring), num(ring), den(ring);
+  if (!fmpq_mpoly_gcd(g.get(), f->num.get(), f->den.get(), ring.ctx())) return std::nullopt;
+  // exact divisions by the gcd; a failure here would be FLINT's, and GiNaC takes over then
+  if (!fmpq_mpoly_divides(num.get(), f->num.get(), g.get(), ring.ctx()) ||
+      !fmpq_mpoly_divides(den.get(), f->den.get(), g.get(), ring.ctx()))
+    return std::nullopt;
+  // canonical: the denominator monic (1 when it is a constant), so that the same rational
+  // function always gives the same pair, whatever form it came in
+  Rational lc;
+  fmpq_mpoly_get_term_coeff_fmpq(lc.get(), den.get(), 0, ring.ctx());
+  fmpq_mpoly_scalar_div_fmpq(num.get(), num.get(), lc.get(), ring.ctx());
+  fmpq_mpoly_scalar_div_fmpq(den.get(), den.get(), lc.get(), ring.ctx());
+  return std::make_pair(to_ex(num), to_ex(den));
 }
 
 }  // namespace dc::core

@@ -8,6 +8,7 @@
 #include <optional>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 namespace dc::core {
@@ -25,6 +26,11 @@ using ExSet = std::unordered_set<GiNaC::ex, ExHash, GiNaC::ex_is_equal>;
 /// rational coefficients in symbols. Each distinct node is visited once (seen): the expressions
 /// are DAGs with much sharing.
 void collect_rational_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& out, bool& ok, ExSet& seen);
+
+/// Sorts symbols by name. GiNaC's own order of symbols changes from run to run (it hashes type
+/// addresses); a ring whose variable order followed it would give results whose signs and term
+/// orders change with it (FLINT makes gcds and factors positive in the ring's leading term).
+void sort_by_name(std::vector<GiNaC::symbol>& vars);
 
 /// Converts expressions of one ring to fractions, each distinct subexpression once: a product
 /// of quaternions refers to each factor's components many times, and converting every node
@@ -44,5 +50,11 @@ class FractionConverter {
   const PolyRing& ring_;
   std::unordered_map<GiNaC::ex, Fraction, ExHash, GiNaC::ex_is_equal> memo_;
 };
+
+/// e as numerator and denominator without a common factor (FLINT's gcd), the job of GiNaC's
+/// numer_denom() for rational functions, which GiNaC does with much slower gcds; nullopt when e
+/// is not a rational function in symbols (the caller uses GiNaC then). The pair is equal to
+/// e as a rational function; the constant factor may differ from GiNaC's.
+std::optional<std::pair<GiNaC::ex, GiNaC::ex>> reduced_fraction(const GiNaC::ex& e);
 
 }  // namespace dc::core

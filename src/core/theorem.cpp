@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/fraction.h"
 #include "core/rational_identity.h"
 
 namespace dc::core {
@@ -11,7 +12,11 @@ std::vector<GiNaC::ex> normal_difference(const Value& lhs, const Value& rhs) {
   if (!(lhs.type == rhs.type)) throw std::logic_error("normal_difference: shapes differ");
   std::vector<GiNaC::ex> out;
   out.reserve(lhs.c.size());
-  for (size_t i = 0; i < lhs.c.size(); ++i) out.push_back(GiNaC::normal(GiNaC::expand(lhs.c[i] - rhs.c[i])));
+  for (size_t i = 0; i < lhs.c.size(); ++i) {
+    const GiNaC::ex d = lhs.c[i] - rhs.c[i];
+    const auto f = reduced_fraction(d);  // FLINT's gcds where it can: GiNaC's are far slower
+    out.push_back(f ? f->first / f->second : GiNaC::normal(GiNaC::expand(d)));
+  }
   return out;
 }
 
@@ -60,6 +65,15 @@ std::optional<Theorem> prove_by_certificate(const Value& lhs, const Value& rhs, 
 namespace dc::core {
 
 namespace {
+
+// Numerator and denominator without a common factor: FLINT's gcd for the rational functions the
+// abstraction produces (GiNaC's numer_denom() spent half of reflections.deriv's time in its
+// gcds), GiNaC's numer_denom() for anything else.
+std::pair<GiNaC::ex, GiNaC::ex> numerator_denominator(const GiNaC::ex& e) {
+  if (auto f = reduced_fraction(e)) return *f;
+  const GiNaC::ex nd = GiNaC::numer_denom(e);
+  return {nd.op(0), nd.op(1)};
+}
 
 std::vector<GiNaC::ex> component_differences(const Value& lhs, const Value& rhs) {
   std::vector<GiNaC::ex> d;
@@ -155,24 +169,22 @@ Setting make_setting(const Value& lhs, const Value& rhs, const std::vector<Premi
   Setting s(all);
   s.premises_ = premises;
   for (const auto& d : component_differences(lhs, rhs)) {
-    const GiNaC::ex n = GiNaC::normal(s.abstraction_.translate(GiNaC::normal(d)));
-    const GiNaC::ex nd = GiNaC::numer_denom(n);
-    s.targets_.push_back(GiNaC::expand(nd.op(0)));
-    s.denominators_.push_back(nd.op(1));
+    const auto [num, den] = numerator_denominator(s.abstraction_.translate(GiNaC::normal(d)));
+    s.targets_.push_back(GiNaC::expand(num));
+    s.denominators_.push_back(den);
   }
   for (size_t i = 0; i < premises.size(); ++i) {
     const auto& p = premises[i];
     for (const auto& d : component_differences(p.lhs, p.rhs)) {
-      const GiNaC::ex n = GiNaC::normal(s.abstraction_.translate(GiNaC::normal(d)));
-      const GiNaC::ex nd = GiNaC::numer_denom(n);
+      const auto [num, den] = numerator_denominator(s.abstraction_.translate(GiNaC::normal(d)));
       if (p.relation == R::eq) {
-        s.generators_.push_back(GiNaC::expand(nd.op(0)));
+        s.generators_.push_back(GiNaC::expand(num));
         s.generator_premise_.push_back(int(i));
       } else if (p.relation == R::ge || p.relation == R::gt || p.relation == R::le || p.relation == R::lt) {
         // e >= 0 with e = lhs - rhs (or rhs - lhs for <=, <); only usable when e is a polynomial
-        if (nd.op(1).is_equal(GiNaC::ex(1))) {
+        if (den.is_equal(GiNaC::ex(1))) {
           const bool flip = p.relation == R::le || p.relation == R::lt;
-          s.nonnegative_.push_back(GiNaC::expand(flip ? -nd.op(0) : nd.op(0)));
+          s.nonnegative_.push_back(GiNaC::expand(flip ? -num : num));
           s.nonnegative_premise_.push_back(int(i));
         }
       }

@@ -1,5 +1,5 @@
 derivcheck_unit_test(test_core
-  SOURCES core/algebra_test.cpp core/theorem_test.cpp core/polynomial_test.cpp core/factor_test.cpp
+  SOURCES core/algebra_test.cpp core/theorem_test.cpp core/polynomial_test.cpp core/factor_test.cpp core/fraction_test.cpp
   LIBS derivcheck::core)
 derivcheck_unit_test(test_numeric
   SOURCES numeric/twin_test.cpp
