@@ -169,14 +169,14 @@ Setting make_setting(const Value& lhs, const Value& rhs, const std::vector<Premi
   Setting s(all);
   s.premises_ = premises;
   for (const auto& d : component_differences(lhs, rhs)) {
-    const auto [num, den] = numerator_denominator(s.abstraction_.translate(GiNaC::normal(d)));
+    const auto [num, den] = numerator_denominator(s.abstraction_.translate(d));
     s.targets_.push_back(GiNaC::expand(num));
     s.denominators_.push_back(den);
   }
   for (size_t i = 0; i < premises.size(); ++i) {
     const auto& p = premises[i];
     for (const auto& d : component_differences(p.lhs, p.rhs)) {
-      const auto [num, den] = numerator_denominator(s.abstraction_.translate(GiNaC::normal(d)));
+      const auto [num, den] = numerator_denominator(s.abstraction_.translate(d));
       if (p.relation == R::eq) {
         s.generators_.push_back(GiNaC::expand(num));
         s.generator_premise_.push_back(int(i));
