@@ -191,6 +191,7 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
   std::stable_sort(fr.diagnostics.begin(), fr.diagnostics.end(),
                    [](const diag::Diagnostic& a, const diag::Diagnostic& b) { return a.span.begin < b.span.begin; });
   for (const auto& d : fr.diagnostics) fr.rendered_diagnostics.push_back(diag::render(d, src));
+  fr.diagnostics_dropped = sink.dropped();
   if (sink.dropped() > 0)
     fr.rendered_diagnostics.push_back(path + ": note: " + std::to_string(sink.dropped()) + " more diagnostics not shown\n");
   fr.bad_input = sink.has_errors();

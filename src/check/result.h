@@ -84,6 +84,7 @@ struct FileResult {
   std::vector<EmitResult> emits;  // in file order, one per well-typed emit
   std::vector<diag::Diagnostic> diagnostics;
   std::vector<std::string> rendered_diagnostics;  // text with source line and caret
+  std::size_t diagnostics_dropped = 0;  // beyond diag::Sink::max_kept: counted, not kept
   bool bad_input = false;      // parse/type errors (exit 65)
   std::vector<std::string> internal_errors;  // exact and numeric paths disagree (exit 70)
   double seconds = 0;

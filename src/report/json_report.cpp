@@ -118,6 +118,7 @@ Json file(const check::FileResult& f) {
   Json diags = Json::array();
   for (const auto& d : f.diagnostics) diags.push_back(diagnostic(d, f));
   j["diagnostics"] = std::move(diags);
+  j["diagnostics_dropped"] = f.diagnostics_dropped;
   Json blocks = Json::array();
   for (const auto& b : f.blocks) blocks.push_back(block(b));
   j["blocks"] = std::move(blocks);

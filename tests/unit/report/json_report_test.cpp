@@ -194,6 +194,21 @@ TEST_CASE("the JSON report carries diagnostics with their positions", "[json]") 
   CHECK(unreadable["diagnostics"][0]["column"].is_null());
 }
 
+TEST_CASE("the JSON report counts the diagnostics beyond the ones it keeps", "[json]") {
+  // one error per line: 60 unknown names, of which the sink keeps 50
+  std::string src = "real a\nclaim c:\n";
+  for (int i = 0; i < 60; ++i) src += "  a = b" + std::to_string(i) + "\n";
+  src += "end\n";
+  dc::check::RunResult run = dc::test::run_of({});
+  run.files.push_back(dc::check::check_source("many.deriv", src, dc::test::options()));
+  const json j = report_of(run);
+  require_valid(j);
+  const json& f = j["files"][0];
+  CHECK(f["diagnostics"].size() == dc::diag::Sink::max_kept);
+  CHECK(f["diagnostics_dropped"] == 60 - dc::diag::Sink::max_kept);
+  CHECK(report_of(dc::test::sample_run())["files"][1]["diagnostics_dropped"] == 0);
+}
+
 TEST_CASE("the JSON report carries every field of a step", "[json]") {
   const json j = report_of(dc::test::run_of({dc::test::every_field_file()}));
   const json& f = j["files"][0];
