@@ -11,9 +11,9 @@ namespace {
 
 using GiNaC::ex;
 using GiNaC::numeric;
-using SymSet = SymbolSet;
+using core::ByName;
 
-void symbols_in(const ex& e, SymSet& out) {
+void symbols_in(const ex& e, SymbolSet& out) {
   if (is_a<GiNaC::symbol>(e)) out.insert(e);
   for (size_t i = 0; i < e.nops(); ++i) symbols_in(e.op(i), out);
 }
@@ -129,12 +129,12 @@ numeric ConstrainedSampler::small_rational() {
 
 // Vectors under unit-length and orthogonality conditions: columns of R(q) for a random
 // rational q, which are rational and orthonormal; scaled where a sphere has another radius.
-void ConstrainedSampler::frame(ExactPoint& p, SymSet& locked) {
+void ConstrainedSampler::frame(ExactPoint& p, SymbolSet& locked) {
   std::vector<std::vector<ex>> groups;
   std::map<std::string, numeric> radius;  // by the first symbol's name
   auto group_index = [&](const std::vector<ex>& g) -> int {
     for (size_t i = 0; i < groups.size(); ++i) {
-      SymSet a(groups[i].begin(), groups[i].end()), b(g.begin(), g.end());
+      SymbolSet a(groups[i].begin(), groups[i].end()), b(g.begin(), g.end());
       if (a == b) return int(i);
     }
     return -1;
@@ -183,7 +183,7 @@ void ConstrainedSampler::frame(ExactPoint& p, SymSet& locked) {
   }
 }
 
-bool ConstrainedSampler::solve(const ex& g, ExactPoint& p, SymSet& locked) {
+bool ConstrainedSampler::solve(const ex& g, ExactPoint& p, SymbolSet& locked) {
   // GiNaC's degree() and coeff() throw on non-polynomial shapes (a root of the symbol, say):
   // such a condition is simply not solved here, and the attempt moves on
   try {
@@ -193,13 +193,13 @@ bool ConstrainedSampler::solve(const ex& g, ExactPoint& p, SymSet& locked) {
   }
 }
 
-bool ConstrainedSampler::solve_shapes(const ex& g, ExactPoint& p, SymSet& locked) {
+bool ConstrainedSampler::solve_shapes(const ex& g, ExactPoint& p, SymbolSet& locked) {
   bool exact = true;
   if (is_zero_at(g, p, exact) && exact) {
     symbols_in(g, locked);
     return true;
   }
-  SymSet syms;
+  SymbolSet syms;
   symbols_in(g, syms);
   std::vector<ex> free;
   for (const auto& s : syms)
@@ -298,15 +298,15 @@ bool ConstrainedSampler::solve_shapes(const ex& g, ExactPoint& p, SymSet& locked
 std::optional<ExactPoint> ConstrainedSampler::point(unsigned n, const std::vector<GiNaC::symbol>& symbols,
                                                     const std::set<ex, GiNaC::ex_is_less>& angles) {
   std::vector<GiNaC::symbol> all = symbols;
-  SymSet have(symbols.begin(), symbols.end());
+  SymbolSet have(symbols.begin(), symbols.end());
   for (const auto& c : conditions_) {
-    SymSet s;
+    SymbolSet s;
     symbols_in(c.e, s);
     for (const auto& x : s)
       if (have.insert(x).second) all.push_back(GiNaC::ex_to<GiNaC::symbol>(x));
   }
   ExactPoint p = base_.point(n, all, angles);
-  SymSet locked;
+  SymbolSet locked;
   frame(p, locked);
   for (const auto& c : conditions_)
     if (c.kind == Condition::Kind::zero && !solve(c.e, p, locked)) return std::nullopt;

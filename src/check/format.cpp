@@ -163,15 +163,7 @@ std::string TextPrinter::print_polynomial(const GiNaC::ex& poly) const {
 
 std::string TextPrinter::print(const GiNaC::ex& e) const {
   if (is_a<GiNaC::numeric>(e)) return to_text(e);
-  // FLINT's gcds for rational functions (GiNaC's took a fifth of the corpus's time in printing
-  // residuals); numer_denom() for the rest, which normalises by itself
-  GiNaC::ex num, den;
-  if (auto f = core::reduced_fraction(e)) {
-    num = f->first, den = f->second;
-  } else {
-    const GiNaC::ex nd = GiNaC::numer_denom(e);
-    num = nd.op(0), den = nd.op(1);
-  }
+  const auto [num, den] = core::lowest_terms(e);
   const std::string top = print_polynomial(num);
   if (den.is_equal(GiNaC::ex(1))) return top;
   return wrap(top) + "/" + wrap(print_polynomial(den));

@@ -26,17 +26,6 @@ void collect_angles(const GiNaC::ex& e, bool inside, std::set<GiNaC::ex, GiNaC::
 
 }  // namespace
 
-bool ByName::operator()(const GiNaC::ex& a, const GiNaC::ex& b) const {
-  const bool sa = is_a<GiNaC::symbol>(a), sb = is_a<GiNaC::symbol>(b);
-  if (sa != sb) return sa;
-  if (sa) {
-    const std::string& na = GiNaC::ex_to<GiNaC::symbol>(a).get_name();
-    const std::string& nb = GiNaC::ex_to<GiNaC::symbol>(b).get_name();
-    if (na != nb) return na < nb;
-  }
-  return a.compare(b) < 0;
-}
-
 GiNaC::ex substitute(const GiNaC::ex& e, const ExactPoint& p) {
   GiNaC::exmap functions, symbols;
   for (const auto& [k, v] : p) (is_a<GiNaC::symbol>(k) ? symbols : functions)[k] = v;

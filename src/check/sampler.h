@@ -12,20 +12,16 @@
 #include <set>
 #include <vector>
 
+#include "core/symbol_order.h"
 #include "sema/program.h"
 
 namespace dc::check {
 
 using ExactPoint = GiNaC::exmap;  // symbol -> exact value; also cos(a)/sin(a) -> exact value
 
-/// Symbols by name (other expressions after them, in GiNaC's order). GiNaC's own order hashes
-/// the addresses of type descriptors, which move from run to run with address-space layout
-/// randomisation: a sampler that drew values in that order would give different points, and
-/// even different verdicts, for the same seed.
-struct ByName {
-  bool operator()(const GiNaC::ex& a, const GiNaC::ex& b) const;
-};
-using SymbolSet = std::set<GiNaC::ex, ByName>;
+/// Symbols in an order that is the same in every run (core/symbol_order.h): points drawn in
+/// GiNaC's order would differ between runs of the same seed, and so could verdicts.
+using SymbolSet = std::set<GiNaC::ex, core::ByName>;
 
 /// e at the point. Entries for cos(a) and sin(a) go first: GiNaC substitutes bottom-up, so
 /// after a -> acos(r) the node cos(a) would no longer match, and sin(acos(r)) would be

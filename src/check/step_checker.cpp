@@ -106,10 +106,10 @@ Evaluated evaluate_premise(const sema::Assumption& a, core::Domain& domain, cons
 
 // Proves lhs = rhs under exactly these premises, or nullopt.
 std::optional<core::Theorem> prove_under(const core::Value& lhs, const core::Value& rhs, const core::Domain& domain,
-                                         const std::vector<core::Premise>& premises, bool& hit_limit, bool& inconsistent,
+                                         const std::vector<core::Premise>& premises, const TextPrinter& printer,
+                                         bool& hit_limit, bool& inconsistent,
                                          std::vector<core::ZeroProof>* proofs_out = nullptr,
-                                         std::vector<std::string>* labels_out = nullptr,
-                                         const TextPrinter* printer = nullptr) {
+                                         std::vector<std::string>* labels_out = nullptr) {
   const core::Setting setting = core::make_setting(lhs, rhs, premises);
   const ProofSearch found = search_zero_proofs(setting);
   hit_limit = hit_limit || found.hit_limit;
@@ -122,7 +122,7 @@ std::optional<core::Theorem> prove_under(const core::Value& lhs, const core::Val
     labels_out->clear();
     for (std::size_t i = 0; i < setting.generators().size(); ++i) {
       const int k = setting.generator_premise()[i];
-      labels_out->push_back(k >= 0 ? setting.premises()[std::size_t(k)].name : "(" + (printer ? printer->print(setting.generators()[i]) : to_text(setting.generators()[i])) + ")");
+      labels_out->push_back(k >= 0 ? setting.premises()[std::size_t(k)].name : "(" + printer.print(setting.generators()[i]) + ")");
     }
   }
   return t;
@@ -291,7 +291,7 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
       trace.phase("prove_equal");
       std::vector<core::ZeroProof> proofs;
       std::vector<std::string> labels;
-      auto t = prove_under(lhs, rhs, domain, core_premises, hit_limit, inconsistent, &proofs, &labels, &printer);
+      auto t = prove_under(lhs, rhs, domain, core_premises, printer, hit_limit, inconsistent, &proofs, &labels);
       trace.phase("prove_under");
       if (t) {
         // a minimal set of premises: drop each one the proof does not need
@@ -315,7 +315,7 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
             continue;
           }
 
-          if (auto t2 = prove_under(lhs, rhs, domain, fewer, lim, inc, &fewer_proofs, &fewer_labels, &printer)) {
+          if (auto t2 = prove_under(lhs, rhs, domain, fewer, printer, lim, inc, &fewer_proofs, &fewer_labels)) {
             needed = fewer;
             t = t2;
             proofs = fewer_proofs;
@@ -387,7 +387,7 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
       }
       if (differs_somewhere(lhs, rhs, d2, program, options.seed, more_conditions, symbols, angles)) continue;
       bool lim = false, inc = false;
-      if (prove_under(lhs, rhs, d2, more, lim, inc) && !inc) {
+      if (prove_under(lhs, rhs, d2, more, printer, lim, inc) && !inc) {
         r.hints.push_back(std::string(r.verdict == Verdict::refuted ? "refuted in general; " : "") + "holds if " + c.label);
         break;  // the first that works: the file's own assumptions come first
       }

@@ -38,20 +38,6 @@ std::vector<GiNaC::ex> nonzero_conditions(const Domain& d) {
     }
     if (!contains(factors, f)) factors.push_back(f);
   };
-  auto add_parts = [&](const GiNaC::ex& f) {
-    GiNaC::exvector parts;
-    if (is_a<GiNaC::mul>(f)) {
-      for (size_t i = 0; i < f.nops(); ++i) parts.push_back(f.op(i));
-    } else {
-      parts.push_back(f);
-    }
-    for (auto p : parts) {
-      if (is_a<GiNaC::power>(p) && p.op(1).info(GiNaC::info_flags::posint)) p = p.op(0);
-      // sqrt(e) != 0 iff e != 0
-      if (is_a<GiNaC::power>(p) && p.op(1).is_equal(GiNaC::ex(GiNaC::numeric(1, 2)))) p = p.op(0);
-      add_factor(GiNaC::expand(p));
-    }
-  };
   // rational functions: FLINT's factorisation, checked (factor.h)
   const auto flint = numerator_factors(d.nonzero);
   for (std::size_t i = 0; i < d.nonzero.size(); ++i)
@@ -64,7 +50,19 @@ std::vector<GiNaC::ex> nonzero_conditions(const Domain& d) {
     if (flint[i]) continue;
     const GiNaC::ex n = GiNaC::expand(GiNaC::normal(d.nonzero[i]).numer());
     const size_t terms = is_a<GiNaC::add>(n) ? n.nops() : 1;
-    add_parts(terms <= kFactorable ? GiNaC::factor(n) : n);
+    const GiNaC::ex f = terms <= kFactorable ? GiNaC::factor(n) : n;
+    GiNaC::exvector parts;
+    if (is_a<GiNaC::mul>(f)) {
+      for (size_t k = 0; k < f.nops(); ++k) parts.push_back(f.op(k));
+    } else {
+      parts.push_back(f);
+    }
+    for (auto p : parts) {
+      if (is_a<GiNaC::power>(p) && p.op(1).info(GiNaC::info_flags::posint)) p = p.op(0);
+      // sqrt(e) != 0 iff e != 0
+      if (is_a<GiNaC::power>(p) && p.op(1).is_equal(GiNaC::ex(GiNaC::numeric(1, 2)))) p = p.op(0);
+      add_factor(GiNaC::expand(p));
+    }
   }
   return factors;  // in the order found; reports sort them as printed
 }

@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "core/fraction.h"
+#include "core/symbol_order.h"
 // after polynomial.h (via fraction.h): GiNaC's headers must come before FLINT's
 #include <flint/fmpq_mpoly_factor.h>
 

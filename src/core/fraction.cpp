@@ -1,6 +1,6 @@
 #include "core/fraction.h"
 
-#include <algorithm>
+#include "core/symbol_order.h"
 
 namespace dc::core {
 
@@ -29,12 +29,6 @@ void collect_rational_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& ou
     return;
   }
   ok = false;  // functions, constants such as pi, anything else
-}
-
-void sort_by_name(std::vector<GiNaC::symbol>& vars) {
-  std::sort(vars.begin(), vars.end(), [](const GiNaC::symbol& a, const GiNaC::symbol& b) {
-    return a.get_name() != b.get_name() ? a.get_name() < b.get_name() : a.compare(b) < 0;
-  });
 }
 
 std::optional<Fraction> FractionConverter::convert(const GiNaC::ex& e) {
@@ -128,6 +122,12 @@ std::optional<std::pair<GiNaC::ex, GiNaC::ex>> reduced_fraction(const GiNaC::ex&
   fmpq_mpoly_scalar_div_fmpq(num.get(), num.get(), lc.get(), ring.ctx());
   fmpq_mpoly_scalar_div_fmpq(den.get(), den.get(), lc.get(), ring.ctx());
   return std::make_pair(to_ex(num), to_ex(den));
+}
+
+std::pair<GiNaC::ex, GiNaC::ex> lowest_terms(const GiNaC::ex& e) {
+  if (auto f = reduced_fraction(e)) return *f;
+  const GiNaC::ex nd = GiNaC::numer_denom(e);
+  return {nd.op(0), nd.op(1)};
 }
 
 }  // namespace dc::core

@@ -1,8 +1,9 @@
 #pragma once
-// Rational functions as fractions of FLINT polynomials, computed without any gcd: the common
-// ground of the core's fast identity check (rational_identity.h) and of the factoring of
-// divisors into side conditions (factor.h). A fraction num/den denotes the expression wherever
-// den != 0; nothing is cancelled, so equal denominators are recognised and kept as they are.
+// Rational functions as fractions of FLINT polynomials: the common ground of the core's fast
+// identity check (rational_identity.h), the factoring of divisors into side conditions
+// (factor.h) and lowest terms (below). A Fraction num/den denotes the expression wherever
+// den != 0; conversion cancels nothing, so equal denominators are recognised and kept as they
+// are, and only lowest_terms() pays for gcds (FLINT's, far faster than GiNaC's).
 #include "core/polynomial.h"
 
 #include <optional>
@@ -26,11 +27,6 @@ using ExSet = std::unordered_set<GiNaC::ex, ExHash, GiNaC::ex_is_equal>;
 /// rational coefficients in symbols. Each distinct node is visited once (seen): the expressions
 /// are DAGs with much sharing.
 void collect_rational_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& out, bool& ok, ExSet& seen);
-
-/// Sorts symbols by name. GiNaC's own order of symbols changes from run to run (it hashes type
-/// addresses); a ring whose variable order followed it would give results whose signs and term
-/// orders change with it (FLINT makes gcds and factors positive in the ring's leading term).
-void sort_by_name(std::vector<GiNaC::symbol>& vars);
 
 /// Converts expressions of one ring to fractions, each distinct subexpression once: a product
 /// of quaternions refers to each factor's components many times, and converting every node
@@ -56,5 +52,9 @@ class FractionConverter {
 /// is not a rational function in symbols (the caller uses GiNaC then). The pair is equal to
 /// e as a rational function; the constant factor may differ from GiNaC's.
 std::optional<std::pair<GiNaC::ex, GiNaC::ex>> reduced_fraction(const GiNaC::ex& e);
+
+/// Numerator and denominator of e without a common factor: reduced_fraction() where e is a
+/// rational function in symbols, GiNaC's numer_denom() for anything else (roots, functions).
+std::pair<GiNaC::ex, GiNaC::ex> lowest_terms(const GiNaC::ex& e);
 
 }  // namespace dc::core

@@ -5,6 +5,7 @@
 
 #include "core/fraction.h"
 #include "core/rational_identity.h"
+#include "core/symbol_order.h"
 
 namespace dc::core {
 
@@ -13,9 +14,8 @@ std::vector<GiNaC::ex> normal_difference(const Value& lhs, const Value& rhs) {
   std::vector<GiNaC::ex> out;
   out.reserve(lhs.c.size());
   for (size_t i = 0; i < lhs.c.size(); ++i) {
-    const GiNaC::ex d = lhs.c[i] - rhs.c[i];
-    const auto f = reduced_fraction(d);  // FLINT's gcds where it can: GiNaC's are far slower
-    out.push_back(f ? f->first / f->second : GiNaC::normal(GiNaC::expand(d)));
+    const auto [num, den] = lowest_terms(lhs.c[i] - rhs.c[i]);
+    out.push_back(num / den);
   }
   return out;
 }
@@ -65,15 +65,6 @@ std::optional<Theorem> prove_by_certificate(const Value& lhs, const Value& rhs, 
 namespace dc::core {
 
 namespace {
-
-// Numerator and denominator without a common factor: FLINT's gcd for the rational functions the
-// abstraction produces (GiNaC's numer_denom() spent half of reflections.deriv's time in its
-// gcds), GiNaC's numer_denom() for anything else.
-std::pair<GiNaC::ex, GiNaC::ex> numerator_denominator(const GiNaC::ex& e) {
-  if (auto f = reduced_fraction(e)) return *f;
-  const GiNaC::ex nd = GiNaC::numer_denom(e);
-  return {nd.op(0), nd.op(1)};
-}
 
 std::vector<GiNaC::ex> component_differences(const Value& lhs, const Value& rhs) {
   std::vector<GiNaC::ex> d;
@@ -169,14 +160,14 @@ Setting make_setting(const Value& lhs, const Value& rhs, const std::vector<Premi
   Setting s(all);
   s.premises_ = premises;
   for (const auto& d : component_differences(lhs, rhs)) {
-    const auto [num, den] = numerator_denominator(s.abstraction_.translate(d));
+    const auto [num, den] = lowest_terms(s.abstraction_.translate(d));
     s.targets_.push_back(GiNaC::expand(num));
     s.denominators_.push_back(den);
   }
   for (size_t i = 0; i < premises.size(); ++i) {
     const auto& p = premises[i];
     for (const auto& d : component_differences(p.lhs, p.rhs)) {
-      const auto [num, den] = numerator_denominator(s.abstraction_.translate(d));
+      const auto [num, den] = lowest_terms(s.abstraction_.translate(d));
       if (p.relation == R::eq) {
         s.generators_.push_back(GiNaC::expand(num));
         s.generator_premise_.push_back(int(i));
@@ -197,11 +188,7 @@ Setting make_setting(const Value& lhs, const Value& rhs, const std::vector<Premi
   s.nonnegative_vars_ = s.abstraction_.nonnegative();
   for (const auto& t : s.targets_) add_symbols(t, s.variables_);
   for (const auto& g : s.generators_) add_symbols(g, s.variables_);
-  // by name: GiNaC's order of the terms, in which they were found, changes from run to run
-  // (it hashes type addresses), and the search's monomial order follows this list
-  std::sort(s.variables_.begin(), s.variables_.end(), [](const GiNaC::symbol& a, const GiNaC::symbol& b) {
-    return a.get_name() != b.get_name() ? a.get_name() < b.get_name() : a.compare(b) < 0;
-  });
+  sort_by_name(s.variables_);  // the search's monomial order follows this list
   return s;
 }
 

@@ -1,0 +1,20 @@
+#include "core/symbol_order.h"
+
+#include <algorithm>
+
+namespace dc::core {
+
+bool ByName::operator()(const GiNaC::ex& a, const GiNaC::ex& b) const {
+  const bool sa = is_a<GiNaC::symbol>(a), sb = is_a<GiNaC::symbol>(b);
+  if (sa != sb) return sa;
+  if (sa) {
+    const std::string& na = GiNaC::ex_to<GiNaC::symbol>(a).get_name();
+    const std::string& nb = GiNaC::ex_to<GiNaC::symbol>(b).get_name();
+    if (na != nb) return na < nb;
+  }
+  return a.compare(b) < 0;
+}
+
+void sort_by_name(std::vector<GiNaC::symbol>& vars) { std::sort(vars.begin(), vars.end(), ByName()); }
+
+}  // namespace dc::core

@@ -1,0 +1,21 @@
+#pragma once
+// One order of symbols that is the same in every run: by name. GiNaC's own order (ex_is_less,
+// and the order of the terms of its sums and products) hashes the addresses of type
+// descriptors, which move from run to run with address-space layout randomisation. Whatever
+// iterates in GiNaC's order where it shows (sample points drawn symbol by symbol, a polynomial
+// ring's variable order, which fixes the signs FLINT gives gcds and factors and the path of
+// the Groebner search) would differ between runs of the same file and seed.
+#include <ginac/ginac.h>
+
+#include <vector>
+
+namespace dc::core {
+
+/// Symbols by name; other expressions after all symbols, in GiNaC's order.
+struct ByName {
+  bool operator()(const GiNaC::ex& a, const GiNaC::ex& b) const;
+};
+
+void sort_by_name(std::vector<GiNaC::symbol>& vars);
+
+}  // namespace dc::core
