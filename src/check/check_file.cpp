@@ -25,7 +25,7 @@ bool block_met(const BlockResult& b, bool strict) {
       if (!s.uncited.empty()) return false;
   if (b.expect == syntax::Expectation::refuted) {
     for (const auto& s : b.steps)
-      if (s.verdict == Verdict::refuted) return true;
+      if (s.verdict == Verdict::refuted || s.verdict == Verdict::vacuous) return true;
     return false;
   }
   for (const auto& s : b.steps)

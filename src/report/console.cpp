@@ -29,9 +29,11 @@ std::string join(const std::vector<std::string>& v, const std::string& sep) {
 std::string mark(Verdict v, const Style& st) {
   switch (v) {
     case Verdict::proved: return st.green() + "\u2713" + st.reset();
-    case Verdict::refuted: return st.red() + "\u2717" + st.reset();
+    case Verdict::refuted:
+    case Verdict::vacuous: return st.red() + "\u2717" + st.reset();
     case Verdict::unknown: return st.yellow() + "?" + st.reset();
     case Verdict::limit: return st.yellow() + "!" + st.reset();
+    case Verdict::error: return st.red() + "!" + st.reset();
   }
   return "?";
 }
@@ -83,6 +85,9 @@ std::string summary_line(const check::RunResult& run) {
                   std::to_string(n.blocks - n.blocks_met) + " not; steps: " + std::to_string(n.proved) +
                   " proved, " + std::to_string(n.refuted) + " refuted, " + std::to_string(n.unknown) +
                   " unknown, " + std::to_string(n.limit) + " limit";
+  // the rarer verdicts only when they occur, so that the usual line stays short
+  if (n.vacuous) s += ", " + std::to_string(n.vacuous) + " vacuous";
+  if (n.error) s += ", " + std::to_string(n.error) + " error";
   if (n.files_with_errors)
     s += "; " + std::to_string(n.files_with_errors) + (n.files_with_errors == 1 ? " file" : " files") +
          " with errors";

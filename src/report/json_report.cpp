@@ -156,8 +156,8 @@ std::string json_report(const check::RunResult& run) {
                       {"blocks", n.blocks},
                       {"blocks_met", n.blocks_met},
                       {"blocks_not_met", n.blocks - n.blocks_met},
-                      {"steps", Json{{"proved", n.proved}, {"refuted", n.refuted}, {"unknown", n.unknown},
-                                     {"limit", n.limit}}},
+                      {"steps", Json{{"proved", n.proved}, {"refuted", n.refuted}, {"vacuous", n.vacuous},
+                                     {"unknown", n.unknown}, {"limit", n.limit}, {"error", n.error}}},
                       {"internal_errors", n.internal_errors}};
   Json files = Json::array();
   for (const auto& f : run.files) files.push_back(file(f));

@@ -16,7 +16,9 @@ Summary summarize(const check::RunResult& run) {
           case core::Verdict::proved: ++s.proved; break;
           case core::Verdict::refuted: ++s.refuted; break;
           case core::Verdict::unknown: ++s.unknown; break;
+          case core::Verdict::vacuous: ++s.vacuous; break;
           case core::Verdict::limit: ++s.limit; break;
+          case core::Verdict::error: ++s.error; break;
         }
       }
     }

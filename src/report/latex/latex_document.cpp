@@ -86,9 +86,11 @@ class FileRenderer {
     if (!s) return kUnknownMark;
     switch (s->verdict) {
       case Verdict::proved: return s->used.empty() ? "=" : opt_.mark;
-      case Verdict::refuted: return kRefutedMark;
+      case Verdict::refuted:
+      case Verdict::vacuous: return kRefutedMark;
       case Verdict::unknown:
-      case Verdict::limit: return kUnknownMark;
+      case Verdict::limit:
+      case Verdict::error: return kUnknownMark;
     }
     return kUnknownMark;
   }
