@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "check/format.h"
+#include "check/isolation.h"
 #include "check/step_checker.h"
 #include "core/evaluate.h"
 #include "diag/render.h"
@@ -22,7 +23,9 @@ bool block_met(const BlockResult& b, bool strict) {
   if (!b.well_typed || b.steps.empty()) return false;
   if (strict)
     for (const auto& s : b.steps)
-      if (!s.uncited.empty()) return false;
+      if (!s.uncited.empty() || s.no_admissible_point) return false;
+  for (const auto& s : b.steps)
+    if (!s.contradiction.empty()) return false;  // E404: not even an expected refutation is met
   if (b.expect == syntax::Expectation::refuted) {
     for (const auto& s : b.steps)
       if (s.verdict == Verdict::refuted || s.verdict == Verdict::vacuous) return true;
@@ -108,6 +111,7 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
     br.line = src.location(b.span.begin).line;
     br.expect = b.expect.value_or(syntax::Expectation::proved);
     br.well_typed = cb.well_typed;
+    std::vector<std::string> contradictions;
     if (cb.well_typed) {
       for (const auto& st : cb.steps) {
         StepResult r;
@@ -117,13 +121,15 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
         for (const auto& c : st.to->by)
           for (const auto& a : prog.assumptions)
             if (a.name == c.text) premises.push_back(a), file_level_cited.push_back(a.name);
-        try {
-          r = check_step(st.lhs, st.rhs, prog, premises, candidates_for(prog, st, premises), options);
-        } catch (const StepInputError& e) {
-          sink.error(e.code, st.to->span, e.what());
+        const auto candidates = candidates_for(prog, st, premises);
+        StepOutcome outcome = run_isolated(
+            [&] { return check_step(st.lhs, st.rhs, prog, premises, candidates, options); }, options.budget);
+        if (outcome.input_error) {
+          sink.error(outcome.code, st.to->span, outcome.message);
           br.well_typed = false;
           continue;
         }
+        r = std::move(outcome.result);
         r.index = st.index;
         const auto loc = src.location(st.to->span.begin);
         r.line = loc.line;
@@ -147,6 +153,18 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
                         c.span, {}});
           }
         }
+        if (!r.contradiction.empty() && std::find(contradictions.begin(), contradictions.end(), r.contradiction) == contradictions.end()) {
+          // once per block and set of assumptions: every later step would say the same
+          contradictions.push_back(r.contradiction);
+          sink.error(diag::Code::contradictory_assumptions, st.to->span, r.contradiction,
+                     {"a contradiction proves anything, so no step that uses these assumptions is accepted"});
+        }
+        if (r.verdict == Verdict::proved && r.no_admissible_point)
+          sink.warning(diag::Code::no_admissible_point, st.to->span,
+                       "proved, but no point was found where its assumptions and conditions hold together",
+                       {"if they never hold, the proof says nothing; --strict fails such a step"});
+        if (r.verdict == Verdict::error)
+          fr.internal_errors.push_back(diag::position(src, st.to->span) + ": " + r.message);
         if (!r.cross_check.agrees) {
           fr.internal_errors.push_back(diag::position(src, st.to->span) + ": the exact verdict '" +
                                        std::string(core::verdict_name(r.verdict)) +
@@ -173,12 +191,10 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
       sink.error(diag::Code::size_limit, ce.ast->value->span, std::string("cannot compute the value: ") + e.what());
       continue;
     } catch (const core::EvalError& e) {
-      const std::string what = e.what();
-      sink.error(what.rfind("matrix_of", 0) == 0 ? diag::Code::not_linear : diag::Code::division_by_zero,
-                 ce.ast->value->span, what,
-                 what.rfind("matrix_of", 0) == 0
-                     ? std::vector<std::string>{"matrix_of(e, p) is the matrix M with e = M p; e must be linear in p"}
-                     : std::vector<std::string>{});
+      const bool linear = e.kind == core::EvalError::Kind::not_linear;
+      sink.error(eval_error_code(e.kind), ce.ast->value->span, e.what(),
+                 linear ? std::vector<std::string>{"matrix_of(e, p) is the matrix M with e = M p; e must be linear in p"}
+                        : std::vector<std::string>{});
       continue;
     }
     const TextPrinter printer(prog);

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 
+#include "check/isolation.h"
 #include "core/evaluate.h"
 
 namespace dc::check {
@@ -11,6 +12,7 @@ struct CheckOptions {
   unsigned twin_points = 6;    // random points at which the Eigen twin confirms a proof
   bool strict = false;         // a step that needs an assumption it does not cite fails
   core::Limits limits;
+  StepBudget budget;           // time and memory per step; each step runs in a child process
 };
 
 }  // namespace dc::check

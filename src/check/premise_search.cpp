@@ -1,10 +1,22 @@
 #include "check/premise_search.h"
 
+#include "core/factor.h"
+
 namespace dc::check {
 
 namespace {
 
 using core::ZeroProof;
+
+// f has degree 1 in t. GiNaC's degree() throws on powers it cannot read as polynomials (a
+// non-integer exponent) and on exponents past 32 bits (x^(2^36)): those are not of this form.
+bool linear_in(const GiNaC::ex& f, const GiNaC::symbol& t) {
+  try {
+    return f.degree(t) == 1;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
 
 struct Searcher {
   const core::Setting& s;
@@ -46,7 +58,7 @@ struct Searcher {
   // f = +-(t - u) with t a non-negative variable: prove t^2 - u^2 vanishes
   std::optional<ZeroProof> sign(const GiNaC::ex& f) {
     for (const auto& t : s.nonnegative_variables()) {
-      if (f.degree(t) != 1) continue;
+      if (!linear_in(f, t)) continue;
       const GiNaC::ex a = f.coeff(t, 1);
       if (!(a.is_equal(GiNaC::ex(1)) || a.is_equal(GiNaC::ex(-1)))) continue;
       const GiNaC::ex u = GiNaC::expand(-(f - a * t) / a);  // f = a (t - u)
@@ -80,18 +92,14 @@ struct Searcher {
     if (auto p = sign(f)) return p;
     // factoring is expensive for large polynomials, and pays off only for small ones
     if (f.nops() > 400) return std::nullopt;
-    // one factor that vanishes is enough
-    const GiNaC::ex fac = GiNaC::factor(f);
-    if (!is_a<GiNaC::mul>(fac) && !is_a<GiNaC::power>(fac)) return std::nullopt;
-    GiNaC::exvector factors;
-    if (is_a<GiNaC::mul>(fac))
-      for (size_t i = 0; i < fac.nops(); ++i) factors.push_back(fac.op(i));
-    else
-      factors.push_back(fac);
-    for (GiNaC::ex g : factors) {
-      if (is_a<GiNaC::numeric>(g)) continue;
-      if (is_a<GiNaC::power>(g) && is_a<GiNaC::numeric>(g.op(1))) g = g.op(0);
+    // one factor that vanishes is enough (FLINT's factors, checked by the core as it multiplies
+    // them back; GiNaC's factor() throws on exponents past 32 bits)
+    const auto flint = core::numerator_factors({f});
+    if (!flint[0]) return std::nullopt;
+    for (GiNaC::ex g : *flint[0]) {
       g = GiNaC::expand(g);
+      // f itself, up to a constant: nothing new to try
+      if (flint[0]->size() == 1 && is_a<GiNaC::numeric>(GiNaC::normal(f / g))) return std::nullopt;
       std::optional<ZeroProof> sub = ideal(g);
       if (!sub) sub = sign(g);
       if (!sub) continue;

@@ -49,6 +49,12 @@ struct StepResult {
   std::string residual_value;            // the same, written as a value
   std::string message;                   // for limit/unknown: why; for a hint: what would fix it
   std::vector<std::string> hints;        // e.g. "holds if |q| = 1"
+  // a proved step's conditions and assumptions settled: a point where they all hold (exact), or
+  // none found and no proof that they never hold (warning W403; --strict fails the step)
+  std::vector<Assignment> witness;
+  bool no_admissible_point = false;
+  std::vector<std::string> discharged;   // conditions the assumptions imply: "x >= 0 (by pos)"
+  std::string contradiction;             // the assumptions in force contradict each other: why (E404)
   CrossCheck cross_check;
   double seconds = 0;
 };

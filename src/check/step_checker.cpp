@@ -10,6 +10,7 @@
 #include "check/format.h"
 #include "check/premise_search.h"
 #include "check/sampler.h"
+#include "check/settle.h"
 #include "core/abstraction.h"
 #include "core/evaluate.h"
 #include "core/theorem.h"
@@ -46,22 +47,6 @@ std::vector<GiNaC::symbol> all_symbols(const std::vector<const core::Term*>& ter
 
 core::Value at_point(const core::Value& v, const ExactPoint& p) {
   return core::map_components(v, [&](const GiNaC::ex& e) { return GiNaC::normal(GiNaC::expand(substitute(e, p))); });
-}
-
-bool defined_at(const core::Domain& d, const ExactPoint& at) {
-  for (const auto& e : d.nonzero) {
-    bool exact = true;
-    if (is_zero_at(e, at, exact)) return false;
-  }
-  for (const auto& e : d.nonnegative) {
-    GiNaC::Digits = 30;
-    const GiNaC::ex f = GiNaC::evalf(substitute(e, at));
-    GiNaC::Digits = 17;
-    if (!is_a<GiNaC::numeric>(f) || !GiNaC::ex_to<GiNaC::numeric>(f).is_real() ||
-        GiNaC::ex_to<GiNaC::numeric>(f).is_negative())
-      return false;
-  }
-  return true;
 }
 
 core::Premise::Relation relation_of(syntax::Relation::Kind k) {
@@ -184,6 +169,21 @@ void record_theorem(StepResult& r, const core::Theorem& t, const TextPrinter& pr
   r.used = t.hypotheses();
 }
 
+// A settled proof: proved with its witness (or the W403 flag), or not proved at all.
+void record_settled(StepResult& r, const Settled& s, const sema::Program& program, const TextPrinter& pr) {
+  using S = Settled::Status;
+  if (s.status == S::vacuous || s.status == S::contradiction) {
+    r.verdict = Verdict::vacuous;
+    r.message = s.message;
+    if (s.status == S::contradiction) r.contradiction = s.message;
+    return;
+  }
+  record_theorem(r, *s.theorem, pr);
+  r.discharged = s.discharged;
+  if (s.witness) r.witness = describe_point(*s.witness, program);
+  r.no_admissible_point = s.status == S::unsettled;
+}
+
 // printed with the TextPrinter: its term order is reproducible, GiNaC's is not
 void certificate_texts(StepResult& r, const std::vector<core::ZeroProof>& proofs, const std::vector<std::string>& labels,
                        const TextPrinter& printer) {
@@ -208,6 +208,17 @@ void certificate_texts(StepResult& r, const std::vector<core::ZeroProof>& proofs
 
 }  // namespace
 
+diag::Code eval_error_code(core::EvalError::Kind k) {
+  using K = core::EvalError::Kind;
+  switch (k) {
+    case K::division_by_zero: return diag::Code::division_by_zero;
+    case K::negative_root: return diag::Code::negative_root;
+    case K::not_linear: return diag::Code::not_linear;
+    case K::undefined: return diag::Code::undefined_value;
+  }
+  return diag::Code::undefined_value;
+}
+
 StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, const sema::Program& program,
                       const std::vector<sema::Assumption>& premise_terms, const std::vector<Candidate>& candidates,
                       const CheckOptions& options) {
@@ -219,14 +230,15 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
   try {
     lhs = core::evaluate(*lhs_t, domain, options.limits);
     rhs = core::evaluate(*rhs_t, domain, options.limits);
+#ifndef DERIVCHECK_SABOTAGE_IGNORE_ASSUMPTIONS  // a sabotaged build, made only in tests/sabotage
     for (const auto& a : premise_terms) premises.push_back(evaluate_premise(a, domain, options.limits));
+#endif
   } catch (const core::LimitError& e) {
     r.verdict = Verdict::limit;
     r.message = e.what();
     return r;
   } catch (const core::EvalError& e) {
-    const std::string what = e.what();
-    throw StepInputError(what.rfind("matrix_of", 0) == 0 ? diag::Code::not_linear : diag::Code::division_by_zero, what);
+    throw StepInputError(eval_error_code(e.kind), e.what());
   }
   std::vector<const core::Term*> terms{lhs_t.get(), rhs_t.get()};
   for (const auto& a : premise_terms) terms.push_back(a.lhs.get()), terms.push_back(a.rhs.get());
@@ -284,9 +296,10 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
   trace.phase("screen");
 
   bool hit_limit = false, inconsistent = false;
+  std::optional<core::Theorem> proof;
   if (!(witness && witness_exact)) {
     if (auto exact = core::prove_equal(lhs, rhs, domain)) {
-      record_theorem(r, *exact, printer);
+      proof = exact;
     } else {
       trace.phase("prove_equal");
       std::vector<core::ZeroProof> proofs;
@@ -325,29 +338,22 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
           }
         }
         trace.phase("minimize");
-        record_theorem(r, *t, printer);
+        proof = t;
         if (!t->hypotheses().empty()) certificate_texts(r, proofs, labels, printer);
       }
     }
   }
 
-  if (r.verdict == Verdict::proved) {
-    // a premise e != 0 discharges the condition e != 0 of the proof: it is used, and the
-    // condition is no longer shown as open
-    for (const auto& ev : premises) {
-      if (ev.premise.relation != core::Premise::Relation::ne) continue;
-      for (const auto& c : ev.conditions) {
-        const std::string printed = printer.print(GiNaC::normal(c.e)) + " != 0";
-        const std::string negated = printer.print(GiNaC::normal(-c.e)) + " != 0";
-        const auto it = std::find_if(r.nonzero.begin(), r.nonzero.end(),
-                                     [&](const std::string& x) { return x == printed || x == negated; });
-        if (it == r.nonzero.end()) continue;
-        r.nonzero.erase(it);
-        if (std::find(r.used.begin(), r.used.end(), ev.premise.name) == r.used.end()) r.used.push_back(ev.premise.name);
-      }
-    }
+  std::optional<ExactPoint> admissible;  // where the proved step's assumptions and conditions hold
+  if (proof) {
+    const Settled settled = settle(*proof, {program, core_premises, conditions, domain, symbols, angles, options.seed, printer});
+    trace.phase("settle");
+    record_settled(r, settled, program, printer);
+    admissible = settled.witness;
   }
-  if (r.verdict != Verdict::proved) {
+  if (r.verdict == Verdict::vacuous) {
+    r.cross_check.agrees = true;  // no point to compare at
+  } else if (r.verdict != Verdict::proved) {
     for (const auto& d : core::normal_difference(lhs, rhs)) r.residual.push_back(printer.print(d));
     r.residual_value = join_value(lhs.type, r.residual);
     trace.phase("residual");
@@ -367,8 +373,12 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
       r.verdict = Verdict::refuted;
       r.cross_check = twin_confirms_difference(*lhs_t, *rhs_t, p, lp, rp);
     } else {
+      // no point satisfies the assumptions here: do they contradict each other?
+      if (const auto c = inconsistent || !core_premises.empty() ? contradiction(core_premises, printer) : std::nullopt)
+        r.contradiction = *c;
       r.verdict = hit_limit ? Verdict::limit : Verdict::unknown;
-      r.message = inconsistent ? "the assumptions in force contradict each other"
+      r.message = !r.contradiction.empty() ? r.contradiction
+                  : inconsistent ? "the assumptions in force contradict each other"
                   : hit_limit ? "the proof search ran out of its budget"
                               : "not proved, and no counterexample found at " + std::to_string(options.samples) + " points";
       r.cross_check.agrees = true;  // unknown makes no claim for the twin to contradict
@@ -403,6 +413,11 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
     };
     r.cross_check = twin_agrees(*lhs_t, *rhs_t, symbols, domain, options.seed, options.twin_points,
                                 conditions.empty() ? std::function<std::optional<GiNaC::exmap>(std::uint64_t)>() : draw);
+    // agreement on no point is no evidence: compare at the witness, or say that none was found
+    if (r.cross_check.points == 0 && admissible)
+      r.cross_check = twin_agrees(*lhs_t, *rhs_t, symbols, domain, options.seed, 1,
+                                  [&](std::uint64_t) -> std::optional<GiNaC::exmap> { return *admissible; });
+    if (r.cross_check.points == 0) r.no_admissible_point = true;
   }
   trace.phase("hints / cross-check");
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

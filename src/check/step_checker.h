@@ -13,6 +13,9 @@ struct StepInputError : std::runtime_error {
   diag::Code code;
 };
 
+/// The diagnostic code of an evaluation error: E301, E302, E304, E305 by its kind.
+diag::Code eval_error_code(core::EvalError::Kind kind);
+
 /// A condition tried when a step fails: "holds if |q| = 1" (label), as an assumption.
 struct Candidate {
   std::string label;

@@ -1,5 +1,5 @@
 # The derivcheck executable: options and exit codes only.
-add_executable(derivcheck main.cpp inputs.cpp report_request.cpp)
+add_executable(derivcheck main.cpp inputs.cpp report_request.cpp large_stack.cpp)
 target_link_libraries(derivcheck PRIVATE derivcheck::report derivcheck::expand CLI11::CLI11)
 derivcheck_target_settings(derivcheck)
 # The name an installed package defines (derivcheckConfig.cmake), so that derivcheck_add_tests()

@@ -12,6 +12,7 @@
 #include "check/check_file.h"
 #include "cli/exit_codes.h"
 #include "cli/inputs.h"
+#include "cli/large_stack.h"
 #include "cli/report_request.h"
 #include "diag/codes.h"
 #include "expand/blocks.h"
@@ -225,7 +226,19 @@ int run_expand(const ExpandArgs& args, const dc::check::CheckOptions& options) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+// Per-step budgets: --step-timeout SECONDS, --step-memory MiB.
+void add_budget_options(CLI::App* cmd, dc::check::CheckOptions& options, double& memory_mib) {
+  cmd->add_option("--step-timeout", options.budget.seconds, "wall-clock budget of one step, in seconds (default 10); past it the step is 'limit'")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--step-memory", memory_mib, "memory budget of one step, in MiB (default 2048); past it the step is 'limit'")
+      ->check(CLI::PositiveNumber);
+}
+
+}  // namespace
+
+int derivcheck_main(int argc, char** argv) {
   CLI::App app{"derivcheck: proves or refutes every line of the derivations on your slides"};
   app.set_version_flag("--version", std::string("derivcheck ") + kVersion);
   app.require_subcommand(1);
@@ -258,6 +271,8 @@ int main(int argc, char** argv) {
       ->type_name("KIND=FILE")
       ->allow_extra_args(false)  // one KIND=FILE per --report, so it cannot swallow the paths
       ->check(report_spec);
+  double memory_mib = double(options.budget.memory_bytes >> 20);
+  add_budget_options(check, options, memory_mib);
   check->footer(std::string(kReports) + kExitCodes);
 
   LatexArgs latex_args;
@@ -272,6 +287,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"align*", "aligned"}));
   latex->add_option("--mark", latex_args.mark, "the TeX for a step that needed an assumption (default \\overset{*}{=})");
   latex->add_option("--seed", options.seed, "seed of every randomized search");
+  add_budget_options(latex, options, memory_mib);
   latex->footer(std::string(kExitCodes) + "Nothing is written when the exit code is 65 or 70; files are written atomically.\n");
 
   ExpandArgs expand_args;
@@ -304,6 +320,7 @@ int main(int argc, char** argv) {
     return dc::cli::usage;
   }
   console.color = color == "always" || (color == "auto" && isatty(STDOUT_FILENO));
+  options.budget.memory_bytes = std::size_t(memory_mib * double(1 << 20));
   try {
     if (*check) return run_check(paths, options, console, reports);
     if (*latex) return run_latex(latex_paths, options, latex_args, console);
@@ -313,4 +330,8 @@ int main(int argc, char** argv) {
     return dc::cli::internal_error;
   }
   return dc::cli::usage;
+}
+
+int main(int argc, char** argv) {
+  return dc::cli::run_on_large_stack([&] { return derivcheck_main(argc, argv); });
 }

@@ -1,5 +1,9 @@
 #include "core/abstraction.h"
 
+#include <sstream>
+
+#include "core/evaluate.h"
+
 namespace dc::core {
 
 namespace {
@@ -13,26 +17,36 @@ bool is_trig(const ex& e, std::string& name) {
   return name == "sin" || name == "cos" || name == "tan";
 }
 
-// arg = sum_j k_j theta_j + rest, with k_j rational and rest free of symbols
+// An angle atom: a symbol, or anything else that is not a number (sqrt(x), |x|, sin(t), pi-free
+// functions): sin(|x|) and sin(2|x|) share the base angle |x| as sin(t) and sin(2t) share t.
+bool is_angle_atom(const ex& e) {
+  if (is_a<GiNaC::symbol>(e)) return true;
+  if (is_a<GiNaC::numeric>(e) || is_a<GiNaC::constant>(e)) return false;
+  if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) return false;
+  return !GiNaC::evalf(e).info(GiNaC::info_flags::numeric);
+}
+
+// arg = sum_j k_j theta_j + rest, with k_j rational, theta_j angle atoms and rest a real number
+// (pi/7, sqrt(2), 1): nothing in it varies
 bool linear_form(const ex& arg, std::vector<std::pair<ex, numeric>>& terms, ex& rest) {
   const ex a = GiNaC::expand(arg);
   rest = 0;
   auto one = [&](const ex& t) {
-    if (is_a<GiNaC::symbol>(t)) {
+    if (is_angle_atom(t)) {
       terms.push_back({t, 1});
       return true;
     }
-    if (is_a<GiNaC::mul>(t) && t.nops() == 2 && is_a<GiNaC::numeric>(t.op(1)) && is_a<GiNaC::symbol>(t.op(0)) &&
-        GiNaC::ex_to<numeric>(t.op(1)).is_rational()) {
-      terms.push_back({t.op(0), GiNaC::ex_to<numeric>(t.op(1))});
-      return true;
+    if (is_a<GiNaC::mul>(t) && t.nops() == 2) {
+      for (int i = 0; i < 2; ++i) {
+        const ex k = t.op(i), atom = t.op(1 - i);
+        if (is_a<GiNaC::numeric>(k) && GiNaC::ex_to<numeric>(k).is_rational() && is_angle_atom(atom)) {
+          terms.push_back({atom, GiNaC::ex_to<numeric>(k)});
+          return true;
+        }
+      }
     }
-    if (is_a<GiNaC::mul>(t) && t.nops() == 2 && is_a<GiNaC::numeric>(t.op(0)) && is_a<GiNaC::symbol>(t.op(1)) &&
-        GiNaC::ex_to<numeric>(t.op(0)).is_rational()) {
-      terms.push_back({t.op(1), GiNaC::ex_to<numeric>(t.op(0))});
-      return true;
-    }
-    if (!t.has(GiNaC::wild()) && GiNaC::evalf(t).info(GiNaC::info_flags::numeric)) {
+    const ex v = GiNaC::evalf(t);
+    if (v.info(GiNaC::info_flags::numeric) && GiNaC::ex_to<numeric>(v).is_real()) {
       rest += t;
       return true;
     }
@@ -93,33 +107,44 @@ std::pair<ex, ex> Abstraction::cos_sin_of_base(const ex& base) {
   return {c, s};
 }
 
+// cos and sin of n phi by the addition formulas, n a (checked) integer
+std::pair<ex, ex> Abstraction::multiple_angle(const numeric& n, const ex& c, const ex& s) {
+  if (!n.is_integer() || GiNaC::abs(n) > numeric(kMaxAngleMultiple))
+  {
+    std::ostringstream os;
+    os << n;  // exact: GiNaC prints integers in full
+    throw LimitError("the angle multiple " + os.str() + " exceeds the limit of " + std::to_string(kMaxAngleMultiple));
+  }
+  ex Cn = 1, Sn = 0;
+  const long m = GiNaC::abs(n).to_long();  // fits: bounded above
+  for (long i = 0; i < m; ++i) {
+    const ex c2 = Cn * c - Sn * s, s2 = Sn * c + Cn * s;
+    Cn = GiNaC::expand(c2), Sn = GiNaC::expand(s2);
+  }
+  if (n.is_negative()) Sn = -Sn;
+  return {Cn, Sn};
+}
+
 ex Abstraction::translate_trig(bool sine, const ex& arg) {
   std::vector<std::pair<ex, numeric>> terms;
   ex rest;
   if (!linear_form(arg, terms, rest)) {
-    // not a linear form in angle symbols: the argument itself is the base angle
+    // not a linear form in angle atoms: the argument itself is the base angle
     const auto [c, s] = cos_sin_of_base(arg);
     return sine ? s : c;
   }
   // cos and sin of sum_j n_j phi_j + rest, by the addition formulas
-  ex C = GiNaC::cos(rest), S = GiNaC::sin(rest);  // GiNaC evaluates multiples of pi exactly
-  if (!is_a<GiNaC::numeric>(GiNaC::eval(C)) || !is_a<GiNaC::numeric>(GiNaC::eval(S))) {
-    if (!rest.is_zero()) {
-      const auto [c, s] = cos_sin_of_base(rest);
-      C = c, S = s;
-    }
+  ex C = GiNaC::cos(rest), S = GiNaC::sin(rest);  // GiNaC evaluates multiples of pi/6, pi/4 exactly
+  if (!is_a<GiNaC::numeric>(C) || !is_a<GiNaC::numeric>(S)) {
+    const auto [c, s] = cos_sin_of_base(rest);  // pi/7, sqrt(2): a base angle of its own
+    C = c, S = s;
   }
-  for (const auto& [sym, k] : terms) {
-    const numeric base = GiNaC::ex_to<numeric>(angle_base_.at(sym));
-    const numeric n = k / base;  // an integer by the choice of base
-    const auto [c, s] = cos_sin_of_base(base * sym);
-    ex Cn = 1, Sn = 0;
-    const long m = GiNaC::abs(n).to_long();
-    for (long i = 0; i < m; ++i) {
-      const ex c2 = Cn * c - Sn * s, s2 = Sn * c + Cn * s;
-      Cn = GiNaC::expand(c2), Sn = GiNaC::expand(s2);
-    }
-    if (n.is_negative()) Sn = -Sn;
+  for (const auto& [atom, k] : terms) {
+    const auto it = angle_base_.find(atom);
+    // an atom the constructor did not see (built later): it is its own base
+    const numeric base = it == angle_base_.end() ? GiNaC::abs(k) : GiNaC::ex_to<numeric>(it->second);
+    const auto [c, s] = cos_sin_of_base(base * atom);
+    const auto [Cn, Sn] = multiple_angle(k / base, c, s);
     const ex C2 = C * Cn - S * Sn, S2 = S * Cn + C * Sn;
     C = GiNaC::expand(C2), S = GiNaC::expand(S2);
   }
@@ -130,11 +155,16 @@ ex Abstraction::translate(const ex& e) {
   if (is_a<GiNaC::symbol>(e) || is_a<GiNaC::numeric>(e)) return e;
   std::string name;
   if (is_trig(e, name)) {
-    const ex arg = translate(e.op(0));
+    // the argument is not translated: its atoms are angles (cos |x| is a variable of its own,
+    // with cos^2 |x| + sin^2 |x| = 1), and translating pi or |x| first would hide them
+    const ex arg = e.op(0);
     if (name == "sin") return translate_trig(true, arg);
     if (name == "cos") return translate_trig(false, arg);
     return translate_trig(true, arg) / translate_trig(false, arg);  // tan = sin/cos; cos != 0 is in the domain
   }
+  // every symbol derivcheck makes stands for a real number, and so does every expression in
+  // them where it is defined: GiNaC's conjugate (from abs(x)^2 = x conjugate(x)) is the identity
+  if (is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "conjugate") return translate(e.op(0));
   if (is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "abs") {
     const ex arg = GiNaC::normal(translate(e.op(0)));
     if (is_a<GiNaC::numeric>(arg)) return GiNaC::abs(GiNaC::ex_to<numeric>(arg));
@@ -160,7 +190,12 @@ ex Abstraction::translate(const ex& e) {
     if (is_a<GiNaC::add>(e)) return GiNaC::add(parts);
     return GiNaC::mul(parts);
   }
-  if (is_a<GiNaC::constant>(e)) return variable_for(e, AbstractVariable::Kind::opaque, 0);  // pi: a positive constant
+  if (is_a<GiNaC::constant>(e)) {
+    // pi (and GiNaC's other constants, all positive): a variable known to be > 0
+    const GiNaC::ex v = GiNaC::evalf(e);
+    const bool positive = is_a<numeric>(v) && GiNaC::ex_to<numeric>(v).is_positive();
+    return variable_for(e, positive ? AbstractVariable::Kind::positive_constant : AbstractVariable::Kind::opaque, 0);
+  }
   return variable_for(e, AbstractVariable::Kind::opaque, 0);
 }
 
@@ -184,6 +219,7 @@ std::vector<ex> Abstraction::relations() const {
             out.push_back(v.var * v.var + w.var * w.var - 1);
         break;
       case AbstractVariable::Kind::sine:
+      case AbstractVariable::Kind::positive_constant:
       case AbstractVariable::Kind::opaque: break;
     }
   }
@@ -194,6 +230,17 @@ std::vector<GiNaC::symbol> Abstraction::nonnegative() const {
   std::vector<GiNaC::symbol> out;
   for (const auto& v : vars_)
     if (v.kind == AbstractVariable::Kind::root || v.kind == AbstractVariable::Kind::absolute) out.push_back(v.var);
+  return out;
+}
+
+}  // namespace dc::core
+
+namespace dc::core {
+
+std::vector<GiNaC::symbol> Abstraction::positive() const {
+  std::vector<GiNaC::symbol> out;
+  for (const auto& v : vars_)
+    if (v.kind == AbstractVariable::Kind::positive_constant) out.push_back(v.var);
   return out;
 }
 

@@ -23,12 +23,15 @@ namespace dc::core {
 struct AbstractVariable {
   GiNaC::symbol var;
   GiNaC::ex atom;  // what it stands for: sqrt(e), abs(e), cos(theta/2), sin(theta/2), ...
-  enum class Kind { root, absolute, cosine, sine, opaque } kind;
+  enum class Kind { root, absolute, cosine, sine, positive_constant, opaque } kind;
   GiNaC::ex argument;  // e of sqrt/abs; the base angle of cosine/sine
 };
 
 class Abstraction {
  public:
+  /// sin(n t) is expanded by the addition formulas; beyond this |n| the step is a `limit`.
+  static constexpr long kMaxAngleMultiple = 256;
+
   /// Prepares the translation of these expressions (and of any other built only from the same
   /// atoms): collects the angle symbols and their base angles.
   explicit Abstraction(const std::vector<GiNaC::ex>& all);
@@ -41,11 +44,14 @@ class Abstraction {
   std::vector<GiNaC::ex> relations() const;
   /// The new variables that are >= 0 by definition (roots and absolute values).
   std::vector<GiNaC::symbol> nonnegative() const;
+  /// The new variables that are > 0 by definition (pi).
+  std::vector<GiNaC::symbol> positive() const;
   /// True if the expression needed no new variables.
   bool trivial() const { return vars_.empty(); }
 
  private:
   GiNaC::ex translate_trig(bool sine, const GiNaC::ex& arg);
+  std::pair<GiNaC::ex, GiNaC::ex> multiple_angle(const GiNaC::numeric& n, const GiNaC::ex& c, const GiNaC::ex& s);
   GiNaC::ex variable_for(const GiNaC::ex& atom, AbstractVariable::Kind kind, const GiNaC::ex& argument);
   std::pair<GiNaC::ex, GiNaC::ex> cos_sin_of_base(const GiNaC::ex& base);  // (c, s) variables
 

@@ -10,6 +10,13 @@ namespace {
 bool contains(const std::vector<GiNaC::ex>& v, const GiNaC::ex& e) {
   return std::any_of(v.begin(), v.end(), [&](const GiNaC::ex& x) { return x.is_equal(e); });
 }
+bool has_conjugate(const GiNaC::ex& e) {
+  if (is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "conjugate") return true;
+  for (size_t i = 0; i < e.nops(); ++i)
+    if (has_conjugate(e.op(i))) return true;
+  return false;
+}
+
 }  // namespace
 
 void Domain::require_nonzero(const GiNaC::ex& e) {
@@ -50,7 +57,8 @@ std::vector<GiNaC::ex> nonzero_conditions(const Domain& d) {
     if (flint[i]) continue;
     const GiNaC::ex n = GiNaC::expand(GiNaC::normal(d.nonzero[i]).numer());
     const size_t terms = is_a<GiNaC::add>(n) ? n.nops() : 1;
-    const GiNaC::ex f = terms <= kFactorable ? GiNaC::factor(n) : n;
+    // GiNaC 1.8's factor() crashes on conjugate(): what holds one is kept whole
+    const GiNaC::ex f = terms <= kFactorable && !has_conjugate(n) ? GiNaC::factor(n) : n;
     GiNaC::exvector parts;
     if (is_a<GiNaC::mul>(f)) {
       for (size_t k = 0; k < f.nops(); ++k) parts.push_back(f.op(k));

@@ -15,7 +15,7 @@ class Evaluator {
 
   Value eval(const Term& t) {
     if (auto it = memo_.find(&t); it != memo_.end()) return it->second;
-    Value v = compute(t);
+    Value v = compute_or_explain(t);
     memo_.emplace(&t, v);
     return v;
   }
@@ -27,8 +27,30 @@ class Evaluator {
     // FLINT decides rational functions without GiNaC's expand (slow on the squared norm of a
     // product of quaternions)
     const auto zero = equal_rational_functions(s, 0);
-    if (zero ? *zero : GiNaC::expand(s).is_zero()) throw EvalError("division by zero");
+    if (zero ? *zero : GiNaC::expand(s).is_zero()) throw EvalError(EvalError::Kind::division_by_zero, "division by zero");
     return s;
+  }
+
+  // GiNaC signals 0^0, poles (tan(pi/2)) and the like with std exceptions from its automatic
+  // evaluation: those are bad input at this term, not internal errors
+  Value compute_or_explain(const Term& t) {
+    try {
+      return compute(t);
+    } catch (const EvalError&) {
+      throw;
+    } catch (const LimitError&) {
+      throw;
+    } catch (const std::bad_alloc&) {
+      throw;
+    } catch (const GiNaC::pole_error& e) {
+      throw EvalError(EvalError::Kind::undefined, std::string("undefined value (a pole): ") + e.what());
+    } catch (const std::domain_error& e) {
+      throw EvalError(EvalError::Kind::undefined, std::string("undefined value: ") + e.what());
+    } catch (const std::range_error& e) {
+      throw EvalError(EvalError::Kind::undefined, std::string("undefined value: ") + e.what());
+    } catch (const std::runtime_error& e) {
+      throw EvalError(EvalError::Kind::undefined, std::string("cannot evaluate: ") + e.what());
+    }
   }
 
   Value compute(const Term& t) {
@@ -87,7 +109,7 @@ class Evaluator {
       case Op::sqrt: {
         const GiNaC::ex x = scalar(a[0]);
         if (is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_negative())
-          throw EvalError("square root of a negative number");
+          throw EvalError(EvalError::Kind::negative_root, "square root of a negative number");
         domain_.require_nonnegative(x);
         return Value::scalar(GiNaC::sqrt(x));
       }
@@ -96,7 +118,7 @@ class Evaluator {
         try {
           return A::matrix_of(eval(*a[0]), eval(*a[1]));
         } catch (const A::NotLinear& e) {
-          throw EvalError(std::string("matrix_of: ") + e.what());
+          throw EvalError(EvalError::Kind::not_linear, std::string("matrix_of: ") + e.what());
         }
       }
     }

@@ -10,9 +10,12 @@
 namespace dc::core {
 
 /// The input asks for something that cannot be evaluated (division by the constant zero, a
-/// matrix_of that is not linear). A user error, not an internal one.
+/// matrix_of that is not linear). A user error, not an internal one; its kind says which, so
+/// that the diagnostic code follows the kind and never the wording of the message.
 struct EvalError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  enum class Kind { division_by_zero, negative_root, not_linear, undefined };
+  EvalError(Kind k, const std::string& what) : std::runtime_error(what), kind(k) {}
+  Kind kind;
 };
 
 /// The input is too large to evaluate within derivcheck's size limits (verdict `limit`).

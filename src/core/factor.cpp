@@ -35,8 +35,12 @@ struct Part {
   long exp;
 };
 
-// FLINT's factorisation of p into irreducible integral primitive bases; false if it fails
+// FLINT's factorisation of p into irreducible integral primitive bases; false if it fails,
+// or if p's degree is past what factoring can do in a step's budget (x^(2^36) - 1)
 bool flint_factor(const Poly& p, std::vector<Part>& out) {
+  constexpr slong kFactorDegree = 400;
+  if (!fmpq_mpoly_total_degree_fits_si(p.get(), p.ctx()) || fmpq_mpoly_total_degree_si(p.get(), p.ctx()) > kFactorDegree)
+    return false;
   fmpq_mpoly_factor_t f;
   fmpq_mpoly_factor_init(f, p.ctx());
   bool ok = fmpq_mpoly_factor(f, p.get(), p.ctx()) && fmpq_mpoly_factor_make_integral(f, p.ctx());

@@ -4,6 +4,11 @@
 
 namespace dc::core {
 
+namespace {
+// FLINT carries big exponents, but x^n with n past this is not worth building as a polynomial
+constexpr long kMaxFlintExponent = 1L << 40;
+}  // namespace
+
 void collect_rational_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& out, bool& ok, ExSet& seen) {
   if (!ok || !seen.insert(e).second) return;
   if (is_a<GiNaC::symbol>(e)) {
@@ -71,7 +76,10 @@ std::optional<Fraction> FractionConverter::compute(const GiNaC::ex& e) {
   if (is_a<GiNaC::power>(e)) {
     auto b = convert(e.op(0));
     if (!b) return std::nullopt;
-    long n = GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_long();
+    const GiNaC::numeric& k = GiNaC::ex_to<GiNaC::numeric>(e.op(1));
+    // an exponent beyond a machine word is not truncated: GiNaC's exact arithmetic takes over
+    if (!(GiNaC::abs(k) <= GiNaC::numeric(kMaxFlintExponent))) return std::nullopt;
+    long n = k.to_long();
     if (n < 0) {
       if (b->num.is_zero()) return std::nullopt;  // division by the zero polynomial
       std::swap(b->num, b->den);

@@ -17,4 +17,14 @@ bool ByName::operator()(const GiNaC::ex& a, const GiNaC::ex& b) const {
 
 void sort_by_name(std::vector<GiNaC::symbol>& vars) { std::sort(vars.begin(), vars.end(), ByName()); }
 
+void add_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& out) {
+  if (is_a<GiNaC::symbol>(e)) {
+    for (const auto& s : out)
+      if (e.is_equal(s)) return;
+    out.push_back(GiNaC::ex_to<GiNaC::symbol>(e));
+    return;
+  }
+  for (size_t i = 0; i < e.nops(); ++i) add_symbols(e.op(i), out);
+}
+
 }  // namespace dc::core

@@ -18,4 +18,7 @@ struct ByName {
 
 void sort_by_name(std::vector<GiNaC::symbol>& vars);
 
+/// Appends every symbol of e that out does not hold yet.
+void add_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& out);
+
 }  // namespace dc::core

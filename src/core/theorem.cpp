@@ -72,16 +72,6 @@ std::vector<GiNaC::ex> component_differences(const Value& lhs, const Value& rhs)
   return d;
 }
 
-void add_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& out) {
-  if (is_a<GiNaC::symbol>(e)) {
-    for (const auto& s : out)
-      if (e.is_equal(s)) return;
-    out.push_back(GiNaC::ex_to<GiNaC::symbol>(e));
-    return;
-  }
-  for (size_t i = 0; i < e.nops(); ++i) add_symbols(e.op(i), out);
-}
-
 // u >= 0 by a syntactic argument: a non-negative number, a variable that is a root or an
 // absolute value, a premise's expression, an even power, or a sum or product of such terms.
 bool provably_nonnegative(const GiNaC::ex& u, const Setting& s, std::vector<int>& used) {
@@ -153,17 +143,28 @@ bool verify_zero(const GiNaC::ex& p, const ZeroProof& proof, const Setting& s, s
 GiNaC::ex Setting::translate(const GiNaC::ex& e) const { return abstraction_.translate(e); }
 
 Setting make_setting(const Value& lhs, const Value& rhs, const std::vector<Premise>& premises) {
+  return Setting::build(&lhs, &rhs, premises, {});
+}
+
+Setting make_premise_setting(const std::vector<Premise>& premises, const std::vector<GiNaC::ex>& also) {
+  return Setting::build(nullptr, nullptr, premises, also);
+}
+
+Setting Setting::build(const Value* lhs, const Value* rhs, const std::vector<Premise>& premises,
+                       const std::vector<GiNaC::ex>& also) {
   using R = Premise::Relation;
-  std::vector<GiNaC::ex> all = component_differences(lhs, rhs);
+  std::vector<GiNaC::ex> all = also;
+  if (lhs) all = component_differences(*lhs, *rhs), all.insert(all.end(), also.begin(), also.end());
   for (const auto& p : premises)
     for (const auto& d : component_differences(p.lhs, p.rhs)) all.push_back(d);
   Setting s(all);
   s.premises_ = premises;
-  for (const auto& d : component_differences(lhs, rhs)) {
-    const auto [num, den] = lowest_terms(s.abstraction_.translate(d));
-    s.targets_.push_back(GiNaC::expand(num));
-    s.denominators_.push_back(den);
-  }
+  if (lhs)
+    for (const auto& d : component_differences(*lhs, *rhs)) {
+      const auto [num, den] = lowest_terms(s.abstraction_.translate(d));
+      s.targets_.push_back(GiNaC::expand(num));
+      s.denominators_.push_back(den);
+    }
   for (size_t i = 0; i < premises.size(); ++i) {
     const auto& p = premises[i];
     for (const auto& d : component_differences(p.lhs, p.rhs)) {

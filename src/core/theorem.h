@@ -67,10 +67,19 @@ class Setting {
   std::vector<GiNaC::symbol> nonnegative_vars_, variables_;
   std::vector<Premise> premises_;
   friend Setting make_setting(const Value&, const Value&, const std::vector<Premise>&);
+  friend Setting make_premise_setting(const std::vector<Premise>&, const std::vector<GiNaC::ex>&);
+  static Setting build(const Value* lhs, const Value* rhs, const std::vector<Premise>& premises,
+                       const std::vector<GiNaC::ex>& also);
 };
 
 /// Builds the setting: translates lhs - rhs and the premises with one abstraction.
 Setting make_setting(const Value& lhs, const Value& rhs, const std::vector<Premise>& premises);
+
+/// A setting of premises alone (no targets), whose abstraction also knows the atoms of `also`
+/// (a proof's conditions, to be translated with it).
+Setting make_premise_setting(const std::vector<Premise>& premises, const std::vector<GiNaC::ex>& also);
+
+class Infeasibility;
 
 class Theorem {
  public:
@@ -89,6 +98,7 @@ class Theorem {
                                                      const Certificate&);
   friend std::optional<Theorem> prove_under_premises(const Setting&, const Domain&,
                                                      const std::vector<ZeroProof>&);
+  friend std::optional<Theorem> discharge(const Theorem&, const Infeasibility&);
 };
 
 /// lhs - rhs is identically zero as a rational function, component by component.

@@ -28,8 +28,12 @@ std::string_view code_name(Code c) {
     case Code::division_by_zero: return "E301";
     case Code::not_linear: return "E302";
     case Code::size_limit: return "E303";
+    case Code::negative_root: return "E304";
+    case Code::undefined_value: return "E305";
     case Code::uncited_assumption: return "W401";
     case Code::unneeded_citation: return "W402";
+    case Code::no_admissible_point: return "W403";
+    case Code::contradictory_assumptions: return "E404";
     case Code::cannot_read: return "E501";
     case Code::cannot_write: return "E502";
   }

@@ -35,9 +35,13 @@ enum class Code {
   division_by_zero,      // E301
   not_linear,            // E302
   size_limit,            // E303
+  negative_root,         // E304
+  undefined_value,       // E305
   // warnings
   uncited_assumption,    // W401
   unneeded_citation,     // W402
+  no_admissible_point,   // W403
+  contradictory_assumptions,  // E404
   // files and output
   cannot_read,           // E501
   cannot_write,          // E502

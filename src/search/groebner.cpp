@@ -365,6 +365,19 @@ Poly require_poly(const GiNaC::ex& e, const PolyRing& ring, const std::string& w
   return std::move(*p);
 }
 
+// No input past the budget's degree: a single division by x^3 - 2 of x^(2^36) would run for
+// hours inside one FLINT call, where no deadline is checked.
+bool within_degree(const Poly& p, const Budget& budget) {
+  if (!fmpq_mpoly_total_degree_fits_si(p.get(), p.ctx())) return false;
+  return fmpq_mpoly_total_degree_si(p.get(), p.ctx()) <= budget.max_degree;
+}
+
+bool within_degree(const std::vector<Poly>& ps, const Budget& budget) {
+  for (const auto& p : ps)
+    if (!within_degree(p, budget)) return false;
+  return true;
+}
+
 std::vector<Poly> require_polys(const std::vector<GiNaC::ex>& gens, const PolyRing& ring) {
   std::vector<Poly> out;
   for (std::size_t i = 0; i < gens.size(); ++i)
@@ -415,6 +428,7 @@ MembershipResult ideal_membership(const GiNaC::ex& f, const std::vector<GiNaC::e
   const PolyRing ring(vars);
   const Poly pf = require_poly(f, ring, "the claim");
   const std::vector<Poly> pg = require_polys(gens, ring);
+  if (!within_degree(pf, budget) || !within_degree(pg, budget)) return {Membership::limit, {}, 0};
   const Deadline deadline(budget.max_seconds);
   try {
     std::vector<std::size_t> nonzero;
@@ -453,6 +467,7 @@ std::optional<std::vector<GiNaC::ex>> groebner_basis(const std::vector<GiNaC::ex
                                                      const Budget& budget) {
   const PolyRing ring(vars);
   const std::vector<Poly> pg = require_polys(gens, ring);
+  if (!within_degree(pg, budget)) return std::nullopt;
   const Deadline deadline(budget.max_seconds);
   try {
     std::size_t nonzero = 0;

@@ -19,6 +19,7 @@ struct Budget {
   std::size_t max_basis = 200;  // polynomials ever added to the basis, the generators included
   std::size_t max_pairs = 5000;  // S-polynomials reduced
   double max_seconds = 2.0;      // wall clock per call, checked between FLINT operations
+  long max_degree = 4000;        // total degree of any input: x^(2^36) mod x^3 - 2 is not worth a try
 };
 
 enum class Membership { member, not_member, limit };

@@ -323,6 +323,8 @@ class Elaborator {
     // TeX: q1 -> q_{1}; lam -> \lambda is left to `notation`
     std::string tex = name;
     if (!group.empty()) tex = group + "_{" + name.substr(group.size()) + "}";
+    // a plain (complex) symbol: GiNaC's realsymbol is lost when copied as a symbol, which
+    // derivcheck does everywhere; the core treats conjugate(e) as e instead (abstraction.cpp)
     GiNaC::symbol s(name, tex);
     prog_.symbols.push_back({name, s, group, kind});
     return Term::make(Op::symbol, Type::scalar(), {}, s);

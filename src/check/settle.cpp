@@ -1,0 +1,195 @@
+#include "check/settle.h"
+
+#include <algorithm>
+
+#include "check/exact_zero.h"
+#include "check/infeasibility_search.h"
+
+namespace dc::check {
+
+namespace {
+
+using core::Constraint;
+
+// Settling is a side question: a small budget, so that a hard one costs a fraction of a second
+search::Budget settle_budget() {
+  search::Budget b;
+  b.max_seconds = 0.5;
+  b.max_basis = 120;
+  b.max_pairs = 2000;
+  return b;
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
+  return s;
+}
+
+// the certificate's p in the original atoms (sqrt(x) + 1, not %t1 + 1)
+std::string printed_certificate(const core::Infeasibility& why, const core::Setting& s, const TextPrinter& printer) {
+  GiNaC::exmap back;
+  for (const auto& v : s.abstraction().variables()) back[v.var] = v.atom;
+  return printer.print(why.certificate().subs(back));
+}
+
+// The sign of a value at a sample point: rationals exactly; otherwise exactly zero by
+// exact_is_zero, or a 60-digit evaluation clearly away from zero (sample points are small
+// rationals, roots of them and rational multiples of pi: values of small height, for which an
+// error near 1e-50 cannot reach 1e-18); anything else is not decided (nullopt).
+std::optional<int> exact_sign(const GiNaC::ex& value) {
+  const GiNaC::ex v = GiNaC::normal(GiNaC::expand(value));
+  if (is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_rational())
+    return GiNaC::ex_to<GiNaC::numeric>(v).csgn();
+  if (exact_is_zero(v).value_or(false)) return 0;
+  struct DigitsGuard {
+    long saved = GiNaC::Digits;
+    ~DigitsGuard() { GiNaC::Digits = saved; }
+  } guard;
+  GiNaC::Digits = 60;
+  const GiNaC::ex f = GiNaC::evalf(v);
+  if (!is_a<GiNaC::numeric>(f) || !GiNaC::ex_to<GiNaC::numeric>(f).is_real()) return std::nullopt;
+  const GiNaC::numeric n = GiNaC::ex_to<GiNaC::numeric>(f);
+  if (GiNaC::abs(n) < GiNaC::numeric(1, 1000000000) * GiNaC::numeric(1, 1000000000)) return std::nullopt;
+  return n.csgn();
+}
+
+struct Discharger {
+  const SettleInput& in;
+  const core::Setting& setting;
+  core::Theorem theorem;
+  std::vector<std::string> notes;
+
+  // without premises only the term-by-term argument (a^2 + 1 != 0), unless relations of roots
+  // or angles may decide it (sin^2 + cos^2 != 0)
+  bool cheap() const { return in.premises.empty() && setting.abstraction().trivial(); }
+
+  std::string reason(const core::Infeasibility& why) const {
+    return why.premises().empty() ? "never fails" : "by " + join(why.premises());
+  }
+
+  void nonzero(const GiNaC::ex& c) {
+    const auto sys = core::make_real_system(setting, {{Constraint::Kind::zero, c}});
+    const auto why = find_infeasibility(sys, settle_budget(), cheap());
+    if (!why) return;
+    if (auto t = core::discharge(theorem, *why)) {
+      theorem = *t;
+      notes.push_back(in.printer.print(c) + " != 0 (" + reason(*why) + ")");
+    }
+  }
+
+  void nonnegative(const GiNaC::ex& d) {
+    const auto sys = core::make_real_system(setting, {{Constraint::Kind::positive, -d}});
+    const auto why = find_infeasibility(sys, settle_budget(), cheap());
+    if (!why) return;
+    if (auto t = core::discharge(theorem, *why)) {
+      theorem = *t;
+      // a sum of squares and the like is not worth a note: it was never printed
+      if (!why->premises().empty()) notes.push_back(in.printer.print(d) + " >= 0 (" + reason(*why) + ")");
+    }
+  }
+};
+
+std::vector<Condition> sampler_conditions(const core::Theorem& t, const std::vector<Condition>& premises) {
+  std::vector<Condition> all = premises;
+  for (const auto& c : t.nonzero()) all.push_back({Condition::Kind::nonzero, c});
+  for (const auto& d : t.nonnegative()) all.push_back({Condition::Kind::nonnegative, d});
+  return all;
+}
+
+// every e != 0 and every f >= 0, decided exactly at the point
+bool hold_exactly(const std::vector<GiNaC::ex>& nonzero, const std::vector<GiNaC::ex>& nonnegative, const ExactPoint& at) {
+  for (const auto& e : nonzero) {
+    const auto s = exact_sign(substitute(e, at));
+    if (!s || *s == 0) return false;
+  }
+  for (const auto& e : nonnegative) {
+    const auto s = exact_sign(substitute(e, at));
+    if (!s || *s < 0) return false;
+  }
+  return true;
+}
+
+std::optional<ExactPoint> find_witness(const core::Theorem& t, const SettleInput& in) {
+  ConstrainedSampler sampler(in.program, in.seed + 2, sampler_conditions(t, in.premise_conditions));
+  for (unsigned n = 0; n < 16; ++n) {
+    const auto p = sampler.point(n, in.symbols, in.angles);
+    if (p && sampler.satisfies(*p) && defined_at(in.domain, *p) && hold_exactly(t.nonzero(), t.nonnegative(), *p))
+      return p;
+  }
+  return std::nullopt;
+}
+
+std::vector<Constraint> remaining_conditions(const core::Theorem& t) {
+  std::vector<Constraint> out;
+  for (const auto& c : t.nonzero()) out.push_back({Constraint::Kind::nonzero, c});
+  for (const auto& d : t.nonnegative()) out.push_back({Constraint::Kind::nonnegative, d});
+  return out;
+}
+
+std::string vacuity_message(const core::Infeasibility& why, const core::Setting& s, const TextPrinter& printer) {
+  std::vector<std::string> conditions;
+  const auto& cs = why.constraints();
+  for (std::size_t k : why.used_constraints())
+    conditions.push_back(printer.print(cs[k].e) + (cs[k].kind == Constraint::Kind::nonzero ? " != 0" : " >= 0"));
+  const std::string where = why.premises().empty() ? "" : " where " + join(why.premises()) + " hold";
+  if (conditions.size() == 1 && cs[why.used_constraints()[0]].kind == Constraint::Kind::nonzero)
+    return "undefined wherever the assumptions hold: " + printer.print(cs[why.used_constraints()[0]].e) + " = 0" +
+           (why.premises().empty() ? " everywhere" : " follows from " + join(why.premises())) +
+           (why.certificate().is_equal(1) ? "" : " (with it, " + printed_certificate(why, s, printer) + " = 0)");
+  return "the conditions " + join(conditions) + " never hold" + where + " (they imply " +
+         printed_certificate(why, s, printer) + " = 0, which is positive term by term)";
+}
+
+std::vector<GiNaC::ex> condition_expressions(const core::Theorem& t) {
+  std::vector<GiNaC::ex> all = t.nonzero();
+  all.insert(all.end(), t.nonnegative().begin(), t.nonnegative().end());
+  return all;
+}
+
+}  // namespace
+
+bool defined_at(const core::Domain& d, const ExactPoint& at) { return hold_exactly(d.nonzero, d.nonnegative, at); }
+
+std::optional<std::string> contradiction(const std::vector<core::Premise>& premises, const TextPrinter& printer) {
+  if (premises.empty()) return std::nullopt;
+  const core::Setting s = core::make_premise_setting(premises, {});
+  const auto why = find_infeasibility(core::make_real_system(s, {}), settle_budget());
+  if (!why) return std::nullopt;
+  return "the assumptions " + join(why->premises()) + " contradict each other: they imply " +
+         printed_certificate(*why, s, printer) + " = 0, which has no real solution";
+}
+
+Settled settle(const core::Theorem& theorem, const SettleInput& in) {
+  Settled out;
+  out.theorem = theorem;
+#ifdef DERIVCHECK_SABOTAGE_NO_VACUITY
+  return out;  // a sabotaged build, made only in tests/sabotage: the suite must notice
+#endif
+  if (theorem.nonzero().empty() && theorem.nonnegative().empty() && in.premises.empty()) return out;
+  const core::Setting setting = core::make_premise_setting(in.premises, condition_expressions(theorem));
+  Discharger d{in, setting, theorem, {}};
+  for (const auto& c : theorem.nonzero()) d.nonzero(c);
+  for (const auto& e : theorem.nonnegative()) d.nonnegative(e);
+  out.theorem = d.theorem;
+  out.discharged = d.notes;
+  const core::Theorem& t = *out.theorem;
+  if (t.nonzero().empty() && t.nonnegative().empty() && in.premises.empty()) return out;
+  if ((out.witness = find_witness(t, in))) return out;
+  if (auto c = contradiction(in.premises, in.printer)) {
+    out.status = Settled::Status::contradiction;
+    out.message = *c;
+    return out;
+  }
+  const auto why = find_infeasibility(core::make_real_system(setting, remaining_conditions(t)), settle_budget());
+  if (why && !why->used_constraints().empty()) {
+    out.status = Settled::Status::vacuous;
+    out.message = vacuity_message(*why, setting, in.printer);
+    return out;
+  }
+  out.status = Settled::Status::unsettled;
+  out.message = "no admissible point found for the conditions";
+  return out;
+}
+
+}  // namespace dc::check

@@ -1,0 +1,48 @@
+#pragma once
+// After a step is proved under conditions (the divisors != 0, the arguments of roots >= 0) and
+// assumptions, settle whether the proof says anything (issue: no vacuous proofs):
+//   1. discharge the conditions the assumptions imply, or that can never fail (core-checked);
+//   2. look for an exact point where the assumptions and the remaining conditions all hold:
+//      the proof's witness;
+//   3. without one, look for a certificate that the assumptions contradict each other, or
+//      that the conditions never hold where they do: the step is then not proved.
+// The search is untrusted; every discharge and every infeasibility is checked by the core.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "check/constrained_sampler.h"
+#include "check/format.h"
+#include "core/real_system.h"
+#include "core/theorem.h"
+
+namespace dc::check {
+
+struct SettleInput {
+  const sema::Program& program;
+  const std::vector<core::Premise>& premises;
+  const std::vector<Condition>& premise_conditions;  // the same premises, as the sampler takes them
+  const core::Domain& domain;
+  const std::vector<GiNaC::symbol>& symbols;
+  const std::set<GiNaC::ex, GiNaC::ex_is_less>& angles;
+  std::uint64_t seed;
+  const TextPrinter& printer;
+};
+
+struct Settled {
+  enum class Status { admissible, vacuous, contradiction, unsettled } status = Status::admissible;
+  std::optional<core::Theorem> theorem;  // with the discharged conditions removed
+  std::vector<std::string> discharged;   // "x >= 0 (by pos)", "a^2 + 1 != 0 (never 0)"
+  std::optional<ExactPoint> witness;
+  std::string message;                   // why vacuous, or which assumptions contradict each other
+};
+
+Settled settle(const core::Theorem& theorem, const SettleInput& in);
+
+/// The premises contradict each other: a core-checked reason, printed; nullopt if none found.
+std::optional<std::string> contradiction(const std::vector<core::Premise>& premises, const TextPrinter& printer);
+
+/// Every condition of the domain holds at the point, decided exactly.
+bool defined_at(const core::Domain& d, const ExactPoint& at);
+
+}  // namespace dc::check

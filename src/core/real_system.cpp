@@ -1,0 +1,168 @@
+#include "core/real_system.h"
+
+#include <algorithm>
+
+#include "core/fraction.h"
+#include "core/symbol_order.h"
+
+namespace dc::core {
+
+namespace {
+
+// A fresh variable of the system; "%" keeps it apart from every name a file can declare.
+GiNaC::symbol fresh(const char* prefix, std::size_t n) { return GiNaC::symbol("%" + std::string(prefix) + std::to_string(n)); }
+
+struct Builder {
+  RealSystem& sys;
+  std::vector<GiNaC::ex>& gens;
+  std::vector<int>& origin;
+  std::vector<GiNaC::symbol>& slack_nonnegative;
+  std::vector<GiNaC::symbol>& slack_any;
+  std::size_t fresh_count = 0;
+
+  // e (translated) in relation `kind` to 0, as equations; e = n/d with d != 0 where defined, so
+  // e != 0 iff n != 0, and e >= 0 iff n d >= 0
+  void add(Constraint::Kind kind, const GiNaC::ex& translated, int from) {
+    const auto [num, den] = lowest_terms(translated);
+    const GiNaC::ex n = GiNaC::expand(num), nd = GiNaC::expand(num * den);
+    switch (kind) {
+      case Constraint::Kind::zero: push(n, from); break;
+      case Constraint::Kind::nonzero: {
+        const GiNaC::symbol r = fresh("r", ++fresh_count);
+        slack_any.push_back(r);
+        push(GiNaC::expand(n * r - 1), from);
+        break;
+      }
+      case Constraint::Kind::nonnegative: {
+        const GiNaC::symbol w = fresh("w", ++fresh_count);
+        slack_nonnegative.push_back(w);
+        push(GiNaC::expand(nd - w), from);
+        break;
+      }
+      case Constraint::Kind::positive: {
+        const GiNaC::symbol w = fresh("w", ++fresh_count);
+        slack_nonnegative.push_back(w);
+        push(GiNaC::expand(nd * w - 1), from);
+        break;
+      }
+    }
+  }
+  void push(const GiNaC::ex& g, int from) {
+    gens.push_back(g);
+    origin.push_back(from);
+  }
+};
+
+Constraint::Kind premise_kind(Premise::Relation r) {
+  using R = Premise::Relation;
+  switch (r) {
+    case R::eq: return Constraint::Kind::zero;
+    case R::ne: return Constraint::Kind::nonzero;
+    case R::ge:
+    case R::le: return Constraint::Kind::nonnegative;
+    case R::gt:
+    case R::lt: return Constraint::Kind::positive;
+  }
+  return Constraint::Kind::zero;
+}
+
+// A premise as constraints: componentwise for =; "not every component zero" for != on a
+// vector or quaternion (the sum of the squares is not zero); lhs - rhs or rhs - lhs for order.
+void add_premise(Builder& b, const Setting& s, const Premise& p, int index) {
+  using R = Premise::Relation;
+  std::vector<GiNaC::ex> d;
+  for (std::size_t i = 0; i < p.lhs.c.size(); ++i) d.push_back(s.translate(p.lhs.c[i] - p.rhs.c[i]));
+  const Constraint::Kind kind = premise_kind(p.relation);
+  if (kind == Constraint::Kind::nonzero && d.size() > 1) {
+    GiNaC::ex squares = 0;
+    for (const auto& x : d) {
+      const auto [num, den] = lowest_terms(x);
+      squares += GiNaC::pow(GiNaC::expand(num), 2);
+    }
+    b.add(kind, squares, index);
+    return;
+  }
+  const bool flip = p.relation == R::le || p.relation == R::lt;
+  for (const auto& x : d) b.add(kind, flip ? -x : x, index);
+}
+
+bool contains(const std::vector<GiNaC::symbol>& v, const GiNaC::ex& s) {
+  return std::any_of(v.begin(), v.end(), [&](const GiNaC::symbol& x) { return s.is_equal(x); });
+}
+
+}  // namespace
+
+RealSystem make_real_system(const Setting& setting, const std::vector<Constraint>& extra) {
+  RealSystem sys;
+  std::vector<GiNaC::symbol> slack, rabinowitsch;
+  Builder b{sys, sys.generators_, sys.origin_, slack, rabinowitsch};
+  for (std::size_t i = 0; i < setting.premises().size(); ++i) {
+    add_premise(b, setting, setting.premises()[i], int(i));
+    sys.premise_names_.push_back(setting.premises()[i].name);
+  }
+  for (std::size_t k = 0; k < extra.size(); ++k) b.add(extra[k].kind, setting.translate(extra[k].e), -2 - int(k));
+  // the relations last: translating the extra constraints may have met new atoms
+  for (const auto& r : setting.abstraction().relations()) b.push(r, -1);
+  sys.extra_ = extra;
+  sys.facts_.nonnegative = setting.abstraction().nonnegative();
+  sys.facts_.nonnegative.insert(sys.facts_.nonnegative.end(), slack.begin(), slack.end());
+  sys.facts_.positive = setting.abstraction().positive();
+  // the fresh variables last, the smallest in the monomial order, so that the basis expresses
+  // the originals by them (x - w: x = w >= 0) and the sign argument can see through it
+  std::vector<GiNaC::symbol> fresh_vars = slack;
+  fresh_vars.insert(fresh_vars.end(), rabinowitsch.begin(), rabinowitsch.end());
+  std::vector<GiNaC::symbol> found;
+  for (const auto& g : sys.generators_) add_symbols(g, found);
+  for (const auto& v : found)
+    if (!contains(fresh_vars, v)) sys.variables_.push_back(v);
+  for (const auto& v : sys.facts_.nonnegative)
+    if (!contains(sys.variables_, v) && !contains(fresh_vars, v)) sys.variables_.push_back(v);
+  sort_by_name(sys.variables_);
+  sys.variables_.insert(sys.variables_.end(), fresh_vars.begin(), fresh_vars.end());
+  return sys;
+}
+
+std::optional<Infeasibility> prove_infeasible(const RealSystem& system, const InfeasibilityProof& proof) {
+  const auto& g = system.generators_;
+  if (proof.cofactors.size() != g.size()) return std::nullopt;
+  if (!termwise_positive(proof.p, system.facts_)) return std::nullopt;
+  GiNaC::ex rest = GiNaC::expand(proof.p);
+  for (std::size_t i = 0; i < g.size(); ++i) rest -= proof.cofactors[i] * g[i];
+  if (!GiNaC::expand(rest).is_zero()) return std::nullopt;
+  Infeasibility why;
+  why.p_ = GiNaC::expand(proof.p);
+  why.constraints_ = system.extra_;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    if (proof.cofactors[i].is_zero()) continue;
+    const int from = system.origin_[i];
+    if (from >= 0) why.premises_.push_back(system.premise_names_[std::size_t(from)]);
+    if (from <= -2) why.used_.push_back(std::size_t(-2 - from));
+  }
+  std::sort(why.premises_.begin(), why.premises_.end());
+  why.premises_.erase(std::unique(why.premises_.begin(), why.premises_.end()), why.premises_.end());
+  std::sort(why.used_.begin(), why.used_.end());
+  why.used_.erase(std::unique(why.used_.begin(), why.used_.end()), why.used_.end());
+  return why;
+}
+
+std::optional<Theorem> discharge(const Theorem& theorem, const Infeasibility& why) {
+  if (why.constraints().size() != 1) return std::nullopt;
+  const Constraint& c = why.constraints()[0];
+  Theorem t = theorem;
+  auto drop = [](std::vector<GiNaC::ex>& v, const GiNaC::ex& e) {
+    const auto it = std::find_if(v.begin(), v.end(), [&](const GiNaC::ex& x) { return GiNaC::expand(x - e).is_zero(); });
+    if (it == v.end()) return false;
+    v.erase(it);
+    return true;
+  };
+  // c != 0 is the negation of c = 0; c >= 0 the negation of -c > 0
+  const bool dropped = c.kind == Constraint::Kind::zero       ? drop(t.nonzero_, c.e)
+                       : c.kind == Constraint::Kind::positive ? drop(t.nonnegative_, -c.e)
+                                                              : false;
+  if (!dropped) return std::nullopt;
+  for (const auto& p : why.premises())
+    if (std::find(t.hypotheses_.begin(), t.hypotheses_.end(), p) == t.hypotheses_.end()) t.hypotheses_.push_back(p);
+  return t;
+}
+
+}  // namespace dc::core
