@@ -14,6 +14,7 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(golden)
+add_subdirectory(soundness)  # must-not-prove cases and their true counterparts
 
 # The main job, as a course repository's CI runs it: every file of the bundled corpus meets its
 # expectations, one test per file, through the same function the installed package provides.
