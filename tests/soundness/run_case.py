@@ -24,6 +24,7 @@ and passes if derivcheck does any one of the alternatives:
 Whatever the alternative, a case fails if derivcheck hangs (runs past the timeout), dies of a
 signal, exits 70 (internal error) or 2 (usage), reports internal errors, or writes no JSON report.
 One more line may follow the expectation: `# args: --seed 3 ...` (extra command-line arguments).
+The environment variable SOUNDNESS_ARGS adds arguments to every run (e.g. `--seed 7`).
 
 With --all, every case under SUITE_DIR is run and a table of the failures is printed (for the
 README's list of current failures); the exit code is 1 if any case failed.
@@ -81,7 +82,8 @@ def run(derivcheck, case, work_dir, timeout, args):
     report = os.path.join(work_dir, stem + ".json")
     if os.path.exists(report):
         os.remove(report)
-    cmd = [derivcheck, "check", "--color=never", case, f"--report=json={report}"] + args
+    extra = os.environ.get("SOUNDNESS_ARGS", "").split()
+    cmd = [derivcheck, "check", "--color=never", case, f"--report=json={report}"] + args + extra
     start = time.monotonic()
     # A new session, so that a hang is killed with every process derivcheck may have started.
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
