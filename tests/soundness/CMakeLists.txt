@@ -14,8 +14,15 @@ foreach(case IN LISTS cases)
   string(REGEX REPLACE "\\.deriv$" "" name ${case})
   add_test(NAME soundness/${name}
            COMMAND ${DERIVCHECK_SOUNDNESS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/run_case.py
-                   $<TARGET_FILE:derivcheck> ${case} ${CMAKE_CURRENT_BINARY_DIR}/reports --timeout 60
+                   $<TARGET_FILE:derivcheck> ${CMAKE_CURRENT_SOURCE_DIR}/${case}
+                   ${CMAKE_CURRENT_BINARY_DIR}/reports --timeout 60
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   # run_case.py kills derivcheck after 60 s and reports a hang; CTest's own timeout is a backstop.
   set_tests_properties(soundness/${name} PROPERTIES LABELS "soundness;unit" TIMEOUT 90)
 endforeach()
+
+# The runner itself, against a fake derivcheck: a runner that passed everything would make the
+# suite worthless.
+add_test(NAME soundness/runner_selftest
+         COMMAND ${DERIVCHECK_SOUNDNESS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/runner_selftest.py)
+set_tests_properties(soundness/runner_selftest PROPERTIES LABELS "soundness;unit" TIMEOUT 120)
