@@ -1,45 +1,81 @@
 #include "check/infeasibility_search.h"
 
+#include <memory>
 #include <stdexcept>
 
 namespace dc::check {
 
 namespace {
 
-// p as a member of the ideal, with its cofactors, checked by the core
-std::optional<core::Infeasibility> certify(const core::RealSystem& sys, const GiNaC::ex& p, const search::Budget& budget) {
-  const auto m = search::ideal_membership(p, sys.generators(), sys.variables(), budget);
+using Proof = core::InfeasibilityProof;
+
+// p as a member of the ideal of gens, with its cofactors (proposed, not yet checked)
+std::optional<Proof> member(const std::vector<GiNaC::ex>& gens, const std::vector<GiNaC::symbol>& vars,
+                            const GiNaC::ex& p, const search::Budget& budget) {
+  const auto m = search::ideal_membership(p, gens, vars, budget);
   if (m.status != search::Membership::member) return std::nullopt;
-  return core::prove_infeasible(sys, {p, m.cofactors});
+  return Proof{p, m.cofactors, nullptr};
 }
 
-// a candidate p that is positive term by term, or whose negative is
-std::optional<GiNaC::ex> positive_form(const GiNaC::ex& g, const core::SignFacts& facts) {
-  if (core::termwise_positive(g, facts)) return g;
-  if (core::termwise_positive(-g, facts)) return GiNaC::expand(-g);
+// g or -g, when it is non-negative term by term
+std::optional<GiNaC::ex> signed_form(const GiNaC::ex& g, const core::SignFacts& facts) {
+  if (core::termwise_nonnegative(g, facts)) return GiNaC::expand(g);
+  if (core::termwise_nonnegative(-g, facts)) return GiNaC::expand(-g);
   return std::nullopt;
 }
+
+struct Search {
+  const std::vector<GiNaC::symbol>& vars;
+  const core::SignFacts& facts;
+  const search::Budget& budget;
+  bool cheap;
+
+  // a proof for gens; depth counts the levels of "each term of a zero sum vanishes"
+  std::optional<Proof> run(const std::vector<GiNaC::ex>& gens, int depth) {
+    std::vector<GiNaC::ex> candidates = gens;  // a generator that is positive: cofactor 1
+    if (!cheap) {
+      if (auto p = member(gens, vars, 1, budget)) return p;
+      const auto basis = search::groebner_basis(gens, vars, budget);
+      if (basis) candidates.insert(candidates.end(), basis->begin(), basis->end());
+    }
+    for (const auto& g : candidates) {
+      const auto p = signed_form(g, facts);
+      if (!p) continue;
+      const bool positive = core::termwise_positive(*p, facts);
+      if (!positive && (cheap || depth >= 2)) continue;
+      auto proof = cofactors_of(gens, *p);
+      if (!proof) continue;
+      if (positive) return proof;
+      std::vector<GiNaC::ex> more = gens;
+      for (const auto& m : core::monomials_of(*p)) more.push_back(m);
+      if (auto then = run(more, depth + 1)) {
+        proof->then = std::make_shared<const Proof>(*then);
+        return proof;
+      }
+    }
+    return std::nullopt;
+  }
+
+  std::optional<Proof> cofactors_of(const std::vector<GiNaC::ex>& gens, const GiNaC::ex& p) {
+    for (std::size_t i = 0; i < gens.size(); ++i) {
+      std::vector<GiNaC::ex> c(gens.size(), 0);
+      if (GiNaC::expand(gens[i] - p).is_zero()) c[i] = 1;
+      else if (GiNaC::expand(gens[i] + p).is_zero()) c[i] = -1;
+      else continue;
+      return Proof{p, c, nullptr};
+    }
+    if (cheap) return std::nullopt;
+    return member(gens, vars, p, budget);
+  }
+};
 
 }  // namespace
 
 std::optional<core::Infeasibility> find_infeasibility(const core::RealSystem& sys, const search::Budget& budget,
                                                       bool cheap) {
   try {
-    // a generator that is positive (x^2 + 1 = 0): its cofactor is 1
-    const auto& g = sys.generators();
-    for (std::size_t i = 0; i < g.size(); ++i)
-      if (const auto p = positive_form(g[i], sys.facts())) {
-        std::vector<GiNaC::ex> cofactors(g.size(), 0);
-        cofactors[i] = p->is_equal(g[i]) ? 1 : -1;
-        if (auto why = core::prove_infeasible(sys, {*p, cofactors})) return why;
-      }
-    if (cheap) return std::nullopt;
-    if (auto why = certify(sys, 1, budget)) return why;
-    const auto basis = search::groebner_basis(g, sys.variables(), budget);
-    if (!basis) return std::nullopt;
-    for (const auto& b : *basis)
-      if (const auto p = positive_form(b, sys.facts()))
-        if (auto why = certify(sys, *p, budget)) return why;
+    Search search{sys.variables(), sys.facts(), budget, cheap};
+    if (auto proof = search.run(sys.generators(), 0)) return core::prove_infeasible(sys, *proof);
   } catch (const std::invalid_argument&) {
     // not polynomial after translation (an atom the abstraction left alone): nothing to say
   }

@@ -60,6 +60,16 @@ bool linear_form(const ex& arg, std::vector<std::pair<ex, numeric>>& terms, ex& 
   return one(a);
 }
 
+// k |u| -> k u; anything else unchanged
+ex without_abs(const ex& arg) {
+  auto is_abs = [](const ex& x) { return is_a<GiNaC::function>(x) && GiNaC::ex_to<GiNaC::function>(x).get_name() == "abs"; };
+  if (is_abs(arg)) return arg.op(0);
+  if (is_a<GiNaC::mul>(arg) && arg.nops() == 2)
+    for (int i = 0; i < 2; ++i)
+      if (is_a<numeric>(arg.op(i)) && is_abs(arg.op(1 - i))) return arg.op(i) * arg.op(1 - i).op(0);
+  return arg;
+}
+
 numeric rational_gcd(const numeric& a, const numeric& b) {
   // gcd(p/q, r/s) = gcd(p s, r q) / (q s)
   const numeric p = a.numer(), q = a.denom(), r = b.numer(), s = b.denom();
@@ -214,9 +224,14 @@ std::vector<ex> Abstraction::relations() const {
         break;
       }
       case AbstractVariable::Kind::cosine:
-        for (const auto& w : vars_)
+        for (const auto& w : vars_) {
           if (w.kind == AbstractVariable::Kind::sine && w.argument.is_equal(v.argument))
             out.push_back(v.var * v.var + w.var * w.var - 1);
+          // cos is even: cos(k |u|) = cos(k u) for real u
+          if (w.kind == AbstractVariable::Kind::cosine && without_abs(v.argument).is_equal(w.argument) &&
+              !v.argument.is_equal(w.argument))
+            out.push_back(v.var - w.var);
+        }
         break;
       case AbstractVariable::Kind::sine:
       case AbstractVariable::Kind::positive_constant:

@@ -111,29 +111,70 @@ RealSystem make_real_system(const Setting& setting, const std::vector<Constraint
   // the originals by them (x - w: x = w >= 0) and the sign argument can see through it
   std::vector<GiNaC::symbol> fresh_vars = slack;
   fresh_vars.insert(fresh_vars.end(), rabinowitsch.begin(), rabinowitsch.end());
+  // and before them the roots and absolute values: y - sqrt(x) then rewrites y as the root
+  std::vector<GiNaC::symbol> roots = setting.abstraction().nonnegative();
+  sort_by_name(roots);
   std::vector<GiNaC::symbol> found;
   for (const auto& g : sys.generators_) add_symbols(g, found);
   for (const auto& v : found)
-    if (!contains(fresh_vars, v)) sys.variables_.push_back(v);
-  for (const auto& v : sys.facts_.nonnegative)
-    if (!contains(sys.variables_, v) && !contains(fresh_vars, v)) sys.variables_.push_back(v);
+    if (!contains(fresh_vars, v) && !contains(roots, v)) sys.variables_.push_back(v);
   sort_by_name(sys.variables_);
+  sys.variables_.insert(sys.variables_.end(), roots.begin(), roots.end());
   sys.variables_.insert(sys.variables_.end(), fresh_vars.begin(), fresh_vars.end());
   return sys;
 }
 
-std::optional<Infeasibility> prove_infeasible(const RealSystem& system, const InfeasibilityProof& proof) {
-  const auto& g = system.generators_;
-  if (proof.cofactors.size() != g.size()) return std::nullopt;
-  if (!termwise_positive(proof.p, system.facts_)) return std::nullopt;
+std::vector<GiNaC::ex> monomials_of(const GiNaC::ex& p) {
+  const GiNaC::ex x = GiNaC::expand(p);
+  std::vector<GiNaC::ex> out;
+  auto monomial = [](const GiNaC::ex& t) {
+    if (!is_a<GiNaC::mul>(t)) return t;
+    GiNaC::ex m = 1;
+    for (size_t i = 0; i < t.nops(); ++i)
+      if (!is_a<GiNaC::numeric>(t.op(i))) m *= t.op(i);
+    return m;
+  };
+  if (is_a<GiNaC::add>(x))
+    for (size_t i = 0; i < x.nops(); ++i) out.push_back(monomial(x.op(i)));
+  else
+    out.push_back(monomial(x));
+  return out;
+}
+
+namespace {
+
+// p = sum c_i g_i, and p > 0 (or p >= 0 with every monomial of p then vanishing, checked one
+// level down with them as generators). Collects the generators with non-zero cofactors.
+bool verify_infeasible(const std::vector<GiNaC::ex>& gens, const SignFacts& facts, const InfeasibilityProof& proof,
+                       std::vector<std::size_t>& used, int depth) {
+  if (depth > 4 || proof.cofactors.size() != gens.size()) return false;
+  const bool positive = termwise_positive(proof.p, facts);
+  if (!positive && !(proof.then && termwise_nonnegative(proof.p, facts))) return false;
   GiNaC::ex rest = GiNaC::expand(proof.p);
-  for (std::size_t i = 0; i < g.size(); ++i) rest -= proof.cofactors[i] * g[i];
-  if (!GiNaC::expand(rest).is_zero()) return std::nullopt;
+  for (std::size_t i = 0; i < gens.size(); ++i) rest -= proof.cofactors[i] * gens[i];
+  if (!GiNaC::expand(rest).is_zero()) return false;
+  for (std::size_t i = 0; i < gens.size(); ++i)
+    if (!proof.cofactors[i].is_zero()) used.push_back(i);
+  if (positive) return true;
+  // a sum of non-negative terms is zero: each term is, and so each monomial
+  std::vector<GiNaC::ex> more = gens;
+  for (const auto& m : monomials_of(proof.p)) more.push_back(m);
+  std::vector<std::size_t> deeper;
+  if (!verify_infeasible(more, facts, *proof.then, deeper, depth + 1)) return false;
+  for (std::size_t i : deeper)
+    if (i < gens.size()) used.push_back(i);
+  return true;
+}
+
+}  // namespace
+
+std::optional<Infeasibility> prove_infeasible(const RealSystem& system, const InfeasibilityProof& proof) {
+  std::vector<std::size_t> used;
+  if (!verify_infeasible(system.generators_, system.facts_, proof, used, 0)) return std::nullopt;
   Infeasibility why;
   why.p_ = GiNaC::expand(proof.p);
   why.constraints_ = system.extra_;
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    if (proof.cofactors[i].is_zero()) continue;
+  for (std::size_t i : used) {
     const int from = system.origin_[i];
     if (from >= 0) why.premises_.push_back(system.premise_names_[std::size_t(from)]);
     if (from <= -2) why.used_.push_back(std::size_t(-2 - from));

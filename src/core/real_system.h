@@ -16,6 +16,7 @@
 // positivity.h: then p would vanish and be positive at such a point, so there is none. Over the
 // complex numbers this includes 1 in the ideal (p = 1); the sign argument adds what the
 // reals know: sqrt(x) = -1 gives t + 1 with t >= 0, x^2 = -1 gives x^2 + 1.
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,10 +57,14 @@ class RealSystem {
 /// The system of the setting's premises (all of them) and the extra constraints.
 RealSystem make_real_system(const Setting& setting, const std::vector<Constraint>& extra);
 
-/// What the search proposes: p and its cofactors, one per generator.
+/// What the search proposes: p and its cofactors, one per generator. When p is only
+/// non-negative term by term (w1 + w2 for x > 0 and x < 0), every term of p vanishes where p
+/// does: `then` proves the infeasibility of the system with the monomials of p added as
+/// generators (after the system's own, in the order of p's terms as GiNaC expands it).
 struct InfeasibilityProof {
   GiNaC::ex p;
   std::vector<GiNaC::ex> cofactors;
+  std::shared_ptr<const InfeasibilityProof> then;
 };
 
 /// No real point satisfies the premises it names together with the extra constraints it names.
@@ -81,7 +86,12 @@ class Infeasibility {
   friend std::optional<Infeasibility> prove_infeasible(const RealSystem&, const InfeasibilityProof&);
 };
 
-/// Checks the certificate: p = sum c_i g_i by expansion, and p > 0 term by term.
+/// Checks the certificate: p = sum c_i g_i by expansion, and p > 0 term by term (or p >= 0
+/// term by term and `then` checks with p's monomials as generators).
+
+/// The monomials of an expanded polynomial, without their coefficients, in its term order.
+std::vector<GiNaC::ex> monomials_of(const GiNaC::ex& p);
+
 std::optional<Infeasibility> prove_infeasible(const RealSystem& system, const InfeasibilityProof& proof);
 
 /// The theorem without one of its conditions, which the premises imply: `why` must show that
