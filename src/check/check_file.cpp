@@ -81,6 +81,30 @@ std::vector<Candidate> candidates_for(const sema::Program& prog, const sema::Che
   return out;
 }
 
+// In force for a step: its block's assumptions, and the file-level ones it cites.
+std::vector<sema::Assumption> premises_in_force(const sema::Program& prog, const sema::CheckedBlock& cb,
+                                                const sema::CheckedStep& st) {
+  std::vector<sema::Assumption> premises = cb.assumptions;
+  for (const auto& c : st.to->by)
+    for (const auto& a : prog.assumptions)
+      if (a.name == c.text) premises.push_back(a);
+  return premises;
+}
+
+// One job per step of every well-typed block, in file order.
+std::vector<StepJob> step_jobs(const sema::Program& prog, const CheckOptions& options) {
+  std::vector<StepJob> jobs;
+  for (const auto& cb : prog.blocks) {
+    if (!cb.well_typed) continue;
+    for (const auto& st : cb.steps)
+      jobs.push_back([&prog, &cb, &st, &options] {
+        const auto premises = premises_in_force(prog, cb, st);
+        return check_step(st.lhs, st.rhs, prog, premises, candidates_for(prog, st, premises), options);
+      });
+  }
+  return jobs;
+}
+
 std::vector<std::string> names(const std::vector<syntax::Name>& ns) {
   std::vector<std::string> out;
   for (const auto& n : ns) out.push_back(n.text);
@@ -102,6 +126,9 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
   fr.path = path;
   fr.title = prog.title;
   fr.source = prog.source;
+  // every step of the file, checked in one budgeted child process (isolation.h)
+  std::vector<StepOutcome> outcomes = run_isolated(step_jobs(prog, options), options.budget);
+  std::size_t next_outcome = 0;
   for (const auto& cb : prog.blocks) {
     const syntax::Block& b = *cb.ast;
     BlockResult br;
@@ -115,15 +142,8 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
     if (cb.well_typed) {
       for (const auto& st : cb.steps) {
         StepResult r;
-        // in force: the block's assumptions, and the file-level ones the step cites
-        std::vector<sema::Assumption> premises = cb.assumptions;
-        std::vector<std::string> file_level_cited;
-        for (const auto& c : st.to->by)
-          for (const auto& a : prog.assumptions)
-            if (a.name == c.text) premises.push_back(a), file_level_cited.push_back(a.name);
-        const auto candidates = candidates_for(prog, st, premises);
-        StepOutcome outcome = run_isolated(
-            [&] { return check_step(st.lhs, st.rhs, prog, premises, candidates, options); }, options.budget);
+        const std::vector<sema::Assumption> premises = premises_in_force(prog, cb, st);
+        StepOutcome& outcome = outcomes[next_outcome++];
         if (outcome.input_error) {
           sink.error(outcome.code, st.to->span, outcome.message);
           br.well_typed = false;

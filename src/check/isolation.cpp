@@ -152,46 +152,55 @@ bool write_all(int fd, const std::string& s) {
   return true;
 }
 
-[[noreturn]] void child(int fd, const std::function<StepResult()>& check, const StepBudget& budget) {
+// The child's messages: "B" and a job index when it begins a job, "R", a length and the
+// outcome's JSON when it has finished it.
+void send_begin(int fd, std::uint32_t k) {
+  std::string m = "B";
+  m.append(reinterpret_cast<const char*>(&k), sizeof k);
+  write_all(fd, m);
+}
+
+bool send_result(int fd, const StepOutcome& o) {
+  const std::string json = serialize(o);
+  const std::uint64_t n = json.size();
+  std::string m = "R";
+  m.append(reinterpret_cast<const char*>(&n), sizeof n);
+  return write_all(fd, m + json);
+}
+
+// Runs jobs[from...] one after another, reporting each.
+[[noreturn]] void child(int fd, const std::vector<StepJob>& jobs, std::size_t from, const StepBudget& budget) {
   cap_address_space(budget.memory_bytes);
-  const std::string out = serialize(run_guarded(check));
+  for (std::size_t k = from; k < jobs.size(); ++k) {
+    send_begin(fd, std::uint32_t(k));
+    if (!send_result(fd, run_guarded(jobs[k]))) _exit(3);
+  }
   // _exit: no atexit handlers or static destructors of GiNaC and CLN in the child
-  _exit(write_all(fd, out) ? 0 : 3);
+  _exit(0);
 }
 
 // ---- the parent ----
 
-struct Waited {
-  bool timed_out = false, over_memory = false;
-  std::string data;
+struct Child {
+  pid_t pid = -1;
+  int fd = -1;
 };
 
-// Reads the child's answer until it closes the pipe, watching the clock and its memory.
-Waited collect(int fd, pid_t pid, const StepBudget& budget) {
-  Waited w;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(budget.seconds);
-  char buf[65536];
-  for (;;) {
-    pollfd p{fd, POLLIN, 0};
-    const int ready = poll(&p, 1, 20);  // every 20 ms: the clock and the memory
-    if (ready > 0) {
-      const ssize_t n = read(fd, buf, sizeof buf);
-      if (n > 0) {
-        w.data.append(buf, std::size_t(n));
-        continue;
-      }
-      if (n == 0) return w;  // the child closed the pipe: it is done
-      if (errno != EINTR && errno != EAGAIN) return w;
-    }
-    if (std::chrono::steady_clock::now() > deadline) {
-      w.timed_out = true;
-      return w;
-    }
-    if (resident_bytes(pid) > budget.memory_bytes) {
-      w.over_memory = true;
-      return w;
-    }
+std::optional<Child> spawn(const std::vector<StepJob>& jobs, std::size_t from, const StepBudget& budget) {
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) return std::nullopt;
+  std::fflush(nullptr);  // nothing buffered may be written twice, by parent and child
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fds[0]), close(fds[1]);
+    return std::nullopt;
   }
+  if (pid == 0) {
+    close(fds[0]);
+    child(fds[1], jobs, from, budget);
+  }
+  close(fds[1]);
+  return Child{pid, fds[0]};
 }
 
 std::string gib(std::size_t bytes) {
@@ -204,6 +213,101 @@ std::string seconds_text(double s) {
   char t[32];
   std::snprintf(t, sizeof t, "%g s", s);
   return t;
+}
+
+// One child's run: reads its messages, watching the clock and the memory of the job it is on.
+class Watch {
+ public:
+  Watch(const Child& c, const StepBudget& b, std::vector<std::optional<StepOutcome>>& out)
+      : child_(c), budget_(b), out_(out) {}
+
+  // Until the child closes its end, or a job overruns its budget (the child is then killed).
+  void run() {
+    char buf[65536];
+    for (;;) {
+      pollfd p{child_.fd, POLLIN, 0};
+      if (poll(&p, 1, 20) > 0) {  // every 20 ms at the latest: the clock and the memory
+        const ssize_t n = read(child_.fd, buf, sizeof buf);
+        if (n > 0) {
+          data_.append(buf, std::size_t(n));
+          parse();
+          continue;
+        }
+        if (n == 0 || (errno != EINTR && errno != EAGAIN)) return;
+      }
+      if (current_ && over_budget()) return;
+    }
+  }
+
+  std::optional<std::size_t> current() const { return current_; }
+  bool timed_out() const { return timed_out_; }
+  bool over_memory() const { return over_memory_; }
+
+ private:
+  void parse() {
+    for (;;) {
+      if (data_.empty()) return;
+      if (data_[0] == 'B') {
+        std::uint32_t k = 0;
+        if (data_.size() < 1 + sizeof k) return;
+        std::memcpy(&k, data_.data() + 1, sizeof k);
+        data_.erase(0, 1 + sizeof k);
+        current_ = k;
+        started_ = std::chrono::steady_clock::now();
+        baseline_ = resident_bytes(child_.pid);
+      } else {
+        std::uint64_t n = 0;
+        if (data_.size() < 1 + sizeof n) return;
+        std::memcpy(&n, data_.data() + 1, sizeof n);
+        if (data_.size() < 1 + sizeof n + n) return;
+        const std::string json = data_.substr(1 + sizeof n, n);
+        data_.erase(0, 1 + sizeof n + n);
+        if (current_) out_[*current_] = outcome_of(json);
+        current_.reset();
+      }
+    }
+  }
+
+  static StepOutcome outcome_of(const std::string& json) {
+    try {
+      return deserialize(json);
+    } catch (const std::exception& e) {
+      return verdict_only(core::Verdict::error, std::string("internal error: unreadable step result: ") + e.what());
+    }
+  }
+
+  bool over_budget() {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    timed_out_ = s > budget_.seconds;
+    const std::size_t rss = resident_bytes(child_.pid);
+    over_memory_ = rss > baseline_ && rss - baseline_ > budget_.memory_bytes;
+    return timed_out_ || over_memory_;
+  }
+
+  const Child& child_;
+  const StepBudget& budget_;
+  std::vector<std::optional<StepOutcome>>& out_;
+  std::string data_;
+  std::optional<std::size_t> current_;
+  std::chrono::steady_clock::time_point started_;
+  std::size_t baseline_ = 0;
+  bool timed_out_ = false, over_memory_ = false;
+};
+
+// What became of the job a child was on when it stopped without finishing it.
+StepOutcome unfinished(const Watch& w, int status, const rusage& usage, const StepBudget& budget) {
+  if (w.timed_out())
+    return verdict_only(core::Verdict::limit, "the step ran past its time budget of " + seconds_text(budget.seconds) +
+                                                  " (--step-timeout)");
+  const std::size_t peak = std::size_t(usage.ru_maxrss) * 1024;
+  if (w.over_memory() || (WIFSIGNALED(status) && peak >= budget.memory_bytes * 9 / 10))
+    return verdict_only(core::Verdict::limit, "the step ran past its memory budget of " + gib(budget.memory_bytes) +
+                                                  " (--step-memory)");
+  if (WIFSIGNALED(status))
+    return verdict_only(core::Verdict::error, "internal error: the check of this step died with signal " +
+                                                  std::string(strsignal(WTERMSIG(status))));
+  return verdict_only(core::Verdict::error, "internal error: the check of this step stopped with exit status " +
+                                                std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1));
 }
 
 }  // namespace
@@ -249,47 +353,34 @@ StepOutcome run_guarded(const std::function<StepResult()>& check) {
   }
 }
 
-StepOutcome run_isolated(const std::function<StepResult()>& check, const StepBudget& budget) {
-  if (!budget.isolate) return run_guarded(check);
-  int fds[2];
-  if (pipe2(fds, O_CLOEXEC) != 0) return run_guarded(check);
-  std::fflush(nullptr);  // nothing buffered may be written twice, by parent and child
-  const pid_t pid = fork();
-  if (pid < 0) {
-    close(fds[0]), close(fds[1]);
-    return run_guarded(check);
+std::vector<StepOutcome> run_isolated(const std::vector<StepJob>& jobs, const StepBudget& budget) {
+  std::vector<std::optional<StepOutcome>> out(jobs.size());
+  std::size_t next = 0;
+  while (next < jobs.size()) {
+    const auto child = budget.isolate ? spawn(jobs, next, budget) : std::nullopt;
+    if (!child) {  // in-process (asked for, or no process to be had): without budgets
+      out[next] = run_guarded(jobs[next]);
+      ++next;
+      continue;
+    }
+    Watch watch(*child, budget, out);
+    watch.run();
+    if (watch.timed_out() || watch.over_memory()) kill(child->pid, SIGKILL);
+    close(child->fd);
+    int status = 0;
+    rusage usage{};
+    while (wait4(child->pid, &status, 0, &usage) < 0 && errno == EINTR) {
+    }
+    // the job it was on, if any, failed; the next child starts after it
+    while (next < jobs.size() && out[next]) ++next;
+    if (next < jobs.size()) {
+      out[next] = unfinished(watch, status, usage, budget);
+      ++next;
+    }
   }
-  if (pid == 0) {
-    close(fds[0]);
-    child(fds[1], check, budget);
-  }
-  close(fds[1]);
-  const Waited w = collect(fds[0], pid, budget);
-  close(fds[0]);
-  if (w.timed_out || w.over_memory) kill(pid, SIGKILL);
-  int status = 0;
-  rusage usage{};
-  while (wait4(pid, &status, 0, &usage) < 0 && errno == EINTR) {
-  }
-  if (w.timed_out)
-    return verdict_only(core::Verdict::limit, "the step ran past its time budget of " + seconds_text(budget.seconds) +
-                                                  " (--step-timeout)");
-  const std::size_t peak = std::size_t(usage.ru_maxrss) * 1024;
-  if (w.over_memory || (WIFSIGNALED(status) && peak >= budget.memory_bytes * 9 / 10))
-    return verdict_only(core::Verdict::limit, "the step ran past its memory budget of " + gib(budget.memory_bytes) +
-                                                  " (--step-memory)");
-  if (WIFSIGNALED(status))
-    return verdict_only(core::Verdict::error, "internal error: the check of this step died with signal " +
-                                                  std::string(strsignal(WTERMSIG(status))));
-  try {
-    return deserialize(w.data);
-  } catch (const std::exception& e) {
-    // an address-space cap hit inside GMP or FLINT aborts without a word: the memory budget
-    if (WIFEXITED(status) && WEXITSTATUS(status) != 0 && w.data.empty())
-      return verdict_only(core::Verdict::error, "internal error: the check of this step exited with status " +
-                                                    std::to_string(WEXITSTATUS(status)));
-    return verdict_only(core::Verdict::error, std::string("internal error: unreadable step result: ") + e.what());
-  }
+  std::vector<StepOutcome> done;
+  for (auto& o : out) done.push_back(std::move(*o));
+  return done;
 }
 
 }  // namespace dc::check

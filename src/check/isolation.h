@@ -5,12 +5,13 @@
 // child sends its StepResult back as JSON; past the budget the parent kills it and the step's
 // verdict is `limit`, and a child that dies any other way gives the verdict `error`.
 //
-// Why a process and not deadline checks: measured on R(q1...q8) = R(q1)...R(q8), a single
-// FLINT multiplication runs for minutes and a GiNaC expand allocates gigabytes before returning
-// control; only the kernel can stop those. A fork costs about 0.3 ms here (copy-on-write).
+// Why a process and not deadline checks: on R(q1...q8) = R(q1)...R(q8) a single FLINT
+// multiplication runs for minutes, and a GiNaC expand allocates gigabytes before returning
+// control; only the kernel can stop those.
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "check/result.h"
 #include "diag/codes.h"
@@ -31,13 +32,18 @@ struct StepOutcome {
   std::string message;
 };
 
-/// Runs `check` under the budget. Exceptions thrown by `check` become outcomes too: a
+using StepJob = std::function<StepResult()>;
+
+/// Runs the jobs in order, each under the budget, and returns their outcomes. One child process
+/// runs them one after another (a fork per file, not per step: forking costs milliseconds
+/// here); a child that overruns a job's budget is killed, or dies, and that job's outcome says
+/// so, and a new child takes the rest. Exceptions thrown by a job become outcomes too: a
 /// core::LimitError or std::bad_alloc the verdict `limit`, StepInputError an input error, any
 /// other exception the verdict `error` with its message.
-StepOutcome run_isolated(const std::function<StepResult()>& check, const StepBudget& budget);
+std::vector<StepOutcome> run_isolated(const std::vector<StepJob>& jobs, const StepBudget& budget);
 
-/// The same, in this process (no budgets): what run_isolated does inside the child.
-StepOutcome run_guarded(const std::function<StepResult()>& check);
+/// One job in this process (no budgets): what the child does for each job.
+StepOutcome run_guarded(const StepJob& check);
 
 /// StepResult to and from the JSON the child sends (exposed for tests).
 std::string serialize(const StepOutcome& o);

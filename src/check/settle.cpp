@@ -63,6 +63,12 @@ struct Discharger {
   // without premises only the term-by-term argument (a^2 + 1 != 0), unless relations of roots
   // or angles may decide it (sin^2 + cos^2 != 0)
   bool cheap() const { return in.premises.empty() && setting.abstraction().trivial(); }
+  // a Groebner basis with a large condition costs more than the rest of the step: those are
+  // settled by a witness point (or the infeasibility of all of them together) instead
+  static bool small(const GiNaC::ex& c) {
+    const GiNaC::ex x = GiNaC::expand(c);
+    return !is_a<GiNaC::add>(x) || x.nops() <= 40;
+  }
 
   std::string reason(const core::Infeasibility& why) const {
     return why.premises().empty() ? "never fails" : "by " + join(why.premises());
@@ -70,7 +76,7 @@ struct Discharger {
 
   void nonzero(const GiNaC::ex& c) {
     const auto sys = core::make_real_system(setting, {{Constraint::Kind::zero, c}});
-    const auto why = find_infeasibility(sys, settle_budget(), cheap());
+    const auto why = find_infeasibility(sys, settle_budget(), cheap() || !small(c));
     if (!why) return;
     if (auto t = core::discharge(theorem, *why)) {
       theorem = *t;
@@ -80,7 +86,7 @@ struct Discharger {
 
   void nonnegative(const GiNaC::ex& d) {
     const auto sys = core::make_real_system(setting, {{Constraint::Kind::positive, -d}});
-    const auto why = find_infeasibility(sys, settle_budget(), cheap());
+    const auto why = find_infeasibility(sys, settle_budget(), cheap() || !small(d));
     if (!why) return;
     if (auto t = core::discharge(theorem, *why)) {
       theorem = *t;

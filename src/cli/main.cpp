@@ -234,6 +234,9 @@ void add_budget_options(CLI::App* cmd, dc::check::CheckOptions& options, double&
       ->check(CLI::PositiveNumber);
   cmd->add_option("--step-memory", memory_mib, "memory budget of one step, in MiB (default 2048); past it the step is 'limit'")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag_function(
+      "--in-process", [&options](std::int64_t) { options.budget.isolate = false; },
+      "check every step in this process, without the budgets (for a debugger)");
 }
 
 }  // namespace
