@@ -370,13 +370,19 @@ class Parser {
   }
 
   // ---- expressions ----
+  // One level of nesting per bracket the parser is inside: ( ), [ ], | |, and a call's ( ).
+  // Each level costs the recursive descent a fixed number of frames (primary -> expression ->
+  // term -> unary -> postfix -> primary), so bounding the levels bounds the parser's stack;
+  // everything that does not open a bracket is parsed in loops and bounded by height instead.
   struct Nest {
     Parser& p;
-    explicit Nest(Parser& parser) : p(parser) {
+    explicit Nest(Parser& parser, Span opening) : p(parser) {
       if (++p.nesting_ > p.limits_.max_nesting) {
         p.nesting_ = 0;
-        p.fail(Code::nesting_too_deep, p.peek().span,
-               "expression nested too deeply (more than " + std::to_string(p.limits_.max_nesting) + " levels)");
+        p.fail(Code::nesting_too_deep, opening,
+               "expression nested too deeply: more than " + std::to_string(p.limits_.max_nesting) +
+                   " levels of parentheses, brackets and calls",
+               {"split it with 'let' abbreviations"});
       }
     }
     ~Nest() {
@@ -384,8 +390,9 @@ class Parser {
     }
   };
 
-  // Long chains (x + x + ... + x) are built iteratively but make deep trees; later passes
-  // recurse over them, so their height is bounded here with a diagnostic instead of a crash.
+  // Chains (x + x + ... + x, - - x, x^2^2, x^T^T) are built iteratively but make deep trees;
+  // later passes recurse over them, so their height is bounded here with a diagnostic instead
+  // of a crash.
   ExprPtr bounded(ExprPtr e) {
     if (e->height > limits_.max_height)
       fail(Code::nesting_too_deep, e->span,
@@ -395,7 +402,6 @@ class Parser {
   }
 
   ExprPtr expression() {
-    Nest n(*this);
     ExprPtr lhs = term();
     while (at(Tok::plus) || at(Tok::minus)) {
       const K k = next().kind == Tok::plus ? K::add : K::sub;
@@ -415,18 +421,17 @@ class Parser {
     return lhs;
   }
 
+  // Prefix signs in a loop: a run of them must not recurse once per sign.
   ExprPtr unary() {
-    Nest n(*this);
-    if (at(Tok::minus)) {
-      const Span b = next().span;
-      ExprPtr e = unary();
-      return Expr::make(K::neg, b.to(e->span), {e});
+    std::vector<Span> minus_signs;
+    while (at(Tok::minus) || at(Tok::plus)) {
+      const Token& sign = next();
+      if (sign.kind == Tok::minus) minus_signs.push_back(sign.span);
     }
-    if (at(Tok::plus)) {
-      next();
-      return unary();
-    }
-    return postfix();
+    ExprPtr e = postfix();
+    for (auto it = minus_signs.rbegin(); it != minus_signs.rend(); ++it)
+      e = bounded(Expr::make(K::neg, it->to(e->span), {e}));
+    return e;
   }
 
   ExprPtr postfix() {
@@ -435,7 +440,7 @@ class Parser {
       next();
       if (at_word("T")) {
         next();
-        e = Expr::make(K::transpose, from(e->span), {e});
+        e = bounded(Expr::make(K::transpose, from(e->span), {e}));
         continue;
       }
       ExprPtr exponent;
@@ -446,13 +451,12 @@ class Parser {
       } else {
         exponent = primary();
       }
-      e = Expr::make(K::power, e->span.to(exponent->span), {e, exponent});
+      e = bounded(Expr::make(K::power, e->span.to(exponent->span), {e, exponent}));
     }
     return e;
   }
 
   ExprPtr primary() {
-    Nest n(*this);
     const Token& t = peek();
     switch (t.kind) {
       case Tok::number: next(); return Expr::make(K::number, t.span, {}, std::string(t.text));
@@ -462,6 +466,7 @@ class Parser {
         next();
         const Token id = t;
         if (at(Tok::lparen) && toks_[pos_].kind == Tok::lparen) {  // a call: '(' right after the name
+          const Nest n(*this, peek().span);
           next();
           ++depth_;
           std::vector<ExprPtr> args;
@@ -475,6 +480,7 @@ class Parser {
         return Expr::make(K::name, id.span, {}, std::string(id.text));
       }
       case Tok::lparen: {
+        const Nest n(*this, t.span);
         const Span b = next().span;
         ++depth_;
         std::vector<ExprPtr> parts{expression()};
@@ -487,6 +493,7 @@ class Parser {
         return Expr::make(K::pair, from(b), std::move(parts));
       }
       case Tok::lbracket: {
+        const Nest n(*this, t.span);
         const Span b = next().span;
         ++depth_;
         std::vector<ExprPtr> elems;
@@ -500,6 +507,7 @@ class Parser {
         return Expr::make(rows ? K::matrix : K::vector, from(b), std::move(elems));
       }
       case Tok::bar: {
+        const Nest n(*this, t.span);
         const Span b = next().span;
         ++depth_;
         ExprPtr e = expression();

@@ -115,6 +115,67 @@ TEST_CASE("nesting and length limits give diagnostics, not crashes", "[parser][l
   CHECK(q->sink.all()[0].code == diag::Code::nesting_too_deep);
 }
 
+namespace {
+
+/// `open` repeated n times around "a", then `close` n times: (((a))) for n = 3.
+std::string nested(unsigned n, const std::string& open, const std::string& close) {
+  std::string s;
+  for (unsigned i = 0; i < n; ++i) s += open;
+  s += "a";
+  for (unsigned i = 0; i < n; ++i) s += close;
+  return s;
+}
+
+std::unique_ptr<Parsed> parse_claim(const std::string& lhs) { return parse("real a\nclaim c:\n  " + lhs + " = a\nend\n"); }
+
+}  // namespace
+
+TEST_CASE("the nesting limit counts one level per parenthesis, bracket, bar and call", "[parser][limits]") {
+  // 66 was the old effective limit: each parenthesis counted three times
+  for (unsigned n : {66u, 199u, 200u}) {
+    INFO(n << " nested parentheses");
+    CHECK_FALSE(parse_claim(nested(n, "(", ")"))->sink.has_errors());
+    CHECK_FALSE(parse_claim(nested(n, "sqrt(", ")"))->sink.has_errors());
+    CHECK_FALSE(parse_claim(nested(n, "|", "|"))->sink.has_errors());
+    CHECK_FALSE(parse_claim(nested(n, "-(", ")"))->sink.has_errors());  // a sign is not a level
+  }
+  auto p = parse_claim(nested(201, "(", ")"));
+  REQUIRE(p->sink.error_count() == 1);
+  const auto& d = p->sink.all()[0];
+  CHECK(d.code == diag::Code::nesting_too_deep);
+  CHECK(d.message == "expression nested too deeply: more than 200 levels of parentheses, brackets and calls");
+  CHECK(p->src.location(d.span.begin).column == 3 + 200);  // at the 201st '(' (the line starts "  ")
+  // the kinds add up: 66 * 3 = 198 levels inside the brackets
+  const std::string levels198 = nested(66, "(sqrt(|", "|))");
+  CHECK(parse_claim("[" + levels198 + ", a, a]")->sink.error_count() == 0);      // 199
+  CHECK(parse_claim("[(" + levels198 + "), a, a]")->sink.error_count() == 0);    // 200
+  CHECK(parse_claim("[((" + levels198 + ")), a, a]")->sink.error_count() == 1);  // 201
+}
+
+TEST_CASE("chains of postfix operators and signs count toward the height limit", "[parser][limits]") {
+  // Each builds a tree as deep as the chain is long, which later passes recurse over: 10,000 of
+  // them would overflow the stack there. They are refused here, with a location.
+  const auto chain = [](const std::string& op, unsigned n) {
+    std::string s = "a";
+    for (unsigned i = 0; i < n; ++i) s += op;
+    return s;
+  };
+  std::string signs(10000, '-');
+  for (const std::string& lhs : {chain("^T", 10000), chain("^1", 10000), signs + "a", chain("^-1", 10000)}) {
+    INFO(lhs.substr(0, 12) << "...");
+    auto p = parse_claim(lhs);
+    REQUIRE(p->sink.error_count() == 1);
+    const auto& d = p->sink.all()[0];
+    CHECK(d.code == diag::Code::nesting_too_deep);
+    CHECK(d.message == "expression too long: more than 3000 operations in a row");
+    CHECK(p->src.location(d.span.begin).line == 3);
+  }
+  // up to the limit they parse
+  CHECK_FALSE(parse_claim(chain("^T", 2999))->sink.has_errors());
+  CHECK_FALSE(parse_claim(chain("^1", 2999))->sink.has_errors());
+  CHECK_FALSE(parse_claim(std::string(2999, '-') + "a")->sink.has_errors());
+}
+
 TEST_CASE("arbitrary bytes never crash the front end", "[parser][fuzz]") {
   std::uint64_t state = 0x2545F4914F6CDD1DULL;  // xorshift, fixed seed: repeatable
   for (int round = 0; round < 200; ++round) {
