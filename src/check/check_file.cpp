@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
-#include <sstream>
 
 #include "check/format.h"
+#include "check/read_input.h"
 #include "check/step_checker.h"
 #include "core/evaluate.h"
+#include "diag/codes.h"
 #include "diag/render.h"
 #include "sema/elaborate.h"
 #include "syntax/parser.h"
@@ -200,20 +200,20 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
   return fr;
 }
 
+FileResult unreadable_file(const std::string& path, const std::string& what, const std::string& reason) {
+  FileResult fr;
+  fr.path = path;
+  fr.bad_input = true;
+  const std::string message = "cannot read " + what + ": " + reason;
+  fr.diagnostics.push_back(diag::Diagnostic{diag::Severity::error, diag::Code::cannot_read, message, {}, {}});
+  fr.rendered_diagnostics.push_back(path + ": error: " + message + " [" + std::string(diag::code_name(diag::Code::cannot_read)) + "]\n");
+  return fr;
+}
+
 FileResult check_file(const std::string& path, const CheckOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  if (in.is_open()) ss << in.rdbuf();
-  if (!in.is_open() || in.bad()) {
-    FileResult fr;
-    fr.path = path;
-    fr.bad_input = true;
-    diag::Diagnostic d{diag::Severity::error, diag::Code::cannot_read, "cannot read file", {}, {}};
-    fr.diagnostics.push_back(d);
-    fr.rendered_diagnostics.push_back(path + ": error: cannot read file [E501]\n");
-    return fr;
-  }
-  return check_source(path, ss.str(), options);
+  InputText in = read_input(path, options.max_input_bytes);
+  if (!in.ok()) return unreadable_file(path, "file", in.error);
+  return check_source(path, std::move(in.text), options);
 }
 
 }  // namespace dc::check

@@ -11,7 +11,12 @@ namespace dc::check {
 
 FileResult check_source(std::string path, std::string text, const CheckOptions& options);
 
-/// Reads the file (a read error becomes an E501 diagnostic) and checks it.
+/// Reads the file (check/read_input.h; a file that cannot be read becomes an E501 diagnostic
+/// that says why) and checks it.
 FileResult check_file(const std::string& path, const CheckOptions& options);
+
+/// The result for an input that could not be read: no blocks, one E501 diagnostic
+/// "cannot read WHAT: REASON", e.g. what = "file", reason = "Permission denied".
+FileResult unreadable_file(const std::string& path, const std::string& what, const std::string& reason);
 
 }  // namespace dc::check

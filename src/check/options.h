@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 
+#include "check/read_input.h"
 #include "core/evaluate.h"
 
 namespace dc::check {
@@ -11,6 +12,7 @@ struct CheckOptions {
   unsigned twin_points = 6;    // random points at which the Eigen twin confirms a proof
   bool strict = false;         // a step that needs an assumption it does not cite fails
   core::Limits limits;
+  std::uint64_t max_input_bytes = kDefaultMaxInputBytes;  // per input file (--max-input-bytes)
 };
 
 }  // namespace dc::check

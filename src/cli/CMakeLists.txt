@@ -1,6 +1,13 @@
-# The derivcheck executable: options and exit codes only.
-add_executable(derivcheck main.cpp inputs.cpp report_request.cpp)
-target_link_libraries(derivcheck PRIVATE derivcheck::report derivcheck::expand CLI11::CLI11)
+# The derivcheck executable: options and exit codes only. What can be tested without running
+# the binary (inputs, report requests, exit codes) is a library that tests/unit/cli links.
+add_library(derivcheck_cli inputs.cpp report_request.cpp exit_codes.cpp large_stack.cpp)
+add_library(derivcheck::cli ALIAS derivcheck_cli)
+find_package(Threads REQUIRED)
+target_link_libraries(derivcheck_cli PUBLIC derivcheck::report PRIVATE Threads::Threads)
+derivcheck_target_settings(derivcheck_cli)
+
+add_executable(derivcheck main.cpp)
+target_link_libraries(derivcheck PRIVATE derivcheck::cli derivcheck::report derivcheck::expand CLI11::CLI11)
 derivcheck_target_settings(derivcheck)
 # The name an installed package defines (derivcheckConfig.cmake), so that derivcheck_add_tests()
 # is the same code whether derivcheck is found or vendored with add_subdirectory.

@@ -5,21 +5,41 @@
 
 namespace dc::cli {
 
-std::vector<std::string> collect_inputs(const std::vector<std::string>& args) {
-  namespace fs = std::filesystem;
-  std::vector<std::string> out;
+namespace {
+
+namespace fs = std::filesystem;
+
+bool is_real_directory(const fs::directory_entry& e) {
+  std::error_code ec;
+  return e.is_directory(ec) && !e.is_symlink(ec);
+}
+
+/// Appends the *.deriv entries below `dir`, and every subdirectory that cannot be listed.
+void walk(const fs::path& dir, std::vector<Input>& out) {
+  std::error_code ec;
+  fs::directory_iterator it(dir, ec);
+  for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    if (is_real_directory(*it)) walk(it->path(), out);
+    else if (it->path().extension() == ".deriv") out.push_back({it->path().generic_string(), ""});
+  }
+  // also when listing fails halfway (it.increment): what was found is kept, the rest reported
+  if (ec) out.push_back({dir.generic_string(), ec.message()});
+}
+
+}  // namespace
+
+std::vector<Input> collect_inputs(const std::vector<std::string>& args) {
+  std::vector<Input> out;
   for (const auto& a : args) {
     std::error_code ec;
-    if (fs::is_directory(a, ec)) {
-      std::vector<std::string> found;
-      for (auto it = fs::recursive_directory_iterator(a, fs::directory_options::skip_permission_denied, ec);
-           !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-        if (it->is_regular_file(ec) && it->path().extension() == ".deriv") found.push_back(it->path().generic_string());
-      std::sort(found.begin(), found.end());
-      out.insert(out.end(), found.begin(), found.end());
-    } else {
-      out.push_back(a);
+    if (!fs::is_directory(a, ec)) {
+      out.push_back({a, ""});
+      continue;
     }
+    std::vector<Input> found;
+    walk(a, found);
+    std::sort(found.begin(), found.end(), [](const Input& x, const Input& y) { return x.path < y.path; });
+    out.insert(out.end(), found.begin(), found.end());
   }
   return out;
 }

@@ -4,9 +4,18 @@
 
 namespace dc::cli {
 
+/// One input of a run: a file to check, or a directory that could not be listed.
+struct Input {
+  std::string path;
+  std::string unlisted;  // why the directory at `path` could not be listed; "" for a file to check
+};
+
 /// Files named on the command line, with directories expanded recursively to their *.deriv
-/// files in sorted order. Paths that do not exist are returned as they are (reading them then
-/// fails with a diagnostic).
-std::vector<std::string> collect_inputs(const std::vector<std::string>& args);
+/// entries, in sorted order. Nothing is skipped silently: an entry named *.deriv that is not a
+/// regular file (a dangling or looping symbolic link, a FIFO) and a file that cannot be read are
+/// returned like any other, so that reading them reports why (E501); a subdirectory that cannot
+/// be listed is returned with the reason. Symbolic links to directories are not followed inside
+/// a directory argument. Paths that do not exist are returned as they are.
+std::vector<Input> collect_inputs(const std::vector<std::string>& args);
 
 }  // namespace dc::cli

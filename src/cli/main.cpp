@@ -3,20 +3,21 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
-#include <sstream>
 #include <unistd.h>
 
 #include "check/check_file.h"
+#include "check/read_input.h"
 #include "cli/exit_codes.h"
 #include "cli/inputs.h"
+#include "cli/large_stack.h"
 #include "cli/report_request.h"
 #include "diag/codes.h"
 #include "expand/blocks.h"
 #include "expand/expand.h"
 #include "report/atomic_file.h"
+#include "report/output_file.h"
 #include "report/console.h"
 #include "report/latex/latex_document.h"
 #include "sema/raw_tex.h"
@@ -26,23 +27,29 @@ namespace {
 constexpr const char* kVersion = DERIVCHECK_VERSION;
 
 constexpr const char* kExitCodes =
-    "Exit codes:\n"
+    "Exit codes (when several apply, the first of 70, 65, 1, 3):\n"
     "  0   every block met its expectation\n"
-    "  1   some block did not (a step not proved, or an expected refutation missing)\n"
+    "  1   some block did not (a step refuted or unknown, or an expected refutation missing)\n"
     "  2   usage error\n"
-    "  65  bad input: parse, type or evaluation errors, or an unreadable file;\n"
+    "  3   the only blocks that did not are those with steps that hit a size or time limit\n"
+    "      (verdict limit): nothing was found wrong, but not everything was decided\n"
+    "  65  bad input: parse, type or evaluation errors, or a file that cannot be read (E501:\n"
+    "      missing, unreadable, not a regular file, not UTF-8, larger than --max-input-bytes);\n"
     "      or an output file that could not be written (E502)\n"
-    "  70  internal error: the exact verdict and the Eigen cross-check disagree\n";
+    "  70  internal error: the exact verdict and the Eigen cross-check disagree, or checking a\n"
+    "      step failed inside derivcheck (verdict error)\n";
 
 constexpr const char* kReports =
     "Reports (--report, repeatable; docs/report-format.md):\n"
     "  json=FILE   the whole result tree as JSON (schema: docs/report.schema.json)\n"
     "  junit=FILE  JUnit XML for CI test views: a testsuite per file, a testcase per block\n"
     "  Reports are written after checking, for every run, each atomically: a run that fails\n"
-    "  leaves the old file or none, never part of one.\n"
+    "  leaves the old file or none, never part of one. FILE '-' is standard output (the console\n"
+    "  text then goes to stderr); a FIFO or device such as /dev/stdout is written directly.\n"
     "\n"
     "Other options: --strict makes a step that needs an assumption it does not cite (W401) a\n"
-    "failure; DERIVCHECK_TRACE=1 prints the time of each phase of each step to stderr.\n"
+    "failure; --max-input-bytes N refuses larger input files (E501; default 4 MiB);\n"
+    "DERIVCHECK_TRACE=1 prints the time of each phase of each step to stderr.\n"
     "\n";
 
 /// Writes every requested report; false if any could not be written (each failure is printed,
@@ -51,7 +58,7 @@ bool write_reports(const dc::check::RunResult& run, const std::vector<dc::cli::R
   bool ok = true;
   for (const auto& r : reports) {
     try {
-      dc::report::write_atomically(r.file, dc::cli::render_report(r.kind, run));
+      dc::report::write_output(r.file, dc::cli::render_report(r.kind, run));
     } catch (const dc::report::WriteError& e) {
       std::cerr << "derivcheck: error: " << e.what() << " [" << dc::diag::code_name(dc::diag::Code::cannot_write)
                 << "]\n";
@@ -68,37 +75,42 @@ dc::check::RunResult check_all(const std::vector<std::string>& paths, const dc::
   run.version = kVersion;
   const auto start = std::chrono::steady_clock::now();
   // expand blocks are replaced by their generated derivations, which are then checked
-  for (const auto& p : cli::collect_inputs(paths)) run.files.push_back(expand::check_file_with_expansions(p, options));
+  for (const auto& in : cli::collect_inputs(paths))
+    run.files.push_back(in.unlisted.empty() ? expand::check_file_with_expansions(in.path, options)
+                                            : check::unreadable_file(in.path, "directory", in.unlisted));
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }
 
-// The exit code of a run, the same for every subcommand.
-int exit_code(const dc::check::RunResult& run) {
-  using namespace dc;
-  bool internal = false, bad = false, unmet = false;
-  for (const auto& f : run.files) {
-    internal = internal || !f.internal_errors.empty();
-    bad = bad || f.bad_input;
-    for (const auto& b : f.blocks) unmet = unmet || !b.met;
-  }
-  if (run.files.empty()) {
-    std::cerr << "derivcheck: no .deriv files found\n";
-    return cli::bad_input;
-  }
-  if (internal) return cli::internal_error;
-  if (bad) return cli::bad_input;
-  return unmet ? cli::not_met : cli::ok;
+// The exit code of a run, the same for every subcommand (cli/exit_codes.h).
+int exit_code(const dc::check::RunResult& run, const dc::check::CheckOptions& options) {
+  if (run.files.empty()) std::cerr << "derivcheck: no .deriv files found\n";
+  return dc::cli::exit_code_of(run, options.strict);
+}
+
+// The console's text goes to stderr when a report is written to standard output, so that a
+// report piped into another program is not mixed with it.
+std::ostream& console_stream(const std::vector<dc::cli::ReportRequest>& reports) {
+  for (const auto& r : reports)
+    if (dc::report::goes_to_standard_output(r.file)) return std::cerr;
+  return std::cout;
 }
 
 int run_check(const std::vector<std::string>& paths, const dc::check::CheckOptions& options,
               const dc::report::ConsoleOptions& console, const std::vector<dc::cli::ReportRequest>& reports) {
   const auto run = check_all(paths, options);
-  dc::report::print_console(std::cout, run, console);
+  dc::report::print_console(console_stream(reports), run, console);
   const bool written = write_reports(run, reports);
-  const int code = exit_code(run);
+  const int code = exit_code(run, options);
   if (!written && code != dc::cli::internal_error) return dc::cli::bad_input;
   return code;
+}
+
+// --max-input-bytes, the same for every subcommand that reads .deriv files.
+void add_max_input_bytes(CLI::App& cmd, dc::check::CheckOptions& options) {
+  cmd.add_option("--max-input-bytes", options.max_input_bytes,
+                 "refuse input files larger than this (E501; default 4194304, 4 MiB)")
+      ->check(CLI::PositiveNumber);
 }
 
 struct LatexArgs {
@@ -119,6 +131,12 @@ int run_latex(const std::vector<std::string>& paths, const dc::check::CheckOptio
     std::cerr << "derivcheck: error: invalid --mark: " << p->message << "\n";
     return cli::usage;
   }
+  const bool to_stdout = report::is_standard_output_name(args.out);
+  if (to_stdout && !args.standalone) {
+    std::cerr << "derivcheck: error: -o - (standard output) needs --standalone; without it derivcheck writes one "
+                 "fragment per block into a directory\n";
+    return cli::usage;
+  }
   std::error_code ec;
   if (args.standalone && fs::is_directory(args.out, ec)) {
     std::cerr << "derivcheck: error: -o " << args.out << " is a directory; --standalone writes one .tex file\n";
@@ -131,9 +149,11 @@ int run_latex(const std::vector<std::string>& paths, const dc::check::CheckOptio
   }
   const auto run = check_all(paths, options);
   console.quiet = true;
-  report::print_console(std::cout, run, console);
-  const int code = exit_code(run);
-  if (code != cli::ok && code != cli::not_met) {
+  // with -o - the document alone goes to stdout
+  std::ostream& messages = to_stdout || report::goes_to_standard_output(args.out) ? std::cerr : std::cout;
+  report::print_console(messages, run, console);
+  const int code = exit_code(run, options);
+  if (code != cli::ok && code != cli::not_met && code != cli::limit_only) {
     std::cerr << "derivcheck: no LaTeX written\n";
     return code;
   }
@@ -144,8 +164,8 @@ int run_latex(const std::vector<std::string>& paths, const dc::check::CheckOptio
   opt.version = kVersion;
   try {
     if (args.standalone) {
-      report::write_atomically(args.out, report::latex::render_document(run, opt));
-      std::cout << "wrote " << args.out << "\n";
+      report::write_output(args.out, report::latex::render_document(run, opt));
+      messages << "wrote " << (to_stdout ? "standard output" : args.out) << "\n";
     } else {
       const auto files = report::latex::render_fragments(run, opt);
       std::map<std::string, int> seen;
@@ -156,8 +176,8 @@ int run_latex(const std::vector<std::string>& paths, const dc::check::CheckOptio
           return cli::usage;
         }
       fs::create_directories(args.out);
-      for (const auto& f : files) report::write_atomically(fs::path(args.out) / f.name, f.text);
-      std::cout << "wrote " << files.size() << (files.size() == 1 ? " fragment" : " fragments") << " to " << args.out
+      for (const auto& f : files) report::write_output(fs::path(args.out) / f.name, f.text);
+      messages << "wrote " << files.size() << (files.size() == 1 ? " fragment" : " fragments") << " to " << args.out
                 << "\n";
     }
   } catch (const report::WriteError& e) {
@@ -178,13 +198,11 @@ struct ExpandArgs {
 // declarations, print the block (or its LaTeX). Exit 0 only if every generated step is proved.
 int run_expand(const ExpandArgs& args, const dc::check::CheckOptions& options) {
   using namespace dc;
-  std::ifstream in(args.file, std::ios::binary);
-  if (!in.is_open()) {
-    std::cerr << args.file << ": error: cannot read file [E501]\n";
+  const check::InputText in = check::read_input(args.file, options.max_input_bytes);
+  if (!in.ok()) {
+    for (const auto& d : check::unreadable_file(args.file, "file", in.error).rendered_diagnostics) std::cerr << d;
     return cli::bad_input;
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
   std::string target = args.target;
   if (target.rfind("matrix-of ", 0) == 0) target = target.substr(10);
   else if (target.rfind("matrix_of ", 0) == 0) target = target.substr(10);
@@ -194,14 +212,16 @@ int run_expand(const ExpandArgs& args, const dc::check::CheckOptions& options) {
   }
   expand::Outcome out;
   try {
-    out = expand::expand_in_file(args.file, ss.str(), {args.expr, target, args.name, args.title, kVersion}, options);
+    out = expand::expand_in_file(args.file, in.text, {args.expr, target, args.name, args.title, kVersion}, options);
   } catch (const expand::ExpandError& e) {
     std::cerr << "derivcheck: expand: error: " << e.what() << "\n";
     return cli::bad_input;
   }
   const auto& r = out.result();
-  unsigned proved = 0;
+  unsigned proved = 0, limited = 0, failed = 0;
   for (const auto& st : r.steps) {
+    limited += st.verdict == core::Verdict::limit;
+    failed += st.verdict == core::Verdict::error;
     if (st.verdict == core::Verdict::proved) ++proved;
     else
       std::cerr << "derivcheck: expand: step " << st.index << " (line " << st.line << " after appending): "
@@ -212,20 +232,22 @@ int run_expand(const ExpandArgs& args, const dc::check::CheckOptions& options) {
             << out.name << "': " << proved << " of " << r.steps.size() << " steps proved (seed " << options.seed << ")\n";
   const std::string text = args.emit == "latex" ? out.latex : out.block;
   try {
-    if (args.out.empty()) std::cout << text;
-    else report::write_atomically(args.out, text);
+    report::write_output(args.out.empty() ? "-" : args.out, text);
   } catch (const report::WriteError& e) {
     std::cerr << "derivcheck: error: " << e.what() << " [E502]\n";
     return cli::bad_input;
   }
-  if (!out.checked.internal_errors.empty()) return cli::internal_error;
+  if (!out.checked.internal_errors.empty() || failed > 0) return cli::internal_error;
   if (out.checked.bad_input) return cli::bad_input;  // e.g. --name of an existing block
-  return out.proved ? cli::ok : cli::not_met;
+  if (out.proved) return cli::ok;
+  return limited > 0 && proved + limited == r.steps.size() ? cli::limit_only : cli::not_met;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_main(int argc, char** argv) {
   CLI::App app{"derivcheck: proves or refutes every line of the derivations on your slides"};
   app.set_version_flag("--version", std::string("derivcheck ") + kVersion);
   app.require_subcommand(1);
@@ -247,6 +269,7 @@ int main(int argc, char** argv) {
   check->add_option("--color", color, "auto, always or never")->check(CLI::IsMember({"auto", "always", "never"}));
   check->add_flag("--certificate", console.certificates, "print the cofactors of proofs that used assumptions");
   check->add_flag("--strict", options.strict, "a step that needs an assumption it does not cite fails");
+  add_max_input_bytes(*check, options);
   // A validator, so that a bad KIND is a usage error with CLI11's usual message and exit code.
   const CLI::Validator report_spec(
       [](std::string& spec) {
@@ -254,7 +277,8 @@ int main(int argc, char** argv) {
         return std::holds_alternative<std::string>(r) ? std::get<std::string>(r) : std::string();
       },
       "");
-  check->add_option("--report", report_specs, "also write a report: json=FILE or junit=FILE (repeatable)")
+  check->add_option("--report", report_specs,
+                    "also write a report: json=FILE or junit=FILE, FILE - for standard output (repeatable)")
       ->type_name("KIND=FILE")
       ->allow_extra_args(false)  // one KIND=FILE per --report, so it cannot swallow the paths
       ->check(report_spec);
@@ -265,14 +289,18 @@ int main(int argc, char** argv) {
   CLI::App* latex = app.add_subcommand("latex", "check the given .deriv files and typeset them in LaTeX, in their notation");
   latex->add_option("paths", latex_paths, "files or directories")->required();
   latex->add_option("-o,--output", latex_args.out,
-                    "with --standalone: the .tex file; otherwise the directory for one fragment per block")
+                    "with --standalone: the .tex file (- for standard output); otherwise the directory for one "
+                    "fragment per block")
       ->required();
   latex->add_flag("--standalone", latex_args.standalone, "write one document that compiles as is");
   latex->add_option("--env", latex_args.env, "the math environment of each block: align* (default) or aligned")
       ->check(CLI::IsMember({"align*", "aligned"}));
   latex->add_option("--mark", latex_args.mark, "the TeX for a step that needed an assumption (default \\overset{*}{=})");
   latex->add_option("--seed", options.seed, "seed of every randomized search");
-  latex->footer(std::string(kExitCodes) + "Nothing is written when the exit code is 65 or 70; files are written atomically.\n");
+  add_max_input_bytes(*latex, options);
+  latex->footer(std::string(kExitCodes) +
+                "Nothing is written when the exit code is 65 or 70; files are written atomically\n"
+                "(-o - with --standalone: standard output, and the messages go to stderr).\n");
 
   ExpandArgs expand_args;
   CLI::App* expand = app.add_subcommand(
@@ -282,12 +310,14 @@ int main(int argc, char** argv) {
   expand->add_option("--target", expand_args.target, "'matrix-of p': bring the vector part to the form (M) p");
   expand->add_option("--emit", expand_args.emit, "deriv (default): the block in the file language; latex: its LaTeX")
       ->check(CLI::IsMember({"deriv", "latex"}));
-  expand->add_option("-o,--output", expand_args.out, "write to this file (atomically) instead of stdout");
+  expand->add_option("-o,--output", expand_args.out, "write to this file (atomically; - is stdout) instead of stdout");
   expand->add_option("--name", expand_args.name, "the generated block's name (default: expansion)");
   expand->add_option("--title", expand_args.title, "the generated block's title");
   expand->add_option("--seed", options.seed, "seed of the checker's randomized search");
+  add_max_input_bytes(*expand, options);
   expand->footer("Exit codes:\n  0   every generated step was proved\n  1   some step was not\n  2   usage error\n"
-                 "  65  bad input: the file has errors, or the expression cannot be expanded\n"
+                 "  3   the steps not proved all hit a size or time limit (verdict limit)\n"
+                 "  65  bad input: the file has errors or cannot be read, or the expression cannot be expanded\n"
                  "  70  internal error\n");
 
   try {
@@ -313,4 +343,12 @@ int main(int argc, char** argv) {
     return dc::cli::internal_error;
   }
   return dc::cli::usage;
+}
+
+}  // namespace
+
+// Deep expressions recurse deeply in the passes after the parser: the work runs on a thread
+// whose stack is large enough for the deepest input the parser accepts (cli/large_stack.h).
+int main(int argc, char** argv) {
+  return dc::cli::run_with_stack(dc::cli::kWorkStackBytes, [&] { return run_main(argc, argv); });
 }

@@ -21,6 +21,11 @@ struct Location {
 /// one. Columns, carets and the lexer all step through text with this, so they agree.
 std::size_t utf8_char_length(std::string_view s, std::size_t i);
 
+/// Offset of the first byte of `s` that is not part of well-formed UTF-8 (RFC 3629: no overlong
+/// forms, no surrogates, nothing above U+10FFFF), or std::string_view::npos if it is all UTF-8.
+/// Stricter than utf8_char_length, which only has to step through text consistently.
+std::size_t first_invalid_utf8(std::string_view s);
+
 class SourceFile {
  public:
   SourceFile(std::string path, std::string text);

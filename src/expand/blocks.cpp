@@ -1,10 +1,9 @@
 #include "expand/blocks.h"
 
-#include <fstream>
 #include <regex>
-#include <sstream>
 
 #include "check/check_file.h"
+#include "check/read_input.h"
 #include "diag/render.h"
 #include "expand/expand.h"
 #include "expand/print.h"
@@ -182,13 +181,10 @@ check::FileResult check_source_with_expansions(const std::string& path, const st
 }
 
 check::FileResult check_file_with_expansions(const std::string& path, const check::CheckOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in.is_open()) return check::check_file(path, options);  // the usual E501
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  if (!has_expand_blocks(text)) return check::check_file(path, options);
-  return check_source_with_expansions(path, text, options);
+  check::InputText in = check::read_input(path, options.max_input_bytes);
+  if (!in.ok()) return check::unreadable_file(path, "file", in.error);
+  if (!has_expand_blocks(in.text)) return check::check_source(path, std::move(in.text), options);
+  return check_source_with_expansions(path, in.text, options);
 }
 
 }  // namespace dc::expand

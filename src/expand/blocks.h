@@ -25,7 +25,7 @@ bool has_expand_blocks(const std::string& text);
 check::FileResult check_source_with_expansions(const std::string& path, const std::string& text,
                                                const check::CheckOptions& options);
 
-/// Reads the file (E501 when it cannot) and checks it as above; without expand blocks this is
+/// Reads the file as check::check_file does (E501, with the reason, when it cannot) and checks it as above; without expand blocks this is
 /// check::check_file.
 check::FileResult check_file_with_expansions(const std::string& path, const check::CheckOptions& options);
 

@@ -28,3 +28,14 @@ add_test(NAME "cli: the same seed gives the same report in every run"
          COMMAND ${CMAKE_COMMAND} -DDERIVCHECK=$<TARGET_FILE:derivcheck> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/reproducible
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/reproducible_test.cmake)
+
+# Inputs that cannot be read are reported (E501, with the reason), never skipped or read
+# without bound; outputs that are not regular files are written into, never renamed over.
+add_test(NAME "cli: unreadable inputs are reported with E501 and the reason"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/inputs_cli_test.sh $<TARGET_FILE:derivcheck>
+                 $<TARGET_FILE:report_probe> ${PROJECT_SOURCE_DIR}/docs/report.schema.json)
+add_test(NAME "cli: - is standard output; FIFOs and devices are written into"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outputs_cli_test.sh $<TARGET_FILE:derivcheck>
+                 $<TARGET_FILE:report_probe> ${PROJECT_SOURCE_DIR}/docs/report.schema.json ${PROJECT_SOURCE_DIR})
+add_test(NAME "cli: deep input is checked up to the limits and refused past them, never a crash"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deep_input_test.sh $<TARGET_FILE:derivcheck>)

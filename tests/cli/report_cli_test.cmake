@@ -68,11 +68,19 @@ expect_rc("check mixed.deriv" 1)
 expect_report(json "${WORK_DIR}/one.json" "files=1 blocks=3 met=2")
 expect_report(junit "${WORK_DIR}/one.xml" "tests=3 failures=1 errors=0")
 
-# 3. Bytes that are neither UTF-8 nor XML characters still give valid reports.
+# 3. Characters that XML cannot hold, quoted in diagnostics, still give valid reports; a file
+# that is not UTF-8 is not read (E501) and gives valid reports too.
+derivcheck(check --report "json=${WORK_DIR}/control.json" --report "junit=${WORK_DIR}/control.xml" "${fixtures}/bytes/control.deriv")
+expect_rc("check control.deriv" 65)
+expect_report(json "${WORK_DIR}/control.json" "files=1 blocks=1 met=0")
+expect_report(junit "${WORK_DIR}/control.xml" "tests=2 failures=0 errors=2")
 derivcheck(check --report "json=${WORK_DIR}/bytes.json" --report "junit=${WORK_DIR}/bytes.xml" "${fixtures}/bytes/bytes.deriv")
 expect_rc("check bytes.deriv" 65)
-expect_report(json "${WORK_DIR}/bytes.json" "files=1 blocks=1 met=0")
-expect_report(junit "${WORK_DIR}/bytes.xml" "tests=2 failures=0 errors=2")
+if(NOT out MATCHES "bytes\\.deriv: error: cannot read file: not UTF-8 \\(line 1, column 30\\) \\[E501\\]")
+  message(FATAL_ERROR "check bytes.deriv: stdout '${out}'")
+endif()
+expect_report(json "${WORK_DIR}/bytes.json" "files=1 blocks=0 met=0")
+expect_report(junit "${WORK_DIR}/bytes.xml" "tests=1 failures=0 errors=1")
 
 # 4. A run that finds no .deriv file still writes (empty) reports.
 file(MAKE_DIRECTORY "${WORK_DIR}/empty")

@@ -5,7 +5,7 @@ derivcheck_unit_test(test_numeric
   SOURCES numeric/twin_test.cpp
   LIBS derivcheck::numeric)
 derivcheck_unit_test(test_report
-  SOURCES report/json_report_test.cpp report/junit_report_test.cpp report/atomic_file_test.cpp
+  SOURCES report/json_report_test.cpp report/junit_report_test.cpp report/atomic_file_test.cpp report/output_file_test.cpp
   LIBS derivcheck::report nlohmann_json::nlohmann_json pugixml::pugixml)
 add_subdirectory(search)
 derivcheck_unit_test(test_corpus
@@ -15,7 +15,7 @@ derivcheck_unit_test(test_syntax
   SOURCES syntax/parser_test.cpp
   LIBS derivcheck::syntax)
 derivcheck_unit_test(test_check
-  SOURCES check/checker_test.cpp
+  SOURCES check/checker_test.cpp check/read_input_test.cpp
   LIBS derivcheck::check)
 derivcheck_unit_test(test_latex
   SOURCES latex/tex_expr_test.cpp latex/tex_poly_test.cpp latex/rq_test.cpp latex/escape_test.cpp
@@ -24,3 +24,6 @@ derivcheck_unit_test(test_latex
 derivcheck_unit_test(test_expand
   SOURCES expand/expand_test.cpp
   LIBS derivcheck::expand)
+derivcheck_unit_test(test_cli
+  SOURCES cli/exit_codes_test.cpp cli/inputs_test.cpp
+  LIBS derivcheck::cli)
