@@ -27,7 +27,7 @@ namespace {
 constexpr const char* kVersion = DERIVCHECK_VERSION;
 
 constexpr const char* kExitCodes =
-    "Exit codes (when several apply, the first of 70, 65, 1, 3):\n"
+    "Exit codes:\n"
     "  0   every block met its expectation\n"
     "  1   some block did not (a step refuted or unknown, or an expected refutation missing)\n"
     "  2   usage error\n"
@@ -37,7 +37,8 @@ constexpr const char* kExitCodes =
     "      missing, unreadable, not a regular file, not UTF-8, larger than --max-input-bytes);\n"
     "      or an output file that could not be written (E502)\n"
     "  70  internal error: the exact verdict and the Eigen cross-check disagree, or checking a\n"
-    "      step failed inside derivcheck (verdict error)\n";
+    "      step failed inside derivcheck (verdict error)\n"
+    "  When several apply, the first of 70, 65, 1, 3 wins.\n";
 
 constexpr const char* kReports =
     "Reports (--report, repeatable; docs/report-format.md):\n"

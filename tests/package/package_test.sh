@@ -48,6 +48,8 @@ derivcheck="$prefix/bin/derivcheck"
 [ "$("$derivcheck" --version)" = "derivcheck $version" ] || fail "derivcheck --version says '$("$derivcheck" --version)', not 'derivcheck $version'"
 help=$("$derivcheck" check --help)
 grep -q "^Exit codes:" <<<"$help" || fail "derivcheck check --help lists no exit codes"
+grep -q "^  3   the only blocks that did not are those with steps that hit a size or time limit" <<<"$help" ||
+  fail "derivcheck check --help does not document exit code 3"
 if grep -q -- "--report" <<<"$help"; then
   junit=1
   step "the installed derivcheck has --report: checking the JUnit files"
