@@ -2,6 +2,7 @@
 #include <cstdint>
 
 #include "check/isolation.h"
+#include "check/read_input.h"
 #include "core/evaluate.h"
 
 namespace dc::check {
@@ -13,6 +14,7 @@ struct CheckOptions {
   bool strict = false;         // a step that needs an assumption it does not cite fails
   core::Limits limits;
   StepBudget budget;           // time and memory per step; each step runs in a child process
+  std::uint64_t max_input_bytes = kDefaultMaxInputBytes;  // per input file (--max-input-bytes)
 };
 
 }  // namespace dc::check

@@ -7,27 +7,27 @@ namespace dc::cli {
 namespace {
 
 struct Job {
-  const std::function<int()>* body;
-  int result = 70;
+  const std::function<int()>* work;
+  int result = 0;
 };
 
-void* run(void* arg) {
+void* run_job(void* arg) {
   auto* job = static_cast<Job*>(arg);
-  job->result = (*job->body)();
+  job->result = (*job->work)();
   return nullptr;
 }
 
 }  // namespace
 
-int run_on_large_stack(const std::function<int()>& body, std::size_t bytes) {
-  Job job{&body};
+int run_with_stack(std::size_t bytes, const std::function<int()>& work) {
   pthread_attr_t attr;
+  if (pthread_attr_init(&attr) != 0) return work();
+  Job job{&work};
   pthread_t thread;
-  // without a thread (no memory for its stack), run here: a deep input may then overflow
-  if (pthread_attr_init(&attr) != 0) return body();
-  const bool ok = pthread_attr_setstacksize(&attr, bytes) == 0 && pthread_create(&thread, &attr, run, &job) == 0;
+  // the stack is reserved address space; only the pages a deep input touches are used
+  const bool started = pthread_attr_setstacksize(&attr, bytes) == 0 && pthread_create(&thread, &attr, run_job, &job) == 0;
   pthread_attr_destroy(&attr);
-  if (!ok) return body();
+  if (!started) return work();
   pthread_join(thread, nullptr);
   return job.result;
 }

@@ -1,14 +1,19 @@
 #pragma once
-// derivcheck's front end and evaluator recurse over expressions, and legal input can be deep:
-// a sum of 100,000 terms parses to a tree 100,000 levels deep, a chain of 10,000 `let`s inlines
-// into a term as deep. Rather than rewrite every pass iteratively, the whole run gets a stack
-// of its own that is large enough for the size limits (virtual memory: only the pages used are
-// ever touched), and the limits (nesting, terms, input bytes) keep the depth below it.
+// Running derivcheck's work on a thread with a large stack. The passes after the parser (type
+// checking, the core's evaluation, GiNaC) recurse over expression trees, whose height the
+// parser bounds (syntax/parser.h: 3000 operations in a row, 200 levels of nesting). Measured
+// with ulimit -s: a 3000-long chain of ^T or of signs needs between 2 and 4 MiB, close to the
+// usual 8 MiB main-thread stack, and sanitizer builds need more. On its own thread the margin
+// does not depend on the caller's ulimit.
+#include <cstddef>
 #include <functional>
 
 namespace dc::cli {
 
-/// Runs `body` on a thread with a stack of `bytes` bytes and returns its result.
-int run_on_large_stack(const std::function<int()>& body, std::size_t bytes = std::size_t(1) << 30);
+inline constexpr std::size_t kWorkStackBytes = std::size_t(256) << 20;
+
+/// Runs `work` on a new thread with a stack of `bytes` and returns its result; if the thread
+/// cannot be created, runs it on the calling thread.
+int run_with_stack(std::size_t bytes, const std::function<int()>& work);
 
 }  // namespace dc::cli
