@@ -28,3 +28,6 @@ add_subdirectory(cli)  # end to end through the derivcheck binary
 # derivcheck expand end to end (exit codes, -o, --emit latex against the golden files).
 add_test(NAME golden_expand_cli
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/expand/cli_test.sh $<TARGET_FILE:derivcheck> ${PROJECT_SOURCE_DIR})
+
+# Random well-typed claims of known truth through the binary (label slow; tests/property/README.md).
+add_subdirectory(property)
