@@ -11,6 +11,9 @@ else()
 endif()
 option(DERIVCHECK_WERROR "Treat compiler warnings as errors (the CI preset turns this on)" OFF)
 option(DERIVCHECK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# The libFuzzer build (scripts/fuzz, tests/fuzz/README.md): clang only; every target is
+# instrumented for coverage and built with ASan + UBSan, and the fuzzer target is added.
+option(DERIVCHECK_FUZZ "Build the libFuzzer harness (clang; instruments every target)" OFF)
 # A course repository that vendors derivcheck installs its own things, not derivcheck.
 option(DERIVCHECK_INSTALL "Install the derivcheck binary and its CMake package" ${PROJECT_IS_TOP_LEVEL})
 
@@ -49,6 +52,16 @@ target_include_directories(derivcheck_flint SYSTEM INTERFACE ${FLINT_INCLUDE_DIR
 
 include(cmake/DerivcheckWarnings.cmake)
 
+if(DERIVCHECK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "DERIVCHECK_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # before add_subdirectory(src): every library the fuzzer links is instrumented
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(src)
 
 # derivcheck_add_tests(), for our own corpus and for a course repository that vendors derivcheck
@@ -61,6 +74,9 @@ endif()
 if(DERIVCHECK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(DERIVCHECK_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # The benchmarks are built on Catch2 like the tests: a build for installing only (a course's CI,
