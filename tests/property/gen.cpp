@@ -57,6 +57,11 @@ P tan_(P a) { return fn(Op::Tan, Ty::S, std::move(a)); }
 P sqrt_(P a) { return fn(Op::Sqrt, Ty::S, std::move(a)); }
 P abs_(P a) { return fn(Op::Abs, Ty::S, std::move(a)); }
 P rmat(P a) { return fn(Op::RMat, Ty::M, std::move(a)); }
+P pi() { return mk(Op::Pi, Ty::S); }
+P half() { return mk(Op::Half, Ty::S); }
+P nrm(P a) { Ty t = a->ty; return fn(Op::Normalize, t, std::move(a)); }
+// matrix_of(e, v): e must be linear in the declared vector v
+P matof(P e, const std::string& v) { return mk(Op::MatrixOf, Ty::M, {std::move(e)}, 0, v); }
 P zero(Ty t) {
   switch (t) {
     case Ty::S: return cst(0);
@@ -119,6 +124,9 @@ std::string pr(const P& e) {
     case Op::Sqrt: return call("sqrt", k[0]);
     case Op::Abs: return call("abs", k[0]);
     case Op::RMat: return call("R", k[0]);
+    case Op::Pi: return "pi";
+    case Op::Normalize: return call("N", k[0]);
+    case Op::MatrixOf: return "matrix_of(" + pr(k[0]) + ", " + e->name + ")";
   }
   return "?";
 }
@@ -171,6 +179,18 @@ Val eye() { Val r; r.ty = Ty::M; r.d = {1, 0, 0, 0, 1, 0, 0, 0, 1}; return r; }
 double sq_sum(const Val& v) { double s = 0; for (int i = 0; i < dim(v.ty); ++i) s += v.d[i] * v.d[i]; return s; }
 
 Val ev(const P& e, const std::vector<std::pair<std::string, Val>>& env) {
+  if (e->op == Op::MatrixOf) {  // column j: e at v = e_j (e is linear in v)
+    Val r; r.ty = Ty::M;
+    for (int j = 0; j < 3; ++j) {
+      auto env2 = env;
+      for (auto& [name, v] : env2)
+        if (name == e->name) { v.d = {}; v.d[j] = 1; }
+      const Val c = ev(e->kids[0], env2);
+      if (!c.ok) return bad(Ty::M);
+      for (int i = 0; i < 3; ++i) r.d[3 * i + j] = c.d[i];
+    }
+    return r;
+  }
   std::vector<Val> a;
   for (const auto& k : e->kids) {
     a.push_back(ev(k, env));
@@ -255,6 +275,14 @@ Val ev(const P& e, const std::vector<std::pair<std::string, Val>>& env) {
       if (a[0].d[0] < 0) return bad(Ty::S);
       return sv(std::sqrt(a[0].d[0]));
     case Op::Abs: return sv(std::fabs(a[0].d[0]));
+    case Op::Pi: return sv(M_PI);
+    case Op::Normalize: {
+      const double n2 = sq_sum(a[0]);
+      if (n2 < 1e-8) return bad(e->ty);
+      for (int i = 0; i < n; ++i) r.d[i] = a[0].d[i] / std::sqrt(n2);
+      return r;
+    }
+    case Op::MatrixOf: return bad(Ty::M);  // handled above
     case Op::RMat: {
       // the unnormalised rotation matrix of p -> q p conj(q): (w^2 - |v|^2) I + 2 v v^T + 2 w S(v)
       const double w = a[0].d[0];
@@ -296,7 +324,8 @@ struct Gen {
 
   // e >= 0 wherever it is defined, by construction
   P nonneg(int d) {
-    switch (pick(6)) {
+    switch (pick(7)) {
+      case 6: return cst(between(2, 3));  // sqrt(2): an irrational constant
       case 0: return pw(scalar(d), 2);
       case 1: return add(pw(scalar(d), 2), cst(between(1, 3)));
       case 2: return norm2(qua(d));
@@ -307,7 +336,8 @@ struct Gen {
   }
   // e != 0 for generic values of its symbols
   P denom(int d) {
-    switch (pick(4)) {
+    switch (pick(5)) {
+      case 4: return add(pw(abs_(svar()), 2), cst(1));  // issue 10: GiNaC's factor on abs(c)^2 + 1
       case 0: return svar();
       case 1: return add(pw(scalar(d), 2), cst(between(1, 2)));
       case 2: return norm2(qvar());
@@ -316,7 +346,10 @@ struct Gen {
   }
   // an angle: a symbol mostly, sometimes a root, a norm or an absolute value (theta = |v|)
   P angle(int d) {
-    switch (pick(8)) {
+    switch (pick(11)) {
+      case 8: return sin_(svar());                 // trig of trig
+      case 9: return add(svar(), sqrt_(cst(2)));   // an irrational shift
+      case 10: return dvd(svar(), cst(2));         // a half angle
       case 0: return sqrt_(nonneg(d));
       case 1: return bars(vvar());
       case 2: return abs_(svar());
@@ -420,7 +453,7 @@ struct Gen {
   }
 
   Ident identity() {
-    const int n = 58;
+    const int n = 75;
     const int which = pick(n);
     switch (which) {
       case 0: { auto a = S_(), b = S_(), c = S_(); return {"distributive", smul(a, add(b, c)), add(smul(a, b), smul(a, c))}; }
@@ -496,6 +529,32 @@ struct Gen {
         id.assumptions.push_back(unit(q->name));
         return id;
       }
+      case 58: { auto t = angle(0); return {"sin_pi_minus", sin_(sub(pi(), t)), sin_(t)}; }
+      case 59: { auto t = angle(0); return {"cos_pi_minus", cos_(sub(pi(), t)), neg(cos_(t))}; }
+      case 60: { auto t = angle(0); return {"sin_quarter_turn", sin_(add(t, dvd(pi(), cst(2)))), cos_(t)}; }
+      case 61: { auto t = angle(0); return {"cos_full_turn", cos_(add(t, smul(cst(2), pi()))), cos_(t)}; }
+      case 62: { auto t = angle(0); return {"cos_square_half", pw(cos_(t), 2), smul(half(), add(cst(1), cos_(smul(cst(2), t))))}; }
+      case 63: { auto t = svar(); return {"sin_half_square", pw(sin_(dvd(t, cst(2))), 2), dvd(sub(cst(1), cos_(t)), cst(2))}; }
+      case 64: { auto q = qvar(); long m = between(1, 6), k = between(1, 6); return {"quaternion_power_sum", qmul(pw(q, m), pw(q, k)), pw(q, m + k)}; }
+      case 65: { auto x = V_(); return {"skew_cubed", pw(skew(x), 3), neg(smul(dot(x, x), skew(x)))}; }
+      case 66: { auto x = vvar(); return {"normalize", nrm(x), dvd(x, bars(x))}; }
+      case 67: { auto x = vvar(); return {"normalize_unit", bars(nrm(x)), cst(1)}; }
+      case 68: { auto y = chance(0.5) ? var(Ty::V, "y") : smul(svar(), var(Ty::V, "z")); return {"matrix_of_cross", matof(cross(y, var(Ty::V, "x")), "x"), skew(y)}; }
+      case 69: { auto q = qvar(); return {"matrix_of_rotation", matof(vecp(qmul(qmul(q, pure(var(Ty::V, "x"))), conj(q))), "x"), rmat(q)}; }
+      case 70: { auto a = chance(0.5) ? svar() : sin_(svar()); auto y = var(Ty::V, chance(0.5) ? "y" : "z"); return {"matrix_of_sum", matof(add(smul(a, var(Ty::V, "x")), cross(y, var(Ty::V, "x"))), "x"), add(smul(a, i3()), skew(y))}; }
+      case 71: { auto q = qvar(); return {"quaternion_inverse_power", pw(q, -1), inv(q)}; }
+      case 72: { auto a = svar(); long m = between(1, 3); return {"negative_power", pw(a, -m), dvd(cst(1), pw(a, m))}; }
+      case 73: {
+        auto x = vvar(), y = V_();
+        Ident id = chance(0.5) ? Ident{"unit_vector_double_cross", cross(x, cross(x, y)), sub(smul(dot(x, y), x), y)}
+                               : Ident{"unit_vector_skew_squared", pw(skew(x), 2), sub(outer(x, x), i3())};
+        static const char* forms[] = {"|%| = 1", "norm2(%) = 1", "dot(%, %) = 1", "norm(%) = 1"};
+        std::string f = forms[pick(4)];
+        for (auto pos = f.find('%'); pos != std::string::npos; pos = f.find('%')) f.replace(pos, 1, x->name);
+        id.assumptions.push_back({Assumption::Unit, x->name, f});
+        return id;
+      }
+      case 74: { auto a = svar(); return {"sqrt_product", sqrt_(smul(pw(a, 2), cst(4))), smul(cst(2), abs_(a))}; }
       default: { auto q = Q_(); return chance(0.5) ? Ident{"quaternion_square", pw(q, 2), qmul(q, q)}
                                                    : Ident{"conj_conj", conj(conj(q)), q}; }
     }
@@ -572,6 +631,8 @@ P rebuild(const P& e, const Node* target, const std::function<P(const P&)>& f) {
   return n;
 }
 
+bool uses(const P& e, Op op);
+
 struct Mutation {
   std::string name;
   P result;
@@ -615,7 +676,7 @@ std::optional<Mutation> mutate(Gen& g, const P& root) {
       if (t->ty == Ty::Q) return with("add a conj", [](const P& e) { return conj(e); });
       return std::nullopt;
     case 5:  // another variable of the same type
-      if (t->op == Op::Var) {
+      if (t->op == Op::Var && !(t->name == "x" && uses(root, Op::MatrixOf))) {  // keep matrix_of linear in x
         P v = t->ty == Ty::S ? g.svar() : t->ty == Ty::V ? g.vvar() : g.qvar();
         if (v->name == t->name) return std::nullopt;
         return with("replace a variable", [v](const P&) { return v; });

@@ -24,7 +24,7 @@ enum class Ty { S, V, M, Q };
 enum class Op {
   Var, Const, Half, Add, Sub, Neg, SMul, Div, MatVec, MatMat, QMul, Outer, Inner, Pow, Transpose,
   VecLit, QuatLit, Dot, Cross, Skew, Pure, Conj, Inv, Re, VecPart, Norm, Norm2, Bars, Det, Trace,
-  I3, Sin, Cos, Tan, Sqrt, Abs, RMat
+  I3, Sin, Cos, Tan, Sqrt, Abs, RMat, Pi, Normalize, MatrixOf
 };
 
 struct Node;
