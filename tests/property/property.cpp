@@ -141,12 +141,13 @@ struct Tally {
   std::map<std::string, std::map<std::string, std::uint64_t>> by_identity;  // class -> identity -> count
   std::map<std::string, std::string> example;     // class -> first reproduction command
   std::uint64_t passed = 0, failed = 0;
+  std::map<std::string, std::vector<std::uint64_t>> unknown;  // "TRUE unknown" -> indices (allowed; listed)
   double slowest = 0;
   std::string slowest_what;
 };
 
 /// The oracle. Returns the failure classes of one run (empty: it passed).
-std::vector<std::string> judge(const prop::Claim& c, const Run& r, Tally& t) {
+std::vector<std::string> judge(const prop::Claim& c, std::uint64_t index, const Run& r, Tally& t) {
   std::vector<std::string> fails;
   const std::string truth = c.truth ? "TRUE" : "FALSE";
   if (r.timed_out) fails.push_back("timeout (no answer within the per-file budget)");
@@ -176,6 +177,10 @@ std::vector<std::string> judge(const prop::Claim& c, const Run& r, Tally& t) {
         for (const auto& s : b["steps"]) {
           const std::string v = s["verdict"].get<std::string>();
           ++t.verdicts[truth + " " + v];
+          if (v == "unknown" || v == "limit") {
+            auto& list = t.unknown[truth + " " + v];
+            if (list.empty() || list.back() != index) list.push_back(index);
+          }
           if (v == "error") fails.push_back("step verdict error: " + normalise(s.value("message", std::string())));
           if (!c.truth && v == "proved") fails.push_back("FALSE claim proved");
           if (c.truth && (v == "refuted" || v == "vacuous")) {
@@ -254,7 +259,7 @@ int main(int argc, char** argv) {
     { std::ofstream(file) << claim.file_text; }
     const auto r = run_derivcheck(o, file, work);
     if (r.seconds > t.slowest) { t.slowest = r.seconds; t.slowest_what = "index " + std::to_string(i); }
-    const auto fails = judge(claim, r, t);
+    const auto fails = judge(claim, i, r, t);
     if (o.verbose) std::cout << "[" << i << "] " << (claim.truth ? "TRUE " : "FALSE") << " " << claim.identity
                              << (claim.truth ? "" : " / " + claim.mutation) << ": exit " << r.exit_code
                              << " in " << r.seconds << " s" << (fails.empty() ? "" : "  FAIL") << "\n";
@@ -299,6 +304,11 @@ int main(int argc, char** argv) {
             << total << " s (slowest " << t.slowest << " s, " << t.slowest_what << ")\n";
   std::cout << "verdicts:\n";
   for (const auto& [k, n] : t.verdicts) std::cout << "  " << k << ": " << n << "\n";
+  for (const auto& [k, list] : t.unknown) {  // allowed, but worth a look (seed dependence, spellings)
+    std::cout << "  " << k << " at indices:";
+    for (std::size_t j = 0; j < list.size() && j < 30; ++j) std::cout << " " << list[j];
+    std::cout << (list.size() > 30 ? " …" : "") << "\n";
+  }
   if (!t.failures.empty()) {
     std::cout << "failure classes:\n";
     for (const auto& [k, n] : t.failures) {
