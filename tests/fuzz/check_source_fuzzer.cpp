@@ -23,6 +23,9 @@ dc::check::CheckOptions fuzz_options() {
   options.strict = false;
   options.limits.max_symbolic_exponent = 20;  // q^200, S(x)^200 would be slow, not wrong
   options.limits.max_exponent = 200;
+  // every step in this process: a crash inside the step checker must reach libFuzzer and the
+  // sanitizers, not become a step's `error` verdict in a child process
+  options.budget.isolate = false;
   return options;
 }
 
