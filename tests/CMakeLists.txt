@@ -25,6 +25,7 @@ add_subdirectory(package)
 
 add_subdirectory(latex)
 add_subdirectory(cli)  # end to end through the derivcheck binary
+add_subdirectory(sabotage)  # builds with one check removed: the tests must catch each
 
 # derivcheck expand end to end (exit codes, -o, --emit latex against the golden files).
 add_test(NAME golden_expand_cli

@@ -26,11 +26,22 @@ std::string join(const std::vector<std::string>& v) {
   return s;
 }
 
-// the certificate's p in the original atoms (sqrt(x) + 1, not %t1 + 1)
-std::string printed_certificate(const core::Infeasibility& why, const core::Setting& s, const TextPrinter& printer) {
+// the certificate's p in the original atoms (sqrt(x) + 1, not %t1 + 1), and what its fresh
+// variables stand for (%w1 + %w2 = 0, where %w1 = 1/x >= 0, %w2 = -1/x >= 0)
+std::string printed_certificate(const core::Infeasibility& why, const core::RealSystem& sys, const core::Setting& s,
+                                const TextPrinter& printer) {
   GiNaC::exmap back;
   for (const auto& v : s.abstraction().variables()) back[v.var] = v.atom;
-  return printer.print(why.certificate().subs(back));
+  std::string text = printer.print(why.certificate().subs(back));
+  std::vector<std::string> meanings;
+  for (const auto& [v, meaning] : sys.fresh())
+    if (why.certificate().has(v)) {
+      const bool signed_slack = v.get_name()[1] == 'w';
+      meanings.push_back(v.get_name() + " = " + printer.print(meaning.subs(back)) + (signed_slack ? " >= 0" : ""));
+    }
+  text += " = 0";
+  if (!meanings.empty()) text += ", where " + join(meanings);
+  return text;
 }
 
 // The sign of a value at a sample point: rationals exactly; otherwise exactly zero by
@@ -133,7 +144,8 @@ std::vector<Constraint> remaining_conditions(const core::Theorem& t) {
   return out;
 }
 
-std::string vacuity_message(const core::Infeasibility& why, const core::Setting& s, const TextPrinter& printer) {
+std::string vacuity_message(const core::Infeasibility& why, const core::RealSystem& sys, const core::Setting& s,
+                            const TextPrinter& printer) {
   std::vector<std::string> conditions;
   const auto& cs = why.constraints();
   for (std::size_t k : why.used_constraints())
@@ -142,9 +154,9 @@ std::string vacuity_message(const core::Infeasibility& why, const core::Setting&
   if (conditions.size() == 1 && cs[why.used_constraints()[0]].kind == Constraint::Kind::nonzero)
     return "undefined wherever the assumptions hold: " + printer.print(cs[why.used_constraints()[0]].e) + " = 0" +
            (why.premises().empty() ? " everywhere" : " follows from " + join(why.premises())) +
-           (why.certificate().is_equal(1) ? "" : " (with it, " + printed_certificate(why, s, printer) + " = 0)");
+           (why.certificate().is_equal(1) ? "" : " (with it, " + printed_certificate(why, sys, s, printer) + ")");
   return "the conditions " + join(conditions) + " never hold" + where + " (they imply " +
-         printed_certificate(why, s, printer) + " = 0, which is positive term by term)";
+         printed_certificate(why, sys, s, printer) + ", which has no real solution)";
 }
 
 std::vector<GiNaC::ex> condition_expressions(const core::Theorem& t) {
@@ -160,10 +172,11 @@ bool defined_at(const core::Domain& d, const ExactPoint& at) { return hold_exact
 std::optional<std::string> contradiction(const std::vector<core::Premise>& premises, const TextPrinter& printer) {
   if (premises.empty()) return std::nullopt;
   const core::Setting s = core::make_premise_setting(premises, {});
-  const auto why = find_infeasibility(core::make_real_system(s, {}), settle_budget());
+  const core::RealSystem sys = core::make_real_system(s, {});
+  const auto why = find_infeasibility(sys, settle_budget());
   if (!why) return std::nullopt;
   return "the assumptions " + join(why->premises()) + " contradict each other: they imply " +
-         printed_certificate(*why, s, printer) + " = 0, which has no real solution";
+         printed_certificate(*why, sys, s, printer) + ", which has no real solution";
 }
 
 Settled settle(const core::Theorem& theorem, const SettleInput& in) {
@@ -187,10 +200,11 @@ Settled settle(const core::Theorem& theorem, const SettleInput& in) {
     out.message = *c;
     return out;
   }
-  const auto why = find_infeasibility(core::make_real_system(setting, remaining_conditions(t)), settle_budget());
+  const core::RealSystem sys = core::make_real_system(setting, remaining_conditions(t));
+  const auto why = find_infeasibility(sys, settle_budget());
   if (why && !why->used_constraints().empty()) {
     out.status = Settled::Status::vacuous;
-    out.message = vacuity_message(*why, setting, in.printer);
+    out.message = vacuity_message(*why, sys, setting, in.printer);
     return out;
   }
   out.status = Settled::Status::unsettled;

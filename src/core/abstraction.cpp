@@ -1,8 +1,5 @@
 #include "core/abstraction.h"
 
-#include <sstream>
-
-#include "core/evaluate.h"
 
 namespace dc::core {
 
@@ -44,6 +41,11 @@ bool linear_form(const ex& arg, std::vector<std::pair<ex, numeric>>& terms, ex& 
           return true;
         }
       }
+    }
+    // a rational angle is a multiple of the angle 1: sin(1) and cos(2) share a base
+    if (is_a<numeric>(t) && GiNaC::ex_to<numeric>(t).is_rational()) {
+      terms.push_back({ex(1), GiNaC::ex_to<numeric>(t)});
+      return true;
     }
     const ex v = GiNaC::evalf(t);
     if (v.info(GiNaC::info_flags::numeric) && GiNaC::ex_to<numeric>(v).is_real()) {
@@ -117,16 +119,10 @@ std::pair<ex, ex> Abstraction::cos_sin_of_base(const ex& base) {
   return {c, s};
 }
 
-// cos and sin of n phi by the addition formulas, n a (checked) integer
+// cos and sin of n phi by the addition formulas, n an integer
 std::pair<ex, ex> Abstraction::multiple_angle(const numeric& n, const ex& c, const ex& s) {
-  if (!n.is_integer() || GiNaC::abs(n) > numeric(kMaxAngleMultiple))
-  {
-    std::ostringstream os;
-    os << n;  // exact: GiNaC prints integers in full
-    throw LimitError("the angle multiple " + os.str() + " exceeds the limit of " + std::to_string(kMaxAngleMultiple));
-  }
   ex Cn = 1, Sn = 0;
-  const long m = GiNaC::abs(n).to_long();  // fits: bounded above
+  const long m = GiNaC::abs(n).to_long();  // fits: the caller bounds n
   for (long i = 0; i < m; ++i) {
     const ex c2 = Cn * c - Sn * s, s2 = Sn * c + Cn * s;
     Cn = GiNaC::expand(c2), Sn = GiNaC::expand(s2);
@@ -152,7 +148,10 @@ ex Abstraction::translate_trig(bool sine, const ex& arg) {
   for (const auto& [atom, k] : terms) {
     const auto it = angle_base_.find(atom);
     // an atom the constructor did not see (built later): it is its own base
-    const numeric base = it == angle_base_.end() ? GiNaC::abs(k) : GiNaC::ex_to<numeric>(it->second);
+    numeric base = it == angle_base_.end() ? GiNaC::abs(k) : GiNaC::ex_to<numeric>(it->second);
+    // a multiple past the limit (sin((2^64 + 1) t) beside sin(t)) is not expanded, and never
+    // truncated: k t is then a base angle of its own, exact but unrelated to t
+    if (!(k / base).is_integer() || GiNaC::abs(k / base) > numeric(kMaxAngleMultiple)) base = GiNaC::abs(k);
     const auto [c, s] = cos_sin_of_base(base * atom);
     const auto [Cn, Sn] = multiple_angle(k / base, c, s);
     const ex C2 = C * Cn - S * Sn, S2 = S * Cn + C * Sn;

@@ -29,7 +29,8 @@ struct AbstractVariable {
 
 class Abstraction {
  public:
-  /// sin(n t) is expanded by the addition formulas; beyond this |n| the step is a `limit`.
+  /// sin(n t) is expanded by the addition formulas up to this |n|; beyond it n t is an angle
+  /// of its own (exact, but unrelated to t).
   static constexpr long kMaxAngleMultiple = 256;
 
   /// Prepares the translation of these expressions (and of any other built only from the same

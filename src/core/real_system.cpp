@@ -18,6 +18,7 @@ struct Builder {
   std::vector<int>& origin;
   std::vector<GiNaC::symbol>& slack_nonnegative;
   std::vector<GiNaC::symbol>& slack_any;
+  std::vector<std::pair<GiNaC::symbol, GiNaC::ex>>& meanings;
   std::size_t fresh_count = 0;
 
   // e (translated) in relation `kind` to 0, as equations; e = n/d with d != 0 where defined, so
@@ -30,18 +31,21 @@ struct Builder {
       case Constraint::Kind::nonzero: {
         const GiNaC::symbol r = fresh("r", ++fresh_count);
         slack_any.push_back(r);
+        meanings.push_back({r, 1 / n});
         push(GiNaC::expand(n * r - 1), from);
         break;
       }
       case Constraint::Kind::nonnegative: {
         const GiNaC::symbol w = fresh("w", ++fresh_count);
         slack_nonnegative.push_back(w);
+        meanings.push_back({w, translated});
         push(GiNaC::expand(nd - w), from);
         break;
       }
       case Constraint::Kind::positive: {
         const GiNaC::symbol w = fresh("w", ++fresh_count);
         slack_nonnegative.push_back(w);
+        meanings.push_back({w, 1 / translated});
         push(GiNaC::expand(nd * w - 1), from);
         break;
       }
@@ -95,7 +99,7 @@ bool contains(const std::vector<GiNaC::symbol>& v, const GiNaC::ex& s) {
 RealSystem make_real_system(const Setting& setting, const std::vector<Constraint>& extra) {
   RealSystem sys;
   std::vector<GiNaC::symbol> slack, rabinowitsch;
-  Builder b{sys, sys.generators_, sys.origin_, slack, rabinowitsch};
+  Builder b{sys, sys.generators_, sys.origin_, slack, rabinowitsch, sys.fresh_};
   for (std::size_t i = 0; i < setting.premises().size(); ++i) {
     add_premise(b, setting, setting.premises()[i], int(i));
     sys.premise_names_.push_back(setting.premises()[i].name);

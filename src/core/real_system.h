@@ -41,9 +41,13 @@ class RealSystem {
   const std::vector<GiNaC::symbol>& variables() const { return variables_; }
   const SignFacts& facts() const { return facts_; }
   const std::vector<Constraint>& extra() const { return extra_; }
+  /// What each fresh variable stands for (w = e for e >= 0, w = 1/e for e > 0, r = 1/e for
+  /// e != 0), in the translated variables: for printing a certificate.
+  const std::vector<std::pair<GiNaC::symbol, GiNaC::ex>>& fresh() const { return fresh_; }
 
  private:
   RealSystem() = default;
+  std::vector<std::pair<GiNaC::symbol, GiNaC::ex>> fresh_;
   std::vector<GiNaC::ex> generators_;
   std::vector<int> origin_;  // premise index, -1 definitional, -2 - k for extra constraint k
   std::vector<GiNaC::symbol> variables_;
