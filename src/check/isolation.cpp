@@ -205,7 +205,8 @@ std::optional<Child> spawn(const std::vector<StepJob>& jobs, std::size_t from, c
 
 std::string gib(std::size_t bytes) {
   char s[32];
-  std::snprintf(s, sizeof s, "%.3g GiB", double(bytes) / double(std::size_t(1) << 30));
+  if (bytes < (std::size_t(1) << 30)) std::snprintf(s, sizeof s, "%.4g MiB", double(bytes) / double(1 << 20));
+  else std::snprintf(s, sizeof s, "%.4g GiB", double(bytes) / double(std::size_t(1) << 30));
   return s;
 }
 

@@ -39,3 +39,8 @@ add_test(NAME "cli: - is standard output; FIFOs and devices are written into"
                  $<TARGET_FILE:report_probe> ${PROJECT_SOURCE_DIR}/docs/report.schema.json ${PROJECT_SOURCE_DIR})
 add_test(NAME "cli: deep input is checked up to the limits and refused past them, never a crash"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deep_input_test.sh $<TARGET_FILE:derivcheck>)
+
+add_test(NAME "cli: a step past its time or memory budget is a limit, and the others are still checked"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/budget_test.sh $<TARGET_FILE:derivcheck> ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: a step past its time or memory budget is a limit, and the others are still checked"
+                     PROPERTIES LABELS unit)
