@@ -1,5 +1,5 @@
 # Strategies and the step checker: search proposes, the core (core/theorem.h) decides.
-add_library(derivcheck_check format.cpp sampler.cpp exact_zero.cpp constrained_sampler.cpp premise_search.cpp cross_check.cpp step_checker.cpp check_file.cpp)
+add_library(derivcheck_check format.cpp sampler.cpp exact_zero.cpp certified_sign.cpp premise_shape.cpp constrained_sampler.cpp premise_search.cpp cross_check.cpp step_checker.cpp check_file.cpp)
 add_library(derivcheck::check ALIAS derivcheck_check)
 target_link_libraries(derivcheck_check PUBLIC derivcheck::sema derivcheck::numeric derivcheck::search)
 derivcheck_target_settings(derivcheck_check)

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <map>
 
+#include "check/certified_sign.h"
 #include "check/exact_zero.h"
+#include "check/premise_shape.h"
 
 namespace dc::check {
 
@@ -85,18 +87,10 @@ bool bilinear_dot(const ex& g, std::vector<ex>& a, std::vector<ex>& b) {
 }  // namespace
 
 bool is_zero_at(const ex& e, const ExactPoint& at, bool& exact) {
-  const ex v = GiNaC::normal(GiNaC::expand(substitute(e, at)));
-  if (is_a<numeric>(v)) {
-    exact = exact && GiNaC::ex_to<numeric>(v).is_rational();
-    return v.is_zero();
-  }
-  if (const auto z = exact_is_zero(v)) return *z;  // sums of rational multiples of square roots
-  exact = false;
-  GiNaC::Digits = 60;
-  const ex f = GiNaC::evalf(v);
-  GiNaC::Digits = 17;
-  if (!is_a<numeric>(f)) return true;  // cannot tell: never use the point as a witness
-  return GiNaC::abs(GiNaC::ex_to<numeric>(f)) < numeric(1, 1000000) * numeric(1, 1000000000);
+  // zero, or not known to be nonzero: either way the point is not evidence of a difference
+  const SignAnswer s = sign_at(e, at);
+  exact = exact && s.exact;
+  return s.sign == Sign::zero || s.sign == Sign::undecided;
 }
 
 std::vector<Condition> conditions_of(const std::vector<std::pair<std::vector<ex>, int>>& sides) {
@@ -107,19 +101,21 @@ std::vector<Condition> conditions_of(const std::vector<std::pair<std::vector<ex>
 }
 
 ConstrainedSampler::ConstrainedSampler(const sema::Program& program, std::uint64_t seed, std::vector<Condition> conditions)
-    : program_(program), base_(program, seed), rng_(seed ^ 0x5bd1e995u), conditions_(std::move(conditions)) {
+    : program_(program), base_(program, seed), rng_(seed ^ 0x5bd1e995u) {
+  // shapes are matched on the solving form, so that |x| = 1 ranks and is solved as norm2(x) = 1
+  for (auto& c : conditions) conditions_.push_back({c, c.kind == Condition::Kind::zero ? solving_form(c.e) : c.e});
   // spheres first, then orthogonality, then the rest: a condition solved for one symbol locks
   // the others it mentions, so the most constraining shapes must be placed before
-  auto rank = [](const Condition& c) {
-    if (c.kind != Condition::Kind::zero) return 3;
+  auto rank = [](const Placed& p) {
+    if (p.c.kind != Condition::Kind::zero) return 3;
     std::vector<ex> v, a, b;
     numeric r2;
-    if (sphere(c.e, v, r2)) return 0;
-    if (bilinear_dot(c.e, a, b)) return 1;
+    if (sphere(p.solve, v, r2)) return 0;
+    if (bilinear_dot(p.solve, a, b)) return 1;
     return 2;
   };
   std::stable_sort(conditions_.begin(), conditions_.end(),
-                   [&](const Condition& x, const Condition& y) { return rank(x) < rank(y); });
+                   [&](const Placed& x, const Placed& y) { return rank(x) < rank(y); });
 }
 
 numeric ConstrainedSampler::small_rational() {
@@ -140,14 +136,14 @@ void ConstrainedSampler::frame(ExactPoint& p, SymbolSet& locked) {
     return -1;
   };
   bool any_orthogonal = false;
-  for (const auto& c : conditions_) {
+  for (const auto& [c, form] : conditions_) {
     if (c.kind != Condition::Kind::zero) continue;
     std::vector<ex> vars, a, b;
     numeric r2;
-    if (sphere(c.e, vars, r2) && vars.size() == 3) {
+    if (sphere(form, vars, r2) && vars.size() == 3) {
       if (group_index(vars) < 0) groups.push_back(vars);
       radius[GiNaC::ex_to<GiNaC::symbol>(groups[size_t(group_index(vars))][0]).get_name()] = r2;
-    } else if (bilinear_dot(c.e, a, b)) {
+    } else if (bilinear_dot(form, a, b)) {
       any_orthogonal = true;
       if (group_index(a) < 0) groups.push_back(a);
       if (group_index(b) < 0) groups.push_back(b);
@@ -221,6 +217,7 @@ bool ConstrainedSampler::solve_shapes(const ex& g, ExactPoint& p, SymbolSet& loc
       std::vector<numeric> pt;
       for (const auto& ai : a) pt.push_back(2 * ai / (1 + s2));
       pt.push_back((1 - s2) / (1 + s2));
+      if (vars.size() == 1 && rng_() % 2) pt[0] = -pt[0];  // t^2 = r^2 (from |t| = r): both signs
       for (size_t i = pt.size(); i > 1; --i) std::swap(pt[i - 1], pt[rng_() % i]);
       for (size_t i = 0; i < vars.size(); ++i) {
         p[vars[i]] = *r * pt[i];
@@ -240,7 +237,7 @@ bool ConstrainedSampler::solve_shapes(const ex& g, ExactPoint& p, SymbolSet& loc
       if (!is_a<numeric>(k)) continue;
       const GiNaC::symbol tmp("%trig");
       const ex h = GiNaC::expand(n.subs(f == tmp));
-      if (h.has(v) || h.degree(tmp) != 1) continue;
+      if (h.has(v) || !h.is_polynomial(tmp) || h.degree(tmp) != 1) continue;
       ExactPoint others = p;
       others.erase(v);
       const auto r = as_rational(-substitute(h.coeff(tmp, 0) / h.coeff(tmp, 1), others));
@@ -265,6 +262,7 @@ bool ConstrainedSampler::solve_shapes(const ex& g, ExactPoint& p, SymbolSet& loc
   // linear or quadratic in one free symbol (with a square discriminant)
   const ex num = numerator(g);
   for (const auto& v : free) {
+    if (!num.is_polynomial(v)) continue;  // a root of v (|x| = 1 not rewritten): degree() would throw
     const int deg = num.degree(v);
     if (deg < 1 || deg > 2) continue;
     ExactPoint others = p;
@@ -299,45 +297,35 @@ std::optional<ExactPoint> ConstrainedSampler::point(unsigned n, const std::vecto
                                                     const std::set<ex, GiNaC::ex_is_less>& angles) {
   std::vector<GiNaC::symbol> all = symbols;
   SymbolSet have(symbols.begin(), symbols.end());
-  for (const auto& c : conditions_) {
+  for (const auto& placed : conditions_) {
     SymbolSet s;
-    symbols_in(c.e, s);
+    symbols_in(placed.c.e, s);
     for (const auto& x : s)
       if (have.insert(x).second) all.push_back(GiNaC::ex_to<GiNaC::symbol>(x));
   }
   ExactPoint p = base_.point(n, all, angles);
   SymbolSet locked;
   frame(p, locked);
-  for (const auto& c : conditions_)
-    if (c.kind == Condition::Kind::zero && !solve(c.e, p, locked)) return std::nullopt;
+  for (const auto& [c, form] : conditions_)
+    if (c.kind == Condition::Kind::zero && !solve(form, p, locked)) return std::nullopt;
   if (!satisfies(p)) return std::nullopt;
   return p;
 }
 
 bool ConstrainedSampler::satisfies(const ExactPoint& p) const {
-  for (const auto& c : conditions_) {
-    bool exact = true;
-    const bool zero = is_zero_at(c.e, p, exact);
+  // exactly, or certified by balls that exclude 0 (certified_sign.h): a point that satisfies
+  // a premise only up to rounding (5e-16 below its bound) is not a point of the premise
+  for (const auto& placed : conditions_) {
+    const Condition& c = placed.c;
+    const SignAnswer s = sign_at(c.e, p);
+    bool ok = false;
     switch (c.kind) {
-      case Condition::Kind::zero:
-        if (!zero || !exact) return false;
-        break;
-      case Condition::Kind::nonzero:
-        if (zero) return false;
-        break;
-      case Condition::Kind::positive:
-      case Condition::Kind::nonnegative: {
-        if (zero) {
-          if (c.kind == Condition::Kind::positive) return false;
-          break;
-        }
-        GiNaC::Digits = 60;
-        const ex f = GiNaC::evalf(substitute(c.e, p));
-        GiNaC::Digits = 17;
-        if (!is_a<numeric>(f) || !GiNaC::ex_to<numeric>(f).is_real() || GiNaC::ex_to<numeric>(f).is_negative()) return false;
-        break;
-      }
+      case Condition::Kind::zero: ok = s.sign == Sign::zero && s.exact; break;
+      case Condition::Kind::nonzero: ok = s.sign == Sign::negative || s.sign == Sign::positive || s.sign == Sign::nonzero; break;
+      case Condition::Kind::positive: ok = s.sign == Sign::positive; break;
+      case Condition::Kind::nonnegative: ok = s.sign == Sign::zero || s.sign == Sign::positive; break;
     }
+    if (!ok) return false;
   }
   return true;
 }

@@ -42,10 +42,17 @@ class ConstrainedSampler {
   void frame(ExactPoint& p, SymbolSet& locked);
   GiNaC::numeric small_rational();
 
+  // a condition, and the polynomial form the constructions match and solve (premise_shape.h);
+  // points are checked against the condition itself
+  struct Placed {
+    Condition c;
+    GiNaC::ex solve;
+  };
+
   const sema::Program& program_;
   Sampler base_;
   std::mt19937_64 rng_;
-  std::vector<Condition> conditions_;
+  std::vector<Placed> conditions_;
 };
 
 /// The value of an exact expression at a point is zero (decided exactly where possible).

@@ -46,7 +46,8 @@ struct Searcher {
   // f = +-(t - u) with t a non-negative variable: prove t^2 - u^2 vanishes
   std::optional<ZeroProof> sign(const GiNaC::ex& f) {
     for (const auto& t : s.nonnegative_variables()) {
-      if (f.degree(t) != 1) continue;
+      // degree() throws on a root or power of t with a non-integer exponent: not this shape
+      if (!f.is_polynomial(t) || f.degree(t) != 1) continue;
       const GiNaC::ex a = f.coeff(t, 1);
       if (!(a.is_equal(GiNaC::ex(1)) || a.is_equal(GiNaC::ex(-1)))) continue;
       const GiNaC::ex u = GiNaC::expand(-(f - a * t) / a);  // f = a (t - u)
