@@ -3,6 +3,13 @@
 // precision with Eigen's operations; a proved step must agree at random points, a refuted one
 // must differ at its counterexample, consistently with the exact values there. Anything else is
 // a bug in derivcheck (exit 70), never a verdict.
+//
+// "Agree" and "differ" are judged against an error bound that follows the computation
+// (numeric/bounded_evaluate.h), not a fixed tolerance: 10^18 + x - 10^18 in doubles is not a
+// disagreement. Where the doubles cannot decide (the bound is not tight, or a value overflows)
+// the same point is evaluated again with the same formulas at 30, 60, 120 digits. A point that
+// is decided nowhere is counted in `undecided`, never as agreement; with no point decided the
+// CrossCheck's `note` says so.
 #include <cstdint>
 #include <functional>
 #include <optional>

@@ -76,7 +76,12 @@ class Evaluator {
       case Op::power: return power(eval(*a[0]), t.n);
       case Op::transpose: return NumValue::matrix(eval(*a[0]).m.transpose());
       case Op::dot: return NumValue::scalar(as_vector(eval(*a[0])).dot(as_vector(eval(*a[1]))));
+#ifdef DERIVCHECK_SABOTAGE_TWIN
+      // sabotage, built only in tests/unit/twin: the twin's cross product with its sign flipped
+      case Op::cross: return from_vector(as_vector(eval(*a[1])).cross(as_vector(eval(*a[0]))));
+#else
       case Op::cross: return from_vector(as_vector(eval(*a[0])).cross(as_vector(eval(*a[1]))));
+#endif
       case Op::skew: return NumValue::matrix(Mat(skew(as_vector(eval(*a[0])))));
       case Op::normalize: {
         NumValue x = eval(*a[0]);
