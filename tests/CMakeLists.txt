@@ -28,3 +28,9 @@ add_subdirectory(cli)  # end to end through the derivcheck binary
 # derivcheck expand end to end (exit codes, -o, --emit latex against the golden files).
 add_test(NAME golden_expand_cli
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/expand/cli_test.sh $<TARGET_FILE:derivcheck> ${PROJECT_SOURCE_DIR})
+
+# The same verdicts under seeds 1-20, for the corpus and the assumption-heavy tests/seeds/.
+add_test(NAME seed_stable_verdicts
+         COMMAND ${CMAKE_COMMAND} -DDERIVCHECK=$<TARGET_FILE:derivcheck> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/seed_stable -P ${PROJECT_SOURCE_DIR}/tests/seeds/seed_stability_test.cmake)
+set_tests_properties(seed_stable_verdicts PROPERTIES LABELS slow)

@@ -2,7 +2,7 @@ derivcheck_unit_test(test_core
   SOURCES core/algebra_test.cpp core/theorem_test.cpp core/polynomial_test.cpp core/factor_test.cpp core/fraction_test.cpp
   LIBS derivcheck::core)
 derivcheck_unit_test(test_numeric
-  SOURCES numeric/twin_test.cpp
+  SOURCES numeric/twin_test.cpp numeric/ball_test.cpp
   LIBS derivcheck::numeric)
 derivcheck_unit_test(test_report
   SOURCES report/json_report_test.cpp report/junit_report_test.cpp report/atomic_file_test.cpp
@@ -15,7 +15,7 @@ derivcheck_unit_test(test_syntax
   SOURCES syntax/parser_test.cpp
   LIBS derivcheck::syntax)
 derivcheck_unit_test(test_check
-  SOURCES check/checker_test.cpp
+  SOURCES check/checker_test.cpp check/numeric_soundness_test.cpp
   LIBS derivcheck::check)
 derivcheck_unit_test(test_latex
   SOURCES latex/tex_expr_test.cpp latex/tex_poly_test.cpp latex/rq_test.cpp latex/escape_test.cpp
@@ -24,3 +24,4 @@ derivcheck_unit_test(test_latex
 derivcheck_unit_test(test_expand
   SOURCES expand/expand_test.cpp
   LIBS derivcheck::expand)
+add_subdirectory(twin)  # the twin guard and its sabotaged builds

@@ -1,0 +1,23 @@
+# The twin's guard, and two sabotaged builds of it. Each sabotaged executable compiles one
+# source of the twin again with a sabotage definition and links it ahead of the static
+# libraries, so its object replaces the library's (the archive member is never pulled: every
+# symbol it defines is already defined). Only these executables carry the definitions.
+derivcheck_unit_test(test_twin_guard
+  SOURCES twin_guard_test.cpp
+  LIBS derivcheck::check)
+
+function(derivcheck_twin_sabotage name definition source)
+  add_executable(${name} twin_guard_test.cpp ${PROJECT_SOURCE_DIR}/src/${source})
+  target_compile_definitions(${name} PRIVATE ${definition})
+  target_link_libraries(${name} PRIVATE derivcheck::check Catch2::Catch2WithMain)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  derivcheck_target_settings(${name})
+  # passes iff the sabotaged build's guard test fails on its assertion (not by crashing)
+  add_test(NAME "sabotage: ${definition} is caught by the twin guard"
+           COMMAND ${CMAKE_COMMAND} -DTEST=$<TARGET_FILE:${name}> -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_caught.cmake)
+  set_tests_properties("sabotage: ${definition} is caught by the twin guard" PROPERTIES
+                       ENVIRONMENT "DERIVCHECK_SOURCE_DIR=${PROJECT_SOURCE_DIR}" LABELS sabotage)
+endfunction()
+
+derivcheck_twin_sabotage(test_twin_guard_sabotage_twin DERIVCHECK_SABOTAGE_TWIN numeric/evaluate.cpp)
+derivcheck_twin_sabotage(test_twin_guard_sabotage_no_bound DERIVCHECK_SABOTAGE_NO_TWIN_BOUND check/cross_check.cpp)
