@@ -28,11 +28,12 @@ struct Counterexample {
 
 struct CrossCheck {
   unsigned points = 0;       // points at which the twin was compared and decided (finite values, tight bounds)
-  unsigned raised = 0;       // of those, decided only at raised precision (doubles cancelled or overflowed)
-  unsigned undecided = 0;    // points not compared: not finite, or bounds never tight; not agreement
   double max_difference = 0; // largest relative difference seen
   bool agrees = true;        // the twin's evidence is consistent with the verdict
-  std::string note;          // set when the evidence is empty: no point compared, or a difference not resolved
+  // (new fields after these three: CrossCheck{points, difference, agrees} stays valid)
+  unsigned raised = 0;       // of `points`, decided only at raised precision (doubles cancelled or overflowed)
+  unsigned undecided = 0;    // points not compared: not finite, or bounds never tight; not agreement
+  std::string note{};        // set when the evidence is empty: no point compared, or a difference not resolved
 };
 
 struct StepResult {
