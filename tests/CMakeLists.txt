@@ -33,3 +33,8 @@ add_test(NAME golden_expand_cli
 
 # Random well-typed claims of known truth through the binary (label slow; tests/property/README.md).
 add_subdirectory(property)
+# The same verdicts under seeds 1-20, for the corpus and the assumption-heavy tests/seeds/.
+add_test(NAME seed_stable_verdicts
+         COMMAND ${CMAKE_COMMAND} -DDERIVCHECK=$<TARGET_FILE:derivcheck> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/seed_stable -P ${PROJECT_SOURCE_DIR}/tests/seeds/seed_stability_test.cmake)
+set_tests_properties(seed_stable_verdicts PROPERTIES LABELS slow)

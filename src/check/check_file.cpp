@@ -181,7 +181,8 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
         }
         if (r.verdict == Verdict::proved && r.no_admissible_point)
           sink.warning(diag::Code::no_admissible_point, st.to->span,
-                       "proved, but no point was found where its assumptions and conditions hold together",
+                       "proved, but no point was found where its assumptions and conditions hold together" +
+                           (r.cross_check.note.empty() ? std::string() : " (" + r.cross_check.note + ")"),
                        {"if they never hold, the proof says nothing; --strict fails such a step"});
         if (r.verdict == Verdict::error)
           fr.internal_errors.push_back(diag::position(src, st.to->span) + ": " + r.message);

@@ -59,9 +59,9 @@ Json to_json(const StepResult& r) {
   j["no_admissible_point"] = r.no_admissible_point;
   j["discharged"] = r.discharged;
   j["contradiction"] = r.contradiction;
-  j["cross_check"] = {{"points", r.cross_check.points},
-                      {"max_difference", r.cross_check.max_difference},
-                      {"agrees", r.cross_check.agrees}};
+  j["cross_check"] = {{"points", r.cross_check.points},       {"max_difference", r.cross_check.max_difference},
+                      {"agrees", r.cross_check.agrees},       {"raised", r.cross_check.raised},
+                      {"undecided", r.cross_check.undecided}, {"note", r.cross_check.note}};
   j["seconds"] = r.seconds;
   return j;
 }
@@ -95,6 +95,9 @@ StepResult step_from_json(const Json& j) {
   r.cross_check.points = x.at("points").get<unsigned>();
   r.cross_check.max_difference = x.at("max_difference").get<double>();
   r.cross_check.agrees = x.at("agrees").get<bool>();
+  r.cross_check.raised = x.at("raised").get<unsigned>();
+  r.cross_check.undecided = x.at("undecided").get<unsigned>();
+  r.cross_check.note = x.at("note").get<std::string>();
   r.seconds = j.at("seconds").get<double>();
   return r;
 }

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "check/exact_zero.h"
+#include "check/certified_sign.h"
 #include "check/infeasibility_search.h"
 
 namespace dc::check {
@@ -42,27 +42,6 @@ std::string printed_certificate(const core::Infeasibility& why, const core::Real
   text += " = 0";
   if (!meanings.empty()) text += ", where " + join(meanings);
   return text;
-}
-
-// The sign of a value at a sample point: rationals exactly; otherwise exactly zero by
-// exact_is_zero, or a 60-digit evaluation clearly away from zero (sample points are small
-// rationals, roots of them and rational multiples of pi: values of small height, for which an
-// error near 1e-50 cannot reach 1e-18); anything else is not decided (nullopt).
-std::optional<int> exact_sign(const GiNaC::ex& value) {
-  const GiNaC::ex v = GiNaC::normal(GiNaC::expand(value));
-  if (is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_rational())
-    return GiNaC::ex_to<GiNaC::numeric>(v).csgn();
-  if (exact_is_zero(v).value_or(false)) return 0;
-  struct DigitsGuard {
-    long saved = GiNaC::Digits;
-    ~DigitsGuard() { GiNaC::Digits = saved; }
-  } guard;
-  GiNaC::Digits = 60;
-  const GiNaC::ex f = GiNaC::evalf(v);
-  if (!is_a<GiNaC::numeric>(f) || !GiNaC::ex_to<GiNaC::numeric>(f).is_real()) return std::nullopt;
-  const GiNaC::numeric n = GiNaC::ex_to<GiNaC::numeric>(f);
-  if (GiNaC::abs(n) < GiNaC::numeric(1, 1000000000) * GiNaC::numeric(1, 1000000000)) return std::nullopt;
-  return n.csgn();
 }
 
 struct Discharger {
@@ -114,16 +93,14 @@ std::vector<Condition> sampler_conditions(const core::Theorem& t, const std::vec
   return all;
 }
 
-// every e != 0 and every f >= 0, decided exactly at the point
+// every e != 0 and every f >= 0 at the point, exactly or certified (certified_sign.h)
 bool hold_exactly(const std::vector<GiNaC::ex>& nonzero, const std::vector<GiNaC::ex>& nonnegative, const ExactPoint& at) {
   for (const auto& e : nonzero) {
-    const auto s = exact_sign(substitute(e, at));
-    if (!s || *s == 0) return false;
+    const Sign s = sign_at(e, at).sign;
+    if (s == Sign::zero || s == Sign::undecided) return false;
   }
-  for (const auto& e : nonnegative) {
-    const auto s = exact_sign(substitute(e, at));
-    if (!s || *s < 0) return false;
-  }
+  for (const auto& e : nonnegative)
+    if (!certainly_nonnegative_at(e, at)) return false;
   return true;
 }
 

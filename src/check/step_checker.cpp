@@ -274,7 +274,16 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
     std::vector<GiNaC::ex> translated;
     for (const auto& d : diffs) translated.push_back(trig.translate(d));
     for (const auto& v : trig.variables()) back[v.var] = v.atom;
-    for (const auto& t : translated) point_diffs.push_back(t.subs(back));
+    // atoms may hold translated variables (sqrt(1 - %c1^2)): substitute until none is left
+    for (const auto& t : translated) {
+      GiNaC::ex e = t;
+      for (int level = 0; level < 8; ++level) {
+        const GiNaC::ex next = e.subs(back);
+        if (next.is_equal(e)) break;
+        e = next;
+      }
+      point_diffs.push_back(e);
+    }
   }
   std::optional<ExactPoint> witness;
   bool witness_exact = false;

@@ -12,6 +12,9 @@ namespace {
 // A fresh variable of the system; "%" keeps it apart from every name a file can declare.
 GiNaC::symbol fresh(const char* prefix, std::size_t n) { return GiNaC::symbol("%" + std::string(prefix) + std::to_string(n)); }
 
+// 1/e for printing what a fresh variable stands for; e may be the zero a condition reduced to
+GiNaC::ex reciprocal(const GiNaC::ex& e) { return e.is_zero() ? GiNaC::ex(GiNaC::symbol("undefined")) : 1 / e; }
+
 struct Builder {
   RealSystem& sys;
   std::vector<GiNaC::ex>& gens;
@@ -31,7 +34,7 @@ struct Builder {
       case Constraint::Kind::nonzero: {
         const GiNaC::symbol r = fresh("r", ++fresh_count);
         slack_any.push_back(r);
-        meanings.push_back({r, 1 / n});
+        meanings.push_back({r, reciprocal(n)});
         push(GiNaC::expand(n * r - 1), from);
         break;
       }
@@ -45,7 +48,7 @@ struct Builder {
       case Constraint::Kind::positive: {
         const GiNaC::symbol w = fresh("w", ++fresh_count);
         slack_nonnegative.push_back(w);
-        meanings.push_back({w, 1 / translated});
+        meanings.push_back({w, reciprocal(translated)});
         push(GiNaC::expand(nd * w - 1), from);
         break;
       }

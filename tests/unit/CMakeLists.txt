@@ -2,7 +2,7 @@ derivcheck_unit_test(test_core
   SOURCES core/algebra_test.cpp core/theorem_test.cpp core/polynomial_test.cpp core/factor_test.cpp core/fraction_test.cpp
   LIBS derivcheck::core)
 derivcheck_unit_test(test_numeric
-  SOURCES numeric/twin_test.cpp
+  SOURCES numeric/twin_test.cpp numeric/ball_test.cpp
   LIBS derivcheck::numeric)
 derivcheck_unit_test(test_report
   SOURCES report/json_report_test.cpp report/junit_report_test.cpp report/atomic_file_test.cpp report/output_file_test.cpp
@@ -15,7 +15,7 @@ derivcheck_unit_test(test_syntax
   SOURCES syntax/parser_test.cpp
   LIBS derivcheck::syntax)
 derivcheck_unit_test(test_check
-  SOURCES check/checker_test.cpp check/read_input_test.cpp check/isolation_test.cpp
+  SOURCES check/checker_test.cpp check/read_input_test.cpp check/isolation_test.cpp check/numeric_soundness_test.cpp
   LIBS derivcheck::check)
 derivcheck_unit_test(test_latex
   SOURCES latex/tex_expr_test.cpp latex/tex_poly_test.cpp latex/rq_test.cpp latex/escape_test.cpp
