@@ -51,11 +51,16 @@ Json diagnostic(const diag::Diagnostic& d, const check::FileResult& f) {
   return j;
 }
 
+// a point: [{"name": "x", "value": "1/2"}, ...]
+Json assignments(const std::vector<check::Assignment>& point) {
+  Json j = Json::array();
+  for (const auto& a : point) j.push_back(Json{{"name", a.name}, {"value", a.value}});
+  return j;
+}
+
 Json counterexample(const check::Counterexample& ce) {
   Json j;
-  Json point = Json::array();
-  for (const auto& a : ce.point) point.push_back(Json{{"name", a.name}, {"value", a.value}});
-  j["point"] = std::move(point);
+  j["point"] = assignments(ce.point);
   j["lhs"] = strings(ce.lhs);
   j["rhs"] = strings(ce.rhs);
   j["lhs_value"] = ce.lhs_value;
@@ -86,9 +91,15 @@ Json step(const check::StepResult& s) {
   j["residual_value"] = s.residual_value;
   j["message"] = s.message;
   j["hints"] = strings(s.hints);
+  j["witness"] = assignments(s.witness);
+  j["no_admissible_point"] = s.no_admissible_point;
+  j["discharged"] = strings(s.discharged);
   j["cross_check"] = Json{{"points", s.cross_check.points},
                           {"max_difference", number(s.cross_check.max_difference)},
-                          {"agrees", s.cross_check.agrees}};
+                          {"agrees", s.cross_check.agrees},
+                          {"raised", s.cross_check.raised},
+                          {"undecided", s.cross_check.undecided},
+                          {"note", s.cross_check.note}};
   j["seconds"] = number(s.seconds);
   return j;
 }
