@@ -2,6 +2,8 @@
 // counterexamples inside the domain, limits, unknown, and the Eigen cross-check.
 #include <catch2/catch.hpp>
 
+#include "check/run_source.h"
+
 #include <map>
 #include <sstream>
 
@@ -12,21 +14,8 @@
 using namespace dc;
 using core::Verdict;
 
-namespace {
-
-check::FileResult run(const std::string& text, std::uint64_t seed = 1) {
-  check::CheckOptions o;
-  o.seed = seed;
-  return check::check_source("t.deriv", text, o);
-}
-
-const check::StepResult& first_step(const check::FileResult& r) {
-  REQUIRE_FALSE(r.blocks.empty());
-  REQUIRE_FALSE(r.blocks[0].steps.empty());
-  return r.blocks[0].steps[0];
-}
-
-}  // namespace
+using test::first_step;
+using test::run;
 
 TEST_CASE("a true identity is proved and cross-checked", "[check]") {
   const auto r = run("vector x, y\nclaim c:\n  cross(x, y) = -cross(y, x)\nend\n");

@@ -4,6 +4,8 @@
 // norm2(x) = c^2 give the samplers the same points.
 #include <catch2/catch.hpp>
 
+#include "check/run_source.h"
+
 #include "check/certified_sign.h"
 #include "check/check_file.h"
 #include "check/premise_shape.h"
@@ -12,21 +14,8 @@ using namespace dc;
 using core::Verdict;
 using GiNaC::ex;
 
-namespace {
-
-check::FileResult run(const std::string& text, std::uint64_t seed = 1) {
-  check::CheckOptions o;
-  o.seed = seed;
-  return check::check_source("t.deriv", text, o);
-}
-
-const check::StepResult& first_step(const check::FileResult& r) {
-  REQUIRE_FALSE(r.blocks.empty());
-  REQUIRE_FALSE(r.blocks[0].steps.empty());
-  return r.blocks[0].steps[0];
-}
-
-}  // namespace
+using test::first_step;
+using test::run;
 
 TEST_CASE("certified signs: exact, by balls, or undecided", "[numeric-soundness]") {
   using check::Sign;
