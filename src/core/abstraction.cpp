@@ -44,7 +44,7 @@ bool linear_form(const ex& arg, std::vector<std::pair<ex, numeric>>& terms, ex& 
     }
     // a rational angle is a multiple of the angle 1: sin(1) and cos(2) share a base
     if (is_a<numeric>(t) && GiNaC::ex_to<numeric>(t).is_rational()) {
-      terms.push_back({ex(1), GiNaC::ex_to<numeric>(t)});
+      if (!t.is_zero()) terms.push_back({ex(1), GiNaC::ex_to<numeric>(t)});  // sin(0): no angle
       return true;
     }
     const ex v = GiNaC::evalf(t);
