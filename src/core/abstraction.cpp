@@ -62,6 +62,20 @@ bool linear_form(const ex& arg, std::vector<std::pair<ex, numeric>>& terms, ex& 
   return one(a);
 }
 
+// every symbol derivcheck makes is real: conjugate(e) is e (GiNaC writes |x|^2 as x conjugate(x))
+bool is_conjugate(const ex& e) {
+  return is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "conjugate";
+}
+
+struct WithoutConjugate : GiNaC::map_function {
+  ex operator()(const ex& e) override { return is_conjugate(e) ? (*this)(e.op(0)) : e.map(*this); }
+};
+
+ex without_conjugate(const ex& e) {
+  WithoutConjugate strip;
+  return strip(e);
+}
+
 // k |u| -> k u; anything else unchanged
 ex without_abs(const ex& arg) {
   auto is_abs = [](const ex& x) { return is_a<GiNaC::function>(x) && GiNaC::ex_to<GiNaC::function>(x).get_name() == "abs"; };
@@ -166,14 +180,14 @@ ex Abstraction::translate(const ex& e) {
   if (is_trig(e, name)) {
     // the argument is not translated: its atoms are angles (cos |x| is a variable of its own,
     // with cos^2 |x| + sin^2 |x| = 1), and translating pi or |x| first would hide them
-    const ex arg = e.op(0);
+    const ex arg = without_conjugate(e.op(0));  // cos(conjugate(c)), from |cos c|^2
     if (name == "sin") return translate_trig(true, arg);
     if (name == "cos") return translate_trig(false, arg);
     return translate_trig(true, arg) / translate_trig(false, arg);  // tan = sin/cos; cos != 0 is in the domain
   }
   // every symbol derivcheck makes stands for a real number, and so does every expression in
   // them where it is defined: GiNaC's conjugate (from abs(x)^2 = x conjugate(x)) is the identity
-  if (is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "conjugate") return translate(e.op(0));
+  if (is_conjugate(e)) return translate(e.op(0));
   if (is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "abs") {
     const ex arg = GiNaC::normal(translate(e.op(0)));
     if (is_a<GiNaC::numeric>(arg)) return GiNaC::abs(GiNaC::ex_to<numeric>(arg));
