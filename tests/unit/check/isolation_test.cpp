@@ -2,7 +2,9 @@
 // it get a verdict, and the jobs after them still run (check/isolation.h).
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <csignal>
+#include <thread>
 #include <new>
 #include <stdexcept>
 #include <vector>
@@ -55,8 +57,7 @@ TEST_CASE("a crashing step is an error, and the steps after it still run", "[iso
 
 TEST_CASE("a step past its time budget is a limit, and the steps after it still run", "[isolation]") {
   const std::vector<StepJob> jobs{[] {
-                                    for (volatile unsigned long i = 0;; ++i) {
-                                    }
+                                    for (;;) std::this_thread::sleep_for(std::chrono::milliseconds(5));
                                     return StepResult{};
                                   },
                                   proved()};
