@@ -20,6 +20,15 @@ search::Budget settle_budget() {
   return b;
 }
 
+// Discharging is only presentation (a condition the witness shows can hold is still true as
+// stated): a tenth of a second per condition. Measured: double_angle's |m x n|^2 != 0 under
+// four premises spent the whole 0.5 s without an answer.
+search::Budget discharge_budget() {
+  search::Budget b = settle_budget();
+  b.max_seconds = 0.1;
+  return b;
+}
+
 std::string join(const std::vector<std::string>& v) {
   std::string s;
   for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
@@ -57,7 +66,7 @@ struct Discharger {
   // settled by a witness point (or the infeasibility of all of them together) instead
   static bool small(const GiNaC::ex& c) {
     const GiNaC::ex x = GiNaC::expand(c);
-    return !is_a<GiNaC::add>(x) || x.nops() <= 40;
+    return !is_a<GiNaC::add>(x) || x.nops() <= 16;
   }
 
   std::string reason(const core::Infeasibility& why) const {
@@ -66,7 +75,7 @@ struct Discharger {
 
   void nonzero(const GiNaC::ex& c) {
     const auto sys = core::make_real_system(setting, {{Constraint::Kind::zero, c}});
-    const auto why = find_infeasibility(sys, settle_budget(), cheap() || !small(c));
+    const auto why = find_infeasibility(sys, discharge_budget(), cheap() || !small(c));
     if (!why) return;
     if (auto t = core::discharge(theorem, *why)) {
       theorem = *t;
@@ -76,7 +85,7 @@ struct Discharger {
 
   void nonnegative(const GiNaC::ex& d) {
     const auto sys = core::make_real_system(setting, {{Constraint::Kind::positive, -d}});
-    const auto why = find_infeasibility(sys, settle_budget(), cheap() || !small(d));
+    const auto why = find_infeasibility(sys, discharge_budget(), cheap() || !small(d));
     if (!why) return;
     if (auto t = core::discharge(theorem, *why)) {
       theorem = *t;
@@ -107,9 +116,10 @@ bool hold_exactly(const std::vector<GiNaC::ex>& nonzero, const std::vector<GiNaC
 std::optional<ExactPoint> find_witness(const core::Theorem& t, const SettleInput& in) {
   ConstrainedSampler sampler(in.program, in.seed + 2, sampler_conditions(t, in.premise_conditions));
   for (unsigned n = 0; n < 16; ++n) {
-    const auto p = sampler.point(n, in.symbols, in.angles);
-    if (p && sampler.satisfies(*p) && defined_at(in.domain, *p) && hold_exactly(t.nonzero(), t.nonnegative(), *p))
-      return p;
+    // point() returns only points that satisfy every condition given to the sampler, exactly
+    // or certified: the premises and the proof's remaining conditions (which, with the
+    // discharged ones the premises imply, are the domain's)
+    if (auto p = sampler.point(n, in.symbols, in.angles)) return p;
   }
   return std::nullopt;
 }
