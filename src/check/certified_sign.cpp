@@ -53,7 +53,14 @@ SignAnswer certified_sign(const ex& value) {
   return {ball_sign(v), false};
 }
 
-SignAnswer sign_at(const ex& e, const ExactPoint& at) { return certified_sign(substitute(e, at)); }
+SignAnswer sign_at(const ex& e, const ExactPoint& at) {
+  // a point where e is undefined (1/x at x = 0: GiNaC throws on the substitution) decides nothing
+  try {
+    return certified_sign(substitute(e, at));
+  } catch (const std::exception&) {
+    return {Sign::undecided, false};
+  }
+}
 
 bool certainly_nonnegative_at(const ex& e, const ExactPoint& at) {
   const Sign s = sign_at(e, at).sign;
