@@ -113,6 +113,17 @@ bool hold_exactly(const std::vector<GiNaC::ex>& nonzero, const std::vector<GiNaC
   return true;
 }
 
+// every symbol the same small integer: the points on the boundary the random ones miss
+// (x = 0 for x <= 0 and x >= 0)
+std::optional<ExactPoint> constant_point(const ConstrainedSampler& sampler, const SettleInput& in) {
+  for (const int c : {0, 1, -1, 2}) {
+    ExactPoint p;
+    for (const auto& s : in.symbols) p[s] = c;
+    if (sampler.satisfies(p) && defined_at(in.domain, p)) return p;
+  }
+  return std::nullopt;
+}
+
 std::optional<ExactPoint> find_witness(const core::Theorem& t, const SettleInput& in) {
   ConstrainedSampler sampler(in.program, in.seed + 2, sampler_conditions(t, in.premise_conditions));
   for (unsigned n = 0; n < 16; ++n) {
@@ -121,7 +132,7 @@ std::optional<ExactPoint> find_witness(const core::Theorem& t, const SettleInput
     // discharged ones the premises imply, are the domain's)
     if (auto p = sampler.point(n, in.symbols, in.angles)) return p;
   }
-  return std::nullopt;
+  return constant_point(sampler, in);
 }
 
 std::vector<Constraint> remaining_conditions(const core::Theorem& t) {
