@@ -264,6 +264,8 @@ class FileRenderer {
                         components_tex(ce.lhs, pr) + "$ and the right side $" + components_tex(ce.rhs, pr) + "$.");
       } else if (s->verdict == Verdict::refuted) {
         notes.push_back("$\\times$~" + which + ".");
+      } else if (s->verdict == Verdict::vacuous) {  // fails like a refutation, with its reason
+        notes.push_back("$\\times$~" + which + ": " + escape_text(s->message) + ".");
       } else {
         std::string why = s->message.empty() ? std::string("not proved") : s->message;
         if (why[0] >= 'a' && why[0] <= 'z' && single) why[0] = static_cast<char>(why[0] - 'a' + 'A');
