@@ -69,4 +69,14 @@ bool certainly_nonnegative_at(const ex& e, const ExactPoint& at) {
 
 bool certainly_positive_at(const ex& e, const ExactPoint& at) { return sign_at(e, at).sign == Sign::positive; }
 
+bool defined_at(const core::Domain& d, const ExactPoint& at) {
+  for (const auto& e : d.nonzero) {
+    const Sign s = sign_at(e, at).sign;
+    if (s == Sign::zero || s == Sign::undecided) return false;
+  }
+  for (const auto& e : d.nonnegative)
+    if (!certainly_nonnegative_at(e, at)) return false;
+  return true;
+}
+
 }  // namespace dc::check

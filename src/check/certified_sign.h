@@ -8,6 +8,7 @@
 #include <ginac/ginac.h>
 
 #include "check/sampler.h"
+#include "core/domain.h"
 
 namespace dc::check {
 
@@ -36,5 +37,9 @@ bool certainly_nonnegative_at(const GiNaC::ex& e, const ExactPoint& at);
 
 /// e > 0 at the point, exactly or certified.
 bool certainly_positive_at(const GiNaC::ex& e, const ExactPoint& at);
+
+/// Every condition of the domain (divisors != 0, arguments of roots >= 0) holds at the point,
+/// exactly or certified: the point is inside the domain of both sides.
+bool defined_at(const core::Domain& d, const ExactPoint& at);
 
 }  // namespace dc::check

@@ -102,17 +102,6 @@ std::vector<Condition> sampler_conditions(const core::Theorem& t, const std::vec
   return all;
 }
 
-// every e != 0 and every f >= 0 at the point, exactly or certified (certified_sign.h)
-bool hold_exactly(const std::vector<GiNaC::ex>& nonzero, const std::vector<GiNaC::ex>& nonnegative, const ExactPoint& at) {
-  for (const auto& e : nonzero) {
-    const Sign s = sign_at(e, at).sign;
-    if (s == Sign::zero || s == Sign::undecided) return false;
-  }
-  for (const auto& e : nonnegative)
-    if (!certainly_nonnegative_at(e, at)) return false;
-  return true;
-}
-
 // every symbol the same small integer: the points on the boundary the random ones miss
 // (x = 0 for x <= 0 and x >= 0)
 std::optional<ExactPoint> constant_point(const ConstrainedSampler& sampler, const SettleInput& in) {
@@ -164,8 +153,6 @@ std::vector<GiNaC::ex> condition_expressions(const core::Theorem& t) {
 }
 
 }  // namespace
-
-bool defined_at(const core::Domain& d, const ExactPoint& at) { return hold_exactly(d.nonzero, d.nonnegative, at); }
 
 std::optional<std::string> contradiction(const std::vector<core::Premise>& premises, const TextPrinter& printer) {
   if (premises.empty()) return std::nullopt;

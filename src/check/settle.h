@@ -42,7 +42,4 @@ Settled settle(const core::Theorem& theorem, const SettleInput& in);
 /// The premises contradict each other: a core-checked reason, printed; nullopt if none found.
 std::optional<std::string> contradiction(const std::vector<core::Premise>& premises, const TextPrinter& printer);
 
-/// Every condition of the domain holds at the point, decided exactly.
-bool defined_at(const core::Domain& d, const ExactPoint& at);
-
 }  // namespace dc::check

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "check/certified_sign.h"
 #include "check/constrained_sampler.h"
 #include "check/cross_check.h"
 #include "check/format.h"
@@ -383,7 +384,7 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
       r.cross_check = twin_confirms_difference(*lhs_t, *rhs_t, p, lp, rp);
     } else {
       // no point satisfies the assumptions here: do they contradict each other?
-      if (const auto c = inconsistent || !core_premises.empty() ? contradiction(core_premises, printer) : std::nullopt)
+      if (const auto c = contradiction(core_premises, printer))  // nullopt without premises
         r.contradiction = *c;
       r.verdict = hit_limit ? Verdict::limit : Verdict::unknown;
       r.message = !r.contradiction.empty() ? r.contradiction

@@ -27,3 +27,4 @@ derivcheck_unit_test(test_expand
 derivcheck_unit_test(test_cli
   SOURCES cli/exit_codes_test.cpp cli/inputs_test.cpp
   LIBS derivcheck::cli)
+add_subdirectory(twin)  # the twin guard and its sabotaged builds

@@ -8,21 +8,13 @@
 #include <map>
 
 #include "check/check_file.h"
+#include "support/corpus_files.h"
 
-namespace fs = std::filesystem;
 using dc::core::Verdict;
 
 namespace {
 
-std::vector<std::string> corpus_files() {
-  const char* root = std::getenv("DERIVCHECK_SOURCE_DIR");
-  REQUIRE(root != nullptr);
-  std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(fs::path(root) / "derivations"))
-    if (e.path().extension() == ".deriv") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
+using dc::test::corpus_files;
 
 }  // namespace
 

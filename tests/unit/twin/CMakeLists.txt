@@ -5,12 +5,13 @@
 derivcheck_unit_test(test_twin_guard
   SOURCES twin_guard_test.cpp
   LIBS derivcheck::check)
+target_include_directories(test_twin_guard PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)  # support/
 
 function(derivcheck_twin_sabotage name definition source)
   add_executable(${name} twin_guard_test.cpp ${PROJECT_SOURCE_DIR}/src/${source})
   target_compile_definitions(${name} PRIVATE ${definition})
   target_link_libraries(${name} PRIVATE derivcheck::check Catch2::Catch2WithMain)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests/unit)
   derivcheck_target_settings(${name})
   # passes iff the sabotaged build's guard test fails on its assertion (not by crashing)
   add_test(NAME "sabotage: ${definition} is caught by the twin guard"

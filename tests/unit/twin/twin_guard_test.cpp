@@ -6,13 +6,14 @@
 // builds both and a CTest requires that they do.
 #include <catch2/catch.hpp>
 
+#include "support/corpus_files.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
 #include "check/check_file.h"
 
-namespace fs = std::filesystem;
 using dc::core::Verdict;
 
 namespace {
@@ -32,12 +33,7 @@ const dc::check::StepResult& only_step(const dc::check::FileResult& r) {
 }  // namespace
 
 TEST_CASE("the twin agrees with every verdict of the corpus", "[twin-guard]") {
-  const char* root = std::getenv("DERIVCHECK_SOURCE_DIR");
-  REQUIRE(root != nullptr);
-  std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(fs::path(root) / "derivations"))
-    if (e.path().extension() == ".deriv") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
+  const std::vector<std::string> files = dc::test::corpus_files();
   REQUIRE(files.size() >= 3);
   for (const auto& path : files) {
     INFO(path);
