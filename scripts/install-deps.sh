@@ -13,7 +13,7 @@ packages=(
   libfmt-dev libcli11-dev          # formatting; command-line parsing
   nlohmann-json3-dev libpugixml-dev  # JSON and JUnit XML reports
   texlive-latex-base texlive-latex-recommended texlive-fonts-recommended  # compile generated LaTeX in tests
-  texlive-pictures                 # pgf (pgfmath.sty), which Beamer needs: slides with \\input fragments
+  texlive-pictures                 # pgf (pgfmath.sty), which Beamer needs: slides with \input fragments
   poppler-utils                    # pdftoppm: PNG previews of generated PDFs
 )
 
