@@ -114,11 +114,36 @@ void add_max_input_bytes(CLI::App& cmd, dc::check::CheckOptions& options) {
       ->check(CLI::PositiveNumber);
 }
 
+// What is typeset and how it is laid out: the options `latex` shares with nothing else.
+void add_layout_options(CLI::App& cmd, dc::report::latex::Layout& layout) {
+  using dc::report::latex::ParenStyle;
+  static const std::map<std::string, ParenStyle> styles{{"author", ParenStyle::author}, {"minimal", ParenStyle::minimal}};
+  cmd.add_option("--parens", layout.parens,
+                 "author (default): every pair of parentheses the source has; minimal: only those precedence needs")
+      ->transform(CLI::CheckedTransformer(styles, CLI::ignore_case));
+  cmd.add_flag("--beamer", layout.beamer,
+               "with --standalone: a Beamer document, one frame per block; fragments: sized for a frame");
+  cmd.add_option_function<std::string>(
+         "--width",
+         [&layout](const std::string& text) {
+           const auto points = dc::report::latex::parse_tex_length(text);
+           if (!points) throw CLI::ValidationError("--width", "'" + text + "' is not a length such as 300pt, 11cm or 30em");
+           layout.width_pt = *points;
+         },
+         "break steps wider than this at top-level + and - (300pt, 11cm, 30em; default: the text width of the "
+         "standalone document or Beamer frame; fragments: only where the author wrote \\\\)");
+  cmd.add_option("--blocks", layout.blocks, "typeset only these blocks, emits and tables (comma-separated names)")
+      ->delimiter(',');
+  cmd.add_flag("--exclude-expected-refuted", layout.exclude_expected_refuted,
+               "leave out the blocks marked `expect refuted` (the deliberately wrong twins)");
+}
+
 struct LatexArgs {
   std::string out;
   bool standalone = false;
   std::string env = "align*";
   std::string mark = "\\overset{*}{=}";
+  dc::report::latex::Layout layout;  // --parens, --beamer, --width, --blocks, --exclude-expected-refuted
 };
 
 // derivcheck latex: check, then typeset from the result tree. Nothing is written unless every
@@ -149,6 +174,10 @@ int run_latex(const std::vector<std::string>& paths, const dc::check::CheckOptio
     return cli::usage;
   }
   const auto run = check_all(paths, options);
+  if (auto unknown = report::latex::unknown_block_names(run, args.layout); !unknown.empty()) {
+    std::cerr << "derivcheck: error: --blocks: no block, emit or table named " << unknown << " in the inputs\n";
+    return cli::usage;
+  }
   console.quiet = true;
   // with -o - the document alone goes to stdout
   std::ostream& messages = to_stdout || report::goes_to_standard_output(args.out) ? std::cerr : std::cout;
@@ -162,6 +191,7 @@ int run_latex(const std::vector<std::string>& paths, const dc::check::CheckOptio
   opt.standalone = args.standalone;
   opt.env = args.env;
   opt.mark = args.mark;
+  opt.layout = args.layout;
   opt.version = kVersion;
   try {
     if (args.standalone) {
@@ -311,6 +341,7 @@ int run_main(int argc, char** argv) {
   latex->add_option("--env", latex_args.env, "the math environment of each block: align* (default) or aligned")
       ->check(CLI::IsMember({"align*", "aligned"}));
   latex->add_option("--mark", latex_args.mark, "the TeX for a step that needed an assumption (default \\overset{*}{=})");
+  add_layout_options(*latex, latex_args.layout);
   latex->add_option("--seed", options.seed, "seed of every randomized search");
   add_budget_options(latex, options, memory_mib);
   add_max_input_bytes(*latex, options);

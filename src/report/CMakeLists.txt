@@ -12,6 +12,9 @@ add_library(derivcheck_report
   latex/tex_names.cpp
   latex/tex_expr.cpp
   latex/tex_poly.cpp
+  latex/tex_width.cpp
+  latex/step_lines.cpp
+  latex/beamer_document.cpp
   latex/latex_document.cpp)
 add_library(derivcheck::report ALIAS derivcheck_report)
 target_link_libraries(derivcheck_report PUBLIC derivcheck::check

@@ -107,6 +107,9 @@ struct Step {
   ExprPtr expr;
   std::vector<Name> by;
   Span span;
+  // where the author wrote \\ inside expr: the offset of the token after each (LaTeX starts
+  // an aligned continuation line there); ascending
+  std::vector<std::uint32_t> breaks;
 };
 
 enum class Expectation { proved, refuted };
@@ -118,6 +121,7 @@ struct Block {
   std::string title;
   std::optional<Expectation> expect;
   Span expect_span;
+  bool latex_hide = false;  // `latex: hide`: checked as usual, left out of `derivcheck latex`
   std::vector<Assume> assumes;
   std::vector<Step> steps;  // steps[0] is the start; each later one is checked against the one before
   Span span;

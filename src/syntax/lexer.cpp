@@ -27,6 +27,7 @@ std::string_view describe(Tok t) {
     case Tok::star: return "'*'";
     case Tok::slash: return "'/'";
     case Tok::caret: return "'^'";
+    case Tok::line_break: return "'\\\\'";
     case Tok::invalid: return "an invalid character";
   }
   return "a token";
@@ -74,6 +75,16 @@ std::vector<Token> lex(const SourceFile& file, diag::Sink& sink) {
       } else {
         push(Tok::number, b, i);
       }
+    } else if (c == '\\' && i + 1 < s.size() && s[i + 1] == '\\') {
+      // The author's line break: typeset as a new aligned line, and the step goes on after
+      // it, on the same source line or the next (the end of line after it is not one).
+      i += 2;
+      push(Tok::line_break, b, i);
+      std::size_t j = i;
+      while (j < s.size() && (s[j] == ' ' || s[j] == '\t' || s[j] == '\r')) ++j;
+      if (j < s.size() && s[j] == '#')
+        while (j < s.size() && s[j] != '\n') ++j;
+      if (j < s.size() && s[j] == '\n') i = j + 1;
     } else if (c == '"') {
       ++i;
       bool closed = false;

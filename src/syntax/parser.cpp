@@ -63,15 +63,20 @@ class Parser {
       }
       skip_line();
     }
+    report_stray_breaks();
     return out;
   }
 
  private:
   // ---- tokens ----
   const Token& peek() {
-    if (depth_ > 0)
-      while (toks_[pos_].kind == Tok::newline) ++pos_;
-    return toks_[pos_];
+    while (true) {
+      if (depth_ > 0)
+        while (toks_[pos_].kind == Tok::newline) ++pos_;
+      if (toks_[pos_].kind != Tok::line_break) return toks_[pos_];
+      pending_breaks_.push_back({toks_[pos_].span, toks_[pos_ + 1].span.begin});
+      ++pos_;  // the lexer ends every token list with eof, so pos_ + 1 exists
+    }
   }
   const Token& next() {
     const Token& t = peek();
@@ -115,6 +120,7 @@ class Parser {
   }
   void skip_line() {
     depth_ = 0;
+    pending_breaks_.clear();  // the line had an error already
     while (toks_[pos_].kind != Tok::newline && toks_[pos_].kind != Tok::eof) ++pos_;
   }
   void end_of_line() {
@@ -332,6 +338,18 @@ class Parser {
       end_of_line();
       return;
     }
+    if (t.kind == Tok::ident && t.text == "latex" && toks_[pos_ + 1].kind == Tok::colon) {
+      next();
+      next();
+      const Token& v = peek();
+      if (!(v.kind == Tok::ident && v.text == "hide"))
+        fail(Code::unexpected_token, v.span, "expected 'hide' after 'latex:', found " + found(v),
+             {"'latex: hide' leaves the block out of derivcheck latex; it is still checked"});
+      next();
+      blk.latex_hide = true;
+      end_of_line();
+      return;
+    }
     if (t.kind == Tok::ident && t.text == "assume") {
       const Span b = next().span;
       blk.assumes.push_back(assume_rest(b));
@@ -361,12 +379,31 @@ class Parser {
     Step s;
     s.expr = expression();
     s.span = s.expr->span;
+    take_breaks(s);
     if (at_word("by")) {
       next();
       s.by.push_back(name("the name of an assumption or claim"));
       while (accept(Tok::comma)) s.by.push_back(name("the name of an assumption or claim"));
     }
     return s;
+  }
+
+  // The author's line breaks inside the step's expression belong to it; a break anywhere else
+  // (before '=', after 'by', in a declaration) has nothing to break and is an error.
+  void take_breaks(Step& s) {
+    std::vector<PendingBreak> rest;
+    for (const auto& b : pending_breaks_) {
+      if (b.before > s.span.begin && b.before < s.span.end) s.breaks.push_back(b.before);
+      else rest.push_back(b);
+    }
+    pending_breaks_ = std::move(rest);
+    report_stray_breaks();
+  }
+  void report_stray_breaks() {
+    for (const auto& b : pending_breaks_)
+      sink_.error(Code::unexpected_token, b.span, "a line break '\\\\' goes inside a step, between two terms",
+                  {"write it before a '+', '-' or factor of a step's expression: = a + b \\\\ + c"});
+    pending_breaks_.clear();
   }
 
   // ---- expressions ----
@@ -542,6 +579,11 @@ class Parser {
   int depth_ = 0;
   unsigned nesting_ = 0;
   Span last_;
+  struct PendingBreak {
+    Span span;            // of the \\ token
+    std::uint32_t before; // where the token after it begins
+  };
+  std::vector<PendingBreak> pending_breaks_;
 };
 
 }  // namespace

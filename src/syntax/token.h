@@ -13,6 +13,7 @@ enum class Tok {
   lparen, rparen, lbracket, rbracket, comma, colon, bar,
   equals, not_equals, greater, greater_equal, less, less_equal,
   plus, minus, star, slash, caret,
+  line_break,  // \\ inside a step: the author's line break for LaTeX (it continues the step)
   invalid,
 };
 

@@ -14,4 +14,11 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/derivations)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bundled_pdf.sh $<TARGET_FILE:derivcheck>
                    ${PROJECT_SOURCE_DIR}/derivations)
   set_tests_properties(latex_bundled_pdf PROPERTIES TIMEOUT 300)
+  # every line of the corpus fits the page, as an article and as Beamer frames
+  foreach(kind article beamer)
+    add_test(NAME latex_fits_page_${kind}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fits_page.sh $<TARGET_FILE:derivcheck>
+                     ${PROJECT_SOURCE_DIR}/derivations ${kind})
+    set_tests_properties(latex_fits_page_${kind} PROPERTIES TIMEOUT 300 LABELS latex)
+  endforeach()
 endif()

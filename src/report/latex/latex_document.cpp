@@ -1,9 +1,12 @@
 #include "report/latex/latex_document.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 
 #include "report/latex/escape.h"
+#include "report/latex/piece.h"
+#include "report/latex/step_lines.h"
 #include "report/latex/tex_expr.h"
 #include "report/latex/tex_poly.h"
 #include "report/latex/tex_text.h"
@@ -23,20 +26,16 @@ std::string join(const std::vector<std::string>& v, const std::string& sep) {
   return s;
 }
 
-// A rendered item of a file: a block, an emit or a table.
-struct Piece {
-  std::string name;     // the block's name: the fragment file is <stem>-<name>.tex
-  std::string kind;     // "derivation", "claim", "emit", "table"
-  std::string heading;  // escaped text for the standalone document; empty: none
-  std::string body;     // the TeX
-};
-
 // The printers a file's items share, with the notation in force at one item.
 struct Printers {
-  Printers(const sema::Program& p, const sema::NotationTable& n)
-      : names(p, n), poly(names, known_squares(p, names)) {}
+  Printers(const sema::Program& p, const sema::NotationTable& n, ParenStyle style)
+      : names(p, n), poly(names, known_squares(p, names)), parens(style) {}
   TexNames names;
   TexPoly poly;
+  ParenStyle parens;
+
+  std::string expr(const syntax::Expr& e) const { return tex_expr(e, names, parens); }
+  std::string relation(const syntax::Relation& r) const { return tex_relation(r, names, parens); }
 };
 
 class FileRenderer {
@@ -48,13 +47,16 @@ class FileRenderer {
     std::vector<Piece> out;
     for (const auto& item : file_.parsed->ast.items) {
       if (const auto* b = std::get_if<syntax::Block>(&item)) {
+        if (!selected(*b)) continue;
         if (const auto* cb = checked_block(*b)) out.push_back(block(*cb));
       } else if (const auto* e = std::get_if<syntax::Emit>(&item)) {
+        if (!selected(e->name.text)) continue;
         for (const auto& ce : prog_.emits)
           if (ce.ast == e) {
             if (auto p = emit(ce)) out.push_back(*p);
           }
       } else if (const auto* t = std::get_if<syntax::Table>(&item)) {
+        if (!selected(t->name.text)) continue;
         for (const auto& ct : prog_.tables)
           if (ct.ast == t) out.push_back(table(ct));
       }
@@ -63,6 +65,17 @@ class FileRenderer {
   }
 
  private:
+  // --blocks, --exclude-expected-refuted, `latex: hide`: what the author chose to typeset
+  bool selected(const std::string& name) const {
+    const auto& only = opt_.layout.blocks;
+    return only.empty() || std::find(only.begin(), only.end(), name) != only.end();
+  }
+  bool selected(const syntax::Block& b) const {
+    if (b.latex_hide) return false;
+    if (opt_.layout.exclude_expected_refuted && b.expect == syntax::Expectation::refuted) return false;
+    return selected(b.name.text);
+  }
+
   const sema::CheckedBlock* checked_block(const syntax::Block& b) const {
     for (const auto& cb : prog_.blocks)
       if (cb.ast == &b) return &cb;
@@ -190,11 +203,11 @@ class FileRenderer {
   // ---- statements of facts, for the notes and tables ----
   std::string fact_tex(const std::string& name, const sema::CheckedBlock* in, const Printers& pr) const {
     if (const sema::Assumption* a = prog_.assumption(name, in); a && a->ast)
-      return "$" + tex_relation(a->ast->relation, pr.names) + "$";
+      return "$" + pr.relation(a->ast->relation) + "$";
     for (const auto& cb : prog_.blocks)
       if (cb.ast->name.text == name && cb.ast->steps.size() >= 2)
-        return "$" + tex_expr(*cb.ast->steps.front().expr, pr.names) + " = " +
-               tex_expr(*cb.ast->steps.back().expr, pr.names) + "$";
+        return "$" + pr.expr(*cb.ast->steps.front().expr) + " = " +
+               pr.expr(*cb.ast->steps.back().expr) + "$";
     return escape_text(name);
   }
 
@@ -220,8 +233,10 @@ class FileRenderer {
   }
 
   // The math lines and the notes under them, in the chosen environment.
-  std::string display(const std::vector<std::string>& lines, const std::vector<std::string>& notes) const {
-    std::string s;
+  // size: a font size switch for the math lines when they are too wide even when broken
+  std::string display(const std::vector<std::string>& lines, const std::vector<std::string>& notes,
+                      const std::string& size = {}) const {
+    std::string s = size.empty() ? "" : "{" + size + "\n";
     const bool aligned = opt_.env == "aligned";
     if (aligned && opt_.standalone) s += "\\[\n";
     s += "\\begin{" + opt_.env + "}\n";
@@ -231,25 +246,30 @@ class FileRenderer {
         s += "  &\\text{\\footnotesize " + notes[i] + "}" + (i + 1 < notes.size() ? " \\\\\n" : "\n");
     s += "\\end{" + opt_.env + "}\n";
     if (aligned && opt_.standalone) s += "\\]\n";
+    if (!size.empty()) s += "}\n";
     if (!aligned)
       for (const auto& n : notes) s += "{\\footnotesize\\noindent " + n + "\\par}\n";
     return s;
   }
 
+  static std::string step_tex(const syntax::Step& step, const Printers& pr) {
+    return tex_expr(*step.expr, pr.names, pr.parens, step.breaks);
+  }
+
   Piece block(const sema::CheckedBlock& cb) {
     const syntax::Block& b = *cb.ast;
-    const Printers pr(prog_, cb.notation);
+    const Printers pr(prog_, cb.notation, opt_.layout.parens);
     const check::BlockResult* br = block_result(b.name.text);
     Piece p{b.name.text, b.kind == syntax::Block::Kind::claim ? "claim" : "derivation",
             escape_text(b.title.empty() ? b.name.text : b.title), {}};
     std::vector<std::string> lines, notes;
     std::vector<std::string> nonzero, nonnegative;
     const bool single = b.steps.size() == 2;
+    const double width = opt_.layout.break_width(opt_.standalone) / kPointsPerEm;
     for (std::size_t i = 1; i < b.steps.size(); ++i) {
       const check::StepResult* s = step_result(br, static_cast<unsigned>(i));
-      const std::string rhs = tex_expr(*b.steps[i].expr, pr.names);
-      const std::string rel = "&" + mark_for(s) + " " + rhs;
-      lines.push_back(i == 1 ? tex_expr(*b.steps[0].expr, pr.names) + " " + rel : rel);
+      const StepText text{i == 1 ? step_tex(b.steps[0], pr) : std::string(), mark_for(s), step_tex(b.steps[i], pr)};
+      for (auto& row : step_lines(text, width)) lines.push_back(std::move(row));
       if (!s) continue;
       const std::string which = single ? std::string("This does not hold") : "Step " + std::to_string(i) + " does not hold";
       if (s->verdict == Verdict::proved) {
@@ -276,7 +296,7 @@ class FileRenderer {
     for (const auto& u : used_facts(br)) facts.push_back(fact_tex(u, &cb, pr));
     if (!facts.empty()) notes.insert(notes.begin(), note_symbol() + "~" + join(facts, ", "));
     if (auto c = conditions_note(nonzero, nonnegative, pr); !c.empty()) notes.push_back(c);
-    p.body = display(lines, notes);
+    p.body = display(lines, notes, fitting_size(lines, width));
     return p;
   }
 
@@ -285,14 +305,16 @@ class FileRenderer {
     for (const auto& e : file_.emits)
       if (e.name == ce.ast->name.text) er = &e;
     if (!er) return std::nullopt;
-    const Printers pr(prog_, ce.notation);
+    const Printers pr(prog_, ce.notation, opt_.layout.parens);
     std::vector<std::string> notes;
     if (auto c = conditions_note(er->nonzero, {}, pr); !c.empty()) notes.push_back(c);
-    return Piece{ce.ast->name.text, "emit", {}, display({ce.ast->title + " &= " + pr.poly.value(er->value)}, notes)};
+    const std::vector<std::string> rows{ce.ast->title + " &= " + pr.poly.value(er->value)};
+    const double width = opt_.layout.break_width(opt_.standalone) / kPointsPerEm;
+    return Piece{ce.ast->name.text, "emit", {}, display(rows, notes, fitting_size(rows, width))};
   }
 
   Piece table(const sema::CheckedTable& ct) {
-    const Printers pr(prog_, ct.notation);
+    const Printers pr(prog_, ct.notation, opt_.layout.parens);
     Piece p{ct.ast->name.text, "table", escape_text(ct.ast->title.empty() ? ct.ast->name.text : ct.ast->title), {}};
     std::string s = "\\begin{center}\n\\begin{tabular}{@{}llll@{}}\n\\toprule\nRule & Formula & Assumptions & \\\\\n\\midrule\n";
     for (std::size_t row : ct.rows) {
@@ -307,21 +329,21 @@ class FileRenderer {
         }
       std::string formula;
       if (b.kind == syntax::Block::Kind::claim) {
-        formula = tex_expr(*b.steps[0].expr, pr.names);
+        formula = pr.expr(*b.steps[0].expr);
         for (std::size_t i = 1; i < b.steps.size(); ++i) {
           const check::StepResult* st = step_result(br, static_cast<unsigned>(i));
           const std::string rel = !st ? kUnknownMark
                                   : st->verdict == Verdict::proved ? "="
                                   : st->verdict == Verdict::refuted ? "\\neq" : kUnknownMark;
-          formula += " " + rel + " " + tex_expr(*b.steps[i].expr, pr.names);
+          formula += " " + rel + " " + pr.expr(*b.steps[i].expr);
         }
       } else {
-        formula = tex_expr(*b.steps.front().expr, pr.names) + " " + (all_proved ? "=" : kUnknownMark) + " " +
-                  tex_expr(*b.steps.back().expr, pr.names);
+        formula = pr.expr(*b.steps.front().expr) + " " + (all_proved ? "=" : kUnknownMark) + " " +
+                  pr.expr(*b.steps.back().expr);
       }
       std::vector<std::string> assumptions;
       for (const auto& a : cb.assumptions)
-        if (a.ast) assumptions.push_back("$" + tex_relation(a.ast->relation, pr.names) + "$");
+        if (a.ast) assumptions.push_back("$" + pr.relation(a.ast->relation) + "$");
       for (const auto& u : used_facts(br)) {
         const std::string f = fact_tex(u, &cb, pr);
         if (std::find(assumptions.begin(), assumptions.end(), f) == assumptions.end()) assumptions.push_back(f);
@@ -347,19 +369,62 @@ class FileRenderer {
   const sema::Program& prog_;
 };
 
-std::string header(const LatexOptions& opt, const std::string& what) {
-  return "% " + comment_text(what) + "\n% Generated by derivcheck " + comment_text(opt.version) +
-         " (derivcheck latex): do not edit, regenerate.\n";
-}
-
 std::string stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
 }  // namespace
 
+std::string generated_header(const LatexOptions& opt, const std::string& what) {
+  return "% " + comment_text(what) + "\n% Generated by derivcheck " + comment_text(opt.version) +
+         " (derivcheck latex): do not edit, regenerate.\n";
+}
+
+std::vector<Piece> file_pieces(const check::FileResult& file, const LatexOptions& options) {
+  return FileRenderer(file, options).pieces();
+}
+
+std::string file_heading(const check::FileResult& f) { return escape_text(f.title.empty() ? stem(f.path) : f.title); }
+
+double Layout::break_width(bool standalone) const {
+  if (width_pt > 0) return width_pt;
+  if (beamer) return kBeamerTextWidthPt;
+  return standalone ? kArticleTextWidthPt : 0;
+}
+
+std::optional<double> parse_tex_length(std::string_view text) {
+  static const std::pair<std::string_view, double> units[] = {
+      {"pt", 1.0}, {"bp", 72.27 / 72}, {"mm", 72.27 / 25.4}, {"cm", 72.27 / 2.54}, {"in", 72.27}, {"em", kPointsPerEm}};
+  for (const auto& [unit, points] : units) {
+    if (text.size() <= unit.size() || text.substr(text.size() - unit.size()) != unit) continue;
+    const std::string number(text.substr(0, text.size() - unit.size()));
+    char* end = nullptr;
+    const double v = std::strtod(number.c_str(), &end);
+    if (end != number.c_str() + number.size() || !(v > 0) || v > 1e4) return std::nullopt;
+    return v * points;
+  }
+  return std::nullopt;
+}
+
+std::string unknown_block_names(const check::RunResult& run, const Layout& layout) {
+  std::set<std::string> known;
+  for (const auto& f : run.files) {
+    if (!f.parsed) continue;
+    for (const auto& item : f.parsed->ast.items) {
+      if (const auto* b = std::get_if<syntax::Block>(&item)) known.insert(b->name.text);
+      if (const auto* e = std::get_if<syntax::Emit>(&item)) known.insert(e->name.text);
+      if (const auto* t = std::get_if<syntax::Table>(&item)) known.insert(t->name.text);
+    }
+  }
+  std::vector<std::string> unknown;
+  for (const auto& name : layout.blocks)
+    if (!known.count(name)) unknown.push_back("'" + name + "'");
+  return join(unknown, ", ");
+}
+
 std::string render_document(const check::RunResult& run, const LatexOptions& options) {
+  if (options.layout.beamer) return render_beamer_document(run, options);
   LatexOptions opt = options;
   opt.standalone = true;
-  std::string s = header(opt, "The derivations of " + std::to_string(run.files.size()) +
+  std::string s = generated_header(opt, "The derivations of " + std::to_string(run.files.size()) +
                                   (run.files.size() == 1 ? " file" : " files") + ", checked and typeset.");
   s += "\\documentclass[11pt]{article}\n"
        "\\usepackage[a4paper,margin=2cm]{geometry}\n"
@@ -371,9 +436,9 @@ std::string render_document(const check::RunResult& run, const LatexOptions& opt
   for (const auto& f : run.files) {
     if (!f.parsed) continue;
     s += "\n% " + comment_text(f.path) + "\n";
-    s += "\\section*{" + escape_text(f.title.empty() ? stem(f.path) : f.title) + "}\n";
+    s += "\\section*{" + file_heading(f) + "}\n";
     if (!f.source.empty()) s += "{\\small " + escape_text(f.source) + "\\par}\n";
-    for (const auto& p : FileRenderer(f, opt).pieces()) {
+    for (const auto& p : file_pieces(f, opt)) {
       if (!p.heading.empty()) s += "\\subsection*{" + p.heading + "}\n";
       s += p.body;
     }
@@ -388,9 +453,9 @@ std::vector<TexFile> render_fragments(const check::RunResult& run, const LatexOp
   std::vector<TexFile> out;
   for (const auto& f : run.files) {
     if (!f.parsed) continue;
-    for (const auto& p : FileRenderer(f, opt).pieces()) {
+    for (const auto& p : file_pieces(f, opt)) {
       const std::string what = p.kind + " " + p.name + " of " + f.path + "; needs \\usepackage{" + kFragmentPackages + "}";
-      out.push_back({stem(f.path) + "-" + p.name + ".tex", header(opt, what) + p.body});
+      out.push_back({stem(f.path) + "-" + p.name + ".tex", generated_header(opt, what) + p.body});
     }
   }
   return out;

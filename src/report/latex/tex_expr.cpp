@@ -1,5 +1,7 @@
 #include "report/latex/tex_expr.h"
 
+#include <algorithm>
+
 #include "report/latex/tex_text.h"
 #include "sema/builtins.h"
 
@@ -42,13 +44,14 @@ bool ends_with_overline(std::string_view x) {
 
 class Printer {
  public:
-  explicit Printer(const TexNames& names) : names_(names) {}
+  Printer(const TexNames& names, ParenStyle parens, const std::vector<std::uint32_t>& breaks)
+      : names_(names), parens_(parens), breaks_(breaks) {}
 
   Printed print(const Expr& e) {
     switch (e.kind) {
       case K::number: return {e.text};
       case K::name: return {names_.name(e.text)};
-      case K::group: return print(*e.args[0]);
+      case K::group: return group(*e.args[0]);
       case K::neg: {
         Printed a = print(*e.args[0]);
         if (a.prec < infix || a.leading_minus) a = wrap(a);
@@ -59,16 +62,16 @@ class Printer {
         Printed l = print(*e.args[0]), r = print(*e.args[1]);
         const bool sub_op = e.kind == K::sub;
         if (r.leading_minus || (sub_op && r.prec <= sum)) r = wrap(r);
-        return {l.tex + (sub_op ? " - " : " + ") + r.tex, sum, l.leading_minus};
+        return {l.tex + break_at(e) + (sub_op ? " - " : " + ") + r.tex, sum, l.leading_minus};
       }
-      case K::mul: return juxtaposed(print(*e.args[0]), print(*e.args[1]));
+      case K::mul: return juxtaposed(print(*e.args[0]), print(*e.args[1]), break_at(e));
       case K::div: {
-        const Printed n = print(*e.args[0]), d = print(*e.args[1]);
+        const Printed n = bare(*e.args[0]), d = bare(*e.args[1]);
         return {"\\frac{" + n.tex + "}{" + d.tex + "}", postfix};
       }
       case K::power: {
         const Expr& base = strip(*e.args[0]);
-        const std::string exponent = print(*e.args[1]).tex;
+        const std::string exponent = bare(*e.args[1]).tex;
         if (base.kind == K::call && is_trig(base.text) && base.args.size() == 1 && !call_notation(base))
           return trig(base, exponent);  // \sin^2\theta
         return {script_base(print(*e.args[0])) + "^" + braced(exponent), postfix};
@@ -84,19 +87,71 @@ class Printer {
         for (std::size_t r = 0; r < e.args.size(); ++r) {
           if (r) s += " \\\\ ";
           for (std::size_t c = 0; c < e.args[r]->args.size(); ++c)
-            s += (c ? " & " : "") + print(*e.args[r]->args[c]).tex;
+            s += (c ? " & " : "") + bare(*e.args[r]->args[c]).tex;
         }
         return {s + " \\end{bmatrix}"};
       }
-      case K::pair: return {parens(list(e.args))};
-      case K::bars: return {bars(print(*e.args[0]).tex)};
+      case K::pair: return pair(e);
+      case K::bars: return {bars(bare(*e.args[0]).tex)};
       case K::call: return call(e);
     }
     return {"?"};
   }
 
  private:
-  static Printed wrap(const Printed& p) { return {parens(p.tex)}; }
+  // Parentheses around a piece with an author's break in it are plain ones: \left( ... \right)
+  // cannot span two lines of an align.
+  static Printed wrap(const Printed& p) {
+    if (p.tex.find(kAuthorBreak) == std::string::npos) return {parens(p.tex)};
+    return {is_tall(p.tex) ? "\\Bigl(" + p.tex + "\\Bigr)" : "(" + p.tex + ")"};
+  }
+
+  // The author's break between the two operands of a binary node, if there is one.
+  std::string break_at(const Expr& e) const {
+    const std::uint32_t from = e.args[0]->span.end, to = e.args[1]->span.begin;
+    for (auto b : breaks_)
+      if (b >= from && b <= to) return std::string(1, kAuthorBreak);
+    return {};
+  }
+
+  static std::string without_breaks(std::string s) {
+    s.erase(std::remove(s.begin(), s.end(), kAuthorBreak), s.end());
+    return s;
+  }
+
+  // The author's parentheses are kept (a regrouping step m(npn)m = (mn)p(nm) must not print
+  // as a repeated line); `--parens minimal` drops them and prints only what precedence needs.
+  Printed group(const Expr& inner) {
+    if (parens_ == ParenStyle::minimal) return print(inner);
+    Printed p = print(inner);
+    // (a/b) c: in linear syntax the pair groups the quotient; the fraction bar shows it already
+    if (strip(inner).kind == K::div) return p;
+    return wrap(p);
+  }
+
+  // (s, v), with the author's break after a comma kept: the second part of a long pair often
+  // needs a line of its own
+  Printed pair(const Expr& e) {
+    std::string s;
+    for (std::size_t i = 0; i < e.args.size(); ++i) {
+      s += print(*e.args[i]).tex;
+      if (i + 1 == e.args.size()) break;
+      bool broken = false;
+      for (auto b : breaks_) broken = broken || (b >= e.args[i]->span.end && b <= e.args[i + 1]->span.begin);
+      s += broken ? std::string(",") + kAuthorBreak : std::string(", ");
+    }
+    return wrap({s});
+  }
+
+  // An operand whose grouping the layout already shows (a fraction's numerator and
+  // denominator, an exponent, a root, bars, a function's argument list, an entry of a
+  // vector or matrix): the author's parentheses around it would only add noise.
+  // Breaks cannot be honoured inside them.
+  Printed bare(const Expr& e) {
+    Printed p = print(strip(e));
+    p.tex = without_breaks(p.tex);
+    return p;
+  }
 
   static std::string braced(const std::string& s) { return s.size() == 1 ? s : "{" + s + "}"; }
 
@@ -110,11 +165,12 @@ class Printer {
 
   std::string list(const std::vector<syntax::ExprPtr>& xs) {
     std::string s;
-    for (std::size_t i = 0; i < xs.size(); ++i) s += (i ? ", " : "") + print(*xs[i]).tex;
+    for (std::size_t i = 0; i < xs.size(); ++i) s += (i ? ", " : "") + bare(*xs[i]).tex;
     return s;
   }
 
-  Printed juxtaposed(Printed l, Printed r) {
+  // l r, or with the author's break (brk) before r
+  Printed juxtaposed(Printed l, Printed r, const std::string& brk = {}) {
     if (l.prec < product) l = wrap(l);
     if (r.prec < product || r.leading_minus) r = wrap(r);
     std::string sep;
@@ -122,13 +178,14 @@ class Printer {
     else if (l.open_function) sep = "\\,";
     // two overlines side by side would read as one: \overline{x}\,\overline{y}, not conj(xy)
     else if (r.tex.rfind("\\overline", 0) == 0 && ends_with_overline(l.tex)) sep = "\\,";
+    if (!brk.empty()) return {l.tex + brk + (sep == "\\," ? "" : sep) + r.tex, product, l.leading_minus};
     Printed p{sep.empty() ? juxtapose(l.tex, r.tex) : l.tex + sep + r.tex, product, l.leading_minus};
     p.open_function = r.open_function;
     return p;
   }
 
   Printed infix_op(const Expr& a, const Expr& b, const char* op) {
-    Printed l = print(a), r = print(b);
+    Printed l = bare(a), r = bare(b);
     if (l.prec < product) l = wrap(l);
     if (r.prec < product || r.leading_minus) r = wrap(r);
     return {l.tex + " " + op + " " + r.tex, infix, l.leading_minus};
@@ -138,7 +195,7 @@ class Printer {
 
   // \sin\theta, \sin\frac{\theta}{2}, \sin(a + b)
   Printed trig(const Expr& call_expr, const std::string& exponent) {
-    const Printed a = print(*call_expr.args[0]);
+    const Printed a = bare(*call_expr.args[0]);
     std::string head = "\\" + call_expr.text;
     if (!exponent.empty()) head += "^" + braced(exponent);
     if (a.prec >= postfix && !a.leading_minus && (a.prec == atom || a.tex.rfind("\\frac", 0) == 0)) {
@@ -167,7 +224,7 @@ class Printer {
       return {names_.function(e.text) + parens(list(e.args))};
     }
     if (b->arity < 0 || e.args.empty()) return {names_.name(e.text)};
-    auto arg = [&](std::size_t i) { return print(*e.args[i]); };
+    auto arg = [&](std::size_t i) { return bare(*e.args[i]); };
     using core::Op;
     switch (b->op) {
       case Op::dot: return infix_op(*e.args[0], *e.args[1], "\\cdot");
@@ -202,8 +259,8 @@ class Printer {
         return {head + parens(a.tex)};
       }
       case Op::matrix_of: {
-        // the matrix M with e = M p is the Jacobian of the (linear) e with respect to p
-        return {"\\frac{\\partial}{\\partial " + arg(1).tex + "}" + parens(arg(0).tex), product};
+        // the matrix of the linear map p -> e: [p \mapsto e]
+        return {"\\left[" + arg(1).tex + " \\mapsto " + arg(0).tex + "\\right]"};
       }
       default: break;
     }
@@ -211,11 +268,16 @@ class Printer {
   }
 
   const TexNames& names_;
+  ParenStyle parens_;
+  const std::vector<std::uint32_t>& breaks_;
 };
 
 }  // namespace
 
-std::string tex_expr(const syntax::Expr& e, const TexNames& names) { return Printer(names).print(e).tex; }
+std::string tex_expr(const syntax::Expr& e, const TexNames& names, ParenStyle parens,
+                     const std::vector<std::uint32_t>& breaks) {
+  return Printer(names, parens, breaks).print(e).tex;
+}
 
 std::string tex_relation_op(syntax::Relation::Kind k) {
   using RK = syntax::Relation::Kind;
@@ -230,8 +292,8 @@ std::string tex_relation_op(syntax::Relation::Kind k) {
   return "=";
 }
 
-std::string tex_relation(const syntax::Relation& r, const TexNames& names) {
-  return tex_expr(*r.lhs, names) + " " + tex_relation_op(r.kind) + " " + tex_expr(*r.rhs, names);
+std::string tex_relation(const syntax::Relation& r, const TexNames& names, ParenStyle parens) {
+  return tex_expr(*r.lhs, names, parens) + " " + tex_relation_op(r.kind) + " " + tex_expr(*r.rhs, names, parens);
 }
 
 }  // namespace dc::report::latex

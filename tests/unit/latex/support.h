@@ -21,11 +21,12 @@ inline check::FileResult check_text(const std::string& text, const std::string& 
 }
 
 /// The TeX of expr as written, after the declarations.
-inline std::string tex_of(const std::string& decls, const std::string& expr) {
+inline std::string tex_of(const std::string& decls, const std::string& expr,
+                          report::latex::ParenStyle style = report::latex::ParenStyle::author) {
   const auto fr = check_text(decls + "\nemit e \"e\" = " + expr + "\n");
   const auto& prog = fr.parsed->program;
   const report::latex::TexNames names(prog, prog.emits.back().notation);
-  return report::latex::tex_expr(*prog.emits.back().ast->value, names);
+  return report::latex::tex_expr(*prog.emits.back().ast->value, names, style);
 }
 
 /// The TeX of expr's exact value, after the declarations.

@@ -1,5 +1,5 @@
-// The expression printer: source expressions in the author's notation, with only the
-// parentheses precedence needs.
+// The expression printer: source expressions in the author's notation, with the author's
+// parentheses (or, with --parens minimal, only those precedence needs).
 #include <catch2/catch.hpp>
 
 #include "latex/support.h"
@@ -42,8 +42,11 @@ TEST_CASE("pure(x) without a notation prints as the pair it is", "[latex][expr]"
   CHECK(tex_of(kSlides, "pure(cross(v, p))") == "(0, \\boldsymbol{q} \\times \\boldsymbol{p})");
 }
 
-TEST_CASE("grouping parentheses: only those precedence needs", "[latex][expr]") {
+TEST_CASE("minimal parentheses (--parens minimal): only the parentheses precedence needs", "[latex][expr]") {
   const std::string d = "real a, b, c\nvector x, y, z\n";
+  auto tex_of = [](const std::string& decls, const std::string& e) {
+    return dc::test::tex_of(decls, e, dc::report::latex::ParenStyle::minimal);
+  };
   CHECK(tex_of(d, "((a))") == "a");
   CHECK(tex_of(d, "(a + b)*c") == "(a + b)c");
   CHECK(tex_of(d, "a*(b + c)") == "a(b + c)");
@@ -67,6 +70,28 @@ TEST_CASE("grouping parentheses: only those precedence needs", "[latex][expr]") 
   CHECK(tex_of(d, "a^10") == "a^{10}");
   CHECK(tex_of(d, "(a + b)/(c - a)") == "\\frac{a + b}{c - a}");
   CHECK(tex_of(d, "|a - b|") == "|a - b|");
+}
+
+TEST_CASE("the author's parentheses are kept: a regrouping step shows its grouping", "[latex][expr]") {
+  const std::string d = "real a, b, c\nvector x, y, z\n";
+  CHECK(tex_of(d, "((a))") == "((a))");
+  CHECK(tex_of(d, "(a*b)*c") == "(ab)c");
+  CHECK(tex_of(d, "a*(b*c)") == "a(bc)");
+  CHECK(tex_of(d, "a + (b + c)") == "a + (b + c)");
+  CHECK(tex_of(d, "(a - b) - c") == "(a - b) - c");
+  CHECK(tex_of(d, "-(a + b)") == "-(a + b)");
+  CHECK(tex_of(d, "(a + b)*c") == "(a + b)c");  // precedence needs them as well: one pair, not two
+  // the two reflections of the slides: m(npn)m = (mn)p(nm)
+  CHECK(tex_of(kSlides, "pure(p)*(q*pure(p)*q)*pure(p)") == "\\mathbf{p}(\\mathbf{q}\\mathbf{p}\\mathbf{q})\\mathbf{p}");
+  CHECK(tex_of(kSlides, "(pure(p)*q)*pure(p)*(q*pure(p))") == "(\\mathbf{p}\\mathbf{q})\\mathbf{p}(\\mathbf{q}\\mathbf{p})");
+  // where the layout shows the grouping, the pair would only add noise
+  CHECK(tex_of(d, "(a + b)/(c - a)") == "\\frac{a + b}{c - a}");
+  CHECK(tex_of(d, "a^(10)") == "a^{10}");
+  CHECK(tex_of(d, "sqrt((a + b))") == "\\sqrt{a + b}");
+  CHECK(tex_of(d, "|(a - b)|") == "|a - b|");
+  CHECK(tex_of(d, "dot((x + y), z)") == "(\\boldsymbol{x} + \\boldsymbol{y}) \\cdot \\boldsymbol{z}");
+  CHECK(tex_of(d, "(a/b)*c") == "\\frac{a}{b}c");  // the fraction bar groups the quotient
+  CHECK(tex_of(d, "((a/b))^2") == "\\left(\\frac{a}{b}\\right)^2");  // precedence still needs one pair
 }
 
 TEST_CASE("dot and cross: operands that are products of their own kind get parentheses", "[latex][expr]") {
