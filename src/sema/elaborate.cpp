@@ -193,6 +193,7 @@ class Elaborator {
     CheckedTable ct;
     ct.ast = &t;
     ct.notation = prog_.notation;
+    check_title(t.title_parts);
     try {
       check_new_output(t.name);
     } catch (const TypeError&) {
@@ -225,8 +226,21 @@ class Elaborator {
     facts_.emplace(a.name.text, a.name.span);  // file-level facts are cited by name
   }
 
+  // The math of a title names things of the file: unknown names and type errors are reported
+  // as in a step (nothing is proved about it).
+  void check_title(const syntax::Title& title) {
+    for (const auto& part : title)
+      for (const auto& e : part.math) {
+        try {
+          elab(*e);
+        } catch (const TypeError&) {
+        }
+      }
+  }
+
   void item_(const syntax::Block& b) {
     check_new_output(b.name);
+    check_title(b.title_parts);
     CheckedBlock cb;
     cb.ast = &b;
     cb.notation = prog_.notation;

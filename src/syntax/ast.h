@@ -96,6 +96,15 @@ struct Relation {
   Span span;
 };
 
+/// A piece of a block's or table's title: text, or math written between $ signs in the
+/// language's expression syntax (`$R_Q(q) = 1/|q|^2 (...)$`): expressions joined by relations.
+struct TitlePart {
+  std::string text;                         // plain text (when math is empty)
+  std::vector<ExprPtr> math;                // e0 op0 e1 op1 e2 ...
+  std::vector<Relation::Kind> relations;    // op0, op1, ...
+};
+using Title = std::vector<TitlePart>;
+
 struct Assume {
   Name name;
   Relation relation;
@@ -119,6 +128,7 @@ struct Block {
   Kind kind;
   Name name;
   std::string title;
+  Title title_parts;  // the title with its $...$ math parsed
   std::optional<Expectation> expect;
   Span expect_span;
   bool latex_hide = false;  // `latex: hide`: checked as usual, left out of `derivcheck latex`
@@ -140,7 +150,8 @@ struct Emit {
 /// table NAME "title": block, block, ...: a table of earlier claims/derivations (LaTeX).
 struct Table {
   Name name;
-  std::string title;  // plain text, escaped when printed
+  std::string title;  // plain text, escaped when printed, and $...$ math
+  Title title_parts;
   std::vector<Name> rows;
   Span span;
 };

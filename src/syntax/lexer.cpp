@@ -41,10 +41,12 @@ bool digit(char c) { return c >= '0' && c <= '9'; }
 
 }  // namespace
 
-std::vector<Token> lex(const SourceFile& file, diag::Sink& sink) {
-  const std::string_view s = file.text();
+std::vector<Token> lex(const SourceFile& file, diag::Sink& sink) { return lex_range(file, 0, file.text().size(), sink); }
+
+std::vector<Token> lex_range(const SourceFile& file, std::size_t begin, std::size_t end, diag::Sink& sink) {
+  const std::string_view s = std::string_view(file.text()).substr(0, end);  // nothing after end is looked at
   std::vector<Token> out;
-  std::size_t i = 0;
+  std::size_t i = begin;
   auto push = [&](Tok k, std::size_t b, std::size_t e) {
     out.push_back({k, {std::uint32_t(b), std::uint32_t(e)}, s.substr(b, e - b)});
   };

@@ -1,6 +1,7 @@
 #include "syntax/parser.h"
 
 #include <array>
+#include <optional>
 
 #include "diag/render.h"
 #include "syntax/lexer.h"
@@ -35,6 +36,8 @@ class Parser {
  public:
   Parser(const SourceFile& f, diag::Sink& sink, const ParseLimits& limits)
       : file_(f), sink_(sink), limits_(limits), toks_(lex(f, sink)) {}
+  Parser(const SourceFile& f, diag::Sink& sink, const ParseLimits& limits, std::vector<Token> tokens)
+      : file_(f), sink_(sink), limits_(limits), toks_(std::move(tokens)) {}
 
   File parse_file() {
     File out;
@@ -124,6 +127,10 @@ class Parser {
     while (toks_[pos_].kind != Tok::newline && toks_[pos_].kind != Tok::eof) ++pos_;
   }
   void end_of_line() {
+    if (!pending_breaks_.empty() && !at(Tok::newline)) {  // "real a \\" joined the next line to this one
+      report_stray_breaks();
+      throw SyntaxError{};
+    }
     if (at(Tok::eof)) return;
     if (!at(Tok::newline)) expected("end of line");
     next();
@@ -232,7 +239,11 @@ class Parser {
     if (w == "table") {
       Table t;
       t.name = name("the table's name");
-      if (at(Tok::string)) t.title = string_value(next().text);
+      if (at(Tok::string)) {
+        const Token& title_token = next();
+        t.title = string_value(title_token.text);
+        t.title_parts = title(title_token);
+      }
       expect(Tok::colon, "':' after the table's name and title");
       t.rows.push_back(name("the name of a claim or derivation"));
       while (accept(Tok::comma)) t.rows.push_back(name("the name of a claim or derivation"));
@@ -275,7 +286,11 @@ class Parser {
     Block blk;
     blk.kind = kw.text == "claim" ? Block::Kind::claim : Block::Kind::derivation;
     blk.name = name("the block's name");
-    if (at(Tok::string)) blk.title = string_value(next().text);
+    if (at(Tok::string)) {
+      const Token& title_token = next();
+      blk.title = string_value(title_token.text);
+      blk.title_parts = title(title_token);
+    }
     expect(Tok::colon, "':' after the block's name and title");
     blk.span = from(kw.span);
     end_of_line();
@@ -386,6 +401,74 @@ class Parser {
       while (accept(Tok::comma)) s.by.push_back(name("the name of an assumption or claim"));
     }
     return s;
+  }
+
+  // A title string: text, and math between $ signs in the expression syntax. A literal dollar
+  // is written \$.
+  Title title(const Token& tok) {
+    Title out;
+    const std::string_view raw = tok.text;  // with its quotes
+    auto text = [&](std::size_t b, std::size_t e) {
+      std::string t = string_value("\"" + std::string(raw.substr(b, e - b)) + "\"");
+      for (std::size_t at = t.find("\\$"); at != std::string::npos; at = t.find("\\$", at)) t.erase(at, 1);
+      if (!t.empty()) out.push_back({t, {}, {}});
+    };
+    std::size_t i = 1, text_begin = 1;
+    while (i + 1 < raw.size()) {
+      if (raw[i] == '\\') {
+        i += 2;
+        continue;
+      }
+      if (raw[i] != '$') {
+        ++i;
+        continue;
+      }
+      std::size_t close = i + 1;
+      while (close + 1 < raw.size() && raw[close] != '$') close += raw[close] == '\\' ? 2 : 1;
+      const std::uint32_t at = tok.span.begin + std::uint32_t(i);
+      if (close + 1 >= raw.size()) {
+        sink_.error(Code::unexpected_token, {at, at + 1}, "math in a title needs a closing '$'",
+                    {"write a literal dollar as \\$"});
+        break;
+      }
+      text(text_begin, i);
+      TitlePart math;
+      if (title_math(at + 1, tok.span.begin + std::uint32_t(close), math)) out.push_back(std::move(math));
+      i = text_begin = close + 1;
+    }
+    text(text_begin, raw.size() - 1);
+    return out;
+  }
+
+  // $e0 op e1 op e2$ in [begin, end) of the file; false (reported) if it does not parse
+  bool title_math(std::uint32_t begin, std::uint32_t end, TitlePart& part) {
+    Parser sub(file_, sink_, limits_, lex_range(file_, begin, end, sink_));
+    try {
+      if (sub.at(Tok::eof)) sub.fail(Code::unexpected_token, {begin - 1, end + 1}, "empty math in a title");
+      part.math.push_back(sub.expression());
+      while (auto k = relation_kind(sub.peek().kind)) {
+        sub.next();
+        part.relations.push_back(*k);
+        part.math.push_back(sub.expression());
+      }
+      if (!sub.at(Tok::eof)) sub.expected("a relation or the closing '$'");
+      sub.report_stray_breaks();
+      return true;
+    } catch (const SyntaxError&) {
+      return false;
+    }
+  }
+
+  static std::optional<Relation::Kind> relation_kind(Tok t) {
+    switch (t) {
+      case Tok::equals: return Relation::Kind::eq;
+      case Tok::not_equals: return Relation::Kind::ne;
+      case Tok::greater: return Relation::Kind::gt;
+      case Tok::greater_equal: return Relation::Kind::ge;
+      case Tok::less: return Relation::Kind::lt;
+      case Tok::less_equal: return Relation::Kind::le;
+      default: return std::nullopt;
+    }
   }
 
   // The author's line breaks inside the step's expression belong to it; a break anywhere else

@@ -7,6 +7,10 @@ add_test(NAME latex_pdflatex
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compile.sh ${PROJECT_SOURCE_DIR}/tests/golden/latex
                  $<TARGET_FILE:derivcheck>)
 set_tests_properties(latex_pdflatex PROPERTIES TIMEOUT 120)
+add_test(NAME golden_latex_layout
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_golden.sh $<TARGET_FILE:derivcheck>
+                 ${PROJECT_SOURCE_DIR}/tests/golden/latex/layout)
+set_tests_properties(golden_latex_layout PROPERTIES TIMEOUT 120 LABELS "golden;latex")
 
 # The bundled derivations, typeset to one PDF (the corpus lives in derivations/).
 if(EXISTS ${PROJECT_SOURCE_DIR}/derivations)

@@ -76,6 +76,7 @@ std::string escape_text(std::string_view s) {
         case '>': out += "\\textgreater{}"; break;
         case '|': out += "\\textbar{}"; break;
         case '"': out += "''"; break;
+        case '-': out += i + 1 < s.size() && s[i + 1] == '-' ? "-{}" : "-"; break;  // -- is not an en dash: --width
         default:
           if (u < 0x20 || u == 0x7f) out += ' ';
           else out += c;

@@ -252,6 +252,23 @@ class FileRenderer {
     return s;
   }
 
+  // A title: its text escaped, its $...$ math typeset in the file's notation; the name if none.
+  static std::string title_tex(const syntax::Title& title, const std::string& name, const Printers& pr) {
+    if (title.empty()) return escape_text(name);
+    std::string s;
+    for (const auto& part : title) {
+      if (part.math.empty()) {
+        s += escape_text(part.text);
+        continue;
+      }
+      s += "$" + pr.expr(*part.math[0]);
+      for (std::size_t i = 0; i < part.relations.size(); ++i)
+        s += " " + tex_relation_op(part.relations[i]) + " " + pr.expr(*part.math[i + 1]);
+      s += "$";
+    }
+    return s;
+  }
+
   static std::string step_tex(const syntax::Step& step, const Printers& pr) {
     return tex_expr(*step.expr, pr.names, pr.parens, step.breaks);
   }
@@ -261,7 +278,7 @@ class FileRenderer {
     const Printers pr(prog_, cb.notation, opt_.layout.parens);
     const check::BlockResult* br = block_result(b.name.text);
     Piece p{b.name.text, b.kind == syntax::Block::Kind::claim ? "claim" : "derivation",
-            escape_text(b.title.empty() ? b.name.text : b.title), {}};
+            title_tex(b.title_parts, b.name.text, pr), {}};
     std::vector<std::string> lines, notes;
     std::vector<std::string> nonzero, nonnegative;
     const bool single = b.steps.size() == 2;
@@ -315,7 +332,7 @@ class FileRenderer {
 
   Piece table(const sema::CheckedTable& ct) {
     const Printers pr(prog_, ct.notation, opt_.layout.parens);
-    Piece p{ct.ast->name.text, "table", escape_text(ct.ast->title.empty() ? ct.ast->name.text : ct.ast->title), {}};
+    Piece p{ct.ast->name.text, "table", title_tex(ct.ast->title_parts, ct.ast->name.text, pr), {}};
     std::string s = "\\begin{center}\n\\begin{tabular}{@{}llll@{}}\n\\toprule\nRule & Formula & Assumptions & \\\\\n\\midrule\n";
     for (std::size_t row : ct.rows) {
       const sema::CheckedBlock& cb = prog_.blocks[row];
@@ -356,7 +373,7 @@ class FileRenderer {
             for (const auto& c : *list)
               if (seen.insert(c).second) assumptions.push_back("$" + condition_tex(c, pr) + "$");
       const std::string verdict = all_proved ? "$\\checkmark$" : refuted ? "$\\times$" : "?";
-      s += escape_text(b.title.empty() ? b.name.text : b.title) + " & $" + formula + "$ & " + join(assumptions, ", ") +
+      s += title_tex(b.title_parts, b.name.text, pr) + " & $" + formula + "$ & " + join(assumptions, ", ") +
            " & " + verdict + " \\\\\n";
     }
     s += "\\bottomrule\n\\end{tabular}\n\\end{center}\n";

@@ -117,7 +117,7 @@ std::vector<std::string> step_lines(const StepText& step, double width_em) {
   for (const auto& part : split_at_breaks(step.rhs)) {
     for (const auto& line : fill(part, first_row ? first : later, later)) {
       rows.push_back(first_row ? (lead.empty() ? "" : lead + " ") + "&" + step.relation + " " + line
-                               : "&\\quad " + line);
+                               : "&\\qquad " + line);
       first_row = false;
     }
   }
