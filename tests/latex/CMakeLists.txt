@@ -18,6 +18,10 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/derivations)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bundled_pdf.sh $<TARGET_FILE:derivcheck>
                    ${PROJECT_SOURCE_DIR}/derivations)
   set_tests_properties(latex_bundled_pdf PROPERTIES TIMEOUT 300)
+  add_test(NAME latex_beamer_fragments
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/beamer_fragments.sh $<TARGET_FILE:derivcheck>
+                   ${PROJECT_SOURCE_DIR}/derivations)
+  set_tests_properties(latex_beamer_fragments PROPERTIES TIMEOUT 300 LABELS latex)
   # every line of the corpus fits the page, as an article and as Beamer frames
   foreach(kind article beamer)
     add_test(NAME latex_fits_page_${kind}

@@ -246,9 +246,9 @@ class FileRenderer {
         s += "  &\\text{\\footnotesize " + notes[i] + "}" + (i + 1 < notes.size() ? " \\\\\n" : "\n");
     s += "\\end{" + opt_.env + "}\n";
     if (aligned && opt_.standalone) s += "\\]\n";
-    if (!size.empty()) s += "}\n";
     if (!aligned)
       for (const auto& n : notes) s += "{\\footnotesize\\noindent " + n + "\\par}\n";
+    if (!size.empty()) s += "\\par}\n";  // the group ends the paragraph in its own size
     return s;
   }
 
@@ -279,14 +279,14 @@ class FileRenderer {
     const check::BlockResult* br = block_result(b.name.text);
     Piece p{b.name.text, b.kind == syntax::Block::Kind::claim ? "claim" : "derivation",
             title_tex(b.title_parts, b.name.text, pr), {}};
-    std::vector<std::string> lines, notes;
+    std::vector<std::string> notes;
     std::vector<std::string> nonzero, nonnegative;
     const bool single = b.steps.size() == 2;
     const double width = opt_.layout.break_width(opt_.standalone) / kPointsPerEm;
+    std::vector<StepText> texts;
     for (std::size_t i = 1; i < b.steps.size(); ++i) {
       const check::StepResult* s = step_result(br, static_cast<unsigned>(i));
-      const StepText text{i == 1 ? step_tex(b.steps[0], pr) : std::string(), mark_for(s), step_tex(b.steps[i], pr)};
-      for (auto& row : step_lines(text, width)) lines.push_back(std::move(row));
+      texts.push_back({i == 1 ? step_tex(b.steps[0], pr) : std::string(), mark_for(s), step_tex(b.steps[i], pr)});
       if (!s) continue;
       const std::string which = single ? std::string("This does not hold") : "Step " + std::to_string(i) + " does not hold";
       if (s->verdict == Verdict::proved) {
@@ -313,7 +313,8 @@ class FileRenderer {
     for (const auto& u : used_facts(br)) facts.push_back(fact_tex(u, &cb, pr));
     if (!facts.empty()) notes.insert(notes.begin(), note_symbol() + "~" + join(facts, ", "));
     if (auto c = conditions_note(nonzero, nonnegative, pr); !c.empty()) notes.push_back(c);
-    p.body = display(lines, notes, fitting_size(lines, width));
+    const ChainLayout layout = lay_out_chain(texts, width);
+    p.body = display(layout.rows, notes, layout.size);
     return p;
   }
 
@@ -325,9 +326,9 @@ class FileRenderer {
     const Printers pr(prog_, ce.notation, opt_.layout.parens);
     std::vector<std::string> notes;
     if (auto c = conditions_note(er->nonzero, {}, pr); !c.empty()) notes.push_back(c);
-    const std::vector<std::string> rows{ce.ast->title + " &= " + pr.poly.value(er->value)};
     const double width = opt_.layout.break_width(opt_.standalone) / kPointsPerEm;
-    return Piece{ce.ast->name.text, "emit", {}, display(rows, notes, fitting_size(rows, width))};
+    const ChainLayout layout = lay_out_chain({{ce.ast->title, "=", pr.poly.value(er->value)}}, width);
+    return Piece{ce.ast->name.text, "emit", {}, display(layout.rows, notes, layout.size)};
   }
 
   Piece table(const sema::CheckedTable& ct) {

@@ -125,3 +125,39 @@ std::vector<std::string> step_lines(const StepText& step, double width_em) {
 }
 
 }  // namespace dc::report::latex
+
+namespace dc::report::latex {
+
+namespace {
+
+int size_rank(const std::string& size) {  // larger is smaller type
+  if (size.empty()) return 0;
+  if (size == "\\small") return 1;
+  if (size == "\\footnotesize") return 2;
+  return 3;
+}
+
+// the start alone on the first row, every step indented under it
+std::vector<std::string> start_on_own_line(const std::vector<StepText>& steps, double width_em) {
+  std::string start = steps.front().lhs;
+  start.erase(std::remove(start.begin(), start.end(), kAuthorBreak), start.end());
+  std::vector<std::string> rows{"&" + start};
+  for (const auto& step : steps)
+    for (auto& row : step_lines({"", step.relation, step.rhs}, width_em - 2.0)) rows.push_back("&\\qquad " + row.substr(1));
+  return rows;
+}
+
+}  // namespace
+
+ChainLayout lay_out_chain(const std::vector<StepText>& steps, double width_em) {
+  ChainLayout side_by_side;
+  for (const auto& step : steps)
+    for (auto& row : step_lines(step, width_em)) side_by_side.rows.push_back(std::move(row));
+  side_by_side.size = fitting_size(side_by_side.rows, width_em);
+  if (steps.empty() || steps.front().lhs.empty() || size_rank(side_by_side.size) <= 1) return side_by_side;
+  ChainLayout stacked{start_on_own_line(steps, width_em), {}};
+  stacked.size = fitting_size(stacked.rows, width_em);
+  return size_rank(stacked.size) < size_rank(side_by_side.size) ? stacked : side_by_side;
+}
+
+}  // namespace dc::report::latex

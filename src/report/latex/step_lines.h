@@ -21,6 +21,17 @@ std::vector<std::string> step_lines(const StepText& step, double width_em);
 /// size used; a matrix cannot be broken, only made smaller).
 std::string fitting_size(const std::vector<std::string>& rows, double width_em);
 
+/// A chain of steps laid out for width_em: its align rows and the font size they need.
+struct ChainLayout {
+  std::vector<std::string> rows;
+  std::string size;  // "" or a size switch (fitting_size)
+};
+
+/// The rows of every step (step_lines), or, when that would need a size below \small, the
+/// start on a line of its own with the steps under it (`&lhs \\ &\qquad = rhs`), whichever
+/// is set larger.
+ChainLayout lay_out_chain(const std::vector<StepText>& steps, double width_em);
+
 /// The pieces of tex between its top-level " + " and " - " (outside every brace, bracket,
 /// parenthesis and environment), each but the first starting with its operator.
 std::vector<std::string> top_level_terms(const std::string& tex);
