@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "check/format.h"
+#include "check/shown_conditions.h"
 #include "check/isolation.h"
 #include "check/read_input.h"
 #include "check/step_checker.h"
@@ -221,6 +222,7 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
     const TextPrinter printer(prog);
     for (const auto& c : core::nonzero_conditions(domain)) er.nonzero.push_back(printer.print(c) + " != 0");
     std::sort(er.nonzero.begin(), er.nonzero.end());  // as printed: GiNaC's order varies between runs
+    er.shown_conditions = show_conditions(core::nonzero_conditions(domain), {}, Recogniser(prog), printer);
     fr.emits.push_back(std::move(er));
   }
   // in source order, whichever pass found them

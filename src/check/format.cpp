@@ -169,6 +169,67 @@ std::string TextPrinter::print(const GiNaC::ex& e) const {
   return wrap(top) + "/" + wrap(print_polynomial(den));
 }
 
+namespace {
+
+bool is_sum_like(const Form& f, const std::string& text) {
+  return f.kind == Form::Kind::sum || (f.kind == Form::Kind::poly && needs_parens(text));
+}
+
+}  // namespace
+
+std::string TextPrinter::print(const Form& f) const {
+  using K = Form::Kind;
+  auto arg = [&](std::size_t i) { return print(*f.args.at(i)); };
+  switch (f.kind) {
+    case K::poly: return print(f.leaf);
+    case K::name: return f.name;
+    case K::identity: return "I3";
+    case K::norm2: return "|" + arg(0) + "|^2";
+    case K::dot: return "dot(" + arg(0) + ", " + arg(1) + ")";
+    case K::cross: return "cross(" + arg(0) + ", " + arg(1) + ")";
+    case K::skew: return "S(" + arg(0) + ")";
+    case K::outer: {
+      const std::string a = f.args[0]->kind == K::name ? arg(0) : "(" + arg(0) + ")";
+      return a + "*" + a + "^T";
+    }
+    case K::pure: return "pure(" + arg(0) + ")";
+    case K::pair: return "(" + arg(0) + ", " + arg(1) + ")";
+    case K::vector: return "[" + arg(0) + ", " + arg(1) + ", " + arg(2) + "]";
+    case K::sum: {
+      std::string s;
+      for (std::size_t i = 0; i < f.args.size(); ++i) {
+        const std::string t = arg(i);
+        if (i == 0) s = t;
+        else if (!t.empty() && t[0] == '-') s += " - " + t.substr(1);
+        else s += " + " + t;
+      }
+      return s;
+    }
+    case K::product: {
+      std::string s;
+      for (std::size_t i = 0; i < f.args.size(); ++i) {
+        const Form& a = *f.args[i];
+        const std::string t = arg(i);
+        if (i == 0 && a.kind == K::poly && GiNaC::is_a<GiNaC::numeric>(a.leaf)) {
+          const GiNaC::numeric c = GiNaC::ex_to<GiNaC::numeric>(a.leaf);
+          s = c == -1 ? "-" : c.is_integer() ? t + "*" : "(" + t + ")*";
+          continue;
+        }
+        const bool wrap_it = is_sum_like(a, t) || a.kind == K::quotient || (i > 0 && !t.empty() && t[0] == '-');
+        s += (i == 0 || s.empty() || s == "-" || s.back() == '*' ? "" : "*") + (wrap_it ? "(" + t + ")" : t);
+      }
+      return s;
+    }
+    case K::quotient: {
+      const std::string n = arg(0), d = arg(1);
+      const bool wrap_n = is_sum_like(*f.args[0], n), wrap_d = is_sum_like(*f.args[1], d) || f.args[1]->kind == K::product ||
+                                                                 d.find('*') != std::string::npos || d.find('/') != std::string::npos;
+      return (wrap_n ? "(" + n + ")" : n) + "/" + (wrap_d ? "(" + d + ")" : d);
+    }
+  }
+  return "?";
+}
+
 std::vector<Assignment> describe_point(const ExactPoint& p, const sema::Program& program) {
   std::vector<Assignment> out;
   std::map<std::string, std::vector<std::pair<std::string, std::string>>> groups;

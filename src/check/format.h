@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "check/form.h"
 #include "check/result.h"
 #include "check/sampler.h"
 #include "core/value.h"
@@ -22,6 +23,8 @@ class TextPrinter {
   /// A value as the author would write it: a scalar, [a, b, c], (w, [x, y, z]) or [[...], ...].
   std::string print(const core::Value& v) const;
   std::vector<std::string> components(const core::Value& v) const;
+  /// A presentation form in the file language: |q|^2 - 1, (|q|^2 - 1)/|q|^2*I3, dot(m, n).
+  std::string print(const Form& f) const;
 
  private:
   std::string print_polynomial(const GiNaC::ex& e) const;

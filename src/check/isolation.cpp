@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <new>
 
+#include "check/format.h"
 #include "check/step_checker.h"
 #include "core/evaluate.h"
 
@@ -53,6 +54,11 @@ Json to_json(const StepResult& r) {
   j["type"] = r.type;
   j["residual"] = r.residual;
   j["residual_value"] = r.residual_value;
+  j["residual_form"] = r.residual_form ? serialize_form(*r.residual_form) : std::string();
+  j["residual_shown"] = r.residual_shown;
+  j["shown_conditions"] = Json::array();
+  for (const auto& c : r.shown_conditions)
+    j["shown_conditions"].push_back({serialize_form(*c.lhs), c.nonzero, to_text(c.rhs), c.text});
   j["message"] = r.message;
   j["hints"] = r.hints;
   j["witness"] = to_json(r.witness);
@@ -85,6 +91,11 @@ StepResult step_from_json(const Json& j) {
   r.type = j.at("type").get<std::string>();
   r.residual = j.at("residual").get<std::vector<std::string>>();
   r.residual_value = j.at("residual_value").get<std::string>();
+  r.residual_form = deserialize_form(j.at("residual_form").get<std::string>());
+  r.residual_shown = j.at("residual_shown").get<std::string>();
+  for (const auto& c : j.at("shown_conditions"))
+    r.shown_conditions.push_back({deserialize_form(c[0].get<std::string>()), c[1].get<bool>(),
+                                  GiNaC::numeric(c[2].get<std::string>().c_str()), c[3].get<std::string>()});
   r.message = j.at("message").get<std::string>();
   r.hints = j.at("hints").get<std::vector<std::string>>();
   r.witness = assignments(j.at("witness"));

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "check/form.h"
 #include "core/value.h"
 #include "core/verdict.h"
 #include "diag/diagnostic.h"
@@ -43,6 +44,9 @@ struct StepResult {
   core::Verdict verdict = core::Verdict::unknown;
   std::vector<std::string> nonzero;      // "q0^2+q1^2+q2^2+q3^2 != 0" conditions of a proof
   std::vector<std::string> nonnegative;  // arguments of sqrt assumed >= 0
+  // the same as reports print them: factored, each factor once, without those the assumptions
+  // imply or that never fail, in the file's vocabulary (check/shown_conditions.h)
+  std::vector<ShownCondition> shown_conditions;
   std::vector<std::string> used;         // assumptions/claims the proof needed
   std::vector<std::string> cited;        // what the author cited with `by`
   std::vector<std::string> uncited;      // used but not cited (warning W401; --strict: a failure)
@@ -51,6 +55,8 @@ struct StepResult {
   std::string type;                      // shape of both sides: "scalar", "vector", "3x3 matrix", "quaternion"
   std::vector<std::string> residual;     // lhs - rhs per component, when not proved
   std::string residual_value;            // the same, written as a value
+  FormPtr residual_form;                 // the same as a scalar times I3, S(x), x ... (check/recognise.h); may be null
+  std::string residual_shown;            // residual_form printed in the file language; empty without one
   std::string message;                   // for limit/unknown: why; for a hint: what would fix it
   std::vector<std::string> hints;        // e.g. "holds if |q| = 1"
   // a proved step's conditions and assumptions settled: a point where they all hold (exact), or
@@ -78,6 +84,7 @@ struct EmitResult {
   unsigned line = 0;
   core::Value value;
   std::vector<std::string> nonzero;  // where the value is defined: "q0^2+q1^2+q2^2+q3^2 != 0"
+  std::vector<ShownCondition> shown_conditions;  // the same as reports print them: "|q|^2 != 0"
 };
 
 /// What the front end made of a file, kept for renderers that follow the source (LaTeX).

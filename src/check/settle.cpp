@@ -58,6 +58,7 @@ struct Discharger {
   const core::Setting& setting;
   core::Theorem theorem;
   std::vector<std::string> notes;
+  std::vector<GiNaC::ex> discharged_nonzero;  // as the core discharged them
 
   // without premises only the term-by-term argument (a^2 + 1 != 0), unless relations of roots
   // or angles may decide it (sin^2 + cos^2 != 0)
@@ -79,6 +80,7 @@ struct Discharger {
     if (!why) return;
     if (auto t = core::discharge(theorem, *why)) {
       theorem = *t;
+      discharged_nonzero.push_back(c);
       notes.push_back(in.printer.print(c) + " != 0 (" + reason(*why) + ")");
     }
   }
@@ -94,6 +96,27 @@ struct Discharger {
     }
   }
 };
+
+// Whether a factor f of a remaining condition is implied where the theorem holds, so that the
+// printed conditions may leave it out: f is (up to a constant) a condition the core discharged,
+// or the core accepts a certificate that the premises and f = 0 have no real point, using only
+// premises the theorem already names (the printed "using ..." stays complete).
+bool factor_implied(Discharger& d, const GiNaC::ex& f) {
+  for (const auto& c : d.discharged_nonzero)
+    if (proportional(f, c)) return true;
+  if (d.in.premises.empty()) return false;
+  for (const auto& c : d.theorem.nonzero())
+    if (proportional(f, c)) return false;  // tried whole, above
+  if (!Discharger::small(f)) return false;
+  const auto sys = core::make_real_system(d.setting, {{Constraint::Kind::zero, f}});
+  const auto why = find_infeasibility(sys, discharge_budget(), d.cheap());
+  if (!why) return false;
+  const auto& named = d.theorem.hypotheses();
+  for (const auto& p : why->premises())
+    if (std::find(named.begin(), named.end(), p) == named.end()) return false;
+  d.notes.push_back(d.in.printer.print(f) + " != 0 (" + d.reason(*why) + ")");
+  return true;
+}
 
 std::vector<Condition> sampler_conditions(const core::Theorem& t, const std::vector<Condition>& premises) {
   std::vector<Condition> all = premises;
@@ -172,9 +195,14 @@ Settled settle(const core::Theorem& theorem, const SettleInput& in) {
 #endif
   if (theorem.nonzero().empty() && theorem.nonnegative().empty() && in.premises.empty()) return out;
   const core::Setting setting = core::make_premise_setting(in.premises, condition_expressions(theorem));
-  Discharger d{in, setting, theorem, {}};
+  Discharger d{in, setting, theorem, {}, {}};
   for (const auto& c : theorem.nonzero()) d.nonzero(c);
   for (const auto& e : theorem.nonnegative()) d.nonnegative(e);
+  if (!d.theorem.nonzero().empty() || !d.theorem.nonnegative().empty()) {
+    const Recogniser recogniser(in.program);
+    out.shown = show_conditions(d.theorem.nonzero(), d.theorem.nonnegative(), recogniser, in.printer,
+                                [&](const GiNaC::ex& f) { return factor_implied(d, f); });
+  }
   out.theorem = d.theorem;
   out.discharged = d.notes;
   const core::Theorem& t = *out.theorem;

@@ -13,6 +13,7 @@
 
 #include "check/constrained_sampler.h"
 #include "check/format.h"
+#include "check/shown_conditions.h"
 #include "core/real_system.h"
 #include "core/theorem.h"
 
@@ -35,6 +36,10 @@ struct Settled {
   std::vector<std::string> discharged;   // "x >= 0 (by pos)", "a^2 + 1 != 0 (never 0)"
   std::optional<ExactPoint> witness;
   std::string message;                   // why vacuous, or which assumptions contradict each other
+  // the remaining conditions as reports print them: factored, each factor once, without the
+  // factors the assumptions imply (by a discharged condition, or a core-checked certificate
+  // that uses only assumptions the proof already names) or that never vanish
+  std::vector<ShownCondition> shown;
 };
 
 Settled settle(const core::Theorem& theorem, const SettleInput& in);

@@ -11,6 +11,7 @@
 #include "check/format.h"
 #include "check/premise_search.h"
 #include "check/sampler.h"
+#include "check/recognise.h"
 #include "check/settle.h"
 #include "core/abstraction.h"
 #include "core/evaluate.h"
@@ -170,6 +171,15 @@ void record_theorem(StepResult& r, const core::Theorem& t, const TextPrinter& pr
   r.used = t.hypotheses();
 }
 
+// The residual as a scalar times a value of the step's shape, when the recogniser finds one
+// (presentation only; the components stay in r.residual).
+void show_residual(StepResult& r, const core::Value& difference, const sema::Program& program, const TextPrinter& printer) {
+  if (const FormPtr f = Recogniser(program).value(difference)) {
+    r.residual_form = f;
+    r.residual_shown = printer.print(*f);
+  }
+}
+
 // A settled proof: proved with its witness (or the W403 flag), or not proved at all.
 void record_settled(StepResult& r, const Settled& s, const sema::Program& program, const TextPrinter& pr) {
   using S = Settled::Status;
@@ -180,6 +190,7 @@ void record_settled(StepResult& r, const Settled& s, const sema::Program& progra
     return;
   }
   record_theorem(r, *s.theorem, pr);
+  r.shown_conditions = s.shown;
   r.discharged = s.discharged;
   if (s.witness) r.witness = describe_point(*s.witness, program);
   r.no_admissible_point = s.status == S::unsettled;
@@ -364,8 +375,10 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
   if (r.verdict == Verdict::vacuous) {
     r.cross_check.agrees = true;  // no point to compare at
   } else if (r.verdict != Verdict::proved) {
-    for (const auto& d : core::normal_difference(lhs, rhs)) r.residual.push_back(printer.print(d));
+    const core::Value difference{lhs.type, core::normal_difference(lhs, rhs)};
+    for (const auto& d : difference.c) r.residual.push_back(printer.print(d));
     r.residual_value = join_value(lhs.type, r.residual);
+    show_residual(r, difference, program, printer);
     trace.phase("residual");
     if (!(witness && witness_exact)) search_points(screen, options.samples);
     trace.phase("search");

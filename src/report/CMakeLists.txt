@@ -12,6 +12,7 @@ add_library(derivcheck_report
   latex/tex_names.cpp
   latex/tex_expr.cpp
   latex/tex_poly.cpp
+  latex/tex_form.cpp
   latex/latex_document.cpp)
 add_library(derivcheck::report ALIAS derivcheck_report)
 target_link_libraries(derivcheck_report PUBLIC derivcheck::check

@@ -38,14 +38,26 @@ std::string mark(Verdict v, const Style& st) {
   return "?";
 }
 
+// A condition longer than this is elided: the JSON report (--report json=FILE) keeps it whole.
+constexpr std::size_t kConditionWidth = 120;
+constexpr std::size_t kResidualWidth = 400;
+
+std::string elide_condition(const std::string& text) {
+  if (text.size() <= kConditionWidth) return text;
+  const std::size_t rel = text.rfind(text.find(" != ") != std::string::npos ? " != " : " >= ");
+  const std::string tail = rel == std::string::npos ? std::string() : text.substr(rel);
+  return text.substr(0, 60) + " ..." + tail + " (" + std::to_string(text.size()) +
+         " characters; whole in the JSON report)";
+}
+
 void print_step(std::ostream& out, const check::StepResult& s, const check::BlockResult& b, const Style& st,
                 const ConsoleOptions& opt) {
   out << "      " << mark(s.verdict, st) << " ";
   if (b.kind == "derivation" || b.steps.size() > 1) out << "step " << s.index << ", ";
   out << "line " << s.line << ": " << core::verdict_name(s.verdict);
   if (s.counterexample && !s.counterexample->exact) out << " (numerically)";
-  std::vector<std::string> conds = s.nonzero;
-  conds.insert(conds.end(), s.nonnegative.begin(), s.nonnegative.end());
+  std::vector<std::string> conds;
+  for (const auto& c : s.shown_conditions) conds.push_back(elide_condition(c.text));
   if (!s.used.empty()) out << ", using " << join(s.used, ", ");
   if (!conds.empty()) out << st.dim() << " where " << join(conds, ", ") << st.reset();
   out << "\n";
@@ -64,8 +76,8 @@ void print_step(std::ostream& out, const check::StepResult& s, const check::Bloc
     out << "          right side: " << s.rhs_text << " = " << ce.rhs_value << "\n";
   }
   if (s.verdict != Verdict::proved && !s.residual.empty()) {
-    std::string r = s.residual_value;
-    if (r.size() > 400) r = r.substr(0, 400) + " ...";
+    std::string r = s.residual_shown.empty() || s.residual_shown.size() > kResidualWidth ? s.residual_value : s.residual_shown;
+    if (r.size() > kResidualWidth) r = r.substr(0, kResidualWidth) + " ... (whole in the JSON report)";
     out << "          residual (left - right): " << r << "\n";
   }
 }

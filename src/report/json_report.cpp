@@ -69,6 +69,13 @@ Json counterexample(const check::Counterexample& ce) {
   return j;
 }
 
+// the conditions as the console and LaTeX print them (check/shown_conditions.h)
+Json shown(const std::vector<check::ShownCondition>& conditions) {
+  Json j = Json::array();
+  for (const auto& c : conditions) j.push_back(c.text);
+  return j;
+}
+
 Json step(const check::StepResult& s) {
   Json j;
   j["index"] = s.index;
@@ -80,6 +87,7 @@ Json step(const check::StepResult& s) {
   j["type"] = s.type;
   j["nonzero"] = strings(s.nonzero);
   j["nonnegative"] = strings(s.nonnegative);
+  j["conditions"] = shown(s.shown_conditions);
   j["used"] = strings(s.used);
   j["cited"] = strings(s.cited);
   j["uncited"] = strings(s.uncited);
@@ -89,6 +97,7 @@ Json step(const check::StepResult& s) {
   j["counterexample"] = s.counterexample ? counterexample(*s.counterexample) : Json(nullptr);
   j["residual"] = strings(s.residual);
   j["residual_value"] = s.residual_value;
+  j["residual_shown"] = s.residual_shown;
   j["message"] = s.message;
   j["hints"] = strings(s.hints);
   j["witness"] = assignments(s.witness);
@@ -145,7 +154,8 @@ Json file(const check::FileResult& f) {
                          {"type", e.value.type.name()},
                          {"value", comps.empty() ? std::string() : check::join_value(e.value.type, comps)},
                          {"components", strings(comps)},
-                         {"nonzero", strings(e.nonzero)}});
+                         {"nonzero", strings(e.nonzero)},
+                         {"conditions", shown(e.shown_conditions)}});
   }
   j["emits"] = std::move(emits);
   j["internal_errors"] = strings(f.internal_errors);

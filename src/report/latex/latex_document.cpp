@@ -5,6 +5,7 @@
 
 #include "report/latex/escape.h"
 #include "report/latex/tex_expr.h"
+#include "report/latex/tex_form.h"
 #include "report/latex/tex_poly.h"
 #include "report/latex/tex_text.h"
 
@@ -177,16 +178,6 @@ class FileRenderer {
     return default_name_tex(name, core::Type::scalar());
   }
 
-  // "q0^2+v1^2 != 0" -> |\mathbf{q}|^2 \neq 0
-  std::string condition_tex(const std::string& text, const Printers& pr) const {
-    for (const auto& [op, tex] : {std::pair<std::string, std::string>{" != ", " \\neq "}, {" >= ", " \\geq "}}) {
-      const auto at = text.rfind(op);
-      if (at == std::string::npos) continue;
-      return exact_tex(text.substr(0, at), pr, true) + tex + exact_tex(text.substr(at + op.size()), pr);
-    }
-    return exact_tex(text, pr);
-  }
-
   // ---- statements of facts, for the notes and tables ----
   std::string fact_tex(const std::string& name, const sema::CheckedBlock* in, const Printers& pr) const {
     if (const sema::Assumption* a = prog_.assumption(name, in); a && a->ast)
@@ -208,15 +199,31 @@ class FileRenderer {
     return out;
   }
 
-  std::string conditions_note(const std::vector<std::string>& nonzero, const std::vector<std::string>& nonnegative,
-                              const Printers& pr) const {
-    std::vector<std::string> conds;
+  // the conditions as the checker presents them (check/shown_conditions.h), each once
+  std::vector<std::string> conditions_tex(const std::vector<check::ShownCondition>& shown, std::set<std::string>& seen,
+                                          const Printers& pr) const {
+    std::vector<std::string> out;
+    for (const auto& c : shown)
+      if (seen.insert(c.text).second) out.push_back("$" + tex_condition(c, pr.names, pr.poly) + "$");
+    return out;
+  }
+
+  std::string conditions_note(const std::vector<check::ShownCondition>& shown, const Printers& pr) const {
     std::set<std::string> seen;
-    for (const auto* list : {&nonzero, &nonnegative})
-      for (const auto& c : *list)
-        if (seen.insert(c).second) conds.push_back("$" + condition_tex(c, pr) + "$");
+    const std::vector<std::string> conds = conditions_tex(shown, seen, pr);
     if (conds.empty()) return {};
     return "where " + join(conds, ", ");
+  }
+
+  // left - right of a refuted step, when the checker read it as a scalar times a value
+  std::string residual_sentence(const check::StepResult& s, const Printers& pr) const {
+    if (!s.residual_form || s.residual_shown.size() > kConditionWidth) return {};
+    try {
+      return " The left side minus the right side is $" +
+             tex_form(*check::resolve_leaves(*s.residual_form, prog_), pr.names, pr.poly) + "$.";
+    } catch (const std::exception&) {
+      return {};
+    }
   }
 
   // The math lines and the notes under them, in the chosen environment.
@@ -243,7 +250,7 @@ class FileRenderer {
     Piece p{b.name.text, b.kind == syntax::Block::Kind::claim ? "claim" : "derivation",
             escape_text(b.title.empty() ? b.name.text : b.title), {}};
     std::vector<std::string> lines, notes;
-    std::vector<std::string> nonzero, nonnegative;
+    std::vector<check::ShownCondition> shown;
     const bool single = b.steps.size() == 2;
     for (std::size_t i = 1; i < b.steps.size(); ++i) {
       const check::StepResult* s = step_result(br, static_cast<unsigned>(i));
@@ -253,15 +260,15 @@ class FileRenderer {
       if (!s) continue;
       const std::string which = single ? std::string("This does not hold") : "Step " + std::to_string(i) + " does not hold";
       if (s->verdict == Verdict::proved) {
-        nonzero.insert(nonzero.end(), s->nonzero.begin(), s->nonzero.end());
-        nonnegative.insert(nonnegative.end(), s->nonnegative.begin(), s->nonnegative.end());
+        shown.insert(shown.end(), s->shown_conditions.begin(), s->shown_conditions.end());
       } else if (s->verdict == Verdict::refuted && s->counterexample) {
         const auto& ce = *s->counterexample;
         std::vector<std::string> at;
         for (const auto& a : ce.point) at.push_back("$" + point_name_tex(a.name, pr) + " = " + point_value_tex(a.value, pr) + "$");
         notes.push_back("$\\times$~" + which + (ce.exact ? "" : " (numerically)") + ": at " +
                         (at.empty() ? std::string("every point") : join(at, ", ")) + " the left side is $" +
-                        components_tex(ce.lhs, pr) + "$ and the right side $" + components_tex(ce.rhs, pr) + "$.");
+                        components_tex(ce.lhs, pr) + "$ and the right side $" + components_tex(ce.rhs, pr) + "$." +
+                        residual_sentence(*s, pr));
       } else if (s->verdict == Verdict::refuted) {
         notes.push_back("$\\times$~" + which + ".");
       } else if (s->verdict == Verdict::vacuous) {  // fails like a refutation, with its reason
@@ -275,7 +282,7 @@ class FileRenderer {
     std::vector<std::string> facts;
     for (const auto& u : used_facts(br)) facts.push_back(fact_tex(u, &cb, pr));
     if (!facts.empty()) notes.insert(notes.begin(), note_symbol() + "~" + join(facts, ", "));
-    if (auto c = conditions_note(nonzero, nonnegative, pr); !c.empty()) notes.push_back(c);
+    if (auto c = conditions_note(shown, pr); !c.empty()) notes.push_back(c);
     p.body = display(lines, notes);
     return p;
   }
@@ -287,14 +294,14 @@ class FileRenderer {
     if (!er) return std::nullopt;
     const Printers pr(prog_, ce.notation);
     std::vector<std::string> notes;
-    if (auto c = conditions_note(er->nonzero, {}, pr); !c.empty()) notes.push_back(c);
+    if (auto c = conditions_note(er->shown_conditions, pr); !c.empty()) notes.push_back(c);
     return Piece{ce.ast->name.text, "emit", {}, display({ce.ast->title + " &= " + pr.poly.value(er->value)}, notes)};
   }
 
   Piece table(const sema::CheckedTable& ct) {
     const Printers pr(prog_, ct.notation);
     Piece p{ct.ast->name.text, "table", escape_text(ct.ast->title.empty() ? ct.ast->name.text : ct.ast->title), {}};
-    std::string s = "\\begin{center}\n\\begin{tabular}{@{}llll@{}}\n\\toprule\nRule & Formula & Assumptions & \\\\\n\\midrule\n";
+    std::string s = "\\begin{center}\n\\begin{tabular}{@{}p{0.24\\linewidth}lp{0.3\\linewidth}l@{}}\n\\toprule\nRule & Formula & Assumptions & \\\\\n\\midrule\n";
     for (std::size_t row : ct.rows) {
       const sema::CheckedBlock& cb = prog_.blocks[row];
       const syntax::Block& b = *cb.ast;
@@ -330,9 +337,7 @@ class FileRenderer {
       std::set<std::string> seen;
       if (br)
         for (const auto& st : br->steps)
-          for (const auto* list : {&st.nonzero, &st.nonnegative})
-            for (const auto& c : *list)
-              if (seen.insert(c).second) assumptions.push_back("$" + condition_tex(c, pr) + "$");
+          for (const auto& c : conditions_tex(st.shown_conditions, seen, pr)) assumptions.push_back(c);
       const std::string verdict = all_proved ? "$\\checkmark$" : refuted ? "$\\times$" : "?";
       s += escape_text(b.title.empty() ? b.name.text : b.title) + " & $" + formula + "$ & " + join(assumptions, ", ") +
            " & " + verdict + " \\\\\n";
