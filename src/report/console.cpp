@@ -46,7 +46,9 @@ std::string elide_condition(const std::string& text) {
   if (text.size() <= kConditionWidth) return text;
   const std::size_t rel = text.rfind(text.find(" != ") != std::string::npos ? " != " : " >= ");
   const std::string tail = rel == std::string::npos ? std::string() : text.substr(rel);
-  return text.substr(0, 60) + " ..." + tail + " (" + std::to_string(text.size()) +
+  std::string head = text.substr(0, 60);
+  while (!head.empty() && head.back() == ' ') head.pop_back();
+  return head + " ..." + tail + " (" + std::to_string(text.size()) +
          " characters; whole in the JSON report)";
 }
 

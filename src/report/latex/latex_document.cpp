@@ -204,7 +204,8 @@ class FileRenderer {
                                           const Printers& pr) const {
     std::vector<std::string> out;
     for (const auto& c : shown)
-      if (seen.insert(c.text).second) out.push_back("$" + tex_condition(c, pr.names, pr.poly) + "$");
+      if (seen.insert(c.text).second)
+        out.push_back(c.text.size() > kConditionWidth ? elided_condition(c) : "$" + tex_condition(c, pr.names, pr.poly) + "$");
     return out;
   }
 

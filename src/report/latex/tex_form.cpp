@@ -94,9 +94,13 @@ std::string tex_form(const Form& f, const TexNames& names, const TexPoly& poly) 
   return "?";
 }
 
+std::string elided_condition(const check::ShownCondition& c) {
+  return "a condition of " + std::to_string(c.text.size()) + " characters (" + (c.nonzero ? "$\\neq " : "$\\geq ") +
+         tex_number(c.rhs) + "$; whole in the JSON report)";
+}
+
 std::string tex_condition(const check::ShownCondition& c, const TexNames& names, const TexPoly& poly) {
-  if (c.text.size() > kConditionWidth)
-    return "\\text{a condition of " + std::to_string(c.text.size()) + " characters (whole in the JSON report)}";
+  if (c.text.size() > kConditionWidth) return "\\text{" + elided_condition(c) + "}";
   std::string lhs;
   try {
     lhs = tex_form(*check::resolve_leaves(*c.lhs, names.program()), names, poly);

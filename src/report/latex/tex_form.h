@@ -19,7 +19,12 @@ constexpr std::size_t kConditionWidth = 80;
 /// A form whose leaves are resolved (check::resolve_leaves).
 std::string tex_form(const check::Form& f, const TexNames& names, const TexPoly& poly);
 
-/// lhs \neq rhs or lhs \geq rhs; elided past kConditionWidth. Leaves are parsed here.
+/// Text (not math, so that it wraps in a table cell) that stands for a condition past
+/// kConditionWidth: "a condition of 128 characters ($\neq 0$; whole in the JSON report)".
+std::string elided_condition(const check::ShownCondition& c);
+
+/// lhs \neq rhs or lhs \geq rhs (math); elided_condition() in \text past kConditionWidth.
+/// Leaves are parsed here.
 std::string tex_condition(const check::ShownCondition& c, const TexNames& names, const TexPoly& poly);
 
 }  // namespace dc::report::latex

@@ -69,6 +69,14 @@ TEST_CASE("golden: every mark, in align* and in aligned with a custom mark", "[l
   dc::test::check_golden(kDir + "marks-aligned.tex", dc::report::latex::render_document(run, o));
 }
 
+TEST_CASE("golden: conditions factored and in the file's notation, a residual as a multiple of I3", "[latex][golden]") {
+  const std::string doc = dc::report::latex::render_document(run_of("conditions.deriv"), options());
+  dc::test::check_golden(kDir + "conditions.tex", doc);
+  // |n|^2 != 0 follows from unit_n and is not printed; |n x m|^2 != 0 is printed once
+  CHECK(doc.find("|\\boldsymbol{n}|^2 \\neq") == std::string::npos);
+  CHECK(doc.find("\\frac{1 - |\\mathbf{q}|^2}{|\\mathbf{q}|^2}I_3") != std::string::npos);
+}
+
 TEST_CASE("a refuted step is never printed as if it held", "[latex]") {
   const auto doc = dc::report::latex::render_document(run_of("marks.deriv"), options());
   CHECK(doc.find("\\mathbf{x}\\mathbf{y} &\\overset{\\times}{\\neq} \\mathbf{y}\\mathbf{x}") != std::string::npos);
