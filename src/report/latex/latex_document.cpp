@@ -161,8 +161,9 @@ class FileRenderer {
     std::vector<std::string> t;
     for (const auto& x : c) t.push_back(exact_tex(x, pr));
     if (t.size() == 1) return t[0];
-    if (t.size() == 3) return "[" + join(t, ", ") + "]^{\\mathsf{T}}";
-    if (t.size() == 4) return "(" + t[0] + ", [" + t[1] + ", " + t[2] + ", " + t[3] + "]^{\\mathsf{T}})";
+    // a long note may break after a component's comma rather than run into the margin
+    if (t.size() == 3) return "[" + join(t, ",\\allowbreak ") + "]^{\\mathsf{T}}";
+    if (t.size() == 4) return "(" + t[0] + ",\\allowbreak [" + t[1] + ",\\allowbreak " + t[2] + ",\\allowbreak " + t[3] + "]^{\\mathsf{T}})";
     if (t.size() == 9) {
       std::string s = "\\left[\\begin{smallmatrix} ";
       for (std::size_t i = 0; i < 9; ++i) s += (i == 0 ? "" : i % 3 == 0 ? " \\\\ " : " & ") + t[i];
@@ -340,8 +341,11 @@ class FileRenderer {
         for (const auto& st : br->steps)
           for (const auto& c : conditions_tex(st.shown_conditions, seen, pr)) assumptions.push_back(c);
       const std::string verdict = all_proved ? "$\\checkmark$" : refuted ? "$\\times$" : "?";
-      s += escape_text(b.title.empty() ? b.name.text : b.title) + " & $" + formula + "$ & " + join(assumptions, ", ") +
-           " & " + verdict + " \\\\\n";
+      // the wrapping columns ragged right: justified, a narrow column stretches its spaces (a
+      // cell is a group, and neither column ends the row, so \\ keeps its meaning)
+      auto ragged = [](const std::string& cell) { return cell.empty() ? cell : "\\raggedright " + cell; };
+      s += ragged(escape_text(b.title.empty() ? b.name.text : b.title)) + " & $" + formula + "$ & " +
+           ragged(join(assumptions, ", ")) + " & " + verdict + " \\\\\n";
     }
     s += "\\bottomrule\n\\end{tabular}\n\\end{center}\n";
     p.body = s;
