@@ -15,6 +15,7 @@ add_library(derivcheck_report
   latex/tex_width.cpp
   latex/step_lines.cpp
   latex/beamer_document.cpp
+  latex/tex_form.cpp
   latex/latex_document.cpp)
 add_library(derivcheck::report ALIAS derivcheck_report)
 target_link_libraries(derivcheck_report PUBLIC derivcheck::check
