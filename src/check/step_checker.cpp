@@ -174,6 +174,9 @@ void record_theorem(StepResult& r, const core::Theorem& t, const TextPrinter& pr
 // The residual as a scalar times a value of the step's shape, when the recogniser finds one
 // (presentation only; the components stay in r.residual).
 void show_residual(StepResult& r, const core::Value& difference, const sema::Program& program, const TextPrinter& printer) {
+  // reading back divides and normalises every component once per candidate: on a residual of
+  // thousands of terms (double_angle_twin) that costs more than the step's budget
+  if (r.residual_value.size() > 3000) return;
   if (const FormPtr f = Recogniser(program).value(difference)) {
     r.residual_form = f;
     r.residual_shown = printer.print(*f);
