@@ -22,10 +22,12 @@ std::string title_frame(const check::FileResult& f) {
   return s + "\\end{frame}\n";
 }
 
+// \relax: a body that starts with a group ({\footnotesize ...}) must not be read as the
+// frame's title or subtitle argument
 std::string frame(const Piece& p) {
-  std::string s = "\\begin{frame}";
-  if (!p.heading.empty()) s += "{" + p.heading + "}";
-  return s + "\n" + p.body + "\\end{frame}\n";
+  std::string s = "\\begin{frame}\\relax\n";
+  if (!p.heading.empty()) s += "\\frametitle{" + p.heading + "}\n";
+  return s + p.body + "\\end{frame}\n";
 }
 
 }  // namespace

@@ -343,7 +343,11 @@ class FileRenderer {
   Piece table(const sema::CheckedTable& ct) {
     const Printers pr(prog_, ct.notation, opt_.layout.parens);
     Piece p{ct.ast->name.text, "table", title_tex(ct.ast->title_parts, ct.ast->name.text, pr), {}};
-    std::string s = "\\begin{center}\n\\begin{tabular}{@{}p{0.24\\linewidth}lp{0.3\\linewidth}l@{}}\n\\toprule\nRule & Formula & Assumptions & \\\\\n\\midrule\n";
+    // every column but the verdict's wraps: inline math breaks after its relations and binary
+    // operators, so a long formula stays inside a Beamer frame too (0.84 of the line, plus the
+    // column gaps and the verdict, fits 307 pt)
+    std::string s = "\\begin{center}\n\\begin{tabular}{@{}p{0.22\\linewidth}p{0.34\\linewidth}p{0.28\\linewidth}l@{}}\n"
+                    "\\toprule\nRule & Formula & Assumptions & \\\\\n\\midrule\n";
     for (std::size_t row : ct.rows) {
       const sema::CheckedBlock& cb = prog_.blocks[row];
       const syntax::Block& b = *cb.ast;
@@ -384,7 +388,7 @@ class FileRenderer {
       // the wrapping columns ragged right: justified, a narrow column stretches its spaces (a
       // cell is a group, and neither column ends the row, so \\ keeps its meaning)
       auto ragged = [](const std::string& cell) { return cell.empty() ? cell : "\\raggedright " + cell; };
-      s += ragged(title_tex(b.title_parts, b.name.text, pr)) + " & $" + formula + "$ & " +
+      s += ragged(title_tex(b.title_parts, b.name.text, pr)) + " & " + ragged("$" + formula + "$") + " & " +
            ragged(join(assumptions, ", ")) + " & " + verdict + " \\\\\n";
     }
     s += "\\bottomrule\n\\end{tabular}\n\\end{center}\n";
