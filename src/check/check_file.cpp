@@ -118,7 +118,8 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
   auto parsed = std::make_shared<ParsedFile>(ParsedFile{diag::SourceFile(path, std::move(text)), {}, {}});
   diag::Sink sink;
   parsed->ast = syntax::parse(parsed->source, sink);
-  parsed->program = sema::elaborate(parsed->ast, parsed->source, sink);
+  parsed->program = sema::elaborate(parsed->ast, parsed->source, sink,
+                                    options.unsafe_tex ? sema::TexTrust::trusted : sema::TexTrust::untrusted);
   const sema::Program& prog = parsed->program;
   const diag::SourceFile& src = parsed->source;
 

@@ -15,6 +15,7 @@ struct CheckOptions {
   core::Limits limits;
   StepBudget budget;           // time and memory per step; each step runs in a child process
   std::uint64_t max_input_bytes = kDefaultMaxInputBytes;  // per input file (--max-input-bytes)
+  bool unsafe_tex = false;     // --unsafe-tex: notation strings and emit titles are trusted TeX (sema/raw_tex.h)
 };
 
 }  // namespace dc::check

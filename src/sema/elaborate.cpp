@@ -62,7 +62,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 class Elaborator {
  public:
-  Elaborator(const syntax::SourceFile& src, diag::Sink& sink) : src_(src), sink_(sink) {}
+  Elaborator(const syntax::SourceFile& src, diag::Sink& sink, TexTrust tex_trust)
+      : src_(src), sink_(sink), tex_trust_(tex_trust) {}
 
   Program run(const syntax::File& file) {
     prog_.ast = &file;
@@ -159,12 +160,9 @@ class Elaborator {
     prog_.notation[n.function.text + "(" + n.name.text + ")"] = n.tex;
   }
 
-  // Raw TeX is pasted into generated documents: refuse what could read or write files (E213).
+  // Raw TeX is pasted into generated documents: only the allowlisted math, unless trusted (E213).
   void check_raw_tex_string(const std::string& value, syntax::Span token, const char* what) {
-    if (auto p = check_raw_tex(value)) {
-      const syntax::Span at = span_in_string(src_.slice(token), token, p->offset, p->length);
-      error(Code::invalid_notation, at, "invalid " + std::string(what) + " string: " + p->message, p->notes);
-    }
+    if (!validate_raw_tex(value, {src_, token}, std::string(what) + " string", tex_trust_, sink_)) throw TypeError{};
   }
 
   void check_new_output(const syntax::Name& n) {
@@ -634,6 +632,7 @@ class Elaborator {
 
   const syntax::SourceFile& src_;
   diag::Sink& sink_;
+  TexTrust tex_trust_;
   Program prog_;
   std::map<std::string, Binding> env_;
   std::map<std::string, syntax::Span> facts_;  // blocks and assumptions, for citations
@@ -644,8 +643,9 @@ class Elaborator {
 
 }  // namespace
 
-Program elaborate(const syntax::File& file, const syntax::SourceFile& source, diag::Sink& sink) {
-  return Elaborator(source, sink).run(file);
+Program elaborate(const syntax::File& file, const syntax::SourceFile& source, diag::Sink& sink,
+                  TexTrust tex_trust) {
+  return Elaborator(source, sink, tex_trust).run(file);
 }
 
 }  // namespace dc::sema

@@ -4,11 +4,15 @@
 // an error is marked not well-typed and the rest of the file is still checked.
 #include "diag/diagnostic.h"
 #include "sema/program.h"
+#include "sema/raw_tex.h"
 #include "syntax/ast.h"
 
 namespace dc::sema {
 
-Program elaborate(const syntax::File& file, const syntax::SourceFile& source, diag::Sink& sink);
+/// `tex_trust`: whether notation strings and emit titles are held to the allowlist of raw_tex.h
+/// (the default) or trusted (--unsafe-tex).
+Program elaborate(const syntax::File& file, const syntax::SourceFile& source, diag::Sink& sink,
+                  TexTrust tex_trust = TexTrust::untrusted);
 
 /// The exact rational value of a number literal: "0.25" is 1/4, never a float.
 GiNaC::numeric parse_number(std::string_view literal);

@@ -1,13 +1,10 @@
-// User text is escaped; raw TeX (notations, emit titles, --mark) is validated: injection
-// attempts are rejected with E213 and a caret inside the string.
+// User text is escaped (raw TeX, validated against the allowlist, is tested in raw_tex_test.cpp).
 #include <catch2/catch.hpp>
 
 #include "check/check_file.h"
 #include "report/latex/escape.h"
-#include "sema/raw_tex.h"
 
 using dc::report::latex::escape_text;
-using dc::sema::check_raw_tex;
 
 TEST_CASE("text: every special character prints as itself", "[latex][escape]") {
   CHECK(escape_text("a_b & c") == "a\\_b \\& c");
@@ -25,47 +22,6 @@ TEST_CASE("text: UTF-8", "[latex][escape]") {
   CHECK(escape_text("a – b") == "a -- b");
   CHECK(escape_text("\xE2\x98\x83") == "?");  // a snowman has no pdflatex glyph
   CHECK(escape_text("\xFF") == "?");          // invalid UTF-8
-}
-
-TEST_CASE("raw TeX: ordinary notations are accepted", "[latex][escape][raw]") {
-  for (const char* ok : {"\\mathbf{q}", "\\boldsymbol{q}", "q", "R_Q(\\mathbf{q})", "\\overline{\\mathbf{x}}", "p'",
-                         "\\mathcal{R}", "\\{x\\}", "50\\%", "\\tilde{x}_{\\mathrm{max}}", "\\includegraphics"})
-    CHECK_FALSE(check_raw_tex(ok));
-}
-
-TEST_CASE("raw TeX: every forbidden control sequence is rejected", "[latex][escape][raw]") {
-  for (const char* bad : {"\\input{x}", "\\include{x}", "\\write18{rm -rf}", "\\openout1=x", "\\read16 to \\x",
-                          "\\catcode`\\@=11", "\\immediate\\write", "^^5cinput", "\\csname input\\endcsname",
-                          "\\scantokens{x}", "\\openin1=x", "\\readline1 to\\x", "\\pdfobj file{x}", "\\pdffiledump",
-                          "\\usepackage{x}", "\\makeatletter", "\\ExplSyntaxOn", "\\special{x}", "\\endinput"}) {
-    INFO(bad);
-    const auto p = check_raw_tex(bad);
-    REQUIRE(p);
-    CHECK(p->offset == 0);
-  }
-}
-
-TEST_CASE("raw TeX: characters that would break the document are rejected", "[latex][escape][raw]") {
-  for (const char* bad : {"x%", "x#", "$x$", "a&b", "a\\\\b", "\\mathbf{q", "q}", "x\\", "", "α", "a\x01"}) {
-    INFO(bad);
-    CHECK(check_raw_tex(bad));
-  }
-  CHECK(check_raw_tex("\\mathbf{q}\\input")->offset == 10);
-}
-
-TEST_CASE("an injection attempt in a notation or emit title is an E213 error at the culprit", "[latex][escape][raw]") {
-  dc::check::CheckOptions opt;
-  const auto fr = dc::check::check_source("t.deriv",
-                                          "real a\nnotation a \"x\\\\\\\"\\input{/etc/passwd}\"\n"
-                                          "emit e \"\\immediate\\write18{id}\" = a\n",
-                                          opt);
-  REQUIRE(fr.bad_input);
-  REQUIRE(fr.diagnostics.size() == 2);
-  for (const auto& d : fr.diagnostics) CHECK(d.code == dc::diag::Code::invalid_notation);
-  // the caret is on \input, after the escaped backslash and quote: x\\\"  (5 source bytes)
-  const auto& src = fr.parsed->source;
-  CHECK(src.slice(fr.diagnostics[0].span) == "\\input");
-  CHECK(src.slice(fr.diagnostics[1].span) == "\\immediate");
 }
 
 TEST_CASE("a notation for a function applied to a name needs a one-argument builtin", "[latex][escape]") {
