@@ -116,6 +116,9 @@ class AllowlistParser {
   // first ']' ends the argument whatever else is open.
   void list(Stop stop, bool in_optional, std::size_t opened_at) {
     Base base;
+    // At the top level a script needs a base of the string's own: the string is printed after
+    // other math, and x_2 followed by "_1" would be a double subscript.
+    bool has_base = stop != Stop::end;
     for (;;) {
       skip_spaces();
       if (at_end()) {
@@ -134,6 +137,10 @@ class AllowlistParser {
         if (stop == Stop::bracket) return void(++i_);
         refuse(i_, 1, "this ']' would end the optional argument of \\sqrt here", {"put it in braces: {]}"});
       }
+      if ((c == '^' || c == '_' || c == '\'') && !has_base)
+        refuse(i_, 1, std::string(c == '\'' ? "a prime" : c == '^' ? "a superscript" : "a subscript") +
+                          " at the start has no base: it would attach to the math before the notation",
+               {"write {}" + std::string(1, c) + "... for one on nothing"});
       if (c == '^' || c == '_') {
         script(base);
         continue;
@@ -142,6 +149,7 @@ class AllowlistParser {
         primes(base);
         continue;
       }
+      has_base = true;
       if (c == '{') {
         const std::size_t at = i_++;
         list(Stop::brace, false, at);
@@ -209,10 +217,10 @@ class AllowlistParser {
     switch (cmd.args) {
       case TexArgs::math_char:
       case TexArgs::none: return;
-      case TexArgs::math: return argument(c);
+      case TexArgs::math: return argument(c, Unbraced::math_char);
       case TexArgs::math2:
-        argument(c);
-        return argument(c);
+        argument(c, Unbraced::any_symbol);
+        return argument(c, Unbraced::any_symbol);
       case TexArgs::root:
         skip_spaces();
         if (!at_end() && peek() == '[') {
@@ -221,7 +229,7 @@ class AllowlistParser {
           const std::size_t at = i_++;
           list(Stop::bracket, true, at);
         }
-        return argument(c);
+        return argument(c, Unbraced::math_char);
       case TexArgs::text: return text_argument(c);
       case TexArgs::left:
         delimiter(c, in_optional);
@@ -232,7 +240,12 @@ class AllowlistParser {
   }
 
   // The argument of a command: a group, one character or one command without arguments.
-  void argument(const Control& of) {
+  // What an argument without braces may be besides one character: \frac and the other
+  // two-argument commands are macros, which take any one token; \sqrt, the accents and
+  // \overline end in TeX primitives (\radical, \mathaccent) that read a math field, like ^ does.
+  enum class Unbraced { math_char, any_symbol };
+
+  void argument(const Control& of, Unbraced unbraced) {
     skip_spaces();
     if (at_end()) refuse(of.at, of.length, of.text() + " needs an argument here", {"write it in braces after it"});
     const char c = peek();
@@ -243,7 +256,8 @@ class AllowlistParser {
     if (c == '\\') {
       const Control a = control();
       const TexCommand& cmd = allowed(a);
-      if (cmd.args != TexArgs::math_char && cmd.args != TexArgs::none)
+      const bool ok = cmd.args == TexArgs::math_char || (unbraced == Unbraced::any_symbol && cmd.args == TexArgs::none);
+      if (!ok)
         refuse(a.at, a.length, "the argument " + a.text() + " of " + of.text() + " must be in braces",
                {"write " + of.tex() + "{" + a.tex() + "...}"});
       return;
@@ -385,6 +399,12 @@ std::optional<RawTexProblem> check_raw_tex(std::string_view tex, TexTrust trust)
   } catch (const Refusal& r) {
     return r.problem;
   }
+  // x' followed by spaces: a superscript printed after the notation (x' ^2) would be a second
+  // one, since TeX merges a prime only with a ^ right after it
+  const std::size_t last = tex.find_last_not_of(' ');
+  if (tex[last] == '\'' && last + 1 < tex.size())
+    return RawTexProblem{last + 1, tex.size() - last - 1, "a space after the final prime",
+                         {"remove it: a superscript printed after the notation would be a second one"}};
   return std::nullopt;
 }
 

@@ -25,14 +25,16 @@ std::vector<TexCommand> build_allowlist() {
                      "approx", "equiv", "sim", "simeq", "propto", "in", "ni", "subset", "subseteq", "supset",
                      "supseteq", "perp", "parallel", "mid", "to", "rightarrow", "leftarrow", "leftrightarrow",
                      "Rightarrow", "Leftarrow", "Leftrightarrow"});
-  // other symbols, delimiters, large operators
+  // other symbols and delimiters
   add(A::math_char, {"top", "bot", "prime", "intercal", "infty", "partial", "nabla", "ell", "imath", "jmath",
                      "emptyset", "varnothing", "forall", "exists", "neg", "lnot", "dagger", "checkmark", "langle",
                      "rangle", "lvert", "rvert", "lVert", "rVert", "lfloor", "rfloor", "lceil", "rceil", "vert",
-                     "Vert", "|", "sum", "prod", "coprod", "bigcup", "bigcap", "bigoplus", "bigotimes"});
+                     "Vert", "|"});
   // Commands without arguments that are macros
   add(A::none, {"ne", "neq", "notin", "cong", "mapsto", "colon", "implies", "iff", "hbar", "angle", "cdots",
-                "ldots", "dots", "vdots", "ddots", "{", "}", "int", "iint", "oint"});
+                "ldots", "dots", "vdots", "ddots", "{", "}"});
+  // large operators (amsmath makes them macros)
+  add(A::none, {"sum", "prod", "coprod", "bigcup", "bigcap", "bigoplus", "bigotimes", "int", "iint", "oint"});
   // function names
   add(A::none, {"sin", "cos", "tan", "cot", "sec", "csc", "arcsin", "arccos", "arctan", "sinh", "cosh", "tanh",
                 "exp", "log", "ln", "lg", "det", "dim", "ker", "deg", "arg", "gcd", "lim", "liminf", "limsup", "max",
@@ -70,8 +72,10 @@ const TexCommand* find_tex_command(std::string_view name) {
 std::vector<std::string> usage_examples(const TexCommand& command) {
   const std::string c = "\\" + std::string(command.name);
   switch (command.args) {
-    case A::math_char: return {c, "x" + c + " y^2", "x^" + c + "_" + c, c + "'^2", "\\mathbf" + c, "\\frac" + c + "2"};
-    case A::none: return {c, "x" + c + " y^2", "x^{" + c + "}_{" + c + "}", c + "'", "\\mathbf" + c, "\\frac" + c + "2"};
+    case A::math_char:
+      return {c, "x" + c + " y^2", "x^" + c + "_" + c, c + "'^2", "\\mathbf" + c, "\\sqrt" + c, "\\bar" + c, "\\frac" + c + "2"};
+    case A::none:
+      return {c, "x" + c + " y^2", "x^{" + c + "}_{" + c + "}", c + "'", "\\mathbf{" + c + "}", "\\frac" + c + "2"};
     case A::math: return {c + "{q}", c + " q^2", c + "{\\alpha}_1'", "x^{" + c + "{y}}", c + "\\alpha", c + "{}"};
     case A::math2: return {c + "{a}{b}", c + " ab^2", c + "\\alpha\\beta_{" + c + "{c}{d}}", c + "{}{}"};
     case A::root: return {c + "{x}", c + " x^2", c + "[3]{x}_1", c + " [n] {x}", c + "[]{}", c + "[{]}]{x}"};

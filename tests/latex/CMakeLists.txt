@@ -15,3 +15,12 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/derivations)
                    ${PROJECT_SOURCE_DIR}/derivations)
   set_tests_properties(latex_bundled_pdf PROPERTIES TIMEOUT 300)
 endif()
+
+# Raw TeX: injections refused, every allowlisted command and random accepted strings compiled
+# with pdflatex, no file contents in the PDF (raw_tex_test.sh).
+add_executable(tex_examples tex_examples.cpp)
+target_link_libraries(tex_examples PRIVATE derivcheck::sema)
+derivcheck_target_settings(tex_examples)
+add_test(NAME latex_raw_tex
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/raw_tex_test.sh $<TARGET_FILE:derivcheck> $<TARGET_FILE:tex_examples>)
+set_tests_properties(latex_raw_tex PROPERTIES TIMEOUT 400)

@@ -130,6 +130,10 @@ TEST_CASE("raw TeX: catcode tricks and characters that break the document are re
 TEST_CASE("raw TeX: math that TeX would stop on is refused", "[latex][raw]") {
   for (const Refused& r : std::initializer_list<Refused>{
            {"x^2^3", 3, 1, "a second superscript"},
+           {"^2", 0, 1, "a superscript at the start has no base"},
+           {" 'x", 1, 1, "a prime at the start has no base"},  // ' ' after a' would be a double superscript
+           {"_1", 0, 1, "a subscript at the start"},
+           {"x'  ", 2, 2, "a space after the final prime"},
            {"x_1 _2", 4, 1, "a second subscript"},
            {"x^2'", 3, 1, "a prime after a superscript"},
            {"x' '", 3, 1, "a prime after a superscript"},
@@ -142,6 +146,8 @@ TEST_CASE("raw TeX: math that TeX would stop on is refused", "[latex][raw]") {
            {"x^\\sin", 2, 4, "'\\sin' after '^' must be in braces"},
            {"x_\\text{max}", 2, 5, "'\\text' after '_' must be in braces"},
            {"\\frac\\sqrt{x}{2}", 5, 5, "must be in braces"},
+           {"\\sqrt\\sum", 5, 4, "the argument '\\sum' of '\\sqrt' must be in braces"},
+           {"\\bar\\,", 4, 2, "must be in braces"},
            {"\\left( x", 0, 5, "'\\left' without a matching '\\right'"},
            {"x \\right)", 2, 6, "'\\right' without a '\\left'"},
            {"{\\left( x } \\right)", 10, 1, "closes the group before the '\\right'"},
