@@ -1,6 +1,6 @@
 # The derivcheck executable: options and exit codes only. What can be tested without running
 # the binary (inputs, report requests, exit codes) is a library that tests/unit/cli links.
-add_library(derivcheck_cli inputs.cpp report_request.cpp exit_codes.cpp large_stack.cpp)
+add_library(derivcheck_cli inputs.cpp report_request.cpp exit_codes.cpp large_stack.cpp latex_output.cpp)
 add_library(derivcheck::cli ALIAS derivcheck_cli)
 find_package(Threads REQUIRED)
 target_link_libraries(derivcheck_cli PUBLIC derivcheck::report PRIVATE Threads::Threads)

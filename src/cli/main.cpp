@@ -16,6 +16,8 @@
 #include "diag/codes.h"
 #include "expand/blocks.h"
 #include "expand/expand.h"
+#include "cli/latex_output.h"
+#include "report/atomic_directory.h"
 #include "report/atomic_file.h"
 #include "report/output_file.h"
 #include "report/console.h"
@@ -114,6 +116,14 @@ void add_max_input_bytes(CLI::App& cmd, dc::check::CheckOptions& options) {
       ->check(CLI::PositiveNumber);
 }
 
+// --unsafe-tex, the same for every subcommand that reads .deriv files: raw TeX is validated
+// when a file is checked, so `check` refuses what `latex` would refuse.
+void add_unsafe_tex(CLI::App& cmd, dc::check::CheckOptions& options) {
+  cmd.add_flag("--unsafe-tex", options.unsafe_tex,
+               "trust the raw TeX of notation strings and emit titles (and --mark): accept any TeX whose braces "
+               "balance, not only the allowlisted math (E213; only for sources you trust)");
+}
+
 struct LatexArgs {
   std::string out;
   bool standalone = false;
@@ -121,74 +131,106 @@ struct LatexArgs {
   std::string mark = "\\overset{*}{=}";
 };
 
-// derivcheck latex: check, then typeset from the result tree. Nothing is written unless every
-// file was read, parsed and type-checked and the exact and numeric paths agreed; each file is
-// written atomically.
-int run_latex(const std::vector<std::string>& paths, const dc::check::CheckOptions& options, const LatexArgs& args,
-              dc::report::ConsoleOptions console) {
+// --mark's TeX, validated like a notation string: the problem with a caret under it.
+bool mark_is_valid(const std::string& mark, dc::sema::TexTrust trust) {
+  const auto p = dc::sema::check_raw_tex(mark, trust);
+  if (!p) return true;
+  std::cerr << "derivcheck: error: invalid --mark: " << p->message << " [E213]\n"
+            << "  --mark " << mark << "\n"
+            << "         " << std::string(p->offset, ' ') << '^' << std::string(p->length > 1 ? p->length - 1 : 0, '~')
+            << "\n";
+  for (const auto& n : p->notes) std::cerr << "note: " << n << "\n";
+  return false;
+}
+
+// -o OUT that cannot be what the other options ask for: a usage error before any checking.
+bool output_is_usable(const LatexArgs& args) {
   namespace fs = std::filesystem;
-  using namespace dc;
-  if (auto p = sema::check_raw_tex(args.mark)) {
-    std::cerr << "derivcheck: error: invalid --mark: " << p->message << "\n";
-    return cli::usage;
-  }
-  const bool to_stdout = report::is_standard_output_name(args.out);
-  if (to_stdout && !args.standalone) {
-    std::cerr << "derivcheck: error: -o - (standard output) needs --standalone; without it derivcheck writes one "
-                 "fragment per block into a directory\n";
-    return cli::usage;
-  }
+  if (dc::report::is_standard_output_name(args.out)) return true;
   std::error_code ec;
   if (args.standalone && fs::is_directory(args.out, ec)) {
     std::cerr << "derivcheck: error: -o " << args.out << " is a directory; --standalone writes one .tex file\n";
-    return cli::usage;
+    return false;
   }
-  if (!args.standalone && fs::exists(args.out, ec) && !fs::is_directory(args.out, ec)) {
+  if (args.standalone) return true;
+  if (fs::exists(args.out, ec) && !fs::is_directory(args.out, ec)) {
     std::cerr << "derivcheck: error: -o " << args.out
               << " is a file; without --standalone derivcheck writes one fragment per block into a directory\n";
-    return cli::usage;
+    return false;
   }
+  if (const auto foreign = dc::report::foreign_entries(args.out, dc::cli::is_generated_fragment); !foreign.empty()) {
+    std::cerr << "derivcheck: error: -o " << args.out << " holds files derivcheck did not write ("
+              << foreign.front().filename().string() << (foreign.size() > 1 ? " and others" : "")
+              << "); the fragment directory is replaced as a whole, so give the fragments a directory of their own\n";
+    return false;
+  }
+  return true;
+}
+
+// Writes the LaTeX of the typesettable files: cli::ok, or (after printing why) the exit code of
+// the failure: usage for two inputs of the same name, bad_input for an output not written.
+int write_latex(const dc::check::RunResult& typeset, const LatexArgs& args, const dc::report::latex::LatexOptions& opt,
+                 std::ostream& messages) {
+  using namespace dc;
+  const bool to_stdout = report::is_standard_output_name(args.out);
+  try {
+    if (args.standalone) {
+      report::write_output(args.out, report::latex::render_document(typeset, opt));
+      messages << "wrote " << (to_stdout ? "standard output" : args.out) << "\n";
+      return cli::ok;
+    }
+    const auto files = report::latex::render_fragments(typeset, opt);
+    if (const std::string twice = cli::duplicate_fragment_name(files); !twice.empty()) {
+      std::cerr << "derivcheck: error: two inputs would both write " << twice
+                << " (input files with the same name); no LaTeX written\n";
+      return cli::usage;
+    }
+    if (to_stdout) {
+      report::write_output(args.out, cli::concatenated_fragments(files));
+      messages << "wrote " << files.size() << (files.size() == 1 ? " fragment" : " fragments") << " to standard output\n";
+      return cli::ok;
+    }
+    std::vector<report::NamedContents> named;
+    for (const auto& f : files) named.push_back({f.name, f.text});
+    report::replace_directory_atomically(args.out, named, cli::is_generated_fragment);
+    messages << "wrote " << files.size() << (files.size() == 1 ? " fragment" : " fragments") << " to " << args.out << "\n";
+    return cli::ok;
+  } catch (const report::WriteError& e) {
+    std::cerr << "derivcheck: error: " << e.what() << " [E502]\n";
+    return cli::bad_input;
+  }
+}
+
+// derivcheck latex: check, then typeset from the result tree. A file with bad input is left
+// out (the others are typeset, and the exit code is 65); an internal error anywhere writes
+// nothing. Each output is written all or nothing: the document atomically, the fragments as a
+// directory replaced whole (report/atomic_directory.h).
+int run_latex(const std::vector<std::string>& paths, const dc::check::CheckOptions& options, const LatexArgs& args,
+              dc::report::ConsoleOptions console) {
+  using namespace dc;
+  if (!mark_is_valid(args.mark, options.unsafe_tex ? sema::TexTrust::trusted : sema::TexTrust::untrusted))
+    return cli::usage;
+  if (!output_is_usable(args)) return cli::usage;
   const auto run = check_all(paths, options);
   console.quiet = true;
-  // with -o - the document alone goes to stdout
-  std::ostream& messages = to_stdout || report::goes_to_standard_output(args.out) ? std::cerr : std::cout;
+  // with -o - the LaTeX alone goes to stdout
+  std::ostream& messages = report::goes_to_standard_output(args.out) ? std::cerr : std::cout;
   report::print_console(messages, run, console);
   const int code = exit_code(run, options);
-  if (code != cli::ok && code != cli::not_met && code != cli::limit_only) {
+  const auto typeset = cli::typesettable_files(run);
+  if (code == cli::internal_error || typeset.files.empty()) {
     std::cerr << "derivcheck: no LaTeX written\n";
     return code;
   }
+  for (const auto& f : run.files)
+    if (f.bad_input || !f.parsed) std::cerr << "derivcheck: " << f.path << " has errors; its blocks are not typeset\n";
   report::latex::LatexOptions opt;
   opt.standalone = args.standalone;
   opt.env = args.env;
   opt.mark = args.mark;
   opt.version = kVersion;
-  try {
-    if (args.standalone) {
-      report::write_output(args.out, report::latex::render_document(run, opt));
-      messages << "wrote " << (to_stdout ? "standard output" : args.out) << "\n";
-    } else {
-      const auto files = report::latex::render_fragments(run, opt);
-      std::map<std::string, int> seen;
-      for (const auto& f : files)
-        if (++seen[f.name] == 2) {
-          std::cerr << "derivcheck: error: two inputs would both write " << f.name
-                    << " (input files with the same name); no LaTeX written\n";
-          return cli::usage;
-        }
-      fs::create_directories(args.out);
-      for (const auto& f : files) report::write_output(fs::path(args.out) / f.name, f.text);
-      messages << "wrote " << files.size() << (files.size() == 1 ? " fragment" : " fragments") << " to " << args.out
-                << "\n";
-    }
-  } catch (const report::WriteError& e) {
-    std::cerr << "derivcheck: error: " << e.what() << " [E502]\n";
-    return cli::bad_input;
-  } catch (const fs::filesystem_error& e) {
-    std::cerr << "derivcheck: error: cannot write " << args.out << ": " << e.code().message() << " [E502]\n";
-    return cli::bad_input;
-  }
-  return code;
+  const int written = write_latex(typeset, args, opt, messages);
+  return written == cli::ok ? code : written;
 }
 
 struct ExpandArgs {
@@ -283,6 +325,7 @@ int run_main(int argc, char** argv) {
   check->add_flag("--certificate", console.certificates, "print the cofactors of proofs that used assumptions");
   check->add_flag("--strict", options.strict, "a step that needs an assumption it does not cite fails");
   add_max_input_bytes(*check, options);
+  add_unsafe_tex(*check, options);
   // A validator, so that a bad KIND is a usage error with CLI11's usual message and exit code.
   const CLI::Validator report_spec(
       [](std::string& spec) {
@@ -304,19 +347,24 @@ int run_main(int argc, char** argv) {
   CLI::App* latex = app.add_subcommand("latex", "check the given .deriv files and typeset them in LaTeX, in their notation");
   latex->add_option("paths", latex_paths, "files or directories")->required();
   latex->add_option("-o,--output", latex_args.out,
-                    "with --standalone: the .tex file (- for standard output); otherwise the directory for one "
-                    "fragment per block")
+                    "with --standalone: the .tex file; otherwise the directory for one fragment per block, "
+                    "replaced as a whole; - for standard output (the fragments one after the other)")
       ->required();
   latex->add_flag("--standalone", latex_args.standalone, "write one document that compiles as is");
   latex->add_option("--env", latex_args.env, "the math environment of each block: align* (default) or aligned")
       ->check(CLI::IsMember({"align*", "aligned"}));
-  latex->add_option("--mark", latex_args.mark, "the TeX for a step that needed an assumption (default \\overset{*}{=})");
+  latex->add_option("--mark", latex_args.mark,
+                    "the TeX for a step that needed an assumption (default \\overset{*}{=}; the note repeats the "
+                    "symbol above the relation of \\overset or \\stackrel)");
   latex->add_option("--seed", options.seed, "seed of every randomized search");
   add_budget_options(latex, options, memory_mib);
   add_max_input_bytes(*latex, options);
+  add_unsafe_tex(*latex, options);
   latex->footer(std::string(kExitCodes) +
-                "Nothing is written when the exit code is 65 or 70; files are written atomically\n"
-                "(-o - with --standalone: standard output, and the messages go to stderr).\n");
+                "A file with bad input (65) is left out and reported; the others are typeset. Nothing is\n"
+                "written on exit 70, or when no file could be typeset. Outputs are written all or nothing:\n"
+                "the document atomically; the fragment directory is replaced whole, and only if it holds\n"
+                "nothing but fragments derivcheck wrote. -o - is standard output (messages go to stderr).\n");
 
   ExpandArgs expand_args;
   CLI::App* expand = app.add_subcommand(
@@ -331,6 +379,7 @@ int run_main(int argc, char** argv) {
   expand->add_option("--title", expand_args.title, "the generated block's title");
   expand->add_option("--seed", options.seed, "seed of the checker's randomized search");
   add_max_input_bytes(*expand, options);
+  add_unsafe_tex(*expand, options);
   expand->footer("Exit codes:\n  0   every generated step was proved\n  1   some step was not\n  2   usage error\n"
                  "  3   the steps not proved all hit a size or time limit (verdict limit)\n"
                  "  65  bad input: the file has errors or cannot be read, or the expression cannot be expanded\n"

@@ -6,6 +6,7 @@ add_library(derivcheck_report
   json_report.cpp
   junit_report.cpp
   atomic_file.cpp
+  atomic_directory.cpp
   output_file.cpp
   latex/escape.cpp
   latex/tex_text.cpp

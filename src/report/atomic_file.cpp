@@ -47,16 +47,31 @@ class TempFile {
 
 /// The mode a newly created file would get from open(..., 0666): mkstemp makes its file 0600,
 /// which would keep a CI artifact from being read by the user who publishes it.
-mode_t default_mode() {
-  // umask() can only be read by setting it; derivcheck is single-threaded, so restoring it at
-  // once is safe.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  return 0666 & ~mask;
+mode_t default_mode() { return 0666 & ~current_umask(); }
+
+/// write() until everything is written; the errno of a failure.
+int write_fully(int fd, std::string_view contents) {
+  while (!contents.empty()) {
+    const ssize_t n = ::write(fd, contents.data(), contents.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return errno;
+    }
+    contents.remove_prefix(static_cast<std::size_t>(n));
+  }
+  return 0;
 }
 
-/// Makes the rename itself durable. Best effort: the new file is complete and in place by then,
-/// so a failure here is not a failure to write it.
+}  // namespace
+
+mode_t current_umask() {
+  // umask() can only be read by setting it; the umask is not changed by any other thread of
+  // derivcheck, so restoring it at once is safe.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  return mask;
+}
+
 void sync_directory(const std::filesystem::path& dir) {
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return;
@@ -64,7 +79,15 @@ void sync_directory(const std::filesystem::path& dir) {
   ::close(fd);
 }
 
-}  // namespace
+void write_new_file(const std::filesystem::path& path, std::string_view contents,
+                    const std::filesystem::path& reported_as) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, default_mode());
+  if (fd < 0) throw WriteError(reported_as, errno_text(errno));
+  int err = write_fully(fd, contents);
+  if (!err && ::fsync(fd) != 0) err = errno;
+  if (::close(fd) != 0 && !err) err = errno;
+  if (err) throw WriteError(reported_as, errno_text(err));
+}
 
 WriteError::WriteError(std::filesystem::path path, std::string reason)
     : std::runtime_error("cannot write " + path.string() + ": " + reason),
@@ -83,17 +106,7 @@ void write_atomically(const std::filesystem::path& path, std::string_view conten
   const mode_t mode = exists && S_ISREG(existing.st_mode) ? (existing.st_mode & 07777) : default_mode();
   if (::fchmod(tmp.fd(), mode) != 0) fail(errno);
 
-  const char* p = contents.data();
-  std::size_t left = contents.size();
-  while (left > 0) {
-    const ssize_t n = ::write(tmp.fd(), p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail(errno);
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
+  if (const int err = write_fully(tmp.fd(), contents)) fail(err);
   if (::fsync(tmp.fd()) != 0) fail(errno);
   if (tmp.close() != 0) fail(errno);
   if (::rename(tmp.name().c_str(), path.c_str()) != 0) fail(errno);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <sys/types.h>
 
 namespace dc::report {
 
@@ -29,5 +30,20 @@ class WriteError : public std::runtime_error {
 /// A new file gets the permissions 0666 minus the umask; a replaced file keeps its permissions.
 /// If `path` is a symbolic link, the link itself is replaced, not its target.
 void write_atomically(const std::filesystem::path& path, std::string_view contents);
+
+// The building blocks, shared with atomic_directory.h.
+
+/// Creates `path`, which must not exist, with exactly `contents`, the permissions of a new file
+/// (0666 minus the umask), flushed to disk. Throws WriteError naming `reported_as` (the file the
+/// user asked for, when `path` is a temporary one); a failure may leave a partial `path`.
+void write_new_file(const std::filesystem::path& path, std::string_view contents,
+                    const std::filesystem::path& reported_as);
+
+/// Makes renames in `dir` durable. Best effort: what was renamed is complete and in place by
+/// then, so a failure here is not a failure to write it.
+void sync_directory(const std::filesystem::path& dir);
+
+/// The process's umask (read without changing it for longer than two system calls).
+mode_t current_umask();
 
 }  // namespace dc::report

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # The latex subcommand end to end: the files it writes equal the golden files byte for byte
 # (with DERIVCHECK_UPDATE_GOLDEN=1 it rewrites them instead), bad input writes nothing and
-# leaves an existing file alone, injection attempts are refused, nothing half-written remains.
+# leaves an existing file alone, injection attempts are refused, nothing half-written remains;
+# -o - is standard output, --mark's note repeats its symbol, a file with a typo does not stop
+# the others, the fragment directory is replaced whole or not at all.
 #   cli_test.sh DERIVCHECK GOLDEN_DIR
 set -uo pipefail
-derivcheck=$1
+derivcheck=$(realpath "$1")
 golden=$(cd "$2" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -66,6 +68,65 @@ DERIV
 "$derivcheck" latex "$tmp/wrong.deriv" --standalone -o "$tmp/wrong.tex" >/dev/null 2>&1
 [ $? = 1 ] || fail "refuted: expected exit 1"
 grep -qF '\overset{\times}{\neq}' "$tmp/wrong.tex" || fail "refuted step not marked"
+
+# 6. -o - writes to standard output, the messages go to stderr: the document, or the fragments
+# one after the other, each after "% ---- NAME" (split here, they equal the golden fragments)
+"$derivcheck" latex rotation.deriv --standalone -o - >"$tmp/stdout.tex" 2>"$tmp/err" || fail "-o - standalone: exit $?"
+same rotation.tex "$tmp/stdout.tex"
+grep -q 'wrote standard output' "$tmp/err" || fail "-o -: the message is not on stderr: $(cat "$tmp/err")"
+"$derivcheck" latex rotation.deriv -o - >"$tmp/stdout-fragments" 2>/dev/null || fail "-o - fragments: exit $?"
+mkdir -p "$tmp/split"
+awk -v dir="$tmp/split" '/^% ---- /{f=dir "/" $3; next} {print > f}' "$tmp/stdout-fragments"
+[ "${DERIVCHECK_UPDATE_GOLDEN:-}" = 1 ] || diff -r fragments "$tmp/split" >&2 || fail "-o - fragments differ from fragments/"
+
+# 7. --mark '\stackrel{*}{=}': the note under the block repeats only the symbol above it
+"$derivcheck" latex marks.deriv --standalone --mark '\stackrel{*}{=}' -o "$tmp/stackrel.tex" >/dev/null 2>&1
+[ $? = 1 ] || fail "--mark stackrel: expected exit 1 (marks.deriv has refuted steps)"
+grep -qF '&\stackrel{*}{=}' "$tmp/stackrel.tex" || fail "--mark stackrel: the mark is not used"
+grep -qF '{\footnotesize\noindent ${}^{*}$~' "$tmp/stackrel.tex" || fail "--mark stackrel: the note does not start with *"
+grep -F 'footnotesize' "$tmp/stackrel.tex" | grep -qF 'stackrel' && fail "--mark stackrel: the note repeats the whole mark"
+
+# 8. a file with a typo does not stop the others: they are written, the bad one is reported, exit 65
+mkdir -p "$tmp/two"
+cp rotation.deriv "$tmp/two/"
+printf 'real a\nclaim typo:\n  a = = a\nend\n' >"$tmp/two/typo.deriv"
+(cd "$tmp/two" && "$derivcheck" latex rotation.deriv typo.deriv -o frag >out 2>&1)
+code=$?
+[ "$code" = 65 ] || fail "typo: exit $code, expected 65"
+grep -q '^typo.deriv:3:' "$tmp/two/out" || fail "typo: the error is not reported: $(cat "$tmp/two/out")"
+grep -q 'typo.deriv has errors; its blocks are not typeset' "$tmp/two/out" || fail "typo: not reported as left out"
+diff -r fragments "$tmp/two/frag" >&2 || fail "typo: the good file's fragments are not all there, or not only them"
+(cd "$tmp/two" && "$derivcheck" latex rotation.deriv typo.deriv --standalone -o doc.tex >/dev/null 2>&1)
+[ $? = 65 ] || fail "typo standalone: expected exit 65"
+grep -q 'section\*{Rotation' "$tmp/two/doc.tex" && ! grep -q 'typo' "$tmp/two/doc.tex" ||
+  fail "typo standalone: the document should hold rotation.deriv and not typo.deriv"
+(cd "$tmp/two" && "$derivcheck" latex typo.deriv --standalone -o only-bad.tex >/dev/null 2>&1)
+[ $? = 65 ] && [ ! -e "$tmp/two/only-bad.tex" ] || fail "no file typeset: something was written"
+
+# 9. the fragment directory is replaced whole: a stale fragment goes, a foreign file stops it (exit 2)
+cp fragments/rotation-RQ.tex "$tmp/two/frag/rotation-gone.tex"  # a generated fragment of a deleted block
+(cd "$tmp/two" && "$derivcheck" latex rotation.deriv -o frag >/dev/null 2>&1) || fail "replace: exit $?"
+[ ! -e "$tmp/two/frag/rotation-gone.tex" ] || fail "a stale fragment was not removed"
+echo "my notes" >"$tmp/two/frag/notes.txt"
+(cd "$tmp/two" && "$derivcheck" latex rotation.deriv -o frag >out 2>&1)
+[ $? = 2 ] || fail "foreign file: expected exit 2"
+grep -q 'holds files derivcheck did not write (notes.txt)' "$tmp/two/out" || fail "foreign file: $(cat "$tmp/two/out")"
+[ "$(cat "$tmp/two/frag/notes.txt")" = "my notes" ] && diff -r -x notes.txt fragments "$tmp/two/frag" >/dev/null ||
+  fail "foreign file: the directory was changed"
+rm "$tmp/two/frag/notes.txt"
+
+# 10. all or nothing: a full disk (RLIMIT_FSIZE) while writing the fragments leaves the old ones
+cp -r "$tmp/two/frag" "$tmp/two/before"
+sed -i 's/notation q "\\mathbf{q}"/notation q "\\mathbf{Q}"/' "$tmp/two/rotation.deriv"  # every fragment changes
+{ printf 'real zz\nderivation long_block:\n  zz\n'; for i in $(seq 150); do printf '  = zz + %d - %d\n' "$i" "$i"; done; printf 'end\n'; } \
+  >>"$tmp/two/rotation.deriv"  # written last, larger than the 2 KiB limit below
+(cd "$tmp/two" && trap '' XFSZ && ulimit -f 2 && exec "$derivcheck" latex rotation.deriv -o frag 2>&1 | cat >out)
+[ $? = 65 ] || fail "full disk: expected exit 65"
+grep -q 'E502' "$tmp/two/out" || fail "full disk: no E502: $(cat "$tmp/two/out")"
+diff -r "$tmp/two/before" "$tmp/two/frag" >/dev/null || fail "full disk: old and new fragments are mixed"
+ls -a "$tmp/two" | grep -q 'frag\.tmp-' && fail "full disk: the temporary directory was left behind"
+(cd "$tmp/two" && "$derivcheck" latex rotation.deriv -o frag >/dev/null 2>&1) && grep -q 'mathbf{Q}' "$tmp/two/frag/rotation-rotation.tex" ||
+  fail "after the full disk, a normal run does not write the new fragments"
 
 [ "$fails" = 0 ] && echo "cli_test: all checks passed"
 exit $((fails > 0))

@@ -5,7 +5,7 @@ derivcheck_unit_test(test_numeric
   SOURCES numeric/twin_test.cpp numeric/ball_test.cpp
   LIBS derivcheck::numeric)
 derivcheck_unit_test(test_report
-  SOURCES report/json_report_test.cpp report/junit_report_test.cpp report/atomic_file_test.cpp report/output_file_test.cpp
+  SOURCES report/json_report_test.cpp report/junit_report_test.cpp report/atomic_file_test.cpp report/atomic_directory_test.cpp report/output_file_test.cpp
   LIBS derivcheck::report nlohmann_json::nlohmann_json pugixml::pugixml)
 add_subdirectory(search)
 derivcheck_unit_test(test_corpus

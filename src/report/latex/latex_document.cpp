@@ -95,15 +95,16 @@ class FileRenderer {
     return kUnknownMark;
   }
 
-  // The symbol that introduces the list of assumptions: * for \overset{*}{=}.
+  // The symbol that introduces the list of assumptions: * for \overset{*}{=} and \stackrel{*}{=}.
   std::string note_symbol() const {
     const std::string& m = opt_.mark;
-    const std::string head = "\\overset{";
-    if (m.rfind(head, 0) == 0) {
+    for (const std::string head : {"\\overset{", "\\stackrel{"}) {
+      if (m.rfind(head, 0) != 0) continue;
       int depth = 1;
       for (std::size_t i = head.size(); i < m.size(); ++i) {
-        if (m[i] == '{') ++depth;
-        if (m[i] == '}' && --depth == 0) return "${}^{" + m.substr(head.size(), i - head.size()) + "}$";
+        if (m[i] == '\\') ++i;  // \{ and \} are not braces
+        else if (m[i] == '{') ++depth;
+        else if (m[i] == '}' && --depth == 0) return "${}^{" + m.substr(head.size(), i - head.size()) + "}$";
       }
     }
     return "$" + m + "$";

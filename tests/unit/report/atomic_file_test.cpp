@@ -2,18 +2,18 @@
 // is left behind, whether the write succeeds or fails.
 #include <catch2/catch.hpp>
 
-#include <csignal>
-#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include "report/atomic_file.h"
+#include "support/file_size_limit.h"
 #include "support/temp_dir.h"
 
 namespace {
 
 using dc::report::write_atomically;
 using dc::report::WriteError;
+using dc::test::FileSizeLimit;
 using dc::test::read_file;
 using dc::test::TempDir;
 
@@ -28,29 +28,6 @@ mode_t current_umask() {
   ::umask(m);
   return m;
 }
-
-/// Files larger than `bytes` cannot be written while it lives, as on a full disk: write()
-/// fails with EFBIG once the limit is reached (SIGXFSZ is ignored so that it does not kill us).
-class FileSizeLimit {
- public:
-  explicit FileSizeLimit(rlim_t bytes) {
-    ::getrlimit(RLIMIT_FSIZE, &old_);
-    old_handler_ = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit r = old_;
-    r.rlim_cur = bytes;
-    ::setrlimit(RLIMIT_FSIZE, &r);
-  }
-  FileSizeLimit(const FileSizeLimit&) = delete;
-  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
-  ~FileSizeLimit() {
-    ::setrlimit(RLIMIT_FSIZE, &old_);
-    std::signal(SIGXFSZ, old_handler_);
-  }
-
- private:
-  rlimit old_{};
-  void (*old_handler_)(int) = nullptr;
-};
 
 }  // namespace
 
