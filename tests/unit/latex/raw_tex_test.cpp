@@ -3,8 +3,12 @@
 // compiles; anything else is E213 at its exact bytes. tests/latex/ typesets what passes.
 #include <catch2/catch.hpp>
 
+#include <cctype>
 #include <chrono>
+#include <cstdlib>
+#include <fstream>
 #include <random>
+#include <set>
 
 #include "check/check_file.h"
 #include "sema/raw_tex.h"
@@ -259,4 +263,39 @@ TEST_CASE("validate_raw_tex reports into a sink at an offset inside the string",
   CHECK(sink.all()[0].message.rfind("invalid title: ", 0) == 0);
   CHECK(dc::sema::validate_raw_tex("x^2", {src, token, 5}, "title", TexTrust::untrusted, sink));
   CHECK(sink.all().size() == 1);
+}
+
+TEST_CASE("docs/latex.md lists exactly the allowlisted commands", "[latex][raw][docs]") {
+  const char* root = std::getenv("DERIVCHECK_SOURCE_DIR");
+  REQUIRE(root);
+  std::ifstream in(std::string(root) + "/docs/latex.md");
+  REQUIRE(in);
+  // the table of the "Raw TeX" section: from its header row to the first line that is not a row
+  std::string line, table;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (line == "| kind | commands |") inside = true;
+    else if (inside && line.rfind("|", 0) != 0) break;
+    if (inside) table += line + "\n";
+  }
+  REQUIRE_FALSE(table.empty());
+  std::set<std::string> documented;
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    if (table[i] != '\\') continue;
+    std::size_t j = i + 1;
+    while (j < table.size() && std::isalpha(static_cast<unsigned char>(table[j]))) ++j;
+    if (j == i + 1) ++j;  // a control symbol: \, \{ \|
+    documented.insert(table.substr(i + 1, j - i - 1));
+    i = j - 1;
+  }
+  std::set<std::string> allowed;
+  for (const auto& c : dc::sema::tex_allowlist()) allowed.insert(std::string(c.name));
+  for (const auto& d : documented) {
+    INFO("documented, not allowed: \\" << d);
+    CHECK((allowed.count(d) || d == "omicron"));
+  }
+  for (const auto& a : allowed) {
+    INFO("allowed, not documented: \\" << a);
+    CHECK(documented.count(a));
+  }
 }
