@@ -192,11 +192,18 @@ int write_latex(const dc::check::RunResult& typeset, const LatexArgs& args, cons
     }
     std::vector<report::NamedContents> named;
     for (const auto& f : files) named.push_back({f.name, f.text});
+    // -o a/b/tex: a and b are created as before; only tex itself is replaced all or nothing
+    std::filesystem::path dir = std::filesystem::absolute(args.out).lexically_normal();
+    if (dir.filename().empty()) dir = dir.parent_path();  // tex/ is tex
+    std::filesystem::create_directories(dir.parent_path());
     report::replace_directory_atomically(args.out, named, cli::is_generated_fragment);
     messages << "wrote " << files.size() << (files.size() == 1 ? " fragment" : " fragments") << " to " << args.out << "\n";
     return cli::ok;
   } catch (const report::WriteError& e) {
     std::cerr << "derivcheck: error: " << e.what() << " [E502]\n";
+    return cli::bad_input;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "derivcheck: error: cannot write " << args.out << ": " << e.code().message() << " [E502]\n";
     return cli::bad_input;
   }
 }

@@ -47,7 +47,7 @@ timeout 60 "$derivcheck" check "$mixed" --report json=/dev/null --report junit="
 [ -c /dev/null ] || fail "/dev/null is no longer a character device"
 [ -s "$tmp/r.xml" ] || fail "the regular report next to /dev/null was not written"
 
-# 5. latex -o -: the document alone on stdout; without --standalone a usage error.
+# 5. latex -o -: the document alone on stdout; without --standalone the fragments, one after the other.
 timeout 60 "$derivcheck" latex "$mixed" --standalone -o - >"$tmp/doc.tex" 2>"$tmp/err"
 rc=$?
 [ "$rc" = 1 ] || fail "latex --standalone -o -: exit $rc: $(cat "$tmp/err")"
@@ -58,8 +58,11 @@ grep -q '\\end{document}' "$tmp/doc.tex" || fail "latex -o -: no \\end{document}
 grep -q "wrote standard output" "$tmp/err" || fail "latex -o -: the message is not on stderr: $(cat "$tmp/err")"
 timeout 60 "$derivcheck" latex "$mixed" -o - >"$tmp/out" 2>"$tmp/err"
 rc=$?
-[ "$rc" = 2 ] || fail "latex -o - without --standalone: exit $rc, expected 2"
-grep -q "needs --standalone" "$tmp/err" || fail "latex -o - without --standalone: $(cat "$tmp/err")"
+[ "$rc" = 1 ] || fail "latex -o - without --standalone: exit $rc, expected 1: $(cat "$tmp/err")"
+[ "$(grep -c '^% ---- mixed-.*\.tex$' "$tmp/out")" = 3 ] || fail "latex -o -: not the 3 fragments on stdout: $(head -3 "$tmp/out")"
+head -1 "$tmp/out" | grep -q '^% ---- ' || fail "latex -o -: stdout does not start with a fragment"
+grep -q '^summary: ' "$tmp/out" && fail "latex -o -: the console's text is mixed into the fragments"
+grep -q "wrote 3 fragments to standard output" "$tmp/err" || fail "latex -o - fragments: the message is not on stderr: $(cat "$tmp/err")"
 
 # 6. expand -o -: the block on stdout.
 timeout 60 "$derivcheck" expand "$src/derivations/reflections.deriv" --expr 'pure(n)*pure(p)*pure(n)' -o - >"$tmp/e.deriv" 2>"$tmp/err"

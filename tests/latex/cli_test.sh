@@ -115,6 +115,9 @@ grep -q 'holds files derivcheck did not write (notes.txt)' "$tmp/two/out" || fai
   fail "foreign file: the directory was changed"
 rm "$tmp/two/frag/notes.txt"
 
+"$derivcheck" latex rotation.deriv -o "$tmp/new/sub/frag/" >/dev/null 2>&1 && diff -r fragments "$tmp/new/sub/frag" >/dev/null ||
+  fail "-o with missing parent directories: the fragments are not written there"
+
 # 10. all or nothing: a full disk (RLIMIT_FSIZE) while writing the fragments leaves the old ones
 cp -r "$tmp/two/frag" "$tmp/two/before"
 sed -i 's/notation q "\\mathbf{q}"/notation q "\\mathbf{Q}"/' "$tmp/two/rotation.deriv"  # every fragment changes

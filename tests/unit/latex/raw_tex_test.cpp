@@ -244,7 +244,7 @@ TEST_CASE("a problem at the end of a raw TeX string points at the closing quote"
   CHECK(src.location(fr.diagnostics[1].span.begin).column == 13);
 }
 
-TEST_CASE("--unsafe-tex reaches the type checker: a trusted notation is not E213", "[latex][raw]") {
+TEST_CASE("CheckOptions::unsafe_tex reaches the type checker: a trusted notation is not E213", "[latex][raw]") {
   dc::check::CheckOptions opt;
   const std::string text = "real a\nnotation a \"\\input{x}\"\nclaim c:\n  a = a\nend\n";
   CHECK(dc::check::check_source("t.deriv", text, opt).bad_input);
