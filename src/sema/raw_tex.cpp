@@ -97,8 +97,13 @@ class AllowlistParser {
     std::string text() const { return "'" + tex() + "'"; }
   };
 
+  // Deeper nesting is refused: the parser recurses once per level, and a notation of a million
+  // braces must be an error, not a stack overflow. No slide needs more.
+  static constexpr int kMaxDepth = 100;
+
   std::string_view s_;
   std::size_t i_ = 0;
+  int depth_ = 0;
 
   [[noreturn]] static void refuse(std::size_t at, std::size_t length, std::string message,
                                   std::vector<std::string> notes = {}) {
@@ -115,6 +120,14 @@ class AllowlistParser {
   // A math list up to `stop`. `in_optional`: inside \sqrt[...] (outside braces), where the
   // first ']' ends the argument whatever else is open.
   void list(Stop stop, bool in_optional, std::size_t opened_at) {
+    const bool nested = stop != Stop::end;
+    if (nested && ++depth_ > kMaxDepth)
+      refuse(opened_at, 1, "nested more than " + std::to_string(kMaxDepth) + " levels deep");
+    struct Leave {
+      int& depth;
+      bool nested;
+      ~Leave() { depth -= nested; }
+    } leave{depth_, nested};
     Base base;
     // At the top level a script needs a base of the string's own: the string is printed after
     // other math, and x_2 followed by "_1" would be a double subscript.

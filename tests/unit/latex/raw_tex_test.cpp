@@ -211,8 +211,17 @@ TEST_CASE("raw TeX: random strings over TeX's special characters end in bounded 
   }
   CHECK(accepted > 100);  // the generator does reach the accepting paths
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
-  // a long nested input is fine too
-  CHECK_FALSE(check_raw_tex(std::string(5000, '{') + "x" + std::string(5000, '}')));
+  // deep nesting is an error, not a stack overflow; long flat input is fine
+  CHECK_FALSE(check_raw_tex(std::string(100, '{') + "x" + std::string(100, '}')));
+  const auto deep = check_raw_tex(std::string(1000000, '{') + "x" + std::string(1000000, '}'));
+  REQUIRE(deep);
+  CHECK(deep->offset == 100);
+  CHECK(deep->message == "nested more than 100 levels deep");
+  std::string flat;
+  for (int k = 0; k < 100000; ++k) flat += "{x}^2_\\alpha\\,";
+  const auto flat_problem = check_raw_tex(flat);
+  CHECK_FALSE(flat_problem);
+  if (flat_problem) FAIL_CHECK(flat_problem->message << " at " << flat_problem->offset);
 }
 
 TEST_CASE("an injection attempt in a notation or emit title is an E213 error at the culprit", "[latex][raw]") {
