@@ -5,7 +5,7 @@ derivcheck_unit_test(test_numeric
   SOURCES numeric/twin_test.cpp numeric/ball_test.cpp
   LIBS derivcheck::numeric)
 derivcheck_unit_test(test_report
-  SOURCES report/json_report_test.cpp report/junit_report_test.cpp report/atomic_file_test.cpp report/output_file_test.cpp
+  SOURCES report/json_report_test.cpp report/junit_report_test.cpp report/atomic_file_test.cpp report/atomic_directory_test.cpp report/output_file_test.cpp
   LIBS derivcheck::report nlohmann_json::nlohmann_json pugixml::pugixml)
 add_subdirectory(search)
 derivcheck_unit_test(test_corpus
@@ -20,7 +20,7 @@ derivcheck_unit_test(test_check
   LIBS derivcheck::check)
 derivcheck_unit_test(test_latex
   SOURCES latex/tex_expr_test.cpp latex/tex_poly_test.cpp latex/rq_test.cpp latex/escape_test.cpp
-          latex/golden_test.cpp latex/emit_test.cpp latex/step_lines_test.cpp
+          latex/golden_test.cpp latex/emit_test.cpp latex/step_lines_test.cpp latex/raw_tex_test.cpp
   LIBS derivcheck::report)
 derivcheck_unit_test(test_expand
   SOURCES expand/expand_test.cpp
