@@ -9,6 +9,7 @@ if(PROJECT_IS_TOP_LEVEL)
 else()
   option(DERIVCHECK_BUILD_TESTS "Build derivcheck's own test suite" OFF)
 endif()
+option(DERIVCHECK_BUILD_BENCH "Build the benchmarks (bench/; scripts/bench turns this on)" OFF)
 option(DERIVCHECK_WERROR "Treat compiler warnings as errors (the CI preset turns this on)" OFF)
 option(DERIVCHECK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 # The libFuzzer build (scripts/fuzz, tests/fuzz/README.md): clang only; every target is
@@ -79,8 +80,9 @@ if(DERIVCHECK_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
-# The benchmarks are built on Catch2 like the tests: a build for installing only (a course's CI,
-# DERIVCHECK_BUILD_TESTS=OFF) then needs neither.
-if(PROJECT_IS_TOP_LEVEL AND DERIVCHECK_BUILD_TESTS)
+# The benchmarks are built on Catch2 like the tests, and only on request (scripts/bench turns
+# this on): nothing the quick start or the tests run needs them, and they took minutes of a
+# fresh build.
+if(DERIVCHECK_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
