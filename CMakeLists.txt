@@ -33,7 +33,11 @@ if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   # nothing else differs. The price: an object reused across build directories records the
   # other one as its compilation directory in the debug info (source paths are relative to the
   # source root anyway, by -ffile-prefix-map).
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_NOHASHDIR=1 ${CCACHE_PROGRAM})
+  # CCACHE_SLOPPINESS: what ccache's manual asks for to cache compilations that use a
+  # precompiled header (cmake/DerivcheckBuildSpeed.cmake): its macros and its timestamps (a
+  # fresh .gch, and headers newer than the compilation, in a fresh clone) are not compared.
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_NOHASHDIR=1
+      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${CCACHE_PROGRAM})
 endif()
 
 find_package(PkgConfig REQUIRED)
@@ -52,6 +56,7 @@ target_link_libraries(derivcheck_flint INTERFACE ${FLINT_LIBRARY} ${GMP_LIBRARY}
 target_include_directories(derivcheck_flint SYSTEM INTERFACE ${FLINT_INCLUDE_DIR})
 
 include(cmake/DerivcheckWarnings.cmake)
+include(cmake/DerivcheckBuildSpeed.cmake)
 
 if(DERIVCHECK_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -64,6 +69,11 @@ if(DERIVCHECK_FUZZ)
 endif()
 
 add_subdirectory(src)
+# every layer from the core up, and the binary, share one precompiled GiNaC header
+foreach(target derivcheck_core derivcheck_numeric derivcheck_search derivcheck_sema derivcheck_check
+               derivcheck_report derivcheck_expand derivcheck_cli derivcheck)
+  derivcheck_precompile(${target})
+endforeach()
 
 # derivcheck_add_tests(), for our own corpus and for a course repository that vendors derivcheck
 # with add_subdirectory (functions are global, so it is defined for the caller too).

@@ -8,6 +8,10 @@ function(derivcheck_unit_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   derivcheck_target_settings(${name})
+  # the core's precompiled GiNaC header, for the tests of the layers that link the core
+  if(T_LIBS MATCHES "derivcheck::(core|numeric|search|sema|check|report|expand|cli)")
+    derivcheck_precompile(${name})
+  endif()
   catch_discover_tests(${name} TEST_PREFIX "${name}: "
                        PROPERTIES ENVIRONMENT "DERIVCHECK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
