@@ -151,7 +151,8 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
         }
         r = std::move(outcome.result);
         r.index = st.index;
-        const auto loc = src.location(st.to->span.begin);
+        // a step is where its '=' is: the column editors and CI annotations jump to
+        const auto loc = src.location((st.to->equals.end > st.to->equals.begin ? st.to->equals : st.to->span).begin);
         r.line = loc.line;
         r.column = loc.column;
         r.lhs_text = one_line(src.slice(st.from->expr->span));

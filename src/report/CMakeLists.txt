@@ -2,6 +2,7 @@
 # atomically.
 add_library(derivcheck_report
   console.cpp
+  gcc_report.cpp
   summary.cpp
   json_report.cpp
   junit_report.cpp

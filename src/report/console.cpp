@@ -38,11 +38,11 @@ std::string mark(Verdict v, const Style& st) {
   return "?";
 }
 
-void print_step(std::ostream& out, const check::StepResult& s, const check::BlockResult& b, const Style& st,
-                const ConsoleOptions& opt) {
+void print_step(std::ostream& out, const check::StepResult& s, const check::BlockResult& b, const std::string& path,
+                const Style& st, const ConsoleOptions& opt) {
   out << "      " << mark(s.verdict, st) << " ";
   if (b.kind == "derivation" || b.steps.size() > 1) out << "step " << s.index << ", ";
-  out << "line " << s.line << ": " << core::verdict_name(s.verdict);
+  out << step_location(path, s) << ": " << core::verdict_name(s.verdict);
   if (s.counterexample && !s.counterexample->exact) out << " (numerically)";
   std::vector<std::string> conds = s.nonzero;
   conds.insert(conds.end(), s.nonnegative.begin(), s.nonnegative.end());
@@ -72,6 +72,10 @@ void print_step(std::ostream& out, const check::StepResult& s, const check::Bloc
 
 }  // namespace
 
+std::string step_location(const std::string& path, const check::StepResult& s) {
+  return path + ":" + std::to_string(s.line) + ":" + std::to_string(s.column);
+}
+
 std::string value_text(const std::vector<std::string>& c) {
   if (c.size() == 1) return c[0];
   if (c.size() == 4) return "(" + c[0] + ", [" + c[1] + ", " + c[2] + ", " + c[3] + "])";
@@ -94,7 +98,7 @@ std::string summary_line(const check::RunResult& run) {
   return s + " (seed " + std::to_string(run.seed) + ")";
 }
 
-void print_block(std::ostream& out, const check::BlockResult& b, const ConsoleOptions& opt) {
+void print_block(std::ostream& out, const check::BlockResult& b, const std::string& path, const ConsoleOptions& opt) {
   const Style st{opt.color};
   out << "  " << (b.met ? st.green() + "\u2713" : st.red() + "\u2717") << st.reset() << " " << b.kind << " "
       << st.bold() << b.name << st.reset();
@@ -110,7 +114,7 @@ void print_block(std::ostream& out, const check::BlockResult& b, const ConsoleOp
     else out << ": NOT PROVED";
   }
   out << "\n";
-  for (const auto& s : b.steps) print_step(out, s, b, st, opt);
+  for (const auto& s : b.steps) print_step(out, s, b, path, st, opt);
 }
 
 void print_console(std::ostream& out, const check::RunResult& run, const ConsoleOptions& opt) {
@@ -124,7 +128,7 @@ void print_console(std::ostream& out, const check::RunResult& run, const Console
     out << "\n";
     for (const auto& b : f.blocks) {
       if (opt.quiet && b.met) continue;
-      print_block(out, b, opt);
+      print_block(out, b, f.path, opt);
     }
     for (const auto& e : f.internal_errors) out << st.red() << "internal error: " << st.reset() << e << "\n";
   }

@@ -19,7 +19,13 @@ void print_console(std::ostream& out, const check::RunResult& run, const Console
 
 /// One block as print_console shows it: its line and the lines of its steps. The JUnit report
 /// puts this text in the block's <system-out>, so that CI shows what the console shows.
-void print_block(std::ostream& out, const check::BlockResult& block, const ConsoleOptions& options);
+/// Each step's line names it by `path:line:column` of its '=', the form compilers use, so that
+/// editors and CI annotations can jump there.
+void print_block(std::ostream& out, const check::BlockResult& block, const std::string& path,
+                 const ConsoleOptions& options);
+
+/// "derivations/x.deriv:12:3": where a step is, at its '='.
+std::string step_location(const std::string& path, const check::StepResult& step);
 
 /// "3 files, 12 blocks: 12 as expected, 0 not; ..." — also used by other reports.
 std::string summary_line(const check::RunResult& run);

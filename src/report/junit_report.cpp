@@ -112,15 +112,26 @@ std::string join(const std::vector<std::string>& v, const std::string& sep) {
   return s;
 }
 
-std::string step_name(const check::StepResult& s) {
-  return "step " + std::to_string(s.index) + ", line " + std::to_string(s.line);
+std::string step_name(const std::string& path, const check::StepResult& s) {
+  return "step " + std::to_string(s.index) + ", " + step_location(path, s);
+}
+
+/// The step a failing block's <testcase> points at: the first that is not proved, or (all
+/// proved, yet not met under --strict) the first that needs an assumption it does not cite.
+/// None for a block that expected a refutation: no step is wrong there, the block is.
+const check::StepResult* failing_step(const check::BlockResult& b) {
+  if (b.met || b.expect == syntax::Expectation::refuted) return nullptr;
+  for (const auto& s : b.steps)
+    if (s.verdict != Verdict::proved) return &s;
+  for (const auto& s : b.steps)
+    if (!s.uncited.empty()) return &s;
+  return nullptr;
 }
 
 /// What a reader of a CI log needs about one step to fix it without rerunning: the claim,
 /// where it fails, by how much, and what might help.
-std::string step_details(const check::StepResult& s) {
-  std::string t = step_name(s) + ", column " + std::to_string(s.column) + ": " +
-                  std::string(core::verdict_name(s.verdict));
+std::string step_details(const std::string& path, const check::StepResult& s) {
+  std::string t = step_name(path, s) + ": " + std::string(core::verdict_name(s.verdict));
   if (s.counterexample && !s.counterexample->exact) t += " (numerically)";
   t += "\n  claimed: " + s.lhs_text + " = " + s.rhs_text + "\n";
   if (!s.cited.empty()) t += "  cited: " + join(s.cited, ", ") + "\n";
@@ -145,21 +156,21 @@ std::string step_details(const check::StepResult& s) {
 }
 
 /// The <failure> of a block that was checked (it has steps) but did not meet its expectation.
-void add_failure(pugi::xml_node tc, const check::BlockResult& b) {
+void add_failure(pugi::xml_node tc, const check::BlockResult& b, const std::string& path) {
   std::string message, type, details;
   if (b.expect == syntax::Expectation::refuted) {
     message = "expected a refutation, but no step was refuted";
     type = "not_refuted";
-    for (const auto& s : b.steps) details += step_details(s);
+    for (const auto& s : b.steps) details += step_details(path, s);
   } else {
     std::size_t wrong = 0;
     for (const auto& s : b.steps) {
       if (s.verdict == Verdict::proved) continue;
       if (wrong++ == 0) {
-        message = step_name(s) + ": " + std::string(core::verdict_name(s.verdict));
+        message = step_name(path, s) + ": " + std::string(core::verdict_name(s.verdict));
         type = std::string(core::verdict_name(s.verdict));
       }
-      details += step_details(s);
+      details += step_details(path, s);
     }
     if (wrong > 1) message += " (and " + std::to_string(wrong - 1) + " more steps not proved)";
   }
@@ -255,7 +266,9 @@ Counts add_suite(pugi::xml_node root, const check::RunResult& run, const check::
     const auto& b = f.blocks[i];
     double seconds = 0;
     for (const auto& s : b.steps) seconds += s.seconds;
-    auto tc = add_testcase(suite, f, classname, b.name, b.line, seconds);
+    // a failing block points at its failing step: the line a CI annotation should mark
+    const check::StepResult* failing = b.well_typed ? failing_step(b) : nullptr;
+    auto tc = add_testcase(suite, f, classname, b.name, failing ? failing->line : b.line, seconds);
     ++n.tests;
     // A block without steps was not checked either: the parser dropped its only step (and said
     // so), even if what remained elaborated without errors.
@@ -266,11 +279,11 @@ Counts add_suite(pugi::xml_node root, const check::RunResult& run, const check::
       text(error, block_diagnostics(f, i));
       ++n.errors;
     } else if (!b.met) {
-      add_failure(tc, b);
+      add_failure(tc, b, f.path);
       ++n.failures;
     }
     std::ostringstream console;
-    print_block(console, b, ConsoleOptions{});
+    print_block(console, b, f.path, ConsoleOptions{});
     text(tc.append_child("system-out"), console.str());
   }
 

@@ -107,6 +107,7 @@ struct Step {
   ExprPtr expr;
   std::vector<Name> by;
   Span span;
+  Span equals;  // the '=' before it, where its verdict is reported (empty for a chain's start)
 };
 
 enum class Expectation { proved, refuted };
