@@ -28,6 +28,24 @@ void walk(const fs::path& dir, std::vector<Input>& out) {
 
 }  // namespace
 
+std::string not_a_derivation(const std::string& path) {
+  struct Kind {
+    std::string_view extension, what;
+  };
+  static constexpr Kind kinds[] = {
+      {".tex", "a LaTeX file"},   {".ltx", "a LaTeX file"},      {".sty", "a LaTeX package"},
+      {".cls", "a LaTeX class"},  {".bib", "a BibTeX file"},     {".md", "a Markdown file"},
+      {".markdown", "a Markdown file"}, {".pdf", "a PDF file"}, {".png", "an image"},
+      {".jpg", "an image"},       {".jpeg", "an image"},         {".svg", "an image"}};
+  const std::string ext = fs::path(path).extension().string();
+  for (const auto& k : kinds)
+    if (ext == k.extension)
+      return "not a derivation file: this is " + std::string(k.what) +
+             "; derivcheck check reads .deriv files (the language of docs/language.md), and derivcheck latex "
+             "writes LaTeX from them (no command reads LaTeX)";
+  return "";
+}
+
 std::vector<Input> collect_inputs(const std::vector<std::string>& args) {
   std::vector<Input> out;
   for (const auto& a : args) {

@@ -18,4 +18,9 @@ struct Input {
 /// a directory argument. Paths that do not exist are returned as they are.
 std::vector<Input> collect_inputs(const std::vector<std::string>& args);
 
+/// Why the file named `path` is certainly not a derivation (its extension says LaTeX, Markdown,
+/// PDF or an image), as the text of error E503; "" for anything else, which is read and
+/// parsed (a .deriv file, but also a name without extension, a FIFO, /dev/stdin).
+std::string not_a_derivation(const std::string& path);
+
 }  // namespace dc::cli

@@ -19,6 +19,7 @@
 #include "report/atomic_file.h"
 #include "report/output_file.h"
 #include "report/console.h"
+#include "report/gcc_report.h"
 #include "report/latex/latex_document.h"
 #include "sema/raw_tex.h"
 
@@ -35,7 +36,8 @@ constexpr const char* kExitCodes =
     "      (verdict limit): nothing was found wrong, but not everything was decided\n"
     "  65  bad input: parse, type or evaluation errors, or a file that cannot be read (E501:\n"
     "      missing, unreadable, not a regular file, not UTF-8, larger than --max-input-bytes);\n"
-    "      or an output file that could not be written (E502)\n"
+    "      a file that is not a derivation (E503: .tex, .md, ...); or an output file that could\n"
+    "      not be written (E502)\n"
     "  70  internal error: the exact verdict and the Eigen cross-check disagree, or checking a\n"
     "      step failed inside derivcheck (verdict error)\n"
     "  When several apply, the first of 70, 65, 1, 3 wins.\n";
@@ -69,6 +71,17 @@ bool write_reports(const dc::check::RunResult& run, const std::vector<dc::cli::R
   return ok;
 }
 
+/// A file named on the command line that is no derivation (E503): one error, not one per line.
+dc::check::FileResult wrong_kind_of_file(const std::string& path, const std::string& why) {
+  dc::check::FileResult fr;
+  fr.path = path;
+  fr.bad_input = true;
+  fr.diagnostics.push_back({dc::diag::Severity::error, dc::diag::Code::not_a_derivation, why, {}, {}});
+  fr.rendered_diagnostics.push_back(path + ": error: " + why + " [" +
+                                    std::string(dc::diag::code_name(dc::diag::Code::not_a_derivation)) + "]\n");
+  return fr;
+}
+
 dc::check::RunResult check_all(const std::vector<std::string>& paths, const dc::check::CheckOptions& options) {
   using namespace dc;
   check::RunResult run;
@@ -76,9 +89,12 @@ dc::check::RunResult check_all(const std::vector<std::string>& paths, const dc::
   run.version = kVersion;
   const auto start = std::chrono::steady_clock::now();
   // expand blocks are replaced by their generated derivations, which are then checked
-  for (const auto& in : cli::collect_inputs(paths))
-    run.files.push_back(in.unlisted.empty() ? expand::check_file_with_expansions(in.path, options)
-                                            : check::unreadable_file(in.path, "directory", in.unlisted));
+  for (const auto& in : cli::collect_inputs(paths)) {
+    if (!in.unlisted.empty()) run.files.push_back(check::unreadable_file(in.path, "directory", in.unlisted));
+    else if (const std::string why = cli::not_a_derivation(in.path); !why.empty())
+      run.files.push_back(wrong_kind_of_file(in.path, why));
+    else run.files.push_back(expand::check_file_with_expansions(in.path, options));
+  }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }
@@ -98,9 +114,11 @@ std::ostream& console_stream(const std::vector<dc::cli::ReportRequest>& reports)
 }
 
 int run_check(const std::vector<std::string>& paths, const dc::check::CheckOptions& options,
-              const dc::report::ConsoleOptions& console, const std::vector<dc::cli::ReportRequest>& reports) {
+              const dc::report::ConsoleOptions& console, const std::string& format,
+              const std::vector<dc::cli::ReportRequest>& reports) {
   const auto run = check_all(paths, options);
-  dc::report::print_console(console_stream(reports), run, console);
+  if (format == "gcc") dc::report::print_gcc(console_stream(reports), run);
+  else dc::report::print_console(console_stream(reports), run, console);
   const bool written = write_reports(run, reports);
   const int code = exit_code(run, options);
   if (!written && code != dc::cli::internal_error) return dc::cli::bad_input;
@@ -193,7 +211,22 @@ int run_latex(const std::vector<std::string>& paths, const dc::check::CheckOptio
 
 struct ExpandArgs {
   std::string file, expr, target, emit = "deriv", out, name, title;
+  bool verbose = false;
 };
+
+/// expand's diagnostics: errors, and what concerns the generated block (appended after the
+/// file's text); the file's own warnings and notes only with --verbose, since `derivcheck
+/// check` shows them and every expand run would repeat them. Returns how many it left out.
+std::size_t print_expand_diagnostics(const dc::check::FileResult& checked, std::size_t file_size, bool verbose) {
+  std::size_t left_out = 0;
+  const auto& ds = checked.diagnostics;
+  for (std::size_t i = 0; i < checked.rendered_diagnostics.size(); ++i) {
+    const bool of_the_file = i < ds.size() && ds[i].severity != dc::diag::Severity::error && ds[i].span.begin < file_size;
+    if (of_the_file && !verbose) ++left_out;
+    else std::cerr << checked.rendered_diagnostics[i];
+  }
+  return left_out;
+}
 
 // derivcheck expand: generate the steps (untrusted), check them in-process with the file's
 // declarations, print the block (or its LaTeX). Exit 0 only if every generated step is proved.
@@ -228,7 +261,9 @@ int run_expand(const ExpandArgs& args, const dc::check::CheckOptions& options) {
       std::cerr << "derivcheck: expand: step " << st.index << " (line " << st.line << " after appending): "
                 << core::verdict_name(st.verdict) << (st.message.empty() ? "" : ": " + st.message) << "\n";
   }
-  for (const auto& d : out.checked.rendered_diagnostics) std::cerr << d;
+  if (const std::size_t n = print_expand_diagnostics(out.checked, in.text.size(), args.verbose))
+    std::cerr << "derivcheck: expand: " << n << (n == 1 ? " warning" : " warnings")
+              << " about the file itself not shown (derivcheck check shows them, expand --verbose too)\n";
   std::cerr << "derivcheck: expand: derivcheck check " << (out.proved ? "accepted" : "did NOT accept") << " the generated derivation '"
             << out.name << "': " << proved << " of " << r.steps.size() << " steps proved (seed " << options.seed << ")\n";
   const std::string text = args.emit == "latex" ? out.latex : out.block;
@@ -280,6 +315,11 @@ int run_main(int argc, char** argv) {
   check->add_option("--seed", options.seed, "seed of every randomized search (printed in every report)");
   check->add_flag("--quiet,-q", console.quiet, "print only blocks that did not meet their expectation, and the summary");
   check->add_option("--color", color, "auto, always or never")->check(CLI::IsMember({"auto", "always", "never"}));
+  std::string format = "console";
+  check->add_option("--format", format,
+                    "console (default), or gcc: only diagnostics and failing steps, one per line, as "
+                    "file:line:col: error: ... (for editors and CI annotations, docs/ci.md)")
+      ->check(CLI::IsMember({"console", "gcc"}));
   check->add_flag("--certificate", console.certificates, "print the cofactors of proofs that used assumptions");
   check->add_flag("--strict", options.strict, "a step that needs an assumption it does not cite fails");
   add_max_input_bytes(*check, options);
@@ -330,6 +370,7 @@ int run_main(int argc, char** argv) {
   expand->add_option("--name", expand_args.name, "the generated block's name (default: expansion)");
   expand->add_option("--title", expand_args.title, "the generated block's title");
   expand->add_option("--seed", options.seed, "seed of the checker's randomized search");
+  expand->add_flag("--verbose,-v", expand_args.verbose, "also print the file's own warnings (derivcheck check shows them)");
   add_max_input_bytes(*expand, options);
   expand->footer("Exit codes:\n  0   every generated step was proved\n  1   some step was not\n  2   usage error\n"
                  "  3   the steps not proved all hit a size or time limit (verdict limit)\n"
@@ -352,7 +393,7 @@ int run_main(int argc, char** argv) {
   console.color = color == "always" || (color == "auto" && isatty(STDOUT_FILENO));
   options.budget.memory_bytes = std::size_t(memory_mib * double(1 << 20));
   try {
-    if (*check) return run_check(paths, options, console, reports);
+    if (*check) return run_check(paths, options, console, format, reports);
     if (*latex) return run_latex(latex_paths, options, latex_args, console);
     if (*expand) return run_expand(expand_args, options);
   } catch (const std::exception& e) {

@@ -36,6 +36,7 @@ std::string_view code_name(Code c) {
     case Code::contradictory_assumptions: return "E404";
     case Code::cannot_read: return "E501";
     case Code::cannot_write: return "E502";
+    case Code::not_a_derivation: return "E503";
   }
   return "";
 }

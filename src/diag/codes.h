@@ -45,6 +45,7 @@ enum class Code {
   // files and output
   cannot_read,           // E501
   cannot_write,          // E502
+  not_a_derivation,      // E503
 };
 
 /// "E204" and so on; "" for Code::none.

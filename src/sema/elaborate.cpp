@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "diag/hints.h"
 #include "diag/render.h"
 #include "sema/builtins.h"
 #include "sema/raw_tex.h"
@@ -43,6 +44,7 @@ struct Binding {
   const syntax::Def* def = nullptr;   // def
   syntax::Span declared;
   bool generic_vector = false;        // a `vector p` of fresh symbols (usable as matrix_of's variable)
+  std::string component_of{};         // "vector p": this is one of p's components p1, p2, p3
 };
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -106,6 +108,7 @@ class Elaborator {
             std::vector<TermPtr> c;
             for (int i = 1; i <= 3; ++i) c.push_back(new_symbol(n, n.text + std::to_string(i), n.text, SymbolInfo::Group::vector));
             bind(n, {Binding::Kind::value, Term::make(Op::vector_lit, Type::vector(), c), nullptr, n.span, true}, true);
+            bind_components(n, "vector", 1, c);
             break;
           }
           case DK::quaternion: {
@@ -113,6 +116,7 @@ class Elaborator {
             for (int i = 0; i <= 3; ++i) c.push_back(new_symbol(n, n.text + std::to_string(i), n.text, SymbolInfo::Group::quaternion));
             TermPtr v = Term::make(Op::vector_lit, Type::vector(), {c[1], c[2], c[3]});
             bind(n, {Binding::Kind::value, Term::make(Op::pair, Type::quaternion(), {c[0], v}), nullptr, n.span}, true);
+            bind_components(n, "quaternion", 0, c);
             break;
           }
         }
@@ -297,9 +301,15 @@ class Elaborator {
   void check_new_name(const syntax::Name& n) {
     if (find_builtin(n.text))
       error(Code::reserved_name, n.span, "'" + n.text + "' is a built-in and cannot be redefined");
-    if (auto it = env_.find(n.text); it != env_.end())
+    if (auto it = env_.find(n.text); it != env_.end()) {
+      if (!it->second.component_of.empty())
+        error(Code::duplicate_name, n.span,
+              "'" + n.text + "' already exists: it is a component of the " + it->second.component_of,
+              {"declared at " + diag::position(src_, it->second.declared) + "; use '" + n.text +
+               "' as it is, or choose another name"});
       error(Code::duplicate_name, n.span, "'" + n.text + "' is already declared",
             {"first declared at " + diag::position(src_, it->second.declared)});
+    }
   }
 
   void check_new_fact(const syntax::Name& n) {
@@ -317,6 +327,19 @@ class Elaborator {
     env_[n.text] = std::move(b);
   }
 
+  // `vector p` makes p1, p2, p3 and `quaternion g` g0 ... g3 names of their components, as
+  // docs/language.md says: usable in expressions, and taken (declaring one again is E202). Not
+  // in prog_.names, which lists what the file declared (LaTeX prints components as symbols).
+  void bind_components(const syntax::Name& n, const std::string& kind, int first, const std::vector<TermPtr>& c) {
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const std::string name = n.text + std::to_string(first + int(i));
+      if (env_.count(name)) continue;  // new_symbol has reported the clash
+      Binding b{Binding::Kind::value, c[i], nullptr, n.span};
+      b.component_of = kind + " '" + n.text + "'";
+      env_[name] = std::move(b);
+    }
+  }
+
   TermPtr new_symbol(const syntax::Name& at, const std::string& name, const std::string& group, SymbolInfo::Group kind) {
     if (is_component_name(name))
       error(Code::duplicate_name, at.span, "'" + at.text + "' would create the symbol '" + name + "', which is already declared");
@@ -331,6 +354,7 @@ class Elaborator {
   }
 
   std::vector<std::string> suggest(const std::string& name) {
+    if (std::string hint = diag::unknown_name_hint(name); !hint.empty()) return {hint};
     std::string best;
     std::size_t best_d = 3;
     auto consider = [&](std::string_view cand) {
@@ -445,7 +469,6 @@ class Elaborator {
     }
     auto it = env_.find(e.text);
     if (it == env_.end()) {
-      if (e.text == "T") error(Code::unknown_name, e.span, "unknown name 'T'", {"transpose is written x^T"});
       error(Code::unknown_name, e.span, "unknown name '" + e.text + "'", suggest(e.text));
     }
     if (it->second.kind == Binding::Kind::def)

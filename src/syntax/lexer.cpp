@@ -1,5 +1,7 @@
 #include "syntax/lexer.h"
 
+#include "diag/hints.h"
+
 namespace dc::syntax {
 
 std::string_view describe(Tok t) {
@@ -150,6 +152,8 @@ std::vector<Token> lex(const SourceFile& file, diag::Sink& sink) {
         };
         for (const auto& [u, note] : kMath)
           if (ch.substr(0, u.size()) == u) notes.push_back(std::string(note));
+        if (notes.empty())
+          if (std::string h = diag::character_hint(ch); !h.empty()) notes.push_back(std::move(h));
         if (notes.empty() && static_cast<unsigned char>(s[i]) >= 0x80 && len == diag::utf8_char_length(s, i))
           notes.push_back("the language is written in ASCII; the LaTeX output uses the notation you declare");
         sink.error(diag::Code::invalid_character, {std::uint32_t(b), std::uint32_t(b + len)},

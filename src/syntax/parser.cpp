@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "diag/hints.h"
 #include "diag/render.h"
 #include "syntax/lexer.h"
 
@@ -97,7 +98,15 @@ class Parser {
   [[noreturn]] void expected(std::string_view what) {
     const Token& t = peek();
     if (t.kind == Tok::invalid) throw SyntaxError{};  // the lexer has reported it
-    fail(Code::unexpected_token, t.span, "expected " + std::string(what) + ", found " + found(t));
+    fail(Code::unexpected_token, t.span, "expected " + std::string(what) + ", found " + found(t),
+         diag::syntax_hints(what, view(back(2)), view(back(1)), view(t)));
+  }
+  // the token n places before the current one (eof's view when there is none), for hints
+  const Token& back(std::size_t n) const { return pos_ >= n ? toks_[pos_ - n] : toks_.back(); }
+  static diag::TokenView view(const Token& t) {
+    if (t.kind == Tok::ident) return {"name", t.text};
+    if (t.kind == Tok::number) return {"number", t.text};
+    return {t.text, t.text};
   }
   const Token& expect(Tok k, std::string_view what = {}) {
     if (!at(k)) expected(what.empty() ? describe(k) : what);
@@ -270,10 +279,9 @@ class Parser {
     blk.kind = kw.text == "claim" ? Block::Kind::claim : Block::Kind::derivation;
     blk.name = name("the block's name");
     if (at(Tok::string)) blk.title = string_value(next().text);
-    expect(Tok::colon, "':' after the block's name and title");
-    blk.span = from(kw.span);
-    end_of_line();
     const std::size_t errors_before = sink_.error_count(), thrown_before = syntax_errors_thrown;
+    header_colon(blk);
+    blk.span = from(kw.span);
     auto block_failed = [&] { return sink_.error_count() != errors_before || syntax_errors_thrown != thrown_before; };
     bool in_chain = false;
     while (true) {
@@ -317,6 +325,26 @@ class Parser {
     return blk;
   }
 
+  // The ':' that ends a block's header. Without it the block must not vanish (it would, if
+  // the error unwound to the next statement): the error is reported here, the rest of the
+  // line skipped, and the block parsed on, so that it stays in the summary as not checked.
+  void header_colon(Block& blk) {
+    if (accept(Tok::colon)) {
+      try {
+        end_of_line();
+      } catch (const SyntaxError&) {
+        skip_line();
+      }
+      return;
+    }
+    const Token& t = peek();
+    if (t.kind != Tok::invalid)
+      sink_.error(Code::unexpected_token, t.span, "expected ':' after the block's name and title, found " + found(t),
+                  {"write: " + std::string(blk.kind == Block::Kind::claim ? "claim " : "derivation ") + blk.name.text +
+                   (blk.title.empty() ? "" : " \"" + blk.title + "\"") + ":"});
+    skip_line();
+  }
+
   void block_line(Block& blk, bool& in_chain) {
     const Token& t = peek();
     if (t.kind == Tok::ident && t.text == "expect") {
@@ -340,8 +368,8 @@ class Parser {
     }
     if (t.kind == Tok::equals) {
       if (!in_chain) fail(Code::unexpected_token, t.span, "a step starts with '=' but there is nothing before it");
-      next();
-      blk.steps.push_back(step());
+      const Span equals = next().span;
+      blk.steps.push_back(step(equals));
     } else {
       if (in_chain)
         fail(Code::unexpected_token, t.span, "expected '=' to start the next step, found " + found(t),
@@ -351,14 +379,15 @@ class Parser {
     }
     // a claim may be written on one line: lhs = rhs
     while (at(Tok::equals)) {
-      next();
-      blk.steps.push_back(step());
+      const Span equals = next().span;
+      blk.steps.push_back(step(equals));
     }
     end_of_line();
   }
 
-  Step step() {
+  Step step(Span equals = {}) {
     Step s;
+    s.equals = equals;
     s.expr = expression();
     s.span = s.expr->span;
     if (at_word("by")) {

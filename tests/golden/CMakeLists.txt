@@ -10,3 +10,9 @@ foreach(group errors check)
     set_tests_properties(golden/${group}/${name} PROPERTIES LABELS golden)
   endforeach()
 endforeach()
+
+# The hints for common mistakes: a table of mistakes and the hint each must get.
+add_test(NAME golden/errors/hints
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_hints.sh $<TARGET_FILE:derivcheck>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/errors/hints.tsv)
+set_tests_properties(golden/errors/hints PROPERTIES LABELS golden)
