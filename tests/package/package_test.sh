@@ -118,12 +118,14 @@ check_course() {
   line=$(grep -n 'false on purpose' "$here/broken.deriv" | cut -d: -f1)
   if [ $junit = 1 ]; then
     local xml="$dir/derivcheck-junit/derivations.broken.xml"
-    grep -q "<failure message=\"step 2, line $line: refuted\"" "$xml" 2>/dev/null ||
-      { cat "$xml" >&2 || true; fail "$xml has no failure 'step 2, line $line: refuted'"; }
+    grep -qE "<failure message=\"step 2, derivations/broken.deriv:$line:[0-9]+: refuted\"" "$xml" 2>/dev/null ||
+      { cat "$xml" >&2 || true; fail "$xml has no failure 'step 2, derivations/broken.deriv:$line:COLUMN: refuted'"; }
+    grep -qE "<testcase [^>]*name=\"binomial\" [^>]*line=\"$line\"" "$xml" ||
+      fail "$xml: the failing block's testcase is not at its failing step's line $line"
     grep -q 'name="binomial"' "$xml" || fail "$xml does not name the block binomial"
   fi
-  grep -q "step 2, line $line: refuted" "$dir/ctest.log" ||
-    { cat "$dir/ctest.log" >&2; fail "the output of derivations/broken does not name 'step 2, line $line: refuted'"; }
+  grep -qE "step 2, derivations/broken.deriv:$line:[0-9]+: refuted" "$dir/ctest.log" ||
+    { cat "$dir/ctest.log" >&2; fail "the output of derivations/broken does not name 'step 2, derivations/broken.deriv:$line:COLUMN: refuted'"; }
   grep -q 'derivcheck exited 65' "$dir/ctest.log" ||
     { cat "$dir/ctest.log" >&2; fail "known_broken/bad_input did not fail as bad input"; }
 }

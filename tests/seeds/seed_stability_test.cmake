@@ -11,8 +11,8 @@ set(first "")
 foreach(seed RANGE 1 ${SEEDS})
   execute_process(COMMAND "${DERIVCHECK}" check --color never --seed ${seed} "${SOURCE_DIR}/derivations" "${SOURCE_DIR}/tests/seeds"
                   OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
-  # one line per file and per step: "path: title" and "step N, line L: verdict"
-  string(REGEX MATCHALL "[^\n]*\\.deriv:[^\n]*|(step [0-9]+, )?line [0-9]+: [a-z]+" items "${out}")
+  # one line per file and per step: "path: title" and "step N, path:line:col: verdict"
+  string(REGEX MATCHALL "(step [0-9]+, )?[^ \n]*\\.deriv(:[0-9]+:[0-9]+: [a-z]+|[^\n]*)" items "${out}")
   string(REPLACE ";" "\n" verdicts "${items}")
   set(verdicts "exit ${rc}\n${verdicts}\n")
   file(WRITE "${WORK_DIR}/seed${seed}.txt" "${verdicts}")

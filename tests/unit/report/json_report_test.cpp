@@ -130,6 +130,7 @@ TEST_CASE("the JSON report carries the facts of each block and step", "[json]") 
   const json& proved = square["steps"][0];
   CHECK(proved["verdict"] == "proved");
   CHECK(proved["line"] == 8);
+  CHECK(proved["column"] == 11);  // the step's '='
   CHECK(proved["lhs_text"] == "(a+b)^2");
   CHECK(proved["rhs_text"] == "a^2 + 2*a*b + b^2");
   CHECK(proved["counterexample"].is_null());

@@ -98,7 +98,10 @@ TEST_CASE("the JUnit report has a testcase per block, failing where the block di
 
   const auto failure = case_named(suite, "broken").child("failure");
   REQUIRE(failure);
-  CHECK(std::string(failure.attribute("message").value()) == "step 2, line 19: refuted");
+  // file:line:col of the failing step's '=', and the testcase at that step's line (not 16)
+  CHECK(std::string(failure.attribute("message").value()) == "step 2, slides/mixed.deriv:19:3: refuted");
+  CHECK(attr(case_named(suite, "broken"), "line") == 19);
+  CHECK(attr(case_named(suite, "not_wrong"), "line") == 26);  // no failing step: the header
   CHECK(std::string(failure.attribute("type").value()) == "refuted");
   const std::string text = failure.child_value();
   INFO(text);
@@ -163,7 +166,7 @@ TEST_CASE("the JUnit failure carries hints, inexactness and internal errors", "[
   CHECK(std::string(tc.attribute("time").value()) == "0.250");
   const auto failure = tc.child("failure");
   REQUIRE(failure);
-  CHECK(std::string(failure.attribute("message").value()) == "step 2, line 9: refuted");
+  CHECK(std::string(failure.attribute("message").value()) == "step 2, ./every/field.deriv:9:5: refuted");
   const std::string text = failure.child_value();
   INFO(text);
   CHECK(text.find("refuted (numerically)") != std::string::npos);

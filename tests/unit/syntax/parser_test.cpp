@@ -194,3 +194,49 @@ TEST_CASE("arbitrary bytes never crash the front end", "[parser][fuzz]") {
     }
   }
 }
+
+TEST_CASE("each step records the '=' before it, where its verdict is reported", "[parser]") {
+  const auto p = parse("real a\nderivation d:\n    a + a\n  = 2*a\n  =  a*2\nend\nclaim c:\n  a*a = a^2\nend\n");
+  REQUIRE_FALSE(p->sink.has_errors());
+  const auto& d = only_block(*p);
+  REQUIRE(d.steps.size() == 3);
+  CHECK(d.steps[0].equals.end == d.steps[0].equals.begin);  // the chain's start has none
+  CHECK(p->src.location(d.steps[1].equals.begin).line == 4);
+  CHECK(p->src.location(d.steps[1].equals.begin).column == 3);
+  CHECK(p->src.location(d.steps[2].equals.begin).column == 3);
+  CHECK(p->src.location(d.steps[2].expr->span.begin).column == 6);  // not the expression's column
+  const auto* c = std::get_if<syntax::Block>(&p->file.items.back());
+  REQUIRE(c);
+  CHECK(p->src.location(c->steps[1].equals.begin).column == 7);
+}
+
+TEST_CASE("a block header without ':' is an error there, and the block is kept, not checked", "[parser]") {
+  const auto p = parse("real a\nderivation d \"title\"\n    a\n  = a\nend\nclaim after:\n  a = a\nend\n");
+  REQUIRE(p->sink.error_count() == 1);
+  const auto& e = p->sink.all().front();
+  CHECK(e.message == "expected ':' after the block's name and title, found end of line");
+  CHECK(p->src.location(e.span.begin).line == 2);
+  std::vector<const syntax::Block*> blocks;
+  for (const auto& item : p->file.items)
+    if (const auto* b = std::get_if<syntax::Block>(&item)) blocks.push_back(b);
+  REQUIRE(blocks.size() == 2);  // before: the block vanished, and with it its 'end'
+  CHECK(blocks[0]->name.text == "d");
+  CHECK(blocks[0]->has_errors);
+  CHECK(blocks[0]->steps.size() == 2);
+  CHECK_FALSE(blocks[1]->has_errors);
+}
+
+TEST_CASE("syntax errors carry the hint for the usual slip", "[parser][hints]") {
+  auto note_of = [](const std::string& line) {
+    const auto p = parse("real x, t\nvector p, n\nclaim c:\n  " + line + "\nend\n");
+    REQUIRE(p->sink.has_errors());
+    const auto& d = p->sink.all().front();
+    return d.notes.empty() ? std::string() : d.notes.front();
+  };
+  CHECK(note_of("S(n)p = cross(n, p)").find("a product needs '*' before 'p'") != std::string::npos);
+  CHECK(note_of("p^T n = dot(p, n)").find("dot(x, y)") != std::string::npos);
+  CHECK(note_of("cos t = cos(t)").find("cos(t)") != std::string::npos);
+  CHECK(note_of("x**2 = x*x").find("x^2") != std::string::npos);
+  CHECK(note_of("x == x").find("single '='") != std::string::npos);
+  CHECK(note_of("\xCE\xB8 = t").find("write theta") != std::string::npos);  // θ
+}
