@@ -22,14 +22,37 @@ what=${targets[*]:-everything}
 
 say() { echo "derivcheck: $*" >&2; }
 
+# Runs a quiet command (its output goes to a log, shown if it fails) and says every 10 s that
+# it is still at it, so that a slow phase is never silent for long.
+#   with_heartbeat "configuring" LOG cmd args...
+with_heartbeat() {
+  local phase=$1 log=$2 begin=$SECONDS next=10
+  shift 2
+  "$@" >"$log" 2>&1 &
+  local pid=$!
+  while kill -0 "$pid" 2>/dev/null; do
+    sleep 1
+    if [ $(( SECONDS - begin )) -ge "$next" ]; then
+      say "still $phase ($(( SECONDS - begin )) s)"
+      next=$(( next + 10 ))
+    fi
+  done
+  if ! wait "$pid"; then
+    cat "$log" >&2
+    say "$phase failed"
+    return 1
+  fi
+}
+
 bash "$root/scripts/install-deps.sh"
 # under the sanitizers, test discovery runs the test binaries at build time: CLN's and GiNaC's
 # start-up allocations are suppressed there as in the test runs (tests/lsan.supp)
 if [ "$preset" = asan ]; then export LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0"; fi
 if [ ! -f "$dir/build.ninja" ]; then
   say "configuring ${dir#"$root"/}/ (cmake --preset $preset)"
+  mkdir -p "$dir"
   # shellcheck disable=SC2086  # DERIVCHECK_CMAKE_ARGS is a list of words
-  cmake --preset "$preset" -S "$root" ${DERIVCHECK_CMAKE_ARGS:-} >/dev/null
+  with_heartbeat configuring "$dir/configure.log" cmake --preset "$preset" -S "$root" ${DERIVCHECK_CMAKE_ARGS:-}
 fi
 
 jobs=$(nproc)

@@ -49,8 +49,19 @@ if [ ${#missing[@]} -gt 0 ]; then
     SUDO=sudo
   fi
   export DEBIAN_FRONTEND=noninteractive
-  $SUDO apt-get update -qq
-  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  # apt-get in the background, and a line every 10 s: a first install is never silent for long
+  log=$(mktemp)
+  { $SUDO apt-get update -qq && $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"; } >"$log" 2>&1 &
+  pid=$! begin=$SECONDS next=10
+  while kill -0 "$pid" 2>/dev/null; do
+    sleep 1
+    if [ $(( SECONDS - begin )) -ge "$next" ]; then
+      echo "derivcheck: still installing packages ($(( SECONDS - begin )) s)" >&2
+      next=$(( next + 10 ))
+    fi
+  done
+  if ! wait "$pid"; then cat "$log" >&2; rm -f "$log"; echo "install-deps: apt-get failed" >&2; exit 1; fi
+  rm -f "$log"
   echo "derivcheck: installed ${#missing[@]} packages" >&2
 fi
 # written after dpkg's last change, so that the fast path holds until the next one

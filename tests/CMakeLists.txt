@@ -13,7 +13,7 @@ function(derivcheck_unit_test name)
     derivcheck_precompile(${name})
   endif()
   catch_discover_tests(${name} TEST_PREFIX "${name}: "
-                       PROPERTIES ENVIRONMENT "DERIVCHECK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+                       PROPERTIES ENVIRONMENT "DERIVCHECK_SOURCE_DIR=${PROJECT_SOURCE_DIR}" LABELS unit)
 endfunction()
 
 add_subdirectory(unit)

@@ -44,3 +44,26 @@ add_test(NAME "cli: a step past its time or memory budget is a limit, and the ot
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/budget_test.sh $<TARGET_FILE:derivcheck> ${PROJECT_SOURCE_DIR})
 set_tests_properties("cli: a step past its time or memory budget is a limit, and the others are still checked"
                      PROPERTIES LABELS unit)
+
+# Locations an editor can jump to: --format gcc read by the committed GitHub problem matcher
+# (.github/derivcheck-problem-matcher.json), the console's file:line:col, JUnit's step lines.
+find_program(DERIVCHECK_PYTHON3_FOR_LOCATIONS NAMES python3 REQUIRED)
+add_test(NAME "cli: verdicts and problems carry file:line:col; the problem matcher reads --format gcc"
+         COMMAND ${DERIVCHECK_PYTHON3_FOR_LOCATIONS} ${CMAKE_CURRENT_SOURCE_DIR}/locations_test.py
+                 $<TARGET_FILE:derivcheck> ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: verdicts and problems carry file:line:col; the problem matcher reads --format gcc"
+                     PROPERTIES LABELS unit)
+
+# The README's quick start on a fresh clone with a fresh build directory: it builds only the
+# binary, prints progress, and the first verdicts appear (label slow: a configure, a build from
+# the shared ccache and a link).
+add_test(NAME "quickstart: a fresh clone's scripts/derivcheck check derivations/ builds, talks and checks"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quickstart_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties("quickstart: a fresh clone's scripts/derivcheck check derivations/ builds, talks and checks"
+                     PROPERTIES LABELS slow TIMEOUT 1800)
+
+# A .tex or .md given to check (E503), E501's reasons, expand without the file's warnings.
+add_test(NAME "cli: a .tex or .md file is one E503 error; expand keeps the file's warnings for --verbose"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/first_contact_test.sh $<TARGET_FILE:derivcheck> ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: a .tex or .md file is one E503 error; expand keeps the file's warnings for --verbose"
+                     PROPERTIES LABELS unit)
