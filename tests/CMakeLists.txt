@@ -42,3 +42,5 @@ add_test(NAME seed_stable_verdicts
          COMMAND ${CMAKE_COMMAND} -DDERIVCHECK=$<TARGET_FILE:derivcheck> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/seed_stable -P ${PROJECT_SOURCE_DIR}/tests/seeds/seed_stability_test.cmake)
 set_tests_properties(seed_stable_verdicts PROPERTIES LABELS slow)
+# over 5 s (52 s measured with -j2 on the shared machine): label slow, like the ones below it
+set_property(TEST golden_expand_cli APPEND PROPERTY LABELS slow)

@@ -58,7 +58,7 @@ set_tests_properties("cli: verdicts and problems carry file:line:col; the proble
 # binary, prints progress, and the first verdicts appear (label slow: a configure, a build from
 # the shared ccache and a link).
 add_test(NAME "quickstart: a fresh clone's scripts/derivcheck check derivations/ builds, talks and checks"
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quickstart_test.sh ${PROJECT_SOURCE_DIR})
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quickstart_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties("quickstart: a fresh clone's scripts/derivcheck check derivations/ builds, talks and checks"
                      PROPERTIES LABELS slow TIMEOUT 1800)
 
@@ -67,3 +67,12 @@ add_test(NAME "cli: a .tex or .md file is one E503 error; expand keeps the file'
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/first_contact_test.sh $<TARGET_FILE:derivcheck> ${PROJECT_SOURCE_DIR})
 set_tests_properties("cli: a .tex or .md file is one E503 error; expand keeps the file's warnings for --verbose"
                      PROPERTIES LABELS unit)
+
+# Over 5 s each (measured with -j2 on the shared 2-core machine, where they took 11-73 s): label
+# slow, so that `ctest -LE slow` / `scripts/test -LE slow` leaves them out while developing.
+set_property(TEST "cli: the same seed gives the same report in every run"
+                  "cli: a step past its time or memory budget is a limit, and the others are still checked"
+                  "cli: - is standard output; FIFOs and devices are written into"
+                  "cli: unreadable inputs are reported with E501 and the reason"
+                  "cli: a .tex or .md file is one E503 error; expand keeps the file's warnings for --verbose"
+             APPEND PROPERTY LABELS slow)

@@ -5,11 +5,19 @@
 # It must configure and build (the derivcheck binary only), say so while it does (progress lines,
 # never silent for more than 15 s), and print verdicts with file:line:col. Uses the shared ccache,
 # so that in CI it costs a link and cache hits rather than a cold build (label slow).
-#   quickstart_test.sh SOURCE_DIR
+#   quickstart_test.sh SOURCE_DIR SCRATCH_DIR
+# The clone goes below SCRATCH_DIR (the build tree) rather than /tmp, and CCACHE_BASEDIR is the
+# longest directory both paths share: ccache then sees the clone's compilations, whose command
+# lines name the clone's paths, with paths relative to the build directory, as in the source
+# tree's own build, and finds its objects.
 set -uo pipefail
-source_dir=$1
-work=$(mktemp -d)
+source_dir=$(realpath "$1")
+mkdir -p "$2"
+work=$(mktemp -d "$(realpath "$2")/quickstart.XXXXXX")
 trap 'rm -rf "$work"' EXIT
+common=$source_dir
+while [[ $work != "$common"/* ]]; do common=$(dirname "$common"); done
+[ "$common" = / ] || export CCACHE_BASEDIR="$common"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 git clone -q --no-hardlinks "$source_dir" "$work/derivcheck" || fail "git clone $source_dir"

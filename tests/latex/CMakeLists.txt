@@ -15,3 +15,8 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/derivations)
                    ${PROJECT_SOURCE_DIR}/derivations)
   set_tests_properties(latex_bundled_pdf PROPERTIES TIMEOUT 300)
 endif()
+# pdflatex runs: over 5 s each (13 s and 26 s measured with -j2), label slow
+set_property(TEST latex_pdflatex APPEND PROPERTY LABELS slow)
+if(TEST latex_bundled_pdf)
+  set_property(TEST latex_bundled_pdf APPEND PROPERTY LABELS slow)
+endif()

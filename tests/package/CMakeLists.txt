@@ -14,4 +14,4 @@ add_test(NAME package/course-repo
                  -DDERIVCHECK_WERROR=${DERIVCHECK_WERROR}
                  -DDERIVCHECK_SANITIZE=${DERIVCHECK_SANITIZE})
 # PROCESSORS 2: its builds and its CTest run use both cores, so CTest -j2 runs nothing beside it.
-set_tests_properties(package/course-repo PROPERTIES LABELS package TIMEOUT 900 PROCESSORS 2)
+set_tests_properties(package/course-repo PROPERTIES LABELS "package;slow" TIMEOUT 900 PROCESSORS 2)

@@ -36,3 +36,5 @@ endif()
 add_test(NAME "sabotage: assumptions ignored fail the bundled corpus"
          COMMAND $<TARGET_FILE:derivcheck_ignore_assumptions> check -q --color=never ${PROJECT_SOURCE_DIR}/derivations)
 set_tests_properties("sabotage: assumptions ignored fail the bundled corpus" PROPERTIES WILL_FAIL TRUE LABELS unit)
+# the whole corpus with the sabotaged binary: over 5 s (13 s measured with -j2), label slow
+set_property(TEST "sabotage: assumptions ignored fail the bundled corpus" APPEND PROPERTY LABELS slow)

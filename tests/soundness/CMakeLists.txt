@@ -26,3 +26,8 @@ endforeach()
 add_test(NAME soundness/runner_selftest
          COMMAND ${DERIVCHECK_SOUNDNESS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/runner_selftest.py)
 set_tests_properties(soundness/runner_selftest PROPERTIES LABELS "soundness;unit" TIMEOUT 120)
+
+# Over 5 s each (11-13 s measured with -j2 on the shared machine): label slow as well.
+set_property(TEST soundness/runner_selftest soundness/huge_exponent_truncation_2_64
+                  soundness/huge_exponent_truncation_2_64_plus_one soundness/huge_exponent_truncation_signed_2_63
+             APPEND PROPERTY LABELS slow)

@@ -22,3 +22,7 @@ endfunction()
 
 derivcheck_twin_sabotage(test_twin_guard_sabotage_twin DERIVCHECK_SABOTAGE_TWIN numeric/evaluate.cpp)
 derivcheck_twin_sabotage(test_twin_guard_sabotage_no_bound DERIVCHECK_SABOTAGE_NO_TWIN_BOUND check/cross_check.cpp)
+# each sabotaged guard runs the corpus: over 5 s (16-20 s measured with -j2), label slow
+set_property(TEST "sabotage: DERIVCHECK_SABOTAGE_TWIN is caught by the twin guard"
+                  "sabotage: DERIVCHECK_SABOTAGE_NO_TWIN_BOUND is caught by the twin guard"
+             APPEND PROPERTY LABELS slow)
