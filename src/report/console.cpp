@@ -65,7 +65,11 @@ void print_step(std::ostream& out, const check::StepResult& s, const check::Bloc
   }
   if (s.verdict != Verdict::proved && !s.residual.empty()) {
     std::string r = s.residual_value;
-    if (r.size() > 400) r = r.substr(0, 400) + " ...";
+    // resize, not substr + " ...": GCC 12 warns (-Warray-bounds, falsely) about the temporary
+    if (r.size() > 400) {
+      r.resize(400);
+      r += " ...";
+    }
     out << "          residual (left - right): " << r << "\n";
   }
 }

@@ -16,7 +16,11 @@ constexpr std::size_t kMaxDetail = 240;  // one line each: a long counterexample
 
 std::string one_line(std::string s) {
   std::replace(s.begin(), s.end(), '\n', ' ');
-  if (s.size() > kMaxDetail) s = s.substr(0, kMaxDetail) + " ...";
+  // resize, not substr + " ...": GCC 12 warns (-Warray-bounds, falsely) about the temporary
+  if (s.size() > kMaxDetail) {
+    s.resize(kMaxDetail);
+    s += " ...";
+  }
   return s;
 }
 
