@@ -8,8 +8,12 @@ function(derivcheck_unit_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   derivcheck_target_settings(${name})
+  # the core's precompiled GiNaC header, for the tests of the layers that link the core
+  if(T_LIBS MATCHES "derivcheck::(core|numeric|search|sema|check|report|expand|cli)")
+    derivcheck_precompile(${name})
+  endif()
   catch_discover_tests(${name} TEST_PREFIX "${name}: "
-                       PROPERTIES ENVIRONMENT "DERIVCHECK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+                       PROPERTIES ENVIRONMENT "DERIVCHECK_SOURCE_DIR=${PROJECT_SOURCE_DIR}" LABELS unit)
 endfunction()
 
 add_subdirectory(unit)
@@ -38,3 +42,5 @@ add_test(NAME seed_stable_verdicts
          COMMAND ${CMAKE_COMMAND} -DDERIVCHECK=$<TARGET_FILE:derivcheck> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/seed_stable -P ${PROJECT_SOURCE_DIR}/tests/seeds/seed_stability_test.cmake)
 set_tests_properties(seed_stable_verdicts PROPERTIES LABELS slow)
+# over 5 s (52 s measured with -j2 on the shared machine): label slow, like the ones below it
+set_property(TEST golden_expand_cli APPEND PROPERTY LABELS slow)

@@ -52,11 +52,11 @@ std::string elide_condition(const std::string& text) {
          " characters; whole in the JSON report)";
 }
 
-void print_step(std::ostream& out, const check::StepResult& s, const check::BlockResult& b, const Style& st,
-                const ConsoleOptions& opt) {
+void print_step(std::ostream& out, const check::StepResult& s, const check::BlockResult& b, const std::string& path,
+                const Style& st, const ConsoleOptions& opt) {
   out << "      " << mark(s.verdict, st) << " ";
   if (b.kind == "derivation" || b.steps.size() > 1) out << "step " << s.index << ", ";
-  out << "line " << s.line << ": " << core::verdict_name(s.verdict);
+  out << step_location(path, s) << ": " << core::verdict_name(s.verdict);
   if (s.counterexample && !s.counterexample->exact) out << " (numerically)";
   std::vector<std::string> conds;
   for (const auto& c : s.shown_conditions) conds.push_back(elide_condition(c.text));
@@ -79,12 +79,20 @@ void print_step(std::ostream& out, const check::StepResult& s, const check::Bloc
   }
   if (s.verdict != Verdict::proved && !s.residual.empty()) {
     std::string r = s.residual_shown.empty() || s.residual_shown.size() > kResidualWidth ? s.residual_value : s.residual_shown;
-    if (r.size() > kResidualWidth) r = r.substr(0, kResidualWidth) + " ... (whole in the JSON report)";
+    // resize, not substr + " ...": GCC 12 warns (-Warray-bounds, falsely) about the temporary
+    if (r.size() > kResidualWidth) {
+      r.resize(kResidualWidth);
+      r += " ... (whole in the JSON report)";
+    }
     out << "          residual (left - right): " << r << "\n";
   }
 }
 
 }  // namespace
+
+std::string step_location(const std::string& path, const check::StepResult& s) {
+  return path + ":" + std::to_string(s.line) + ":" + std::to_string(s.column);
+}
 
 std::string value_text(const std::vector<std::string>& c) {
   if (c.size() == 1) return c[0];
@@ -108,7 +116,7 @@ std::string summary_line(const check::RunResult& run) {
   return s + " (seed " + std::to_string(run.seed) + ")";
 }
 
-void print_block(std::ostream& out, const check::BlockResult& b, const ConsoleOptions& opt) {
+void print_block(std::ostream& out, const check::BlockResult& b, const std::string& path, const ConsoleOptions& opt) {
   const Style st{opt.color};
   out << "  " << (b.met ? st.green() + "\u2713" : st.red() + "\u2717") << st.reset() << " " << b.kind << " "
       << st.bold() << b.name << st.reset();
@@ -124,7 +132,7 @@ void print_block(std::ostream& out, const check::BlockResult& b, const ConsoleOp
     else out << ": NOT PROVED";
   }
   out << "\n";
-  for (const auto& s : b.steps) print_step(out, s, b, st, opt);
+  for (const auto& s : b.steps) print_step(out, s, b, path, st, opt);
 }
 
 void print_console(std::ostream& out, const check::RunResult& run, const ConsoleOptions& opt) {
@@ -138,7 +146,7 @@ void print_console(std::ostream& out, const check::RunResult& run, const Console
     out << "\n";
     for (const auto& b : f.blocks) {
       if (opt.quiet && b.met) continue;
-      print_block(out, b, opt);
+      print_block(out, b, f.path, opt);
     }
     for (const auto& e : f.internal_errors) out << st.red() << "internal error: " << st.reset() << e << "\n";
   }

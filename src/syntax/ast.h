@@ -119,6 +119,7 @@ struct Step {
   // where the author wrote \\ inside expr: the offset of the token after each (LaTeX starts
   // an aligned continuation line there); ascending
   std::vector<std::uint32_t> breaks;
+  Span equals;  // the '=' before it, where its verdict is reported (empty for a chain's start)
 };
 
 enum class Expectation { proved, refuted };

@@ -21,13 +21,13 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/derivations)
   add_test(NAME latex_beamer_fragments
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/beamer_fragments.sh $<TARGET_FILE:derivcheck>
                    ${PROJECT_SOURCE_DIR}/derivations)
-  set_tests_properties(latex_beamer_fragments PROPERTIES TIMEOUT 300 LABELS latex)
+  set_tests_properties(latex_beamer_fragments PROPERTIES TIMEOUT 300 LABELS "latex;slow")
   # every line of the corpus fits the page, as an article and as Beamer frames
   foreach(kind article beamer)
     add_test(NAME latex_fits_page_${kind}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fits_page.sh $<TARGET_FILE:derivcheck>
                      ${PROJECT_SOURCE_DIR}/derivations ${kind})
-    set_tests_properties(latex_fits_page_${kind} PROPERTIES TIMEOUT 300 LABELS latex)
+    set_tests_properties(latex_fits_page_${kind} PROPERTIES TIMEOUT 300 LABELS "latex;slow")
   endforeach()
 endif()
 
@@ -39,3 +39,8 @@ derivcheck_target_settings(tex_examples)
 add_test(NAME latex_raw_tex
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/raw_tex_test.sh $<TARGET_FILE:derivcheck> $<TARGET_FILE:tex_examples>)
 set_tests_properties(latex_raw_tex PROPERTIES TIMEOUT 400)
+# pdflatex runs: over 5 s each (13 s and 26 s measured with -j2), label slow
+set_property(TEST latex_pdflatex APPEND PROPERTY LABELS slow)
+if(TEST latex_bundled_pdf)
+  set_property(TEST latex_bundled_pdf APPEND PROPERTY LABELS slow)
+endif()
