@@ -213,7 +213,9 @@ TEST_CASE("raw TeX: random strings over TeX's special characters end in bounded 
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
   // deep nesting is an error, not a stack overflow; long flat input is fine
   CHECK_FALSE(check_raw_tex(std::string(100, '{') + "x" + std::string(100, '}')));
-  const auto deep = check_raw_tex(std::string(1000000, '{') + "x" + std::string(1000000, '}'));
+  std::string braces(1000000, '{');  // appended, not operator+: GCC 12 warns falsely (-Warray-bounds) on the temporary
+  braces.append("x").append(1000000, '}');
+  const auto deep = check_raw_tex(braces);
   REQUIRE(deep);
   CHECK(deep->offset == 100);
   CHECK(deep->message == "nested more than 100 levels deep");
