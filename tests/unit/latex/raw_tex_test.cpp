@@ -212,8 +212,12 @@ TEST_CASE("raw TeX: random strings over TeX's special characters end in bounded 
   CHECK(accepted > 100);  // the generator does reach the accepting paths
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
   // deep nesting is an error, not a stack overflow; long flat input is fine
-  CHECK_FALSE(check_raw_tex(std::string(100, '{') + "x" + std::string(100, '}')));
-  std::string braces(1000000, '{');  // appended, not operator+: GCC 12 warns falsely (-Warray-bounds) on the temporary
+  // the strings are appended, not built with operator+: under the precompiled header GCC 12
+  // warns falsely (-Warray-bounds) about the temporaries
+  std::string hundred(100, '{');
+  hundred.append("x").append(100, '}');
+  CHECK_FALSE(check_raw_tex(hundred));
+  std::string braces(1000000, '{');
   braces.append("x").append(1000000, '}');
   const auto deep = check_raw_tex(braces);
   REQUIRE(deep);
