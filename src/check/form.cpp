@@ -159,4 +159,15 @@ FormPtr resolve_leaves(const Form& f, const sema::Program& program) {
   return out;
 }
 
+std::string join_signed_terms(const std::vector<std::string>& terms) {
+  std::string s;
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    const std::string& t = terms[i];
+    if (i == 0) s = t;
+    else if (!t.empty() && t[0] == '-') s += " - " + t.substr(1);
+    else s += " + " + t;
+  }
+  return s;
+}
+
 }  // namespace dc::check

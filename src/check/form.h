@@ -75,4 +75,8 @@ GiNaC::numeric leading_coefficient(const Form& f);
 /// The form without its leading numeric coefficient (nullptr when the form is that number).
 FormPtr without_coefficient(const FormPtr& f);
 
+/// The printed terms of a sum joined as a reader writes them: "a", "-b", "c" -> "a - b + c".
+/// Shared by the text and the TeX printer of forms.
+std::string join_signed_terms(const std::vector<std::string>& terms);
+
 }  // namespace dc::check

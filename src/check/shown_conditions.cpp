@@ -84,19 +84,19 @@ bool proportional(const ex& a, const ex& b) {
 
 std::vector<ex> condition_factors(const std::vector<ex>& nonzero) {
   std::vector<ex> out;
-  std::vector<ex> todo;
+  std::vector<ex> unsplit;
   for (const auto& c : nonzero) {
     try {
-      todo.push_back(GiNaC::expand(GiNaC::normal(c).numer()));
+      unsplit.push_back(GiNaC::expand(GiNaC::normal(c).numer()));
     } catch (const std::exception&) {
-      todo.push_back(c);
+      unsplit.push_back(c);
     }
   }
   // a radicand found as a factor is factored in the next round (sqrt(|x|^2|y|^2) -> |x|^2, |y|^2)
-  for (int round = 0; round < 3 && !todo.empty(); ++round) {
+  for (int round = 0; round < 3 && !unsplit.empty(); ++round) {
     Atoms atoms;
     std::vector<ex> polys, whole;
-    for (const auto& n : todo) {
+    for (const auto& n : unsplit) {
       if (term_count(n) > kFactorTerms) whole.push_back(n);
       else polys.push_back(atoms.replace(n));
     }
@@ -113,9 +113,9 @@ std::vector<ex> condition_factors(const std::vector<ex>& nonzero) {
         else add_once(out, atoms.back(f));
       }
     }
-    todo = next;
+    unsplit = next;
   }
-  for (const auto& n : todo) add_once(out, n);
+  for (const auto& n : unsplit) add_once(out, n);
   return out;
 }
 

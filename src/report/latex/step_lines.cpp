@@ -43,47 +43,51 @@ std::vector<std::string> fill(const std::string& part, double first_budget, doub
   return lines;
 }
 
-// the & that separates an align row's columns: the first outside braces and environments
-std::size_t top_level_ampersand(const std::string& row) {
+// The positions of tex's characters that stand outside every group: braces and \begin ...
+// \end, and with brackets also ( ) and [ ]. A control sequence is skipped whole (\{ and \(
+// open nothing).
+std::vector<std::size_t> top_level_positions(const std::string& tex, bool brackets) {
+  std::vector<std::size_t> out;
   int depth = 0;
-  for (std::size_t i = 0; i < row.size(); ++i) {
-    if (row[i] == '\\') {
-      if (row.compare(i, 6, "\\begin") == 0) ++depth;
-      if (row.compare(i, 4, "\\end") == 0) --depth;
+  for (std::size_t i = 0; i < tex.size(); ++i) {
+    const char c = tex[i];
+    if (c == '\\') {
+      if (tex.compare(i, 6, "\\begin") == 0) ++depth;
+      if (tex.compare(i, 4, "\\end") == 0) --depth;
       ++i;
       continue;
     }
-    if (row[i] == '{') ++depth;
-    if (row[i] == '}') --depth;
-    if (row[i] == '&' && depth == 0) return i;
+    if (c == '{' || (brackets && (c == '(' || c == '['))) ++depth;
+    if (c == '}' || (brackets && (c == ')' || c == ']'))) --depth;
+    if (depth == 0) out.push_back(i);
   }
+  return out;
+}
+
+// the & that separates an align row's columns
+std::size_t top_level_ampersand(const std::string& row) {
+  for (std::size_t i : top_level_positions(row, false))
+    if (row[i] == '&') return i;
   return std::string::npos;
 }
 
 }  // namespace
 
 std::vector<std::string> top_level_terms(const std::string& tex) {
-  std::vector<std::string> terms(1);
-  int depth = 0;
-  for (std::size_t i = 0; i < tex.size(); ++i) {
-    const char c = tex[i];
-    if (c == '\\') {  // a control sequence: \begin/\end nest like braces; \{ \} \( are not groups
-      if (tex.compare(i, 6, "\\begin") == 0) ++depth;
-      if (tex.compare(i, 4, "\\end") == 0) --depth;
-      terms.back() += c;
-      if (i + 1 < tex.size()) terms.back() += tex[++i];
-      continue;
-    }
-    if (c == '{' || c == '(' || c == '[') ++depth;
-    if (c == '}' || c == ')' || c == ']') --depth;
-    const bool op = depth == 0 && (c == '+' || c == '-') && i > 0 && tex[i - 1] == ' ' && i + 1 < tex.size() &&
-                    tex[i + 1] == ' ' && !terms.back().empty();
-    if (op) {
-      while (!terms.back().empty() && terms.back().back() == ' ') terms.back().pop_back();
-      terms.emplace_back();
-    }
-    terms.back() += c;
+  std::vector<std::string> terms;
+  std::size_t begin = 0;
+  for (std::size_t i : top_level_positions(tex, true)) {
+    // a binary + or -: spaces on both sides (a unary minus has none after it)
+    const bool op = (tex[i] == '+' || tex[i] == '-') && i > 0 && tex[i - 1] == ' ' && i + 1 < tex.size() &&
+                    tex[i + 1] == ' ';
+    if (!op) continue;
+    std::size_t end = i;
+    while (end > begin && tex[end - 1] == ' ') --end;
+    if (end == begin) continue;  // nothing before it yet
+    terms.push_back(tex.substr(begin, end - begin));
+    begin = i;
   }
+  terms.push_back(tex.substr(begin));
   return terms;
 }
 

@@ -56,14 +56,9 @@ std::string tex_form(const Form& f, const TexNames& names, const TexPoly& poly) 
       return "[" + arg(0) + ", " + arg(1) + ", " + arg(2) + "]^{\\mathsf{T}}";
     }
     case K::sum: {
-      std::string s;
-      for (std::size_t i = 0; i < f.args.size(); ++i) {
-        const std::string t = arg(i);
-        if (i == 0) s = t;
-        else if (!t.empty() && t[0] == '-') s += " - " + t.substr(1);
-        else s += " + " + t;
-      }
-      return s;
+      std::vector<std::string> terms;
+      for (std::size_t i = 0; i < f.args.size(); ++i) terms.push_back(arg(i));
+      return check::join_signed_terms(terms);
     }
     case K::product: {
       std::string s;
