@@ -41,6 +41,13 @@ bool ident_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z
 bool ident_char(char c) { return ident_start(c) || (c >= '0' && c <= '9'); }
 bool digit(char c) { return c >= '0' && c <= '9'; }
 
+// whether the line at i starts with '=' or the word 'end'
+bool next_line_ends_step(std::string_view s, std::size_t i) {
+  while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == '\r')) ++i;
+  if (i < s.size() && s[i] == '=') return true;
+  return s.substr(i, 3) == "end" && (i + 3 == s.size() || !ident_char(s[i + 3]));
+}
+
 }  // namespace
 
 std::vector<Token> lex(const SourceFile& file, diag::Sink& sink) { return lex_range(file, 0, file.text().size(), sink); }
@@ -88,7 +95,9 @@ std::vector<Token> lex_range(const SourceFile& file, std::size_t begin, std::siz
       while (j < s.size() && (s[j] == ' ' || s[j] == '\t' || s[j] == '\r')) ++j;
       if (j < s.size() && s[j] == '#')
         while (j < s.size() && s[j] != '\n') ++j;
-      if (j < s.size() && s[j] == '\n') i = j + 1;
+      // the step goes on on the next line, unless that line starts the next step or ends the
+      // block: then the \\ ends a step and is reported as misplaced, not as a missing 'end'
+      if (j < s.size() && s[j] == '\n' && !next_line_ends_step(s, j + 1)) i = j + 1;
     } else if (c == '"') {
       ++i;
       bool closed = false;

@@ -96,6 +96,7 @@ class Parser {
     return true;
   }
   std::string found(const Token& t) {
+    if (t.kind == Tok::eof && !end_name_.empty()) return std::string(end_name_);
     if (t.kind == Tok::ident || t.kind == Tok::number) return "'" + std::string(t.text) + "'";
     return std::string(describe(t.kind));
   }
@@ -472,7 +473,7 @@ class Parser {
   // $e0 op e1 op e2$ in [begin, end) of the file; false (reported) if it does not parse
   bool title_math(std::uint32_t begin, std::uint32_t end, TitlePart& part) {
     Parser sub(file_, sink_, limits_, lex_range(file_, begin, end, sink_));
-    try {
+    sub.end_name_ = "the closing '$'";    try {
       if (sub.at(Tok::eof)) sub.fail(Code::unexpected_token, {begin - 1, end + 1}, "empty math in a title");
       part.math.push_back(sub.expression());
       while (auto k = relation_kind(sub.peek().kind)) {
@@ -696,6 +697,7 @@ class Parser {
     std::uint32_t before; // where the token after it begins
   };
   std::vector<PendingBreak> pending_breaks_;
+  std::string_view end_name_;  // what the end of the tokens is called: empty for the file's end
 };
 
 }  // namespace
