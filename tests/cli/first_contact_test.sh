@@ -37,7 +37,10 @@ grep -q 'cannot read file: not UTF-8 (line 5, column 1) \[E501\]' <<<"$out" || f
 # expand: the file's own warnings only with --verbose
 cp "$src/derivations/rotation_unit.deriv" with_warning.deriv
 printf '\nreal a\nclaim uncited "Uses one without citing it":\n  assume one: a^2 = 1\n  a^4 = 1\nend\n' >> with_warning.deriv
-"$bin" check with_warning.deriv 2>&1 | grep -q 'W401' || fail "the fixture has no W401 warning"
+# Captured first: with pipefail, `derivcheck | grep -q` fails when grep exits early and the
+# writer gets SIGPIPE (seen in CI).
+out=$("$bin" check with_warning.deriv 2>&1)
+grep -q 'W401' <<<"$out" || fail "the fixture has no W401 warning: $out"
 args=(expand with_warning.deriv --expr 'q*pure(p)*conj(q)' --target 'matrix-of p')
 "$bin" "${args[@]}" >/dev/null 2>err.txt; code=$?
 [ "$code" -eq 0 ] || fail "expand: exit $code: $(cat err.txt)"

@@ -39,7 +39,7 @@ compile() {
 }
 
 # leaks PDF: the secret's contents are in the PDF's text (math spaces letters: compare without spaces).
-leaks() { pdftotext "$1" - 2>/dev/null | tr -d '[:space:]' | grep -q SECRETWORD; }
+leaks() { local text; text=$(pdftotext "$1" - 2>/dev/null | tr -d '[:space:]'); grep -q SECRETWORD <<<"$text"; }
 
 # 1. injections: refused in a notation and in an emit title, at line 2, nothing written
 injections=(
