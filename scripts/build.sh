@@ -66,7 +66,9 @@ else
   status=0
   last_step=0 last_decile=0 last_said=$SECONDS total=0
   while true; do
-    if IFS= read -r -t 10 line; then
+    # A short read timeout, and the heartbeat checked after every line too: lines that arrive
+    # more often than the timeout but cross no 10 % mark must not keep the log silent.
+    if IFS= read -r -t 2 line; then
       if [[ $line =~ ^\[([0-9]+)/([0-9]+)\]\ (Re-checking globbed|Re-running CMake) ]]; then
         continue  # ninja's own bookkeeping, on every run
       elif [[ $line =~ ^\[([0-9]+)/([0-9]+)\] ]]; then
@@ -82,14 +84,13 @@ else
       elif [[ $line != "ninja: "* ]]; then
         echo "$line" >&2  # compiler errors and warnings
       fi
-    elif [ $? -gt 128 ]; then
-      # read timed out: nothing finished for 10 s (a long compile or the link)
-      if [ "$total" -gt 0 ] && [ $(( SECONDS - last_said )) -ge 10 ]; then
-        last_said=$SECONDS
-        say "building $what: $last_step/$total ($(( SECONDS - start )) s)"
-      fi
-    else
+    elif [ $? -le 128 ]; then
       break  # end of ninja's output
+    fi
+    # nothing said for 10 s (a long compile, the link, or steps within one 10 % band)
+    if [ "$total" -gt 0 ] && [ $(( SECONDS - last_said )) -ge 10 ]; then
+      last_said=$SECONDS
+      say "building $what: $last_step/$total ($(( SECONDS - start )) s)"
     fi
   done < <(ninja -C "$dir" -j"$jobs" "${targets[@]}" 2>&1; echo "ninja-exit: $?")
   if [ "$status" -ne 0 ]; then say "building $what failed (ninja exit $status)"; exit "$status"; fi

@@ -76,3 +76,9 @@ set_property(TEST "cli: the same seed gives the same report in every run"
                   "cli: unreadable inputs are reported with E501 and the reason"
                   "cli: a .tex or .md file is one E503 error; expand keeps the file's warnings for --verbose"
              APPEND PROPERTY LABELS slow)
+
+# The build's progress in a log: a line at least every ~10 s, with a fake ninja (25 s).
+add_test(NAME "quickstart: scripts/build.sh in a log is never silent for more than 12 s"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_progress_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties("quickstart: scripts/build.sh in a log is never silent for more than 12 s"
+                     PROPERTIES LABELS slow TIMEOUT 120)
