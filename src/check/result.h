@@ -1,6 +1,7 @@
 #pragma once
 // The result tree of a run: files, blocks, steps, with every fact a report needs. Console,
 // JSON, JUnit and LaTeX are renderings of this one model; none of them re-checks anything.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -94,6 +95,11 @@ struct ParsedFile {
   sema::Program program;
 };
 
+/// How the displays of a LaTeX source fared (derivcheck tex): every display found is counted once.
+struct DisplayCount {
+  unsigned found = 0, checked = 0, not_understood = 0, skipped = 0;
+};
+
 struct FileResult {
   std::string path, title, source;
   std::shared_ptr<const ParsedFile> parsed;  // null when the file could not be read
@@ -105,6 +111,16 @@ struct FileResult {
   bool bad_input = false;      // parse/type errors (exit 65)
   std::vector<std::string> internal_errors;  // exact and numeric paths disagree (exit 70)
   double seconds = 0;
+  // A file read from LaTeX (tex/): the displays, and where an offset of the checked text (the
+  // transcription, parsed->source) stands in the .tex file. Empty for a .deriv file.
+  std::optional<DisplayCount> displays;
+  std::function<diag::Location(std::uint32_t)> origin;
+
+  /// line:column of an offset of the checked text, as the user's file has it.
+  diag::Location location(std::uint32_t offset) const {
+    if (origin) return origin(offset);
+    return parsed ? parsed->source.location(offset) : diag::Location{};
+  }
 };
 
 struct RunResult {

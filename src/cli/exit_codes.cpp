@@ -45,6 +45,8 @@ ExitCode file_code(const check::FileResult& f, bool strict) {
   ExitCode code = ok;
   if (!f.internal_errors.empty()) escalate(code, internal_error);
   if (f.bad_input) escalate(code, bad_input);
+  // a LaTeX display found but not understood: listed always, a failure with --strict
+  if (strict && f.displays && f.displays->not_understood > 0) escalate(code, not_met);
   for (const auto& b : f.blocks) {
     if (has_verdict(b, Verdict::error)) escalate(code, internal_error);
     if (!b.met) escalate(code, unmet_only_by_limit(b, strict) ? limit_only : not_met);

@@ -24,6 +24,7 @@
 #include "report/gcc_report.h"
 #include "report/latex/latex_document.h"
 #include "sema/raw_tex.h"
+#include "tex/check_tex.h"
 
 namespace {
 
@@ -101,6 +102,17 @@ dc::check::RunResult check_all(const std::vector<std::string>& paths, const dc::
   return run;
 }
 
+// derivcheck tex: each LaTeX file's displays, checked in place (tex/check_tex.h).
+dc::check::RunResult check_all_tex(const std::vector<std::string>& paths, const dc::check::CheckOptions& options) {
+  dc::check::RunResult run;
+  run.seed = options.seed;
+  run.version = kVersion;
+  const auto start = std::chrono::steady_clock::now();
+  for (const auto& p : paths) run.files.push_back(dc::tex::check_tex_file(p, options));
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
 // The exit code of a run, the same for every subcommand (cli/exit_codes.h).
 int exit_code(const dc::check::RunResult& run, const dc::check::CheckOptions& options) {
   if (run.files.empty()) std::cerr << "derivcheck: no .deriv files found\n";
@@ -117,8 +129,8 @@ std::ostream& console_stream(const std::vector<dc::cli::ReportRequest>& reports)
 
 int run_check(const std::vector<std::string>& paths, const dc::check::CheckOptions& options,
               const dc::report::ConsoleOptions& console, const std::string& format,
-              const std::vector<dc::cli::ReportRequest>& reports) {
-  const auto run = check_all(paths, options);
+              const std::vector<dc::cli::ReportRequest>& reports, bool latex_sources = false) {
+  const auto run = latex_sources ? check_all_tex(paths, options) : check_all(paths, options);
   if (format == "gcc") dc::report::print_gcc(console_stream(reports), run);
   else dc::report::print_console(console_stream(reports), run, console);
   const bool written = write_reports(run, reports);
@@ -374,6 +386,36 @@ void add_budget_options(CLI::App* cmd, dc::check::CheckOptions& options, double&
 }
 
 
+// The options of `check` and `tex`, which run the same checker on different inputs.
+void add_check_options(CLI::App* cmd, dc::check::CheckOptions& options, dc::report::ConsoleOptions& console,
+                       std::string& color, std::string& format, std::vector<std::string>& report_specs,
+                       double& memory_mib) {
+  cmd->add_option("--seed", options.seed, "seed of every randomized search (printed in every report)");
+  cmd->add_flag("--quiet,-q", console.quiet, "print only blocks that did not meet their expectation, and the summary");
+  cmd->add_option("--color", color, "auto, always or never")->check(CLI::IsMember({"auto", "always", "never"}));
+  cmd->add_option("--format", format,
+                    "console (default), or gcc: only diagnostics and failing steps, one per line, as "
+                    "file:line:col: error: ... (for editors and CI annotations, docs/ci.md)")
+      ->check(CLI::IsMember({"console", "gcc"}));
+  cmd->add_flag("--certificate", console.certificates, "print the cofactors of proofs that used assumptions");
+  cmd->add_flag("--strict", options.strict, "a step that needs an assumption it does not cite fails");
+  add_max_input_bytes(*cmd, options);
+  add_unsafe_tex(*cmd, options);
+  // A validator, so that a bad KIND is a usage error with CLI11's usual message and exit code.
+  const CLI::Validator report_spec(
+      [](std::string& spec) {
+        const auto r = dc::cli::parse_report_request(spec);
+        return std::holds_alternative<std::string>(r) ? std::get<std::string>(r) : std::string();
+      },
+      "");
+  cmd->add_option("--report", report_specs,
+                    "also write a report: json=FILE or junit=FILE, FILE - for standard output (repeatable)")
+      ->type_name("KIND=FILE")
+      ->allow_extra_args(false)  // one KIND=FILE per --report, so it cannot swallow the paths
+      ->check(report_spec);
+  add_budget_options(cmd, options, memory_mib);
+}
+
 int run_main(int argc, char** argv) {
   CLI::App app{"derivcheck: proves or refutes every line of the derivations on your slides"};
   app.set_version_flag("--version", std::string("derivcheck ") + kVersion);
@@ -391,33 +433,15 @@ int run_main(int argc, char** argv) {
 
   CLI::App* check = app.add_subcommand("check", "check every step of the given .deriv files (directories: recursively)");
   check->add_option("paths", paths, "files or directories")->required();
-  check->add_option("--seed", options.seed, "seed of every randomized search (printed in every report)");
-  check->add_flag("--quiet,-q", console.quiet, "print only blocks that did not meet their expectation, and the summary");
-  check->add_option("--color", color, "auto, always or never")->check(CLI::IsMember({"auto", "always", "never"}));
+  CLI::App* tex = app.add_subcommand("tex", "check the equations of LaTeX (Beamer) sources where they stand (docs/tex.md)");
+  tex->add_option("paths", paths, ".tex files")->required();
   std::string format = "console";
-  check->add_option("--format", format,
-                    "console (default), or gcc: only diagnostics and failing steps, one per line, as "
-                    "file:line:col: error: ... (for editors and CI annotations, docs/ci.md)")
-      ->check(CLI::IsMember({"console", "gcc"}));
-  check->add_flag("--certificate", console.certificates, "print the cofactors of proofs that used assumptions");
-  check->add_flag("--strict", options.strict, "a step that needs an assumption it does not cite fails");
-  add_max_input_bytes(*check, options);
-  add_unsafe_tex(*check, options);
-  // A validator, so that a bad KIND is a usage error with CLI11's usual message and exit code.
-  const CLI::Validator report_spec(
-      [](std::string& spec) {
-        const auto r = dc::cli::parse_report_request(spec);
-        return std::holds_alternative<std::string>(r) ? std::get<std::string>(r) : std::string();
-      },
-      "");
-  check->add_option("--report", report_specs,
-                    "also write a report: json=FILE or junit=FILE, FILE - for standard output (repeatable)")
-      ->type_name("KIND=FILE")
-      ->allow_extra_args(false)  // one KIND=FILE per --report, so it cannot swallow the paths
-      ->check(report_spec);
   double memory_mib = double(options.budget.memory_bytes >> 20);
-  add_budget_options(check, options, memory_mib);
+  for (CLI::App* cmd : {check, tex}) add_check_options(cmd, options, console, color, format, report_specs, memory_mib);
   check->footer(std::string(kReports) + kExitCodes);
+  tex->footer(std::string(kReports) + kExitCodes +
+              "A display that is found but not understood is warning W601; --strict makes it a failure.\n");
+
 
   LatexArgs latex_args;
   std::vector<std::string> latex_paths;
@@ -481,6 +505,7 @@ int run_main(int argc, char** argv) {
   options.budget.memory_bytes = std::size_t(memory_mib * double(1 << 20));
   try {
     if (*check) return run_check(paths, options, console, format, reports);
+    if (*tex) return run_check(paths, options, console, format, reports, true);
     if (*latex) return run_latex(latex_paths, options, latex_args, console);
     if (*expand) return run_expand(expand_args, options);
   } catch (const std::exception& e) {

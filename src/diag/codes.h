@@ -46,6 +46,8 @@ enum class Code {
   cannot_read,           // E501
   cannot_write,          // E502
   not_a_derivation,      // E503
+  // LaTeX sources (derivcheck tex)
+  tex_not_understood,    // W601
 };
 
 /// "E204" and so on; "" for Code::none.

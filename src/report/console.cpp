@@ -100,6 +100,11 @@ std::string value_text(const std::vector<std::string>& c) {
   return "[" + join(c, ", ") + "]";
 }
 
+std::string display_count_line(const check::DisplayCount& n) {
+  return "displays: " + std::to_string(n.found) + " found, " + std::to_string(n.checked) + " checked, " +
+         std::to_string(n.not_understood) + " not understood, " + std::to_string(n.skipped) + " skipped by the author";
+}
+
 std::string summary_line(const check::RunResult& run) {
   const Summary n = summarize(run);
   std::string s = std::to_string(n.files) + (n.files == 1 ? " file, " : " files, ") + std::to_string(n.blocks) +
@@ -149,6 +154,7 @@ void print_console(std::ostream& out, const check::RunResult& run, const Console
       print_block(out, b, f.path, opt);
     }
     for (const auto& e : f.internal_errors) out << st.red() << "internal error: " << st.reset() << e << "\n";
+    if (f.displays) out << "  " << display_count_line(*f.displays) << "\n";
   }
   out << "summary: " << summary_line(run) << "\n";
 }

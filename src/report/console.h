@@ -30,6 +30,9 @@ std::string step_location(const std::string& path, const check::StepResult& step
 /// "3 files, 12 blocks: 12 as expected, 0 not; ..." — also used by other reports.
 std::string summary_line(const check::RunResult& run);
 
+/// "displays: 12 found, 10 checked, 1 not understood, 1 skipped by the author" (derivcheck tex).
+std::string display_count_line(const check::DisplayCount& count);
+
 /// A value from its components as the checker prints them: a scalar as itself, a quaternion as
 /// "(s, [x, y, z])", anything else as "[a, b, ...]". Shared so every report writes values alike.
 std::string value_text(const std::vector<std::string>& components);

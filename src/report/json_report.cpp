@@ -40,7 +40,7 @@ Json diagnostic(const diag::Diagnostic& d, const check::FileResult& f) {
   j["message"] = d.message;
   // An unreadable file has no text to point into.
   if (f.parsed) {
-    const auto at = f.parsed->source.location(d.span.begin);
+    const auto at = f.location(d.span.begin);
     j["line"] = at.line;
     j["column"] = at.column;
   } else {

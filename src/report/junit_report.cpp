@@ -249,7 +249,7 @@ Counts add_suite(pugi::xml_node root, const check::RunResult& run, const check::
     std::string message = std::to_string(n_errors) + (n_errors == 1 ? " error" : " errors") + " in the input";
     std::string type = "bad_input";
     if (first) {
-      if (f.parsed) line = f.parsed->source.location(first->span.begin).line;
+      if (f.parsed) line = f.location(first->span.begin).line;
       message += "; first: " + (line ? "line " + std::to_string(line) + ": " : std::string()) + first->message;
       type = std::string(diag::code_name(first->code));
       message += " [" + type + "]";

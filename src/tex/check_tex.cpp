@@ -1,0 +1,115 @@
+#include "tex/check_tex.h"
+
+#include <algorithm>
+#include <memory>
+
+#include "check/check_file.h"
+#include "check/read_input.h"
+#include "diag/render.h"
+#include "tex/displays.h"
+#include "tex/transcript.h"
+
+namespace dc::tex {
+
+namespace {
+
+// Where offsets of the transcription stand in the .tex file: a header statement keeps its
+// columns; any other line stands at its origin (the display's `=`, or the problem found).
+class OriginMap {
+ public:
+  OriginMap(std::shared_ptr<const diag::SourceFile> tex, std::string transcript, std::vector<LineOrigin> lines)
+      : tex_(std::move(tex)), text_(std::move(transcript)), lines_(std::move(lines)) {}
+
+  std::uint32_t tex_offset(std::uint32_t offset) const {
+    const std::size_t line_start = offset == 0 ? 0 : text_.rfind('\n', offset - 1) + 1;
+    const auto line = std::size_t(std::count(text_.begin(), text_.begin() + long(std::min<std::size_t>(offset, text_.size())), '\n'));
+    if (line >= lines_.size()) return std::uint32_t(tex_->text().size());
+    const LineOrigin& o = lines_[line];
+    return o.verbatim ? o.offset + std::uint32_t(offset - line_start) : o.offset;
+  }
+  diag::Location location(std::uint32_t offset) const { return tex_->location(tex_offset(offset)); }
+  bool verbatim(std::uint32_t offset) const {
+    const auto line = std::size_t(std::count(text_.begin(), text_.begin() + long(std::min<std::size_t>(offset, text_.size())), '\n'));
+    return line < lines_.size() && lines_[line].verbatim;
+  }
+  /// The transcription's line that holds the offset: what derivcheck read there.
+  std::string reading_at(std::uint32_t offset) const {
+    const std::size_t b = offset == 0 ? 0 : text_.rfind('\n', offset - 1) + 1;
+    const std::size_t e = text_.find('\n', b);
+    std::string s = text_.substr(b, e == std::string::npos ? std::string::npos : e - b);
+    s.erase(0, s.find_first_not_of(' '));
+    return s;
+  }
+  std::uint32_t line_offset(unsigned line) const {  // 1-based line of the transcription
+    std::size_t at = 0;
+    for (unsigned k = 1; k < line && at != std::string::npos; ++k) at = text_.find('\n', at) + 1;
+    return std::uint32_t(at);
+  }
+  const diag::SourceFile& tex() const { return *tex_; }
+
+ private:
+  std::shared_ptr<const diag::SourceFile> tex_;
+  std::string text_;
+  std::vector<LineOrigin> lines_;
+};
+
+// A diagnostic of the transcription, shown at the .tex file's line with what was read there.
+std::string render_at_origin(const diag::Diagnostic& d, const OriginMap& map) {
+  diag::Diagnostic shown = d;
+  const std::uint32_t at = map.tex_offset(d.span.begin);
+  const bool verbatim = map.verbatim(d.span.begin);
+  shown.span = {at, verbatim ? at + (d.span.end - d.span.begin) : at + 1};
+  if (!verbatim && d.code != diag::Code::tex_not_understood)
+    shown.notes.insert(shown.notes.begin(), "derivcheck read this line as: " + map.reading_at(d.span.begin));
+  return diag::render(shown, map.tex());
+}
+
+void remap_steps(check::FileResult& fr, const OriginMap& map) {
+  for (auto& b : fr.blocks) {
+    b.line = map.location(map.line_offset(b.line)).line;
+    for (auto& s : b.steps) {
+      const auto at = map.location(map.line_offset(s.line));
+      s.line = at.line;
+      s.column = at.column;
+    }
+  }
+}
+
+void add_unread(check::FileResult& fr, const Transcript& t, const OriginMap& map) {
+  for (std::size_t k = 0; k < t.unread.size(); ++k) {
+    const std::uint32_t at = map.line_offset(t.unread_lines[k]);
+    std::vector<std::string> notes = t.unread[k].notes;
+    notes.push_back("this display is not checked; --strict fails the run on it, and "
+                    "'% derivcheck: skip' before it leaves it out on purpose");
+    fr.diagnostics.push_back(
+        {diag::Severity::warning, diag::Code::tex_not_understood, "display not understood: " + t.unread[k].why, {at, at + 1}, notes});
+  }
+  std::stable_sort(fr.diagnostics.begin(), fr.diagnostics.end(),
+                   [](const diag::Diagnostic& a, const diag::Diagnostic& b) { return a.span.begin < b.span.begin; });
+}
+
+}  // namespace
+
+check::FileResult check_tex_source(const std::string& path, const std::string& text, const check::CheckOptions& options) {
+  const TexDocument doc = scan_tex(text);
+  const Transcript t = transcribe(doc, text);
+  check::FileResult fr = check::check_source(path, t.text, options);
+  const auto map = std::make_shared<OriginMap>(std::make_shared<diag::SourceFile>(path, text), t.text, t.lines);
+  remap_steps(fr, *map);
+  add_unread(fr, t, *map);
+  fr.rendered_diagnostics.clear();
+  for (const auto& d : fr.diagnostics) fr.rendered_diagnostics.push_back(render_at_origin(d, *map));
+  if (fr.diagnostics_dropped > 0)
+    fr.rendered_diagnostics.push_back(path + ": note: " + std::to_string(fr.diagnostics_dropped) + " more diagnostics not shown\n");
+  fr.origin = [map](std::uint32_t offset) { return map->location(offset); };
+  fr.displays = t.count;
+  return fr;
+}
+
+check::FileResult check_tex_file(const std::string& path, const check::CheckOptions& options) {
+  check::InputText in = check::read_input(path, options.max_input_bytes);
+  if (!in.ok()) return check::unreadable_file(path, "file", in.error);
+  return check_tex_source(path, in.text, options);
+}
+
+}  // namespace dc::tex

@@ -1,0 +1,396 @@
+#include "tex/displays.h"
+
+#include <algorithm>
+#include <array>
+
+namespace dc::tex {
+
+namespace {
+
+using Kind = MathToken::Kind;
+using Tokens = std::vector<MathToken>;
+
+struct Comment {
+  std::uint32_t offset = 0;  // of the '%'
+  std::string text;          // after it, to the end of the line
+};
+
+// The source with every comment replaced by spaces (offsets unchanged), and the comments.
+std::string blank_comments(const std::string& text, std::vector<Comment>& comments) {
+  std::string code = text;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\\') {
+      ++i;  // \% is a percent sign, \\ a line break
+      continue;
+    }
+    if (text[i] != '%') continue;
+    std::size_t e = text.find('\n', i);
+    if (e == std::string::npos) e = text.size();
+    comments.push_back({std::uint32_t(i), text.substr(i + 1, e - i - 1)});
+    std::fill(code.begin() + long(i), code.begin() + long(e), ' ');
+    i = e;
+  }
+  return code;
+}
+
+std::string trim(std::string s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+// `derivcheck: ...` comments: their text after the colon, and its offset.
+struct Directive {
+  std::uint32_t offset = 0;
+  std::string text;
+};
+
+std::vector<Directive> directives(const std::vector<Comment>& comments) {
+  std::vector<Directive> out;
+  for (const auto& c : comments) {
+    const auto b = c.text.find_first_not_of(" \t");
+    constexpr std::string_view tag = "derivcheck:";
+    if (b == std::string::npos || c.text.compare(b, tag.size(), tag) != 0) continue;
+    const std::size_t start = b + tag.size();
+    out.push_back({std::uint32_t(c.offset + 1 + start), c.text.substr(start)});
+  }
+  return out;
+}
+
+bool is_display_directive(const std::string& t) {
+  return t == "skip" || t == "expect refuted" || t == "expect proved" || t.rfind("by ", 0) == 0 ||
+         t.rfind("name ", 0) == 0;
+}
+
+// Header statements: a directive's text split at `;` outside "strings".
+void add_header_statements(const Directive& d, std::vector<HeaderStatement>& out) {
+  std::size_t begin = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i <= d.text.size(); ++i) {
+    if (i < d.text.size() && d.text[i] == '\\' && in_string) {
+      ++i;
+      continue;
+    }
+    if (i < d.text.size() && d.text[i] == '"') in_string = !in_string;
+    if (i == d.text.size() || (d.text[i] == ';' && !in_string)) {
+      const std::string piece = d.text.substr(begin, i - begin);
+      const auto lead = piece.find_first_not_of(" \t");
+      if (lead != std::string::npos)
+        out.push_back({trim(piece), std::uint32_t(d.offset + begin + lead)});
+      begin = i + 1;
+    }
+  }
+}
+
+// The text of a {group} starting at code[at] == '{', and the offset after it.
+std::string group_at(const std::string& code, std::size_t at, std::size_t& after) {
+  int level = 0;
+  for (std::size_t i = at; i < code.size(); ++i) {
+    if (code[i] == '\\') {
+      ++i;
+      continue;
+    }
+    if (code[i] == '{') ++level;
+    if (code[i] == '}' && --level == 0) {
+      after = i + 1;
+      return code.substr(at + 1, i - at - 1);
+    }
+  }
+  after = code.size();
+  return code.substr(at + 1);
+}
+
+constexpr std::array<std::string_view, 10> kDisplayEnvironments{"align",  "align*",  "equation", "equation*", "gather",
+                                                                "gather*", "multline", "multline*", "flalign", "flalign*"};
+
+bool is_display_environment(std::string_view env) {
+  return std::find(kDisplayEnvironments.begin(), kDisplayEnvironments.end(), env) != kDisplayEnvironments.end();
+}
+
+// ---- a display's body as a chain ----
+
+bool is_relation_other_than_equals(const MathToken& t) {
+  static constexpr std::array<std::string_view, 22> others{
+      "\\neq", "\\ne",   "\\le",      "\\leq",    "\\ge",     "\\geq",  "\\approx", "\\equiv",
+      "\\Rightarrow",   "\\Leftrightarrow", "\\implies", "\\iff", "\\to", "\\mapsto", "\\coloneqq", "\\eqqcolon",
+      "\\sim", "\\simeq", "\\cong", "\\propto", "\\leqslant", "\\geqslant"};
+  if (t.kind == Kind::symbol) return t.text == "<" || t.text == ">" || t.text == "\u2260" || t.text == "\u2264";
+  return t.kind == Kind::command && std::find(others.begin(), others.end(), t.text) != others.end();
+}
+
+bool is_ignorable(const MathToken& t) {
+  static constexpr std::array<std::string_view, 11> ignorable{"\\,", "\\;", "\\:", "\\!", "\\ ", "\\quad",
+                                                              "\\qquad", "\\vdots", "\\dots", "\\cdots", "\\ldots"};
+  return t.kind == Kind::command && std::find(ignorable.begin(), ignorable.end(), t.text) != ignorable.end();
+}
+
+// Drops \label{..}, \tag{..}, \nonumber and \notag: they number, they do not say anything.
+Tokens without_numbering(const Tokens& in) {
+  Tokens out;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const auto& t = in[i];
+    if (t.is("\\nonumber") || t.is("\\notag")) continue;
+    if (t.is("\\label") || t.is("\\tag")) {
+      std::size_t k = i + 1;
+      if (k < in.size() && in[k].is("*")) ++k;
+      if (k < in.size() && in[k].is("{")) {
+        int level = 0;
+        for (; k < in.size(); ++k) {
+          if (in[k].is("{")) ++level;
+          if (in[k].is("}") && --level == 0) break;
+        }
+      }
+      i = k;
+      continue;
+    }
+    out.push_back(t);
+  }
+  return out;
+}
+
+struct Row {
+  Tokens tokens;  // without & and trailing punctuation, no end token
+};
+
+// The body split at top-level \\ (not inside braces or a nested environment such as bmatrix).
+std::vector<Row> rows_of(const Tokens& tokens) {
+  std::vector<Row> rows(1);
+  int braces = 0, environments = 0;
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const auto& t = tokens[i];
+    if (t.kind == Kind::end) break;
+    if (t.is("{")) ++braces;
+    if (t.is("}")) --braces;
+    if (t.is("\\begin")) ++environments;
+    if (t.is("\\end")) --environments;
+    const bool top = braces == 0 && environments == 0;
+    if (top && t.is("\\\\")) {
+      if (i + 1 < tokens.size() && tokens[i + 1].is("*")) ++i;
+      if (i + 1 < tokens.size() && tokens[i + 1].is("[")) {  // \\[2pt]
+        while (i + 1 < tokens.size() && !tokens[i + 1].is("]")) ++i;
+        ++i;
+      }
+      rows.emplace_back();
+      continue;
+    }
+    if (top && t.is("&")) continue;
+    rows.back().tokens.push_back(t);
+  }
+  for (auto& r : rows)
+    while (!r.tokens.empty() && (r.tokens.back().is(",") || r.tokens.back().is(".") || r.tokens.back().is(";") ||
+                                 is_ignorable(r.tokens.back()) ))
+      r.tokens.pop_back();
+  return rows;
+}
+
+// A relation at tokens[i] (`=`, \stackrel{m}{=}, \overset{m}{=}): how many tokens it spans
+// (0 if none), and whether its mark is a star.
+std::size_t relation_at(const Tokens& ts, std::size_t i, bool& starred) {
+  starred = false;
+  if (ts[i].is("=")) return 1;
+  if (!(ts[i].is("\\stackrel") || ts[i].is("\\overset"))) return 0;
+  // \stackrel{MARK}{=}: the mark's group, then {=} or =
+  std::size_t k = i + 1;
+  std::string mark;
+  if (k < ts.size() && ts[k].is("{")) {
+    int level = 0;
+    for (; k < ts.size(); ++k) {
+      if (ts[k].is("{")) ++level;
+      else if (ts[k].is("}") && --level == 0) break;
+      else mark += ts[k].text;
+    }
+    ++k;
+  } else if (k < ts.size()) {
+    mark = ts[k++].text;
+  }
+  std::size_t end = 0;
+  if (k + 2 < ts.size() + 1 && k < ts.size() && ts[k].is("{") && k + 2 < ts.size() && ts[k + 1].is("=") &&
+      ts[k + 2].is("}"))
+    end = k + 3;
+  else if (k < ts.size() && ts[k].is("="))
+    end = k + 1;
+  if (end == 0) return 0;
+  starred = mark == "*" || mark == "(*)" || mark == "\\ast" || mark == "\\star";
+  return end - i;
+}
+
+unsigned line_of(const std::vector<std::uint32_t>& line_starts, std::uint32_t offset) {
+  return unsigned(std::upper_bound(line_starts.begin(), line_starts.end(), offset) - line_starts.begin());
+}
+
+struct ChainBuilder {
+  Display& d;
+  Expression current;
+
+  void fail(std::uint32_t at, std::string why) {
+    if (!d.not_understood.empty()) return;
+    d.not_understood = std::move(why);
+    d.problem_offset = at;
+  }
+
+  void finish(std::uint32_t at) {
+    if (current.tokens.empty()) fail(at, "an expression is missing next to '='");
+    current.tokens.push_back({Kind::end, "", at});
+    d.expressions.push_back(std::move(current));
+    current = {};
+  }
+
+  void add(const MathToken& t) {
+    if (current.tokens.empty()) current.offset = t.offset;
+    current.tokens.push_back(t);
+  }
+
+  void row(const Row& r) {
+    const auto& ts = r.tokens;
+    if (std::all_of(ts.begin(), ts.end(), is_ignorable)) return;  // empty, or a \vdots gap
+    int braces = 0, environments = 0;
+    for (std::size_t i = 0; i < ts.size(); ++i) {
+      if (ts[i].is("{")) ++braces;
+      if (ts[i].is("}")) --braces;
+      if (ts[i].is("\\begin")) ++environments;
+      if (ts[i].is("\\end")) --environments;
+      bool starred = false;
+      const std::size_t n = braces == 0 && environments == 0 ? relation_at(ts, i, starred) : 0;
+      if (n > 0) {
+        finish(ts[i].offset);
+        d.relations.push_back({ts[i].offset, starred, {}});
+        i += n - 1;
+        continue;
+      }
+      if (braces == 0 && is_relation_other_than_equals(ts[i]))
+        fail(ts[i].offset, "the relation '" + ts[i].text + "' is not checked (only chains of '=' are)");
+      add(ts[i]);
+    }
+  }
+};
+
+void build_chain(Display& d, const std::string& code, std::uint32_t body_begin, std::uint32_t body_end) {
+  Tokens tokens = lex_math(std::string_view(code).substr(body_begin, body_end - body_begin));
+  for (auto& t : tokens) t.offset += body_begin;
+  ChainBuilder chain{d, {}};
+  for (const auto& r : rows_of(without_numbering(tokens))) chain.row(r);
+  if (d.relations.empty()) {
+    chain.fail(body_begin, "no '=' in this display: nothing to check");
+    return;
+  }
+  chain.finish(body_end);
+}
+
+// Applies the directives: `by` to the relations on its line, skip/expect to the next display.
+void apply_directives(TexDocument& doc, const std::vector<Directive>& ds, const std::string& text) {
+  std::vector<std::uint32_t> line_starts{0};
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n') line_starts.push_back(std::uint32_t(i + 1));
+  for (const auto& dir : ds) {
+    const std::string t = trim(dir.text);
+    if (!is_display_directive(t)) {
+      add_header_statements(dir, doc.header);
+      continue;
+    }
+    if (t.rfind("by ", 0) == 0) {
+      for (auto& d : doc.displays)
+        for (auto& r : d.relations)
+          if (line_of(line_starts, r.offset) == line_of(line_starts, dir.offset)) {
+            std::string names = t.substr(3);
+            for (std::size_t at = 0; at <= names.size();) {
+              std::size_t comma = names.find(',', at);
+              if (comma == std::string::npos) comma = names.size();
+              if (const std::string n = trim(names.substr(at, comma - at)); !n.empty()) r.cited.push_back(n);
+              at = comma + 1;
+            }
+          }
+      continue;
+    }
+    // skip / expect: the first display after the directive
+    for (auto& d : doc.displays)
+      if (d.begin > dir.offset) {
+        if (t == "skip") d.skipped = true;
+        if (t == "expect refuted") d.expect_refuted = true;
+        if (t.rfind("name ", 0) == 0) d.name = trim(t.substr(5));
+        break;
+      }
+  }
+}
+
+Display display_at(std::size_t begin, std::size_t end, std::string environment, std::string frame_title) {
+  Display d;
+  d.begin = std::uint32_t(begin);
+  d.end = std::uint32_t(end);
+  d.environment = std::move(environment);
+  d.frame_title = std::move(frame_title);
+  return d;
+}
+
+}  // namespace
+
+TexDocument scan_tex(const std::string& text) {
+  std::vector<Comment> comments;
+  const std::string code = blank_comments(text, comments);
+  TexDocument doc;
+  std::string frame_title;
+  bool in_frame = false;
+  for (std::size_t i = 0; i < code.size(); ++i) {
+    const std::string_view rest = std::string_view(code).substr(i);
+    if (rest.rfind("$$", 0) == 0) {
+      const std::size_t close = code.find("$$", i + 2);
+      const std::size_t body_end = close == std::string::npos ? code.size() : close;
+      Display d = display_at(i, std::min(code.size(), body_end + 2), "$$", in_frame ? frame_title : "");
+      build_chain(d, code, std::uint32_t(i + 2), std::uint32_t(body_end));
+      doc.displays.push_back(std::move(d));
+      i = body_end + 1;
+      continue;
+    }
+    if (code[i] == '$') {  // inline math: not a display; skip to its end
+      const std::size_t close = code.find('$', i + 1);
+      i = close == std::string::npos ? code.size() : close;
+      continue;
+    }
+    if (code[i] != '\\') continue;
+    if (rest.rfind("\\[", 0) == 0) {
+      const std::size_t close = code.find("\\]", i + 2);
+      const std::size_t body_end = close == std::string::npos ? code.size() : close;
+      Display d = display_at(i, std::min(code.size(), body_end + 2), "\\[", in_frame ? frame_title : "");
+      build_chain(d, code, std::uint32_t(i + 2), std::uint32_t(body_end));
+      doc.displays.push_back(std::move(d));
+      i = body_end + 1;
+      continue;
+    }
+    if (rest.rfind("\\begin{", 0) == 0) {
+      std::size_t after = 0;
+      const std::string env = group_at(code, i + 6, after);
+      if (env == "frame") {
+        in_frame = true;
+        frame_title.clear();
+        std::size_t k = after;
+        if (k < code.size() && code[k] == '[') k = std::min(code.size(), code.find(']', k) + 1);  // [options]
+        if (k < code.size() && code[k] == '{') frame_title = group_at(code, k, k);
+        i = after - 1;
+        continue;
+      }
+      if (is_display_environment(env)) {
+        const std::string end_tag = "\\end{" + env + "}";
+        const std::size_t close = code.find(end_tag, after);
+        const std::size_t body_end = close == std::string::npos ? code.size() : close;
+        Display d = display_at(i, std::min(code.size(), body_end + end_tag.size()), env, in_frame ? frame_title : "");
+        build_chain(d, code, std::uint32_t(after), std::uint32_t(body_end));
+        doc.displays.push_back(std::move(d));
+        i = std::min(code.size(), body_end + end_tag.size()) - 1;
+        continue;
+      }
+      i = after - 1;
+      continue;
+    }
+    if (rest.rfind("\\end{frame}", 0) == 0) in_frame = false, frame_title.clear();
+    if (rest.rfind("\\frametitle{", 0) == 0) {
+      std::size_t after = 0;
+      frame_title = group_at(code, i + 11, after);
+      i = after - 1;
+      continue;
+    }
+    ++i;  // \x: a command or escaped character, never the start of a display
+  }
+  apply_directives(doc, directives(comments), text);
+  return doc;
+}
+
+}  // namespace dc::tex

@@ -1,0 +1,54 @@
+#pragma once
+// The parts of a LaTeX source that derivcheck reads: the `% derivcheck:` header, and every
+// display (align, align*, equation, gather, \[ \], $$ $$) as a chain of expressions joined by
+// `=`, each with its offset in the .tex file. Comments are blanked first (offsets kept), so
+// commented-out math is never read.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tex/math_lexer.h"
+
+namespace dc::tex {
+
+/// One `;`-separated statement of a `% derivcheck:` line, and where it starts in the .tex.
+struct HeaderStatement {
+  std::string text;
+  std::uint32_t offset = 0;
+};
+
+/// An expression of a chain: its tokens (offsets in the .tex file), ending with Kind::end.
+struct Expression {
+  std::vector<MathToken> tokens;
+  std::uint32_t offset = 0;  // where it starts
+};
+
+/// `lhs = rhs` between two expressions of a chain.
+struct Relation {
+  std::uint32_t offset = 0;           // of the `=` (or of \stackrel)
+  bool starred = false;               // \stackrel{*}{=}, \overset{*}{=}: cites the assumptions
+  std::vector<std::string> cited;     // `% derivcheck: by a, b` on its line
+};
+
+struct Display {
+  std::uint32_t begin = 0, end = 0;  // the display, from \begin (or \[) to after \end (or \])
+  std::string environment;           // "align*", "\[", "$$"
+  std::string frame_title;           // of the Beamer frame it is in, if any
+  std::string name;                  // % derivcheck: name NAME before it (default display_L<line>)
+  bool skipped = false;              // % derivcheck: skip before it
+  bool expect_refuted = false;       // % derivcheck: expect refuted before it
+  std::vector<Expression> expressions;
+  std::vector<Relation> relations;   // relations[k] joins expressions[k] and [k + 1]
+  std::string not_understood;        // why the display cannot be a chain (empty: it can)
+  std::uint32_t problem_offset = 0;  // where
+};
+
+struct TexDocument {
+  std::vector<HeaderStatement> header;
+  std::vector<Display> displays;
+};
+
+/// Scans a LaTeX source.
+TexDocument scan_tex(const std::string& text);
+
+}  // namespace dc::tex

@@ -1,0 +1,160 @@
+#include "tex/transcript.h"
+
+#include <algorithm>
+
+#include "diag/diagnostic.h"
+#include "sema/elaborate.h"
+#include "syntax/parser.h"
+#include "tex/math_reader.h"
+#include "tex/vocabulary.h"
+
+namespace dc::tex {
+
+namespace {
+
+unsigned line_at(const std::string& text, std::uint32_t offset) {
+  return unsigned(1 + std::count(text.begin(), text.begin() + std::min<std::size_t>(offset, text.size()), '\n'));
+}
+
+// `macro \RQ{1} = R(#1)` or `macro \half = 1/2`: added to the vocabulary, or why not.
+std::string add_macro(const std::string& statement, Vocabulary& v) {
+  std::string s = statement.substr(6);
+  const auto eq = s.find('=');
+  if (s.empty() || s[0] != '\\' || eq == std::string::npos) return "expected: macro \\NAME{N} = EXPRESSION";
+  std::string head = s.substr(0, eq);
+  head.erase(head.find_last_not_of(" \t") + 1);
+  Macro m;
+  if (const auto brace = head.find('{'); brace != std::string::npos) {
+    try {
+      m.arity = unsigned(std::stoul(head.substr(brace + 1)));
+    } catch (const std::exception&) {
+      return "the number of arguments goes in braces: \\NAME{2}";
+    }
+    head = head.substr(0, brace);
+  }
+  if (m.arity > 9) return "a macro takes at most 9 arguments";
+  m.body = s.substr(eq + 1);
+  v.macros[head] = m;
+  return "";
+}
+
+// Title text for the language's string: no math, quotes and backslashes escaped.
+std::string quoted(const std::string& title) {
+  std::string out = "\"";
+  for (char c : title) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '$') out += "\\$";
+    else if (c != '\n' && c != '\r' && c != '\t') out += c;
+    else out += ' ';
+  }
+  return out + "\"";
+}
+
+class Writer {
+ public:
+  explicit Writer(Transcript& t) : t_(t) {}
+  void line(const std::string& text, std::uint32_t origin, bool verbatim = false) {
+    t_.text += text + "\n";
+    t_.lines.push_back({origin, verbatim});
+  }
+  unsigned next_line() const { return unsigned(t_.lines.size() + 1); }
+
+ private:
+  Transcript& t_;
+};
+
+// The readings of a display's expressions, or the first ReadError.
+std::vector<std::string> readings(const Display& d, const Vocabulary& v) {
+  std::vector<std::string> out;
+  for (const auto& e : d.expressions) out.push_back(read_math_tokens(e.tokens, v));
+  return out;
+}
+
+std::string citations(const Relation& r, const std::vector<std::string>& assumptions) {
+  std::vector<std::string> names = r.cited;
+  if (r.starred)
+    for (const auto& a : assumptions)
+      if (std::find(names.begin(), names.end(), a) == names.end()) names.push_back(a);
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : " by ") + names[i];
+  return out;
+}
+
+// One relation: a claim, which later displays may cite by name; a chain: a derivation.
+void write_display(Writer& w, const Display& d, const std::vector<std::string>& reading,
+                   const std::vector<std::string>& assumptions, const std::string& text) {
+  const unsigned line = line_at(text, d.begin);
+  const std::string title = d.frame_title.empty() ? "display at line " + std::to_string(line) : d.frame_title;
+  const std::string name = d.name.empty() ? "display_L" + std::to_string(line) : d.name;
+  const bool claim = d.relations.size() == 1;
+  w.line(std::string(claim ? "claim " : "derivation ") + name + " " + quoted(title) + ":", d.begin);
+  if (d.expect_refuted) w.line("  expect refuted", d.begin);
+  if (claim) {
+    w.line("  " + reading[0] + " = " + reading[1] + citations(d.relations[0], assumptions), d.relations[0].offset);
+  } else {
+    w.line("    " + reading[0], d.expressions[0].offset);
+    for (std::size_t k = 0; k < d.relations.size(); ++k)
+      w.line("  = " + reading[k + 1] + citations(d.relations[k], assumptions), d.relations[k].offset);
+  }
+  w.line("end", d.end);
+}
+
+}  // namespace
+
+Transcript transcribe(const TexDocument& doc, const std::string& text) {
+  Transcript t;
+  Writer w(t);
+  Vocabulary vocabulary;
+  std::string header;
+  for (const auto& h : doc.header) {
+    if (h.text.rfind("macro ", 0) == 0) {
+      if (const std::string why = add_macro(h.text, vocabulary); !why.empty()) {
+        t.unread_lines.push_back(w.next_line());
+        t.unread.push_back({h.offset, "this macro is not understood: " + why, {}});
+        w.line("# a macro not understood", h.offset);
+      }
+      continue;
+    }
+    header += h.text + "\n";
+    w.line(h.text, h.offset, true);
+  }
+  // the header alone, type-checked, says what the names are (its errors are reported when the
+  // whole transcription is checked)
+  diag::SourceFile header_source("header", header);
+  diag::Sink ignored;
+  const syntax::File header_ast = syntax::parse(header_source, ignored);
+  const sema::Program header_program = sema::elaborate(header_ast, header_source, ignored, sema::TexTrust::untrusted);
+  Vocabulary names = vocabulary_of(header_program, header_ast);
+  names.macros = vocabulary.macros;
+  std::vector<std::string> assumptions;
+  for (const auto& a : header_program.assumptions) assumptions.push_back(a.name);
+
+  for (const auto& d : doc.displays) {
+    ++t.count.found;
+    if (d.skipped) {
+      ++t.count.skipped;
+      continue;
+    }
+    Unread problem{d.problem_offset, d.not_understood, {}};
+    std::vector<std::string> reading;
+    if (problem.why.empty()) {
+      try {
+        reading = readings(d, names);
+      } catch (const ReadError& e) {
+        problem = {e.offset, e.what(), e.notes};
+      }
+    }
+    if (!problem.why.empty()) {
+      ++t.count.not_understood;
+      t.unread_lines.push_back(w.next_line());
+      t.unread.push_back(problem);
+      w.line("# display at line " + std::to_string(line_at(text, d.begin)) + ": not understood", problem.offset);
+      continue;
+    }
+    ++t.count.checked;
+    write_display(w, d, reading, assumptions, text);
+  }
+  return t;
+}
+
+}  // namespace dc::tex
