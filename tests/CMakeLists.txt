@@ -9,7 +9,7 @@ function(derivcheck_unit_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   derivcheck_target_settings(${name})
   # the core's precompiled GiNaC header, for the tests of the layers that link the core
-  if(T_LIBS MATCHES "derivcheck::(core|numeric|search|sema|check|report|expand|cli)")
+  if(T_LIBS MATCHES "derivcheck::(core|numeric|search|sema|check|report|expand|tex|cli)")
     derivcheck_precompile(${name})
   endif()
   catch_discover_tests(${name} TEST_PREFIX "${name}: "

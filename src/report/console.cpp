@@ -53,7 +53,7 @@ std::string elide_condition(const std::string& text) {
 }
 
 void print_step(std::ostream& out, const check::StepResult& s, const check::BlockResult& b, const std::string& path,
-                const Style& st, const ConsoleOptions& opt) {
+                const Style& st, const ConsoleOptions& opt, bool read_from_tex) {
   out << "      " << mark(s.verdict, st) << " ";
   if (b.kind == "derivation" || b.steps.size() > 1) out << "step " << s.index << ", ";
   out << step_location(path, s) << ": " << core::verdict_name(s.verdict);
@@ -63,6 +63,14 @@ void print_step(std::ostream& out, const check::StepResult& s, const check::Bloc
   if (!s.used.empty()) out << ", using " << join(s.used, ", ");
   if (!conds.empty()) out << st.dim() << " where " << join(conds, ", ") << st.reset();
   out << "\n";
+  // from LaTeX: what derivcheck understood the TeX to say, so that a misreading shows at once
+  if (read_from_tex) {
+    // appended, not operator+ of temporaries: GCC 12 warns (-Wstringop-overflow, falsely)
+    std::string reading = s.lhs_text;
+    reading.append(" = ").append(s.rhs_text);
+    if (reading.size() > kResidualWidth) reading.replace(kResidualWidth, std::string::npos, " ...");
+    out << st.dim() << "          read as: " << reading << st.reset() << "\n";
+  }
   if (!s.message.empty() && s.verdict != Verdict::proved) out << "          " << s.message << "\n";
   for (const auto& h : s.hints) out << "          " << h << "\n";
   if (opt.certificates && !s.certificate.empty()) {
@@ -121,7 +129,8 @@ std::string summary_line(const check::RunResult& run) {
   return s + " (seed " + std::to_string(run.seed) + ")";
 }
 
-void print_block(std::ostream& out, const check::BlockResult& b, const std::string& path, const ConsoleOptions& opt) {
+void print_block(std::ostream& out, const check::BlockResult& b, const std::string& path, const ConsoleOptions& opt,
+                 bool read_from_tex) {
   const Style st{opt.color};
   out << "  " << (b.met ? st.green() + "\u2713" : st.red() + "\u2717") << st.reset() << " " << b.kind << " "
       << st.bold() << b.name << st.reset();
@@ -137,7 +146,7 @@ void print_block(std::ostream& out, const check::BlockResult& b, const std::stri
     else out << ": NOT PROVED";
   }
   out << "\n";
-  for (const auto& s : b.steps) print_step(out, s, b, path, st, opt);
+  for (const auto& s : b.steps) print_step(out, s, b, path, st, opt, read_from_tex);
 }
 
 void print_console(std::ostream& out, const check::RunResult& run, const ConsoleOptions& opt) {
@@ -151,7 +160,7 @@ void print_console(std::ostream& out, const check::RunResult& run, const Console
     out << "\n";
     for (const auto& b : f.blocks) {
       if (opt.quiet && b.met) continue;
-      print_block(out, b, f.path, opt);
+      print_block(out, b, f.path, opt, f.displays.has_value());
     }
     for (const auto& e : f.internal_errors) out << st.red() << "internal error: " << st.reset() << e << "\n";
     if (f.displays) out << "  " << display_count_line(*f.displays) << "\n";

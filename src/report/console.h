@@ -20,9 +20,10 @@ void print_console(std::ostream& out, const check::RunResult& run, const Console
 /// One block as print_console shows it: its line and the lines of its steps. The JUnit report
 /// puts this text in the block's <system-out>, so that CI shows what the console shows.
 /// Each step's line names it by `path:line:column` of its '=', the form compilers use, so that
-/// editors and CI annotations can jump there.
+/// editors and CI annotations can jump there. `read_from_tex`: the block was read from LaTeX
+/// (derivcheck tex), and each step also shows its reading in the derivation language.
 void print_block(std::ostream& out, const check::BlockResult& block, const std::string& path,
-                 const ConsoleOptions& options);
+                 const ConsoleOptions& options, bool read_from_tex = false);
 
 /// "derivations/x.deriv:12:3": where a step is, at its '='.
 std::string step_location(const std::string& path, const check::StepResult& step);

@@ -142,6 +142,11 @@ Json file(const check::FileResult& f) {
   Json blocks = Json::array();
   for (const auto& b : f.blocks) blocks.push_back(block(b));
   j["blocks"] = std::move(blocks);
+  if (f.displays)  // read from LaTeX (derivcheck tex)
+    j["displays"] = {{"found", f.displays->found},
+                     {"checked", f.displays->checked},
+                     {"not_understood", f.displays->not_understood},
+                     {"skipped", f.displays->skipped}};
   Json emits = Json::array();
   for (const auto& e : f.emits) {
     std::vector<std::string> comps;

@@ -283,7 +283,7 @@ Counts add_suite(pugi::xml_node root, const check::RunResult& run, const check::
       ++n.failures;
     }
     std::ostringstream console;
-    print_block(console, b, f.path, ConsoleOptions{});
+    print_block(console, b, f.path, ConsoleOptions{}, f.displays.has_value());
     text(tc.append_child("system-out"), console.str());
   }
 

@@ -15,6 +15,7 @@ struct MathToken {
   Kind kind = Kind::end;
   std::string text;          // "\frac", "q", "12", "(", "{", "−" (a UTF-8 character)
   std::uint32_t offset = 0;  // in the math text
+  bool spaced = false;       // an explicit space (\, \; \quad ...) stands before it
   bool is(std::string_view t) const { return kind != Kind::end && text == t; }
 };
 

@@ -103,9 +103,19 @@ std::string canonical(Tokens::const_iterator b, Tokens::const_iterator e) {
 
 class Reader {
  public:
+  // Spacing commands are dropped, but remembered on the next token: `a\,b` is a product of
+  // two names even where `ab` would also spell one.
   Reader(const Tokens& tokens, const Vocabulary& v) : v_(v) {
-    for (const auto& t : tokens)
-      if (!(t.kind == Kind::command && is_spacing(t.text))) t_.push_back(t);
+    bool spaced = false;
+    for (const auto& t : tokens) {
+      if (t.kind == Kind::command && is_spacing(t.text)) {
+        spaced = true;
+        continue;
+      }
+      t_.push_back(t);
+      t_.back().spaced = t_.back().spaced || spaced;
+      spaced = false;
+    }
   }
 
   std::string whole() {
@@ -152,6 +162,15 @@ class Reader {
       const MathToken t = take();
       if (t.kind == Kind::number && t.text.size() > 1)
         fail(t, "TeX takes only the digit " + t.text.substr(0, 1) + " here; write {" + t.text + "}");
+      if (t.kind == Kind::command && is_font(t.text) && at("{")) {  // x^\mathsf{T}, as LaTeX allows
+        Tokens styled{t};
+        Tokens inner = argument(t.text);
+        styled.push_back({Kind::symbol, "{", t.offset});
+        styled.insert(styled.end(), inner.begin(), inner.end() - 1);
+        styled.push_back({Kind::symbol, "}", inner.back().offset});
+        styled.push_back(inner.back());
+        return styled;
+      }
       return {t, {Kind::end, "", t.offset + std::uint32_t(t.text.size())}};
     }
     const MathToken& open = take();
@@ -215,7 +234,12 @@ class Reader {
 
   Piece term() {
     Piece acc = factor();
+    bool crossed = false;  // acc ends in a \times b, unbracketed
     while (true) {
+      if (crossed && at("\\times"))
+        fail(peek(), "a \\times b \\times c could be (a \\times b) \\times c or a \\times (b \\times c), which differ; "
+                     "write the parentheses");
+      crossed = at("\\times");
       if (at("\\cdot") || at("*") || at("\\ast")) {
         take();
         const Piece b = factor();
@@ -513,7 +537,7 @@ class Reader {
     std::string word = first;
     std::size_t k = 0, best = 0;
     std::string best_word;
-    while (peek(k).kind == Kind::letter) {
+    while (peek(k).kind == Kind::letter && !peek(k).spaced) {
       word += peek(k).text;
       ++k;
       if (v_.plain_name(word)) best = k, best_word = word;
@@ -549,6 +573,12 @@ class Reader {
     if (key == "\\pi") return {"pi", true, Shape::scalar};
     if (const std::string* name = v_.plain_name(plain(key))) return {*name, true, v_.shapes.at(*name)};
     if (is_skew(key)) fail(where, "S needs its vector as a subscript: S_{x}");
+    if (key.rfind("\\text", 0) == 0)
+      fail(where, "text inside a display (" + key + ") is not read",
+           {"move the words out of the math, or put '% derivcheck: skip' before the display"});
+    if (v_.shapes.count(plain(key)) && v_.noted.count(plain(key)))
+      fail(where, "'" + key + "' is not a name of this file: the name " + plain(key) + " is written as its notation",
+           {"write the TeX the header's notation gives it"});
     fail(where, "'" + key + "' is not a name of this file", not_a_name_notes());
   }
 

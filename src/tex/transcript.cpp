@@ -2,9 +2,6 @@
 
 #include <algorithm>
 
-#include "diag/diagnostic.h"
-#include "sema/elaborate.h"
-#include "syntax/parser.h"
 #include "tex/math_reader.h"
 #include "tex/vocabulary.h"
 
@@ -118,16 +115,10 @@ Transcript transcribe(const TexDocument& doc, const std::string& text) {
     header += h.text + "\n";
     w.line(h.text, h.offset, true);
   }
-  // the header alone, type-checked, says what the names are (its errors are reported when the
-  // whole transcription is checked)
-  diag::SourceFile header_source("header", header);
-  diag::Sink ignored;
-  const syntax::File header_ast = syntax::parse(header_source, ignored);
-  const sema::Program header_program = sema::elaborate(header_ast, header_source, ignored, sema::TexTrust::untrusted);
-  Vocabulary names = vocabulary_of(header_program, header_ast);
-  names.macros = vocabulary.macros;
+  // the header alone, type-checked, says what the names are
   std::vector<std::string> assumptions;
-  for (const auto& a : header_program.assumptions) assumptions.push_back(a.name);
+  Vocabulary names = header_vocabulary(header, &assumptions);
+  names.macros = vocabulary.macros;
 
   for (const auto& d : doc.displays) {
     ++t.count.found;

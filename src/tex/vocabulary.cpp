@@ -2,6 +2,9 @@
 
 #include <variant>
 
+#include "diag/diagnostic.h"
+#include "sema/elaborate.h"
+#include "syntax/parser.h"
 #include "tex/math_lexer.h"
 #include "tex/math_reader.h"
 
@@ -55,6 +58,16 @@ Vocabulary vocabulary_of(const sema::Program& header, const syntax::File& ast) {
   for (auto it = v.noted.begin(); it != v.noted.end();)
     it = (v.atoms.count(*it) && v.atoms.at(*it) == *it) ? v.noted.erase(it) : std::next(it);
   return v;
+}
+
+Vocabulary header_vocabulary(const std::string& header, std::vector<std::string>* assumptions) {
+  diag::SourceFile source("header", header);
+  diag::Sink ignored;
+  const syntax::File ast = syntax::parse(source, ignored);
+  const sema::Program program = sema::elaborate(ast, source, ignored, sema::TexTrust::untrusted);
+  if (assumptions)
+    for (const auto& a : program.assumptions) assumptions->push_back(a.name);
+  return vocabulary_of(program, ast);
 }
 
 }  // namespace dc::tex

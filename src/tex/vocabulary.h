@@ -35,6 +35,11 @@ struct Vocabulary {
 /// The vocabulary of a type-checked header: every name, def and notation in it.
 Vocabulary vocabulary_of(const sema::Program& header, const syntax::File& ast);
 
+/// The same from the header's text in the derivation language (its errors are left to the
+/// check of the whole transcription, which reports them at their lines); `assumptions`
+/// receives the names of its `assume` statements.
+Vocabulary header_vocabulary(const std::string& header, std::vector<std::string>* assumptions = nullptr);
+
 /// The canonical form of one atom's TeX (`\mathbf q` and `\mathbf{q}` are both `\mathbf{q}`,
 /// `R_Q` is `R_{Q}`), or "" if the TeX is not one atom (such a notation cannot be read back).
 std::string canonical_atom(const std::string& tex);

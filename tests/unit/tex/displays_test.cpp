@@ -1,0 +1,113 @@
+// Finding the displays of a LaTeX source and cutting them into chains: what is read, what is
+// left alone (comments, inline math, text), and where each piece stands in the file.
+#include <catch2/catch.hpp>
+
+#include "tex/displays.h"
+
+namespace {
+
+using dc::tex::scan_tex;
+
+std::string text_of(const dc::tex::Expression& e) {
+  std::string out;
+  for (const auto& t : e.tokens)
+    if (t.kind != dc::tex::MathToken::Kind::end) out += t.text;
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("tex displays: the environments and delimiters that are displays", "[tex]") {
+  const auto doc = scan_tex(
+      "\\[ a = b \\]\n$$ c = d $$\n\\begin{align*} e &= f \\end{align*}\n\\begin{equation} g = h \\end{equation}\n"
+      "\\begin{gather} i = j \\end{gather}\ninline $k = l$ is not a display\n");
+  REQUIRE(doc.displays.size() == 5);
+  CHECK(doc.displays[0].environment == "\\[");
+  CHECK(doc.displays[1].environment == "$$");
+  CHECK(doc.displays[2].environment == "align*");
+  CHECK(text_of(doc.displays[2].expressions[0]) == "e");
+  CHECK(text_of(doc.displays[4].expressions[1]) == "j");
+}
+
+TEST_CASE("tex displays: comments are never read, \\% is not a comment", "[tex]") {
+  const auto doc = scan_tex("% \\[ a = b \\]\n\\[ c = d \\] % = e\n\\[ 50\\% = f \\]\n");
+  REQUIRE(doc.displays.size() == 2);
+  CHECK(text_of(doc.displays[0].expressions[1]) == "d");
+  CHECK(text_of(doc.displays[1].expressions[0]) == "50\\%");
+}
+
+TEST_CASE("tex displays: rows, continuations, gaps and marks", "[tex]") {
+  const auto doc = scan_tex(
+      "\\begin{align*}\n"
+      "  a &= b + c \\\\\n"
+      "    &\\quad + d \\\\[2pt]\n"
+      "  &\\;\\vdots \\\\\n"
+      "  &\\stackrel{*}{=} e, \\label{eq:x} \\\\\n"
+      "  &\\overset{(1)}{=} f . \\nonumber\n"
+      "\\end{align*}\n");
+  REQUIRE(doc.displays.size() == 1);
+  const auto& d = doc.displays[0];
+  CHECK(d.not_understood.empty());
+  REQUIRE(d.expressions.size() == 4);
+  CHECK(text_of(d.expressions[1]) == "b+c\\quad+d");  // the continuation joins its line
+  CHECK(text_of(d.expressions[2]) == "e");
+  CHECK(text_of(d.expressions[3]) == "f");
+  REQUIRE(d.relations.size() == 3);
+  CHECK_FALSE(d.relations[0].starred);
+  CHECK(d.relations[1].starred);
+  CHECK_FALSE(d.relations[2].starred);
+}
+
+TEST_CASE("tex displays: a matrix's rows and columns are not the display's", "[tex]") {
+  const auto doc = scan_tex("\\[ M = \\begin{bmatrix} a & b \\\\ c & d \\end{bmatrix} \\]");
+  REQUIRE(doc.displays.size() == 1);
+  REQUIRE(doc.displays[0].expressions.size() == 2);
+  CHECK(text_of(doc.displays[0].expressions[1]).find("\\\\") != std::string::npos);
+}
+
+TEST_CASE("tex displays: what cannot be a chain says why", "[tex]") {
+  const auto doc = scan_tex("\\[ a \\le b \\]\n\\[ a + b \\]\n\\[ = b \\]\n");
+  REQUIRE(doc.displays.size() == 3);
+  CHECK_THAT(doc.displays[0].not_understood, Catch::Contains("\\le"));
+  CHECK_THAT(doc.displays[1].not_understood, Catch::Contains("no '='"));
+  CHECK_THAT(doc.displays[2].not_understood, Catch::Contains("missing"));
+}
+
+TEST_CASE("tex displays: directives, frames and the header", "[tex]") {
+  const std::string src =
+      "% derivcheck: real a, b;  notation a \"\\alpha; \\beta\"\n"
+      "\\begin{frame}[t]{First frame}\n"
+      "% derivcheck: skip\n"
+      "\\[ a = b \\]\n"
+      "\\end{frame}\n"
+      "\\begin{frame}\\frametitle{Second}\n"
+      "% derivcheck: expect refuted\n"
+      "% derivcheck: name wrong\n"
+      "\\begin{align*} a &= b % derivcheck: by unit, other\n"
+      "\\\\ &= a \\end{align*}\n"
+      "\\end{frame}\n"
+      "\\[ b = b \\]\n";
+  const auto doc = scan_tex(src);
+  REQUIRE(doc.header.size() == 2);
+  CHECK(doc.header[0].text == "real a, b");
+  CHECK(doc.header[1].text == "notation a \"\\alpha; \\beta\"");  // the ; inside the string stays
+  CHECK(src.substr(doc.header[1].offset, 8) == "notation");
+  REQUIRE(doc.displays.size() == 3);
+  CHECK(doc.displays[0].skipped);
+  CHECK(doc.displays[0].frame_title == "First frame");
+  CHECK(doc.displays[1].expect_refuted);
+  CHECK(doc.displays[1].name == "wrong");
+  CHECK(doc.displays[1].frame_title == "Second");
+  REQUIRE(doc.displays[1].relations.size() == 2);
+  CHECK(doc.displays[1].relations[0].cited == std::vector<std::string>{"unit", "other"});
+  CHECK(doc.displays[1].relations[1].cited.empty());
+  CHECK(doc.displays[2].frame_title.empty());
+  CHECK_FALSE(doc.displays[2].skipped);
+}
+
+TEST_CASE("tex displays: an unclosed display or group ends at the end of the file", "[tex]") {
+  for (const std::string src : {"\\[ a = b", "$$ a = ", "\\begin{align} a &= {b", "\\begin{frame}{x", "\\frametitle{"}) {
+    INFO(src);
+    CHECK_NOTHROW(scan_tex(src));
+  }
+}
