@@ -28,6 +28,7 @@ derivcheck_add_tests(DIRECTORY ${PROJECT_SOURCE_DIR}/derivations REPORT junit LA
 add_subdirectory(package)
 
 add_subdirectory(latex)
+add_subdirectory(tex)
 add_subdirectory(cli)  # end to end through the derivcheck binary
 add_subdirectory(sabotage)  # builds with one check removed: the tests must catch each
 

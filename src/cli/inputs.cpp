@@ -41,8 +41,8 @@ std::string not_a_derivation(const std::string& path) {
   for (const auto& k : kinds)
     if (ext == k.extension)
       return "not a derivation file: this is " + std::string(k.what) +
-             "; derivcheck check reads .deriv files (the language of docs/language.md), and derivcheck latex "
-             "writes LaTeX from them (no command reads LaTeX)";
+             "; derivcheck check reads .deriv files (the language of docs/language.md); derivcheck tex checks "
+             "the equations of a LaTeX source in place (docs/tex.md)";
   return "";
 }
 

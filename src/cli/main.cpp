@@ -108,7 +108,11 @@ dc::check::RunResult check_all_tex(const std::vector<std::string>& paths, const 
   run.seed = options.seed;
   run.version = kVersion;
   const auto start = std::chrono::steady_clock::now();
-  for (const auto& p : paths) run.files.push_back(dc::tex::check_tex_file(p, options));
+  for (const auto& p : paths) {
+    if (std::filesystem::path(p).extension() == ".deriv")
+      run.files.push_back(wrong_kind_of_file(p, "not a LaTeX file: this is a derivation file; derivcheck check reads it"));
+    else run.files.push_back(dc::tex::check_tex_file(p, options));
+  }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }

@@ -46,6 +46,10 @@ class OriginMap {
     return std::uint32_t(at);
   }
   const diag::SourceFile& tex() const { return *tex_; }
+  const LineOrigin* origin_of(std::uint32_t offset) const {
+    const auto line = std::size_t(std::count(text_.begin(), text_.begin() + long(std::min<std::size_t>(offset, text_.size())), '\n'));
+    return line < lines_.size() ? &lines_[line] : nullptr;
+  }
 
  private:
   std::shared_ptr<const diag::SourceFile> tex_;
@@ -75,6 +79,20 @@ void remap_steps(check::FileResult& fr, const OriginMap& map) {
   }
 }
 
+// A star cites every assumption; that it did not need some of them is no news (W402 is only
+// for the names an author wrote).
+void drop_star_notes(check::FileResult& fr, const OriginMap& map) {
+  auto implied = [&](const diag::Diagnostic& d) {
+    if (d.code != diag::Code::unneeded_citation) return false;
+    const LineOrigin* o = map.origin_of(d.span.begin);
+    if (!o) return false;
+    for (const auto& name : o->implied)
+      if (d.message.find("'" + name + "'") != std::string::npos) return true;
+    return false;
+  };
+  fr.diagnostics.erase(std::remove_if(fr.diagnostics.begin(), fr.diagnostics.end(), implied), fr.diagnostics.end());
+}
+
 void add_unread(check::FileResult& fr, const Transcript& t, const OriginMap& map) {
   for (std::size_t k = 0; k < t.unread.size(); ++k) {
     const std::uint32_t at = map.line_offset(t.unread_lines[k]);
@@ -96,6 +114,7 @@ check::FileResult check_tex_source(const std::string& path, const std::string& t
   check::FileResult fr = check::check_source(path, t.text, options);
   const auto map = std::make_shared<OriginMap>(std::make_shared<diag::SourceFile>(path, text), t.text, t.lines);
   remap_steps(fr, *map);
+  drop_star_notes(fr, *map);
   add_unread(fr, t, *map);
   fr.rendered_diagnostics.clear();
   for (const auto& d : fr.diagnostics) fr.rendered_diagnostics.push_back(render_at_origin(d, *map));

@@ -453,7 +453,8 @@ class Reader {
     } else {
       const Piece arg = factor();
       call = {name + "(" + arg.text + ")", true, Shape::scalar};
-      if (starts_factor(peek()) && function_name().empty()) {
+      // `\sin\theta x` is ambiguous; `\sin\theta\,x` (an explicit space) and `\sin\theta\cos\theta` are not
+      if (starts_factor(peek()) && function_name().empty() && !peek().spaced) {
         const std::size_t save = i_;
         const Piece next = factor();
         i_ = save;
@@ -525,6 +526,7 @@ class Reader {
       if (op.is("^")) hat = op;
       slot = argument(op.is("_") ? "'_'" : "'^'");
     }
+    if (key == "N" && !sub && !sup && at("(") && !v_.shapes.count("N")) return builtin_call("N");
     Piece p = resolve(key, sub, start);
     if (v_.functions.count(p.text)) p = application(p.text, start);
     if (sup) p = superscript(p, *hat, *sup);
@@ -592,6 +594,14 @@ class Reader {
   static std::vector<std::string> not_a_name_notes() {
     return {"declare it in the header (% derivcheck: real x) and, if its TeX is not its name, give it a "
             "notation (% derivcheck: notation x \"\\mathbf{x}\")"};
+  }
+
+  // N(x), the language's own function, where the file has no name N.
+  Piece builtin_call(const std::string& name) {
+    take();
+    const Piece arg = sum();
+    expect(")", "')' closing the argument of " + name);
+    return {name + "(" + arg.text + ")", true, arg.shape};
   }
 
   Piece application(const std::string& name, const MathToken& where) {

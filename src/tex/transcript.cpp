@@ -1,6 +1,7 @@
 #include "tex/transcript.h"
 
 #include <algorithm>
+#include <cctype>
 
 #include "tex/math_reader.h"
 #include "tex/vocabulary.h"
@@ -35,14 +36,29 @@ std::string add_macro(const std::string& statement, Vocabulary& v) {
   return "";
 }
 
-// Title text for the language's string: no math, quotes and backslashes escaped.
+// A frame title as a block title: TeX commands and braces dropped (`Rules for \emph{pure}
+// quaternions` reads "Rules for pure quaternions"), quotes and backslashes escaped, no math.
 std::string quoted(const std::string& title) {
+  std::string plain;
+  for (std::size_t i = 0; i < title.size(); ++i) {
+    const char c = title[i];
+    if (c == '\\') {
+      while (i + 1 < title.size() && std::isalpha(static_cast<unsigned char>(title[i + 1]))) ++i;
+      continue;
+    }
+    if (c == '{' || c == '}' || c == '$' || c == '"') continue;
+    plain += (c == '\n' || c == '\r' || c == '\t') ? ' ' : c;
+  }
   std::string out = "\"";
-  for (char c : title) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '$') out += "\\$";
-    else if (c != '\n' && c != '\r' && c != '\t') out += c;
-    else out += ' ';
+  bool space = false;
+  for (char c : plain) {
+    if (c == ' ') {
+      space = out.size() > 1;
+      continue;
+    }
+    if (space) out += ' ';
+    space = false;
+    out += c;
   }
   return out + "\"";
 }
@@ -50,9 +66,9 @@ std::string quoted(const std::string& title) {
 class Writer {
  public:
   explicit Writer(Transcript& t) : t_(t) {}
-  void line(const std::string& text, std::uint32_t origin, bool verbatim = false) {
+  void line(const std::string& text, std::uint32_t origin, bool verbatim = false, std::vector<std::string> implied = {}) {
     t_.text += text + "\n";
-    t_.lines.push_back({origin, verbatim});
+    t_.lines.push_back({origin, verbatim, std::move(implied)});
   }
   unsigned next_line() const { return unsigned(t_.lines.size() + 1); }
 
@@ -67,11 +83,18 @@ std::vector<std::string> readings(const Display& d, const Vocabulary& v) {
   return out;
 }
 
-std::string citations(const Relation& r, const std::vector<std::string>& assumptions) {
-  std::vector<std::string> names = r.cited;
+// The names a star cites beyond those cited by name: every assumption of the header.
+std::vector<std::string> implied_by_star(const Relation& r, const std::vector<std::string>& assumptions) {
+  std::vector<std::string> implied;
   if (r.starred)
     for (const auto& a : assumptions)
-      if (std::find(names.begin(), names.end(), a) == names.end()) names.push_back(a);
+      if (std::find(r.cited.begin(), r.cited.end(), a) == r.cited.end()) implied.push_back(a);
+  return implied;
+}
+
+std::string citations(const Relation& r, const std::vector<std::string>& assumptions) {
+  std::vector<std::string> names = r.cited;
+  for (const auto& a : implied_by_star(r, assumptions)) names.push_back(a);
   std::string out;
   for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : " by ") + names[i];
   return out;
@@ -87,11 +110,13 @@ void write_display(Writer& w, const Display& d, const std::vector<std::string>& 
   w.line(std::string(claim ? "claim " : "derivation ") + name + " " + quoted(title) + ":", d.begin);
   if (d.expect_refuted) w.line("  expect refuted", d.begin);
   if (claim) {
-    w.line("  " + reading[0] + " = " + reading[1] + citations(d.relations[0], assumptions), d.relations[0].offset);
+    w.line("  " + reading[0] + " = " + reading[1] + citations(d.relations[0], assumptions), d.relations[0].offset,
+           false, implied_by_star(d.relations[0], assumptions));
   } else {
     w.line("    " + reading[0], d.expressions[0].offset);
     for (std::size_t k = 0; k < d.relations.size(); ++k)
-      w.line("  = " + reading[k + 1] + citations(d.relations[k], assumptions), d.relations[k].offset);
+      w.line("  = " + reading[k + 1] + citations(d.relations[k], assumptions), d.relations[k].offset, false,
+             implied_by_star(d.relations[k], assumptions));
   }
   w.line("end", d.end);
 }

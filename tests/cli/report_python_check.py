@@ -23,10 +23,13 @@ def main(derivcheck, source_dir, work_dir):
     jsonschema.Draft202012Validator.check_schema(schema)
     validator = jsonschema.Draft202012Validator(schema)
 
-    inputs = [source / "tests" / "cli" / "reports", source / "tests" / "cli" / "bytes" / "bytes.deriv"]
-    for i, path in enumerate(inputs):
+    # (subcommand, input): .deriv files through check, the example slides through tex
+    inputs = [("check", source / "tests" / "cli" / "reports"), ("check", source / "tests" / "cli" / "bytes" / "bytes.deriv"),
+              ("tex", source / "examples" / "slides" / "rotation_matrix.tex"),
+              ("tex", source / "tests" / "tex" / "unread.tex")]
+    for i, (command, path) in enumerate(inputs):
         js, xml = work / f"{i}.json", work / f"{i}.xml"
-        run = subprocess.run([derivcheck, "check", f"--report=json={js}", f"--report=junit={xml}", str(path)],
+        run = subprocess.run([derivcheck, command, f"--report=json={js}", f"--report=junit={xml}", str(path)],
                              capture_output=True)
         if run.returncode not in (0, 1, 65):
             sys.exit(f"derivcheck exited {run.returncode} on {path}:\n{run.stderr.decode(errors='replace')}")
