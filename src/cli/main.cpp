@@ -24,6 +24,7 @@
 #include "report/gcc_report.h"
 #include "report/latex/latex_document.h"
 #include "sema/raw_tex.h"
+#include "tex/annotate.h"
 #include "tex/check_tex.h"
 
 namespace {
@@ -131,15 +132,44 @@ std::ostream& console_stream(const std::vector<dc::cli::ReportRequest>& reports)
   return std::cout;
 }
 
-int run_check(const std::vector<std::string>& paths, const dc::check::CheckOptions& options,
-              const dc::report::ConsoleOptions& console, const std::string& format,
-              const std::vector<dc::cli::ReportRequest>& reports, bool latex_sources = false) {
-  const auto run = latex_sources ? check_all_tex(paths, options) : check_all(paths, options);
+// Prints a run in the chosen format and writes its reports: the exit code.
+int report_run(const dc::check::RunResult& run, const dc::check::CheckOptions& options,
+               const dc::report::ConsoleOptions& console, const std::string& format,
+               const std::vector<dc::cli::ReportRequest>& reports) {
   if (format == "gcc") dc::report::print_gcc(console_stream(reports), run);
   else dc::report::print_console(console_stream(reports), run, console);
   const bool written = write_reports(run, reports);
   const int code = exit_code(run, options);
   if (!written && code != dc::cli::internal_error) return dc::cli::bad_input;
+  return code;
+}
+
+int run_check(const std::vector<std::string>& paths, const dc::check::CheckOptions& options,
+              const dc::report::ConsoleOptions& console, const std::string& format,
+              const std::vector<dc::cli::ReportRequest>& reports) {
+  return report_run(check_all(paths, options), options, console, format, reports);
+}
+
+// derivcheck tex: check, report, and with --annotate OUT write the annotated copy of the one
+// input (atomically: a failed run leaves the old file or none).
+int run_tex(const std::vector<std::string>& paths, const dc::check::CheckOptions& options,
+            const dc::report::ConsoleOptions& console, const std::string& format,
+            const std::vector<dc::cli::ReportRequest>& reports, const std::string& annotated) {
+  if (!annotated.empty() && paths.size() != 1) {
+    std::cerr << "derivcheck: error: --annotate writes the copy of one .tex file; " << paths.size() << " given\n";
+    return dc::cli::usage;
+  }
+  const auto run = check_all_tex(paths, options);
+  int code = report_run(run, options, console, format, reports);
+  if (annotated.empty() || !run.files.front().parsed) return code;
+  try {
+    const dc::check::InputText in = dc::check::read_input(paths.front(), options.max_input_bytes);
+    dc::report::write_output(annotated, dc::tex::annotate(in.text, run.files.front()));
+    std::cerr << "derivcheck: wrote " << annotated << "\n";
+  } catch (const dc::report::WriteError& e) {
+    std::cerr << "derivcheck: error: " << e.what() << " [E502]\n";
+    if (code != dc::cli::internal_error) code = dc::cli::bad_input;
+  }
   return code;
 }
 
@@ -439,6 +469,10 @@ int run_main(int argc, char** argv) {
   check->add_option("paths", paths, "files or directories")->required();
   CLI::App* tex = app.add_subcommand("tex", "check the equations of LaTeX (Beamer) sources where they stand (docs/tex.md)");
   tex->add_option("paths", paths, ".tex files")->required();
+  std::string annotated;
+  tex->add_option("--annotate", annotated,
+                  "also write a copy of the (one) input with a mark on each checked row (proved, refuted, ?) and "
+                  "a footnote for each step not proved; it compiles as the original does");
   std::string format = "console";
   double memory_mib = double(options.budget.memory_bytes >> 20);
   for (CLI::App* cmd : {check, tex}) add_check_options(cmd, options, console, color, format, report_specs, memory_mib);
@@ -509,7 +543,7 @@ int run_main(int argc, char** argv) {
   options.budget.memory_bytes = std::size_t(memory_mib * double(1 << 20));
   try {
     if (*check) return run_check(paths, options, console, format, reports);
-    if (*tex) return run_check(paths, options, console, format, reports, true);
+    if (*tex) return run_tex(paths, options, console, format, reports, annotated);
     if (*latex) return run_latex(latex_paths, options, latex_args, console);
     if (*expand) return run_expand(expand_args, options);
   } catch (const std::exception& e) {

@@ -149,11 +149,13 @@ Tokens without_numbering(const Tokens& in) {
 }
 
 struct Row {
-  Tokens tokens;  // without & and trailing punctuation, no end token
+  Tokens tokens;         // without & and trailing punctuation, no end token
+  std::uint32_t end = 0;  // offset of the \\ that ends it, or of the end of the body
+  bool tagged = false;    // it has a \tag
 };
 
 // The body split at top-level \\ (not inside braces or a nested environment such as bmatrix).
-std::vector<Row> rows_of(const Tokens& tokens) {
+std::vector<Row> rows_of(const Tokens& tokens, const Tokens& with_numbering) {
   std::vector<Row> rows(1);
   int braces = 0, environments = 0;
   for (std::size_t i = 0; i < tokens.size(); ++i) {
@@ -165,6 +167,7 @@ std::vector<Row> rows_of(const Tokens& tokens) {
     if (t.is("\\end")) --environments;
     const bool top = braces == 0 && environments == 0;
     if (top && t.is("\\\\")) {
+      rows.back().end = t.offset;
       if (i + 1 < tokens.size() && tokens[i + 1].is("*")) ++i;
       if (i + 1 < tokens.size() && tokens[i + 1].is("[")) {  // \\[2pt]
         while (i + 1 < tokens.size() && !tokens[i + 1].is("]")) ++i;
@@ -176,10 +179,15 @@ std::vector<Row> rows_of(const Tokens& tokens) {
     if (top && t.is("&")) continue;
     rows.back().tokens.push_back(t);
   }
-  for (auto& r : rows)
-    while (!r.tokens.empty() && (r.tokens.back().is(",") || r.tokens.back().is(".") || r.tokens.back().is(";") ||
-                                 is_ignorable(r.tokens.back()) ))
-      r.tokens.pop_back();
+  rows.back().end = tokens.back().offset;  // the end token: the end of the body
+  // a row's own \tag (dropped from its tokens): an annotation must not add a second one
+  for (const auto& t : with_numbering)
+    if (t.is("\\tag"))
+      for (auto& r : rows)
+        if (t.offset < r.end) {
+          r.tagged = true;
+          break;
+        }
   return rows;
 }
 
@@ -228,7 +236,13 @@ struct ChainBuilder {
     d.problem_offset = at;
   }
 
+  // An expression ends at a relation or at the end of the display: punctuation there (`= b,`
+  // before the next row's `&=`, `= c.` at the end) is the sentence's, not the math's. A comma
+  // before a continuation row stays: it belongs to the expression.
   void finish(std::uint32_t at) {
+    auto& ts = current.tokens;
+    while (!ts.empty() && (ts.back().is(",") || ts.back().is(".") || ts.back().is(";") || is_ignorable(ts.back())))
+      ts.pop_back();
     if (current.tokens.empty()) fail(at, "an expression is missing next to '='");
     current.tokens.push_back({Kind::end, "", at});
     d.expressions.push_back(std::move(current));
@@ -253,7 +267,7 @@ struct ChainBuilder {
       const std::size_t n = braces == 0 && environments == 0 ? relation_at(ts, i, starred) : 0;
       if (n > 0) {
         finish(ts[i].offset);
-        d.relations.push_back({ts[i].offset, starred, {}});
+        d.relations.push_back({ts[i].offset, starred, {}, r.end, r.tagged});
         i += n - 1;
         continue;
       }
@@ -268,7 +282,7 @@ void build_chain(Display& d, const std::string& code, std::uint32_t body_begin, 
   Tokens tokens = lex_math(std::string_view(code).substr(body_begin, body_end - body_begin));
   for (auto& t : tokens) t.offset += body_begin;
   ChainBuilder chain{d, {}};
-  for (const auto& r : rows_of(without_numbering(tokens))) chain.row(r);
+  for (const auto& r : rows_of(without_numbering(tokens), tokens)) chain.row(r);
   if (d.relations.empty()) {
     chain.fail(body_begin, "no '=' in this display: nothing to check");
     return;

@@ -7,6 +7,6 @@ add_test(NAME "tex: the example slides give the verdicts of derivations/, block 
 set_tests_properties("tex: the example slides pass, unread displays are listed, locations are the .tex file's"
                      "tex: the example slides give the verdicts of derivations/, block by block"
                      PROPERTIES LABELS tex)
-add_test(NAME "tex: the example slides compile with pdflatex"
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compile_slides.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties("tex: the example slides compile with pdflatex" PROPERTIES LABELS "tex;slow" TIMEOUT 600)
+add_test(NAME "tex: the example slides and their annotated copies compile with pdflatex"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compile_slides.sh $<TARGET_FILE:derivcheck> ${PROJECT_SOURCE_DIR})
+set_tests_properties("tex: the example slides and their annotated copies compile with pdflatex" PROPERTIES LABELS "tex;slow" TIMEOUT 600)

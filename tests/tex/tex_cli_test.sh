@@ -48,6 +48,24 @@ step = f["blocks"][0]["steps"][1]
 assert (step["line"], step["column"], step["verdict"]) == (16, 27, "refuted"), step
 PY
 
+# --annotate: a mark per checked row, a footnote per step not proved, the rest unchanged
+"$bin" tex examples/slides/rotation_matrix.tex --annotate "$work/annotated.tex" >/dev/null 2>&1; code=$?
+[ "$code" -eq 0 ] || fail "--annotate: exit $code"
+[ "$(grep -o 'tag\*{\\dcproved' "$work/annotated.tex" | wc -l)" -eq 16 ] || fail "--annotate: expected 16 rows marked proved: $(grep -c tag "$work/annotated.tex")"
+grep -q 'tag\*{\\dcrefuted}\\end{equation}\\footnote{derivcheck: line 44: refuted at q0 = 1' "$work/annotated.tex" \
+  || fail "--annotate: the refuted general form has no mark and footnote"
+python3 - "$work/annotated.tex" examples/slides/rotation_matrix.tex <<'PY' || fail "--annotate changed more than the marks"
+import re, sys
+annotated, original = open(sys.argv[1]).read(), open(sys.argv[2]).read()
+annotated = re.sub(r"% marks added by derivcheck tex --annotate\n(\\providecommand\{\\dc\w+\}\{[^\n]*\}\n){3}", "", annotated)
+annotated = re.sub(r" \\tag\*\{(\\dc\w+(\\,)?)+\}", "", annotated)
+annotated = re.sub(r"\\footnote\{derivcheck: [^}]*\}", "", annotated)
+assert annotated == original, "the copy differs from the source beyond the marks"
+PY
+"$bin" tex examples/slides/*.tex --annotate "$work/two.tex" >/dev/null 2>&1; code=$?
+[ "$code" -eq 2 ] || fail "--annotate with two inputs: exit $code, expected 2"
+[ -e "$work/two.tex" ] && fail "--annotate with two inputs wrote a file"
+
 out=$("$bin" tex missing.tex 2>&1); code=$?
 [ "$code" -eq 65 ] || fail "missing file: exit $code"
 grep -q 'missing.tex: error: cannot read file: No such file or directory \[E501\]' <<<"$out" || fail "missing: $out"

@@ -58,6 +58,14 @@ TEST_CASE("tex displays: rows, continuations, gaps and marks", "[tex]") {
   CHECK_FALSE(d.relations[2].starred);
 }
 
+TEST_CASE("tex displays: a comma before a continuation row is the expression's", "[tex]") {
+  const auto doc = scan_tex("\\begin{align*} a &= (b, \\\\ &\\qquad c), \\\\ &= d. \\end{align*}");
+  REQUIRE(doc.displays.size() == 1);
+  REQUIRE(doc.displays[0].expressions.size() == 3);
+  CHECK(text_of(doc.displays[0].expressions[1]) == "(b,\\qquadc)");
+  CHECK(text_of(doc.displays[0].expressions[2]) == "d");
+}
+
 TEST_CASE("tex displays: a matrix's rows and columns are not the display's", "[tex]") {
   const auto doc = scan_tex("\\[ M = \\begin{bmatrix} a & b \\\\ c & d \\end{bmatrix} \\]");
   REQUIRE(doc.displays.size() == 1);
