@@ -2,8 +2,10 @@
 #
 #   derivcheck_add_tests(DIRECTORY <dir> [EXPECT pass|fail] [REPORT junit] [LABELS <label>...])
 #
-# DIRECTORY  searched recursively for *.deriv (relative paths: to the calling CMakeLists.txt).
-#            New files are picked up by the next build (the glob is CONFIGURE_DEPENDS).
+# DIRECTORY  searched recursively for *.deriv, and for *.tex files with a `% derivcheck:` line
+#            (LaTeX slides checked in place by `derivcheck tex`, docs/tex.md; other .tex files,
+#            preambles and the like, are left alone). Relative paths: to the calling
+#            CMakeLists.txt. New files are picked up by the next build (the glob is CONFIGURE_DEPENDS).
 # EXPECT     pass (default): the test passes when derivcheck exits 0, i.e. every block meets
 #            its own expectation. A block that documents a wrong slide says `expect refuted`
 #            itself, so a file of proofs and known slide errors is still EXPECT pass.
@@ -17,7 +19,8 @@
 #
 # Each test is named <dir relative to the top-level source dir>/<file without .deriv>, e.g.
 # derivations/rotation, and runs `derivcheck check --quiet <file>` in the top-level source dir,
-# so paths in the output and in the JUnit file are relative to the repository.
+# so paths in the output and in the JUnit file are relative to the repository. A .tex file's
+# test keeps its extension (slides/rotation.tex) and runs `derivcheck tex --quiet <file>`.
 #
 # The same file serves an installed derivcheck (find_package defines the imported target
 # derivcheck::derivcheck) and a vendored one (add_subdirectory defines derivcheck::derivcheck
@@ -57,9 +60,16 @@ function(derivcheck_add_tests)
     message(FATAL_ERROR "derivcheck_add_tests: DIRECTORY ${dir} does not exist")
   endif()
   file(GLOB_RECURSE files CONFIGURE_DEPENDS "${dir}/*.deriv")
+  file(GLOB_RECURSE tex_files CONFIGURE_DEPENDS "${dir}/*.tex")
+  foreach(tex IN LISTS tex_files)
+    file(STRINGS "${tex}" header REGEX "^[ \t]*%[ \t]*derivcheck:" LIMIT_COUNT 1)
+    if(header)
+      list(APPEND files "${tex}")
+    endif()
+  endforeach()
   list(SORT files)
   if(NOT files)
-    message(WARNING "derivcheck_add_tests: no .deriv files in ${dir}")
+    message(WARNING "derivcheck_add_tests: no .deriv files (or .tex files with a % derivcheck: header) in ${dir}")
   endif()
 
   # Test names are unique by construction when they start with the directory's path in the
@@ -76,6 +86,10 @@ function(derivcheck_add_tests)
 
   foreach(file IN LISTS files)
     file(RELATIVE_PATH rel "${dir}" "${file}")
+    set(command check)
+    if(rel MATCHES "\\.tex$")
+      set(command tex)
+    endif()
     string(REGEX REPLACE "\\.deriv$" "" rel "${rel}")
     set(name "${dir_name}/${rel}")
     file(RELATIVE_PATH input "${CMAKE_SOURCE_DIR}" "${file}")
@@ -83,7 +97,7 @@ function(derivcheck_add_tests)
       set(input "${file}")
     endif()
 
-    set(args check --quiet "${input}")
+    set(args ${command} --quiet "${input}")
     if(junit)
       string(REPLACE "/" "." report_name "${name}")
       set(report "${junit_dir}/${report_name}.xml")

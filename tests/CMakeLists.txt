@@ -23,6 +23,8 @@ add_subdirectory(soundness)  # must-not-prove cases and their true counterparts
 # The main job, as a course repository's CI runs it: every file of the bundled corpus meets its
 # expectations, one test per file, through the same function the installed package provides.
 derivcheck_add_tests(DIRECTORY ${PROJECT_SOURCE_DIR}/derivations REPORT junit LABELS corpus)
+# The example slides, checked in place (derivcheck tex), the same way.
+derivcheck_add_tests(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/slides REPORT junit LABELS corpus tex)
 
 # The installed package and the add_subdirectory route, end to end with examples/course-repo.
 add_subdirectory(package)
