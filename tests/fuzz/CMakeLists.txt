@@ -6,3 +6,9 @@ add_executable(check_source_fuzzer check_source_fuzzer.cpp)
 target_link_libraries(check_source_fuzzer PRIVATE derivcheck::check)
 derivcheck_target_settings(check_source_fuzzer)
 target_link_options(check_source_fuzzer PRIVATE -fsanitize=fuzzer)
+
+# The same over derivcheck tex: LaTeX sources read, transcribed and mapped back.
+add_executable(tex_source_fuzzer tex_source_fuzzer.cpp)
+target_link_libraries(tex_source_fuzzer PRIVATE derivcheck::tex)
+derivcheck_target_settings(tex_source_fuzzer)
+target_link_options(tex_source_fuzzer PRIVATE -fsanitize=fuzzer)
