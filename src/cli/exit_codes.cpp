@@ -47,6 +47,9 @@ ExitCode file_code(const check::FileResult& f, bool strict) {
   if (f.bad_input) escalate(code, bad_input);
   // a LaTeX display found but not understood: listed always, a failure with --strict
   if (strict && f.displays && f.displays->not_understood > 0) escalate(code, not_met);
+  if (strict && std::any_of(f.diagnostics.begin(), f.diagnostics.end(),
+                            [](const diag::Diagnostic& d) { return d.code == diag::Code::tex_stray_directive; }))
+    escalate(code, not_met);  // a `% derivcheck: by` that cites nothing
   for (const auto& b : f.blocks) {
     if (has_verdict(b, Verdict::error)) escalate(code, internal_error);
     if (!b.met) escalate(code, unmet_only_by_limit(b, strict) ? limit_only : not_met);

@@ -38,6 +38,7 @@ std::string_view code_name(Code c) {
     case Code::cannot_write: return "E502";
     case Code::not_a_derivation: return "E503";
     case Code::tex_not_understood: return "W601";
+    case Code::tex_stray_directive: return "W602";
   }
   return "";
 }

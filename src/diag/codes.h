@@ -48,6 +48,7 @@ enum class Code {
   not_a_derivation,      // E503
   // LaTeX sources (derivcheck tex)
   tex_not_understood,    // W601
+  tex_stray_directive,   // W602
 };
 
 /// "E204" and so on; "" for Code::none.

@@ -63,7 +63,7 @@ std::string render_at_origin(const diag::Diagnostic& d, const OriginMap& map) {
   const std::uint32_t at = map.tex_offset(d.span.begin);
   const bool verbatim = map.verbatim(d.span.begin);
   shown.span = {at, verbatim ? at + (d.span.end - d.span.begin) : at + 1};
-  if (!verbatim && d.code != diag::Code::tex_not_understood)
+  if (!verbatim && d.code != diag::Code::tex_not_understood && d.code != diag::Code::tex_stray_directive)
     shown.notes.insert(shown.notes.begin(), "derivcheck read this line as: " + map.reading_at(d.span.begin));
   return diag::render(shown, map.tex());
 }
@@ -96,11 +96,17 @@ void drop_star_notes(check::FileResult& fr, const OriginMap& map) {
 void add_unread(check::FileResult& fr, const Transcript& t, const OriginMap& map) {
   for (std::size_t k = 0; k < t.unread.size(); ++k) {
     const std::uint32_t at = map.line_offset(t.unread_lines[k]);
-    std::vector<std::string> notes = t.unread[k].notes;
+    const Unread& u = t.unread[k];
+    std::vector<std::string> notes = u.notes;
+    if (u.stray_directive) {
+      notes.push_back("a 'by' goes on a line of the display, after the step's '='; skip, expect and name go before a display");
+      fr.diagnostics.push_back({diag::Severity::warning, diag::Code::tex_stray_directive, u.why, {at, at + 1}, notes});
+      continue;
+    }
     notes.push_back("this display is not checked; --strict fails the run on it, and "
                     "'% derivcheck: skip' before it leaves it out on purpose");
     fr.diagnostics.push_back(
-        {diag::Severity::warning, diag::Code::tex_not_understood, "display not understood: " + t.unread[k].why, {at, at + 1}, notes});
+        {diag::Severity::warning, diag::Code::tex_not_understood, "display not understood: " + u.why, {at, at + 1}, notes});
   }
   std::stable_sort(fr.diagnostics.begin(), fr.diagnostics.end(),
                    [](const diag::Diagnostic& a, const diag::Diagnostic& b) { return a.span.begin < b.span.begin; });

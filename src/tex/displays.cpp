@@ -290,7 +290,23 @@ void build_chain(Display& d, const std::string& code, std::uint32_t body_begin, 
   chain.finish(body_end);
 }
 
-// Applies the directives: `by` to the relations on its line, skip/expect to the next display.
+// The step a `by` at `offset` belongs to: in the display that holds it (or that ends on its line,
+// as in `\[ a = b \] % derivcheck: by x`), the last `=` before it, or the first one if the
+// comment stands before every `=` (on the display's first row).
+Relation* relation_for(TexDocument& doc, std::uint32_t offset, const std::vector<std::uint32_t>& line_starts) {
+  for (auto& d : doc.displays) {
+    const bool inside = d.begin <= offset && offset < d.end;
+    const bool same_line = d.end <= offset && line_of(line_starts, d.end) == line_of(line_starts, offset);
+    if ((!inside && !same_line) || d.relations.empty()) continue;
+    Relation* found = &d.relations.front();
+    for (auto& r : d.relations)
+      if (r.offset <= offset) found = &r;
+    return found;
+  }
+  return nullptr;
+}
+
+// Applies the directives: `by` to its step, skip/expect/name to the next display.
 void apply_directives(TexDocument& doc, const std::vector<Directive>& ds, const std::string& text) {
   std::vector<std::uint32_t> line_starts{0};
   for (std::size_t i = 0; i < text.size(); ++i)
@@ -302,27 +318,28 @@ void apply_directives(TexDocument& doc, const std::vector<Directive>& ds, const 
       continue;
     }
     if (t.rfind("by ", 0) == 0) {
-      for (auto& d : doc.displays)
-        for (auto& r : d.relations)
-          if (line_of(line_starts, r.offset) == line_of(line_starts, dir.offset)) {
-            std::string names = t.substr(3);
-            for (std::size_t at = 0; at <= names.size();) {
-              std::size_t comma = names.find(',', at);
-              if (comma == std::string::npos) comma = names.size();
-              if (const std::string n = trim(names.substr(at, comma - at)); !n.empty()) r.cited.push_back(n);
-              at = comma + 1;
-            }
-          }
+      if (Relation* r = relation_for(doc, dir.offset, line_starts)) {
+        const std::string names = t.substr(3);
+        for (std::size_t at = 0; at <= names.size();) {
+          std::size_t comma = names.find(',', at);
+          if (comma == std::string::npos) comma = names.size();
+          if (const std::string n = trim(names.substr(at, comma - at)); !n.empty()) r->cited.push_back(n);
+          at = comma + 1;
+        }
+      } else {
+        doc.stray.push_back({dir.offset, "'% derivcheck: " + t + "' is not inside or on the last line of a display with a step"});
+      }
       continue;
     }
     // skip / expect: the first display after the directive
-    for (auto& d : doc.displays)
-      if (d.begin > dir.offset) {
-        if (t == "skip") d.skipped = true;
-        if (t == "expect refuted") d.expect_refuted = true;
-        if (t.rfind("name ", 0) == 0) d.name = trim(t.substr(5));
-        break;
-      }
+    const auto next = std::find_if(doc.displays.begin(), doc.displays.end(), [&](const Display& d) { return d.begin > dir.offset; });
+    if (next == doc.displays.end()) {
+      doc.stray.push_back({dir.offset, "'% derivcheck: " + t + "' is not followed by a display"});
+      continue;
+    }
+    if (t == "skip") next->skipped = true;
+    if (t == "expect refuted") next->expect_refuted = true;
+    if (t.rfind("name ", 0) == 0) next->name = trim(t.substr(5));
   }
 }
 

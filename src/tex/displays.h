@@ -45,9 +45,17 @@ struct Display {
   std::uint32_t problem_offset = 0;  // where
 };
 
+/// A `% derivcheck:` directive that applies to nothing (a `by` far from any step, a `skip` after
+/// the last display): warning W602, never silently ignored.
+struct StrayDirective {
+  std::uint32_t offset = 0;
+  std::string message;
+};
+
 struct TexDocument {
   std::vector<HeaderStatement> header;
   std::vector<Display> displays;
+  std::vector<StrayDirective> stray;
 };
 
 /// Scans a LaTeX source.

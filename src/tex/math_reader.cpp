@@ -61,7 +61,9 @@ const std::map<std::string, std::string>& tex_functions() {
       {"\\log", "log"},  {"\\det", "det"},     {"\\arccos", "acos"},   {"\\arcsin", "asin"}, {"\\arctan", "atan"},
       {"\\operatorname{tr}", "trace"},         {"\\mathrm{tr}", "trace"}, {"\\operatorname{trace}", "trace"},
       {"\\mathrm{trace}", "trace"},            {"\\operatorname{atan2}", "atan2"}, {"\\mathrm{atan2}", "atan2"},
-      {"\\operatorname{det}", "det"},          {"\\mathrm{det}", "det"}};
+      {"\\operatorname{det}", "det"},          {"\\mathrm{det}", "det"},
+      {"\\operatorname{Re}", "re"},            {"\\mathrm{Re}", "re"},    {"\\Re", "re"},
+      {"\\operatorname{vec}", "vec"},          {"\\mathrm{vec}", "vec"}};
   return m;
 }
 

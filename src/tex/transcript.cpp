@@ -145,6 +145,11 @@ Transcript transcribe(const TexDocument& doc, const std::string& text) {
   Vocabulary names = header_vocabulary(header, &assumptions);
   names.macros = vocabulary.macros;
 
+  for (const auto& s : doc.stray) {
+    t.unread_lines.push_back(w.next_line());
+    t.unread.push_back({s.offset, s.message, {}, true});
+    w.line("# a directive that applies to nothing", s.offset);
+  }
   for (const auto& d : doc.displays) {
     ++t.count.found;
     if (d.skipped) {

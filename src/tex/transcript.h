@@ -18,11 +18,13 @@ struct LineOrigin {
   std::vector<std::string> implied;  // assumptions cited by a \stackrel{*}{=}, not by name
 };
 
-/// A display that was found but not checked, and why: a W601 warning at `offset`.
+/// A display that was found but not checked, and why: a W601 warning at `offset`; or a
+/// directive that applies to nothing (W602).
 struct Unread {
   std::uint32_t offset = 0;
   std::string why;
   std::vector<std::string> notes;
+  bool stray_directive = false;
 };
 
 struct Transcript {

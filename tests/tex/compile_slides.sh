@@ -18,6 +18,7 @@ for f in "$src"/examples/slides/*.tex "$work"/annotated/*.tex; do
     failures=$((failures + 1))
   fi
 done
-[ "$(ls "$work"/*.pdf 2>/dev/null | wc -l)" -eq 4 ] || { echo "FAIL: expected 4 PDFs"; failures=$((failures + 1)); }
+expected=$(( 2 * $(ls "$src"/examples/slides/*.tex | wc -l) ))
+[ "$(ls "$work"/*.pdf 2>/dev/null | wc -l)" -eq "$expected" ] || { echo "FAIL: expected $expected PDFs"; failures=$((failures + 1)); }
 echo "$failures failures"
 [ "$failures" -eq 0 ]

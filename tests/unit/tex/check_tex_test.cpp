@@ -88,3 +88,12 @@ TEST_CASE("tex check: a reading that does not type-check shows what was read", "
   CHECK_THAT(r.rendered_diagnostics[0], Catch::StartsWith("slides.tex:3:"));
   CHECK_THAT(r.rendered_diagnostics[0], Catch::Contains("derivcheck read this line as: x*y = y"));
 }
+
+TEST_CASE("tex check: a stray directive is a W602 warning at its line", "[tex]") {
+  const auto r = check("\\[ \\mathbf{x} = \\mathbf{x} \\]\n\n% derivcheck: by nothing\n");
+  REQUIRE(r.rendered_diagnostics.size() == 1);
+  CHECK_THAT(r.rendered_diagnostics[0], Catch::StartsWith("slides.tex:5:14: warning:"));
+  CHECK_THAT(r.rendered_diagnostics[0], Catch::Contains("[W602]"));
+  REQUIRE(r.blocks.size() == 1);
+  CHECK(r.blocks[0].met);
+}

@@ -119,3 +119,20 @@ TEST_CASE("tex displays: an unclosed display or group ends at the end of the fil
     CHECK_NOTHROW(scan_tex(src));
   }
 }
+
+TEST_CASE("tex displays: a 'by' on a continuation line cites its step; one far from any is stray", "[tex]") {
+  const auto doc = scan_tex(
+      "\\begin{multline*} a = b \\\\\n"
+      "  + c % derivcheck: by first\n"
+      "\\end{multline*}\n"
+      "\\[ d % derivcheck: by second\n"
+      "  = e \\] % derivcheck: by third\n"
+      "% derivcheck: by nowhere\n"
+      "% derivcheck: skip\n");
+  REQUIRE(doc.displays.size() == 2);
+  CHECK(doc.displays[0].relations[0].cited == std::vector<std::string>{"first"});
+  CHECK(doc.displays[1].relations[0].cited == std::vector<std::string>{"second", "third"});
+  REQUIRE(doc.stray.size() == 2);
+  CHECK_THAT(doc.stray[0].message, Catch::Contains("by nowhere"));
+  CHECK_THAT(doc.stray[1].message, Catch::Contains("not followed by a display"));
+}
