@@ -241,7 +241,9 @@ struct ChainBuilder {
   // before a continuation row stays: it belongs to the expression.
   void finish(std::uint32_t at) {
     auto& ts = current.tokens;
-    while (!ts.empty() && (ts.back().is(",") || ts.back().is(".") || ts.back().is(";") || is_ignorable(ts.back())))
+    // (spaces too; but never dots: `= b \cdots` is not the claim `= b`)
+    auto is_space = [](const MathToken& t) { return is_ignorable(t) && t.text.find("dots") == std::string::npos; };
+    while (!ts.empty() && (ts.back().is(",") || ts.back().is(".") || ts.back().is(";") || is_space(ts.back())))
       ts.pop_back();
     if (current.tokens.empty()) fail(at, "an expression is missing next to '='");
     current.tokens.push_back({Kind::end, "", at});

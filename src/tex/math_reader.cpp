@@ -255,6 +255,8 @@ class Reader {
         take();
         const Piece b = factor();
         acc = {acc.text + "/" + wrap(b), false, acc.shape};
+        if (starts_factor(peek()))
+          fail(peek(), "a/b c could be (a/b) c or a/(b c), which differ; write the parentheses or \\frac");
       } else if (starts_factor(peek())) {
         const Piece b = factor();
         acc = {acc.text + "*" + wrap(b), false, product_shape(acc.shape, b.shape)};

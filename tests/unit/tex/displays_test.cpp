@@ -79,6 +79,9 @@ TEST_CASE("tex displays: what cannot be a chain says why", "[tex]") {
   CHECK_THAT(doc.displays[0].not_understood, Catch::Contains("\\le"));
   CHECK_THAT(doc.displays[1].not_understood, Catch::Contains("no '='"));
   CHECK_THAT(doc.displays[2].not_understood, Catch::Contains("missing"));
+  // dots at the end are not punctuation: the claim `a = b` is not what the slide says
+  const auto dots = scan_tex("\\[ a = b + c \\cdots \\]");
+  CHECK(text_of(dots.displays[0].expressions[1]) == "b+c\\cdots");
 }
 
 TEST_CASE("tex displays: directives, frames and the header", "[tex]") {
