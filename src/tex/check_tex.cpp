@@ -1,6 +1,8 @@
 #include "tex/check_tex.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "check/check_file.h"
@@ -17,8 +19,9 @@ namespace {
 // columns; any other line stands at its origin (the display's `=`, or the problem found).
 class OriginMap {
  public:
-  OriginMap(std::shared_ptr<const diag::SourceFile> tex, std::string transcript, std::vector<LineOrigin> lines)
-      : tex_(std::move(tex)), text_(std::move(transcript)), lines_(std::move(lines)) {}
+  OriginMap(std::shared_ptr<const diag::SourceFile> tex, std::shared_ptr<const diag::SourceFile> sidecar,
+            std::string transcript, std::vector<LineOrigin> lines)
+      : tex_(std::move(tex)), sidecar_(std::move(sidecar)), text_(std::move(transcript)), lines_(std::move(lines)) {}
 
   std::uint32_t tex_offset(std::uint32_t offset) const {
     const std::size_t line_start = offset == 0 ? 0 : text_.rfind('\n', offset - 1) + 1;
@@ -27,7 +30,12 @@ class OriginMap {
     const LineOrigin& o = lines_[line];
     return o.verbatim ? o.offset + std::uint32_t(offset - line_start) : o.offset;
   }
-  diag::Location location(std::uint32_t offset) const { return tex_->location(tex_offset(offset)); }
+  diag::Location location(std::uint32_t offset) const { return file_of(offset).location(tex_offset(offset)); }
+  /// The file an offset of the transcription comes from: the .tex, or the sidecar header.
+  const diag::SourceFile& file_of(std::uint32_t offset) const {
+    const LineOrigin* o = origin_of(offset);
+    return o && o->sidecar && sidecar_ ? *sidecar_ : *tex_;
+  }
   bool verbatim(std::uint32_t offset) const {
     const auto line = std::size_t(std::count(text_.begin(), text_.begin() + long(std::min<std::size_t>(offset, text_.size())), '\n'));
     return line < lines_.size() && lines_[line].verbatim;
@@ -52,20 +60,36 @@ class OriginMap {
   }
 
  private:
-  std::shared_ptr<const diag::SourceFile> tex_;
+  std::shared_ptr<const diag::SourceFile> tex_, sidecar_;
   std::string text_;
   std::vector<LineOrigin> lines_;
 };
 
+// "slides.tex:12:3" in a note (sema's "first declared at ...") names a place in the
+// transcription: the same place in the user's files.
+std::string note_at_origin(const std::string& note, const std::string& path, const OriginMap& map) {
+  const std::string tag = path + ":";
+  const auto at = note.find(tag);
+  if (at == std::string::npos) return note;
+  unsigned line = 0, column = 0;
+  int used = 0;
+  if (std::sscanf(note.c_str() + at + tag.size(), "%u:%u%n", &line, &column, &used) != 2 || line == 0) return note;
+  const std::uint32_t offset = map.line_offset(line) + (column > 0 ? column - 1 : 0);
+  const auto loc = map.location(offset);
+  return note.substr(0, at) + map.file_of(offset).path() + ":" + std::to_string(loc.line) + ":" +
+         std::to_string(loc.column) + note.substr(at + tag.size() + std::size_t(used));
+}
+
 // A diagnostic of the transcription, shown at the .tex file's line with what was read there.
 std::string render_at_origin(const diag::Diagnostic& d, const OriginMap& map) {
   diag::Diagnostic shown = d;
+  for (auto& n : shown.notes) n = note_at_origin(n, map.tex().path(), map);
   const std::uint32_t at = map.tex_offset(d.span.begin);
   const bool verbatim = map.verbatim(d.span.begin);
   shown.span = {at, verbatim ? at + (d.span.end - d.span.begin) : at + 1};
   if (!verbatim && d.code != diag::Code::tex_not_understood && d.code != diag::Code::tex_stray_directive)
     shown.notes.insert(shown.notes.begin(), "derivcheck read this line as: " + map.reading_at(d.span.begin));
-  return diag::render(shown, map.tex());
+  return diag::render(shown, map.file_of(d.span.begin));
 }
 
 void remap_steps(check::FileResult& fr, const OriginMap& map) {
@@ -112,13 +136,34 @@ void add_unread(check::FileResult& fr, const Transcript& t, const OriginMap& map
                    [](const diag::Diagnostic& a, const diag::Diagnostic& b) { return a.span.begin < b.span.begin; });
 }
 
+// The sidecar's lines as header statements (blank lines and comment lines left out).
+void add_sidecar_header(TexDocument& doc, const Sidecar& sidecar) {
+  std::size_t begin = 0;
+  while (begin <= sidecar.text.size()) {
+    std::size_t end = sidecar.text.find('\n', begin);
+    if (end == std::string::npos) end = sidecar.text.size();
+    const std::string line = sidecar.text.substr(begin, end - begin);
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first != std::string::npos && line[first] != '#') {
+      const auto last = line.find_last_not_of(" \t\r");
+      doc.header.push_back({line.substr(first, last - first + 1), std::uint32_t(begin + first), true});
+    }
+    begin = end + 1;
+  }
+}
+
 }  // namespace
 
-check::FileResult check_tex_source(const std::string& path, const std::string& text, const check::CheckOptions& options) {
-  const TexDocument doc = scan_tex(text);
+check::FileResult check_tex_source(const std::string& path, const std::string& text, const check::CheckOptions& options,
+                                   const Sidecar* sidecar) {
+  TexDocument doc = scan_tex(text);
+  const bool use_sidecar = sidecar && doc.header.empty();
+  if (use_sidecar) add_sidecar_header(doc, *sidecar);
   const Transcript t = transcribe(doc, text);
   check::FileResult fr = check::check_source(path, t.text, options);
-  const auto map = std::make_shared<OriginMap>(std::make_shared<diag::SourceFile>(path, text), t.text, t.lines);
+  const auto map = std::make_shared<OriginMap>(
+      std::make_shared<diag::SourceFile>(path, text),
+      use_sidecar ? std::make_shared<diag::SourceFile>(sidecar->path, sidecar->text) : nullptr, t.text, t.lines);
   remap_steps(fr, *map);
   drop_star_notes(fr, *map);
   add_unread(fr, t, *map);
@@ -134,7 +179,13 @@ check::FileResult check_tex_source(const std::string& path, const std::string& t
 check::FileResult check_tex_file(const std::string& path, const check::CheckOptions& options) {
   check::InputText in = check::read_input(path, options.max_input_bytes);
   if (!in.ok()) return check::unreadable_file(path, "file", in.error);
-  return check_tex_source(path, in.text, options);
+  const std::string sidecar_path = std::filesystem::path(path).replace_extension(".deriv").string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(sidecar_path, ec)) return check_tex_source(path, in.text, options);
+  check::InputText side = check::read_input(sidecar_path, options.max_input_bytes);
+  if (!side.ok()) return check::unreadable_file(sidecar_path, "the sidecar header", side.error);
+  const Sidecar sidecar{sidecar_path, side.text};
+  return check_tex_source(path, in.text, options, &sidecar);
 }
 
 }  // namespace dc::tex

@@ -10,9 +10,18 @@
 
 namespace dc::tex {
 
-check::FileResult check_tex_source(const std::string& path, const std::string& text, const check::CheckOptions& options);
+/// The header's declarations, when the .tex file has no `% derivcheck:` lines of its own: a
+/// sidecar file in the derivation language (slides.deriv next to slides.tex), one statement
+/// per line.
+struct Sidecar {
+  std::string path, text;
+};
 
-/// Reads the file (E501 if it cannot be read) and checks it.
+check::FileResult check_tex_source(const std::string& path, const std::string& text, const check::CheckOptions& options,
+                                   const Sidecar* sidecar = nullptr);
+
+/// Reads the file (E501 if it cannot be read) and checks it; slides.deriv next to slides.tex is
+/// its header if slides.tex has none.
 check::FileResult check_tex_file(const std::string& path, const check::CheckOptions& options);
 
 }  // namespace dc::tex

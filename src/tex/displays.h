@@ -15,6 +15,7 @@ namespace dc::tex {
 struct HeaderStatement {
   std::string text;
   std::uint32_t offset = 0;
+  bool sidecar = false;  // from the sidecar .deriv file (offset into it), not a comment of the .tex
 };
 
 /// An expression of a chain: its tokens (offsets in the .tex file), ending with Kind::end.

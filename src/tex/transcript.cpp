@@ -66,9 +66,10 @@ std::string quoted(const std::string& title) {
 class Writer {
  public:
   explicit Writer(Transcript& t) : t_(t) {}
-  void line(const std::string& text, std::uint32_t origin, bool verbatim = false, std::vector<std::string> implied = {}) {
+  void line(const std::string& text, std::uint32_t origin, bool verbatim = false, std::vector<std::string> implied = {},
+            bool sidecar = false) {
     t_.text += text + "\n";
-    t_.lines.push_back({origin, verbatim, std::move(implied)});
+    t_.lines.push_back({origin, verbatim, std::move(implied), sidecar});
   }
   unsigned next_line() const { return unsigned(t_.lines.size() + 1); }
 
@@ -138,7 +139,7 @@ Transcript transcribe(const TexDocument& doc, const std::string& text) {
       continue;
     }
     header += h.text + "\n";
-    w.line(h.text, h.offset, true);
+    w.line(h.text, h.offset, true, {}, h.sidecar);
   }
   // the header alone, type-checked, says what the names are
   std::vector<std::string> assumptions;

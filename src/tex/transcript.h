@@ -16,6 +16,7 @@ struct LineOrigin {
   std::uint32_t offset = 0;  // of its text (a header statement) or of its '=' (a step)
   bool verbatim = false;     // a header statement: its columns are the .tex file's columns
   std::vector<std::string> implied;  // assumptions cited by a \stackrel{*}{=}, not by name
+  bool sidecar = false;      // a statement of the sidecar .deriv file: offset is into that file
 };
 
 /// A display that was found but not checked, and why: a W601 warning at `offset`; or a

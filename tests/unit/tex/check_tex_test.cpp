@@ -97,3 +97,24 @@ TEST_CASE("tex check: a stray directive is a W602 warning at its line", "[tex]")
   REQUIRE(r.blocks.size() == 1);
   CHECK(r.blocks[0].met);
 }
+
+TEST_CASE("tex check: a sidecar .deriv is the header of a .tex without one, errors at its own lines", "[tex]") {
+  const std::string tex = "\\[ \\mathbf{x}\\mathbf{y} = (-\\boldsymbol{x}\\cdot\\boldsymbol{y}, \\boldsymbol{x}\\times\\boldsymbol{y}) \\]\n";
+  const dc::tex::Sidecar good{"slides.deriv",
+                              "# the symbols\nvector x, y\nnotation x \"\\boldsymbol{x}\"\nnotation y \"\\boldsymbol{y}\"\n"
+                              "notation pure(x) \"\\mathbf{x}\"\nnotation pure(y) \"\\mathbf{y}\"\n"};
+  const auto ok = dc::tex::check_tex_source("slides.tex", tex, in_process(), &good);
+  REQUIRE(ok.blocks.size() == 1);
+  CHECK(ok.blocks[0].steps[0].verdict == Verdict::proved);
+  CHECK(ok.blocks[0].steps[0].line == 1);
+  dc::tex::Sidecar bad = good;
+  bad.text += "real x\n";
+  const auto r = dc::tex::check_tex_source("slides.tex", tex, in_process(), &bad);
+  CHECK(r.bad_input);
+  REQUIRE_FALSE(r.rendered_diagnostics.empty());
+  CHECK_THAT(r.rendered_diagnostics[0], Catch::StartsWith("slides.deriv:7:6: error:"));
+  CHECK_THAT(r.rendered_diagnostics[0], Catch::Contains("first declared at slides.deriv:2:8"));
+  // the .tex file's own header wins: the sidecar is not read then
+  const auto own = dc::tex::check_tex_source("slides.tex", kHeader + tex, in_process(), &bad);
+  CHECK_FALSE(own.bad_input);
+}
