@@ -100,8 +100,9 @@ std::string group_at(const std::string& code, std::size_t at, std::size_t& after
   return code.substr(at + 1);
 }
 
-constexpr std::array<std::string_view, 10> kDisplayEnvironments{"align",  "align*",  "equation", "equation*", "gather",
-                                                                "gather*", "multline", "multline*", "flalign", "flalign*"};
+constexpr std::array<std::string_view, 14> kDisplayEnvironments{
+    "align",    "align*",  "equation", "equation*", "gather",    "gather*",    "multline",
+    "multline*", "flalign", "flalign*", "eqnarray",  "eqnarray*", "alignat",    "alignat*"};
 
 bool is_display_environment(std::string_view env) {
   return std::find(kDisplayEnvironments.begin(), kDisplayEnvironments.end(), env) != kDisplayEnvironments.end();
@@ -124,11 +125,60 @@ bool is_ignorable(const MathToken& t) {
   return t.kind == Kind::command && std::find(ignorable.begin(), ignorable.end(), t.text) != ignorable.end();
 }
 
+// The index after a {group} (or a single token) that starts at in[k].
+std::size_t skip_group(const Tokens& in, std::size_t k) {
+  if (k >= in.size() || !in[k].is("{")) return std::min(k + 1, in.size());
+  int level = 0;
+  for (; k < in.size(); ++k) {
+    if (in[k].is("{")) ++level;
+    if (in[k].is("}") && --level == 0) return k + 1;
+  }
+  return in.size();
+}
+
+bool is_inner_alignment(const Tokens& in, std::size_t i) {
+  if (!(in[i].is("\\begin") || in[i].is("\\end")) || i + 1 >= in.size() || !in[i + 1].is("{")) return false;
+  std::string name;
+  for (std::size_t k = i + 2; k < in.size() && !in[k].is("}"); ++k) name += in[k].text;
+  return name == "split" || name == "aligned" || name == "gathered" || name == "alignedat";
+}
+
+// An alignment inside the display (\begin{split} in an equation, aligned, gathered) is the
+// display's own rows: its \begin and \end go, with [t] and {n} after them, and its rows are
+// the display's. So does an alignat's {n}.
+Tokens without_inner_alignments(const Tokens& in, bool alignat) {
+  Tokens out;
+  std::size_t i = 0;
+  if (alignat) i = skip_group(in, 0);  // \begin{alignat}{2}: the column count
+  for (; i < in.size(); ++i) {
+    if (!is_inner_alignment(in, i)) {
+      out.push_back(in[i]);
+      continue;
+    }
+    const bool begin = in[i].is("\\begin");
+    std::size_t k = skip_group(in, i + 1);
+    if (begin && k < in.size() && in[k].is("[")) {  // [t]
+      while (k < in.size() && !in[k].is("]")) ++k;
+      ++k;
+    }
+    if (begin && k < in.size() && in[k].is("{") && in[i + 2].text == "alignedat") k = skip_group(in, k);
+    i = k - 1;
+  }
+  return out;
+}
+
 // Drops \label{..}, \tag{..}, \nonumber and \notag: they number, they do not say anything.
+// So do Beamer's \pause and overlay specifications (\only<2->{x} is x).
 Tokens without_numbering(const Tokens& in) {
   Tokens out;
   for (std::size_t i = 0; i < in.size(); ++i) {
     const auto& t = in[i];
+    if (t.is("\\pause")) continue;
+    if (t.is("\\intertext") || t.is("\\shortintertext")) {  // words between two rows: a row break
+      out.push_back({Kind::command, "\\\\", t.offset});
+      i = skip_group(in, i + 1) - 1;
+      continue;
+    }
     if (t.is("\\nonumber") || t.is("\\notag")) continue;
     if (t.is("\\label") || t.is("\\tag")) {
       std::size_t k = i + 1;
@@ -284,7 +334,8 @@ void build_chain(Display& d, const std::string& code, std::uint32_t body_begin, 
   Tokens tokens = lex_math(std::string_view(code).substr(body_begin, body_end - body_begin));
   for (auto& t : tokens) t.offset += body_begin;
   ChainBuilder chain{d, {}};
-  for (const auto& r : rows_of(without_numbering(tokens), tokens)) chain.row(r);
+  const Tokens inner = without_inner_alignments(tokens, d.environment.rfind("alignat", 0) == 0);
+  for (const auto& r : rows_of(without_numbering(inner), inner)) chain.row(r);
   if (d.relations.empty()) {
     chain.fail(body_begin, "no '=' in this display: nothing to check");
     return;

@@ -109,7 +109,8 @@ class Reader {
   // two names even where `ab` would also spell one.
   Reader(const Tokens& tokens, const Vocabulary& v) : v_(v) {
     bool spaced = false;
-    for (const auto& t : tokens) {
+    const Tokens plain = without_presentation(tokens);
+    for (const auto& t : plain) {
       if (t.kind == Kind::command && is_spacing(t.text)) {
         spaced = true;
         continue;
@@ -118,6 +119,59 @@ class Reader {
       t_.back().spaced = t_.back().spaced || spaced;
       spaced = false;
     }
+  }
+
+  // What only changes how the math looks, never what it says: Beamer's overlays
+  // (\only<2->{x}, \uncover, \visible, \onslide, \alert, \pause), colour (\color{red},
+  // \textcolor{red}{x}), \boxed{x}, \underbrace{x}_{note} and \overbrace{x}^{note}; \phantom{x}
+  // is nothing. The wrapped x is kept as a {group}.
+  static Tokens without_presentation(const Tokens& in) {
+    Tokens out;
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const MathToken& t = in[i];
+      const bool wrapper = t.kind == Kind::command &&
+                           one_of(t.text, {"\\only", "\\uncover", "\\visible", "\\onslide", "\\alert", "\\boxed",
+                                           "\\textcolor", "\\color", "\\underbrace", "\\overbrace", "\\phantom",
+                                           "\\hphantom", "\\vphantom", "\\pause", "\\mathstrut", "\\strut", "\\invisible"});
+      if (!wrapper) {
+        out.push_back(t);
+        continue;
+      }
+      std::size_t k = i + 1;
+      if (k < in.size() && in[k].is("<"))  // an overlay specification <2->
+        while (k < in.size() && !in[k].is(">")) ++k;
+      if (k < in.size() && in[k].is(">")) ++k;
+      if (t.is("\\pause") || t.is("\\mathstrut") || t.is("\\strut") || (t.is("\\onslide") && !(k < in.size() && in[k].is("{")))) {
+        i = k - 1;
+        continue;
+      }
+      if (t.is("\\textcolor") || t.is("\\color")) k = group_end(in, k);  // the colour
+      if (t.is("\\color")) {
+        i = k - 1;
+        continue;
+      }
+      const std::size_t body_end = group_end(in, k);
+      const bool nothing = t.is("\\phantom") || t.is("\\hphantom") || t.is("\\vphantom");
+      if (!nothing) out.insert(out.end(), in.begin() + long(k), in.begin() + long(body_end));
+      i = body_end - 1;
+      // the note under an \underbrace or over an \overbrace
+      if ((t.is("\\underbrace") && body_end < in.size() && in[body_end].is("_")) ||
+          (t.is("\\overbrace") && body_end < in.size() && in[body_end].is("^")))
+        i = group_end(in, body_end + 1) - 1;
+    }
+    return out;
+  }
+
+  // The index after the {group} or single token at in[k] (never past the end token).
+  static std::size_t group_end(const Tokens& in, std::size_t k) {
+    if (k >= in.size() || in[k].kind == Kind::end) return k;
+    if (!in[k].is("{")) return k + 1;
+    int level = 0;
+    for (; k < in.size() && in[k].kind != Kind::end; ++k) {
+      if (in[k].is("{")) ++level;
+      if (in[k].is("}") && --level == 0) return k + 1;
+    }
+    return k;
   }
 
   std::string whole() {

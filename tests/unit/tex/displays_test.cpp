@@ -139,3 +139,20 @@ TEST_CASE("tex displays: a 'by' on a continuation line cites its step; one far f
   CHECK_THAT(doc.stray[0].message, Catch::Contains("by nowhere"));
   CHECK_THAT(doc.stray[1].message, Catch::Contains("not followed by a display"));
 }
+
+TEST_CASE("tex displays: split, aligned, eqnarray and alignat rows are the display's rows", "[tex]") {
+  const auto doc = scan_tex(
+      "\\begin{equation}\\begin{split} a &= b \\\\ &= c \\end{split}\\end{equation}\n"
+      "\\[ \\begin{aligned}[t] a &= b \\\\ &= c \\end{aligned} \\]\n"
+      "\\begin{eqnarray} a &=& b \\\\ &=& c \\end{eqnarray}\n"
+      "\\begin{alignat}{2} a &= b &\\quad& \\\\ &= c \\end{alignat}\n"
+      "\\begin{align} a &= b \\pause \\\\ &= c \\end{align}\n"
+      "\\begin{align*} a &= b \\intertext{and so} &= c \\end{align*}\n");
+  REQUIRE(doc.displays.size() == 6);
+  for (const auto& d : doc.displays) {
+    INFO(d.environment);
+    CHECK(d.not_understood.empty());
+    REQUIRE(d.expressions.size() == 3);
+    CHECK(text_of(d.expressions[2]) == "c");
+  }
+}
