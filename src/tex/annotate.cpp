@@ -91,7 +91,8 @@ std::string annotate(const std::string& text, const check::FileResult& checked) 
   std::size_t next = 0;
   for (const auto& d : doc.displays) {
     if (next >= checked.blocks.size()) break;
-    if (d.skipped || !d.not_understood.empty() || line_of(d.begin) != checked.blocks[next].line) continue;
+    const std::uint32_t at = d.part == 0 ? d.begin : d.chain_begin;
+    if (d.skipped || !d.not_understood.empty() || line_of(at) != checked.blocks[next].line) continue;
     annotate_display(d, checked.blocks[next++], edits);
   }
   std::stable_sort(edits.begin(), edits.end(), [](const Insertion& a, const Insertion& b) { return a.offset > b.offset; });

@@ -160,7 +160,11 @@ check::FileResult check_tex_source(const std::string& path, const std::string& t
   const bool use_sidecar = sidecar && doc.header.empty();
   if (use_sidecar) add_sidecar_header(doc, *sidecar);
   const Transcript t = transcribe(doc, text);
-  check::FileResult fr = check::check_source(path, t.text, options);
+  // The header's notation strings are only read back here, never typeset: the raw-TeX
+  // allowlist (which keeps generated LaTeX safe) does not apply, so \bm{q} is a notation.
+  check::CheckOptions reading = options;
+  reading.unsafe_tex = true;
+  check::FileResult fr = check::check_source(path, t.text, reading);
   const auto map = std::make_shared<OriginMap>(
       std::make_shared<diag::SourceFile>(path, text),
       use_sidecar ? std::make_shared<diag::SourceFile>(sidecar->path, sidecar->text) : nullptr, t.text, t.lines);

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
+#include <cctype>
+#include <cstdlib>
 
 namespace dc::tex {
 
@@ -276,14 +279,19 @@ unsigned line_of(const std::vector<std::uint32_t>& line_starts, std::uint32_t of
   return unsigned(std::upper_bound(line_starts.begin(), line_starts.end(), offset) - line_starts.begin());
 }
 
+// Cuts a display's rows into chains: each `=` is a step of the current chain; a row without one
+// continues the last expression; a row with a left side of its own before its first `=` (not
+// one that starts with + - \cdot \times, which continues the last one) starts a new chain.
 struct ChainBuilder {
-  Display& d;
+  std::vector<Display> parts;
   Expression current;
 
+  Display& d() { return parts.back(); }
+
   void fail(std::uint32_t at, std::string why) {
-    if (!d.not_understood.empty()) return;
-    d.not_understood = std::move(why);
-    d.problem_offset = at;
+    if (!parts.front().not_understood.empty()) return;
+    parts.front().not_understood = std::move(why);
+    parts.front().problem_offset = at;
   }
 
   // An expression ends at a relation or at the end of the display: punctuation there (`= b,`
@@ -297,7 +305,7 @@ struct ChainBuilder {
       ts.pop_back();
     if (current.tokens.empty()) fail(at, "an expression is missing next to '='");
     current.tokens.push_back({Kind::end, "", at});
-    d.expressions.push_back(std::move(current));
+    d().expressions.push_back(std::move(current));
     current = {};
   }
 
@@ -306,9 +314,42 @@ struct ChainBuilder {
     current.tokens.push_back(t);
   }
 
+  // The row's tokens before its first top-level `=`, if it has one (else nullopt).
+  static std::optional<std::size_t> first_relation(const Row& r) {
+    int braces = 0, environments = 0;
+    for (std::size_t i = 0; i < r.tokens.size(); ++i) {
+      const auto& t = r.tokens[i];
+      if (t.is("{")) ++braces;
+      if (t.is("}")) --braces;
+      if (t.is("\\begin")) ++environments;
+      if (t.is("\\end")) --environments;
+      bool starred = false;
+      if (braces == 0 && environments == 0 && relation_at(r.tokens, i, starred) > 0) return i;
+    }
+    return std::nullopt;
+  }
+
+  void start_new_chain_if_needed(const Row& r) {
+    const auto at = first_relation(r);
+    if (!at || d().relations.empty()) return;
+    std::size_t k = 0;
+    while (k < *at && is_ignorable(r.tokens[k])) ++k;
+    if (k == *at) return;  // `&= ...`: the chain goes on
+    const auto& t = r.tokens[k];
+    if (t.is("+") || t.is("-") || t.is("\u2212") || t.is("\\cdot") || t.is("\\times")) return;
+    finish(t.offset);
+    Display next = parts.front();
+    next.expressions.clear();
+    next.relations.clear();
+    next.part = unsigned(parts.size());
+    next.chain_begin = t.offset;
+    parts.push_back(std::move(next));
+  }
+
   void row(const Row& r) {
     const auto& ts = r.tokens;
     if (std::all_of(ts.begin(), ts.end(), is_ignorable)) return;  // empty, or a \vdots gap
+    start_new_chain_if_needed(r);
     int braces = 0, environments = 0;
     for (std::size_t i = 0; i < ts.size(); ++i) {
       if (ts[i].is("{")) ++braces;
@@ -319,7 +360,7 @@ struct ChainBuilder {
       const std::size_t n = braces == 0 && environments == 0 ? relation_at(ts, i, starred) : 0;
       if (n > 0) {
         finish(ts[i].offset);
-        d.relations.push_back({ts[i].offset, starred, {}, r.end, r.tagged});
+        d().relations.push_back({ts[i].offset, starred, {}, r.end, r.tagged});
         i += n - 1;
         continue;
       }
@@ -330,33 +371,36 @@ struct ChainBuilder {
   }
 };
 
-void build_chain(Display& d, const std::string& code, std::uint32_t body_begin, std::uint32_t body_end) {
+// The display's chains: one Display per equation it holds (usually one). A display that is not
+// understood is one Display that says why.
+std::vector<Display> build_chains(Display d, const std::string& code, std::uint32_t body_begin, std::uint32_t body_end) {
   Tokens tokens = lex_math(std::string_view(code).substr(body_begin, body_end - body_begin));
   for (auto& t : tokens) t.offset += body_begin;
-  ChainBuilder chain{d, {}};
-  const Tokens inner = without_inner_alignments(tokens, d.environment.rfind("alignat", 0) == 0);
+  d.chain_begin = body_begin;
+  ChainBuilder chain{{std::move(d)}, {}};
+  const Tokens inner = without_inner_alignments(tokens, chain.parts.front().environment.rfind("alignat", 0) == 0);
   for (const auto& r : rows_of(without_numbering(inner), inner)) chain.row(r);
-  if (d.relations.empty()) {
-    chain.fail(body_begin, "no '=' in this display: nothing to check");
-    return;
-  }
-  chain.finish(body_end);
+  if (chain.d().relations.empty()) chain.fail(body_begin, "no '=' in this display: nothing to check");
+  else chain.finish(body_end);
+  if (!chain.parts.front().not_understood.empty()) chain.parts.resize(1);
+  return chain.parts;
 }
 
 // The step a `by` at `offset` belongs to: in the display that holds it (or that ends on its line,
 // as in `\[ a = b \] % derivcheck: by x`), the last `=` before it, or the first one if the
 // comment stands before every `=` (on the display's first row).
 Relation* relation_for(TexDocument& doc, std::uint32_t offset, const std::vector<std::uint32_t>& line_starts) {
+  Relation* first = nullptr;
+  Relation* found = nullptr;
   for (auto& d : doc.displays) {
     const bool inside = d.begin <= offset && offset < d.end;
     const bool same_line = d.end <= offset && line_of(line_starts, d.end) == line_of(line_starts, offset);
     if ((!inside && !same_line) || d.relations.empty()) continue;
-    Relation* found = &d.relations.front();
+    if (!first) first = &d.relations.front();
     for (auto& r : d.relations)
       if (r.offset <= offset) found = &r;
-    return found;
   }
-  return nullptr;
+  return found ? found : first;
 }
 
 // Applies the directives: `by` to its step, skip/expect/name to the next display.
@@ -390,9 +434,11 @@ void apply_directives(TexDocument& doc, const std::vector<Directive>& ds, const 
       doc.stray.push_back({dir.offset, "'% derivcheck: " + t + "' is not followed by a display"});
       continue;
     }
-    if (t == "skip") next->skipped = true;
-    if (t == "expect refuted") next->expect_refuted = true;
-    if (t.rfind("name ", 0) == 0) next->name = trim(t.substr(5));
+    for (auto part = next; part != doc.displays.end() && part->begin == next->begin; ++part) {  // every equation of it
+      if (t == "skip") part->skipped = true;
+      if (t == "expect refuted") part->expect_refuted = true;
+      if (t.rfind("name ", 0) == 0) part->name = trim(t.substr(5)) + (part->part ? "_" + std::to_string(part->part + 1) : "");
+    }
   }
 }
 
@@ -403,6 +449,48 @@ Display display_at(std::size_t begin, std::size_t end, std::string environment, 
   d.environment = std::move(environment);
   d.frame_title = std::move(frame_title);
   return d;
+}
+
+// \newcommand{\vq}[1]{\boldsymbol{#1}} (also \renewcommand, \providecommand, starred),
+// \DeclareMathOperator{\tr}{tr} and \def\vq{...} without parameters: recorded at `at`, and
+// the offset after the definition returned (or `at` if it is none of these).
+std::size_t read_definition(const std::string& code, std::size_t at, std::map<std::string, TexMacro>& macros) {
+  const std::string_view rest = std::string_view(code).substr(at);
+  auto command_name = [&](std::size_t& k) {
+    while (k < code.size() && (code[k] == ' ' || code[k] == '*')) ++k;
+    const bool braced = k < code.size() && code[k] == '{';
+    if (braced) ++k;
+    std::size_t e = k;
+    if (e < code.size() && code[e] == '\\') ++e;
+    while (e < code.size() && std::isalpha(static_cast<unsigned char>(code[e]))) ++e;
+    std::string name = code.substr(k, e - k);
+    k = e;
+    if (braced && k < code.size() && code[k] == '}') ++k;
+    return name.size() > 1 ? name : std::string();
+  };
+  for (std::string_view cmd : {"\\newcommand", "\\renewcommand", "\\providecommand", "\\DeclareMathOperator", "\\def"}) {
+    if (rest.rfind(cmd, 0) != 0 || (rest.size() > cmd.size() && std::isalpha(static_cast<unsigned char>(rest[cmd.size()]))))
+      continue;
+    std::size_t k = at + cmd.size();
+    const std::string name = command_name(k);
+    if (name.empty()) return at;
+    TexMacro m;
+    while (k < code.size() && code[k] == ' ') ++k;
+    if (cmd != "\\def" && k < code.size() && code[k] == '[') {  // [n] parameters
+      const std::size_t close = code.find(']', k);
+      if (close == std::string::npos) return at;
+      m.arity = unsigned(std::atoi(code.substr(k + 1, close - k - 1).c_str()));
+      k = close + 1;
+      while (k < code.size() && code[k] == ' ') ++k;
+    }
+    if (k >= code.size() || code[k] != '{' || m.arity > 9) return at;
+    std::size_t after = k;
+    m.body = group_at(code, k, after);
+    if (cmd == "\\DeclareMathOperator") m.body = "\\operatorname{" + m.body + "}";
+    macros[name] = m;
+    return after;
+  }
+  return at;
 }
 
 }  // namespace
@@ -418,9 +506,9 @@ TexDocument scan_tex(const std::string& text) {
     if (rest.rfind("$$", 0) == 0) {
       const std::size_t close = code.find("$$", i + 2);
       const std::size_t body_end = close == std::string::npos ? code.size() : close;
-      Display d = display_at(i, std::min(code.size(), body_end + 2), "$$", in_frame ? frame_title : "");
-      build_chain(d, code, std::uint32_t(i + 2), std::uint32_t(body_end));
-      doc.displays.push_back(std::move(d));
+      for (auto& part : build_chains(display_at(i, std::min(code.size(), body_end + 2), "$$", in_frame ? frame_title : ""),
+                                     code, std::uint32_t(i + 2), std::uint32_t(body_end)))
+        doc.displays.push_back(std::move(part));
       i = body_end + 1;
       continue;
     }
@@ -433,9 +521,9 @@ TexDocument scan_tex(const std::string& text) {
     if (rest.rfind("\\[", 0) == 0) {
       const std::size_t close = code.find("\\]", i + 2);
       const std::size_t body_end = close == std::string::npos ? code.size() : close;
-      Display d = display_at(i, std::min(code.size(), body_end + 2), "\\[", in_frame ? frame_title : "");
-      build_chain(d, code, std::uint32_t(i + 2), std::uint32_t(body_end));
-      doc.displays.push_back(std::move(d));
+      for (auto& part : build_chains(display_at(i, std::min(code.size(), body_end + 2), "\\[", in_frame ? frame_title : ""),
+                                     code, std::uint32_t(i + 2), std::uint32_t(body_end)))
+        doc.displays.push_back(std::move(part));
       i = body_end + 1;
       continue;
     }
@@ -455,12 +543,17 @@ TexDocument scan_tex(const std::string& text) {
         const std::string end_tag = "\\end{" + env + "}";
         const std::size_t close = code.find(end_tag, after);
         const std::size_t body_end = close == std::string::npos ? code.size() : close;
-        Display d = display_at(i, std::min(code.size(), body_end + end_tag.size()), env, in_frame ? frame_title : "");
-        build_chain(d, code, std::uint32_t(after), std::uint32_t(body_end));
-        doc.displays.push_back(std::move(d));
+        for (auto& part : build_chains(display_at(i, std::min(code.size(), body_end + end_tag.size()), env,
+                                                  in_frame ? frame_title : ""),
+                                       code, std::uint32_t(after), std::uint32_t(body_end)))
+          doc.displays.push_back(std::move(part));
         i = std::min(code.size(), body_end + end_tag.size()) - 1;
         continue;
       }
+      i = after - 1;
+      continue;
+    }
+    if (const std::size_t after = read_definition(code, i, doc.macros); after != i) {
       i = after - 1;
       continue;
     }

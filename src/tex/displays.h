@@ -7,7 +7,10 @@
 #include <string>
 #include <vector>
 
+#include <map>
+
 #include "tex/math_lexer.h"
+#include "tex/vocabulary.h"
 
 namespace dc::tex {
 
@@ -44,6 +47,11 @@ struct Display {
   std::vector<Relation> relations;   // relations[k] joins expressions[k] and [k + 1]
   std::string not_understood;        // why the display cannot be a chain (empty: it can)
   std::uint32_t problem_offset = 0;  // where
+  // A display of several equations (`a &= b \\ c &= d`: a row with its own left side) is one
+  // Display per chain, all with the display's begin and end: `part` counts them from 0, and
+  // `chain_begin` is where each chain starts.
+  unsigned part = 0;
+  std::uint32_t chain_begin = 0;
 };
 
 /// A `% derivcheck:` directive that applies to nothing (a `by` far from any step, a `skip` after
@@ -54,6 +62,7 @@ struct StrayDirective {
 };
 
 struct TexDocument {
+  std::map<std::string, TexMacro> macros;  // \newcommand, \DeclareMathOperator, \def of the source
   std::vector<HeaderStatement> header;
   std::vector<Display> displays;
   std::vector<StrayDirective> stray;

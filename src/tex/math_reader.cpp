@@ -109,7 +109,7 @@ class Reader {
   // two names even where `ab` would also spell one.
   Reader(const Tokens& tokens, const Vocabulary& v) : v_(v) {
     bool spaced = false;
-    const Tokens plain = without_presentation(tokens);
+    const Tokens plain = without_presentation(expanded(tokens, 0));
     for (const auto& t : plain) {
       if (t.kind == Kind::command && is_spacing(t.text)) {
         spaced = true;
@@ -119,6 +119,50 @@ class Reader {
       t_.back().spaced = t_.back().spaced || spaced;
       spaced = false;
     }
+  }
+
+  // The document's \newcommand macros expanded as TeX would (the header's `macro` lines, read
+  // in the language, take precedence). Bounded: a macro that uses itself is an error.
+  Tokens expanded(const Tokens& in, unsigned depth) const {
+    if (v_.tex_macros.empty()) return in;
+    if (depth > 20) throw ReadError(in.empty() ? 0 : in.front().offset, "macros nested more than 20 deep (one that uses itself?)");
+    Tokens out;
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const MathToken& t = in[i];
+      const auto m = t.kind == Kind::command && !v_.macros.count(t.text) ? v_.tex_macros.find(t.text) : v_.tex_macros.end();
+      if (m == v_.tex_macros.end()) {
+        out.push_back(t);
+        continue;
+      }
+      std::vector<Tokens> args;
+      std::size_t k = i + 1;
+      for (unsigned a = 0; a < m->second.arity; ++a) {
+        const std::size_t e = group_end(in, k);
+        const bool braced = k < in.size() && in[k].is("{");
+        args.emplace_back(in.begin() + long(braced ? k + 1 : k), in.begin() + long(braced && e > k ? e - 1 : e));
+        k = e;
+      }
+      Tokens body;
+      for (MathToken b : lex_math(m->second.body)) {
+        if (b.kind == Kind::end) break;
+        b.offset = t.offset;  // errors point at the use
+        if (!body.empty() && body.back().is("#") && b.kind == Kind::number) {
+          body.pop_back();
+          const std::size_t p = std::size_t(b.text[0] - '0');
+          if (p >= 1 && p <= args.size()) body.insert(body.end(), args[p - 1].begin(), args[p - 1].end());
+          if (b.text.size() > 1) body.push_back({Kind::number, b.text.substr(1), t.offset});
+          continue;
+        }
+        body.push_back(b);
+      }
+      body.insert(body.begin(), {Kind::symbol, "{", t.offset});  // a macro's body is one group
+      body.push_back({Kind::symbol, "}", t.offset});
+      const Tokens inner = expanded(body, depth + 1);
+      out.insert(out.end(), inner.begin(), inner.end());
+      if (out.size() > 200000) throw ReadError(t.offset, "macros expand to more than 200000 tokens");
+      i = k - 1;
+    }
+    return out;
   }
 
   // What only changes how the math looks, never what it says: Beamer's overlays

@@ -32,6 +32,7 @@ std::string add_macro(const std::string& statement, Vocabulary& v) {
   }
   if (m.arity > 9) return "a macro takes at most 9 arguments";
   m.body = s.substr(eq + 1);
+  m.body.erase(0, m.body.find_first_not_of(" \t"));
   v.macros[head] = m;
   return "";
 }
@@ -104,12 +105,14 @@ std::string citations(const Relation& r, const std::vector<std::string>& assumpt
 // One relation: a claim, which later displays may cite by name; a chain: a derivation.
 void write_display(Writer& w, const Display& d, const std::vector<std::string>& reading,
                    const std::vector<std::string>& assumptions, const std::string& text) {
-  const unsigned line = line_at(text, d.begin);
+  // the first equation of a display stands at the display; a later one at its own first line
+  const std::uint32_t at = d.part == 0 ? d.begin : d.chain_begin;
+  const unsigned line = line_at(text, at);
   const std::string title = d.frame_title.empty() ? "display at line " + std::to_string(line) : d.frame_title;
   const std::string name = d.name.empty() ? "display_L" + std::to_string(line) : d.name;
   const bool claim = d.relations.size() == 1;
-  w.line(std::string(claim ? "claim " : "derivation ") + name + " " + quoted(title) + ":", d.begin);
-  if (d.expect_refuted) w.line("  expect refuted", d.begin);
+  w.line(std::string(claim ? "claim " : "derivation ") + name + " " + quoted(title) + ":", at);
+  if (d.expect_refuted) w.line("  expect refuted", at);
   if (claim) {
     w.line("  " + reading[0] + " = " + reading[1] + citations(d.relations[0], assumptions), d.relations[0].offset,
            false, implied_by_star(d.relations[0], assumptions));
@@ -120,6 +123,34 @@ void write_display(Writer& w, const Display& d, const std::vector<std::string>& 
              implied_by_star(d.relations[k], assumptions));
   }
   w.line("end", d.end);
+}
+
+void transcribe_display(Writer& w, Transcript& t, const std::vector<Display>& parts, const Vocabulary& names,
+                        const std::vector<std::string>& assumptions, const std::string& text) {
+  const Display& d = parts.front();
+  ++t.count.found;
+  if (d.skipped) {
+    ++t.count.skipped;
+    return;
+  }
+  Unread problem{d.problem_offset, d.not_understood, {}};
+  std::vector<std::vector<std::string>> read(parts.size());
+  for (std::size_t k = 0; k < parts.size() && problem.why.empty(); ++k) {
+    try {
+      read[k] = readings(parts[k], names);
+    } catch (const ReadError& e) {
+      problem = {e.offset, e.what(), e.notes};
+    }
+  }
+  if (!problem.why.empty()) {
+    ++t.count.not_understood;
+    t.unread_lines.push_back(w.next_line());
+    t.unread.push_back(problem);
+    w.line("# display at line " + std::to_string(line_at(text, d.begin)) + ": not understood", problem.offset);
+    return;
+  }
+  ++t.count.checked;
+  for (std::size_t k = 0; k < parts.size(); ++k) write_display(w, parts[k], read[k], assumptions, text);
 }
 
 }  // namespace
@@ -145,36 +176,19 @@ Transcript transcribe(const TexDocument& doc, const std::string& text) {
   std::vector<std::string> assumptions;
   Vocabulary names = header_vocabulary(header, &assumptions);
   names.macros = vocabulary.macros;
+  names.tex_macros = doc.macros;
 
   for (const auto& s : doc.stray) {
     t.unread_lines.push_back(w.next_line());
     t.unread.push_back({s.offset, s.message, {}, true});
     w.line("# a directive that applies to nothing", s.offset);
   }
-  for (const auto& d : doc.displays) {
-    ++t.count.found;
-    if (d.skipped) {
-      ++t.count.skipped;
-      continue;
-    }
-    Unread problem{d.problem_offset, d.not_understood, {}};
-    std::vector<std::string> reading;
-    if (problem.why.empty()) {
-      try {
-        reading = readings(d, names);
-      } catch (const ReadError& e) {
-        problem = {e.offset, e.what(), e.notes};
-      }
-    }
-    if (!problem.why.empty()) {
-      ++t.count.not_understood;
-      t.unread_lines.push_back(w.next_line());
-      t.unread.push_back(problem);
-      w.line("# display at line " + std::to_string(line_at(text, d.begin)) + ": not understood", problem.offset);
-      continue;
-    }
-    ++t.count.checked;
-    write_display(w, d, reading, assumptions, text);
+  // a display at a time: all its equations (parts) are read, or none is written
+  for (std::size_t first = 0; first < doc.displays.size();) {
+    std::size_t end = first + 1;
+    while (end < doc.displays.size() && doc.displays[end].begin == doc.displays[first].begin) ++end;
+    transcribe_display(w, t, {doc.displays.begin() + long(first), doc.displays.begin() + long(end)}, names, assumptions, text);
+    first = end;
   }
   return t;
 }

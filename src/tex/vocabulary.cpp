@@ -64,7 +64,8 @@ Vocabulary header_vocabulary(const std::string& header, std::vector<std::string>
   diag::SourceFile source("header", header);
   diag::Sink ignored;
   const syntax::File ast = syntax::parse(source, ignored);
-  const sema::Program program = sema::elaborate(ast, source, ignored, sema::TexTrust::untrusted);
+  // trusted: derivcheck tex only reads notations back, it never pastes them into LaTeX
+  const sema::Program program = sema::elaborate(ast, source, ignored, sema::TexTrust::trusted);
   if (assumptions)
     for (const auto& a : program.assumptions) assumptions->push_back(a.name);
   return vocabulary_of(program, ast);

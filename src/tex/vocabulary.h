@@ -20,6 +20,12 @@ struct Macro {
   std::string body;
 };
 
+/// \newcommand{\vq}{\boldsymbol{q}} of the document: expanded as TeX would, before reading.
+struct TexMacro {
+  unsigned arity = 0;
+  std::string body;
+};
+
 struct Vocabulary {
   std::map<std::string, std::string> atoms;   // canonical TeX of an atom -> the language's text
   std::map<std::string, std::string> shared;  // TeX two notations give: -> "q or p", refused
@@ -27,6 +33,7 @@ struct Vocabulary {
   std::set<std::string> noted;                // names with a notation: read only by their TeX
   std::map<std::string, unsigned> functions;  // def name -> number of parameters
   std::map<std::string, Macro> macros;        // "\RQ" -> its arity and body
+  std::map<std::string, TexMacro> tex_macros; // the document's own \newcommand definitions
 
   /// The text a name is read as when TeX writes it plainly (`x`, `\theta`), if any.
   const std::string* plain_name(const std::string& spelling) const;

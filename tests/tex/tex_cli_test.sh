@@ -48,6 +48,13 @@ step = f["blocks"][0]["steps"][1]
 assert (step["line"], step["column"], step["verdict"]) == (16, 27, "refuted"), step
 PY
 
+# a lecturer's Beamer as written in practice: every display read and checked
+out=$("$bin" tex --color=never tests/tex/lecture.tex 2>&1); code=$?
+[ "$code" -eq 0 ] || fail "lecture.tex: exit $code: $out"
+grep -q '^  displays: 4 found, 4 checked, 0 not understood, 0 skipped by the author$' <<<"$out" || fail "lecture.tex: $out"
+grep -q 'read as: (q)\*conj((q)) = 1$' <<<"$out" || fail "lecture.tex: the second equation of the align*: $out"
+grep -q 'summary: 1 file, 5 blocks: 5 as expected' <<<"$out" || fail "lecture.tex: summary: $out"
+
 # --annotate: a mark per checked row, a footnote per step not proved, the rest unchanged
 "$bin" tex examples/slides/rotation_matrix.tex --annotate "$work/annotated.tex" >/dev/null 2>&1; code=$?
 [ "$code" -eq 0 ] || fail "--annotate: exit $code"

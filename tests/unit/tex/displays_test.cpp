@@ -156,3 +156,24 @@ TEST_CASE("tex displays: split, aligned, eqnarray and alignat rows are the displ
     CHECK(text_of(d.expressions[2]) == "c");
   }
 }
+
+TEST_CASE("tex displays: a row with a left side of its own is a new equation, not a continuation", "[tex]") {
+  const auto doc = scan_tex(
+      "% derivcheck: name pair\n"
+      "\\begin{align*}\n"
+      "  a &= b \\\\\n"
+      "    &= c \\\\\n"
+      "  d &= e \\\\\n"
+      "    &+ f \\\\\n"
+      "  + g &= h\n"
+      "\\end{align*}\n");
+  REQUIRE(doc.displays.size() == 2);
+  CHECK(doc.displays[0].name == "pair");
+  CHECK(doc.displays[1].name == "pair_2");
+  CHECK(doc.displays[0].relations.size() == 2);
+  REQUIRE(doc.displays[1].expressions.size() == 3);
+  CHECK(text_of(doc.displays[1].expressions[0]) == "d");
+  CHECK(text_of(doc.displays[1].expressions[1]) == "e+f+g");  // rows that start with + continue
+  CHECK(doc.displays[1].part == 1);
+  CHECK(doc.displays[0].begin == doc.displays[1].begin);
+}
