@@ -1,5 +1,7 @@
 #include "core/abstraction.h"
 
+#include <initializer_list>
+
 
 namespace dc::core {
 
@@ -92,6 +94,14 @@ numeric rational_gcd(const numeric& a, const numeric& b) {
   return GiNaC::gcd(GiNaC::abs(p * s), GiNaC::abs(r * q)) / (q * s);
 }
 
+bool is_function_named(const ex& e, std::initializer_list<const char*> names) {
+  if (!is_a<GiNaC::function>(e)) return false;
+  const std::string n = GiNaC::ex_to<GiNaC::function>(e).get_name();
+  for (const char* m : names)
+    if (n == m) return true;
+  return false;
+}
+
 void collect_angles(const ex& e, GiNaC::exmap& base) {
   std::string name;
   if (is_trig(e, name)) {
@@ -102,6 +112,10 @@ void collect_angles(const ex& e, GiNaC::exmap& base) {
         auto it = base.find(sym);
         if (it == base.end()) base[sym] = GiNaC::abs(k);
         else it->second = rational_gcd(GiNaC::ex_to<numeric>(it->second), k);
+        // the angle of an inverse function is a multiple of itself: cos(2 acos x) expands
+        // through cos(acos x) = x
+        if (is_function_named(sym, {"acos", "asin", "atan"}))
+          base[sym] = rational_gcd(GiNaC::ex_to<numeric>(base[sym]), numeric(1));
       }
     }
   }
@@ -117,7 +131,9 @@ Abstraction::Abstraction(const std::vector<ex>& all) {
 ex Abstraction::variable_for(const ex& atom, AbstractVariable::Kind kind, const ex& argument) {
   for (const auto& v : vars_)
     if (v.atom.is_equal(atom)) return v.var;
-  const char* prefix = kind == AbstractVariable::Kind::root       ? "t"
+  const char* prefix = kind == AbstractVariable::Kind::arccos       ? "a"
+                       : kind == AbstractVariable::Kind::exponential ? "e"
+                       : kind == AbstractVariable::Kind::root       ? "t"
                        : kind == AbstractVariable::Kind::absolute ? "t"
                        : kind == AbstractVariable::Kind::cosine   ? "c"
                        : kind == AbstractVariable::Kind::sine     ? "s"
@@ -128,9 +144,25 @@ ex Abstraction::variable_for(const ex& atom, AbstractVariable::Kind kind, const 
 }
 
 std::pair<ex, ex> Abstraction::cos_sin_of_base(const ex& base) {
-  const ex c = variable_for(GiNaC::cos(base), AbstractVariable::Kind::cosine, base);
-  const ex s = variable_for(GiNaC::sin(base), AbstractVariable::Kind::sine, base);
+  const ex cos_atom = GiNaC::cos(base), sin_atom = GiNaC::sin(base);
+  const std::size_t before = vars_.size();
+  const ex c = variable_for(cos_atom, AbstractVariable::Kind::cosine, base);
+  const ex s = variable_for(sin_atom, AbstractVariable::Kind::sine, base);
+  if (vars_.size() > before) {
+    record_known_value(c, cos_atom);
+    record_known_value(s, sin_atom);
+  }
   return {c, s};
+}
+
+// GiNaC evaluates cos and sin of an inverse function (cos(acos x) = x, sin(acos x) =
+// sqrt(1 - x^2), cos(atan x) = 1/sqrt(1 + x^2)): the variable then has that value, which holds
+// wherever the atom is defined (GiNaC's simplifications are trusted, src/core/README.md)
+void Abstraction::record_known_value(const ex& var, const ex& atom) {
+  if (is_function_named(atom, {"cos", "sin"})) return;
+  const ex v = GiNaC::normal(translate(atom));
+  if (v.is_equal(var)) return;
+  known_values_.push_back(GiNaC::expand(var * v.denom() - v.numer()));
 }
 
 // cos and sin of n phi by the addition formulas, n an integer
@@ -213,6 +245,9 @@ ex Abstraction::translate(const ex& e) {
     if (is_a<GiNaC::add>(e)) return GiNaC::add(parts);
     return GiNaC::mul(parts);
   }
+  // acos(e) in [0, pi]: a variable known to be >= 0; exp(e): one known to be > 0
+  if (is_function_named(e, {"acos"})) return variable_for(e, AbstractVariable::Kind::arccos, e.op(0));
+  if (is_function_named(e, {"exp"})) return variable_for(e, AbstractVariable::Kind::exponential, e.op(0));
   if (is_a<GiNaC::constant>(e)) {
     // pi (and GiNaC's other constants, all positive): a variable known to be > 0
     const GiNaC::ex v = GiNaC::evalf(e);
@@ -248,16 +283,21 @@ std::vector<ex> Abstraction::relations() const {
         break;
       case AbstractVariable::Kind::sine:
       case AbstractVariable::Kind::positive_constant:
-      case AbstractVariable::Kind::opaque: break;
+      case AbstractVariable::Kind::opaque:
+      case AbstractVariable::Kind::arccos:
+      case AbstractVariable::Kind::exponential: break;
     }
   }
+  out.insert(out.end(), known_values_.begin(), known_values_.end());
   return out;
 }
 
 std::vector<GiNaC::symbol> Abstraction::nonnegative() const {
   std::vector<GiNaC::symbol> out;
   for (const auto& v : vars_)
-    if (v.kind == AbstractVariable::Kind::root || v.kind == AbstractVariable::Kind::absolute) out.push_back(v.var);
+    if (v.kind == AbstractVariable::Kind::root || v.kind == AbstractVariable::Kind::absolute ||
+        v.kind == AbstractVariable::Kind::arccos)
+      out.push_back(v.var);
   return out;
 }
 
@@ -268,7 +308,8 @@ namespace dc::core {
 std::vector<GiNaC::symbol> Abstraction::positive() const {
   std::vector<GiNaC::symbol> out;
   for (const auto& v : vars_)
-    if (v.kind == AbstractVariable::Kind::positive_constant) out.push_back(v.var);
+    if (v.kind == AbstractVariable::Kind::positive_constant || v.kind == AbstractVariable::Kind::exponential)
+      out.push_back(v.var);
   return out;
 }
 

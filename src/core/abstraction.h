@@ -4,6 +4,8 @@
 // satisfy by definition:
 //   sqrt(e) -> t   with  t^2 = e,  t >= 0        abs(e) -> t  with  t^2 = e^2,  t >= 0
 //   sin/cos(n phi) -> polynomials in c = cos(phi), s = sin(phi)   with  c^2 + s^2 = 1
+//   acos(e) -> a  with  a >= 0;   exp(e) -> u  with  u > 0
+//   cos/sin of an inverse function's angle: c = the value GiNaC gives (cos(acos x) = x)
 // where phi is one base angle per angle symbol: the largest common divisor of the multiples
 // the symbol occurs with (theta and theta/2 give phi = theta/2, so cos(theta) = c^2 - s^2).
 //
@@ -23,7 +25,7 @@ namespace dc::core {
 struct AbstractVariable {
   GiNaC::symbol var;
   GiNaC::ex atom;  // what it stands for: sqrt(e), abs(e), cos(theta/2), sin(theta/2), ...
-  enum class Kind { root, absolute, cosine, sine, positive_constant, opaque } kind;
+  enum class Kind { root, absolute, cosine, sine, positive_constant, opaque, arccos, exponential } kind;
   GiNaC::ex argument;  // e of sqrt/abs; the base angle of cosine/sine
 };
 
@@ -58,6 +60,10 @@ class Abstraction {
 
   std::vector<AbstractVariable> vars_;
   GiNaC::exmap angle_base_;  // angle symbol -> its base multiple (a rational)
+  // c - v for a cosine or sine variable whose atom GiNaC evaluated to v (cos(acos x) = x,
+  // sin(acos x) = sqrt(1 - x^2)), numerators after translation
+  std::vector<GiNaC::ex> known_values_;
+  void record_known_value(const GiNaC::ex& var, const GiNaC::ex& atom);
 };
 
 }  // namespace dc::core

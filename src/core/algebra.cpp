@@ -234,3 +234,61 @@ Value rotation_matrix(const Value& q, Domain& d) {
 }
 
 }  // namespace dc::core::alg
+
+namespace dc::core::alg {
+
+Value adjugate(const Value& m) {
+  require(m.type.is_square() && m.type.rows <= 3, "adjugate");
+  const unsigned n = m.type.rows;
+  Value adj = zero(m.type);
+  if (n == 1) {
+    adj.c[0] = 1;
+    return adj;
+  }
+  if (n == 2) {
+    adj.c = {m.at(1, 1), -m.at(0, 1), -m.at(1, 0), m.at(0, 0)};
+    return adj;
+  }
+  // adj(M)_ji = the cofactor of M_ij; with cyclic indices the 2x2 minor carries its sign
+  for (unsigned i = 0; i < 3; ++i)
+    for (unsigned j = 0; j < 3; ++j) {
+      const unsigned i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      adj.at(j, i) = m.at(i1, j1) * m.at(i2, j2) - m.at(i1, j2) * m.at(i2, j1);
+    }
+  return adj;
+}
+
+Value matrix_inverse(const Value& m, Domain& d) { return divide(adjugate(m), det(m), d); }
+
+Value quaternion_exp(const Value& q, Domain& d) {
+  require(q.type.is_quaternion(), "exp");
+  const ex ew = GiNaC::exp(q.c[0]);
+  const Value v = vector_part(q);
+  const ex n2 = norm2(v);
+  if (identically_zero(n2)) return Value::quaternion(ew, 0, 0, 0);
+  const ex r = GiNaC::sqrt(n2);
+  return pair(Value::scalar(ew * GiNaC::cos(r)), scale(ew, divide(scale(GiNaC::sin(r), v), r, d)));
+}
+
+Value quaternion_log(const Value& q, Domain& d) {
+  require(q.type.is_quaternion(), "log");
+  const ex nq = GiNaC::sqrt(norm2(q));
+  const Value v = vector_part(q);
+  d.require_nonzero(norm2(q));
+  // acos(w/|q|) needs no condition: w^2 <= |q|^2
+  const ex angle = GiNaC::acos(q.c[0] / nq);
+  return pair(Value::scalar(GiNaC::log(nq)), scale(angle, divide(v, GiNaC::sqrt(norm2(v)), d)));
+}
+
+ex arccos(const ex& x, Domain& d) {
+  d.require_nonnegative(1 - x * x);
+  return GiNaC::acos(x);
+}
+
+ex arctan2(const ex& y, const ex& x, Domain& d) {
+  const ex r = GiNaC::sqrt(x * x + y * y);
+  d.require_nonzero(r + x);
+  return 2 * GiNaC::atan(y / (r + x));
+}
+
+}  // namespace dc::core::alg

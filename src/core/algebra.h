@@ -64,3 +64,27 @@ Value matrix_of(const Value& e, const Value& p);
 Value rotation_matrix(const Value& q, Domain& d);
 
 }  // namespace dc::core::alg
+
+namespace dc::core::alg {
+
+// ---- issue 14: inverse matrices, exp and log, inverse trigonometric functions ----
+
+/// The adjugate of a square matrix of size 1, 2 or 3: adj(M) M = det(M) I.
+Value adjugate(const Value& m);
+/// M^-1 = adj(M) / det M; det M != 0 recorded in d.
+Value matrix_inverse(const Value& m, Domain& d);
+
+/// exp(q) = e^w (cos|v|, sin|v| v/|v|) for q = (w, v); |v| != 0 recorded, except when v is
+/// identically 0, where the removable singularity has its limit: exp((w, 0)) = (e^w, 0).
+Value quaternion_exp(const Value& q, Domain& d);
+/// log(q) = (ln|q|, acos(w/|q|) v/|v|), the principal branch (angle in [0, pi]); |q| != 0 and
+/// |v| != 0 recorded (log((w, 0)) is not unique for w < 0).
+Value quaternion_log(const Value& q, Domain& d);
+
+/// arccos x in [0, pi]; 1 - x^2 >= 0 recorded.
+ex arccos(const ex& x, Domain& d);
+/// atan2(y, x), the angle of the point (x, y), in (-pi, pi), as 2 atan(y / (sqrt(x^2 + y^2) + x)):
+/// exact off the ray y = 0, x <= 0, where that divisor vanishes (recorded as != 0).
+ex arctan2(const ex& y, const ex& x, Domain& d);
+
+}  // namespace dc::core::alg

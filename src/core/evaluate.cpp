@@ -121,6 +121,42 @@ class Evaluator {
           throw EvalError(EvalError::Kind::not_linear, std::string("matrix_of: ") + e.what());
         }
       }
+      case Op::entry: return Value::scalar(eval(*a[0]).c.at(static_cast<std::size_t>(t.n)));
+      case Op::matinv: {
+        Value m = eval(*a[0]);
+        const GiNaC::ex det = A::det(m);
+        const auto singular = equal_rational_functions(det, 0);
+        if (singular ? *singular : GiNaC::expand(det).is_zero())
+          throw EvalError(EvalError::Kind::division_by_zero, "inv: the matrix is singular (its determinant is identically 0)");
+        return A::matrix_inverse(m, domain_);
+      }
+      case Op::exp: return Value::scalar(GiNaC::exp(scalar(a[0])));
+      case Op::log: {
+        const GiNaC::ex x = scalar(a[0]);
+        if (is_a<GiNaC::numeric>(x) && !GiNaC::ex_to<GiNaC::numeric>(x).is_positive())
+          throw EvalError(EvalError::Kind::undefined, "logarithm of a number that is not positive");
+        domain_.require_nonzero(x);
+        domain_.require_nonnegative(x);
+        return Value::scalar(GiNaC::log(x));
+      }
+      case Op::acos: {
+        const GiNaC::ex x = scalar(a[0]);
+        if (is_a<GiNaC::numeric>(x) && GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(x)) > 1)
+          throw EvalError(EvalError::Kind::undefined, "acos of a number outside [-1, 1]");
+        return Value::scalar(A::arccos(x, domain_));
+      }
+      case Op::atan2: {
+        const GiNaC::ex y = scalar(a[0]), x = scalar(a[1]);
+        if (is_a<GiNaC::numeric>(y) && y.is_zero() && is_a<GiNaC::numeric>(x) && !GiNaC::ex_to<GiNaC::numeric>(x).is_positive())
+          throw EvalError(EvalError::Kind::undefined, "atan2(0, x) for x <= 0 is outside the branch used (docs/language.md)");
+        return Value::scalar(A::arctan2(y, x, domain_));
+      }
+      case Op::qexp: return A::quaternion_exp(eval(*a[0]), domain_);
+      case Op::qlog: {
+        Value q = eval(*a[0]);
+        nonzero_divisor(A::norm2(A::vec(q)));
+        return A::quaternion_log(q, domain_);
+      }
     }
     throw std::logic_error("evaluate: unknown op");
   }

@@ -29,6 +29,14 @@ enum class Op {
   identity,    // I3
   sin, cos, tan, sqrt, abs,
   matrix_of,   // args: vector e, vector of symbols p -> M with e = M p
+  entry,       // args: x (vector, row, matrix or quaternion); n: the component, in Value's order -> scalar
+  matinv,      // args: square matrix -> its inverse, adj(M) / det M (det M != 0 recorded)
+  exp,         // args: scalar -> e^x
+  log,         // args: scalar -> ln x (x > 0 recorded)
+  acos,        // args: scalar -> arccos x in [0, pi] (1 - x^2 >= 0 recorded)
+  atan2,       // args: scalar y, scalar x -> the angle of (x, y) in (-pi, pi) (not on the ray y = 0, x <= 0)
+  qexp,        // args: quaternion (w, v) -> e^w (cos|v|, sin|v| v/|v|) (v != 0 recorded unless v is 0)
+  qlog,        // args: quaternion (w, v) -> (ln|q|, acos(w/|q|) v/|v|) (q != 0 and v != 0 recorded)
 };
 
 struct Term;

@@ -1,6 +1,7 @@
 #include "numeric/bounded_evaluate.h"
 
 #include <stdexcept>
+#include <type_traits>
 
 namespace dc::numeric {
 
@@ -199,8 +200,86 @@ class BallEvaluator {
       case Op::sqrt: return scalar(sqrt(sc(a[0])));
       case Op::abs: return scalar(abs(sc(a[0])));
       case Op::matrix_of: return matrix_of(t);
+      case Op::entry: return scalar(eval(*a[0]).c.at(static_cast<std::size_t>(t.n)));
+      case Op::matinv: return matrix_inverse(eval(*a[0]));
+      case Op::exp: return scalar(monotone(sc(a[0]), Fn::exp));
+      case Op::log: return scalar(monotone(sc(a[0]), Fn::log));
+      case Op::acos: return scalar(monotone(sc(a[0]), Fn::acos));
+      case Op::atan2: return scalar(atan2(sc(a[0]), sc(a[1])));
+      case Op::qexp: return quaternion_exp(eval(*a[0]));
+      case Op::qlog: return quaternion_log(eval(*a[0]));
     }
     throw std::logic_error("numeric::evaluate_ball: unknown op");
+  }
+
+  // ---- issue 14: the same formulas as core/algebra.cpp, on balls ----
+  enum class Fn { exp, log, acos, atan };
+  static T apply(Fn f, const T& x) {
+    if constexpr (std::is_same_v<T, double>) {
+      switch (f) {
+        case Fn::exp: return std::exp(x);
+        case Fn::log: return std::log(x);
+        case Fn::acos: return -std::acos(x);  // negated: increasing
+        case Fn::atan: return std::atan(x);
+      }
+    } else {
+      switch (f) {
+        case Fn::exp: return GiNaC::exp(x);
+        case Fn::log: return GiNaC::log(x);
+        case Fn::acos: return -GiNaC::acos(x);
+        case Fn::atan: return GiNaC::atan(x);
+      }
+    }
+    return x;
+  }
+  // f increasing on its domain (the ball clipped to it: the exact value lies in the domain
+  // where the point is admissible): the images of the ends bound the error; libm's exp, log,
+  // acos and atan are within a few ulps, hence 4 units of rounding
+  static B monotone(const B& a, Fn f) {
+    using A = Arith<T>;
+    if (!a.ok) return B::bad();
+    T lo = a.mid - a.rad, hi = a.mid + a.rad, m = a.mid;
+    if (f == Fn::log && !(lo > T(0))) return B::bad();
+    if (f == Fn::acos) {
+      if (hi < T(-1) || lo > T(1)) return B::bad();
+      lo = max_of(lo, T(-1)), m = max_of(m, T(-1));
+      hi = hi < T(1) ? hi : T(1), m = m < T(1) ? m : T(1);
+    }
+    const T fm = apply(f, m), fl = apply(f, lo), fh = apply(f, hi);
+    if (!A::finite(fm) || !A::finite(fl) || !A::finite(fh)) return B::bad();
+    const B r{fm, max_of(fh - fm, fm - fl) + 4 * A::unit() * (A::abs(fm) + 1) + A::tiny(), true};
+    return f == Fn::acos ? -r : r;
+  }
+  static B atan2(const B& y, const B& x) {
+    return B::exact(T(2)) * monotone(y / (sqrt(x * x + y * y) + x), Fn::atan);
+  }
+  static V matrix_inverse(const V& m) {
+    const unsigned n = m.rows;
+    std::vector<B> adj(n * n, B::bad());
+    const auto& c = m.c;
+    if (n == 1) adj = {B::exact(T(1))};
+    if (n == 2) adj = {c[3], -c[1], -c[2], c[0]};
+    if (n == 3)
+      for (unsigned i = 0; i < 3; ++i)
+        for (unsigned j = 0; j < 3; ++j) {
+          const unsigned i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+          adj[j * 3 + i] = c[i1 * 3 + j1] * c[i2 * 3 + j2] - c[i1 * 3 + j2] * c[i2 * 3 + j1];
+        }
+    return scaled(inverse(det(m)), matrix(n, n, std::move(adj)));
+  }
+  static V quaternion_exp(const V& q) {
+    const B ew = monotone(q.c[0], Fn::exp);
+    bool zero = true;
+    for (int i = 1; i < 4; ++i) zero = zero && q.c[i].ok && q.c[i].mid == T(0) && q.c[i].rad == T(0);
+    if (zero) return quaternion({ew, B::exact(T(0)), B::exact(T(0)), B::exact(T(0))});
+    const B r = sqrt(q.c[1] * q.c[1] + q.c[2] * q.c[2] + q.c[3] * q.c[3]);
+    const B k = ew * sin(r) * inverse(r);
+    return quaternion({ew * cos(r), k * q.c[1], k * q.c[2], k * q.c[3]});
+  }
+  static V quaternion_log(const V& q) {
+    const B nq = sqrt(sum_of_squares(q));
+    const B k = monotone(q.c[0] * inverse(nq), Fn::acos) * inverse(sqrt(q.c[1] * q.c[1] + q.c[2] * q.c[2] + q.c[3] * q.c[3]));
+    return quaternion({monotone(nq, Fn::log), k * q.c[1], k * q.c[2], k * q.c[3]});
   }
 
   // column j is e at p = e_j, as in the Eigen twin

@@ -109,6 +109,14 @@ class Evaluator {
       case Op::sqrt: return NumValue::scalar(std::sqrt(sc(a[0])));
       case Op::abs: return NumValue::scalar(std::fabs(sc(a[0])));
       case Op::matrix_of: return matrix_of(t);
+      case Op::entry: return entry(eval(*a[0]), t.n);
+      case Op::matinv: return NumValue::matrix(Mat(eval(*a[0]).m.inverse()));
+      case Op::exp: return NumValue::scalar(std::exp(sc(a[0])));
+      case Op::log: return NumValue::scalar(std::log(sc(a[0])));
+      case Op::acos: return NumValue::scalar(std::acos(sc(a[0])));
+      case Op::atan2: return NumValue::scalar(std::atan2(sc(a[0]), sc(a[1])));
+      case Op::qexp: return NumValue::quaternion(quaternion_exp(eval(*a[0]).q));
+      case Op::qlog: return NumValue::quaternion(quaternion_log(eval(*a[0]).q));
     }
     throw std::logic_error("numeric::evaluate: unknown op");
   }
@@ -124,6 +132,24 @@ class Evaluator {
     Mat r = Mat::Identity(base.m.rows(), base.m.cols());
     for (long i = 0; i < n; ++i) r = r * base.m;
     return NumValue::matrix(r);
+  }
+
+  // component n in the exact path's order: w, x, y, z of a quaternion; row-major entries
+  static NumValue entry(const NumValue& x, long n) {
+    if (x.type.is_quaternion()) return NumValue::scalar(from_eigen(x.q)[static_cast<std::size_t>(n)]);
+    const long cols = x.m.cols();
+    return NumValue::scalar(x.m(n / cols, n % cols));
+  }
+
+  // exp and log of a quaternion from their series' closed forms, in doubles (Eigen has neither)
+  static Eigen::Quaterniond quaternion_exp(const Eigen::Quaterniond& q) {
+    const double r = q.vec().norm(), ew = std::exp(q.w());
+    const Eigen::Vector3d v = r == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(q.vec() * (std::sin(r) / r));
+    return quat(ew * std::cos(r), ew * v);
+  }
+  static Eigen::Quaterniond quaternion_log(const Eigen::Quaterniond& q) {
+    const double nq = q.norm(), r = q.vec().norm();
+    return quat(std::log(nq), q.vec() * (std::acos(q.w() / nq) / r));
   }
 
   // Column j of M is e evaluated with p = e_j: exact for a linear e (which the exact path has
