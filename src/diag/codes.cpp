@@ -25,6 +25,8 @@ std::string_view code_name(Code c) {
     case Code::reserved_name: return "E210";
     case Code::unknown_citation: return "E212";
     case Code::invalid_notation: return "E213";
+    case Code::index_out_of_range: return "E214";
+    case Code::non_constant_index: return "E215";
     case Code::division_by_zero: return "E301";
     case Code::not_linear: return "E302";
     case Code::size_limit: return "E303";

@@ -31,6 +31,8 @@ enum class Code {
   reserved_name,         // E210
   unknown_citation,      // E212
   invalid_notation,      // E213
+  index_out_of_range,    // E214
+  non_constant_index,    // E215
   // evaluation
   division_by_zero,      // E301
   not_linear,            // E302

@@ -298,6 +298,7 @@ class Expander {
       case K::matrix: return 'm';
       case K::pair: return 'q';
       case K::bars: return 's';
+      case K::index: return 's';
     }
     return '?';
   }

@@ -56,6 +56,10 @@ std::string print_expr(const syntax::Expr& e) {
     case K::pair: return "(" + list(e.args) + ")";
     case K::group: return "(" + print_expr(*e.args[0]) + ")";
     case K::bars: return "|" + print_expr(*e.args[0]) + "|";
+    case K::index: {
+      const std::vector<syntax::ExprPtr> at(e.args.begin() + 1, e.args.end());
+      return at_least(*e.args[0], 5) + "[" + list(at) + "]";
+    }
   }
   return {};
 }

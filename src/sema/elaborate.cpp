@@ -268,7 +268,12 @@ class Elaborator {
         terms.push_back(nullptr);
       }
     }
+    std::size_t chain_starts = 0;  // the first expressions of the later equations of a conjunction
     for (std::size_t i = 1; i < b.steps.size(); ++i) {
+      if (b.steps[i].starts_chain) {
+        ++chain_starts;
+        continue;
+      }
       if (!terms[i - 1] || !terms[i]) continue;
       auto [l, r] = unify_sides(terms[i - 1], terms[i]);
       if (!(l->type == r->type)) {
@@ -277,9 +282,10 @@ class Elaborator {
                     {"the side before '=' is at " + diag::position(src_, b.steps[i - 1].span)});
         continue;
       }
-      cb.steps.push_back({l, r, &b.steps[i - 1], &b.steps[i], unsigned(i)});
+      cb.steps.push_back({l, r, &b.steps[i - 1], &b.steps[i], syntax::step_number(b, i)});
     }
-    cb.well_typed = !b.has_errors && sink_.error_count() == errors_before && cb.steps.size() + 1 == b.steps.size();
+    cb.well_typed = !b.has_errors && sink_.error_count() == errors_before &&
+                    cb.steps.size() + 1 + chain_starts == b.steps.size();
     facts_.emplace(b.name.text, b.name.span);
     prog_.blocks.push_back(std::move(cb));
   }
@@ -454,6 +460,7 @@ class Elaborator {
           error(Code::shape_mismatch, e.args[1]->span, "the second part of a quaternion (s, v) is a vector, found a " + v->type.name());
         return Term::make(Op::pair, Type::quaternion(), {s, v});
       }
+      case K::index: return index(e);
       case K::bars: {
         TermPtr a = elab(*e.args[0]);
         if (a->type.is_matrix() && !a->type.is_vector())
@@ -560,10 +567,54 @@ class Elaborator {
               {"use dot(x, x) or |x|^2 for the squared norm, or pure(x)^" + std::to_string(*n) + " for the quaternion power"});
       error(Code::shape_mismatch, e.span, "only square matrices have powers");
     }
-    if (t.is_matrix() && *n < 0)
-      error(Code::shape_mismatch, e.args[1]->span, "negative powers of matrices are not supported");
     if (base->op == Op::number && base->atom.is_zero() && *n < 0) error(Code::division_by_zero, e.span, "division by zero");
+    // M^-n = (M^-1)^n: the inverse once, its condition det M != 0 with it
+    if (t.is_matrix() && *n < 0) {
+      TermPtr inverse = Term::make(Op::matinv, t, {base});
+      return *n == -1 ? inverse : Term::make(Op::power, t, {inverse}, 0, -*n);
+    }
     return Term::make(Op::power, t, {base}, 0, *n);
+  }
+
+  // x[i] (1-based), M[i, j], q[0] for the scalar part and q[1..3] for the vector's: constant
+  // indices only, checked against the shape here
+  TermPtr index(const Expr& e) {
+    TermPtr base = elab(*e.args[0]);
+    const Type& t = base->type;
+    std::vector<long> at;
+    for (std::size_t i = 1; i < e.args.size(); ++i) {
+      const auto n = integer_constant(*e.args[i]);
+      if (!n)
+        error(Code::non_constant_index, e.args[i]->span, "an index must be an integer constant",
+              {"write the component as a number: x[1], M[2, 3], q[0]"});
+      at.push_back(*n);
+    }
+    auto check = [&](std::size_t which, long lo, long hi, const std::string& what) {
+      if (at[which] < lo || at[which] > hi)
+        error(Code::index_out_of_range, e.args[which + 1]->span,
+              "index " + std::to_string(at[which]) + " is out of range for " + what,
+              {"the indices of " + what + " run from " + std::to_string(lo) + " to " + std::to_string(hi)});
+    };
+    if (t.is_scalar())
+      error(Code::shape_mismatch, e.span, "cannot index a scalar", {"x[i] takes a component of a vector, q[i] of a quaternion"});
+    long n = 0;
+    if (t.is_quaternion() || (t.is_matrix() && (t.rows == 1 || t.cols == 1))) {
+      if (at.size() != 1)
+        error(Code::shape_mismatch, e.span, "a " + t.name() + " takes one index, found " + std::to_string(at.size()),
+              {t.is_quaternion() ? "q[0] is the scalar part, q[1], q[2], q[3] the vector's components"
+                                 : "x[1], x[2], x[3] are the components of a vector"});
+      if (t.is_quaternion()) check(0, 0, 3, "a quaternion (0 is the scalar part)");
+      else check(0, 1, long(t.size()), "a " + t.name());
+      n = t.is_quaternion() ? at[0] : at[0] - 1;
+    } else {
+      if (at.size() != 2)
+        error(Code::shape_mismatch, e.span, "a " + t.name() + " takes two indices, found " + std::to_string(at.size()),
+              {"M[i, j] is the entry in row i, column j"});
+      check(0, 1, long(t.rows), "the rows of a " + t.name());
+      check(1, 1, long(t.cols), "the columns of a " + t.name());
+      n = (at[0] - 1) * long(t.cols) + (at[1] - 1);
+    }
+    return Term::make(Op::entry, Type::scalar(), {base}, 0, n);
   }
 
   TermPtr call(const Expr& e) {
@@ -632,8 +683,13 @@ class Elaborator {
         need(0, a[0]->type.is_vector() || a[0]->type.is_quaternion(), "a vector or quaternion");
         return make(a[0]->type);
       case Op::pure: need(0, a[0]->type.is_vector(), "a vector"); return make(Type::quaternion());
-      case Op::conj:
       case Op::inv:
+        if (a[0]->type.is_matrix()) {
+          need(0, a[0]->type.is_square(), "a quaternion or a square matrix");
+          return Term::make(Op::matinv, a[0]->type, a);
+        }
+        [[fallthrough]];
+      case Op::conj:
       case Op::re:
       case Op::vec: {
         if (a[0]->type.is_scalar()) a[0] = promote(a[0]);
@@ -653,6 +709,21 @@ class Elaborator {
       case Op::tan:
       case Op::sqrt:
       case Op::abs: need(0, a[0]->type.is_scalar(), "a scalar"); return make(Type::scalar());
+      case Op::pair: {  // quat(w, x, y, z)
+        for (std::size_t i = 0; i < 4; ++i) need(i, a[i]->type.is_scalar(), "scalar components");
+        TermPtr v = Term::make(Op::vector_lit, Type::vector(), {a[1], a[2], a[3]});
+        return Term::make(Op::pair, Type::quaternion(), {a[0], v});
+      }
+      case Op::exp:
+      case Op::log:
+        need(0, a[0]->type.is_scalar() || a[0]->type.is_quaternion(), "a scalar or a quaternion");
+        if (a[0]->type.is_quaternion()) return Term::make(b.op == Op::exp ? Op::qexp : Op::qlog, Type::quaternion(), a);
+        return make(Type::scalar());
+      case Op::acos: need(0, a[0]->type.is_scalar(), "a scalar"); return make(Type::scalar());
+      case Op::atan2:
+        need(0, a[0]->type.is_scalar(), "a scalar");
+        need(1, a[1]->type.is_scalar(), "a scalar");
+        return make(Type::scalar());
       case Op::matrix_of: {
         need(0, a[0]->type.is_vector(), "a vector");
         const Expr& p = *e.args[1];

@@ -32,6 +32,7 @@ struct Expr {
     pair,       // (s, v)
     group,      // ( e )
     bars,       // | e |
+    index,      // args[0][args[1]] or args[0][args[1], args[2]]: a component or entry (x[1], M[2, 3], q[0])
   };
   Kind kind;
   Span span;
@@ -120,6 +121,10 @@ struct Step {
   // an aligned continuation line there); ascending
   std::vector<std::uint32_t> breaks;
   Span equals;  // the '=' before it, where its verdict is reported (empty for a chain's start)
+  // the first expression of a further equation of a conjunction (`a = b and c = d`: c): no step
+  // ends in it, and the step after it starts from it
+  bool starts_chain = false;
+  Span conjunction;  // the 'and' before it
 };
 
 enum class Expectation { proved, refuted };
@@ -138,6 +143,14 @@ struct Block {
   Span span;
   bool has_errors = false;  // the parser reported an error inside the block: it is not checked
 };
+
+/// The number of the step that ends in steps[i] (i >= 1, not a chain's start): 1, 2, ...
+/// counting the equations of a conjunction on (`a = b and c = d`: steps 1 and 2).
+inline unsigned step_number(const Block& b, std::size_t i) {
+  unsigned starts = 0;
+  for (std::size_t k = 1; k <= i && k < b.steps.size(); ++k) starts += b.steps[k].starts_chain ? 1 : 0;
+  return unsigned(i) - starts;
+}
 
 /// emit NAME "tex" = expr: compute the value of expr and print it as `tex = value` (LaTeX).
 struct Emit {

@@ -17,7 +17,7 @@ using K = Expr::Kind;
 constexpr std::array kStatementKeywords = {"title", "source", "real",   "vector",     "quaternion",
                                            "let",   "def",    "notation", "assume",     "claim",
                                            "derivation", "emit", "table"};
-constexpr std::array kOtherKeywords = {"end", "by", "expect"};
+constexpr std::array kOtherKeywords = {"end", "by", "expect", "and"};
 
 bool is_statement_keyword(std::string_view w) {
   for (auto k : kStatementKeywords)
@@ -400,6 +400,12 @@ class Parser {
       end_of_line();
       return;
     }
+    if (t.kind == Tok::ident && t.text == "and") {
+      if (!in_chain) fail(Code::unexpected_token, t.span, "'and' joins two equations, but there is none before it");
+      conjunction(blk);
+      end_of_line();
+      return;
+    }
     if (t.kind == Tok::equals) {
       if (!in_chain) fail(Code::unexpected_token, t.span, "a step starts with '=' but there is nothing before it");
       const Span equals = next().span;
@@ -416,7 +422,28 @@ class Parser {
       const Span equals = next().span;
       blk.steps.push_back(step(equals));
     }
+    while (at_word("and")) conjunction(blk);
     end_of_line();
+  }
+
+  // `and lhs = rhs ...`: a further equation of a claim, each of its steps checked on its own
+  void conjunction(Block& blk) {
+    const Span and_span = next().span;
+    if (blk.kind != Block::Kind::claim)
+      fail(Code::unexpected_token, and_span, "'and' joins the equations of a claim, not the steps of a derivation",
+           {"state the conjunction as a claim: claim NAME: a = b and c = d end"});
+    Step start = step();
+    if (!start.by.empty())
+      fail(Code::unexpected_token, start.by.front().span, "'by' goes after the right side of an equation, not its left",
+           {"write: and lhs = rhs by NAME"});
+    start.starts_chain = true;
+    start.conjunction = and_span;
+    blk.steps.push_back(std::move(start));
+    if (!at(Tok::equals)) expected("'=' (each part of a conjunction is an equation)");
+    while (at(Tok::equals)) {
+      const Span equals = next().span;
+      blk.steps.push_back(step(equals));
+    }
   }
 
   Step step(Span equals = {}) {
@@ -586,7 +613,13 @@ class Parser {
 
   ExprPtr postfix() {
     ExprPtr e = primary();
-    while (at(Tok::caret)) {
+    while (true) {
+      // x[1], M[2, 3]: an index needs its '[' right after what it indexes, as a call its '('
+      if (at(Tok::lbracket) && peek().span.begin == last_.end) {
+        e = bounded(index(e));
+        continue;
+      }
+      if (!at(Tok::caret)) break;
       next();
       if (at_word("T")) {
         next();
@@ -604,6 +637,19 @@ class Parser {
       e = bounded(Expr::make(K::power, e->span.to(exponent->span), {e, exponent}));
     }
     return e;
+  }
+
+  ExprPtr index(const ExprPtr& base) {
+    const Nest n(*this, peek().span);
+    const Span b = next().span;
+    ++depth_;
+    std::vector<ExprPtr> parts{base, expression()};
+    while (accept(Tok::comma)) parts.push_back(expression());
+    close(Tok::rbracket, b);
+    if (parts.size() > 3)
+      fail(Code::unexpected_token, base->span.to(last_), "an index is one number (x[1], q[0]) or two (M[2, 3])",
+           {"found " + std::to_string(parts.size() - 1) + " indices"});
+    return Expr::make(K::index, from(base->span), std::move(parts));
   }
 
   ExprPtr primary() {

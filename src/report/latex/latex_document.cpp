@@ -295,10 +295,15 @@ class FileRenderer {
     const double width = opt_.layout.break_width(opt_.standalone) / kPointsPerEm;
     std::vector<StepText> texts;
     for (std::size_t i = 1; i < b.steps.size(); ++i) {
-      const check::StepResult* s = step_result(br, static_cast<unsigned>(i));
-      texts.push_back({i == 1 ? step_tex(b.steps[0], pr) : std::string(), mark_for(s), step_tex(b.steps[i], pr)});
+      if (b.steps[i].starts_chain) continue;  // the start of a conjunction's next equation
+      const unsigned number = syntax::step_number(b, i);
+      const check::StepResult* s = step_result(br, number);
+      std::string lhs;
+      if (i == 1) lhs = step_tex(b.steps[0], pr);
+      else if (b.steps[i - 1].starts_chain) lhs = "\\text{and } " + step_tex(b.steps[i - 1], pr);
+      texts.push_back({lhs, mark_for(s), step_tex(b.steps[i], pr)});
       if (!s) continue;
-      const std::string which = single ? std::string("This does not hold") : "Step " + std::to_string(i) + " does not hold";
+      const std::string which = single ? std::string("This does not hold") : "Step " + std::to_string(number) + " does not hold";
       if (s->verdict == Verdict::proved) {
         shown.insert(shown.end(), s->shown_conditions.begin(), s->shown_conditions.end());
       } else if (s->verdict == Verdict::refuted && s->counterexample) {
@@ -316,7 +321,7 @@ class FileRenderer {
       } else {
         std::string why = s->message.empty() ? std::string("not proved") : s->message;
         if (why[0] >= 'a' && why[0] <= 'z' && single) why[0] = static_cast<char>(why[0] - 'a' + 'A');
-        notes.push_back("?~" + (single ? std::string() : "Step " + std::to_string(i) + ": ") + escape_text(why) + ".");
+        notes.push_back("?~" + (single ? std::string() : "Step " + std::to_string(number) + ": ") + escape_text(why) + ".");
       }
     }
     std::vector<std::string> facts;
@@ -363,7 +368,11 @@ class FileRenderer {
       if (b.kind == syntax::Block::Kind::claim) {
         formula = pr.expr(*b.steps[0].expr);
         for (std::size_t i = 1; i < b.steps.size(); ++i) {
-          const check::StepResult* st = step_result(br, static_cast<unsigned>(i));
+          if (b.steps[i].starts_chain) {
+            formula += " \\quad\\text{and}\\quad " + pr.expr(*b.steps[i].expr);
+            continue;
+          }
+          const check::StepResult* st = step_result(br, syntax::step_number(b, i));
           const std::string rel = !st ? kUnknownMark
                                   : st->verdict == Verdict::proved ? "="
                                   : st->verdict == Verdict::refuted ? "\\neq" : kUnknownMark;

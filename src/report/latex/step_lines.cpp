@@ -159,6 +159,8 @@ ChainLayout lay_out_chain(const std::vector<StepText>& steps, double width_em) {
     for (auto& row : step_lines(step, width_em)) side_by_side.rows.push_back(std::move(row));
   side_by_side.size = fitting_size(side_by_side.rows, width_em);
   if (steps.empty() || steps.front().lhs.empty() || size_rank(side_by_side.size) <= 1) return side_by_side;
+  // a conjunction's later equations have starts of their own: they stay side by side
+  if (std::any_of(steps.begin() + 1, steps.end(), [](const StepText& s) { return !s.lhs.empty(); })) return side_by_side;
   ChainLayout stacked{start_on_own_line(steps, width_em), {}};
   stacked.size = fitting_size(stacked.rows, width_em);
   return size_rank(stacked.size) < size_rank(side_by_side.size) ? stacked : side_by_side;

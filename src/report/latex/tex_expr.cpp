@@ -94,6 +94,7 @@ class Printer {
       case K::pair: return pair(e);
       case K::bars: return {bars(bare(*e.args[0]).tex)};
       case K::call: return call(e);
+      case K::index: return index(e);
     }
     return {"?"};
   }
@@ -191,6 +192,19 @@ class Printer {
     return {l.tex + " " + op + " " + r.tex, infix, l.leading_minus};
   }
 
+  // x_1, M_{23}, q_0 (M_{10,2} when an index has two digits); a base with a subscript of its own
+  // (a notation such as "q_0") is braced, so the index does not make a double subscript
+  Printed index(const Expr& e) {
+    std::string at;
+    bool short_indices = true;
+    for (std::size_t i = 1; i < e.args.size(); ++i) short_indices = short_indices && bare(*e.args[i]).tex.size() == 1;
+    for (std::size_t i = 1; i < e.args.size(); ++i) at += (i > 1 && !short_indices ? "," : "") + bare(*e.args[i]).tex;
+    const Printed base = print(*e.args[0]);
+    std::string b = script_base(base);
+    if (base.prec == atom && has_top_level(b, '_')) b = "{" + b + "}";
+    return {b + "_" + braced(at), postfix};
+  }
+
   static bool is_trig(std::string_view f) { return f == "sin" || f == "cos" || f == "tan"; }
 
   // \sin\theta, \sin\frac{\theta}{2}, \sin(a + b)
@@ -258,6 +272,10 @@ class Printer {
         }
         return {head + parens(a.tex)};
       }
+      case Op::pair: return {parens(list(e.args))};  // quat(w, x, y, z): (w, x, y, z)
+      case Op::exp: return {"\\exp" + parens(arg(0).tex)};
+      case Op::log: return {"\\log" + parens(arg(0).tex)};
+      case Op::acos: return {"\\arccos" + parens(arg(0).tex)};
       case Op::matrix_of: {
         // the matrix of the linear map p -> e: [p \mapsto e]
         return {"\\left[" + arg(1).tex + " \\mapsto " + arg(0).tex + "\\right]"};
