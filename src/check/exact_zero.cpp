@@ -62,8 +62,85 @@ std::optional<std::pair<numeric, numeric>> term_form(const GiNaC::ex& t) {
 
 }  // namespace
 
+namespace {
+std::optional<bool> radical_sum_is_zero(const GiNaC::ex& e);
+std::optional<bool> exponential_sum_is_zero(const GiNaC::ex& e);
+}  // namespace
+
+// A polynomial in pi whose coefficients are sums of rational multiples of square roots of
+// rationals (the values at the sampler's points of acos(cos t) - t, 2 pi/3 - 4 pi/3): pi is
+// transcendental (Lindemann), so it vanishes exactly when every coefficient does.
+namespace {
+
+// A sum of terms c exp(r) with rational r and radical sums c (the values of exp(q0) at a
+// rational q0): by Lindemann-Weierstrass, exponentials of distinct rationals are linearly
+// independent over the algebraic numbers, so it vanishes exactly when each exponent's
+// coefficient does. (Nothing is said about a sum that holds pi as well: whether pi and e are
+// algebraically independent is not known.)
+std::optional<bool> exponential_sum_is_zero(const GiNaC::ex& e) {
+  std::map<numeric, GiNaC::ex, std::less<>> by_exponent;
+  auto add = [&](const GiNaC::ex& t) {
+    numeric r = 0;
+    GiNaC::ex rest = 1;
+    auto factor = [&](const GiNaC::ex& f) {
+      if (is_a<GiNaC::function>(f) && GiNaC::ex_to<GiNaC::function>(f).get_name() == "exp") {
+        if (!is_a<numeric>(f.op(0)) || !GiNaC::ex_to<numeric>(f.op(0)).is_rational()) return false;
+        r += GiNaC::ex_to<numeric>(f.op(0));
+        return true;
+      }
+      rest *= f;
+      return true;
+    };
+    if (is_a<GiNaC::mul>(t)) {
+      for (size_t i = 0; i < t.nops(); ++i)
+        if (!factor(t.op(i))) return false;
+    } else if (!factor(t)) {
+      return false;
+    }
+    by_exponent[r] += rest;
+    return true;
+  };
+  if (is_a<GiNaC::add>(e)) {
+    for (size_t i = 0; i < e.nops(); ++i)
+      if (!add(e.op(i))) return std::nullopt;
+  } else if (!add(e)) {
+    return std::nullopt;
+  }
+  bool zero = true;
+  for (const auto& [r, c] : by_exponent) {
+    const auto z = radical_sum_is_zero(GiNaC::expand(c));
+    if (!z) return std::nullopt;
+    zero = zero && *z;
+  }
+  return zero;
+}
+
+}  // namespace
+
 std::optional<bool> exact_is_zero(const GiNaC::ex& v) {
   const GiNaC::ex e = GiNaC::expand(v);
+  if (!e.has(GiNaC::Pi)) {
+    if (const auto z = radical_sum_is_zero(e)) return z;
+    return exponential_sum_is_zero(e);
+  }
+  const GiNaC::symbol p("exact_zero_pi");
+  const GiNaC::ex poly = GiNaC::expand(e.subs(GiNaC::Pi == p));
+  const int degree = poly.degree(p);
+  if (poly.ldegree(p) < 0 || degree > 64) return std::nullopt;
+  bool zero = true;
+  for (int k = 0; k <= degree; ++k) {
+    const GiNaC::ex c = poly.coeff(p, k);
+    if (c.has(p)) return std::nullopt;
+    const auto z = radical_sum_is_zero(GiNaC::expand(c));
+    if (!z) return std::nullopt;
+    zero = zero && *z;
+  }
+  return zero;
+}
+
+namespace {
+
+std::optional<bool> radical_sum_is_zero(const GiNaC::ex& e) {
   std::map<numeric, numeric, std::less<>> by_radicand;
   auto add = [&](const GiNaC::ex& t) {
     const auto f = term_form(t);
@@ -81,5 +158,7 @@ std::optional<bool> exact_is_zero(const GiNaC::ex& v) {
     if (!c.is_zero()) return false;
   return true;
 }
+
+}  // namespace
 
 }  // namespace dc::check

@@ -51,7 +51,30 @@ ExactPoint Sampler::point(unsigned n, const std::vector<GiNaC::symbol>& symbols,
   ExactPoint p;
   const bool pythagorean = n % 2 == 1;  // alternate: generic rationals, then rational norms
   std::map<std::string, std::array<GiNaC::numeric, 4>> group_values;
+  std::map<std::string, std::array<GiNaC::numeric, 3>> angle_vectors;
   for (const auto& s : symbols) {
+    if (angles.count(s) && pythagorean) {
+      // the components of a vector inside an angle (cos|v|, from exp(pure(v))): a Pythagorean
+      // triple scaled to |v| = pi/k, so that the sines and cosines of |v| are exact too
+      const sema::SymbolInfo* info = program_.symbol_info(s);
+      if (info && info->group_kind != sema::SymbolInfo::Group::none) {
+        const bool quat = info->group_kind == sema::SymbolInfo::Group::quaternion;
+        const unsigned idx = unsigned(std::stoul(info->name.substr(info->group.size())));
+        if (!quat || idx > 0) {
+          auto [it, fresh] = angle_vectors.try_emplace(info->group);
+          if (fresh) {
+            auto t = kTriples[below(kTriples.size())];
+            for (unsigned i = 3; i > 1; --i) std::swap(t[i - 1], t[below(i)]);
+            static constexpr std::array<int, 4> kFractions = {1, 2, 3, 6};
+            const int norm = int(GiNaC::sqrt(GiNaC::numeric(t[0] * t[0] + t[1] * t[1] + t[2] * t[2])).to_int());
+            const GiNaC::numeric scale(1, norm * kFractions[below(kFractions.size())]);
+            for (unsigned i = 0; i < 3; ++i) it->second[i] = GiNaC::numeric(below(2) ? t[i] : -t[i]) * scale;
+          }
+          p[s] = it->second[idx - 1] * GiNaC::Pi;
+          continue;
+        }
+      }
+    }
     if (angles.count(s)) {
       // multiples of pi/6 and pi/4 (also their halves): exact sines and cosines
       static constexpr std::array<std::pair<int, int>, 10> kAngles = {
