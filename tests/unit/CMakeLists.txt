@@ -29,3 +29,6 @@ derivcheck_unit_test(test_cli
   SOURCES cli/exit_codes_test.cpp cli/inputs_test.cpp
   LIBS derivcheck::cli)
 add_subdirectory(twin)  # the twin guard and its sabotaged builds
+derivcheck_unit_test(test_language
+  SOURCES sema/issue14_test.cpp
+  LIBS derivcheck::check)

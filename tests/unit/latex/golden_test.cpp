@@ -89,3 +89,7 @@ TEST_CASE("output is deterministic", "[latex]") {
   const auto b = dc::report::latex::render_document(run_of("rotation.deriv"), options());
   CHECK(a == b);
 }
+
+TEST_CASE("golden: issue 14's forms (indices, inverses, exp, acos, atan2, conjunctions)", "[latex][golden]") {
+  dc::test::check_golden(kDir + "issue14.tex", dc::report::latex::render_document(run_of("issue14.deriv"), options()));
+}

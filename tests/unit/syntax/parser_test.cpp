@@ -240,3 +240,51 @@ TEST_CASE("syntax errors carry the hint for the usual slip", "[parser][hints]") 
   CHECK(note_of("x == x").find("single '='") != std::string::npos);
   CHECK(note_of("\xCE\xB8 = t").find("write theta") != std::string::npos);  // θ
 }
+
+TEST_CASE("an index follows what it indexes: x[1], M[2, 3], (M*x)[2], binding tighter than ^", "[parser][issue14]") {
+  auto p = parse("vector x\nclaim c:\n  x[1]^2 + cross(x, x)[2] = (x*x^T)[2, 3]\nend\n");
+  REQUIRE_FALSE(p->sink.has_errors());
+  const auto& b = only_block(*p);
+  const auto& lhs = *b.steps[0].expr;
+  REQUIRE(lhs.kind == K::add);
+  REQUIRE(lhs.args[0]->kind == K::power);
+  CHECK(lhs.args[0]->args[0]->kind == K::index);
+  CHECK(lhs.args[1]->kind == K::index);
+  CHECK(lhs.args[1]->args[0]->kind == K::call);
+  const auto& rhs = *b.steps[1].expr;
+  REQUIRE(rhs.kind == K::index);
+  CHECK(rhs.args.size() == 3);  // the base and two indices
+  CHECK(rhs.args[0]->kind == K::group);
+}
+
+TEST_CASE("a '[' after a space is not an index", "[parser][issue14]") {
+  auto p = parse("vector x\nclaim c:\n  x [1] = x[1]\nend\n");
+  CHECK(p->sink.has_errors());  // `x [1]` is two expressions side by side
+}
+
+TEST_CASE("three indices are refused", "[parser][issue14]") {
+  auto p = parse("vector x\nclaim c:\n  x[1, 2, 3] = 0\nend\n");
+  CHECK(p->sink.has_errors());
+}
+
+TEST_CASE("a conjunction: each 'and' starts an equation of its own", "[parser][issue14]") {
+  auto p = parse("real a, b\nclaim c:\n  a = a and b = b = b by h\n  and a*b = b*a\nend\n");
+  REQUIRE_FALSE(p->sink.has_errors());
+  const auto& b = only_block(*p);
+  REQUIRE(b.steps.size() == 7);
+  CHECK_FALSE(b.steps[1].starts_chain);
+  CHECK(b.steps[2].starts_chain);
+  CHECK(b.steps[4].by.size() == 1);
+  CHECK(b.steps[5].starts_chain);
+  CHECK(syntax::step_number(b, 1) == 1);
+  CHECK(syntax::step_number(b, 3) == 2);
+  CHECK(syntax::step_number(b, 4) == 3);
+  CHECK(syntax::step_number(b, 6) == 4);
+}
+
+TEST_CASE("'and' is for claims, needs an equation before it and '=' after it", "[parser][issue14]") {
+  CHECK(parse("real a\nderivation d:\n    a\n  = a and a = a\nend\n")->sink.has_errors());
+  CHECK(parse("real a\nclaim c:\n  and a = a\nend\n")->sink.has_errors());
+  CHECK(parse("real a\nclaim c:\n  a = a and a\nend\n")->sink.has_errors());
+  CHECK(parse("real and\n")->sink.has_errors());  // a keyword
+}
