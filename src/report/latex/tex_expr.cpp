@@ -193,7 +193,7 @@ class Printer {
   }
 
   // x_1, M_{23}, q_0 (M_{10,2} when an index has two digits); a base with a subscript of its own
-  // (a notation such as "q_0") is braced, so the index does not make a double subscript
+  // (S_a, a notation such as "q_0") is parenthesised: (S_a)_{32}, not a double subscript
   Printed index(const Expr& e) {
     std::string at;
     bool short_indices = true;
@@ -201,7 +201,7 @@ class Printer {
     for (std::size_t i = 1; i < e.args.size(); ++i) at += (i > 1 && !short_indices ? "," : "") + bare(*e.args[i]).tex;
     const Printed base = print(*e.args[0]);
     std::string b = script_base(base);
-    if (base.prec == atom && has_top_level(b, '_')) b = "{" + b + "}";
+    if (base.prec == atom && has_top_level(b, '_')) b = parens(b);
     return {b + "_" + braced(at), postfix};
   }
 
@@ -273,9 +273,11 @@ class Printer {
         return {head + parens(a.tex)};
       }
       case Op::pair: return {parens(list(e.args))};  // quat(w, x, y, z): (w, x, y, z)
-      case Op::exp: return {"\\exp" + parens(arg(0).tex)};
-      case Op::log: return {"\\log" + parens(arg(0).tex)};
-      case Op::acos: return {"\\arccos" + parens(arg(0).tex)};
+      // postfix, not atom: cos(acos(c)) prints \cos(\arccos(c)), not \cos\arccos(c)
+      case Op::exp: return {"\\exp" + parens(arg(0).tex), postfix};
+      case Op::log: return {"\\log" + parens(arg(0).tex), postfix};
+      case Op::acos: return {"\\arccos" + parens(arg(0).tex), postfix};
+      case Op::atan2: return {"\\operatorname{atan2}" + parens(list(e.args)), postfix};
       case Op::matrix_of: {
         // the matrix of the linear map p -> e: [p \mapsto e]
         return {"\\left[" + arg(1).tex + " \\mapsto " + arg(0).tex + "\\right]"};
