@@ -114,6 +114,23 @@ TEST_CASE("exact zero test for sums of square roots", "[check][exact]") {
   CHECK_FALSE(check::exact_is_zero(GiNaC::sin(GiNaC::Pi / 5)).has_value());
 }
 
+TEST_CASE("exact zero test for polynomials in pi and sums of exponentials of rationals", "[check][exact]") {
+  using GiNaC::ex;
+  using GiNaC::Pi;
+  using GiNaC::sqrt;
+  const ex third(GiNaC::numeric(1, 3));
+  CHECK(check::exact_is_zero(2 * Pi / 3 - 4 * Pi / 3) == false);
+  CHECK(check::exact_is_zero(Pi * third - Pi / 3) == true);
+  CHECK(check::exact_is_zero(Pi * Pi - Pi) == false);  // pi is not a root of x^2 - x
+  CHECK(check::exact_is_zero(Pi * sqrt(ex(8)) - 2 * sqrt(ex(2)) * Pi) == true);
+  CHECK(check::exact_is_zero(Pi - 3) == false);  // pi is not rational
+  CHECK_FALSE(check::exact_is_zero(1 / Pi - 1).has_value());
+  CHECK(check::exact_is_zero(GiNaC::exp(ex(1)) - 1) == false);
+  CHECK(check::exact_is_zero(2 * GiNaC::exp(ex(1)) - GiNaC::exp(ex(1)) * sqrt(ex(4))) == true);
+  CHECK(check::exact_is_zero(GiNaC::exp(ex(2)) - GiNaC::exp(ex(1)) * GiNaC::exp(ex(1))) == true);
+  CHECK_FALSE(check::exact_is_zero(GiNaC::exp(ex(1)) - Pi).has_value());  // e and pi together: not known
+}
+
 TEST_CASE("the whole pipeline survives random input", "[check][fuzz]") {
   std::uint64_t state = 88172645463325252ULL;
   const char* pieces[] = {"real a, b\n", "vector x, y\n", "quaternion q\n", "claim c:\n", "end\n", "  ", "a", "b", "x",
