@@ -32,3 +32,6 @@ add_subdirectory(twin)  # the twin guard and its sabotaged builds
 derivcheck_unit_test(test_tex
   SOURCES tex/math_reader_test.cpp tex/displays_test.cpp tex/check_tex_test.cpp
   LIBS derivcheck::tex)
+derivcheck_unit_test(test_language
+  SOURCES sema/issue14_test.cpp
+  LIBS derivcheck::check)
