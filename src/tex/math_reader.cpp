@@ -669,6 +669,15 @@ class Reader {
         if (const auto it = v_.shapes.find(plain(key) + digits); it != v_.shapes.end()) return {it->first, true, it->second};
         if (const auto base = known_atom(key, where); base && v_.shapes.count(base->text + digits))
           return {base->text + digits, true, v_.shapes.at(base->text + digits)};
+        // \boldsymbol{q}_1, M_{32}, \mathbf{q}_0: the language's indexing, v[1], M[3, 2], q[0]
+        const auto base = known_atom(key, where);
+        const std::string* plain_base = base ? nullptr : v_.plain_name(plain(key));
+        const std::string name = base ? base->text : plain_base ? *plain_base : std::string();
+        const Shape shape = base ? base->shape : plain_base ? v_.shapes.at(*plain_base) : Shape::other;
+        if (!name.empty() && (shape == Shape::vector || shape == Shape::row || shape == Shape::quaternion) && digits.size() == 1)
+          return {name + "[" + digits + "]", true, Shape::scalar};
+        if (!name.empty() && shape == Shape::matrix && digits.size() == 2)
+          return {name + "[" + digits.substr(0, 1) + ", " + digits.substr(1) + "]", true, Shape::scalar};
       }
       fail(where, "'" + with_sub + "' is not a name of this file", not_a_name_notes());
     }
