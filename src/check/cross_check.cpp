@@ -10,6 +10,7 @@
 #include "numeric/compare.h"
 #include "numeric/digits_guard.h"
 #include "numeric/evaluate.h"
+#include "numeric/tape.h"
 
 namespace dc::check {
 
@@ -110,6 +111,30 @@ numeric::BallPoint<T> to_balls(const GiNaC::exmap& at) {
   return p;
 }
 
+// Eigen's values of both sides at a point: from one tape of the two, compiled once per step
+// (numeric/tape.h), or by the tree walk where the tape cannot compile them. Both give the same
+// doubles; the tape saves the walk over the terms at every point.
+class EigenSides {
+ public:
+  EigenSides(const core::Term& lhs, const core::Term& rhs) : terms_{&lhs, &rhs}, tape_(numeric::Tape::compile({&lhs, &rhs})) {
+    if (tape_) runner_.emplace(*tape_, 1);
+  }
+  EigenSides(const EigenSides&) = delete;  // the runner refers to the tape
+  EigenSides& operator=(const EigenSides&) = delete;
+
+  std::array<std::vector<double>, 2> at(const numeric::Point& p) {
+    if (!runner_) return {numeric::evaluate(*terms_[0], p).components(), numeric::evaluate(*terms_[1], p).components()};
+    for (std::size_t i = 0; i < tape_->inputs().size(); ++i) runner_->input(i)[0] = p.at(tape_->inputs()[i]);
+    runner_->run(1);
+    return {runner_->components(0, 0), runner_->components(1, 0)};
+  }
+
+ private:
+  std::array<const core::Term*, 2> terms_;
+  std::optional<numeric::Tape> tape_;
+  std::optional<numeric::TapeRunner> runner_;
+};
+
 // The twin in doubles: Eigen's values, with the bound of the ball evaluation of the same point.
 // `consistent` is cleared when Eigen's value lies outside that bound: the twin's two
 // evaluations of one formula disagree, which only a bug explains.
@@ -118,9 +143,8 @@ struct DoubleTwin {
   bool consistent = true;
 };
 
-DoubleTwin double_twin(const core::Term& t, const numeric::Point& p, const numeric::BallPoint<double>& bp) {
+DoubleTwin double_twin(const core::Term& t, const std::vector<double>& eigen, const numeric::BallPoint<double>& bp) {
   DoubleTwin out;
-  const std::vector<double> eigen = numeric::evaluate(t, p).components();
   const numeric::BallValue<double> ball = numeric::evaluate_ball(t, bp);
   out.side.v = eigen;
   out.side.finite = ball.finite() && eigen.size() == ball.c.size();
@@ -159,9 +183,9 @@ struct PointResult {
 
 #ifdef DERIVCHECK_SABOTAGE_NO_TWIN_BOUND
 // Sabotage (tests only): the fixed tolerance the bound replaced, and non-finite points skipped.
-PointResult compare_sides(const core::Term& lhs, const core::Term& rhs, const GiNaC::exmap& at) {
-  const numeric::Point p = to_point(at);
-  const double diff = numeric::max_relative_difference(numeric::evaluate(lhs, p).components(), numeric::evaluate(rhs, p).components());
+PointResult compare_sides(const core::Term&, const core::Term&, EigenSides& eigen, const GiNaC::exmap& at) {
+  const auto values = eigen.at(to_point(at));
+  const double diff = numeric::max_relative_difference(values[0], values[1]);
   if (!std::isfinite(diff)) return {};
   return {diff <= 1e-8 ? Outcome::agree : Outcome::differ, diff, false};
 }
@@ -169,10 +193,10 @@ PointResult compare_sides(const core::Term& lhs, const core::Term& rhs, const Gi
 // (maybe_unused: the sabotage build without bounds does not call the raised-precision path.)
 // Both sides of a proved step at one point: in doubles where the bounds decide, else again at
 // raised precision (the same formulas in CLN floats), which also must not contradict Eigen.
-PointResult compare_sides(const core::Term& lhs, const core::Term& rhs, const GiNaC::exmap& at) {
-  const numeric::Point p = to_point(at);
+PointResult compare_sides(const core::Term& lhs, const core::Term& rhs, EigenSides& eigen, const GiNaC::exmap& at) {
+  const auto values = eigen.at(to_point(at));
   const auto bp = to_balls<double>(at);
-  const DoubleTwin l = double_twin(lhs, p, bp), r = double_twin(rhs, p, bp);
+  const DoubleTwin l = double_twin(lhs, values[0], bp), r = double_twin(rhs, values[1], bp);
   const Compared d = compare(l.side, r.side);
   if (!l.consistent || !r.consistent) return {Outcome::differ, d.relative, false};
   if (d.outcome != Outcome::inconclusive) return {d.outcome, d.relative, false};
@@ -206,6 +230,7 @@ CrossCheck twin_agrees(const core::Term& lhs, const core::Term& rhs, const std::
                        const core::Domain& domain, std::uint64_t seed, unsigned points,
                        const std::function<std::optional<GiNaC::exmap>(std::uint64_t)>& draw) {
   CrossCheck cc;
+  EigenSides eigen(lhs, rhs);
   bool differs = false;
   std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
   for (unsigned attempt = 0; cc.points < points && attempt < points * 20; ++attempt) {
@@ -218,7 +243,7 @@ CrossCheck twin_agrees(const core::Term& lhs, const core::Term& rhs, const std::
       for (const auto& s : symbols) at[s] = GiNaC::numeric(double(rng() >> 11) * 0x1.0p-53 * 4 - 2);
     }
     if (!inside(domain, at)) continue;
-    const PointResult pr = compare_sides(lhs, rhs, at);
+    const PointResult pr = compare_sides(lhs, rhs, eigen, at);
     if (pr.outcome == Outcome::inconclusive) {
       ++cc.undecided;  // not finite, or not decidable even at raised precision: not agreement
       continue;
@@ -238,9 +263,9 @@ CrossCheck twin_agrees(const core::Term& lhs, const core::Term& rhs, const std::
 CrossCheck twin_confirms_difference(const core::Term& lhs, const core::Term& rhs, const ExactPoint& at,
                                     const core::Value& exact_lhs, const core::Value& exact_rhs) {
   CrossCheck cc;
-  const numeric::Point p = to_point(at);
+  const auto values = EigenSides(lhs, rhs).at(to_point(at));
   const auto bp = to_balls<double>(at);
-  const DoubleTwin l = double_twin(lhs, p, bp), r = double_twin(rhs, p, bp);
+  const DoubleTwin l = double_twin(lhs, values[0], bp), r = double_twin(rhs, values[1], bp);
   const Compared d = compare(l.side, r.side);
   cc.max_difference = d.relative;
   if (!l.consistent || !r.consistent) {

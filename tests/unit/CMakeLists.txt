@@ -4,6 +4,9 @@ derivcheck_unit_test(test_core
 derivcheck_unit_test(test_numeric
   SOURCES numeric/twin_test.cpp numeric/ball_test.cpp
   LIBS derivcheck::numeric)
+derivcheck_unit_test(test_tape  # the compiled twin against the tree walk (on the corpus too), and spot
+  SOURCES numeric/tape_test.cpp numeric/spot_test.cpp
+  LIBS derivcheck::numeric derivcheck::sema)
 derivcheck_unit_test(test_report
   SOURCES report/json_report_test.cpp report/junit_report_test.cpp report/atomic_file_test.cpp report/atomic_directory_test.cpp report/output_file_test.cpp
   LIBS derivcheck::report nlohmann_json::nlohmann_json pugixml::pugixml)

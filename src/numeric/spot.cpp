@@ -1,0 +1,131 @@
+#include "numeric/spot.h"
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "numeric/evaluate.h"
+#include "numeric/tape.h"
+
+namespace dc::numeric {
+
+namespace {
+
+// Drawing stops after this many candidates per requested point: assumptions that (almost)
+// never hold end the step with fewer points, not with a hang.
+constexpr std::uint64_t kDrawsPerPoint = 20;
+
+std::vector<GiNaC::symbol> symbols_of_step(const core::Term& lhs, const core::Term& rhs) {
+  std::vector<GiNaC::symbol> out = core::symbols_of(lhs);
+  for (const auto& s : core::symbols_of(rhs)) {
+    bool seen = false;
+    for (const auto& t : out) seen = seen || t.is_equal(s);
+    if (!seen) out.push_back(s);
+  }
+  return out;
+}
+
+// Both sides at one admissible point, compared (component c of each side by a(c), b(c)):
+// folds the point into the result. No allocation: this runs a million times.
+template <class A, class B>
+void record(SpotResult& r, std::size_t components, const A& a, const B& b, const std::vector<double>& point) {
+  double abs_diff = 0, rel = 0;
+  for (std::size_t c = 0; c < components; ++c) {
+    const double x = a(c), y = b(c);
+    if (!std::isfinite(x) || !std::isfinite(y)) {
+      ++r.not_finite;
+      return;
+    }
+    const double d = std::fabs(x - y);
+    abs_diff = std::max(abs_diff, d);
+    rel = std::max(rel, d / std::max({1.0, std::fabs(x), std::fabs(y)}));
+  }
+  if (r.points == 0 || rel > r.max_rel) r.worst = point, r.max_rel = rel;
+  r.max_abs = std::max(r.max_abs, abs_diff);
+  ++r.points;
+}
+
+// The lanes' values by the tree walk, for steps the tape does not compile.
+void tree_walk(SpotResult& r, const core::Term& lhs, const core::Term& rhs, const std::vector<std::vector<double>>& lanes) {
+  for (const auto& x : lanes) {
+    Point p;
+    for (std::size_t i = 0; i < r.symbols.size(); ++i) p[r.symbols[i]] = x[i];
+    const std::vector<double> a = evaluate(lhs, p).components(), b = evaluate(rhs, p).components();
+    if (a.size() != b.size()) throw std::logic_error("spot: the sides of a step differ in shape");
+    record(r, a.size(), [&](std::size_t c) { return a[c]; }, [&](std::size_t c) { return b[c]; }, x);
+  }
+}
+
+}  // namespace
+
+SpotResult spot_step(const core::Term& lhs, const core::Term& rhs, const std::vector<SpotCondition>& conditions,
+                     const SpotOptions& options) {
+  SpotResult r;
+  // the tape's inputs are the symbols to draw even for the tree walk: the same points either way
+  const auto compiled = Tape::compile({&lhs, &rhs});
+  const Tape* tape = compiled && !options.force_tree_walk ? &*compiled : nullptr;
+  r.tape = tape != nullptr;
+  std::optional<SpotSampler> sampler;
+  try {
+    sampler.emplace(compiled ? compiled->inputs() : symbols_of_step(lhs, rhs), conditions, options.seed);
+  } catch (const std::invalid_argument& e) {
+    r.error = e.what();
+    return r;
+  }
+  r.symbols = sampler->symbols();
+  std::optional<TapeRunner> runner;
+  std::vector<std::size_t> column;  // tape input -> sampled symbol
+  if (tape) {
+    runner.emplace(*tape, options.batch);
+    for (const auto& s : tape->inputs())
+      for (std::size_t i = 0; i < r.symbols.size(); ++i)
+        if (r.symbols[i].is_equal(s)) column.push_back(i);
+  }
+  const unsigned batch = runner ? runner->batch() : std::max(1u, options.batch);
+  const std::size_t components = tape ? Tape::components(tape->outputs()[0].shape) : 0;
+  if (tape && components != Tape::components(tape->outputs()[1].shape)) {
+    r.error = "the two sides have different shapes";
+    return r;
+  }
+  const std::uint64_t max_draws = kDrawsPerPoint * std::uint64_t(options.points) + 1000;
+  std::vector<std::vector<double>> lanes(batch, std::vector<double>(r.symbols.size()));
+  std::vector<double> x;
+  const auto start = std::chrono::steady_clock::now();
+  while (r.points < options.points && r.drawn < max_draws) {
+    if (options.seconds > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.seconds) {
+      r.out_of_time = true;
+      break;
+    }
+    unsigned n = 0;
+    const unsigned want = std::min(batch, options.points - r.points);
+    while (n < want && r.drawn < max_draws) {
+      ++r.drawn;
+      if (!sampler->next(x)) {
+        ++r.not_admissible;
+        continue;
+      }
+      lanes[n] = x;
+      if (runner)
+        for (std::size_t k = 0; k < column.size(); ++k) runner->input(k)[n] = x[column[k]];
+      ++n;
+    }
+    if (!runner) {
+      tree_walk(r, lhs, rhs, {lanes.begin(), lanes.begin() + n});
+      continue;
+    }
+    runner->run(n);
+    for (unsigned i = 0; i < n; ++i) {
+      if (runner->outside(i)) {
+        ++r.outside;
+        continue;
+      }
+      record(
+          r, components, [&](std::size_t c) { return runner->component(0, unsigned(c), i); },
+          [&](std::size_t c) { return runner->component(1, unsigned(c), i); }, lanes[i]);
+    }
+  }
+  return r;
+}
+
+}  // namespace dc::numeric
