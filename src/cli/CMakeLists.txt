@@ -6,8 +6,9 @@ find_package(Threads REQUIRED)
 target_link_libraries(derivcheck_cli PUBLIC derivcheck::report PRIVATE Threads::Threads)
 derivcheck_target_settings(derivcheck_cli)
 
-add_executable(derivcheck main.cpp)
-target_link_libraries(derivcheck PRIVATE derivcheck::cli derivcheck::report derivcheck::expand CLI11::CLI11)
+add_executable(derivcheck main.cpp spot_command.cpp)
+target_link_libraries(derivcheck PRIVATE derivcheck::cli derivcheck::report derivcheck::expand CLI11::CLI11
+                                         nlohmann_json::nlohmann_json)
 derivcheck_target_settings(derivcheck)
 # The name an installed package defines (derivcheckConfig.cmake), so that derivcheck_add_tests()
 # is the same code whether derivcheck is found or vendored with add_subdirectory.

@@ -13,6 +13,7 @@
 #include "cli/inputs.h"
 #include "cli/large_stack.h"
 #include "cli/report_request.h"
+#include "cli/spot_command.h"
 #include "diag/codes.h"
 #include "expand/blocks.h"
 #include "expand/expand.h"
@@ -464,6 +465,9 @@ int run_main(int argc, char** argv) {
                  "  65  bad input: the file has errors or cannot be read, or the expression cannot be expanded\n"
                  "  70  internal error\n");
 
+  dc::cli::SpotArgs spot_args;
+  CLI::App* spot = dc::cli::add_spot_command(app, spot_args);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -483,6 +487,7 @@ int run_main(int argc, char** argv) {
     if (*check) return run_check(paths, options, console, format, reports);
     if (*latex) return run_latex(latex_paths, options, latex_args, console);
     if (*expand) return run_expand(expand_args, options);
+    if (*spot) return dc::cli::run_spot(spot_args, kVersion);
   } catch (const std::exception& e) {
     std::cerr << "derivcheck: internal error: " << e.what() << "\n";
     return dc::cli::internal_error;

@@ -76,3 +76,8 @@ set_property(TEST "cli: the same seed gives the same report in every run"
                   "cli: unreadable inputs are reported with E501 and the reason"
                   "cli: a .tex or .md file is one E503 error; expand keeps the file's warnings for --verbose"
              APPEND PROPERTY LABELS slow)
+
+# derivcheck spot: numeric evidence at file:line:col, within tolerance only under the assumptions,
+# deterministic for a seed, a JSON report, and the exit codes of bad input and usage errors.
+add_test(NAME "cli: spot checks every step numerically at admissible points"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spot_cli_test.sh $<TARGET_FILE:derivcheck> ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,340 @@
+#include "cli/spot_command.h"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "check/read_input.h"
+#include "cli/exit_codes.h"
+#include "diag/codes.h"
+#include "diag/render.h"
+#include "numeric/spot.h"
+#include "report/atomic_file.h"
+#include "report/output_file.h"
+#include "sema/elaborate.h"
+#include "syntax/parser.h"
+
+namespace dc::cli {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr const char* kEvidence = "numeric evidence, not a proof";
+
+struct StepSpot {
+  unsigned index = 0, line = 0, column = 0;
+  std::string lhs, rhs;
+  std::vector<std::string> assumptions;  // in force: the block's and the cited file-level ones
+  std::vector<std::string> names;        // of result.symbols
+  numeric::SpotResult result;
+};
+
+struct BlockSpot {
+  std::string name, kind;
+  bool expect_refuted = false;
+  std::size_t steps_in_block = 0;
+  std::vector<StepSpot> steps;
+};
+
+// Source text on one line (check_file.cpp shows steps the same way).
+std::string one_line(std::string_view text) {
+  std::string out;
+  bool space = false;
+  for (const char c : text) {
+    if (c == ' ' || c == '\n' || c == '\t' || c == '\r') {
+      space = !out.empty();
+      continue;
+    }
+    if (space) out += ' ';
+    space = false;
+    out += c;
+  }
+  return out;
+}
+
+// The step's seed: the run's seed and the step's place in the file, so that a step gets the
+// same points with or without --block.
+std::uint64_t step_seed(std::uint64_t seed, std::size_t block, unsigned step) {
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (1 + (std::uint64_t(block) << 20) + step);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+numeric::SpotCondition condition_of(const sema::Assumption& a) {
+  using K = syntax::Relation::Kind;
+  using R = numeric::SpotCondition::Rel;
+  switch (a.relation) {
+    case K::eq: return {R::eq, a.lhs, a.rhs, a.name};
+    case K::ne: return {R::ne, a.lhs, a.rhs, a.name};
+    case K::gt: return {R::gt, a.lhs, a.rhs, a.name};
+    case K::ge: return {R::ge, a.lhs, a.rhs, a.name};
+    case K::lt: return {R::gt, a.rhs, a.lhs, a.name};
+    case K::le: return {R::ge, a.rhs, a.lhs, a.name};
+  }
+  return {R::eq, a.lhs, a.rhs, a.name};
+}
+
+// In force for a step, as `check` has them: its block's assumptions and the file-level ones it
+// cites with `by`.
+std::vector<const sema::Assumption*> in_force(const sema::Program& prog, const sema::CheckedBlock& cb,
+                                              const sema::CheckedStep& st) {
+  std::vector<const sema::Assumption*> out;
+  for (const auto& a : cb.assumptions) out.push_back(&a);
+  for (const auto& c : st.to->by)
+    for (const auto& a : prog.assumptions)
+      if (a.name == c.text) out.push_back(&a);
+  return out;
+}
+
+StepSpot spot(const sema::Program& prog, const diag::SourceFile& src, const sema::CheckedBlock& cb, std::size_t block,
+              const sema::CheckedStep& st, const SpotArgs& args) {
+  StepSpot s;
+  s.index = st.index;
+  const auto loc = src.location((st.to->equals.end > st.to->equals.begin ? st.to->equals : st.to->span).begin);
+  s.line = loc.line;
+  s.column = loc.column;
+  s.lhs = one_line(src.slice(st.from->expr->span));
+  s.rhs = one_line(src.slice(st.to->expr->span));
+  std::vector<numeric::SpotCondition> conditions;
+  for (const sema::Assumption* a : in_force(prog, cb, st)) {
+    conditions.push_back(condition_of(*a));
+    s.assumptions.push_back(a->name);
+  }
+  numeric::SpotOptions o;
+  o.points = args.points;
+  o.seed = step_seed(args.seed, block, st.index);
+  o.seconds = args.step_seconds;
+  s.result = numeric::spot_step(*st.lhs, *st.rhs, conditions, o);
+  // the worst point in declaration order, as check prints its counterexamples
+  auto declared = [&](const GiNaC::symbol& sym) {
+    for (std::size_t i = 0; i < prog.symbols.size(); ++i)
+      if (prog.symbols[i].symbol.is_equal(sym)) return i;
+    return prog.symbols.size();
+  };
+  std::vector<std::size_t> order(s.result.symbols.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return declared(s.result.symbols[a]) < declared(s.result.symbols[b]); });
+  std::vector<double> worst;
+  for (const std::size_t i : order) {
+    const sema::SymbolInfo* info = prog.symbol_info(s.result.symbols[i]);
+    s.names.push_back(info ? info->name : s.result.symbols[i].get_name());
+    if (i < s.result.worst.size()) worst.push_back(s.result.worst[i]);
+  }
+  s.result.worst = worst;
+  return s;
+}
+
+std::string number(double d, int digits) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, d);
+  return buf;
+}
+
+std::string worst_point(const StepSpot& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.names.size() && i < s.result.worst.size(); ++i) {
+    if (i > 0) out += ", ";
+    out += s.names[i];
+    out += " = ";
+    out += number(s.result.worst[i], 17);
+  }
+  return out;
+}
+
+// "1000 points (1310 drawn: 310 not admissible)"
+std::string counts(const numeric::SpotResult& r) {
+  std::string out = std::to_string(r.points) + (r.points == 1 ? " point" : " points");
+  std::vector<std::string> lost;
+  if (r.not_admissible) lost.push_back(std::to_string(r.not_admissible) + " not admissible");
+  if (r.outside) lost.push_back(std::to_string(r.outside) + " outside the domain");
+  if (r.not_finite) lost.push_back(std::to_string(r.not_finite) + " not finite");
+  if (!lost.empty()) {
+    out += " (" + std::to_string(r.drawn) + " drawn: ";
+    for (std::size_t i = 0; i < lost.size(); ++i) out += (i ? ", " : "") + lost[i];
+    out += ")";
+  }
+  return out;
+}
+
+// A line like check's verdict lines (report/console.cpp): "step N, " for derivations and chains.
+void print_step(std::ostream& out, const std::string& path, const BlockSpot& b, const StepSpot& s, double tolerance) {
+  const auto& r = s.result;
+  const bool ok = r.within(tolerance);
+  out << "      " << (ok ? "✓" : "✗") << " ";
+  if (b.kind == "derivation" || b.steps_in_block > 1) out << "step " << s.index << ", ";
+  out << path << ":" << s.line << ":" << s.column << ": numeric: ";
+  if (!r.error.empty()) {
+    out << "not checked: " << r.error << "\n";
+    return;
+  }
+  if (r.points == 0) {
+    out << "no admissible point in " << r.drawn << " draws\n";
+  } else {
+    out << (ok ? "within tolerance" : "DIFFERS") << ", max abs " << number(r.max_abs, 3) << ", max rel " << number(r.max_rel, 3)
+        << " at " << counts(r) << "\n";
+    out << "          worst at " << worst_point(s) << "\n";
+  }
+  if (r.out_of_time) out << "          the step's time budget ended the sampling\n";
+  if (!r.tape) out << "          evaluated by the tree walk: a term the compiled twin does not know\n";
+  if (!s.assumptions.empty()) {
+    out << "          assuming";
+    for (std::size_t i = 0; i < s.assumptions.size(); ++i) out << (i ? ", " : " ") << s.assumptions[i];
+    out << "\n";
+  }
+}
+
+Json step_json(const StepSpot& s, double tolerance) {
+  const auto& r = s.result;
+  Json point = Json::array();
+  for (std::size_t i = 0; i < s.names.size() && i < r.worst.size(); ++i) point.push_back(Json{{"name", s.names[i]}, {"value", r.worst[i]}});
+  auto finite = [](double d) { return std::isfinite(d) ? Json(d) : Json(nullptr); };
+  return Json{{"index", s.index},
+              {"line", s.line},
+              {"column", s.column},
+              {"lhs", s.lhs},
+              {"rhs", s.rhs},
+              {"within_tolerance", r.within(tolerance)},
+              {"error", r.error.empty() ? Json(nullptr) : Json(r.error)},
+              {"points", r.points},
+              {"drawn", r.drawn},
+              {"not_admissible", r.not_admissible},
+              {"outside_domain", r.outside},
+              {"not_finite", r.not_finite},
+              {"out_of_time", r.out_of_time},
+              {"max_abs_difference", finite(r.max_abs)},
+              {"max_rel_difference", finite(r.max_rel)},
+              {"worst_point", point},
+              {"assumptions", s.assumptions},
+              {"evaluator", r.tape ? "tape" : "tree walk"}};
+}
+
+std::string report_json(const std::string& path, const std::vector<BlockSpot>& blocks, const SpotArgs& args,
+                        const std::string& version, unsigned within, unsigned total) {
+  Json j;
+  j["format"] = "derivcheck-spot";
+  j["version"] = version;
+  j["kind"] = "numeric";
+  j["note"] = std::string(kEvidence) + ": agreement at random points is never a proof, and spot says nothing about `proved`";
+  j["file"] = path;
+  j["seed"] = args.seed;
+  j["points"] = args.points;
+  j["tolerance"] = args.tolerance;
+  Json bs = Json::array();
+  for (const auto& b : blocks) {
+    Json steps = Json::array();
+    for (const auto& s : b.steps) steps.push_back(step_json(s, args.tolerance));
+    bs.push_back(Json{{"name", b.name}, {"kind", b.kind}, {"expect", b.expect_refuted ? "refuted" : "proved"}, {"steps", steps}});
+  }
+  j["blocks"] = bs;
+  j["summary"] = Json{{"steps", total}, {"within_tolerance", within}, {"not", total - within}};
+  return j.dump(2) + "\n";
+}
+
+// Bad input: the rendered diagnostics, as `check` prints them.
+int bad_input_exit(const std::vector<std::string>& rendered) {
+  for (const auto& d : rendered) std::cerr << d;
+  return bad_input;
+}
+
+}  // namespace
+
+CLI::App* add_spot_command(CLI::App& app, SpotArgs& args) {
+  CLI::App* spot = app.add_subcommand(
+      "spot", "numeric evidence, not a proof: every step evaluated by the Eigen twin at N random points where its assumptions hold");
+  spot->add_option("file", args.file, "the .deriv file")->required();
+  spot->add_option("--points", args.points, "admissible points per step (default 1000)")->check(CLI::PositiveNumber);
+  spot->add_option("--seed", args.seed, "seed of the points (the same seed gives the same output)");
+  spot->add_option("--block", args.blocks, "only this block (repeatable)");
+  spot->add_option("--tolerance", args.tolerance, "largest relative difference |a - b| / max(1, |a|, |b|) accepted (default 1e-9)")
+      ->check(CLI::NonNegativeNumber);
+  spot->add_option("--step-timeout", args.step_seconds, "time budget of one step's points, in seconds (default 10)")
+      ->check(CLI::PositiveNumber);
+  spot->add_option("--report", args.reports, "also write a report: json=FILE, FILE - for standard output")
+      ->type_name("json=FILE")
+      ->allow_extra_args(false)
+      ->check(CLI::Validator(
+          [](std::string& spec) { return spec.rfind("json=", 0) == 0 && spec.size() > 5 ? std::string() : "expected json=FILE"; }, ""));
+  spot->add_option("--max-input-bytes", args.max_input_bytes, "refuse input files larger than this (E501; default 4 MiB)")
+      ->check(CLI::PositiveNumber);
+  spot->footer(
+      "Prints per step the largest absolute and relative difference of the two sides and the worst\n"
+      "point, at file:line:col of the step's '='. Points satisfy the assumptions in force (the block's,\n"
+      "and the file-level ones the step cites), as check's samplers do. Evidence, never a proof.\n"
+      "Exit codes:\n  0   every step within the tolerance\n"
+      "  1   some step is not, or had no admissible point, or could not be evaluated\n  2   usage error\n"
+      "  65  bad input (parse or type errors, an unreadable file), or a report that could not be written\n"
+      "  70  internal error\n");
+  return spot;
+}
+
+int run_spot(const SpotArgs& args, const std::string& version) {
+  const check::InputText in = check::read_input(args.file, args.max_input_bytes);
+  if (!in.ok()) {
+    const std::string d = args.file + ": error: cannot read file: " + in.error + " [" +
+                          std::string(diag::code_name(diag::Code::cannot_read)) + "]\n";
+    return bad_input_exit({d});
+  }
+  const diag::SourceFile src(args.file, in.text);
+  diag::Sink sink;
+  const syntax::File ast = syntax::parse(src, sink);
+  const sema::Program prog = sema::elaborate(ast, src, sink);
+  if (sink.has_errors()) {
+    std::vector<std::string> rendered;
+    for (const auto& d : sink.all())
+      if (d.severity == diag::Severity::error) rendered.push_back(diag::render(d, src));
+    return bad_input_exit(rendered);
+  }
+  for (const auto& name : args.blocks) {
+    bool found = false;
+    for (const auto& cb : prog.blocks) found = found || cb.ast->name.text == name;
+    if (!found) {
+      std::cerr << "derivcheck: error: --block: no block named " << name << " in " << args.file << "\n";
+      return usage;
+    }
+  }
+  bool to_stdout = false;
+  for (const auto& r : args.reports) to_stdout = to_stdout || report::goes_to_standard_output(r.substr(5));
+  std::ostream& out = to_stdout ? std::cerr : std::cout;
+  out << args.file << ": numeric spot check (" << kEvidence << "): " << args.points << " points per step, seed " << args.seed
+      << ", tolerance " << number(args.tolerance, 3) << "\n";
+  std::vector<BlockSpot> blocks;
+  unsigned within = 0, total = 0;
+  for (std::size_t b = 0; b < prog.blocks.size(); ++b) {
+    const auto& cb = prog.blocks[b];
+    if (!args.blocks.empty() && std::find(args.blocks.begin(), args.blocks.end(), cb.ast->name.text) == args.blocks.end()) continue;
+    BlockSpot bs{cb.ast->name.text, cb.ast->kind == syntax::Block::Kind::claim ? "claim" : "derivation",
+                 cb.ast->expect == syntax::Expectation::refuted, cb.steps.size(), {}};
+    out << "  " << bs.kind << " " << bs.name << (bs.expect_refuted ? " (expect refuted: a difference is what the block claims)" : "")
+        << "\n";
+    for (const auto& st : cb.steps) {
+      bs.steps.push_back(spot(prog, src, cb, b, st, args));
+      print_step(out, args.file, bs, bs.steps.back(), args.tolerance);
+      ++total;
+      within += bs.steps.back().result.within(args.tolerance);
+    }
+    blocks.push_back(std::move(bs));
+  }
+  out << "summary: " << total << (total == 1 ? " step: " : " steps: ") << within << " within tolerance, " << total - within
+      << " not (" << kEvidence << "; seed " << args.seed << ")\n";
+  bool written = true;
+  for (const auto& r : args.reports) {
+    try {
+      report::write_output(r.substr(5), report_json(args.file, blocks, args, version, within, total));
+    } catch (const report::WriteError& e) {
+      std::cerr << "derivcheck: error: " << e.what() << " [" << diag::code_name(diag::Code::cannot_write) << "]\n";
+      written = false;
+    }
+  }
+  if (!written) return bad_input;
+  return within == total && total > 0 ? ok : not_met;
+}
+
+}  // namespace dc::cli

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# derivcheck spot end to end: a true step under its assumption is within tolerance (exit 0),
+# its one-edit twin without it is not (exit 1), each at the file:line:col of its '=' as check
+# reports it; the output says "numeric" and "not a proof"; the JSON report parses and says the
+# same; the same seed gives the same bytes, another seed other points; bad input is 65, an
+# unknown block 2.
+#   spot_cli_test.sh DERIVCHECK SOURCE_DIR
+set -uo pipefail
+derivcheck=$1 src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
+run() {  # run ARGS...: derivcheck with a time limit; sets rc, out and err
+  timeout 60 "$derivcheck" "$@" >"$tmp/out" 2>"$tmp/err"
+  rc=$?
+  out=$(cat "$tmp/out") err=$(cat "$tmp/err")
+}
+expect_rc() { [ "$rc" = "$1" ] || fail "$2: exit $rc, expected $1 (124: timed out)
+stdout: $out
+stderr: $err"; }
+expect_in() { grep -qF -- "$1" <<<"$2" || fail "$3: no line '$1' in:
+$2"; }
+unit="$src/derivations/rotation_unit.deriv"
+cond="$src/derivations/pure_quaternions_conditional.deriv"
+
+# 1. The axis-angle identity under |r| = 1: within tolerance, where check reports it.
+run spot "$unit" --block axis_angle --points 5000 --report json="$tmp/a.json"
+expect_rc 0 "axis_angle"
+expect_in "✓ derivations/rotation_unit.deriv:98:38: numeric: within tolerance" "${out//$src\//}" "axis_angle"
+expect_in "at 5000 points" "$out" "axis_angle"
+expect_in "numeric evidence, not a proof" "$out" "axis_angle"
+expect_in "assuming unit_axis" "$out" "axis_angle"
+python3 - "$tmp/a.json" <<'EOF' || fail "the JSON report of axis_angle"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["kind"] == "numeric" and "not a proof" in j["note"], j
+s = j["blocks"][0]["steps"][0]
+assert s["within_tolerance"] and s["points"] == 5000 and s["line"] == 98 and s["column"] == 38, s
+assert s["max_rel_difference"] <= 1e-9 and [p["name"] for p in s["worst_point"]] == ["theta", "r1", "r2", "r3"], s
+r = [p["value"] for p in s["worst_point"][1:]]
+assert abs(sum(x * x for x in r) - 1) < 1e-12, r  # the worst point satisfies the assumption
+EOF
+
+# 2. Its twin without the assumption: points off the sphere show the difference.
+run spot "$unit" --block axis_angle_twin --points 200
+expect_rc 1 "axis_angle_twin"
+expect_in "rotation_unit.deriv:103:38: numeric: DIFFERS" "$out" "axis_angle_twin"
+expect_in "(expect refuted" "$out" "axis_angle_twin"
+
+# 3. Assumptions that need solving (cos(alpha) = dot(x, y) for alpha) and an inequality.
+run spot "$cond" --block angle --points 2000
+expect_rc 0 "angle"
+expect_in "within tolerance" "$out" "angle"
+run spot "$cond" --block angle_twin --points 200
+expect_rc 1 "angle_twin"
+
+# 4. Deterministic for a seed; another seed, other points.
+run spot "$unit" --points 300 --seed 7; first=$out
+run spot "$unit" --points 300 --seed 7
+[ "$out" = "$first" ] || fail "the same seed gave different output"
+run spot "$unit" --points 300 --seed 8
+[ "$out" != "$first" ] || fail "another seed gave the same points"
+
+# 5. Bad input is 65 with the diagnostic; an unknown block is a usage error.
+printf 'real a\nclaim c:\n  a + = a\nend\n' > "$tmp/bad.deriv"
+run spot "$tmp/bad.deriv"
+expect_rc 65 "a parse error"
+expect_in "bad.deriv:3:" "$err" "a parse error"
+run spot "$tmp/missing.deriv"
+expect_rc 65 "a missing file"
+expect_in "[E501]" "$err" "a missing file"
+run spot "$unit" --block no_such_block
+expect_rc 2 "an unknown block"
+
+[ $fails = 0 ] && echo "spot: all passed"
+exit $((fails > 0))
