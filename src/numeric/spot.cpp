@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 
@@ -30,18 +31,26 @@ std::vector<GiNaC::symbol> symbols_of_step(const core::Term& lhs, const core::Te
 // folds the point into the result. No allocation: this runs a million times.
 template <class A, class B>
 void record(SpotResult& r, std::size_t components, const A& a, const B& b, const std::vector<double>& point) {
-  double abs_diff = 0, rel = 0;
+  double abs_diff = 0;
+  bool worse = r.points == 0;
   for (std::size_t c = 0; c < components; ++c) {
-    const double x = a(c), y = b(c);
-    if (!std::isfinite(x) || !std::isfinite(y)) {
+    const double x = a(c), y = b(c), d = std::fabs(x - y);
+    if (!(d <= std::numeric_limits<double>::max())) {  // x or y is not finite (inf - inf is NaN)
       ++r.not_finite;
       return;
     }
-    const double d = std::fabs(x - y);
     abs_diff = std::max(abs_diff, d);
-    rel = std::max(rel, d / std::max({1.0, std::fabs(x), std::fabs(y)}));
+    // d / scale > max_rel, without a division per component
+    worse = worse || d > r.max_rel * std::max({1.0, std::fabs(x), std::fabs(y)});
   }
-  if (r.points == 0 || rel > r.max_rel) r.worst = point, r.max_rel = rel;
+  if (worse) {
+    double rel = 0;
+    for (std::size_t c = 0; c < components; ++c) {
+      const double x = a(c), y = b(c);
+      rel = std::max(rel, std::fabs(x - y) / std::max({1.0, std::fabs(x), std::fabs(y)}));
+    }
+    if (r.points == 0 || rel > r.max_rel) r.worst = point, r.max_rel = rel;
+  }
   r.max_abs = std::max(r.max_abs, abs_diff);
   ++r.points;
 }
@@ -120,9 +129,9 @@ SpotResult spot_step(const core::Term& lhs, const core::Term& rhs, const std::ve
         ++r.outside;
         continue;
       }
-      record(
-          r, components, [&](std::size_t c) { return runner->component(0, unsigned(c), i); },
-          [&](std::size_t c) { return runner->component(1, unsigned(c), i); }, lanes[i]);
+      // the largest differences do not depend on the order of the components: storage order
+      const double *a = runner->raw(0, i), *b = runner->raw(1, i);
+      record(r, components, [&](std::size_t c) { return a[c]; }, [&](std::size_t c) { return b[c]; }, lanes[i]);
     }
   }
   return r;

@@ -136,15 +136,37 @@ bool SpotSampler::next(std::vector<double>& x) {
   return !tape_ || admissible(x);
 }
 
-// A uniform direction (a point of the unit ball, by rejection), scaled to the radius.
+// A uniform direction, scaled to the radius: Marsaglia's constructions from points of the unit
+// disk for 3 and 4 components (two uniforms per disk point, 79 % of them kept), a point of the
+// unit ball by rejection otherwise.
 void SpotSampler::place_sphere(const Sphere& s, std::vector<double>& x) {
-  double u[4] = {0, 0, 0, 0}, n2 = 0;
+  auto disk = [&](double& u, double& v) {
+    double d;
+    do {
+      u = uniform() * 2 - 1, v = uniform() * 2 - 1, d = u * u + v * v;
+    } while (d >= 1 || d == 0);
+    return d;
+  };
+  auto set = [&](std::size_t i, double value) { x[std::size_t(s.vars[i])] = value * s.radius; };
+  if (s.vars.size() == 3) {
+    double u, v;
+    const double d = disk(u, v), k = 2 * std::sqrt(1 - d);
+    set(0, u * k), set(1, v * k), set(2, 1 - 2 * d);
+    return;
+  }
+  if (s.vars.size() == 4) {
+    double u1, v1, u2, v2;
+    const double d1 = disk(u1, v1), d2 = disk(u2, v2), k = std::sqrt((1 - d1) / d2);
+    set(0, u1), set(1, v1), set(2, u2 * k), set(3, v2 * k);
+    return;
+  }
+  std::vector<double> u(s.vars.size());
+  double n2 = 0;
   do {
     n2 = 0;
-    for (std::size_t i = 0; i < s.vars.size(); ++i) u[i] = uniform() * 2 - 1, n2 += u[i] * u[i];
+    for (auto& c : u) c = uniform() * 2 - 1, n2 += c * c;
   } while (n2 > 1 || n2 < 1e-4);
-  const double k = s.radius / std::sqrt(n2);
-  for (std::size_t i = 0; i < s.vars.size(); ++i) x[std::size_t(s.vars[i])] = u[i] * k;
+  for (std::size_t i = 0; i < u.size(); ++i) set(i, u[i] / std::sqrt(n2));
 }
 
 // y -= (x.y / x.x) x, keeping |y| where y is on a sphere.

@@ -9,12 +9,12 @@
 // Untrusted like every sampler: spot's output is evidence, never a proof.
 #include <cstdint>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "core/term.h"
 #include "numeric/tape.h"
+#include "numeric/xoshiro.h"
 
 namespace dc::numeric {
 
@@ -60,7 +60,7 @@ class SpotSampler {
   std::vector<int> solved_;      // conditions left to Gauss-Newton
   std::vector<int> newton_vars_; // their free symbols
   std::optional<TapeRunner> check_, jacobian_;
-  std::mt19937_64 rng_;
+  Xoshiro256 rng_;
 };
 
 }  // namespace dc::numeric

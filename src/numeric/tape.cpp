@@ -93,6 +93,19 @@ std::vector<double> TapeRunner::components(std::size_t k, unsigned lane) const {
   return out;
 }
 
+const double* TapeRunner::raw(std::size_t k, unsigned lane) const {
+  const Reg r = tape_.outputs_[k];
+  const std::size_t at = std::size_t(r.index) * batch_ + lane;
+  switch (r.shape) {
+    case Shape::scalar: return &s_[at];
+    case Shape::vector:
+    case Shape::row: return v_[at].data();
+    case Shape::matrix: return m_[at].data();
+    case Shape::quaternion: return q_[at].coeffs().data();
+  }
+  return nullptr;
+}
+
 void TapeRunner::execute(const Instr& in, unsigned lanes) {
   const std::uint32_t o = in.out.index;
   const std::uint32_t* lit = tape_.literal_args_.data() + in.lit;
@@ -110,8 +123,7 @@ void TapeRunner::execute(const Instr& in, unsigned lanes) {
         S(o)[i] = std::pow(S(in.a)[i], double(in.n));
       }
       break;
-    case Code::s_sin: LANES S(o)[i] = std::sin(S(in.a)[i]); break;
-    case Code::s_cos: LANES S(o)[i] = std::cos(S(in.a)[i]); break;
+    case Code::s_sincos: LANES ::sincos(S(in.a)[i], &S(o)[i], &S(in.b)[i]); break;  // glibc's sin and cos, in one call
     case Code::s_tan: LANES { flag(i, std::fabs(std::cos(S(in.a)[i])) < kNonzero); S(o)[i] = std::tan(S(in.a)[i]); } break;
     case Code::s_sqrt: LANES { flag(i, S(in.a)[i] < kNonnegative); S(o)[i] = std::sqrt(S(in.a)[i]); } break;
     case Code::s_abs: LANES S(o)[i] = std::fabs(S(in.a)[i]); break;

@@ -81,6 +81,10 @@ class TapeRunner {
   double component(std::size_t k, unsigned c, unsigned lane) const;
   /// All components of output k at a lane, as NumValue::components() gives them.
   std::vector<double> components(std::size_t k, unsigned lane) const;
+  /// The components of output k at a lane in storage order (Eigen's: column-major, and a
+  /// quaternion's coeffs()), Tape::components(shape) of them: for what does not depend on the
+  /// order, such as the largest difference of two outputs.
+  const double* raw(std::size_t k, unsigned lane) const;
   /// The lane left the domain the exact evaluation would impose (a divisor, an inverted norm or
   /// the cosine under tan below 1e-3 in magnitude, a root of a value below 1e-9), as the
   /// cross-check's domain test does: its values say nothing about the identity.

@@ -8,7 +8,8 @@ namespace dc::numeric {
 
 enum class Code : std::uint8_t {
   // scalar results
-  s_add, s_sub, s_neg, s_mul, s_div, s_pow, s_sin, s_cos, s_tan, s_sqrt, s_abs, s_normalize, s_norm2,
+  s_add, s_sub, s_neg, s_mul, s_div, s_pow, s_tan, s_sqrt, s_abs, s_normalize, s_norm2,
+  s_sincos,   // out = sin a, register b = cos a: one call for both
   dot,        // v . v, also a row times a vector
   v_norm, v_norm2, m_norm, m_norm2, q_norm, q_norm2, det, trace, q_re,
   // vector (or row) results

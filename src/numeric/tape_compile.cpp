@@ -181,8 +181,8 @@ class TapeCompiler {
       case Op::identity:
         if (out != Shape::matrix) throw Unsupported{};
         return identity();
-      case Op::sin: return emit(Code::s_sin, out, scalar_arg(arg(0)).index);
-      case Op::cos: return emit(Code::s_cos, out, scalar_arg(arg(0)).index);
+      case Op::sin: return sincos(scalar_arg(arg(0))).first;
+      case Op::cos: return sincos(scalar_arg(arg(0))).second;
       case Op::tan: return emit(Code::s_tan, out, scalar_arg(arg(0)).index);
       case Op::sqrt: return emit(Code::s_sqrt, out, scalar_arg(arg(0)).index);
       case Op::abs: return emit(Code::s_abs, out, scalar_arg(arg(0)).index);
@@ -190,6 +190,14 @@ class TapeCompiler {
       default: break;  // a kind added after the tape: the tree walk evaluates it
     }
     throw Unsupported{};
+  }
+
+  // sin x and cos x, computed together the first time either is asked for.
+  std::pair<Reg, Reg> sincos(Reg x) {
+    if (auto it = sincos_.find(x.index); it != sincos_.end()) return it->second;
+    const Reg c = fresh(Shape::scalar);
+    const Reg s = emit(Code::s_sincos, Shape::scalar, x.index, c.index);
+    return sincos_[x.index] = {s, c};
   }
 
   static Reg of_shape(Reg r, bool ok) {
@@ -236,6 +244,7 @@ class TapeCompiler {
   std::map<std::vector<std::int64_t>, Reg> cse_;
   std::map<std::uint64_t, Reg> constants_;
   std::optional<Reg> identity_;
+  std::map<std::uint32_t, std::pair<Reg, Reg>> sincos_;  // by the argument's register
 };
 
 std::optional<Tape> Tape::compile(const std::vector<const core::Term*>& outputs) {
