@@ -5,6 +5,8 @@
 # (no process is started: ~5 ms). Otherwise one dpkg-query call checks every package at once.
 # Must run as root (or with sudo available); it uses apt-get and nothing else from the network.
 #   DERIVCHECK_DEPS_STAMP=FILE  the stamp (default .install-deps.stamp in the source tree)
+#   --bench  also the peers of `scripts/bench --peers` (optional, not needed to build or test):
+#            SymPy and numpy for /usr/bin/python3, and Maxima
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -20,6 +22,9 @@ packages=(
   texlive-pictures                 # pgf (pgfmath.sty), which Beamer needs: slides with \input fragments
   poppler-utils                    # pdftoppm: PNG previews of generated PDFs
 )
+if [ "${1:-}" = --bench ]; then
+  packages+=(python3-sympy python3-numpy maxima)  # the peers of the table in docs/performance.md
+fi
 
 stamp=${DERIVCHECK_DEPS_STAMP:-$root/.install-deps.stamp}
 dpkg_db=/var/lib/dpkg/status
