@@ -4,7 +4,8 @@
 //   id <TAB> median wall seconds <TAB> median CPU seconds <TAB> runs <TAB> note
 // for scripts/bench to lay out. Options: --runs N (default 5), --only ID, --points N (spot,
 // default 1000000), --tree-walk (also the spot row by the tree walk: the path before the tape),
-// --batch N (points per run of the tape, default spot's).
+// --batch N (points per run of the tape, default spot's); --only twin prints the cross-check's
+// Eigen cost per corpus step, by the tree walk and by the tape.
 #include <time.h>
 
 #include <algorithm>
@@ -13,13 +14,17 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "check/check_file.h"
 #include "diag/diagnostic.h"
+#include "numeric/evaluate.h"
 #include "numeric/spot.h"
+#include "numeric/tape.h"
 #include "sema/elaborate.h"
 #include "syntax/parser.h"
 
@@ -102,6 +107,51 @@ struct Spot {
   }
 };
 
+// The Eigen part of the cross-check, per step of the corpus: both sides at the 6 points the
+// cross-check compares (CheckOptions::twin_points), by the tree walk (before the tape) or by a
+// tape compiled for the step (after). Returns the mean seconds per step.
+double twin_per_step(bool tape) {
+  std::vector<std::pair<dc::core::TermPtr, dc::core::TermPtr>> steps;
+  std::vector<std::unique_ptr<dc::diag::SourceFile>> sources;
+  std::vector<dc::syntax::File> asts;
+  std::vector<dc::sema::Program> progs;
+  sources.reserve(16), asts.reserve(16), progs.reserve(16);
+  for (const char* f : {"pure_quaternions.deriv", "pure_quaternions_conditional.deriv", "quaternion_basics.deriv",
+                        "reflections.deriv", "rotation_matrix.deriv", "rotation_unit.deriv"}) {
+    std::ifstream in(std::string(DERIVCHECK_SOURCE_DIR) + "/derivations/" + f);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    sources.push_back(std::make_unique<dc::diag::SourceFile>(f, ss.str()));
+    dc::diag::Sink sink;
+    asts.push_back(dc::syntax::parse(*sources.back(), sink));
+    progs.push_back(dc::sema::elaborate(asts.back(), *sources.back(), sink));
+    for (const auto& b : progs.back().blocks)
+      for (const auto& st : b.steps) steps.emplace_back(st.lhs, st.rhs);
+  }
+  const double c0 = cpu_seconds();
+  double sink_value = 0;
+  for (const auto& [l, r] : steps) {
+    dc::numeric::Point p;
+    for (const auto* t : {l.get(), r.get()})
+      for (const auto& s : dc::core::symbols_of(*t)) p[s] = 0.5;
+    std::optional<dc::numeric::Tape> compiled;
+    std::optional<dc::numeric::TapeRunner> runner;
+    if (tape) compiled = dc::numeric::Tape::compile({l.get(), r.get()}), runner.emplace(*compiled, 1);
+    for (int k = 0; k < 6; ++k) {
+      for (auto& [s, v] : p) v += 0.125;
+      if (tape) {
+        for (std::size_t i = 0; i < compiled->inputs().size(); ++i) runner->input(i)[0] = p.at(compiled->inputs()[i]);
+        runner->run(1);
+        sink_value += runner->components(0, 0)[0] + runner->components(1, 0)[0];
+      } else {
+        sink_value += dc::numeric::evaluate(*l, p).components()[0] + dc::numeric::evaluate(*r, p).components()[0];
+      }
+    }
+  }
+  if (sink_value == 12345.678) std::puts("");  // keeps the evaluations
+  return (cpu_seconds() - c0) / double(steps.size());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -127,6 +177,11 @@ int main(int argc, char** argv) {
                                                                   {"compose6_rational", "compose6_rational.deriv"}};
   for (const auto& [id, file] : files)
     if (wanted(id)) row(id, runs, [&] { return check(file); });
+  if (only == "twin") {  // not a row of the table: the cross-check's Eigen cost per step (docs/performance.md)
+    std::vector<double> walk, tape;
+    for (unsigned i = 0; i < runs; ++i) walk.push_back(twin_per_step(false)), tape.push_back(twin_per_step(true));
+    std::printf("twin per step: tree walk %.1f us, tape %.1f us (CPU, medians of %u)\n", median(walk) * 1e6, median(tape) * 1e6, runs);
+  }
   if (wanted("spot") || wanted("spot_tree_walk")) {
     Spot spot;
     if (batch > 0) spot.batch = batch;

@@ -1,10 +1,11 @@
 """SymPy's figures for the table of docs/performance.md: the workloads of bench/workloads/,
 decided the way a SymPy user would (expand or cancel the difference of the two sides to zero;
 the last line of slide 20 reduced by |q|^2 = 1). Each workload runs in a child process with a
-time limit; a workload past it is "killed". Prints "id<TAB>median wall<TAB>median CPU<TAB>runs
+CPU-time limit; a workload past it is "killed". Prints "id<TAB>median wall<TAB>median CPU<TAB>runs
 <TAB>note" per row (scripts/bench --peers). Usage: sympy_bench.py [--runs N] [--limit SECONDS]
 [--only ID]."""
 import multiprocessing as mp
+import resource
 import sys
 import time
 
@@ -137,7 +138,9 @@ WORKLOADS = {"slide20": slide20, "compose2_explicit": compose2_explicit, "compos
              "compose6_rational": compose6_rational}
 
 
-def child(name, out):
+def child(name, out, limit):
+    # a CPU-time limit, not a wall-clock one: on a shared machine the load would decide
+    resource.setrlimit(resource.RLIMIT_CPU, (int(limit), int(limit) + 1))
     w0, c0 = time.perf_counter(), time.process_time()
     note = WORKLOADS[name]()
     out.put((time.perf_counter() - w0, time.process_time() - c0, note))
@@ -147,17 +150,18 @@ def measure(name, runs, limit):
     wall, cpu, note = [], [], ""
     for _ in range(runs):
         out = mp.Queue()
-        proc = mp.Process(target=child, args=(name, out))
+        proc = mp.Process(target=child, args=(name, out, limit))
         proc.start()
-        proc.join(limit)
+        proc.join(20 * limit)  # the CPU limit ends it first, unless the machine is starved
         if proc.is_alive():
             proc.kill()
-            proc.join()
-            return f"{name}\t\t\t{len(wall) + 1}\tkilled after {limit:g} s (SymPy {sp.__version__})"
+        proc.join()
+        if proc.exitcode != 0:
+            return f"{name}\t\t\t{len(wall) + 1}\tkilled after {limit:g} s of CPU (SymPy {sp.__version__})"
         w, c, note = out.get()
         wall.append(w)
         cpu.append(c)
-        if w > limit / 4:  # a slow workload: one run says enough, five would take minutes
+        if c > limit / 4:  # a slow workload: one run says enough, five would take minutes
             break
     wall.sort()
     cpu.sort()
