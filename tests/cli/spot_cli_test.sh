@@ -2,8 +2,8 @@
 # derivcheck spot end to end: a true step under its assumption is within tolerance (exit 0),
 # its one-edit twin without it is not (exit 1), each at the file:line:col of its '=' as check
 # reports it; the output says "numeric" and "not a proof"; the JSON report parses and says the
-# same; the same seed gives the same bytes, another seed other points; bad input is 65, an
-# unknown block 2.
+# same; the same seed gives the same bytes, another seed other points; on the corpus it agrees
+# with check's verdicts; bad input is 65, an unknown block 2.
 #   spot_cli_test.sh DERIVCHECK SOURCE_DIR
 set -uo pipefail
 derivcheck=$1 src=$2
@@ -62,7 +62,17 @@ run spot "$unit" --points 300 --seed 7
 run spot "$unit" --points 300 --seed 8
 [ "$out" != "$first" ] || fail "another seed gave the same points"
 
-# 5. Bad input is 65 with the diagnostic; an unknown block is a usage error.
+# 5. On the whole corpus spot sees what check decides: every step of an accepted block within
+#    tolerance, a difference in every one-edit twin (expect refuted).
+for f in "$src"/derivations/*.deriv; do
+  run spot "$f" --points 500
+  verdicts=$(awk '/^  (claim|derivation) / { twin = /expect refuted/; if (twin) seen[$2] = 0; name = $2 }
+                  /numeric: / { if (twin && /✗/) seen[name] = 1; if (!twin && !/✓/) print "a step of " name " is not within tolerance" }
+                  END { for (n in seen) if (!seen[n]) print "twin " n " shows no difference" }' <<<"$out")
+  [ -z "$verdicts" ] || fail "$(basename "$f"): $verdicts"
+done
+
+# 6. Bad input is 65 with the diagnostic; an unknown block is a usage error.
 printf 'real a\nclaim c:\n  a + = a\nend\n' > "$tmp/bad.deriv"
 run spot "$tmp/bad.deriv"
 expect_rc 65 "a parse error"
