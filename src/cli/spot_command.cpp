@@ -275,38 +275,21 @@ CLI::App* add_spot_command(CLI::App& app, SpotArgs& args) {
   return spot;
 }
 
-int run_spot(const SpotArgs& args, const std::string& version) {
-  const check::InputText in = check::read_input(args.file, args.max_input_bytes);
-  if (!in.ok()) {
-    const std::string d = args.file + ": error: cannot read file: " + in.error + " [" +
-                          std::string(diag::code_name(diag::Code::cannot_read)) + "]\n";
-    return bad_input_exit({d});
-  }
-  const diag::SourceFile src(args.file, in.text);
-  diag::Sink sink;
-  const syntax::File ast = syntax::parse(src, sink);
-  const sema::Program prog = sema::elaborate(ast, src, sink);
-  if (sink.has_errors()) {
-    std::vector<std::string> rendered;
-    for (const auto& d : sink.all())
-      if (d.severity == diag::Severity::error) rendered.push_back(diag::render(d, src));
-    return bad_input_exit(rendered);
-  }
+namespace {
+
+// A block name of --block that the file does not have, or "".
+std::string unknown_block(const sema::Program& prog, const SpotArgs& args) {
   for (const auto& name : args.blocks) {
     bool found = false;
     for (const auto& cb : prog.blocks) found = found || cb.ast->name.text == name;
-    if (!found) {
-      std::cerr << "derivcheck: error: --block: no block named " << name << " in " << args.file << "\n";
-      return usage;
-    }
+    if (!found) return name;
   }
-  bool to_stdout = false;
-  for (const auto& r : args.reports) to_stdout = to_stdout || report::goes_to_standard_output(r.substr(5));
-  std::ostream& out = to_stdout ? std::cerr : std::cout;
-  out << args.file << ": numeric spot check (" << kEvidence << "): " << args.points << " points per step, seed " << args.seed
-      << ", tolerance " << number(args.tolerance, 3) << "\n";
+  return "";
+}
+
+// Every selected block, its steps printed as they are checked.
+std::vector<BlockSpot> spot_blocks(const sema::Program& prog, const diag::SourceFile& src, const SpotArgs& args, std::ostream& out) {
   std::vector<BlockSpot> blocks;
-  unsigned within = 0, total = 0;
   for (std::size_t b = 0; b < prog.blocks.size(); ++b) {
     const auto& cb = prog.blocks[b];
     if (!args.blocks.empty() && std::find(args.blocks.begin(), args.blocks.end(), cb.ast->name.text) == args.blocks.end()) continue;
@@ -317,23 +300,59 @@ int run_spot(const SpotArgs& args, const std::string& version) {
     for (const auto& st : cb.steps) {
       bs.steps.push_back(spot(prog, src, cb, b, st, args));
       print_step(out, args.file, bs, bs.steps.back(), args.tolerance);
-      ++total;
-      within += bs.steps.back().result.within(args.tolerance);
     }
     blocks.push_back(std::move(bs));
   }
-  out << "summary: " << total << (total == 1 ? " step: " : " steps: ") << within << " within tolerance, " << total - within
-      << " not (" << kEvidence << "; seed " << args.seed << ")\n";
+  return blocks;
+}
+
+// Writes every --report; false if one could not be written (each failure is printed).
+bool write_reports(const SpotArgs& args, const std::string& json) {
   bool written = true;
   for (const auto& r : args.reports) {
     try {
-      report::write_output(r.substr(5), report_json(args.file, blocks, args, version, within, total));
+      report::write_output(r.substr(5), json);
     } catch (const report::WriteError& e) {
       std::cerr << "derivcheck: error: " << e.what() << " [" << diag::code_name(diag::Code::cannot_write) << "]\n";
       written = false;
     }
   }
-  if (!written) return bad_input;
+  return written;
+}
+
+}  // namespace
+
+int run_spot(const SpotArgs& args, const std::string& version) {
+  const check::InputText in = check::read_input(args.file, args.max_input_bytes);
+  if (!in.ok())
+    return bad_input_exit({args.file + ": error: cannot read file: " + in.error + " [" +
+                           std::string(diag::code_name(diag::Code::cannot_read)) + "]\n"});
+  const diag::SourceFile src(args.file, in.text);
+  diag::Sink sink;
+  const syntax::File ast = syntax::parse(src, sink);
+  const sema::Program prog = sema::elaborate(ast, src, sink);
+  if (sink.has_errors()) {
+    std::vector<std::string> rendered;
+    for (const auto& d : sink.all())
+      if (d.severity == diag::Severity::error) rendered.push_back(diag::render(d, src));
+    return bad_input_exit(rendered);
+  }
+  if (const std::string name = unknown_block(prog, args); !name.empty()) {
+    std::cerr << "derivcheck: error: --block: no block named " << name << " in " << args.file << "\n";
+    return usage;
+  }
+  bool to_stdout = false;
+  for (const auto& r : args.reports) to_stdout = to_stdout || report::goes_to_standard_output(r.substr(5));
+  std::ostream& out = to_stdout ? std::cerr : std::cout;
+  out << args.file << ": numeric spot check (" << kEvidence << "): " << args.points << " points per step, seed " << args.seed
+      << ", tolerance " << number(args.tolerance, 3) << "\n";
+  const std::vector<BlockSpot> blocks = spot_blocks(prog, src, args, out);
+  unsigned within = 0, total = 0;
+  for (const auto& b : blocks)
+    for (const auto& st : b.steps) ++total, within += st.result.within(args.tolerance);
+  out << "summary: " << total << (total == 1 ? " step: " : " steps: ") << within << " within tolerance, " << total - within
+      << " not (" << kEvidence << "; seed " << args.seed << ")\n";
+  if (!write_reports(args, report_json(args.file, blocks, args, version, within, total))) return bad_input;
   return within == total && total > 0 ? ok : not_met;
 }
 
