@@ -1,6 +1,6 @@
 # The twin's guard, and two sabotaged builds of it. Each sabotaged executable compiles
-# sources of the twin again with a sabotage definition and links it ahead of the static
-# libraries, so its object replaces the library's (the archive member is never pulled: every
+# sources of the twin again with a sabotage definition and links them ahead of the static
+# libraries, so their objects replace the library's (an archive member is never pulled: every
 # symbol it defines is already defined). Only these executables carry the definitions.
 derivcheck_unit_test(test_twin_guard
   SOURCES twin_guard_test.cpp
