@@ -82,3 +82,8 @@ add_test(NAME "quickstart: scripts/build.sh in a log is never silent for more th
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_progress_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties("quickstart: scripts/build.sh in a log is never silent for more than 12 s"
                      PROPERTIES LABELS slow TIMEOUT 120)
+
+# derivcheck spot: numeric evidence at file:line:col, within tolerance only under the assumptions,
+# deterministic for a seed, a JSON report, and the exit codes of bad input and usage errors.
+add_test(NAME "cli: spot checks every step numerically at admissible points"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spot_cli_test.sh $<TARGET_FILE:derivcheck> ${PROJECT_SOURCE_DIR})
