@@ -29,11 +29,11 @@ bool block_met(const BlockResult& b, bool strict) {
     if (!s.contradiction.empty()) return false;  // E404: not even an expected refutation is met
   if (b.expect == syntax::Expectation::refuted) {
     for (const auto& s : b.steps)
-      if (s.verdict == Verdict::refuted || s.verdict == Verdict::vacuous) return true;
+      if (s.verdict() == Verdict::refuted || s.verdict() == Verdict::vacuous) return true;
     return false;
   }
   for (const auto& s : b.steps)
-    if (s.verdict != Verdict::proved) return false;
+    if (s.verdict() != Verdict::proved) return false;
   return true;
 }
 
@@ -160,7 +160,7 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
         r.lhs_text = one_line(src.slice(st.from->expr->span));
         r.rhs_text = one_line(src.slice(st.to->expr->span));
         r.cited = names(st.to->by);
-        if (r.verdict == Verdict::proved) {
+        if (r.verdict() == Verdict::proved) {
           for (const auto& u : r.used)
             if (std::find(r.cited.begin(), r.cited.end(), u) == r.cited.end()) {
               sink.warning(diag::Code::uncited_assumption, st.to->span,
@@ -182,16 +182,16 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
           sink.error(diag::Code::contradictory_assumptions, st.to->span, r.contradiction,
                      {"a contradiction proves anything, so no step that uses these assumptions is accepted"});
         }
-        if (r.verdict == Verdict::proved && r.no_admissible_point)
+        if (r.verdict() == Verdict::proved && r.no_admissible_point)
           sink.warning(diag::Code::no_admissible_point, st.to->span,
                        "proved, but no point was found where its assumptions and conditions hold together" +
                            (r.cross_check.note.empty() ? std::string() : " (" + r.cross_check.note + ")"),
                        {"if they never hold, the proof says nothing; --strict fails such a step"});
-        if (r.verdict == Verdict::error)
+        if (r.verdict() == Verdict::error)
           fr.internal_errors.push_back(diag::position(src, st.to->span) + ": " + r.message);
         if (!r.cross_check.agrees) {
           fr.internal_errors.push_back(diag::position(src, st.to->span) + ": the exact verdict '" +
-                                       std::string(core::verdict_name(r.verdict)) +
+                                       std::string(core::verdict_name(r.verdict())) +
                                        "' and the Eigen cross-check disagree (relative difference " +
                                        std::to_string(r.cross_check.max_difference) + ", seed " +
                                        std::to_string(options.seed) + ")");

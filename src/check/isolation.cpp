@@ -14,6 +14,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <new>
+#include <random>
 
 #include "check/format.h"
 #include "check/step_checker.h"
@@ -21,9 +22,30 @@
 
 namespace dc::check {
 
+// The one way besides a Theorem to a proved StepResult: in the parent, the verdict of the child
+// that checked the step (the same binary, running the same core). See src/core/README.md.
+class ChildVerdict {
+ public:
+  static void mark_proved(StepResult& r) { r.proved_in_child_ = true; }
+};
+
 namespace {
 
 using Json = nlohmann::json;
+
+// A proved verdict crosses the pipe only with this run's secret, drawn in the parent before the
+// first fork (the child inherits it) and written only by serialize(), only for a result that
+// is proved: a message written by anyone else cannot claim `proved`.
+const std::string& run_secret() {
+  static const std::string secret = [] {
+    std::random_device rd;
+    std::string s;
+    for (int i = 0; i < 4; ++i) s += std::to_string(rd());
+    return s;
+  }();
+  return secret;
+}
+
 
 // ---- the result as JSON: every field of StepResult, so that nothing is lost in the child ----
 
@@ -41,7 +63,8 @@ std::vector<Assignment> assignments(const Json& j) {
 
 Json to_json(const StepResult& r) {
   Json j;
-  j["verdict"] = int(r.verdict);
+  j["verdict"] = int(r.verdict());
+  if (r.verdict() == core::Verdict::proved) j["proved_by"] = run_secret();
   j["nonzero"] = r.nonzero;
   j["nonnegative"] = r.nonnegative;
   j["used"] = r.used;
@@ -74,7 +97,14 @@ Json to_json(const StepResult& r) {
 
 StepResult step_from_json(const Json& j) {
   StepResult r;
-  r.verdict = core::Verdict(j.at("verdict").get<int>());
+  const auto verdict = core::Verdict(j.at("verdict").get<int>());
+  if (const auto u = unproved_of(verdict)) {
+    r.set_unproved(*u);
+  } else if (j.contains("proved_by") && j["proved_by"] == run_secret()) {
+    ChildVerdict::mark_proved(r);
+  } else {
+    throw std::runtime_error("a proved verdict not sent by this run's checking child");
+  }
   r.nonzero = j.at("nonzero").get<std::vector<std::string>>();
   r.nonnegative = j.at("nonnegative").get<std::vector<std::string>>();
   r.used = j.at("used").get<std::vector<std::string>>();
@@ -113,9 +143,9 @@ StepResult step_from_json(const Json& j) {
   return r;
 }
 
-StepOutcome verdict_only(core::Verdict v, const std::string& message) {
+StepOutcome verdict_only(Unproved v, const std::string& message) {
   StepOutcome o;
-  o.result.verdict = v;
+  o.result.set_unproved(v);
   o.result.message = message;
   return o;
 }
@@ -201,6 +231,7 @@ struct Child {
 };
 
 std::optional<Child> spawn(const std::vector<StepJob>& jobs, std::size_t from, const StepBudget& budget) {
+  run_secret();  // drawn before the fork: parent and child share it
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) return std::nullopt;
   std::fflush(nullptr);  // nothing buffered may be written twice, by parent and child
@@ -287,7 +318,7 @@ class Watch {
     try {
       return deserialize(json);
     } catch (const std::exception& e) {
-      return verdict_only(core::Verdict::error, std::string("internal error: unreadable step result: ") + e.what());
+      return verdict_only(Unproved::error, std::string("internal error: unreadable step result: ") + e.what());
     }
   }
 
@@ -312,16 +343,16 @@ class Watch {
 // What became of the job a child was on when it stopped without finishing it.
 StepOutcome unfinished(const Watch& w, int status, const rusage& usage, const StepBudget& budget) {
   if (w.timed_out())
-    return verdict_only(core::Verdict::limit, "the step ran past its time budget of " + seconds_text(budget.seconds) +
+    return verdict_only(Unproved::limit, "the step ran past its time budget of " + seconds_text(budget.seconds) +
                                                   " (--step-timeout)");
   const std::size_t peak = std::size_t(usage.ru_maxrss) * 1024;
   if (w.over_memory() || (WIFSIGNALED(status) && peak >= budget.memory_bytes * 9 / 10))
-    return verdict_only(core::Verdict::limit, "the step ran past its memory budget of " + gib(budget.memory_bytes) +
+    return verdict_only(Unproved::limit, "the step ran past its memory budget of " + gib(budget.memory_bytes) +
                                                   " (--step-memory)");
   if (WIFSIGNALED(status))
-    return verdict_only(core::Verdict::error, "internal error: the check of this step died with signal " +
+    return verdict_only(Unproved::error, "internal error: the check of this step died with signal " +
                                                   std::string(strsignal(WTERMSIG(status))));
-  return verdict_only(core::Verdict::error, "internal error: the check of this step stopped with exit status " +
+  return verdict_only(Unproved::error, "internal error: the check of this step stopped with exit status " +
                                                 std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1));
 }
 
@@ -358,13 +389,13 @@ StepOutcome run_guarded(const std::function<StepResult()>& check) {
     o.message = e.what();
     return o;
   } catch (const core::LimitError& e) {
-    return verdict_only(core::Verdict::limit, e.what());
+    return verdict_only(Unproved::limit, e.what());
   } catch (const std::bad_alloc&) {
-    return verdict_only(core::Verdict::limit, "the step ran out of memory");
+    return verdict_only(Unproved::limit, "the step ran out of memory");
   } catch (const std::exception& e) {
-    return verdict_only(core::Verdict::error, std::string("internal error while checking the step: ") + e.what());
+    return verdict_only(Unproved::error, std::string("internal error while checking the step: ") + e.what());
   } catch (...) {
-    return verdict_only(core::Verdict::error, "internal error while checking the step (unknown exception)");
+    return verdict_only(Unproved::error, "internal error while checking the step (unknown exception)");
   }
 }
 

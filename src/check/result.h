@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "check/form.h"
+#include "core/theorem.h"
 #include "core/value.h"
 #include "core/verdict.h"
 #include "diag/diagnostic.h"
@@ -37,11 +38,70 @@ struct CrossCheck {
   std::string note{};        // set when the evidence is empty: no point compared, or a difference not resolved
 };
 
+/// The verdicts a step can be given without a Theorem: every one but `proved`.
+enum class Unproved { refuted, vacuous, unknown, limit, error };
+
+constexpr core::Verdict verdict_of(Unproved u) {
+  switch (u) {
+    case Unproved::refuted: return core::Verdict::refuted;
+    case Unproved::vacuous: return core::Verdict::vacuous;
+    case Unproved::unknown: return core::Verdict::unknown;
+    case Unproved::limit: return core::Verdict::limit;
+    case Unproved::error: return core::Verdict::error;
+  }
+  return core::Verdict::unknown;
+}
+
+/// The same, back; nullopt for proved.
+constexpr std::optional<Unproved> unproved_of(core::Verdict v) {
+  switch (v) {
+    case core::Verdict::refuted: return Unproved::refuted;
+    case core::Verdict::vacuous: return Unproved::vacuous;
+    case core::Verdict::unknown: return Unproved::unknown;
+    case core::Verdict::limit: return Unproved::limit;
+    case core::Verdict::error: return Unproved::error;
+    case core::Verdict::proved: break;
+  }
+  return std::nullopt;
+}
+
+class ChildVerdict;  // isolation.cpp: a proved verdict sent by the checking child (src/core/README.md)
+
 struct StepResult {
+  /// A result for the step lhs = rhs: only a core::Theorem about exactly these terms makes it
+  /// proved. A default-constructed result belongs to no step and is never proved.
+  static StepResult for_step(core::TermPtr lhs, core::TermPtr rhs) {
+    StepResult r;
+    r.lhs_term_ = std::move(lhs);
+    r.rhs_term_ = std::move(rhs);
+    return r;
+  }
+
+  /// proved exactly when a Theorem about this step's terms is recorded (or, in the parent of an
+  /// isolated check, when the child that checked the step said so: isolation.cpp).
+  core::Verdict verdict() const {
+    if (proved_in_child_ || (theorem_ && lhs_term_ && theorem_->lhs_term() == lhs_term_ && theorem_->rhs_term() == rhs_term_))
+      return core::Verdict::proved;
+    return verdict_of(unproved_);
+  }
+  const std::optional<core::Theorem>& theorem() const { return theorem_; }
+  /// Records the proof. Refused (false, nothing changes) unless the theorem's lhs and rhs are
+  /// this step's terms, the very ones it was made for.
+  bool set_proved(const core::Theorem& t) {
+    if (!lhs_term_ || t.lhs_term() != lhs_term_ || t.rhs_term() != rhs_term_) return false;
+    theorem_ = t;
+    return true;
+  }
+  /// Any verdict but proved; a recorded theorem is dropped (a vacuous proof is none).
+  void set_unproved(Unproved v) {
+    theorem_.reset();
+    proved_in_child_ = false;
+    unproved_ = v;
+  }
+
   unsigned index = 0;           // 1-based step of the block
   unsigned line = 0, column = 0;
   std::string lhs_text, rhs_text;  // the source text of the two sides
-  core::Verdict verdict = core::Verdict::unknown;
   std::vector<std::string> nonzero;      // "q0^2+q1^2+q2^2+q3^2 != 0" conditions of a proof
   std::vector<std::string> nonnegative;  // arguments of sqrt assumed >= 0
   // the same as reports print them: factored, each factor once, without those the assumptions
@@ -67,6 +127,13 @@ struct StepResult {
   std::string contradiction;             // the assumptions in force contradict each other: why (E404)
   CrossCheck cross_check;
   double seconds = 0;
+
+ private:
+  core::TermPtr lhs_term_, rhs_term_;
+  std::optional<core::Theorem> theorem_;
+  Unproved unproved_ = Unproved::unknown;
+  bool proved_in_child_ = false;
+  friend class ChildVerdict;
 };
 
 struct BlockResult {

@@ -62,7 +62,7 @@ struct Discharger {
 
   // without premises only the term-by-term argument (a^2 + 1 != 0), unless relations of roots
   // or angles may decide it (sin^2 + cos^2 != 0)
-  bool cheap() const { return in.premises.empty() && setting.abstraction().trivial(); }
+  bool cheap() const { return setting.premises().empty() && setting.abstraction().trivial(); }
   // a Groebner basis with a large condition costs more than the rest of the step: those are
   // settled by a witness point (or the infeasibility of all of them together) instead
   static bool small(const GiNaC::ex& c) {
@@ -104,7 +104,7 @@ struct Discharger {
 bool factor_implied(Discharger& d, const GiNaC::ex& f) {
   for (const auto& c : d.discharged_nonzero)
     if (proportional(f, c)) return true;
-  if (d.in.premises.empty()) return false;
+  if (d.setting.premises().empty()) return false;
   for (const auto& c : d.theorem.nonzero())
     if (proportional(f, c)) return false;  // tried whole, above
   if (!Discharger::small(f)) return false;
@@ -127,11 +127,11 @@ std::vector<Condition> sampler_conditions(const core::Theorem& t, const std::vec
 
 // every symbol the same small integer: the points on the boundary the random ones miss
 // (x = 0 for x <= 0 and x >= 0)
-std::optional<ExactPoint> constant_point(const ConstrainedSampler& sampler, const SettleInput& in) {
+std::optional<ExactPoint> constant_point(const ConstrainedSampler& sampler, const core::Theorem& t, const SettleInput& in) {
   for (const int c : {0, 1, -1, 2}) {
     ExactPoint p;
     for (const auto& s : in.symbols) p[s] = c;
-    if (sampler.satisfies(p) && defined_at(in.domain, p)) return p;
+    if (sampler.satisfies(p) && defined_at(t.statement().domain(), p)) return p;
   }
   return std::nullopt;
 }
@@ -144,7 +144,7 @@ std::optional<ExactPoint> find_witness(const core::Theorem& t, const SettleInput
     // discharged ones the premises imply, are the domain's)
     if (auto p = sampler.point(n, in.symbols, in.angles)) return p;
   }
-  return constant_point(sampler, in);
+  return constant_point(sampler, t, in);
 }
 
 std::vector<Constraint> remaining_conditions(const core::Theorem& t) {
@@ -177,9 +177,9 @@ std::vector<GiNaC::ex> condition_expressions(const core::Theorem& t) {
 
 }  // namespace
 
-std::optional<std::string> contradiction(const std::vector<core::Premise>& premises, const TextPrinter& printer) {
-  if (premises.empty()) return std::nullopt;
-  const core::Setting s = core::make_premise_setting(premises, {});
+std::optional<std::string> contradiction(const core::Statement& statement, const TextPrinter& printer) {
+  if (statement.premises().empty()) return std::nullopt;
+  const core::Setting s = core::make_premise_setting(statement, {});
   const core::RealSystem sys = core::make_real_system(s, {});
   const auto why = find_infeasibility(sys, settle_budget());
   if (!why) return std::nullopt;
@@ -193,8 +193,9 @@ Settled settle(const core::Theorem& theorem, const SettleInput& in) {
 #ifdef DERIVCHECK_SABOTAGE_NO_VACUITY
   return out;  // a sabotaged build, made only in tests/sabotage: the suite must notice
 #endif
-  if (theorem.nonzero().empty() && theorem.nonnegative().empty() && in.premises.empty()) return out;
-  const core::Setting setting = core::make_premise_setting(in.premises, condition_expressions(theorem));
+  const bool no_premises = theorem.statement().premises().empty();
+  if (theorem.nonzero().empty() && theorem.nonnegative().empty() && no_premises) return out;
+  const core::Setting setting = core::make_premise_setting(theorem.statement(), condition_expressions(theorem));
   Discharger d{in, setting, theorem, {}, {}};
   for (const auto& c : theorem.nonzero()) d.nonzero(c);
   for (const auto& e : theorem.nonnegative()) d.nonnegative(e);
@@ -206,9 +207,9 @@ Settled settle(const core::Theorem& theorem, const SettleInput& in) {
   out.theorem = d.theorem;
   out.discharged = d.notes;
   const core::Theorem& t = *out.theorem;
-  if (t.nonzero().empty() && t.nonnegative().empty() && in.premises.empty()) return out;
+  if (t.nonzero().empty() && t.nonnegative().empty() && no_premises) return out;
   if ((out.witness = find_witness(t, in))) return out;
-  if (auto c = contradiction(in.premises, in.printer)) {
+  if (auto c = contradiction(t.statement(), in.printer)) {
     out.status = Settled::Status::contradiction;
     out.message = *c;
     return out;

@@ -19,11 +19,10 @@
 
 namespace dc::check {
 
+// The premises and the domain are the theorem's statement's.
 struct SettleInput {
   const sema::Program& program;
-  const std::vector<core::Premise>& premises;
-  const std::vector<Condition>& premise_conditions;  // the same premises, as the sampler takes them
-  const core::Domain& domain;
+  const std::vector<Condition>& premise_conditions;  // the statement's premises, as the sampler takes them
   const std::vector<GiNaC::symbol>& symbols;
   const std::set<GiNaC::ex, GiNaC::ex_is_less>& angles;
   std::uint64_t seed;
@@ -44,7 +43,8 @@ struct Settled {
 
 Settled settle(const core::Theorem& theorem, const SettleInput& in);
 
-/// The premises contradict each other: a core-checked reason, printed; nullopt if none found.
-std::optional<std::string> contradiction(const std::vector<core::Premise>& premises, const TextPrinter& printer);
+/// The statement's premises contradict each other: a core-checked reason, printed; nullopt if
+/// none found.
+std::optional<std::string> contradiction(const core::Statement& statement, const TextPrinter& printer);
 
 }  // namespace dc::check

@@ -10,11 +10,12 @@
 #include "check/cross_check.h"
 #include "check/format.h"
 #include "check/premise_search.h"
-#include "check/sampler.h"
 #include "check/recognise.h"
+#include "check/residual.h"
+#include "check/sampler.h"
 #include "check/settle.h"
 #include "core/abstraction.h"
-#include "core/evaluate.h"
+#include "core/statement.h"
 #include "core/theorem.h"
 
 namespace dc::check {
@@ -64,55 +65,200 @@ core::Premise::Relation relation_of(syntax::Relation::Kind k) {
   return R::eq;
 }
 
-// A premise evaluated exactly, in both the core's form and the sampler's.
-struct Evaluated {
-  core::Premise premise;
-  std::vector<Condition> conditions;
-};
+core::PremiseTerm premise_term(const sema::Assumption& a) { return {a.name, relation_of(a.relation), a.lhs, a.rhs}; }
 
-Evaluated evaluate_premise(const sema::Assumption& a, core::Domain& domain, const core::Limits& limits) {
-  Evaluated e;
-  e.premise.name = a.name;
-  e.premise.relation = relation_of(a.relation);
-  e.premise.lhs = core::evaluate(*a.lhs, domain, limits);
-  e.premise.rhs = core::evaluate(*a.rhs, domain, limits);
-  using CK = Condition::Kind;
-  for (size_t i = 0; i < e.premise.lhs.c.size(); ++i) {
-    const GiNaC::ex d = e.premise.lhs.c[i] - e.premise.rhs.c[i];
-    switch (a.relation) {
-      case syntax::Relation::Kind::eq: e.conditions.push_back({CK::zero, d}); break;
-      case syntax::Relation::Kind::ne: e.conditions.push_back({CK::nonzero, d}); break;
-      case syntax::Relation::Kind::gt: e.conditions.push_back({CK::positive, d}); break;
-      case syntax::Relation::Kind::ge: e.conditions.push_back({CK::nonnegative, d}); break;
-      case syntax::Relation::Kind::lt: e.conditions.push_back({CK::positive, -d}); break;
-      case syntax::Relation::Kind::le: e.conditions.push_back({CK::nonnegative, -d}); break;
-    }
-  }
-  return e;
+// The premises the core evaluates with the step.
+std::vector<core::PremiseTerm> premise_terms(const std::vector<sema::Assumption>& assumptions) {
+  std::vector<core::PremiseTerm> out;
+#ifndef DERIVCHECK_SABOTAGE_IGNORE_ASSUMPTIONS  // a sabotaged build, made only in tests/sabotage
+  for (const auto& a : assumptions) out.push_back(premise_term(a));
+#else
+  (void)assumptions;
+#endif
+  return out;
 }
 
-// Proves lhs = rhs under exactly these premises, or nullopt.
-std::optional<core::Theorem> prove_under(const core::Value& lhs, const core::Value& rhs, const core::Domain& domain,
-                                         const std::vector<core::Premise>& premises, const TextPrinter& printer,
-                                         bool& hit_limit, bool& inconsistent,
-                                         std::vector<core::ZeroProof>* proofs_out = nullptr,
-                                         std::vector<std::string>* labels_out = nullptr) {
-  const core::Setting setting = core::make_setting(lhs, rhs, premises);
-  const ProofSearch found = search_zero_proofs(setting);
-  hit_limit = hit_limit || found.hit_limit;
-  inconsistent = inconsistent || found.inconsistent;
-  if (!found.proofs) return std::nullopt;
-  auto t = core::prove_under_premises(setting, domain, *found.proofs);
-  if (t && proofs_out) *proofs_out = *found.proofs;
-  if (t && labels_out) {
-    // what each generator is, for printing certificates: a premise by name, or a relation
-    labels_out->clear();
-    for (std::size_t i = 0; i < setting.generators().size(); ++i) {
-      const int k = setting.generator_premise()[i];
-      labels_out->push_back(k >= 0 ? setting.premises()[std::size_t(k)].name : "(" + printer.print(setting.generators()[i]) + ")");
+// An evaluated premise as the sampler takes it: one condition per component.
+std::vector<Condition> sampler_conditions(const core::Premise& p) {
+  using CK = Condition::Kind;
+  using R = core::Premise::Relation;
+  std::vector<Condition> out;
+  for (size_t i = 0; i < p.lhs.c.size(); ++i) {
+    const GiNaC::ex d = p.lhs.c[i] - p.rhs.c[i];
+    switch (p.relation) {
+      case R::eq: out.push_back({CK::zero, d}); break;
+      case R::ne: out.push_back({CK::nonzero, d}); break;
+      case R::gt: out.push_back({CK::positive, d}); break;
+      case R::ge: out.push_back({CK::nonnegative, d}); break;
+      case R::lt: out.push_back({CK::positive, -d}); break;
+      case R::le: out.push_back({CK::nonnegative, -d}); break;
     }
   }
-  return t;
+  return out;
+}
+
+// Phase 1, evaluate: the step as the core states it, and what the samplers need of it.
+struct Step {
+  core::Statement statement;
+  std::vector<std::vector<Condition>> premise_conditions;  // per premise of the statement
+  std::vector<Condition> conditions;                       // all of them
+  std::vector<GiNaC::symbol> symbols;
+  std::set<GiNaC::ex, GiNaC::ex_is_less> angles;
+};
+
+Step make_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, const std::vector<sema::Assumption>& assumptions,
+               const CheckOptions& options) {
+  Step s{core::state(lhs_t, rhs_t, premise_terms(assumptions), options.limits), {}, {}, {}, {}};
+  for (const auto& p : s.statement.premises()) {
+    s.premise_conditions.push_back(sampler_conditions(p));
+    s.conditions.insert(s.conditions.end(), s.premise_conditions.back().begin(), s.premise_conditions.back().end());
+  }
+  std::vector<const core::Term*> terms{lhs_t.get(), rhs_t.get()};
+  for (const auto& a : assumptions) terms.push_back(a.lhs.get()), terms.push_back(a.rhs.get());
+  s.symbols = all_symbols(terms);
+  std::vector<GiNaC::ex> all = s.statement.lhs().c;
+  all.insert(all.end(), s.statement.rhs().c.begin(), s.statement.rhs().c.end());
+  for (const auto& c : s.conditions) all.push_back(c.e);
+  s.angles = angle_symbols(all);
+  return s;
+}
+
+std::vector<std::size_t> all_premises(const core::Statement& s) {
+  std::vector<std::size_t> v(s.premises().size());
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = i;
+  return v;
+}
+
+// The differences of the sides with every sin/cos written in terms of one base angle per
+// symbol (cos 2a as cos^2 a - sin^2 a): at a point a = acos(r), GiNaC then evaluates them to
+// algebraic numbers that exact_is_zero decides, where sin(2 acos(r)) would stay opaque.
+std::vector<GiNaC::ex> point_differences(const Step& step) {
+  const core::Value &lhs = step.statement.lhs(), &rhs = step.statement.rhs();
+  std::vector<GiNaC::ex> diffs;
+  for (std::size_t i = 0; i < lhs.c.size(); ++i) diffs.push_back(lhs.c[i] - rhs.c[i]);
+  std::vector<GiNaC::ex> everything = diffs;  // the premises' angles take part in the base angles
+  for (const auto& c : step.conditions) everything.push_back(c.e);
+  core::Abstraction trig(everything);
+  GiNaC::exmap back;
+  std::vector<GiNaC::ex> translated;
+  for (const auto& d : diffs) translated.push_back(trig.translate(d));
+  for (const auto& v : trig.variables()) back[v.var] = v.atom;
+  std::vector<GiNaC::ex> out;
+  // atoms may hold translated variables (sqrt(1 - %c1^2)): substitute until none is left
+  for (const auto& t : translated) {
+    GiNaC::ex e = t;
+    for (int level = 0; level < 8; ++level) {
+      const GiNaC::ex next = e.subs(back);
+      if (next.is_equal(e)) break;
+      e = next;
+    }
+    out.push_back(e);
+  }
+  return out;
+}
+
+// Phase 2, screen (and later the rest of the search): a counterexample, an exact point inside
+// the domain, satisfying every premise, where the sides differ.
+class PointSearch {
+ public:
+  PointSearch(const Step& step, const sema::Program& program, std::uint64_t seed)
+      : step_(step), sampler_(program, seed, step.conditions), diffs_(point_differences(step)) {}
+
+  void run(unsigned from, unsigned to) {
+    for (unsigned n = from; n < to && !found_exact(); ++n) {
+      const auto p = sampler_.point(n, step_.symbols, step_.angles);
+      if (!p || !defined_at(step_.statement.domain(), *p)) continue;
+      bool exact = true, differs = false;
+      for (const auto& d : diffs_)
+        if (!is_zero_at(d, *p, exact)) differs = true;
+      if (!differs) continue;
+      if (!witness || exact) witness = *p, exact_ = exact;
+    }
+  }
+  bool found_exact() const { return witness && exact_; }
+  bool exact() const { return exact_; }
+  std::optional<ExactPoint> witness;
+
+ private:
+  const Step& step_;
+  ConstrainedSampler sampler_;
+  std::vector<GiNaC::ex> diffs_;
+  bool exact_ = false;
+};
+
+// Is there, among a few sample points satisfying the conditions, one where the sides differ?
+// A cheap screen before an expensive proof attempt that would then fail anyway.
+bool differs_somewhere(const core::Statement& s, const Step& step, const sema::Program& program, std::uint64_t seed,
+                       const std::vector<Condition>& conditions) {
+  ConstrainedSampler sampler(program, seed, conditions);
+  for (unsigned n = 0; n < 8; ++n) {
+    const auto p = sampler.point(n, step.symbols, step.angles);
+    if (!p || !defined_at(s.domain(), *p)) continue;
+    for (std::size_t i = 0; i < s.lhs().c.size(); ++i) {
+      bool exact = true;
+      if (!is_zero_at(s.lhs().c[i] - s.rhs().c[i], *p, exact)) return true;
+    }
+  }
+  return false;
+}
+
+// Phase 3, prove: lhs = rhs under exactly these premises of the statement.
+struct UnderPremises {
+  std::optional<core::Theorem> theorem;
+  std::vector<core::ZeroProof> proofs;  // the certificate, when proved
+  std::vector<std::string> labels;      // what each generator is: a premise by name, or a relation
+  bool hit_limit = false, inconsistent = false;
+};
+
+UnderPremises prove_under(const core::Statement& s, const std::vector<std::size_t>& premises, const TextPrinter& printer) {
+  UnderPremises out;
+  const core::Setting setting = core::make_setting(s, premises);
+  const ProofSearch found = search_zero_proofs(setting);
+  out.hit_limit = found.hit_limit;
+  out.inconsistent = found.inconsistent;
+  if (!found.proofs) return out;
+  out.theorem = core::prove_under_premises(setting, *found.proofs);
+  if (!out.theorem) return out;
+  out.proofs = *found.proofs;
+  for (std::size_t i = 0; i < setting.generators().size(); ++i) {
+    const int k = setting.generator_premise()[i];
+    out.labels.push_back(k >= 0 ? setting.premises()[std::size_t(k)].name : "(" + printer.print(setting.generators()[i]) + ")");
+  }
+  return out;
+}
+
+// ... and minimise the premises: drop each one the proof does not need.
+UnderPremises minimise(UnderPremises proved, const Step& step, const sema::Program& program, std::uint64_t seed,
+                       const TextPrinter& printer) {
+  const auto& premises = step.statement.premises();
+  const auto& used = proved.theorem->hypotheses();
+  std::vector<std::size_t> needed;
+  for (std::size_t k = 0; k < premises.size(); ++k)
+    if (std::find(used.begin(), used.end(), premises[k].name) != used.end()) needed.push_back(k);
+  for (std::size_t i = 0; i < needed.size();) {
+    std::vector<std::size_t> fewer = needed;
+    fewer.erase(fewer.begin() + long(i));
+    std::vector<Condition> fewer_conditions;
+    for (std::size_t k = 0; k < premises.size(); ++k)
+      for (std::size_t f : fewer)
+        if (premises[k].name == premises[f].name)
+          fewer_conditions.insert(fewer_conditions.end(), step.premise_conditions[k].begin(), step.premise_conditions[k].end());
+    // a counterexample without it shows the premise is needed: no proof attempt then
+    if (differs_somewhere(step.statement, step, program, seed, fewer_conditions)) {
+      ++i;
+      continue;
+    }
+    UnderPremises attempt = prove_under(step.statement, fewer, printer);
+    if (attempt.theorem) {
+      needed = fewer;
+      proved.theorem = std::move(attempt.theorem);
+      proved.proofs = std::move(attempt.proofs);
+      proved.labels = std::move(attempt.labels);
+    } else {
+      ++i;
+    }
+  }
+  return proved;
 }
 
 // A sum of even powers with positive coefficients: a condition e >= 0 not worth printing.
@@ -142,25 +288,8 @@ bool obviously_nonnegative(const GiNaC::ex& e) {
   return term_ok(x);
 }
 
-// Is there, among a few sample points satisfying the conditions, one where the sides differ?
-// A cheap screen before an expensive proof attempt that would then fail anyway.
-bool differs_somewhere(const core::Value& lhs, const core::Value& rhs, const core::Domain& domain,
-                       const sema::Program& program, std::uint64_t seed, const std::vector<Condition>& conditions,
-                       const std::vector<GiNaC::symbol>& symbols, const std::set<GiNaC::ex, GiNaC::ex_is_less>& angles) {
-  ConstrainedSampler sampler(program, seed, conditions);
-  for (unsigned n = 0; n < 8; ++n) {
-    const auto p = sampler.point(n, symbols, angles);
-    if (!p || !defined_at(domain, *p)) continue;
-    for (std::size_t i = 0; i < lhs.c.size(); ++i) {
-      bool exact = true;
-      if (!is_zero_at(lhs.c[i] - rhs.c[i], *p, exact)) return true;
-    }
-  }
-  return false;
-}
-
 void record_theorem(StepResult& r, const core::Theorem& t, const TextPrinter& pr) {
-  r.verdict = Verdict::proved;
+  if (!r.set_proved(t)) throw std::logic_error("check_step: a theorem about another step");
   // sorted as printed: GiNaC's own order of expressions depends on hash seeds that vary
   // between runs, and reports must be the same bytes every time
   for (const auto& e : t.nonzero()) r.nonzero.push_back(pr.print(e) + " != 0");
@@ -171,23 +300,11 @@ void record_theorem(StepResult& r, const core::Theorem& t, const TextPrinter& pr
   r.used = t.hypotheses();
 }
 
-// The residual as a scalar times a value of the step's shape, when the recogniser finds one
-// (presentation only; the components stay in r.residual).
-void show_residual(StepResult& r, const core::Value& difference, const sema::Program& program, const TextPrinter& printer) {
-  // reading back divides and normalises every component once per candidate: on a residual of
-  // thousands of terms (double_angle_twin) that costs more than the step's budget
-  if (r.residual_value.size() > 3000) return;
-  if (const FormPtr f = Recogniser(program).value(difference)) {
-    r.residual_form = f;
-    r.residual_shown = printer.print(*f);
-  }
-}
-
 // A settled proof: proved with its witness (or the W403 flag), or not proved at all.
 void record_settled(StepResult& r, const Settled& s, const sema::Program& program, const TextPrinter& pr) {
   using S = Settled::Status;
   if (s.status == S::vacuous || s.status == S::contradiction) {
-    r.verdict = Verdict::vacuous;
+    r.set_unproved(Unproved::vacuous);
     r.message = s.message;
     if (s.status == S::contradiction) r.contradiction = s.message;
     return;
@@ -221,6 +338,110 @@ void certificate_texts(StepResult& r, const std::vector<core::ZeroProof>& proofs
   }
 }
 
+// The context the phases after evaluation share.
+struct Context {
+  const Step& step;
+  const sema::Program& program;
+  const std::vector<Candidate>& candidates;
+  const CheckOptions& options;
+  const TextPrinter printer;
+  Trace trace;
+};
+
+// Phase 3: a Theorem for the step, exact or under a minimal set of premises (with its
+// certificate in r), or nullopt with whether the search ran out of budget or met inconsistent
+// premises.
+std::optional<core::Theorem> prove_step(StepResult& r, Context& cx, bool& hit_limit, bool& inconsistent) {
+  if (auto exact = core::prove_equal(cx.step.statement)) return exact;
+  cx.trace.phase("prove_equal");
+  UnderPremises found = prove_under(cx.step.statement, all_premises(cx.step.statement), cx.printer);
+  cx.trace.phase("prove_under");
+  hit_limit = found.hit_limit;
+  inconsistent = found.inconsistent;
+  if (!found.theorem) return std::nullopt;
+  found = minimise(std::move(found), cx.step, cx.program, cx.options.seed, cx.printer);
+  cx.trace.phase("minimize");
+  if (!found.theorem->hypotheses().empty()) certificate_texts(r, found.proofs, found.labels, cx.printer);
+  return found.theorem;
+}
+
+// Phase 4, explain a failure: the residual, a counterexample or why there is none, and a hint
+// at a condition under which the step would hold.
+void explain_failure(StepResult& r, Context& cx, PointSearch& search, unsigned screened, bool hit_limit,
+                     bool inconsistent) {
+  const core::Statement& s = cx.step.statement;
+  const core::Value difference = normal_difference(s.lhs(), s.rhs());
+  for (const auto& d : difference.c) r.residual.push_back(cx.printer.print(d));
+  r.residual_value = join_value(s.lhs().type, r.residual);
+  show_residual(r, difference, cx.program, cx.printer);
+  cx.trace.phase("residual");
+  if (!search.found_exact()) search.run(screened, cx.options.samples);
+  cx.trace.phase("search");
+  if (search.witness) {
+    const ExactPoint& p = *search.witness;
+    Counterexample ce;
+    ce.point = describe_point(p, cx.program);
+    const core::Value lp = at_point(s.lhs(), p), rp = at_point(s.rhs(), p);
+    ce.lhs = cx.printer.components(lp);
+    ce.rhs = cx.printer.components(rp);
+    ce.lhs_value = join_value(lp.type, ce.lhs);
+    ce.rhs_value = join_value(rp.type, ce.rhs);
+    ce.exact = search.exact();
+    r.counterexample = ce;
+    r.set_unproved(Unproved::refuted);
+    r.cross_check = twin_confirms_difference(*s.lhs_term(), *s.rhs_term(), p, lp, rp);
+  } else {
+    // no point satisfies the assumptions here: do they contradict each other?
+    if (const auto c = contradiction(s, cx.printer))  // nullopt without premises
+      r.contradiction = *c;
+    r.set_unproved(hit_limit ? Unproved::limit : Unproved::unknown);
+    r.message = !r.contradiction.empty() ? r.contradiction
+                : inconsistent ? "the assumptions in force contradict each other"
+                : hit_limit ? "the proof search ran out of its budget"
+                            : "not proved, and no counterexample found at " + std::to_string(cx.options.samples) + " points";
+    r.cross_check.agrees = true;  // unknown makes no claim for the twin to contradict
+  }
+  // would it hold under a condition the author did not state?
+  for (const auto& c : cx.candidates) {
+    std::optional<core::Statement> more;
+    try {
+      more = core::with_premise(s, premise_term(c.premise), cx.options.limits);
+    } catch (const std::exception&) {
+      continue;
+    }
+    std::vector<Condition> more_conditions = cx.step.conditions;
+    const auto extra = sampler_conditions(more->premises().back());
+    more_conditions.insert(more_conditions.end(), extra.begin(), extra.end());
+    if (differs_somewhere(*more, cx.step, cx.program, cx.options.seed, more_conditions)) continue;
+    const UnderPremises attempt = prove_under(*more, all_premises(*more), cx.printer);
+    if (attempt.theorem && !attempt.inconsistent) {
+      r.hints.push_back(std::string(r.verdict() == Verdict::refuted ? "refuted in general; " : "") + "holds if " + c.label);
+      break;  // the first that works: the file's own assumptions come first
+    }
+  }
+}
+
+// Phase 5, cross-check a proved step: the twin samples where the claim is meant to hold,
+// points satisfying the premises.
+void cross_check_proved(StepResult& r, Context& cx, const std::optional<ExactPoint>& admissible) {
+  const Step& step = cx.step;
+  const core::Statement& s = step.statement;
+  ConstrainedSampler twin_sampler(cx.program, cx.options.seed + 1, step.conditions);
+  unsigned next = 0;
+  auto draw = [&](std::uint64_t) -> std::optional<GiNaC::exmap> {
+    for (unsigned tries = 0; tries < 8; ++tries)
+      if (auto p = twin_sampler.point(next++, step.symbols, step.angles)) return *p;
+    return std::nullopt;
+  };
+  r.cross_check = twin_agrees(*s.lhs_term(), *s.rhs_term(), step.symbols, s.domain(), cx.options.seed, cx.options.twin_points,
+                              step.conditions.empty() ? std::function<std::optional<GiNaC::exmap>(std::uint64_t)>() : draw);
+  // agreement on no point is no evidence: compare at the witness, or say that none was found
+  if (r.cross_check.points == 0 && admissible)
+    r.cross_check = twin_agrees(*s.lhs_term(), *s.rhs_term(), step.symbols, s.domain(), cx.options.seed, 1,
+                                [&](std::uint64_t) -> std::optional<GiNaC::exmap> { return *admissible; });
+  if (r.cross_check.points == 0) r.no_admissible_point = true;
+}
+
 }  // namespace
 
 diag::Code eval_error_code(core::EvalError::Kind k) {
@@ -238,214 +459,42 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
                       const std::vector<sema::Assumption>& premise_terms, const std::vector<Candidate>& candidates,
                       const CheckOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  StepResult r;
-  core::Domain domain;
-  core::Value lhs, rhs;
-  std::vector<Evaluated> premises;
+  StepResult r = StepResult::for_step(lhs_t, rhs_t);
+  std::optional<Step> step;
   try {
-    lhs = core::evaluate(*lhs_t, domain, options.limits);
-    rhs = core::evaluate(*rhs_t, domain, options.limits);
-#ifndef DERIVCHECK_SABOTAGE_IGNORE_ASSUMPTIONS  // a sabotaged build, made only in tests/sabotage
-    for (const auto& a : premise_terms) premises.push_back(evaluate_premise(a, domain, options.limits));
-#endif
+    step = make_step(lhs_t, rhs_t, premise_terms, options);
   } catch (const core::LimitError& e) {
-    r.verdict = Verdict::limit;
+    r.set_unproved(Unproved::limit);
     r.message = e.what();
     return r;
   } catch (const core::EvalError& e) {
     throw StepInputError(eval_error_code(e.kind), e.what());
   }
-  std::vector<const core::Term*> terms{lhs_t.get(), rhs_t.get()};
-  for (const auto& a : premise_terms) terms.push_back(a.lhs.get()), terms.push_back(a.rhs.get());
-  const auto symbols = all_symbols(terms);
-  const TextPrinter printer(program);
-  r.type = lhs.type.name();
-
-  std::vector<core::Premise> core_premises;
-  std::vector<Condition> conditions;
-  for (const auto& p : premises) {
-    core_premises.push_back(p.premise);
-    conditions.insert(conditions.end(), p.conditions.begin(), p.conditions.end());
-  }
-  std::vector<GiNaC::ex> all = lhs.c;
-  all.insert(all.end(), rhs.c.begin(), rhs.c.end());
-  for (const auto& c : conditions) all.push_back(c.e);
-  const auto angles = angle_symbols(all);
-  ConstrainedSampler sampler(program, options.seed, conditions);
-
-  // A counterexample: an exact point inside the domain, satisfying every premise, where the
-  // sides differ. Tried on a few points first (cheap), the rest after the proof attempts.
-  // The differences with every sin/cos written in terms of one base angle per symbol (cos 2a
-  // as cos^2 a - sin^2 a): at a point a = acos(r), GiNaC then evaluates them to algebraic
-  // numbers that exact_is_zero decides, where sin(2 acos(r)) would stay opaque.
-  std::vector<GiNaC::ex> point_diffs;
-  {
-    std::vector<GiNaC::ex> diffs;
-    for (std::size_t i = 0; i < lhs.c.size(); ++i) diffs.push_back(lhs.c[i] - rhs.c[i]);
-    std::vector<GiNaC::ex> everything = diffs;  // the premises' angles take part in the base angles
-    for (const auto& c : conditions) everything.push_back(c.e);
-    core::Abstraction trig(everything);
-    GiNaC::exmap back;
-    std::vector<GiNaC::ex> translated;
-    for (const auto& d : diffs) translated.push_back(trig.translate(d));
-    for (const auto& v : trig.variables()) back[v.var] = v.atom;
-    // atoms may hold translated variables (sqrt(1 - %c1^2)): substitute until none is left
-    for (const auto& t : translated) {
-      GiNaC::ex e = t;
-      for (int level = 0; level < 8; ++level) {
-        const GiNaC::ex next = e.subs(back);
-        if (next.is_equal(e)) break;
-        e = next;
-      }
-      point_diffs.push_back(e);
-    }
-  }
-  std::optional<ExactPoint> witness;
-  bool witness_exact = false;
-  auto search_points = [&](unsigned from, unsigned to) {
-    for (unsigned n = from; n < to && !(witness && witness_exact); ++n) {
-      const auto p = sampler.point(n, symbols, angles);
-      if (!p || !defined_at(domain, *p)) continue;
-      bool exact = true, differs = false;
-      for (const auto& d : point_diffs)
-        if (!is_zero_at(d, *p, exact)) differs = true;
-      if (!differs) continue;
-      if (!witness || exact) witness = *p, witness_exact = exact;
-    }
-  };
-  Trace trace;
-  trace.phase("evaluate");
+  Context cx{*step, program, candidates, options, TextPrinter(program), {}};
+  r.type = step->statement.lhs().type.name();
+  PointSearch search(*step, program, options.seed);
+  cx.trace.phase("evaluate");
   const unsigned screen = std::min(3u, options.samples);
-  search_points(0, screen);
-  trace.phase("screen");
+  search.run(0, screen);
+  cx.trace.phase("screen");
 
   bool hit_limit = false, inconsistent = false;
   std::optional<core::Theorem> proof;
-  if (!(witness && witness_exact)) {
-    if (auto exact = core::prove_equal(lhs, rhs, domain)) {
-      proof = exact;
-    } else {
-      trace.phase("prove_equal");
-      std::vector<core::ZeroProof> proofs;
-      std::vector<std::string> labels;
-      auto t = prove_under(lhs, rhs, domain, core_premises, printer, hit_limit, inconsistent, &proofs, &labels);
-      trace.phase("prove_under");
-      if (t) {
-        // a minimal set of premises: drop each one the proof does not need
-        std::vector<core::Premise> needed;
-        for (const auto& p : core_premises)
-          if (std::find(t->hypotheses().begin(), t->hypotheses().end(), p.name) != t->hypotheses().end())
-            needed.push_back(p);
-        for (std::size_t i = 0; i < needed.size();) {
-          std::vector<core::Premise> fewer = needed;
-          fewer.erase(fewer.begin() + long(i));
-          std::vector<Condition> fewer_conditions;
-          for (const auto& ev : premises)
-            for (const auto& f : fewer)
-              if (ev.premise.name == f.name) fewer_conditions.insert(fewer_conditions.end(), ev.conditions.begin(), ev.conditions.end());
-          bool lim = false, inc = false;
-          std::vector<core::ZeroProof> fewer_proofs;
-          std::vector<std::string> fewer_labels;
-          // a counterexample without it shows the premise is needed: no proof attempt then
-          if (differs_somewhere(lhs, rhs, domain, program, options.seed, fewer_conditions, symbols, angles)) {
-            ++i;
-            continue;
-          }
-
-          if (auto t2 = prove_under(lhs, rhs, domain, fewer, printer, lim, inc, &fewer_proofs, &fewer_labels)) {
-            needed = fewer;
-            t = t2;
-            proofs = fewer_proofs;
-            labels = fewer_labels;
-          } else {
-            ++i;
-          }
-        }
-        trace.phase("minimize");
-        proof = t;
-        if (!t->hypotheses().empty()) certificate_texts(r, proofs, labels, printer);
-      }
-    }
-  }
-
+  if (!search.found_exact()) proof = prove_step(r, cx, hit_limit, inconsistent);
   std::optional<ExactPoint> admissible;  // where the proved step's assumptions and conditions hold
   if (proof) {
-    const Settled settled = settle(*proof, {program, core_premises, conditions, domain, symbols, angles, options.seed, printer});
-    trace.phase("settle");
-    record_settled(r, settled, program, printer);
+    const Settled settled = settle(*proof, {program, step->conditions, step->symbols, step->angles, options.seed, cx.printer});
+    cx.trace.phase("settle");
+    record_settled(r, settled, program, cx.printer);
     admissible = settled.witness;
   }
-  if (r.verdict == Verdict::vacuous) {
+  if (r.verdict() == Verdict::vacuous)
     r.cross_check.agrees = true;  // no point to compare at
-  } else if (r.verdict != Verdict::proved) {
-    const core::Value difference{lhs.type, core::normal_difference(lhs, rhs)};
-    for (const auto& d : difference.c) r.residual.push_back(printer.print(d));
-    r.residual_value = join_value(lhs.type, r.residual);
-    show_residual(r, difference, program, printer);
-    trace.phase("residual");
-    if (!(witness && witness_exact)) search_points(screen, options.samples);
-    trace.phase("search");
-    if (witness) {
-      const ExactPoint& p = *witness;
-      Counterexample ce;
-      ce.point = describe_point(p, program);
-      const core::Value lp = at_point(lhs, p), rp = at_point(rhs, p);
-      ce.lhs = printer.components(lp);
-      ce.rhs = printer.components(rp);
-      ce.lhs_value = join_value(lp.type, ce.lhs);
-      ce.rhs_value = join_value(rp.type, ce.rhs);
-      ce.exact = witness_exact;
-      r.counterexample = ce;
-      r.verdict = Verdict::refuted;
-      r.cross_check = twin_confirms_difference(*lhs_t, *rhs_t, p, lp, rp);
-    } else {
-      // no point satisfies the assumptions here: do they contradict each other?
-      if (const auto c = contradiction(core_premises, printer))  // nullopt without premises
-        r.contradiction = *c;
-      r.verdict = hit_limit ? Verdict::limit : Verdict::unknown;
-      r.message = !r.contradiction.empty() ? r.contradiction
-                  : inconsistent ? "the assumptions in force contradict each other"
-                  : hit_limit ? "the proof search ran out of its budget"
-                              : "not proved, and no counterexample found at " + std::to_string(options.samples) + " points";
-      r.cross_check.agrees = true;  // unknown makes no claim for the twin to contradict
-    }
-    // would it hold under a condition the author did not state?
-    for (const auto& c : candidates) {
-      core::Domain d2 = domain;
-      std::vector<core::Premise> more = core_premises;
-      std::vector<Condition> more_conditions = conditions;
-      try {
-        const Evaluated extra = evaluate_premise(c.premise, d2, options.limits);
-        more.push_back(extra.premise);
-        more_conditions.insert(more_conditions.end(), extra.conditions.begin(), extra.conditions.end());
-      } catch (const std::exception&) {
-        continue;
-      }
-      if (differs_somewhere(lhs, rhs, d2, program, options.seed, more_conditions, symbols, angles)) continue;
-      bool lim = false, inc = false;
-      if (prove_under(lhs, rhs, d2, more, printer, lim, inc) && !inc) {
-        r.hints.push_back(std::string(r.verdict == Verdict::refuted ? "refuted in general; " : "") + "holds if " + c.label);
-        break;  // the first that works: the file's own assumptions come first
-      }
-    }
-  } else {
-    // the twin samples where the claim is meant to hold: points satisfying the premises
-    ConstrainedSampler twin_sampler(program, options.seed + 1, conditions);
-    unsigned next = 0;
-    auto draw = [&](std::uint64_t) -> std::optional<GiNaC::exmap> {
-      for (unsigned tries = 0; tries < 8; ++tries)
-        if (auto p = twin_sampler.point(next++, symbols, angles)) return *p;
-      return std::nullopt;
-    };
-    r.cross_check = twin_agrees(*lhs_t, *rhs_t, symbols, domain, options.seed, options.twin_points,
-                                conditions.empty() ? std::function<std::optional<GiNaC::exmap>(std::uint64_t)>() : draw);
-    // agreement on no point is no evidence: compare at the witness, or say that none was found
-    if (r.cross_check.points == 0 && admissible)
-      r.cross_check = twin_agrees(*lhs_t, *rhs_t, symbols, domain, options.seed, 1,
-                                  [&](std::uint64_t) -> std::optional<GiNaC::exmap> { return *admissible; });
-    if (r.cross_check.points == 0) r.no_admissible_point = true;
-  }
-  trace.phase("hints / cross-check");
+  else if (r.verdict() != Verdict::proved)
+    explain_failure(r, cx, search, screen, hit_limit, inconsistent);
+  else
+    cross_check_proved(r, cx, admissible);
+  cx.trace.phase("hints / cross-check");
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

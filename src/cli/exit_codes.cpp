@@ -9,7 +9,7 @@ namespace {
 using core::Verdict;
 
 bool has_verdict(const check::BlockResult& b, Verdict v) {
-  return std::any_of(b.steps.begin(), b.steps.end(), [&](const check::StepResult& s) { return s.verdict == v; });
+  return std::any_of(b.steps.begin(), b.steps.end(), [&](const check::StepResult& s) { return s.verdict() == v; });
 }
 
 /// A block that did not meet its expectation only because some of its steps hit a limit: with
@@ -21,7 +21,7 @@ bool unmet_only_by_limit(const check::BlockResult& b, bool strict) {
   // expect refuted: no step was refuted (else it would be met); a limit step may hide one
   if (b.expect == syntax::Expectation::refuted) return true;
   return std::all_of(b.steps.begin(), b.steps.end(),
-                     [](const auto& s) { return s.verdict == Verdict::proved || s.verdict == Verdict::limit; });
+                     [](const auto& s) { return s.verdict() == Verdict::proved || s.verdict() == Verdict::limit; });
 }
 
 /// The order of precedence: 70 > 65 > 1 > 3 > 0 (2, usage, never comes from a run).

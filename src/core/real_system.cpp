@@ -100,7 +100,7 @@ bool contains(const std::vector<GiNaC::symbol>& v, const GiNaC::ex& s) {
 }  // namespace
 
 RealSystem make_real_system(const Setting& setting, const std::vector<Constraint>& extra) {
-  RealSystem sys;
+  RealSystem sys(setting.statement());
   std::vector<GiNaC::symbol> slack, rabinowitsch;
   Builder b{sys, sys.generators_, sys.origin_, slack, rabinowitsch, sys.fresh_};
   for (std::size_t i = 0; i < setting.premises().size(); ++i) {
@@ -178,7 +178,7 @@ bool verify_infeasible(const std::vector<GiNaC::ex>& gens, const SignFacts& fact
 std::optional<Infeasibility> prove_infeasible(const RealSystem& system, const InfeasibilityProof& proof) {
   std::vector<std::size_t> used;
   if (!verify_infeasible(system.generators_, system.facts_, proof, used, 0)) return std::nullopt;
-  Infeasibility why;
+  Infeasibility why(system.statement_);
   why.p_ = GiNaC::expand(proof.p);
   why.constraints_ = system.extra_;
   for (std::size_t i : used) {
@@ -194,7 +194,7 @@ std::optional<Infeasibility> prove_infeasible(const RealSystem& system, const In
 }
 
 std::optional<Theorem> discharge(const Theorem& theorem, const Infeasibility& why) {
-  if (why.constraints().size() != 1) return std::nullopt;
+  if (why.constraints().size() != 1 || !why.statement().same(theorem.statement())) return std::nullopt;
   const Constraint& c = why.constraints()[0];
   Theorem t = theorem;
   auto drop = [](std::vector<GiNaC::ex>& v, const GiNaC::ex& e) {
@@ -208,6 +208,7 @@ std::optional<Theorem> discharge(const Theorem& theorem, const Infeasibility& wh
                        : c.kind == Constraint::Kind::positive ? drop(t.nonnegative_, -c.e)
                                                               : false;
   if (!dropped) return std::nullopt;
+  t.discharges_.push_back({c.kind == Constraint::Kind::zero, c.kind == Constraint::Kind::zero ? c.e : -c.e, why.premises()});
   for (const auto& p : why.premises())
     if (std::find(t.hypotheses_.begin(), t.hypotheses_.end(), p) == t.hypotheses_.end()) t.hypotheses_.push_back(p);
   return t;

@@ -46,7 +46,8 @@ class RealSystem {
   const std::vector<std::pair<GiNaC::symbol, GiNaC::ex>>& fresh() const { return fresh_; }
 
  private:
-  RealSystem() = default;
+  explicit RealSystem(Statement s) : statement_(std::move(s)) {}
+  Statement statement_;  // whose premises the system holds
   std::vector<std::pair<GiNaC::symbol, GiNaC::ex>> fresh_;
   std::vector<GiNaC::ex> generators_;
   std::vector<int> origin_;  // premise index, -1 definitional, -2 - k for extra constraint k
@@ -80,9 +81,12 @@ class Infeasibility {
   /// The certificate's p: an expression in the system's variables that the system forces to 0
   /// and that is positive term by term.
   const GiNaC::ex& certificate() const { return p_; }
+  /// Whose premises these are.
+  const Statement& statement() const { return statement_; }
 
  private:
-  Infeasibility() = default;
+  explicit Infeasibility(Statement s) : statement_(std::move(s)) {}
+  Statement statement_;
   GiNaC::ex p_;
   std::vector<std::string> premises_;
   std::vector<Constraint> constraints_;
@@ -99,9 +103,10 @@ std::vector<GiNaC::ex> monomials_of(const GiNaC::ex& p);
 std::optional<Infeasibility> prove_infeasible(const RealSystem& system, const InfeasibilityProof& proof);
 
 /// The theorem without one of its conditions, which the premises imply: `why` must show that
-/// the premises and the condition's negation, its one extra constraint (`c = 0` for `c != 0`,
-/// `-c > 0` for `c >= 0`), have no real point. The premises it used join the theorem's
-/// hypotheses. nullopt when `why` is not about a condition of the theorem.
+/// the premises of the theorem's own statement and the condition's negation, its one extra
+/// constraint (`c = 0` for `c != 0`, `-c > 0` for `c >= 0`), have no real point. The premises
+/// it used join the theorem's hypotheses, and the new theorem records the discharge. nullopt
+/// when `why` is not about a condition of the theorem, or about other premises.
 std::optional<Theorem> discharge(const Theorem& theorem, const Infeasibility& why);
 
 }  // namespace dc::core

@@ -9,18 +9,8 @@
 
 namespace dc::core {
 
-std::vector<GiNaC::ex> normal_difference(const Value& lhs, const Value& rhs) {
-  if (!(lhs.type == rhs.type)) throw std::logic_error("normal_difference: shapes differ");
-  std::vector<GiNaC::ex> out;
-  out.reserve(lhs.c.size());
-  for (size_t i = 0; i < lhs.c.size(); ++i) {
-    const auto [num, den] = lowest_terms(lhs.c[i] - rhs.c[i]);
-    out.push_back(num / den);
-  }
-  return out;
-}
-
-std::optional<Theorem> prove_equal(const Value& lhs, const Value& rhs, const Domain& domain) {
+std::optional<Theorem> prove_equal(const Statement& statement) {
+  const Value &lhs = statement.lhs(), &rhs = statement.rhs();
   if (!(lhs.type == rhs.type)) return std::nullopt;
   for (size_t i = 0; i < lhs.c.size(); ++i) {
     // the fast path for rational functions (FLINT); GiNaC's normal() for everything else
@@ -30,39 +20,15 @@ std::optional<Theorem> prove_equal(const Value& lhs, const Value& rhs, const Dom
     }
     if (!GiNaC::normal(GiNaC::expand(lhs.c[i] - rhs.c[i])).is_zero()) return std::nullopt;
   }
-  Theorem t;
-  t.nonzero_ = nonzero_conditions(domain);
-  t.nonnegative_ = domain.nonnegative;
+  Theorem t(statement);
+  t.nonzero_ = nonzero_conditions(statement.domain());
+  t.nonnegative_ = statement.domain().nonnegative;
   return t;
 }
 
-std::optional<Theorem> prove_by_certificate(const Value& lhs, const Value& rhs, const Domain& domain,
-                                            const std::vector<Hypothesis>& hypotheses,
-                                            const Certificate& certificate) {
-  if (!(lhs.type == rhs.type) || certificate.size() != lhs.c.size()) return std::nullopt;
-  Domain cleared = domain;
-  const auto diffs = normal_difference(lhs, rhs);
-  for (size_t k = 0; k < diffs.size(); ++k) {
-    if (certificate[k].size() != hypotheses.size()) return std::nullopt;
-    GiNaC::ex rest = GiNaC::expand(diffs[k].numer());
-    for (size_t i = 0; i < hypotheses.size(); ++i) rest -= certificate[k][i] * hypotheses[i].g;
-    if (!GiNaC::expand(rest).is_zero()) return std::nullopt;
-    cleared.require_nonzero(diffs[k].denom());
-  }
-  Theorem t;
-  t.nonzero_ = nonzero_conditions(cleared);
-  t.nonnegative_ = domain.nonnegative;
-  for (size_t i = 0; i < hypotheses.size(); ++i) {
-    bool used = false;
-    for (const auto& row : certificate) used = used || !row[i].is_zero();
-    if (used) t.hypotheses_.push_back(hypotheses[i].name);
-  }
-  return t;
+std::optional<Theorem> prove_equal(const TermPtr& lhs, const TermPtr& rhs, const Limits& limits) {
+  return prove_equal(state(lhs, rhs, {}, limits));
 }
-
-}  // namespace dc::core
-
-namespace dc::core {
 
 namespace {
 
@@ -142,25 +108,31 @@ bool verify_zero(const GiNaC::ex& p, const ZeroProof& proof, const Setting& s, s
 
 GiNaC::ex Setting::translate(const GiNaC::ex& e) const { return abstraction_.translate(e); }
 
-Setting make_setting(const Value& lhs, const Value& rhs, const std::vector<Premise>& premises) {
-  return Setting::build(&lhs, &rhs, premises, {});
+Setting make_setting(const Statement& statement, const std::vector<std::size_t>& premises) {
+  return Setting::build(statement, true, premises, {});
 }
 
-Setting make_premise_setting(const std::vector<Premise>& premises, const std::vector<GiNaC::ex>& also) {
-  return Setting::build(nullptr, nullptr, premises, also);
+Setting make_premise_setting(const Statement& statement, const std::vector<GiNaC::ex>& also) {
+  std::vector<std::size_t> all(statement.premises().size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  return Setting::build(statement, false, all, also);
 }
 
-Setting Setting::build(const Value* lhs, const Value* rhs, const std::vector<Premise>& premises,
+Setting Setting::build(const Statement& statement, bool claim, const std::vector<std::size_t>& chosen,
                        const std::vector<GiNaC::ex>& also) {
   using R = Premise::Relation;
+  std::vector<Premise> premises;
+  for (std::size_t i : chosen) premises.push_back(statement.premises().at(i));
+  const Value &lhs = statement.lhs(), &rhs = statement.rhs();
+  if (claim && !(lhs.type == rhs.type)) throw std::logic_error("make_setting: the sides' shapes differ");
   std::vector<GiNaC::ex> all = also;
-  if (lhs) all = component_differences(*lhs, *rhs), all.insert(all.end(), also.begin(), also.end());
+  if (claim) all = component_differences(lhs, rhs), all.insert(all.end(), also.begin(), also.end());
   for (const auto& p : premises)
     for (const auto& d : component_differences(p.lhs, p.rhs)) all.push_back(d);
-  Setting s(all);
+  Setting s(statement, all);
   s.premises_ = premises;
-  if (lhs)
-    for (const auto& d : component_differences(*lhs, *rhs)) {
+  if (claim)
+    for (const auto& d : component_differences(lhs, rhs)) {
       const auto [num, den] = lowest_terms(s.abstraction_.translate(d));
       s.targets_.push_back(GiNaC::expand(num));
       s.denominators_.push_back(den);
@@ -193,18 +165,18 @@ Setting Setting::build(const Value* lhs, const Value* rhs, const std::vector<Pre
   return s;
 }
 
-std::optional<Theorem> prove_under_premises(const Setting& setting, const Domain& domain,
-                                            const std::vector<ZeroProof>& proofs) {
+std::optional<Theorem> prove_under_premises(const Setting& setting, const std::vector<ZeroProof>& proofs) {
   if (proofs.size() != setting.targets().size()) return std::nullopt;
   std::vector<int> used;
   for (size_t k = 0; k < proofs.size(); ++k)
     if (!verify_zero(setting.targets()[k], proofs[k], setting, used)) return std::nullopt;
+  const Domain& domain = setting.statement().domain();
   Domain cleared = domain;
   // the numerators were cleared of these denominators: back in terms of the original atoms
   GiNaC::exmap back;
   for (const auto& v : setting.abstraction().variables()) back[v.var] = v.atom;
   for (const auto& d : setting.denominators()) cleared.require_nonzero(d.subs(back));
-  Theorem t;
+  Theorem t(setting.statement());
   t.nonzero_ = nonzero_conditions(cleared);
   t.nonnegative_ = domain.nonnegative;
   std::sort(used.begin(), used.end());

@@ -3,36 +3,19 @@
 // over GiNaC's expand/normal; everything else in derivcheck (parsing, search, counterexamples,
 // the Eigen path, printing) may propose, but only these functions say `proved`.
 //
-// A Theorem states: lhs = rhs, componentwise, for all real values of the symbols where every
-// `nonzero` condition holds (the divisors the two sides used), every `nonnegative` condition
-// holds (arguments of sqrt), and every hypothesis it names holds.
+// A Theorem states, like HOL Light's Sequent(hyps, concl): its statement's lhs = rhs,
+// componentwise, for all real values of the symbols where every `nonzero` condition holds (the
+// divisors the evaluation met), every `nonnegative` condition holds (arguments of sqrt), and
+// every premise it names holds. The statement (terms and values) is the core's own evaluation.
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/abstraction.h"
-#include "core/domain.h"
-#include "core/value.h"
+#include "core/statement.h"
 #include "core/zero_proof.h"
 
 namespace dc::core {
-
-/// A polynomial hypothesis g = 0 with the name a derivation cites it by.
-struct Hypothesis {
-  std::string name;
-  GiNaC::ex g;
-};
-
-/// Cofactors proposed by an (untrusted) search: for component k of lhs - rhs, with numerator
-/// n_k after normal(), the claim n_k = sum_i cofactors[k][i] * hypotheses[i].g.
-using Certificate = std::vector<std::vector<GiNaC::ex>>;
-
-/// An assumption as the core sees it: its name, its relation and its two sides.
-struct Premise {
-  std::string name;
-  enum class Relation { eq, ne, gt, ge, lt, le } relation = Relation::eq;
-  Value lhs, rhs;
-};
 
 /// The translated polynomial setting of a claim under premises, built only by the core
 /// (make_setting) and immutable afterwards, so that the search proposes proofs over exactly the
@@ -56,68 +39,78 @@ class Setting {
   const std::vector<GiNaC::symbol>& variables() const { return variables_; }
   const std::vector<Premise>& premises() const { return premises_; }
   const Abstraction& abstraction() const { return abstraction_; }
+  /// What the setting translates: the claim, and the premises it was given from it.
+  const Statement& statement() const { return statement_; }
   /// Translates another expression built from the same atoms (e.g. a candidate condition).
   GiNaC::ex translate(const GiNaC::ex& e) const;
 
  private:
-  Setting(const std::vector<GiNaC::ex>& all) : abstraction_(all) {}
+  Setting(Statement s, const std::vector<GiNaC::ex>& all) : statement_(std::move(s)), abstraction_(all) {}
+  Statement statement_;
   mutable Abstraction abstraction_;  // translate() may add variables for atoms seen later
   std::vector<GiNaC::ex> generators_, targets_, denominators_, nonnegative_;
   std::vector<int> generator_premise_, nonnegative_premise_;
   std::vector<GiNaC::symbol> nonnegative_vars_, variables_;
   std::vector<Premise> premises_;
-  friend Setting make_setting(const Value&, const Value&, const std::vector<Premise>&);
-  friend Setting make_premise_setting(const std::vector<Premise>&, const std::vector<GiNaC::ex>&);
-  static Setting build(const Value* lhs, const Value* rhs, const std::vector<Premise>& premises,
+  friend Setting make_setting(const Statement&, const std::vector<std::size_t>&);
+  friend Setting make_premise_setting(const Statement&, const std::vector<GiNaC::ex>&);
+  static Setting build(const Statement& s, bool claim, const std::vector<std::size_t>& premises,
                        const std::vector<GiNaC::ex>& also);
 };
 
-/// Builds the setting: translates lhs - rhs and the premises with one abstraction.
-Setting make_setting(const Value& lhs, const Value& rhs, const std::vector<Premise>& premises);
+/// Builds the setting: translates lhs - rhs and the chosen premises of the statement (indices
+/// into statement.premises(), in order) with one abstraction.
+Setting make_setting(const Statement& statement, const std::vector<std::size_t>& premises);
 
-/// A setting of premises alone (no targets), whose abstraction also knows the atoms of `also`
-/// (a proof's conditions, to be translated with it).
-Setting make_premise_setting(const std::vector<Premise>& premises, const std::vector<GiNaC::ex>& also);
+/// A setting of all the statement's premises and no targets, whose abstraction also knows the
+/// atoms of `also` (a proof's conditions, to be translated with it).
+Setting make_premise_setting(const Statement& statement, const std::vector<GiNaC::ex>& also);
+
+/// A condition the core removed from a Theorem (real_system.h, discharge), and the premises
+/// that imply it (none: it never fails).
+struct Discharge {
+  bool nonzero = true;  // c != 0; false: c >= 0
+  GiNaC::ex condition;
+  std::vector<std::string> premises;
+};
 
 class Infeasibility;
 
 class Theorem {
  public:
+  const Statement& statement() const { return statement_; }
+  const TermPtr& lhs_term() const { return statement_.lhs_term(); }
+  const TermPtr& rhs_term() const { return statement_.rhs_term(); }
+  const Value& lhs() const { return statement_.lhs(); }
+  const Value& rhs() const { return statement_.rhs(); }
   const std::vector<GiNaC::ex>& nonzero() const { return nonzero_; }
   const std::vector<GiNaC::ex>& nonnegative() const { return nonnegative_; }
+  /// The premises the proof used, by name.
   const std::vector<std::string>& hypotheses() const { return hypotheses_; }
+  const std::vector<Discharge>& discharges() const { return discharges_; }
 
  private:
-  Theorem() = default;
+  explicit Theorem(Statement s) : statement_(std::move(s)) {}
+  Statement statement_;
   std::vector<GiNaC::ex> nonzero_, nonnegative_;
   std::vector<std::string> hypotheses_;
+  std::vector<Discharge> discharges_;
 
-  friend std::optional<Theorem> prove_equal(const Value&, const Value&, const Domain&);
-  friend std::optional<Theorem> prove_by_certificate(const Value&, const Value&, const Domain&,
-                                                     const std::vector<Hypothesis>&,
-                                                     const Certificate&);
-  friend std::optional<Theorem> prove_under_premises(const Setting&, const Domain&,
-                                                     const std::vector<ZeroProof>&);
+  friend std::optional<Theorem> prove_equal(const Statement&);
+  friend std::optional<Theorem> prove_under_premises(const Setting&, const std::vector<ZeroProof>&);
   friend std::optional<Theorem> discharge(const Theorem&, const Infeasibility&);
 };
 
-/// lhs - rhs is identically zero as a rational function, component by component.
-std::optional<Theorem> prove_equal(const Value& lhs, const Value& rhs, const Domain& domain);
+/// lhs - rhs is identically zero as a rational function, component by component. The
+/// conditions are the statement's domain.
+std::optional<Theorem> prove_equal(const Statement& statement);
 
-/// lhs - rhs lies in the ideal of the hypotheses, witnessed by the certificate: every
-/// numerator equals the combination of hypotheses its cofactors give, checked by expansion.
-/// The denominators the numerators were cleared of are added to the theorem's conditions.
-std::optional<Theorem> prove_by_certificate(const Value& lhs, const Value& rhs, const Domain& domain,
-                                            const std::vector<Hypothesis>& hypotheses,
-                                            const Certificate& certificate);
+/// The same for two terms without premises, evaluated here.
+std::optional<Theorem> prove_equal(const TermPtr& lhs, const TermPtr& rhs, const Limits& limits = {});
 
-/// lhs = rhs wherever the premises hold: one ZeroProof per component of lhs - rhs, each checked
-/// against the setting. The theorem names the premises the proofs used.
-std::optional<Theorem> prove_under_premises(const Setting& setting, const Domain& domain,
-                                            const std::vector<ZeroProof>& proofs);
-
-/// The difference of two values, component by component, brought to normal form
-/// (numerator/denominator, expanded). Used by the checks above and by reports as the residual.
-std::vector<GiNaC::ex> normal_difference(const Value& lhs, const Value& rhs);
+/// lhs = rhs wherever the setting's premises hold: one ZeroProof per component of lhs - rhs,
+/// each checked against the setting. The theorem names the premises the proofs used; its
+/// conditions are the statement's domain and the denominators the numerators were cleared of.
+std::optional<Theorem> prove_under_premises(const Setting& setting, const std::vector<ZeroProof>& proofs);
 
 }  // namespace dc::core

@@ -54,16 +54,16 @@ std::string elide_condition(const std::string& text) {
 
 void print_step(std::ostream& out, const check::StepResult& s, const check::BlockResult& b, const std::string& path,
                 const Style& st, const ConsoleOptions& opt) {
-  out << "      " << mark(s.verdict, st) << " ";
+  out << "      " << mark(s.verdict(), st) << " ";
   if (b.kind == "derivation" || b.steps.size() > 1) out << "step " << s.index << ", ";
-  out << step_location(path, s) << ": " << core::verdict_name(s.verdict);
+  out << step_location(path, s) << ": " << core::verdict_name(s.verdict());
   if (s.counterexample && !s.counterexample->exact) out << " (numerically)";
   std::vector<std::string> conds;
   for (const auto& c : s.shown_conditions) conds.push_back(elide_condition(c.text));
   if (!s.used.empty()) out << ", using " << join(s.used, ", ");
   if (!conds.empty()) out << st.dim() << " where " << join(conds, ", ") << st.reset();
   out << "\n";
-  if (!s.message.empty() && s.verdict != Verdict::proved) out << "          " << s.message << "\n";
+  if (!s.message.empty() && s.verdict() != Verdict::proved) out << "          " << s.message << "\n";
   for (const auto& h : s.hints) out << "          " << h << "\n";
   if (opt.certificates && !s.certificate.empty()) {
     for (std::size_t k = 0; k < s.certificate.size(); ++k)
@@ -77,7 +77,7 @@ void print_step(std::ostream& out, const check::StepResult& s, const check::Bloc
     out << "          left side:  " << s.lhs_text << " = " << ce.lhs_value << "\n";
     out << "          right side: " << s.rhs_text << " = " << ce.rhs_value << "\n";
   }
-  if (s.verdict != Verdict::proved && !s.residual.empty()) {
+  if (s.verdict() != Verdict::proved && !s.residual.empty()) {
     std::string r = s.residual_shown.empty() || s.residual_shown.size() > kResidualWidth ? s.residual_value : s.residual_shown;
     // resize, not substr + " ...": GCC 12 warns (-Warray-bounds, falsely) about the temporary
     if (r.size() > kResidualWidth) {
@@ -125,7 +125,7 @@ void print_block(std::ostream& out, const check::BlockResult& b, const std::stri
   if (!b.well_typed) out << ": not checked (errors above)";
   else if (!b.met) {
     const bool all_proved = !b.steps.empty() && std::all_of(b.steps.begin(), b.steps.end(), [](const auto& s) {
-      return s.verdict == core::Verdict::proved;
+      return s.verdict() == core::Verdict::proved;
     });
     if (b.expect == syntax::Expectation::refuted) out << ": NOT REFUTED";
     else if (all_proved) out << ": NOT MET (--strict: a step needs an assumption it does not cite)";

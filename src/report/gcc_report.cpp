@@ -55,7 +55,7 @@ void print_internal_error(std::ostream& out, const std::string& path, const std:
 }
 
 std::string what_failed(const check::StepResult& s) {
-  std::string t(core::verdict_name(s.verdict));
+  std::string t(core::verdict_name(s.verdict()));
   if (s.counterexample) {
     std::string at;
     for (const auto& a : s.counterexample->point) at += (at.empty() ? "" : ", ") + a.name + " = " + a.value;
@@ -74,7 +74,7 @@ void print_failing_block(std::ostream& out, const std::string& path, const check
   }
   bool any = false;
   for (const auto& s : b.steps) {
-    if (s.verdict == Verdict::proved) continue;
+    if (s.verdict() == Verdict::proved) continue;
     any = true;
     out << step_location(path, s) << ": error: " << block << ", step " << s.index << ": " << what_failed(s) << "\n";
   }

@@ -83,7 +83,7 @@ Json step(const check::StepResult& s) {
   j["column"] = s.column;
   j["lhs_text"] = s.lhs_text;
   j["rhs_text"] = s.rhs_text;
-  j["verdict"] = std::string(core::verdict_name(s.verdict));
+  j["verdict"] = std::string(core::verdict_name(s.verdict()));
   j["type"] = s.type;
   j["nonzero"] = strings(s.nonzero);
   j["nonnegative"] = strings(s.nonnegative);

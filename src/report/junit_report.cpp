@@ -122,7 +122,7 @@ std::string step_name(const std::string& path, const check::StepResult& s) {
 const check::StepResult* failing_step(const check::BlockResult& b) {
   if (b.met || b.expect == syntax::Expectation::refuted) return nullptr;
   for (const auto& s : b.steps)
-    if (s.verdict != Verdict::proved) return &s;
+    if (s.verdict() != Verdict::proved) return &s;
   for (const auto& s : b.steps)
     if (!s.uncited.empty()) return &s;
   return nullptr;
@@ -131,7 +131,7 @@ const check::StepResult* failing_step(const check::BlockResult& b) {
 /// What a reader of a CI log needs about one step to fix it without rerunning: the claim,
 /// where it fails, by how much, and what might help.
 std::string step_details(const std::string& path, const check::StepResult& s) {
-  std::string t = step_name(path, s) + ": " + std::string(core::verdict_name(s.verdict));
+  std::string t = step_name(path, s) + ": " + std::string(core::verdict_name(s.verdict()));
   if (s.counterexample && !s.counterexample->exact) t += " (numerically)";
   t += "\n  claimed: " + s.lhs_text + " = " + s.rhs_text + "\n";
   if (!s.cited.empty()) t += "  cited: " + join(s.cited, ", ") + "\n";
@@ -143,14 +143,14 @@ std::string step_details(const std::string& path, const check::StepResult& s) {
     t += "    left side:  " + s.lhs_text + " = " + value_text(ce.lhs) + "\n";
     t += "    right side: " + s.rhs_text + " = " + value_text(ce.rhs) + "\n";
   }
-  if (!s.residual.empty() && s.verdict != Verdict::proved) {
+  if (!s.residual.empty() && s.verdict() != Verdict::proved) {
     std::string r = value_text(s.residual);
     if (r.size() > kMaxResidual)
       r = r.substr(0, kMaxResidual) + " ... (" + std::to_string(r.size() - kMaxResidual) +
           " more characters; the JSON report has all of it)";
     t += "  residual (left - right): " + r + "\n";
   }
-  if (!s.message.empty() && s.verdict != Verdict::proved) t += "  " + s.message + "\n";
+  if (!s.message.empty() && s.verdict() != Verdict::proved) t += "  " + s.message + "\n";
   for (const auto& h : s.hints) t += "  hint: " + h + "\n";
   return t;
 }
@@ -165,10 +165,10 @@ void add_failure(pugi::xml_node tc, const check::BlockResult& b, const std::stri
   } else {
     std::size_t wrong = 0;
     for (const auto& s : b.steps) {
-      if (s.verdict == Verdict::proved) continue;
+      if (s.verdict() == Verdict::proved) continue;
       if (wrong++ == 0) {
-        message = step_name(path, s) + ": " + std::string(core::verdict_name(s.verdict));
-        type = std::string(core::verdict_name(s.verdict));
+        message = step_name(path, s) + ": " + std::string(core::verdict_name(s.verdict()));
+        type = std::string(core::verdict_name(s.verdict()));
       }
       details += step_details(path, s);
     }

@@ -12,7 +12,7 @@ Summary summarize(const check::RunResult& run) {
       ++s.blocks;
       s.blocks_met += b.met;
       for (const auto& st : b.steps) {
-        switch (st.verdict) {
+        switch (st.verdict()) {
           case core::Verdict::proved: ++s.proved; break;
           case core::Verdict::refuted: ++s.refuted; break;
           case core::Verdict::unknown: ++s.unknown; break;

@@ -98,7 +98,7 @@ class FileRenderer {
 
   std::string mark_for(const check::StepResult* s) const {
     if (!s) return kUnknownMark;
-    switch (s->verdict) {
+    switch (s->verdict()) {
       case Verdict::proved: return s->used.empty() ? "=" : opt_.mark;
       case Verdict::refuted:
       case Verdict::vacuous: return kRefutedMark;
@@ -208,7 +208,7 @@ class FileRenderer {
     std::vector<std::string> out;
     if (!br) return out;
     for (const auto& s : br->steps)
-      if (s.verdict == Verdict::proved)
+      if (s.verdict() == Verdict::proved)
         for (const auto& u : s.used)
           if (std::find(out.begin(), out.end(), u) == out.end()) out.push_back(u);
     return out;
@@ -299,9 +299,9 @@ class FileRenderer {
       texts.push_back({i == 1 ? step_tex(b.steps[0], pr) : std::string(), mark_for(s), step_tex(b.steps[i], pr)});
       if (!s) continue;
       const std::string which = single ? std::string("This does not hold") : "Step " + std::to_string(i) + " does not hold";
-      if (s->verdict == Verdict::proved) {
+      if (s->verdict() == Verdict::proved) {
         shown.insert(shown.end(), s->shown_conditions.begin(), s->shown_conditions.end());
-      } else if (s->verdict == Verdict::refuted && s->counterexample) {
+      } else if (s->verdict() == Verdict::refuted && s->counterexample) {
         const auto& ce = *s->counterexample;
         std::vector<std::string> at;
         for (const auto& a : ce.point) at.push_back("$" + point_name_tex(a.name, pr) + " = " + point_value_tex(a.value, pr) + "$");
@@ -309,9 +309,9 @@ class FileRenderer {
                         (at.empty() ? std::string("every point") : join(at, ", ")) + " the left side is $" +
                         components_tex(ce.lhs, pr) + "$ and the right side $" + components_tex(ce.rhs, pr) + "$." +
                         residual_sentence(*s, pr));
-      } else if (s->verdict == Verdict::refuted) {
+      } else if (s->verdict() == Verdict::refuted) {
         notes.push_back("$\\times$~" + which + ".");
-      } else if (s->verdict == Verdict::vacuous) {  // fails like a refutation, with its reason
+      } else if (s->verdict() == Verdict::vacuous) {  // fails like a refutation, with its reason
         notes.push_back("$\\times$~" + which + ": " + escape_text(s->message) + ".");
       } else {
         std::string why = s->message.empty() ? std::string("not proved") : s->message;
@@ -356,8 +356,8 @@ class FileRenderer {
       bool all_proved = br && !br->steps.empty(), refuted = false;
       if (br)
         for (const auto& st : br->steps) {
-          all_proved = all_proved && st.verdict == Verdict::proved;
-          refuted = refuted || st.verdict == Verdict::refuted;
+          all_proved = all_proved && st.verdict() == Verdict::proved;
+          refuted = refuted || st.verdict() == Verdict::refuted;
         }
       std::string formula;
       if (b.kind == syntax::Block::Kind::claim) {
@@ -365,8 +365,8 @@ class FileRenderer {
         for (std::size_t i = 1; i < b.steps.size(); ++i) {
           const check::StepResult* st = step_result(br, static_cast<unsigned>(i));
           const std::string rel = !st ? kUnknownMark
-                                  : st->verdict == Verdict::proved ? "="
-                                  : st->verdict == Verdict::refuted ? "\\neq" : kUnknownMark;
+                                  : st->verdict() == Verdict::proved ? "="
+                                  : st->verdict() == Verdict::refuted ? "\\neq" : kUnknownMark;
           formula += " " + rel + " " + pr.expr(*b.steps[i].expr);
         }
       } else {

@@ -20,7 +20,7 @@ using test::run;
 TEST_CASE("a true identity is proved and cross-checked", "[check]") {
   const auto r = run("vector x, y\nclaim c:\n  cross(x, y) = -cross(y, x)\nend\n");
   const auto& s = first_step(r);
-  CHECK(s.verdict == Verdict::proved);
+  CHECK(s.verdict() == Verdict::proved);
   CHECK(s.cross_check.agrees);
   CHECK(s.cross_check.points >= 1);
   CHECK(r.blocks[0].met);
@@ -29,7 +29,7 @@ TEST_CASE("a true identity is proved and cross-checked", "[check]") {
 TEST_CASE("a false identity is refuted with an exact counterexample", "[check]") {
   const auto r = run("vector x, y\nclaim c:\n  cross(x, y) = cross(y, x)\nend\n");
   const auto& s = first_step(r);
-  REQUIRE(s.verdict == Verdict::refuted);
+  REQUIRE(s.verdict() == Verdict::refuted);
   REQUIRE(s.counterexample);
   CHECK(s.counterexample->exact);
   CHECK(s.counterexample->lhs != s.counterexample->rhs);
@@ -41,7 +41,7 @@ TEST_CASE("a false identity is refuted with an exact counterexample", "[check]")
 TEST_CASE("divisions are recorded as non-zero conditions", "[check]") {
   const auto r = run("real a, b\nclaim c:\n  (a^2 - b^2)/(a - b) = a + b\nend\n");
   const auto& s = first_step(r);
-  REQUIRE(s.verdict == Verdict::proved);
+  REQUIRE(s.verdict() == Verdict::proved);
   REQUIRE(s.nonzero.size() == 1);
   CHECK(s.nonzero[0] == "a - b != 0");
 }
@@ -51,7 +51,7 @@ TEST_CASE("counterexamples avoid the points where a side is undefined", "[check]
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const auto r = run("real a\nclaim c:\n  1/a = 1/a + a\nend\n", seed);
     const auto& s = first_step(r);
-    REQUIRE(s.verdict == Verdict::refuted);
+    REQUIRE(s.verdict() == Verdict::refuted);
     REQUIRE(s.counterexample->point.size() == 1);
     CHECK(s.counterexample->point[0].value != "0");
   }
@@ -60,19 +60,19 @@ TEST_CASE("counterexamples avoid the points where a side is undefined", "[check]
 TEST_CASE("norms at Pythagorean points refute exactly", "[check]") {
   const auto r = run("vector x\nclaim c:\n  |x| = dot(x, [1, 1, 0])\nend\n");
   const auto& s = first_step(r);
-  REQUIRE(s.verdict == Verdict::refuted);
+  REQUIRE(s.verdict() == Verdict::refuted);
   CHECK(s.counterexample->exact);
 }
 
 TEST_CASE("what is neither proved nor refuted is unknown, and unknown is not a pass", "[check]") {
   const auto r = run("real x, y\nclaim c:\n  assume s: x^2 + y^2 = 0\n  x = 0 by s\nend\n");
-  CHECK(first_step(r).verdict == Verdict::unknown);
+  CHECK(first_step(r).verdict() == Verdict::unknown);
   CHECK_FALSE(r.blocks[0].met);
 }
 
 TEST_CASE("a huge power hits the size limit, not the memory", "[check][limits]") {
   const auto r = run("real x, y\nclaim c:\n  (x + y)^100000 = x\nend\n");
-  CHECK(first_step(r).verdict == Verdict::limit);
+  CHECK(first_step(r).verdict() == Verdict::limit);
   CHECK_FALSE(r.bad_input);
   CHECK(r.internal_errors.empty());
 }
@@ -85,9 +85,9 @@ TEST_CASE("expect refuted passes exactly when a step is refuted", "[check]") {
 TEST_CASE("every step is checked, so one run reports every wrong line", "[check]") {
   const auto r = run("real a\nderivation d:\n    a\n  = a + 1\n  = a + 1\n  = a\nend\n");
   REQUIRE(r.blocks[0].steps.size() == 3);
-  CHECK(r.blocks[0].steps[0].verdict == Verdict::refuted);
-  CHECK(r.blocks[0].steps[1].verdict == Verdict::proved);
-  CHECK(r.blocks[0].steps[2].verdict == Verdict::refuted);
+  CHECK(r.blocks[0].steps[0].verdict() == Verdict::refuted);
+  CHECK(r.blocks[0].steps[1].verdict() == Verdict::proved);
+  CHECK(r.blocks[0].steps[2].verdict() == Verdict::refuted);
 }
 
 TEST_CASE("a scalar meets a quaternion as (s, 0); 0 is the zero of any shape", "[check][sema]") {
@@ -100,7 +100,7 @@ TEST_CASE("a scalar meets a quaternion as (s, 0); 0 is the zero of any shape", "
 TEST_CASE("trigonometric values at exact angles decide refutations exactly", "[check]") {
   const auto r = run("real t\nclaim c:\n  sin(2*t) = 2*sin(t)\nend\n");
   const auto& s = first_step(r);
-  REQUIRE(s.verdict == Verdict::refuted);
+  REQUIRE(s.verdict() == Verdict::refuted);
   CHECK(s.counterexample->exact);
 }
 
@@ -153,7 +153,7 @@ end
   REQUIRE(r.blocks.size() == 2);
   const auto& steps = r.blocks[1].steps;
   REQUIRE(steps.size() == 3);
-  for (const auto& s : steps) CHECK(s.verdict == Verdict::proved);
+  for (const auto& s : steps) CHECK(s.verdict() == Verdict::proved);
   CHECK(steps[0].used.empty());
   CHECK(steps[1].used.empty());
   CHECK(steps[2].used == std::vector<std::string>{"unit"});
@@ -185,7 +185,7 @@ claim c:
 end
 )");
   const auto& s = first_step(r);
-  REQUIRE(s.verdict == Verdict::refuted);
+  REQUIRE(s.verdict() == Verdict::refuted);
   REQUIRE(s.counterexample);
   CHECK(s.counterexample->exact);
   // re-check the point independently: parse [a, b, c] values and test the assumptions exactly
@@ -211,23 +211,23 @@ end
 TEST_CASE("a failing step says which condition would make it hold", "[check][premises]") {
   const auto r = run("quaternion q\nvector p\nclaim c:\n  q*pure(p)*conj(q) = q*pure(p)*inv(q)\nend\n");
   const auto& s = first_step(r);
-  REQUIRE(s.verdict == Verdict::refuted);
+  REQUIRE(s.verdict() == Verdict::refuted);
   REQUIRE(s.hints.size() == 1);
   CHECK(s.hints[0] == "refuted in general; holds if |q| = 1");
 }
 
 TEST_CASE("trigonometric identities are decided through base angles", "[check][trig]") {
-  CHECK(first_step(run("real t\nclaim c:\n  cos(t) = 1 - 2*sin(t/2)^2\nend\n")).verdict == Verdict::proved);
-  CHECK(first_step(run("real t\nclaim c:\n  cos(t) = 1 - 2*cos(t/2)^2\nend\n")).verdict == Verdict::refuted);
-  CHECK(first_step(run("real t\nclaim c:\n  sin(t)^2 + cos(t)^2 = 1\nend\n")).verdict == Verdict::proved);
-  CHECK(first_step(run("real a, b\nclaim c:\n  sin(a + b) = sin(a)*cos(b) + cos(a)*sin(b)\nend\n")).verdict == Verdict::proved);
+  CHECK(first_step(run("real t\nclaim c:\n  cos(t) = 1 - 2*sin(t/2)^2\nend\n")).verdict() == Verdict::proved);
+  CHECK(first_step(run("real t\nclaim c:\n  cos(t) = 1 - 2*cos(t/2)^2\nend\n")).verdict() == Verdict::refuted);
+  CHECK(first_step(run("real t\nclaim c:\n  sin(t)^2 + cos(t)^2 = 1\nend\n")).verdict() == Verdict::proved);
+  CHECK(first_step(run("real a, b\nclaim c:\n  sin(a + b) = sin(a)*cos(b) + cos(a)*sin(b)\nend\n")).verdict() == Verdict::proved);
 }
 
 TEST_CASE("roots: sqrt(lam^2) = lam is refuted, and proved under lam >= 0", "[check][roots]") {
-  CHECK(first_step(run("real lam\nclaim c:\n  sqrt(lam^2) = lam\nend\n")).verdict == Verdict::refuted);
-  CHECK(first_step(run("real lam\nclaim c:\n  assume pos: lam >= 0\n  sqrt(lam^2) = lam by pos\nend\n")).verdict ==
+  CHECK(first_step(run("real lam\nclaim c:\n  sqrt(lam^2) = lam\nend\n")).verdict() == Verdict::refuted);
+  CHECK(first_step(run("real lam\nclaim c:\n  assume pos: lam >= 0\n  sqrt(lam^2) = lam by pos\nend\n")).verdict() ==
         Verdict::proved);
-  CHECK(first_step(run("vector x\nclaim c:\n  |N(x)| = 1\nend\n")).verdict == Verdict::proved);
+  CHECK(first_step(run("vector x\nclaim c:\n  |N(x)| = 1\nend\n")).verdict() == Verdict::proved);
 }
 
 TEST_CASE("regression: an assumption written with |q| (a root) is usable and samplable", "[check][premises][regression]") {

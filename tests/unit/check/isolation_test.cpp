@@ -12,6 +12,7 @@
 #include "check/isolation.h"
 #include "check/step_checker.h"
 #include "core/evaluate.h"
+#include "support/proved_step.h"
 
 using dc::check::StepBudget;
 using dc::check::StepJob;
@@ -22,8 +23,7 @@ namespace {
 
 StepJob proved() {
   return [] {
-    StepResult r;
-    r.verdict = Verdict::proved;
+    StepResult r = dc::test::proved_step();
     r.used = {"unit"};
     r.witness = {{"x", "1/2"}};
     return r;
@@ -47,12 +47,12 @@ TEST_CASE("a crashing step is an error, and the steps after it still run", "[iso
                                   proved()};
   const auto out = dc::check::run_isolated(jobs, small_budget());
   REQUIRE(out.size() == 3);
-  CHECK(out[0].result.verdict == Verdict::proved);
+  CHECK(out[0].result.verdict() == Verdict::proved);
   CHECK(out[0].result.used == std::vector<std::string>{"unit"});
   CHECK(out[0].result.witness.size() == 1);
-  CHECK(out[1].result.verdict == Verdict::error);
+  CHECK(out[1].result.verdict() == Verdict::error);
   CHECK_THAT(out[1].result.message, Catch::Contains("signal"));
-  CHECK(out[2].result.verdict == Verdict::proved);
+  CHECK(out[2].result.verdict() == Verdict::proved);
 }
 
 TEST_CASE("a step past its time budget is a limit, and the steps after it still run", "[isolation]") {
@@ -62,9 +62,9 @@ TEST_CASE("a step past its time budget is a limit, and the steps after it still 
                                   },
                                   proved()};
   const auto out = dc::check::run_isolated(jobs, small_budget());
-  CHECK(out[0].result.verdict == Verdict::limit);
+  CHECK(out[0].result.verdict() == Verdict::limit);
   CHECK_THAT(out[0].result.message, Catch::Contains("time budget"));
-  CHECK(out[1].result.verdict == Verdict::proved);
+  CHECK(out[1].result.verdict() == Verdict::proved);
 }
 
 TEST_CASE("a step past its memory budget is a limit", "[isolation]") {
@@ -77,9 +77,9 @@ TEST_CASE("a step past its memory budget is a limit", "[isolation]") {
                                   },
                                   proved()};
   const auto out = dc::check::run_isolated(jobs, b);
-  CHECK(out[0].result.verdict == Verdict::limit);
+  CHECK(out[0].result.verdict() == Verdict::limit);
   CHECK_THAT(out[0].result.message, Catch::Contains("memory budget"));
-  CHECK(out[1].result.verdict == Verdict::proved);
+  CHECK(out[1].result.verdict() == Verdict::proved);
 }
 
 TEST_CASE("exceptions become verdicts or input errors", "[isolation]") {
@@ -92,9 +92,9 @@ TEST_CASE("exceptions become verdicts or input errors", "[isolation]") {
     StepBudget b = small_budget();
     b.isolate = isolate;
     const auto out = dc::check::run_isolated(jobs, b);
-    CHECK(out[0].result.verdict == Verdict::error);
+    CHECK(out[0].result.verdict() == Verdict::error);
     CHECK_THAT(out[0].result.message, Catch::Contains("a bug"));
-    CHECK(out[1].result.verdict == Verdict::limit);
+    CHECK(out[1].result.verdict() == Verdict::limit);
     CHECK(out[2].input_error);
     CHECK(out[2].code == dc::diag::Code::division_by_zero);
   }

@@ -33,7 +33,7 @@ TEST_CASE("a true identity is never refuted numerically", "[numeric-soundness]")
   // issue 10: refuted (numerically) by an absolute threshold of 1e-15 at 60 digits
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     const auto r = run("claim c:\n  10^80*sin(1)^2 = 10^80*(1 - cos(2))/2\nend\n", seed);
-    CHECK(first_step(r).verdict != Verdict::refuted);
+    CHECK(first_step(r).verdict() != Verdict::refuted);
     CHECK(r.internal_errors.empty());
   }
   // and its expect-refuted twin does not pass
@@ -43,7 +43,7 @@ TEST_CASE("a true identity is never refuted numerically", "[numeric-soundness]")
 
 TEST_CASE("a certified numeric difference still refutes", "[numeric-soundness]") {
   const auto r = run("claim c:\n  expect refuted\n  10^80*sin(1)^2 = 10^80*(1 - cos(2))/2 + 1\nend\n");
-  CHECK(first_step(r).verdict == Verdict::refuted);
+  CHECK(first_step(r).verdict() == Verdict::refuted);
   CHECK(r.blocks[0].met);
 }
 
@@ -61,7 +61,7 @@ TEST_CASE("a counterexample satisfies its premises beyond rounding", "[numeric-s
 TEST_CASE("overflowing doubles are not agreement: raised precision decides", "[numeric-soundness]") {
   const auto r = run("real t\nclaim c:\n  10^400*sin(t)^2 = 10^400*(1 - cos(t)^2)\nend\n");
   const auto& s = first_step(r);
-  REQUIRE(s.verdict == Verdict::proved);
+  REQUIRE(s.verdict() == Verdict::proved);
   CHECK(s.cross_check.agrees);
   CHECK(s.cross_check.points > 0);
   CHECK(s.cross_check.raised == s.cross_check.points);  // every double overflowed
@@ -84,7 +84,7 @@ TEST_CASE("every spelling of a unit vector refutes at every seed", "[numeric-sou
     for (std::uint64_t seed = 1; seed <= 6; ++seed) {
       INFO(premise << ", seed " << seed);
       const auto r = run("real b\nvector y\nassume uy: " + premise + "\nclaim c:\n  b = 0 by uy\nend\n", seed);
-      CHECK(first_step(r).verdict == Verdict::refuted);
+      CHECK(first_step(r).verdict() == Verdict::refuted);
     }
   }
 }
@@ -94,6 +94,6 @@ TEST_CASE("citing |q| = 1 is no internal error", "[numeric-soundness]") {
   const auto r = run(
       "real q0, q1, q2, q3\nvector v = [q1, q2, q3]\nvector p\nquaternion q = (q0, v)\nassume unit: |q| = 1\n"
       "claim c:\n  vec(q*pure(p)*conj(q)) = (I3 + 2*q0*S(v) + 2*S(v)^2)*p by unit\nend\n");
-  CHECK(first_step(r).verdict == Verdict::proved);
+  CHECK(first_step(r).verdict() == Verdict::proved);
   CHECK(r.internal_errors.empty());
 }

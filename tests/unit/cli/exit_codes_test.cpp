@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "cli/exit_codes.h"
+#include "support/proved_step.h"
 
 namespace {
 
@@ -15,7 +16,8 @@ check::BlockResult block(std::vector<Verdict> verdicts, syntax::Expectation expe
   bool refuted = false;
   for (const Verdict v : verdicts) {
     check::StepResult s;
-    s.verdict = v;
+    if (v == Verdict::proved) s = test::proved_step();
+    else s.set_unproved(*check::unproved_of(v));
     b.steps.push_back(s);
     met = met && v == Verdict::proved;
     refuted = refuted || v == Verdict::refuted || v == Verdict::vacuous;

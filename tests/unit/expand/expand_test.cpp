@@ -51,7 +51,7 @@ Verdict verdict_of(const std::string& lhs, const std::string& rhs, const std::st
   REQUIRE_FALSE(r.bad_input);
   REQUIRE(r.blocks.size() == 2);
   REQUIRE(r.blocks[1].steps.size() == 1);
-  return r.blocks[1].steps[0].verdict;
+  return r.blocks[1].steps[0].verdict();
 }
 
 // Every step of the block of a checked file, evaluated in components at random integer points
@@ -230,7 +230,7 @@ TEST_CASE("a wrong rule a x b -> b x a injected into a generated derivation is r
   const auto& b = r.blocks.back();
   REQUIRE(b.name == "expansion");
   REQUIRE(b.steps.size() >= 2);
-  CHECK(b.steps[1].verdict == Verdict::refuted);
+  CHECK(b.steps[1].verdict() == Verdict::refuted);
   CHECK_FALSE(b.met);
   // and the same wrong rule in the matrix form: q0 S(v) for -q0 p x v with the sign flipped
   std::string block2 = out.block;
@@ -240,7 +240,7 @@ TEST_CASE("a wrong rule a x b -> b x a injected into a generated derivation is r
   block2.replace(at2, m.size(), "(0, (q0^2*I3 - q0*S(v) + v*v^T + q0*S(v) + S(v)^2)*p)");
   const auto r2 = dc::check::check_source(file, text + "\n" + block2, CheckOptions{});
   CHECK(std::any_of(r2.blocks.back().steps.begin(), r2.blocks.back().steps.end(),
-                    [](const dc::check::StepResult& s) { return s.verdict == Verdict::refuted; }));
+                    [](const dc::check::StepResult& s) { return s.verdict() == Verdict::refuted; }));
 }
 
 TEST_CASE("expand refuses what its rules do not cover", "[expand][errors]") {

@@ -47,21 +47,22 @@ TEST_CASE("golden: the rotation example as fragments", "[latex][golden]") {
 
 TEST_CASE("golden: every mark, in align* and in aligned with a custom mark", "[latex][golden]") {
   auto run = run_of("marks.deriv");
-  // The step of unit_rotation holds given |q| = 1. Fix its verdict to what a checker that uses
-  // the assumption reports, so this golden file tests the rendering only.
+  // The step of unit_rotation holds given |q| = 1: the checker proves it (only a Theorem can
+  // make it proved); the rest of what the golden file shows is fixed, so that it tests the
+  // rendering only.
   auto& blocks = run.files[0].blocks;
   REQUIRE(blocks.size() == 4);
   REQUIRE(blocks[0].name == "unit_rotation");
   for (auto& s : blocks[0].steps) {
-    s.verdict = dc::core::Verdict::proved;
+    REQUIRE(s.verdict() == dc::core::Verdict::proved);
     s.used = {"unit"};
     s.counterexample.reset();
     s.residual.clear();
     s.message.clear();
   }
-  CHECK(blocks[1].steps.at(0).verdict == dc::core::Verdict::refuted);
-  CHECK(blocks[2].steps.at(0).verdict == dc::core::Verdict::unknown);
-  CHECK(blocks[3].steps.at(0).verdict == dc::core::Verdict::proved);
+  CHECK(blocks[1].steps.at(0).verdict() == dc::core::Verdict::refuted);
+  CHECK(blocks[2].steps.at(0).verdict() == dc::core::Verdict::unknown);
+  CHECK(blocks[3].steps.at(0).verdict() == dc::core::Verdict::proved);
   dc::test::check_golden(kDir + "marks.tex", dc::report::latex::render_document(run, options()));
   auto o = options();
   o.env = "aligned";

@@ -83,7 +83,7 @@ inline check::FileResult every_field_file() {
   s.column = 5;
   s.lhs_text = "R(q)*R(q)^T";
   s.rhs_text = "I3";
-  s.verdict = core::Verdict::refuted;
+  s.set_unproved(check::Unproved::refuted);
   s.nonzero = {"q0^2+q1^2+q2^2+q3^2 != 0"};
   s.nonnegative = {"lam"};
   s.used = {"unit"};

@@ -30,12 +30,6 @@ using GiNaC::symbol;
 
 namespace {
 
-std::vector<Hypothesis> as_hypotheses(const std::vector<ex>& gens) {
-  std::vector<Hypothesis> hyps;
-  for (std::size_t i = 0; i < gens.size(); ++i) hyps.push_back({"h" + std::to_string(i), gens[i]});
-  return hyps;
-}
-
 bool expands_to(const ex& f, const std::vector<ex>& gens, const std::vector<ex>& cofactors) {
   if (cofactors.size() != gens.size()) return false;
   ex rest = f;
@@ -43,18 +37,16 @@ bool expands_to(const ex& f, const std::vector<ex>& gens, const std::vector<ex>&
   return GiNaC::expand(rest).is_zero();
 }
 
-/// Searches a certificate for lhs = rhs (component by component) under gens = 0 and has the
-/// trusted core check it. The search is run on the numerators the core itself will look at.
+/// Searches a certificate for lhs = rhs (component by component) under gens = 0 and checks it
+/// by expansion, on the numerators of the differences in lowest terms.
 bool certify(const Value& lhs, const Value& rhs, const std::vector<ex>& gens, const std::vector<symbol>& vars) {
-  Certificate cert;
-  for (const auto& d : normal_difference(lhs, rhs)) {
-    const ex n = GiNaC::expand(d.numer());
+  for (std::size_t i = 0; i < lhs.c.size(); ++i) {
+    const ex n = GiNaC::expand(dc::core::lowest_terms(lhs.c[i] - rhs.c[i]).first);
     const MembershipResult r = ideal_membership(n, gens, vars);
     if (r.status != Membership::member) return false;
     if (!expands_to(n, gens, r.cofactors)) return false;
-    cert.push_back(r.cofactors);
   }
-  return prove_by_certificate(lhs, rhs, Domain{}, as_hypotheses(gens), cert).has_value();
+  return true;
 }
 
 bool certify(const ex& f, const std::vector<ex>& gens, const std::vector<symbol>& vars) {
@@ -198,7 +190,7 @@ TEST_CASE("rotation by a unit quaternion: q p q* = (I + 2 q0 S(v) + 2 S(v)^2) p"
   const Value m = alg::add(alg::add(alg::identity(3), alg::scale(2 * q.c[0], s)), alg::scale(2, alg::matmul(s, s)));
   const Value rhs = alg::matmul(m, p);
   CHECK(certify(lhs, rhs, {alg::norm2(q) - 1}, concat(symbols_of(q), symbols_of(p))));
-  CHECK_FALSE(prove_equal(lhs, rhs, Domain{}));  // it does need the hypothesis
+  CHECK_FALSE(dc::test::same(lhs, rhs));  // it does need the hypothesis
 }
 
 TEST_CASE("non-members come back with their non-zero normal form", "[search][groebner]") {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/algebra.h"
-#include "core/theorem.h"
+#include "core/rational_identity.h"
 
 namespace dc::test {
 
@@ -27,9 +27,19 @@ inline core::Value unit_vector(const std::string& name) {
   return core::Value::vector(2 * a / d, 2 * b / d, (1 - a * a - b * b) / d);
 }
 
-/// Exact equality of two values (normal form of the difference is zero).
+/// Exact equality of two values, component by component, as prove_equal decides it (FLINT for
+/// rational functions, GiNaC's normal form of the difference otherwise). Not a Theorem: the
+/// tests compare values the core's door does not take.
 inline bool same(const core::Value& a, const core::Value& b) {
-  return core::prove_equal(a, b, core::Domain{}).has_value();
+  if (!(a.type == b.type)) return false;
+  for (std::size_t i = 0; i < a.c.size(); ++i) {
+    if (const auto eq = core::equal_rational_functions(a.c[i], b.c[i])) {
+      if (!*eq) return false;
+    } else if (!GiNaC::normal(GiNaC::expand(a.c[i] - b.c[i])).is_zero()) {
+      return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace dc::test

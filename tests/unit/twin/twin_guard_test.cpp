@@ -47,7 +47,7 @@ TEST_CASE("catastrophic cancellation in doubles is no disagreement", "[twin-guar
   // issue 10, section 3: proved exactly, and the doubles lose every digit of q0^2 + |v|^2
   const auto r = run("real q0\nvector v\nclaim c:\n  norm2((10^9 + q0, v)) - 10^18 - 2*10^9*q0 = q0^2 + dot(v, v)\nend\n");
   const auto& s = only_step(r);
-  CHECK(s.verdict == Verdict::proved);
+  CHECK(s.verdict() == Verdict::proved);
   for (const auto& e : r.internal_errors) UNSCOPED_INFO(e);
   CHECK(r.internal_errors.empty());
   CHECK(s.cross_check.points > 0);
@@ -56,7 +56,7 @@ TEST_CASE("catastrophic cancellation in doubles is no disagreement", "[twin-guar
 TEST_CASE("a refutation with cos of a large argument is confirmed, not an alarm", "[twin-guard]") {
   const auto r = run("real t\nclaim c:\n  expect refuted\n  cos(10^12 + t) = cos(t)\nend\n");
   const auto& s = only_step(r);
-  CHECK(s.verdict == Verdict::refuted);
+  CHECK(s.verdict() == Verdict::refuted);
   for (const auto& e : r.internal_errors) UNSCOPED_INFO(e);
   CHECK(r.internal_errors.empty());
 }
