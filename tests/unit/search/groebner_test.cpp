@@ -14,6 +14,7 @@
 #include "core/algebra.h"
 #include "core/theorem.h"
 #include "search/groebner.h"
+#include "core/fraction.h"
 #include "core/polynomial.h"
 #include "support/generic.h"
 
