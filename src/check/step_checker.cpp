@@ -456,13 +456,13 @@ diag::Code eval_error_code(core::EvalError::Kind k) {
 }
 
 StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, const sema::Program& program,
-                      const std::vector<sema::Assumption>& premise_terms, const std::vector<Candidate>& candidates,
+                      const std::vector<sema::Assumption>& assumptions, const std::vector<Candidate>& candidates,
                       const CheckOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   StepResult r = StepResult::for_step(lhs_t, rhs_t);
   std::optional<Step> step;
   try {
-    step = make_step(lhs_t, rhs_t, premise_terms, options);
+    step = make_step(lhs_t, rhs_t, assumptions, options);
   } catch (const core::LimitError& e) {
     r.set_unproved(Unproved::limit);
     r.message = e.what();

@@ -29,11 +29,6 @@ void Domain::require_nonnegative(const GiNaC::ex& e) {
   if (!contains(nonnegative, e)) nonnegative.push_back(e);
 }
 
-void Domain::merge(const Domain& other) {
-  for (const auto& e : other.nonzero) require_nonzero(e);
-  for (const auto& e : other.nonnegative) require_nonnegative(e);
-}
-
 std::vector<GiNaC::ex> nonzero_conditions(const Domain& d) {
   std::vector<GiNaC::ex> factors;
   auto add_factor = [&](GiNaC::ex f) {

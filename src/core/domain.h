@@ -14,7 +14,6 @@ struct Domain {
 
   void require_nonzero(const GiNaC::ex& e);
   void require_nonnegative(const GiNaC::ex& e);
-  void merge(const Domain& other);
 };
 
 /// The distinct non-constant irreducible factors of the recorded divisors: the conditions a

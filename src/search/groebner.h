@@ -2,7 +2,7 @@
 // The untrusted ideal-membership search: Buchberger's algorithm over Q (degrevlex, on FLINT
 // arithmetic) that remembers how every basis element was made from the original generators,
 // so that a claim f = 0 under hypotheses g_i = 0 comes back with cofactors c_i,
-// f = sum c_i g_i. The trusted core (core/theorem.h, prove_by_certificate) re-checks them by
+// f = sum c_i g_i. The trusted core (core/theorem.h, prove_under_premises) re-checks them by
 // expansion; nothing said here is believed on its own.
 //
 // The search is bounded: a Budget caps the basis, the S-pairs and the wall-clock time, and an

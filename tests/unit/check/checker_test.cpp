@@ -240,3 +240,16 @@ TEST_CASE("regression: an assumption written with |q| (a root) is usable and sam
   CHECK(r.blocks[0].met);
   CHECK(r.blocks[1].met);
 }
+
+TEST_CASE("the code of an evaluation error follows its kind, never the wording of its message", "[checker][diagnostics]") {
+  auto error_code = [](const std::string& source) {
+    const auto r = run(source);
+    for (const auto& d : r.diagnostics)
+      if (d.severity == diag::Severity::error) return d.code;
+    return diag::Code::none;
+  };
+  // a root of a negative number is E304 (it was once E301, "division by zero")
+  CHECK(error_code("real a\nclaim c:\n  sqrt(a - a - 1) = a\nend\n") == diag::Code::negative_root);
+  CHECK(error_code("real a\nclaim c:\n  a/(a - a) = a\nend\n") == diag::Code::division_by_zero);
+  CHECK(error_code("vector p, x\nclaim c:\n  matrix_of(p + x, p) = I3\nend\n") == diag::Code::not_linear);
+}
