@@ -9,7 +9,7 @@ function(derivcheck_unit_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   derivcheck_target_settings(${name})
   # the core's precompiled GiNaC header, for the tests of the layers that link the core
-  if(T_LIBS MATCHES "derivcheck::(core|numeric|search|sema|check|report|expand|cli)")
+  if(T_LIBS MATCHES "derivcheck::(core|numeric|search|sema|check|report|expand|tex|cli)")
     derivcheck_precompile(${name})
   endif()
   catch_discover_tests(${name} TEST_PREFIX "${name}: "
@@ -23,11 +23,14 @@ add_subdirectory(soundness)  # must-not-prove cases and their true counterparts
 # The main job, as a course repository's CI runs it: every file of the bundled corpus meets its
 # expectations, one test per file, through the same function the installed package provides.
 derivcheck_add_tests(DIRECTORY ${PROJECT_SOURCE_DIR}/derivations REPORT junit LABELS corpus)
+# The example slides, checked in place (derivcheck tex), the same way.
+derivcheck_add_tests(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/slides REPORT junit LABELS corpus tex)
 
 # The installed package and the add_subdirectory route, end to end with examples/course-repo.
 add_subdirectory(package)
 
 add_subdirectory(latex)
+add_subdirectory(tex)
 add_subdirectory(cli)  # end to end through the derivcheck binary
 add_subdirectory(sabotage)  # builds with one check removed: the tests must catch each
 

@@ -31,6 +31,8 @@ enum class Code {
   reserved_name,         // E210
   unknown_citation,      // E212
   invalid_notation,      // E213
+  index_out_of_range,    // E214
+  non_constant_index,    // E215
   // evaluation
   division_by_zero,      // E301
   not_linear,            // E302
@@ -46,6 +48,9 @@ enum class Code {
   cannot_read,           // E501
   cannot_write,          // E502
   not_a_derivation,      // E503
+  // LaTeX sources (derivcheck tex)
+  tex_not_understood,    // W601
+  tex_stray_directive,   // W602
 };
 
 /// "E204" and so on; "" for Code::none.

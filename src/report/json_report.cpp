@@ -40,7 +40,7 @@ Json diagnostic(const diag::Diagnostic& d, const check::FileResult& f) {
   j["message"] = d.message;
   // An unreadable file has no text to point into.
   if (f.parsed) {
-    const auto at = f.parsed->source.location(d.span.begin);
+    const auto at = f.location(d.span.begin);
     j["line"] = at.line;
     j["column"] = at.column;
   } else {
@@ -142,6 +142,11 @@ Json file(const check::FileResult& f) {
   Json blocks = Json::array();
   for (const auto& b : f.blocks) blocks.push_back(block(b));
   j["blocks"] = std::move(blocks);
+  if (f.displays)  // read from LaTeX (derivcheck tex)
+    j["displays"] = {{"found", f.displays->found},
+                     {"checked", f.displays->checked},
+                     {"not_understood", f.displays->not_understood},
+                     {"skipped", f.displays->skipped}};
   Json emits = Json::array();
   for (const auto& e : f.emits) {
     std::vector<std::string> comps;
