@@ -210,7 +210,10 @@ struct UnderPremises {
   bool hit_limit = false, inconsistent = false;
 };
 
-UnderPremises prove_under(const core::Statement& s, const std::vector<std::size_t>& premises, const TextPrinter& printer) {
+// The labels only when asked for: printing calls GiNaC's normal(), whose temporary symbols shift
+// the hash order of every later expression in the process (and so the reports' bytes).
+UnderPremises prove_under(const core::Statement& s, const std::vector<std::size_t>& premises, const TextPrinter& printer,
+                          bool with_labels = true) {
   UnderPremises out;
   const core::Setting setting = core::make_setting(s, premises);
   const ProofSearch found = search_zero_proofs(setting);
@@ -220,7 +223,7 @@ UnderPremises prove_under(const core::Statement& s, const std::vector<std::size_
   out.theorem = core::prove_under_premises(setting, *found.proofs);
   if (!out.theorem) return out;
   out.proofs = *found.proofs;
-  for (std::size_t i = 0; i < setting.generators().size(); ++i) {
+  for (std::size_t i = 0; with_labels && i < setting.generators().size(); ++i) {
     const int k = setting.generator_premise()[i];
     out.labels.push_back(k >= 0 ? setting.premises()[std::size_t(k)].name : "(" + printer.print(setting.generators()[i]) + ")");
   }
@@ -413,7 +416,7 @@ void explain_failure(StepResult& r, Context& cx, PointSearch& search, unsigned s
     const auto extra = sampler_conditions(more->premises().back());
     more_conditions.insert(more_conditions.end(), extra.begin(), extra.end());
     if (differs_somewhere(*more, cx.step, cx.program, cx.options.seed, more_conditions)) continue;
-    const UnderPremises attempt = prove_under(*more, all_premises(*more), cx.printer);
+    const UnderPremises attempt = prove_under(*more, all_premises(*more), cx.printer, false);
     if (attempt.theorem && !attempt.inconsistent) {
       r.hints.push_back(std::string(r.verdict() == Verdict::refuted ? "refuted in general; " : "") + "holds if " + c.label);
       break;  // the first that works: the file's own assumptions come first
