@@ -44,7 +44,7 @@ std::string escaped(const std::string& s) {
 }
 
 std::string why_not_proved(const check::StepResult& s) {
-  std::string why = "derivcheck: line " + std::to_string(s.line) + ": " + std::string(core::verdict_name(s.verdict));
+  std::string why = "derivcheck: line " + std::to_string(s.line) + ": " + std::string(core::verdict_name(s.verdict()));
   if (s.counterexample) {
     std::string at;
     for (const auto& a : s.counterexample->point) at += (at.empty() ? "" : ", ") + a.name + " = " + a.value;
@@ -66,9 +66,9 @@ void annotate_display(const Display& d, const check::BlockResult& b, std::vector
   for (std::size_t k = 0; k < b.steps.size(); ++k) {
     const Relation& r = d.relations[k];
     std::string& m = marks[r.row_end];
-    m += (m.empty() ? "" : "\\,") + mark(b.steps[k].verdict);
+    m += (m.empty() ? "" : "\\,") + mark(b.steps[k].verdict());
     tagged[r.row_end] = r.row_tagged;
-    if (b.steps[k].verdict != Verdict::proved) notes += "\\footnote{" + why_not_proved(b.steps[k]) + "}";
+    if (b.steps[k].verdict() != Verdict::proved) notes += "\\footnote{" + why_not_proved(b.steps[k]) + "}";
   }
   for (const auto& [end, m] : marks) {
     if (tagged[end]) continue;  // the author's own \tag stays; the footnote still says it

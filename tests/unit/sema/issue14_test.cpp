@@ -20,7 +20,7 @@ bool has_code(const check::FileResult& r, const std::string& code) {
   return false;
 }
 
-Verdict verdict(const std::string& text) { return first_step(run(text)).verdict; }
+Verdict verdict(const std::string& text) { return first_step(run(text)).verdict(); }
 
 }  // namespace
 
@@ -53,7 +53,7 @@ TEST_CASE("indices out of range and non-constant indices are errors at the index
 TEST_CASE("inv(M) and M^-1: proved where det M != 0", "[issue14]") {
   const auto r = run("vector a\nclaim c:\n  inv(I3 - S(a))*(I3 - S(a)) = I3\nend\n");
   const auto& s = first_step(r);
-  CHECK(s.verdict == Verdict::proved);
+  CHECK(s.verdict() == Verdict::proved);
   // the condition det(I3 - S(a)) != 0 is 1 + |a|^2 != 0, discharged: it never fails
   REQUIRE(s.discharged.size() == 1);
   CHECK(s.discharged[0] == "a1^2 + a2^2 + a3^2 + 1 != 0 (never fails)");
@@ -68,8 +68,8 @@ TEST_CASE("a conjunction's equations are steps with their own verdicts", "[issue
   const auto r = run("vector x, y\nclaim c:\n  cross(x, y) = -cross(y, x) and dot(x, y) = -dot(y, x)\nend\n");
   REQUIRE(r.blocks.size() == 1);
   REQUIRE(r.blocks[0].steps.size() == 2);
-  CHECK(r.blocks[0].steps[0].verdict == Verdict::proved);
-  CHECK(r.blocks[0].steps[1].verdict == Verdict::refuted);
+  CHECK(r.blocks[0].steps[0].verdict() == Verdict::proved);
+  CHECK(r.blocks[0].steps[1].verdict() == Verdict::refuted);
   CHECK(r.blocks[0].steps[1].index == 2);
   CHECK_FALSE(r.blocks[0].met);
   const auto ok = run("vector x, y\nclaim c:\n  cross(x, y) = -cross(y, x)\n  and dot(x, y) = dot(y, x)\nend\n");
@@ -79,7 +79,7 @@ TEST_CASE("a conjunction's equations are steps with their own verdicts", "[issue
 TEST_CASE("exp of a quaternion: the closed form, with v != 0 recorded", "[issue14]") {
   const auto r = run("vector u\nclaim e:\n  exp(pure(u)) = (cos(|u|), sin(|u|)*N(u))\nend\n");
   const auto& s = first_step(r);
-  CHECK(s.verdict == Verdict::proved);
+  CHECK(s.verdict() == Verdict::proved);
   CHECK_FALSE(s.nonzero.empty());
   CHECK(verdict("vector u\nclaim e:\n  exp(pure(u)) = (cos(|u|), sin(|u|)*u)\nend\n") == Verdict::refuted);
   // v identically 0: the limit, no condition
@@ -91,7 +91,7 @@ TEST_CASE("acos: cos(acos(c)) = c on [-1, 1]; acos(cos(t)) = t is refuted outsid
   CHECK(verdict("real c\nclaim a:\n  assume lo: -1 <= c\n  assume hi: c <= 1\n  cos(acos(c)) = c\nend\n") == Verdict::proved);
   const auto r = run("real t\nclaim a:\n  acos(cos(t)) = t\nend\n");
   const auto& s = first_step(r);
-  REQUIRE(s.verdict == Verdict::refuted);
+  REQUIRE(s.verdict() == Verdict::refuted);
   REQUIRE(s.counterexample);
   CHECK(s.counterexample->exact);
   REQUIRE(s.counterexample->point.size() == 1);

@@ -28,7 +28,7 @@ TEST_CASE("tex check: a true display is proved at its '=', its one-edit twin ref
   const auto ok = check("\\[\n  \\mathbf{x}\\mathbf{y} = (-\\boldsymbol{x}\\cdot\\boldsymbol{y}, \\boldsymbol{x}\\times\\boldsymbol{y})\n\\]\n");
   REQUIRE(ok.blocks.size() == 1);
   REQUIRE(ok.blocks[0].steps.size() == 1);
-  CHECK(ok.blocks[0].steps[0].verdict == Verdict::proved);
+  CHECK(ok.blocks[0].steps[0].verdict() == Verdict::proved);
   CHECK(ok.blocks[0].line == 3);
   CHECK(ok.blocks[0].steps[0].line == 4);
   CHECK(ok.blocks[0].steps[0].column == 24);
@@ -36,7 +36,7 @@ TEST_CASE("tex check: a true display is proved at its '=', its one-edit twin ref
   CHECK(ok.displays->checked == 1);
   const auto twin = check("\\[\n  \\mathbf{x}\\mathbf{y} = (\\boldsymbol{x}\\cdot\\boldsymbol{y}, \\boldsymbol{x}\\times\\boldsymbol{y})\n\\]\n");
   REQUIRE(twin.blocks.size() == 1);
-  CHECK(twin.blocks[0].steps[0].verdict == Verdict::refuted);
+  CHECK(twin.blocks[0].steps[0].verdict() == Verdict::refuted);
   CHECK_FALSE(twin.blocks[0].met);
 }
 
@@ -105,7 +105,7 @@ TEST_CASE("tex check: a sidecar .deriv is the header of a .tex without one, erro
                               "notation pure(x) \"\\mathbf{x}\"\nnotation pure(y) \"\\mathbf{y}\"\n"};
   const auto ok = dc::tex::check_tex_source("slides.tex", tex, in_process(), &good);
   REQUIRE(ok.blocks.size() == 1);
-  CHECK(ok.blocks[0].steps[0].verdict == Verdict::proved);
+  CHECK(ok.blocks[0].steps[0].verdict() == Verdict::proved);
   CHECK(ok.blocks[0].steps[0].line == 1);
   dc::tex::Sidecar bad = good;
   bad.text += "real x\n";
