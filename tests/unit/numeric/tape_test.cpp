@@ -74,6 +74,16 @@ sema::Program elaborated(const std::string& path, syntax::File& ast, std::unique
   return p;
 }
 
+// The kinds issue 14 added after the tape (components, inverses, exp/log, acos, atan2): the tape
+// refuses them and the tree walk evaluates them (cross_check's fallback).
+bool has_kind_the_tape_lacks(const Term& t) {
+  for (Op op : {Op::entry, Op::matinv, Op::exp, Op::log, Op::acos, Op::atan2, Op::qexp, Op::qlog})
+    if (t.op == op) return true;
+  for (const auto& a : t.args)
+    if (has_kind_the_tape_lacks(*a)) return true;
+  return false;
+}
+
 TermPtr sym(const GiNaC::symbol& s) { return Term::make(Op::symbol, Type::scalar(), {}, s); }
 TermPtr mk(Op op, Type t, std::vector<TermPtr> args, long n = 0) { return Term::make(op, t, std::move(args), 0, n); }
 
@@ -81,7 +91,7 @@ TermPtr mk(Op op, Type t, std::vector<TermPtr> args, long n = 0) { return Term::
 
 TEST_CASE("the tape gives the tree walk's doubles on every step of the corpus", "[numeric][tape]") {
   std::mt19937_64 rng(kSeed);
-  std::size_t steps = 0, compared = 0;
+  std::size_t steps = 0, compared = 0, left_to_the_tree_walk = 0;
   for (const auto& path : dc::test::corpus_files()) {
     INFO(path);
     syntax::File ast;
@@ -90,12 +100,18 @@ TEST_CASE("the tape gives the tree walk's doubles on every step of the corpus", 
     for (const auto& block : prog.blocks)
       for (const auto& st : block.steps) {
         INFO("block " << block.ast->name.text << ", step " << st.index);
+        if (has_kind_the_tape_lacks(*st.lhs) || has_kind_the_tape_lacks(*st.rhs)) {
+          CHECK_FALSE(numeric::Tape::compile({st.lhs.get(), st.rhs.get()}));  // refused, never guessed
+          ++left_to_the_tree_walk;
+          continue;
+        }
         compared += compare_with_tree_walk({st.lhs.get(), st.rhs.get()}, 200, rng);
         ++steps;
       }
   }
   CHECK(steps > 40);
   CHECK(compared > steps * 200);
+  CHECK(left_to_the_tree_walk < steps);
 }
 
 TEST_CASE("the tape gives the tree walk's doubles for every operation", "[numeric][tape]") {
