@@ -1,6 +1,8 @@
 #include "check/step_checker.h"
 
 #include <algorithm>
+#include <cctype>
+#include <map>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -319,6 +321,37 @@ void record_settled(StepResult& r, const Settled& s, const sema::Program& progra
   r.no_admissible_point = s.status == S::unsettled;
 }
 
+// The abstraction's variables (%c1, %s2, %t3: cos, sin, roots) are numbered in the order the
+// core met their atoms, which follows GiNaC's term order and so varies between runs. In the
+// printed certificate they are renumbered by first appearance, per kind, so that the same proof
+// prints the same text in every run.
+void renumber_abstraction_variables(std::vector<std::vector<std::string>>& rows) {
+  std::map<std::string, std::string> renamed;
+  std::map<char, unsigned> used;
+  for (auto& row : rows)
+    for (auto& text : row) {
+      std::string out;
+      for (std::size_t i = 0; i < text.size();) {
+        std::size_t j = i + 1;
+        if (text[i] == '%' && j < text.size() && std::isalpha(static_cast<unsigned char>(text[j]))) {
+          const char kind = text[j];
+          std::size_t k = j + 1;
+          while (k < text.size() && std::isdigit(static_cast<unsigned char>(text[k]))) ++k;
+          if (k > j + 1) {
+            const std::string name = text.substr(i, k - i);
+            auto it = renamed.find(name);
+            if (it == renamed.end()) it = renamed.emplace(name, std::string("%") + kind + std::to_string(++used[kind])).first;
+            out += it->second;
+            i = k;
+            continue;
+          }
+        }
+        out += text[i++];
+      }
+      text = std::move(out);
+    }
+}
+
 // printed with the TextPrinter: its term order is reproducible, GiNaC's is not
 void certificate_texts(StepResult& r, const std::vector<core::ZeroProof>& proofs, const std::vector<std::string>& labels,
                        const TextPrinter& printer) {
@@ -339,6 +372,7 @@ void certificate_texts(StepResult& r, const std::vector<core::ZeroProof>& proofs
     }
     r.certificate.push_back(row);
   }
+  renumber_abstraction_variables(r.certificate);
 }
 
 // The context the phases after evaluation share.
