@@ -37,22 +37,6 @@ bool block_met(const BlockResult& b, bool strict) {
   return true;
 }
 
-// Source text on one line: a step written over several lines is shown with single spaces.
-std::string one_line(std::string_view text) {
-  std::string out;
-  bool space = false;
-  for (char c : text) {
-    if (c == ' ' || c == '\n' || c == '\t' || c == '\r') {
-      space = !out.empty();
-      continue;
-    }
-    if (space) out += ' ';
-    space = false;
-    out += c;
-  }
-  return out;
-}
-
 bool mentions_all(const core::Term& step, const core::Term& value) {
   const auto have = core::symbols_of(step);
   for (const auto& s : core::symbols_of(value))
@@ -82,16 +66,6 @@ std::vector<Candidate> candidates_for(const sema::Program& prog, const sema::Che
   return out;
 }
 
-// In force for a step: its block's assumptions, and the file-level ones it cites.
-std::vector<sema::Assumption> premises_in_force(const sema::Program& prog, const sema::CheckedBlock& cb,
-                                                const sema::CheckedStep& st) {
-  std::vector<sema::Assumption> premises = cb.assumptions;
-  for (const auto& c : st.to->by)
-    for (const auto& a : prog.assumptions)
-      if (a.name == c.text) premises.push_back(a);
-  return premises;
-}
-
 // One job per step of every well-typed block, in file order.
 std::vector<StepJob> step_jobs(const sema::Program& prog, const CheckOptions& options) {
   std::vector<StepJob> jobs;
@@ -113,6 +87,30 @@ std::vector<std::string> names(const std::vector<syntax::Name>& ns) {
 }
 
 }  // namespace
+
+std::string one_line(std::string_view text) {
+  std::string out;
+  bool space = false;
+  for (char c : text) {
+    if (c == ' ' || c == '\n' || c == '\t' || c == '\r') {
+      space = !out.empty();
+      continue;
+    }
+    if (space) out += ' ';
+    space = false;
+    out += c;
+  }
+  return out;
+}
+
+std::vector<sema::Assumption> premises_in_force(const sema::Program& prog, const sema::CheckedBlock& cb,
+                                                const sema::CheckedStep& st) {
+  std::vector<sema::Assumption> premises = cb.assumptions;
+  for (const auto& c : st.to->by)
+    for (const auto& a : prog.assumptions)
+      if (a.name == c.text) premises.push_back(a);
+  return premises;
+}
 
 FileResult check_source(std::string path, std::string text, const CheckOptions& options) {
   const auto start = std::chrono::steady_clock::now();

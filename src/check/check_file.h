@@ -3,11 +3,21 @@
 // diagnostics; every step of every well-typed block is checked, independently, so one run
 // reports every wrong line.
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "check/options.h"
 #include "check/result.h"
 
 namespace dc::check {
+
+/// Source text on one line: a step written over several lines is shown with single spaces.
+std::string one_line(std::string_view text);
+
+/// The assumptions in force for a step: its block's, and the file-level ones it cites with `by`
+/// (check, spot and every other user of a step agree on this one rule).
+std::vector<sema::Assumption> premises_in_force(const sema::Program& prog, const sema::CheckedBlock& cb,
+                                                const sema::CheckedStep& st);
 
 FileResult check_source(std::string path, std::string text, const CheckOptions& options);
 

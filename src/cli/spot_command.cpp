@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "check/check_file.h"
 #include "check/read_input.h"
 #include "cli/exit_codes.h"
 #include "diag/codes.h"
@@ -42,21 +43,6 @@ struct BlockSpot {
   std::vector<StepSpot> steps;
 };
 
-// Source text on one line (check_file.cpp shows steps the same way).
-std::string one_line(std::string_view text) {
-  std::string out;
-  bool space = false;
-  for (const char c : text) {
-    if (c == ' ' || c == '\n' || c == '\t' || c == '\r') {
-      space = !out.empty();
-      continue;
-    }
-    if (space) out += ' ';
-    space = false;
-    out += c;
-  }
-  return out;
-}
 
 // The step's seed: the run's seed and the step's place in the file, so that a step gets the
 // same points with or without --block.
@@ -81,18 +67,6 @@ numeric::SpotCondition condition_of(const sema::Assumption& a) {
   return {R::eq, a.lhs, a.rhs, a.name};
 }
 
-// In force for a step, as `check` has them: its block's assumptions and the file-level ones it
-// cites with `by`.
-std::vector<const sema::Assumption*> in_force(const sema::Program& prog, const sema::CheckedBlock& cb,
-                                              const sema::CheckedStep& st) {
-  std::vector<const sema::Assumption*> out;
-  for (const auto& a : cb.assumptions) out.push_back(&a);
-  for (const auto& c : st.to->by)
-    for (const auto& a : prog.assumptions)
-      if (a.name == c.text) out.push_back(&a);
-  return out;
-}
-
 StepSpot spot(const sema::Program& prog, const diag::SourceFile& src, const sema::CheckedBlock& cb, std::size_t block,
               const sema::CheckedStep& st, const SpotArgs& args) {
   StepSpot s;
@@ -100,12 +74,12 @@ StepSpot spot(const sema::Program& prog, const diag::SourceFile& src, const sema
   const auto loc = src.location((st.to->equals.end > st.to->equals.begin ? st.to->equals : st.to->span).begin);
   s.line = loc.line;
   s.column = loc.column;
-  s.lhs = one_line(src.slice(st.from->expr->span));
-  s.rhs = one_line(src.slice(st.to->expr->span));
+  s.lhs = check::one_line(src.slice(st.from->expr->span));
+  s.rhs = check::one_line(src.slice(st.to->expr->span));
   std::vector<numeric::SpotCondition> conditions;
-  for (const sema::Assumption* a : in_force(prog, cb, st)) {
-    conditions.push_back(condition_of(*a));
-    s.assumptions.push_back(a->name);
+  for (const sema::Assumption& a : check::premises_in_force(prog, cb, st)) {
+    conditions.push_back(condition_of(a));
+    s.assumptions.push_back(a.name);
   }
   numeric::SpotOptions o;
   o.points = args.points;

@@ -493,6 +493,19 @@ std::size_t read_definition(const std::string& code, std::size_t at, std::map<st
   return at;
 }
 
+// A display between two-character delimiters ($$ $$, \[ \]) at `at`, up to its closing one (or
+// the end of the file): its chains join the document. The offset after it.
+std::size_t add_delimited(TexDocument& doc, const std::string& code, std::size_t at, std::string_view open,
+                          std::string_view close, std::string frame_title) {
+  const std::size_t found = code.find(close, at + open.size());
+  const std::size_t body_end = found == std::string::npos ? code.size() : found;
+  const std::size_t end = std::min(code.size(), body_end + close.size());
+  for (auto& part : build_chains(display_at(at, end, std::string(open), std::move(frame_title)), code,
+                                 std::uint32_t(at + open.size()), std::uint32_t(body_end)))
+    doc.displays.push_back(std::move(part));
+  return end;
+}
+
 }  // namespace
 
 TexDocument scan_tex(const std::string& text) {
@@ -504,12 +517,7 @@ TexDocument scan_tex(const std::string& text) {
   for (std::size_t i = 0; i < code.size(); ++i) {
     const std::string_view rest = std::string_view(code).substr(i);
     if (rest.rfind("$$", 0) == 0) {
-      const std::size_t close = code.find("$$", i + 2);
-      const std::size_t body_end = close == std::string::npos ? code.size() : close;
-      for (auto& part : build_chains(display_at(i, std::min(code.size(), body_end + 2), "$$", in_frame ? frame_title : ""),
-                                     code, std::uint32_t(i + 2), std::uint32_t(body_end)))
-        doc.displays.push_back(std::move(part));
-      i = body_end + 1;
+      i = add_delimited(doc, code, i, "$$", "$$", in_frame ? frame_title : "") - 1;
       continue;
     }
     if (code[i] == '$') {  // inline math: not a display; skip to its end
@@ -519,12 +527,7 @@ TexDocument scan_tex(const std::string& text) {
     }
     if (code[i] != '\\') continue;
     if (rest.rfind("\\[", 0) == 0) {
-      const std::size_t close = code.find("\\]", i + 2);
-      const std::size_t body_end = close == std::string::npos ? code.size() : close;
-      for (auto& part : build_chains(display_at(i, std::min(code.size(), body_end + 2), "\\[", in_frame ? frame_title : ""),
-                                     code, std::uint32_t(i + 2), std::uint32_t(body_end)))
-        doc.displays.push_back(std::move(part));
-      i = body_end + 1;
+      i = add_delimited(doc, code, i, "\\[", "\\]", in_frame ? frame_title : "") - 1;
       continue;
     }
     if (rest.rfind("\\begin{", 0) == 0) {
