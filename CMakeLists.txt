@@ -44,7 +44,6 @@ find_package(PkgConfig REQUIRED)
 # Debian ships GiNaC and CLN with pkg-config files only (no CMake config).
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(pugixml REQUIRED)

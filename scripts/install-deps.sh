@@ -16,11 +16,12 @@ packages=(
   libflint-dev                     # fast multivariate polynomials (Groebner search, big expansions)
   libeigen3-dev                    # independent numeric twin for cross-checking every verdict
   catch2                           # unit tests (Catch2 2.13)
-  libfmt-dev libcli11-dev          # formatting; command-line parsing
+  libcli11-dev                     # command-line parsing
   nlohmann-json3-dev libpugixml-dev  # JSON and JUnit XML reports
   texlive-latex-base texlive-latex-recommended texlive-fonts-recommended  # compile generated LaTeX in tests
   texlive-pictures                 # pgf (pgfmath.sty), which Beamer needs: slides with \input fragments
   poppler-utils                    # pdftoppm: PNG previews of generated PDFs
+  python3 universal-ctags clang-format  # the house-rule tests (tests/structure/): layering, function length, format
 )
 if [ "${1:-}" = --bench ]; then
   packages+=(python3-sympy python3-numpy maxima)  # the peers of the table in docs/performance.md

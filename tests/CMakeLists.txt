@@ -33,6 +33,7 @@ add_subdirectory(latex)
 add_subdirectory(tex)
 add_subdirectory(cli)  # end to end through the derivcheck binary
 add_subdirectory(sabotage)  # builds with one check removed: the tests must catch each
+add_subdirectory(structure)  # the house rules: layering, function length, formatting
 
 # derivcheck expand end to end (exit codes, -o, --emit latex against the golden files).
 add_test(NAME golden_expand_cli

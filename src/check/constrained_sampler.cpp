@@ -201,65 +201,79 @@ bool ConstrainedSampler::solve_shapes(const ex& g, ExactPoint& p, SymbolSet& loc
   for (const auto& s : syms)
     if (!locked.count(s)) free.push_back(s);
   if (free.empty()) return false;
+  if (solve_sphere(g, p, locked)) return true;
+  if (solve_trigonometric(g, free, p)) return symbols_in(g, locked), true;
+  if (solve_polynomial(g, free, p)) return symbols_in(g, locked), true;
+  return false;
+}
 
-  // a sphere in free symbols
+// A sphere in free symbols: a stereographic rational point,
+// (2a_1, ..., 2a_{m-1}, 1 - sum a^2) / (1 + sum a^2), scaled to the radius.
+bool ConstrainedSampler::solve_sphere(const ex& g, ExactPoint& p, SymbolSet& locked) {
   std::vector<ex> vars;
   numeric r2;
-  if (sphere(g, vars, r2)) {
-    bool all_free = true;
-    for (const auto& v : vars) all_free = all_free && !locked.count(v);
-    const auto r = rational_sqrt(r2);
-    if (all_free && r) {
-      // stereographic: (2a_1, ..., 2a_{m-1}, 1 - sum a^2) / (1 + sum a^2)
-      std::vector<numeric> a(vars.size() - 1);
-      numeric s2 = 0;
-      for (auto& ai : a) ai = small_rational(), s2 += ai * ai;
-      std::vector<numeric> pt;
-      for (const auto& ai : a) pt.push_back(2 * ai / (1 + s2));
-      pt.push_back((1 - s2) / (1 + s2));
-      if (vars.size() == 1 && rng_() % 2) pt[0] = -pt[0];  // t^2 = r^2 (from |t| = r): both signs
-      for (size_t i = pt.size(); i > 1; --i) std::swap(pt[i - 1], pt[rng_() % i]);
-      for (size_t i = 0; i < vars.size(); ++i) {
-        p[vars[i]] = *r * pt[i];
-        locked.insert(vars[i]);
-      }
-      return true;
-    }
+  if (!sphere(g, vars, r2)) return false;
+  for (const auto& v : vars)
+    if (locked.count(v)) return false;
+  const auto r = rational_sqrt(r2);
+  if (!r) return false;
+  std::vector<numeric> a(vars.size() - 1);
+  numeric s2 = 0;
+  for (auto& ai : a) ai = small_rational(), s2 += ai * ai;
+  std::vector<numeric> pt;
+  for (const auto& ai : a) pt.push_back(2 * ai / (1 + s2));
+  pt.push_back((1 - s2) / (1 + s2));
+  if (vars.size() == 1 && rng_() % 2) pt[0] = -pt[0];  // t^2 = r^2 (from |t| = r): both signs
+  for (size_t i = pt.size(); i > 1; --i) std::swap(pt[i - 1], pt[rng_() % i]);
+  for (size_t i = 0; i < vars.size(); ++i) {
+    p[vars[i]] = *r * pt[i];
+    locked.insert(vars[i]);
   }
-  // trigonometric: cos(k a) - r or sin(k a) - r with a free angle a
+  return true;
+}
+
+// cos(k a) - r or sin(k a) - r with a free angle a.
+bool ConstrainedSampler::solve_trigonometric(const ex& g, const std::vector<ex>& free, ExactPoint& p) {
   const ex n = GiNaC::expand(g);
   for (const auto& v : free) {
     GiNaC::exset found;
     if (!n.find(GiNaC::cos(GiNaC::wild()), found) && !n.find(GiNaC::sin(GiNaC::wild()), found)) break;
-    for (const auto& f : found) {
-      if (!f.op(0).has(v)) continue;
-      const ex k = GiNaC::expand(f.op(0) / v);
-      if (!is_a<numeric>(k)) continue;
-      const GiNaC::symbol tmp("%trig");
-      const ex h = GiNaC::expand(n.subs(f == tmp));
-      if (h.has(v) || !h.is_polynomial(tmp) || h.degree(tmp) != 1) continue;
-      ExactPoint others = p;
-      others.erase(v);
-      const auto r = as_rational(-substitute(h.coeff(tmp, 0) / h.coeff(tmp, 1), others));
-      if (!r || GiNaC::abs(*r) > 1) continue;
-      const bool is_cos = GiNaC::ex_to<GiNaC::function>(f).get_name() == "cos";
-      // either branch: an angle in [0, pi] or in [-pi, 0] (resp. [-pi/2, pi/2] or beyond), so that
-      // a claim that needs a sign condition such as sin(a) >= 0 meets both signs
-      const bool other_branch = rng_() % 2;
-      const ex base = is_cos ? GiNaC::acos(ex(*r)) : GiNaC::asin(ex(*r));
-      p[v] = (other_branch ? (is_cos ? -base : GiNaC::Pi - base) : base) / k;
-      // the exact cosine and sine of k a, as substitutions of their own: GiNaC would evaluate
-      // sin(acos(r)) in floating point
-      const ex other = GiNaC::sqrt(ex(1 - *r * *r));
-      const ex sign = (is_cos ? (other_branch ? -1 : 1) : (other_branch ? -1 : 1));
-      const ex kv = GiNaC::expand(k * v);
-      p[GiNaC::cos(kv)] = is_cos ? ex(*r) : sign * other;
-      p[GiNaC::sin(kv)] = is_cos ? sign * other : ex(*r);
-      symbols_in(g, locked);
-      return true;
-    }
+    for (const auto& f : found)
+      if (solve_angle(n, f, v, p)) return true;
   }
-  // linear or quadratic in one free symbol (with a square discriminant)
+  return false;
+}
+
+// n linear in the function f = cos(k v) or sin(k v): v at an exact angle where f takes the
+// value n = 0 asks for, with the exact cosine and sine of k v as substitutions of their own
+// (GiNaC would evaluate sin(acos(r)) in floating point).
+bool ConstrainedSampler::solve_angle(const ex& n, const ex& f, const ex& v, ExactPoint& p) {
+  if (!f.op(0).has(v)) return false;
+  const ex k = GiNaC::expand(f.op(0) / v);
+  if (!is_a<numeric>(k)) return false;
+  const GiNaC::symbol tmp("%trig");
+  const ex h = GiNaC::expand(n.subs(f == tmp));
+  if (h.has(v) || !h.is_polynomial(tmp) || h.degree(tmp) != 1) return false;
+  ExactPoint others = p;
+  others.erase(v);
+  const auto r = as_rational(-substitute(h.coeff(tmp, 0) / h.coeff(tmp, 1), others));
+  if (!r || GiNaC::abs(*r) > 1) return false;
+  const bool is_cos = GiNaC::ex_to<GiNaC::function>(f).get_name() == "cos";
+  // either branch: an angle in [0, pi] or in [-pi, 0] (resp. [-pi/2, pi/2] or beyond), so that
+  // a claim that needs a sign condition such as sin(a) >= 0 meets both signs
+  const bool other_branch = rng_() % 2;
+  const ex base = is_cos ? GiNaC::acos(ex(*r)) : GiNaC::asin(ex(*r));
+  p[v] = (other_branch ? (is_cos ? -base : GiNaC::Pi - base) : base) / k;
+  const ex other = GiNaC::sqrt(ex(1 - *r * *r));
+  const ex sign = other_branch ? -1 : 1;
+  const ex kv = GiNaC::expand(k * v);
+  p[GiNaC::cos(kv)] = is_cos ? ex(*r) : sign * other;
+  p[GiNaC::sin(kv)] = is_cos ? sign * other : ex(*r);
+  return true;
+}
+
+// Linear or quadratic in one free symbol (with a square discriminant).
+bool ConstrainedSampler::solve_polynomial(const ex& g, const std::vector<ex>& free, ExactPoint& p) {
   const ex num = numerator(g);
   for (const auto& v : free) {
     if (!num.is_polynomial(v)) continue;  // a root of v (|x| = 1 not rewritten): degree() would throw
@@ -275,19 +289,14 @@ bool ConstrainedSampler::solve_shapes(const ex& g, ExactPoint& p, SymbolSet& loc
       if (!is_a<numeric>(f) || !GiNaC::ex_to<numeric>(f).is_real() || GiNaC::ex_to<numeric>(f).is_zero()) continue;
       if (!is_a<numeric>(GiNaC::evalf(b1))) continue;
       p[v] = GiNaC::normal(-b1 / a1);
-      symbols_in(g, locked);
       return true;
     }
     const auto a = as_rational(poly.coeff(v, deg)), b = as_rational(poly.coeff(v, deg - 1));
-    if (!a || !b || a->is_zero()) continue;
-    {
-      const auto c = as_rational(poly.coeff(v, 0));
-      if (!c) continue;
-      const auto root = rational_sqrt(*b * *b - 4 * *a * *c);
-      if (!root) continue;
-      p[v] = (-*b + (rng_() % 2 ? *root : -*root)) / (2 * *a);
-    }
-    symbols_in(g, locked);
+    const auto c = as_rational(poly.coeff(v, 0));
+    if (!a || !b || !c || a->is_zero()) continue;
+    const auto root = rational_sqrt(*b * *b - 4 * *a * *c);
+    if (!root) continue;
+    p[v] = (-*b + (rng_() % 2 ? *root : -*root)) / (2 * *a);
     return true;
   }
   return false;

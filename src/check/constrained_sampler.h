@@ -39,6 +39,10 @@ class ConstrainedSampler {
  private:
   bool solve(const GiNaC::ex& g, ExactPoint& p, SymbolSet& locked);
   bool solve_shapes(const GiNaC::ex& g, ExactPoint& p, SymbolSet& locked);
+  bool solve_sphere(const GiNaC::ex& g, ExactPoint& p, SymbolSet& locked);
+  bool solve_trigonometric(const GiNaC::ex& g, const std::vector<GiNaC::ex>& free, ExactPoint& p);
+  bool solve_angle(const GiNaC::ex& n, const GiNaC::ex& f, const GiNaC::ex& v, ExactPoint& p);
+  bool solve_polynomial(const GiNaC::ex& g, const std::vector<GiNaC::ex>& free, ExactPoint& p);
   void frame(ExactPoint& p, SymbolSet& locked);
   GiNaC::numeric small_rational();
 

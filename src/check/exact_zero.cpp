@@ -1,6 +1,10 @@
 #include "check/exact_zero.h"
 
+#include <flint/fmpz.h>
+#include <flint/fmpz_factor.h>
+
 #include <map>
+#include <sstream>
 
 namespace dc::check {
 
@@ -8,21 +12,40 @@ namespace {
 
 using GiNaC::numeric;
 
-// Square-free part of a positive integer by trial division; nullopt when too large to factor
-// quickly (the caller then falls back to numeric evidence).
-std::optional<std::pair<numeric, numeric>> split_square(numeric n) {  // n = s^2 * k, k square-free
-  if (n > numeric("1000000000000")) return std::nullopt;
+// Factoring a radicand this large could take long (FLINT's fmpz_factor falls back to ECM and
+// the quadratic sieve); the caller then uses numeric evidence instead. Radicands here come from
+// exact sample points with small components.
+const numeric kLargestRadicand("1000000000000000000000000000000");  // 10^30
+
+numeric to_numeric(const fmpz_t z) {
+  char* digits = fmpz_get_str(nullptr, 10, z);
+  const numeric n(digits);
+  flint_free(digits);
+  return n;
+}
+
+// n = s^2 * k with k square-free, from n's prime factorisation (FLINT's fmpz_factor); nullopt
+// for n past kLargestRadicand.
+std::optional<std::pair<numeric, numeric>> split_square(const numeric& n) {
+  if (n > kLargestRadicand || !n.is_pos_integer()) return std::nullopt;
+  std::ostringstream digits;
+  digits << n;
+  fmpz_t z;
+  fmpz_init(z);
+  fmpz_set_str(z, digits.str().c_str(), 10);
+  fmpz_factor_t f;
+  fmpz_factor_init(f);
+  fmpz_factor(f, z);
   numeric s = 1, k = 1;
-  for (long p = 2; numeric(p) * numeric(p) <= n; ++p) {
-    long e = 0;
-    while (GiNaC::irem(n, numeric(p)).is_zero()) {
-      n = n / p;
-      ++e;
-    }
-    s *= GiNaC::pow(numeric(p), numeric(e / 2));
-    if (e % 2) k *= p;
+  for (slong i = 0; i < f->num; ++i) {
+    const numeric prime = to_numeric(f->p + i);
+    const ulong e = f->exp[i];
+    s *= GiNaC::pow(prime, numeric(long(e / 2)));
+    if (e % 2) k *= prime;
   }
-  return std::make_pair(s, k * n);
+  fmpz_factor_clear(f);
+  fmpz_clear(z);
+  return std::make_pair(s, k);
 }
 
 // One term c * prod(r_i^(e_i/2)) as (coefficient, square-free radicand).

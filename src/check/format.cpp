@@ -87,65 +87,66 @@ std::string TextPrinter::print_atom(const GiNaC::ex& e) const {
   return to_text(e);
 }
 
-std::string TextPrinter::print_polynomial(const GiNaC::ex& poly) const {
-  struct TermText {
-    GiNaC::numeric coeff;
-    std::vector<std::pair<int, long>> key;  // (rank, exponent) sorted by rank
-    long degree = 0;
-    std::string factors;
+/// One term of an expanded polynomial as the console prints it.
+struct TextPrinter::TermText {
+  GiNaC::numeric coeff = 1;
+  std::vector<std::pair<int, long>> key;  // (rank, exponent) sorted by rank: the term order
+  long degree = 0;
+  std::string factors;  // "q1^2*q2", factors in rank order
+};
+
+TextPrinter::TermText TextPrinter::term_text(const GiNaC::ex& t) const {
+  TermText tt;
+  std::vector<std::pair<int, std::string>> fs;  // (rank, text)
+  auto factor = [&](const GiNaC::ex& f) {
+    if (is_a<GiNaC::numeric>(f)) {
+      tt.coeff *= GiNaC::ex_to<GiNaC::numeric>(f);
+      return;
+    }
+    GiNaC::ex base = f;
+    long n = 1;
+    if (is_a<GiNaC::power>(f) && is_a<GiNaC::symbol>(f.op(0)) && is_a<GiNaC::numeric>(f.op(1)) &&
+        GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_pos_integer()) {
+      base = f.op(0);
+      n = GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_long();
+    }
+    const int r = rank(base);
+    const bool symbol = is_a<GiNaC::symbol>(base);
+    fs.push_back({r, symbol ? to_text(base) + (n > 1 ? "^" + std::to_string(n) : "") : print_atom(f)});
+    tt.key.push_back({r, symbol ? n : 1});
+    if (symbol) tt.degree += n;
   };
+  if (is_a<GiNaC::mul>(t)) {
+    for (size_t i = 0; i < t.nops(); ++i) factor(t.op(i));
+  } else {
+    factor(t);
+  }
+  std::stable_sort(fs.begin(), fs.end());
+  std::sort(tt.key.begin(), tt.key.end());
+  for (const auto& f : fs) tt.factors += (tt.factors.empty() ? "" : "*") + f.second;
+  return tt;
+}
+
+// declared order first (more of an earlier symbol first), then higher degree first; constants last
+bool TextPrinter::term_order(const TermText& a, const TermText& b) {
+  const std::size_t n = std::min(a.key.size(), b.key.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (a.key[i].first != b.key[i].first) return a.key[i].first < b.key[i].first;
+    if (a.key[i].second != b.key[i].second) return a.key[i].second > b.key[i].second;
+  }
+  if (a.key.size() != b.key.size()) return a.key.size() > b.key.size();
+  return a.factors < b.factors;
+}
+
+std::string TextPrinter::print_polynomial(const GiNaC::ex& poly) const {
   std::vector<TermText> terms;
   const GiNaC::ex p = GiNaC::expand(poly);
-  auto add_term = [&](const GiNaC::ex& t) {
-    TermText tt{1, {}, 0, ""};
-    std::vector<std::pair<std::pair<int, std::string>, GiNaC::ex>> fs;  // ((rank, text), factor)
-    auto factor = [&](const GiNaC::ex& f) {
-      if (is_a<GiNaC::numeric>(f)) {
-        tt.coeff *= GiNaC::ex_to<GiNaC::numeric>(f);
-        return;
-      }
-      GiNaC::ex base = f;
-      long n = 1;
-      if (is_a<GiNaC::power>(f) && is_a<GiNaC::symbol>(f.op(0)) && is_a<GiNaC::numeric>(f.op(1)) &&
-          GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_pos_integer()) {
-        base = f.op(0);
-        n = GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_long();
-      }
-      const int r = rank(base);
-      const std::string text = is_a<GiNaC::symbol>(base) ? to_text(base) + (n > 1 ? "^" + std::to_string(n) : "") : print_atom(f);
-      fs.push_back({{r, text}, f});
-      if (is_a<GiNaC::symbol>(base)) {
-        tt.key.push_back({r, n});
-        tt.degree += n;
-      } else {
-        tt.key.push_back({r, 1});
-      }
-    };
-    if (is_a<GiNaC::mul>(t)) {
-      for (size_t i = 0; i < t.nops(); ++i) factor(t.op(i));
-    } else {
-      factor(t);
-    }
-    std::sort(fs.begin(), fs.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    std::sort(tt.key.begin(), tt.key.end());
-    for (const auto& f : fs) tt.factors += (tt.factors.empty() ? "" : "*") + f.first.second;
-    terms.push_back(std::move(tt));
-  };
   if (is_a<GiNaC::add>(p)) {
-    for (size_t i = 0; i < p.nops(); ++i) add_term(p.op(i));
+    for (size_t i = 0; i < p.nops(); ++i) terms.push_back(term_text(p.op(i)));
   } else {
-    add_term(p);
+    terms.push_back(term_text(p));
   }
-  // declared order first (more of an earlier symbol first), then higher degree first; constants last
-  std::stable_sort(terms.begin(), terms.end(), [](const TermText& a, const TermText& b) {
-    const std::size_t n = std::min(a.key.size(), b.key.size());
-    for (std::size_t i = 0; i < n; ++i) {
-      if (a.key[i].first != b.key[i].first) return a.key[i].first < b.key[i].first;
-      if (a.key[i].second != b.key[i].second) return a.key[i].second > b.key[i].second;
-    }
-    if (a.key.size() != b.key.size()) return a.key.size() > b.key.size();
-    return a.factors < b.factors;
-  });
+  std::stable_sort(terms.begin(), terms.end(), term_order);
   std::string out;
   for (std::size_t i = 0; i < terms.size(); ++i) {
     const auto& t = terms[i];

@@ -28,6 +28,9 @@ class TextPrinter {
 
  private:
   std::string print_polynomial(const GiNaC::ex& e) const;
+  struct TermText;
+  TermText term_text(const GiNaC::ex& term) const;
+  static bool term_order(const TermText& a, const TermText& b);
   std::string print_atom(const GiNaC::ex& e) const;
   int rank(const GiNaC::ex& atom) const;
 

@@ -214,17 +214,8 @@ pugi::xml_node add_testcase(pugi::xml_node suite, const check::FileResult& f, co
   return tc;
 }
 
-Counts add_suite(pugi::xml_node root, const check::RunResult& run, const check::FileResult& f) {
-  Counts n;
-  auto suite = root.append_child("testsuite");
-  set(suite, "name", f.path);
-  // The counts are only known at the end; attributes keep their order of creation, and the
-  // conventional order (name, tests, failures, errors, skipped, time) is easiest to read.
-  auto tests = suite.append_attribute("tests"), failures = suite.append_attribute("failures"),
-       errors = suite.append_attribute("errors");
-  set(suite, "skipped", std::size_t{0});
-  set(suite, "time", seconds_text(f.seconds));
-
+/// The suite's <properties>: the run's version and seed, the file's title and source.
+void add_properties(pugi::xml_node suite, const check::RunResult& run, const check::FileResult& f) {
   auto props = suite.append_child("properties");
   const auto property = [&](const char* name, const std::string& value) {
     auto p = props.append_child("property");
@@ -235,67 +226,90 @@ Counts add_suite(pugi::xml_node root, const check::RunResult& run, const check::
   property("derivcheck.seed", std::to_string(run.seed));
   if (!f.title.empty()) property("title", f.title);
   if (!f.source.empty()) property("source", f.source);
+}
+
+/// The testcase of a file with bad input: one <error> naming the first error and its code.
+void add_input_errors(pugi::xml_node suite, const check::FileResult& f, const std::string& classname,
+                      Counts& n) {
+  std::size_t n_errors = 0;
+  const diag::Diagnostic* first = nullptr;
+  for (const auto& d : f.diagnostics) {
+    if (d.severity != diag::Severity::error) continue;
+    ++n_errors;
+    if (!first) first = &d;
+  }
+  unsigned line = 0;
+  std::string message = std::to_string(n_errors) + (n_errors == 1 ? " error" : " errors") + " in the input";
+  std::string type = "bad_input";
+  if (first) {
+    if (f.parsed) line = f.location(first->span.begin).line;
+    message += "; first: " + (line ? "line " + std::to_string(line) + ": " : std::string()) + first->message;
+    type = std::string(diag::code_name(first->code));
+    message += " [" + type + "]";
+  }
+  auto tc = add_testcase(suite, f, classname, kInputCase, line, 0);
+  auto error = tc.append_child("error");
+  set(error, "message", message);
+  set(error, "type", type);
+  text(error, join(f.rendered_diagnostics, ""));
+  ++n.tests, ++n.errors;
+}
+
+/// One testcase per block: an <error> if it was not checked, a <failure> if it missed its
+/// expectation, and the console's text of the block as <system-out>.
+void add_block(pugi::xml_node suite, const check::FileResult& f, std::size_t i, const std::string& classname,
+               Counts& n) {
+  const auto& b = f.blocks[i];
+  double seconds = 0;
+  for (const auto& s : b.steps) seconds += s.seconds;
+  // a failing block points at its failing step: the line a CI annotation should mark
+  const check::StepResult* failing = b.well_typed ? failing_step(b) : nullptr;
+  auto tc = add_testcase(suite, f, classname, b.name, failing ? failing->line : b.line, seconds);
+  ++n.tests;
+  // A block without steps was not checked either: the parser dropped its only step (and said
+  // so), even if what remained elaborated without errors.
+  if (!b.well_typed || b.steps.empty()) {
+    auto error = tc.append_child("error");
+    set(error, "message", "not checked: the block has errors");
+    set(error, "type", "not_checked");
+    text(error, block_diagnostics(f, i));
+    ++n.errors;
+  } else if (!b.met) {
+    add_failure(tc, b, f.path);
+    ++n.failures;
+  }
+  std::ostringstream console;
+  print_block(console, b, f.path, ConsoleOptions{}, f.displays.has_value());
+  text(tc.append_child("system-out"), console.str());
+}
+
+/// The testcase for the exact verdict and the Eigen cross-check disagreeing.
+void add_internal_errors(pugi::xml_node suite, const check::FileResult& f, const std::string& classname,
+                         Counts& n) {
+  auto tc = add_testcase(suite, f, classname, kInternalCase, 0, 0);
+  auto error = tc.append_child("error");
+  set(error, "message", "the exact verdict and the Eigen cross-check disagree: a bug in derivcheck");
+  set(error, "type", "internal_error");
+  text(error, join(f.internal_errors, "\n") + "\n");
+  ++n.tests, ++n.errors;
+}
+
+Counts add_suite(pugi::xml_node root, const check::RunResult& run, const check::FileResult& f) {
+  Counts n;
+  auto suite = root.append_child("testsuite");
+  set(suite, "name", f.path);
+  // The counts are only known at the end; attributes keep their order of creation, and the
+  // conventional order (name, tests, failures, errors, skipped, time) is easiest to read.
+  auto tests = suite.append_attribute("tests"), failures = suite.append_attribute("failures"),
+       errors = suite.append_attribute("errors");
+  set(suite, "skipped", std::size_t{0});
+  set(suite, "time", seconds_text(f.seconds));
+  add_properties(suite, run, f);
 
   const std::string classname = junit_classname(f.path);
-  if (f.bad_input) {
-    std::size_t n_errors = 0;
-    const diag::Diagnostic* first = nullptr;
-    for (const auto& d : f.diagnostics) {
-      if (d.severity != diag::Severity::error) continue;
-      ++n_errors;
-      if (!first) first = &d;
-    }
-    unsigned line = 0;
-    std::string message = std::to_string(n_errors) + (n_errors == 1 ? " error" : " errors") + " in the input";
-    std::string type = "bad_input";
-    if (first) {
-      if (f.parsed) line = f.location(first->span.begin).line;
-      message += "; first: " + (line ? "line " + std::to_string(line) + ": " : std::string()) + first->message;
-      type = std::string(diag::code_name(first->code));
-      message += " [" + type + "]";
-    }
-    auto tc = add_testcase(suite, f, classname, kInputCase, line, 0);
-    auto error = tc.append_child("error");
-    set(error, "message", message);
-    set(error, "type", type);
-    text(error, join(f.rendered_diagnostics, ""));
-    ++n.tests, ++n.errors;
-  }
-
-  for (std::size_t i = 0; i < f.blocks.size(); ++i) {
-    const auto& b = f.blocks[i];
-    double seconds = 0;
-    for (const auto& s : b.steps) seconds += s.seconds;
-    // a failing block points at its failing step: the line a CI annotation should mark
-    const check::StepResult* failing = b.well_typed ? failing_step(b) : nullptr;
-    auto tc = add_testcase(suite, f, classname, b.name, failing ? failing->line : b.line, seconds);
-    ++n.tests;
-    // A block without steps was not checked either: the parser dropped its only step (and said
-    // so), even if what remained elaborated without errors.
-    if (!b.well_typed || b.steps.empty()) {
-      auto error = tc.append_child("error");
-      set(error, "message", "not checked: the block has errors");
-      set(error, "type", "not_checked");
-      text(error, block_diagnostics(f, i));
-      ++n.errors;
-    } else if (!b.met) {
-      add_failure(tc, b, f.path);
-      ++n.failures;
-    }
-    std::ostringstream console;
-    print_block(console, b, f.path, ConsoleOptions{}, f.displays.has_value());
-    text(tc.append_child("system-out"), console.str());
-  }
-
-  if (!f.internal_errors.empty()) {
-    auto tc = add_testcase(suite, f, classname, kInternalCase, 0, 0);
-    auto error = tc.append_child("error");
-    set(error, "message", "the exact verdict and the Eigen cross-check disagree: a bug in derivcheck");
-    set(error, "type", "internal_error");
-    text(error, join(f.internal_errors, "\n") + "\n");
-    ++n.tests, ++n.errors;
-  }
-
+  if (f.bad_input) add_input_errors(suite, f, classname, n);
+  for (std::size_t i = 0; i < f.blocks.size(); ++i) add_block(suite, f, i, classname, n);
+  if (!f.internal_errors.empty()) add_internal_errors(suite, f, classname, n);
   // Diagnostics, warnings included, as the console printed them.
   if (!f.rendered_diagnostics.empty()) text(suite.append_child("system-err"), join(f.rendered_diagnostics, ""));
 

@@ -138,22 +138,9 @@ class AllowlistParser {
         if (stop == Stop::end) return;
         refuse_unclosed(stop, opened_at);
       }
+      if (closes(stop, in_optional)) return;
       const char c = peek();
-      if (c == '}') {
-        if (stop == Stop::brace) return void(++i_);
-        if (stop == Stop::right)
-          refuse(i_, 1, "'}' closes the group before the '\\right' of a '\\left'",
-                 {"a \\left and its \\right must be in the same group"});
-        refuse(i_, 1, "unbalanced '}'");
-      }
-      if (c == ']' && (stop == Stop::bracket || in_optional)) {
-        if (stop == Stop::bracket) return void(++i_);
-        refuse(i_, 1, "this ']' would end the optional argument of \\sqrt here", {"put it in braces: {]}"});
-      }
-      if ((c == '^' || c == '_' || c == '\'') && !has_base)
-        refuse(i_, 1, std::string(c == '\'' ? "a prime" : c == '^' ? "a superscript" : "a subscript") +
-                          " at the start has no base: it would attach to the math before the notation",
-               {"write {}" + std::string(1, c) + "... for one on nothing"});
+      if ((c == '^' || c == '_' || c == '\'') && !has_base) refuse_script_without_base(c);
       if (c == '^' || c == '_') {
         script(base);
         continue;
@@ -184,6 +171,31 @@ class AllowlistParser {
       ++i_;
       base = {};
     }
+  }
+
+  // Whether the character at i_ closes the list that `stop` names (and is consumed); a closer
+  // that belongs to no open group is refused.
+  bool closes(Stop stop, bool in_optional) {
+    const char c = peek();
+    if (c == '}') {
+      if (stop == Stop::brace) return ++i_, true;
+      if (stop == Stop::right)
+        refuse(i_, 1, "'}' closes the group before the '\\right' of a '\\left'",
+               {"a \\left and its \\right must be in the same group"});
+      refuse(i_, 1, "unbalanced '}'");
+    }
+    if (c == ']' && (stop == Stop::bracket || in_optional)) {
+      if (stop == Stop::bracket) return ++i_, true;
+      refuse(i_, 1, "this ']' would end the optional argument of \\sqrt here", {"put it in braces: {]}"});
+    }
+    return false;
+  }
+
+  // A script or prime at the start of the notation would attach to the math printed before it.
+  [[noreturn]] void refuse_script_without_base(char c) const {
+    refuse(i_, 1, std::string(c == '\'' ? "a prime" : c == '^' ? "a superscript" : "a subscript") +
+                      " at the start has no base: it would attach to the math before the notation",
+           {"write {}" + std::string(1, c) + "... for one on nothing"});
   }
 
   // The string ended inside a group, an optional argument or a \left.

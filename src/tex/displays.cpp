@@ -506,18 +506,49 @@ std::size_t add_delimited(TexDocument& doc, const std::string& code, std::size_t
   return end;
 }
 
+// The Beamer frame the scan is in: displays take its title.
+struct Frame {
+  bool open = false;
+  std::string title;
+  std::string display_title() const { return open ? title : ""; }
+};
+
+// The \begin{...} at `at`: a frame opens (its title read from {…} after any [options]), a
+// display environment becomes displays of the document; any other environment is stepped into.
+// The offset after what was read.
+std::size_t add_environment(TexDocument& doc, const std::string& code, std::size_t at, Frame& frame) {
+  std::size_t after = 0;
+  const std::string env = group_at(code, at + 6, after);
+  if (env == "frame") {
+    frame.open = true;
+    frame.title.clear();
+    std::size_t k = after;
+    if (k < code.size() && code[k] == '[') k = std::min(code.size(), code.find(']', k) + 1);  // [options]
+    if (k < code.size() && code[k] == '{') frame.title = group_at(code, k, k);
+    return after;
+  }
+  if (!is_display_environment(env)) return after;
+  const std::string end_tag = "\\end{" + env + "}";
+  const std::size_t close = code.find(end_tag, after);
+  const std::size_t body_end = close == std::string::npos ? code.size() : close;
+  const std::size_t end = std::min(code.size(), body_end + end_tag.size());
+  for (auto& part : build_chains(display_at(at, end, env, frame.display_title()), code, std::uint32_t(after),
+                                 std::uint32_t(body_end)))
+    doc.displays.push_back(std::move(part));
+  return end;
+}
+
 }  // namespace
 
 TexDocument scan_tex(const std::string& text) {
   std::vector<Comment> comments;
   const std::string code = blank_comments(text, comments);
   TexDocument doc;
-  std::string frame_title;
-  bool in_frame = false;
+  Frame frame;
   for (std::size_t i = 0; i < code.size(); ++i) {
     const std::string_view rest = std::string_view(code).substr(i);
     if (rest.rfind("$$", 0) == 0) {
-      i = add_delimited(doc, code, i, "$$", "$$", in_frame ? frame_title : "") - 1;
+      i = add_delimited(doc, code, i, "$$", "$$", frame.display_title()) - 1;
       continue;
     }
     if (code[i] == '$') {  // inline math: not a display; skip to its end
@@ -527,43 +558,21 @@ TexDocument scan_tex(const std::string& text) {
     }
     if (code[i] != '\\') continue;
     if (rest.rfind("\\[", 0) == 0) {
-      i = add_delimited(doc, code, i, "\\[", "\\]", in_frame ? frame_title : "") - 1;
+      i = add_delimited(doc, code, i, "\\[", "\\]", frame.display_title()) - 1;
       continue;
     }
     if (rest.rfind("\\begin{", 0) == 0) {
-      std::size_t after = 0;
-      const std::string env = group_at(code, i + 6, after);
-      if (env == "frame") {
-        in_frame = true;
-        frame_title.clear();
-        std::size_t k = after;
-        if (k < code.size() && code[k] == '[') k = std::min(code.size(), code.find(']', k) + 1);  // [options]
-        if (k < code.size() && code[k] == '{') frame_title = group_at(code, k, k);
-        i = after - 1;
-        continue;
-      }
-      if (is_display_environment(env)) {
-        const std::string end_tag = "\\end{" + env + "}";
-        const std::size_t close = code.find(end_tag, after);
-        const std::size_t body_end = close == std::string::npos ? code.size() : close;
-        for (auto& part : build_chains(display_at(i, std::min(code.size(), body_end + end_tag.size()), env,
-                                                  in_frame ? frame_title : ""),
-                                       code, std::uint32_t(after), std::uint32_t(body_end)))
-          doc.displays.push_back(std::move(part));
-        i = std::min(code.size(), body_end + end_tag.size()) - 1;
-        continue;
-      }
-      i = after - 1;
+      i = add_environment(doc, code, i, frame) - 1;
       continue;
     }
     if (const std::size_t after = read_definition(code, i, doc.macros); after != i) {
       i = after - 1;
       continue;
     }
-    if (rest.rfind("\\end{frame}", 0) == 0) in_frame = false, frame_title.clear();
+    if (rest.rfind("\\end{frame}", 0) == 0) frame = Frame{};
     if (rest.rfind("\\frametitle{", 0) == 0) {
       std::size_t after = 0;
-      frame_title = group_at(code, i + 11, after);
+      frame.title = group_at(code, i + 11, after);
       i = after - 1;
       continue;
     }

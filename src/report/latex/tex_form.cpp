@@ -24,6 +24,29 @@ bool is_zero_vector(const Form& f) {
   return true;
 }
 
+// A product as a slide writes it: factors juxtaposed, a leading number as the coefficient
+// (-1 as a sign), \cdot before a factor that starts with a digit, sums, dots and crosses and
+// negative factors in parentheses.
+std::string tex_product(const Form& f, const TexNames& names, const TexPoly& poly) {
+  std::string s;
+  for (std::size_t i = 0; i < f.args.size(); ++i) {
+    const Form& a = *f.args[i];
+    if (i == 0 && is_number(a)) {
+      const GiNaC::numeric c = GiNaC::ex_to<GiNaC::numeric>(a.leaf);
+      s = c == -1 ? "-" : tex_number(c);
+      continue;
+    }
+    std::string t = tex_form(a, names, poly);
+    const bool first = s.empty() || s == "-";
+    const bool wrap = is_sum(a, t) || a.kind == K::dot || a.kind == K::cross || (!first && !t.empty() && t[0] == '-') ||
+                      (s == "-" && !t.empty() && t[0] == '-');
+    if (wrap) t = parens(t);
+    if (!s.empty() && s != "-" && !t.empty() && t[0] >= '0' && t[0] <= '9') s += " \\cdot ";
+    s = juxtapose(s, t);
+  }
+  return s;
+}
+
 }  // namespace
 
 std::string tex_form(const Form& f, const TexNames& names, const TexPoly& poly) {
@@ -60,25 +83,7 @@ std::string tex_form(const Form& f, const TexNames& names, const TexPoly& poly) 
       for (std::size_t i = 0; i < f.args.size(); ++i) terms.push_back(arg(i));
       return check::join_signed_terms(terms);
     }
-    case K::product: {
-      std::string s;
-      for (std::size_t i = 0; i < f.args.size(); ++i) {
-        const Form& a = *f.args[i];
-        if (i == 0 && is_number(a)) {
-          const GiNaC::numeric c = GiNaC::ex_to<GiNaC::numeric>(a.leaf);
-          s = c == -1 ? "-" : tex_number(c);
-          continue;
-        }
-        std::string t = arg(i);
-        const bool first = s.empty() || s == "-";
-        const bool wrap = is_sum(a, t) || a.kind == K::dot || a.kind == K::cross || (!first && !t.empty() && t[0] == '-') ||
-                          (s == "-" && !t.empty() && t[0] == '-');
-        if (wrap) t = parens(t);
-        if (!s.empty() && s != "-" && !t.empty() && t[0] >= '0' && t[0] <= '9') s += " \\cdot ";
-        s = juxtapose(s, t);
-      }
-      return s;
-    }
+    case K::product: return tex_product(f, names, poly);
     case K::quotient: {
       std::string n = arg(0);
       std::string sign;

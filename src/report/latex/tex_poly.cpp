@@ -75,76 +75,85 @@ struct TexPoly::Term {
   }
 };
 
-std::vector<TexPoly::Term> TexPoly::terms(const ex& expanded) const {
+// A new factor a^n of a term: its rank in the declared symbol order, whether it is scalar or
+// constant (which the monomial order of tex_poly.h needs).
+void TexPoly::add_factor(Term& t, const ex& a, long n) const {
   const auto& syms = names_.program().symbols;
-  std::vector<Term> out;
-  auto add_factor = [&](Term& t, const ex& a, long n) {
-    for (auto& f : t.factors)
-      if (f.atom.is_equal(a)) {
-        f.exp += n;
-        return;
-      }
-    Term::Factor f{a, n, syms.size() + 1, {}, true};
-    if (is_a<GiNaC::symbol>(a)) {
-      const auto& s = ex_to<GiNaC::symbol>(a);
-      if (const sema::SymbolInfo* info = names_.program().symbol_info(s)) {
-        f.rank = static_cast<std::size_t>(info - syms.data());
-        f.scalar = (info->group_kind == sema::SymbolInfo::Group::none && !is_vector_component(s)) ||
-                   (info->group_kind == sema::SymbolInfo::Group::quaternion && info->name.substr(info->group.size()) == "0");
-      } else {
-        f.rank = syms.size();
-        f.key = s.get_name();
-      }
+  Term::Factor f{a, n, syms.size() + 1, {}, true};
+  if (is_a<GiNaC::symbol>(a)) {
+    const auto& s = ex_to<GiNaC::symbol>(a);
+    if (const sema::SymbolInfo* info = names_.program().symbol_info(s)) {
+      f.rank = static_cast<std::size_t>(info - syms.data());
+      f.scalar = (info->group_kind == sema::SymbolInfo::Group::none && !is_vector_component(s)) ||
+                 (info->group_kind == sema::SymbolInfo::Group::quaternion && info->name.substr(info->group.size()) == "0");
     } else {
-      bool open = false;
-      f.key = atom(a, open);
-      if (has_no_symbol(a)) f.constant = true, f.rank = 0;
+      f.rank = syms.size();
+      f.key = s.get_name();
     }
-    t.factors.push_back(std::move(f));
-  };
-  auto collect = [&](auto&& self, Term& t, const ex& e) -> void {
-    if (is_a<numeric>(e)) {
-      t.coeff *= ex_to<numeric>(e);
-    } else if (is_a<GiNaC::mul>(e)) {
-      for (std::size_t i = 0; i < e.nops(); ++i) self(self, t, e.op(i));
-    } else if (is_a<GiNaC::power>(e) && is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_pos_integer() &&
-               !is_a<numeric>(e.op(0))) {
-      add_factor(t, e.op(0), ex_to<numeric>(e.op(1)).to_long());
-    } else {
-      add_factor(t, e, 1);
-    }
-  };
-  if (is_a<GiNaC::add>(expanded)) {
-    for (std::size_t i = 0; i < expanded.nops(); ++i) {
-      Term t;
-      collect(collect, t, expanded.op(i));
-      out.push_back(std::move(t));
-    }
-  } else if (!expanded.is_zero()) {
-    Term t;
-    collect(collect, t, expanded);
-    out.push_back(std::move(t));
+  } else {
+    bool open = false;
+    f.key = atom(a, open);
+    if (has_no_symbol(a)) f.constant = true, f.rank = 0;
   }
-  auto factor_less = [](const Term::Factor& a, const Term::Factor& b) {
-    if (a.constant != b.constant) return a.constant;
-    return a.rank != b.rank ? a.rank < b.rank : a.key < b.key;
-  };
-  for (auto& t : out) std::sort(t.factors.begin(), t.factors.end(), factor_less);
-  // the monomial order documented in tex_poly.h
-  std::stable_sort(out.begin(), out.end(), [&](const Term& a, const Term& b) {
-    if (a.degree() != b.degree()) return a.degree() > b.degree();
-    const bool pa = a.variables() == 1, pb = b.variables() == 1;
-    if (pa != pb) return pa;
-    if (!pa && a.scalar_degree() != b.scalar_degree()) return a.scalar_degree() < b.scalar_degree();
-    for (std::size_t i = 0; i < a.factors.size() && i < b.factors.size(); ++i) {
-      const auto &fa = a.factors[i], &fb = b.factors[i];
-      if (factor_less(fa, fb)) return true;
-      if (factor_less(fb, fa)) return false;
-      if (fa.exp != fb.exp) return fa.exp > fb.exp;
+  t.factors.push_back(std::move(f));
+}
+
+// The coefficient and factors of one term of an expanded polynomial, factors merged by atom.
+void TexPoly::collect(Term& t, const ex& e) const {
+  if (is_a<numeric>(e)) {
+    t.coeff *= ex_to<numeric>(e);
+    return;
+  }
+  if (is_a<GiNaC::mul>(e)) {
+    for (std::size_t i = 0; i < e.nops(); ++i) collect(t, e.op(i));
+    return;
+  }
+  const bool power = is_a<GiNaC::power>(e) && is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_pos_integer() &&
+                     !is_a<numeric>(e.op(0));
+  const ex a = power ? e.op(0) : e;
+  const long n = power ? ex_to<numeric>(e.op(1)).to_long() : 1;
+  for (auto& f : t.factors)
+    if (f.atom.is_equal(a)) {
+      f.exp += n;
+      return;
     }
-    if (a.factors.size() != b.factors.size()) return a.factors.size() > b.factors.size();
-    return a.coeff < b.coeff;
-  });
+  add_factor(t, a, n);
+}
+
+namespace {
+
+bool factor_less(const TexPoly::Term::Factor& a, const TexPoly::Term::Factor& b) {
+  if (a.constant != b.constant) return a.constant;
+  return a.rank != b.rank ? a.rank < b.rank : a.key < b.key;
+}
+
+// the monomial order documented in tex_poly.h
+bool term_less(const TexPoly::Term& a, const TexPoly::Term& b) {
+  if (a.degree() != b.degree()) return a.degree() > b.degree();
+  const bool pa = a.variables() == 1, pb = b.variables() == 1;
+  if (pa != pb) return pa;
+  if (!pa && a.scalar_degree() != b.scalar_degree()) return a.scalar_degree() < b.scalar_degree();
+  for (std::size_t i = 0; i < a.factors.size() && i < b.factors.size(); ++i) {
+    const auto &fa = a.factors[i], &fb = b.factors[i];
+    if (factor_less(fa, fb)) return true;
+    if (factor_less(fb, fa)) return false;
+    if (fa.exp != fb.exp) return fa.exp > fb.exp;
+  }
+  if (a.factors.size() != b.factors.size()) return a.factors.size() > b.factors.size();
+  return a.coeff < b.coeff;
+}
+
+}  // namespace
+
+std::vector<TexPoly::Term> TexPoly::terms(const ex& expanded) const {
+  std::vector<Term> out;
+  if (is_a<GiNaC::add>(expanded)) {
+    for (std::size_t i = 0; i < expanded.nops(); ++i) collect(out.emplace_back(), expanded.op(i));
+  } else if (!expanded.is_zero()) {
+    collect(out.emplace_back(), expanded);
+  }
+  for (auto& t : out) std::sort(t.factors.begin(), t.factors.end(), factor_less);
+  std::stable_sort(out.begin(), out.end(), term_less);
   return out;
 }
 

@@ -51,6 +51,9 @@ class TexPoly {
   /// squares, else as polynomial(): for denominators and the conditions of a result.
   std::string named_polynomial(const GiNaC::ex& expanded) const;
 
+ /// One term of an expanded polynomial, as the monomial order sees it.
+  struct Term;
+
  private:
   std::string sum(const GiNaC::ex& expanded) const;  // the terms, ordered, without factoring
   std::string atom(const GiNaC::ex& a, bool& open_function) const;
@@ -58,8 +61,9 @@ class TexPoly {
   /// ordered like a vector's component, not like a scalar such as q0.
   bool is_vector_component(const GiNaC::symbol& s) const;
 
-  struct Term;
   std::vector<Term> terms(const GiNaC::ex& expanded) const;
+  void collect(Term& t, const GiNaC::ex& e) const;
+  void add_factor(Term& t, const GiNaC::ex& a, long n) const;
   std::string term_tex(const Term& t, bool with_sign) const;
 
   const TexNames& names_;

@@ -1,0 +1,14 @@
+# The house rules, checked (tests/structure/README.md): layers include only downward, functions
+# stay short, the code is formatted as .clang-format says. Each reads only the source tree.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(layering ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py)
+add_test(NAME "structure: every include is downward in the layering"
+         COMMAND Python3::Interpreter ${layering} ${PROJECT_SOURCE_DIR})
+# the test's own negative case: the upward include of the fixture must be reported
+add_test(NAME "structure: the layering test reports an upward include"
+         COMMAND Python3::Interpreter ${layering} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/upward_include)
+set_tests_properties("structure: the layering test reports an upward include" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "src/low/low.cpp:1: includes high/, but low depends only on nothing")
+set_tests_properties("structure: every include is downward in the layering"
+                     "structure: the layering test reports an upward include"
+                     PROPERTIES LABELS structure SKIP_RETURN_CODE 77)
