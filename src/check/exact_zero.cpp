@@ -12,10 +12,29 @@ namespace {
 
 using GiNaC::numeric;
 
+// Calls `visit` on each term of a sum (on e itself when it is not a sum); false as soon as
+// `visit` refuses one, which the callers read as "not of the supported form".
+template <class Visit>
+bool each_term(const GiNaC::ex& e, Visit&& visit) {
+  if (!is_a<GiNaC::add>(e)) return visit(e);
+  for (size_t i = 0; i < e.nops(); ++i)
+    if (!visit(e.op(i))) return false;
+  return true;
+}
+
+// The same for the factors of a product.
+template <class Visit>
+bool each_factor(const GiNaC::ex& t, Visit&& visit) {
+  if (!is_a<GiNaC::mul>(t)) return visit(t);
+  for (size_t i = 0; i < t.nops(); ++i)
+    if (!visit(t.op(i))) return false;
+  return true;
+}
+
 // Factoring a radicand this large could take long (FLINT's fmpz_factor falls back to ECM and
 // the quadratic sieve); the caller then uses numeric evidence instead. Radicands here come from
 // exact sample points with small components.
-const numeric kLargestRadicand("1000000000000000000000000000000");  // 10^30
+constexpr const char* kLargestRadicand = "1000000000000000000000000000000";  // 10^30
 
 numeric to_numeric(const fmpz_t z) {
   char* digits = fmpz_get_str(nullptr, 10, z);
@@ -27,7 +46,7 @@ numeric to_numeric(const fmpz_t z) {
 // n = s^2 * k with k square-free, from n's prime factorisation (FLINT's fmpz_factor); nullopt
 // for n past kLargestRadicand.
 std::optional<std::pair<numeric, numeric>> split_square(const numeric& n) {
-  if (n > kLargestRadicand || !n.is_pos_integer()) return std::nullopt;
+  if (n > numeric(kLargestRadicand) || !n.is_pos_integer()) return std::nullopt;
   std::ostringstream digits;
   digits << n;
   fmpz_t z;
@@ -72,28 +91,28 @@ std::optional<std::pair<numeric, numeric>> term_form(const GiNaC::ex& t) {
     }
     return true;
   };
-  if (is_a<GiNaC::mul>(t)) {
-    for (size_t i = 0; i < t.nops(); ++i)
-      if (!factor(t.op(i))) return std::nullopt;
-  } else if (!factor(t)) {
-    return std::nullopt;
-  }
+  if (!each_factor(t, factor)) return std::nullopt;
   const auto split = split_square(radicand);
   if (!split) return std::nullopt;
   return std::make_pair(coeff * split->first, split->second);
 }
 
-}  // namespace
+// A sum of rational multiples of square roots of rationals: zero iff the coefficients of each
+// square-free radicand cancel (exact_zero.h).
+std::optional<bool> radical_sum_is_zero(const GiNaC::ex& e) {
+  std::map<numeric, numeric, std::less<>> by_radicand;
+  auto add = [&](const GiNaC::ex& t) {
+    const auto f = term_form(t);
+    if (!f) return false;
+    by_radicand[f->second] += f->first;
+    return true;
+  };
+  if (!each_term(e, add)) return std::nullopt;
+  for (const auto& [k, c] : by_radicand)
+    if (!c.is_zero()) return false;
+  return true;
+}
 
-namespace {
-std::optional<bool> radical_sum_is_zero(const GiNaC::ex& e);
-std::optional<bool> exponential_sum_is_zero(const GiNaC::ex& e);
-}  // namespace
-
-// A polynomial in pi whose coefficients are sums of rational multiples of square roots of
-// rationals (the values at the sampler's points of acos(cos t) - t, 2 pi/3 - 4 pi/3): pi is
-// transcendental (Lindemann), so it vanishes exactly when every coefficient does.
-namespace {
 
 // A sum of terms c exp(r) with rational r and radical sums c (the values of exp(q0) at a
 // rational q0): by Lindemann-Weierstrass, exponentials of distinct rationals are linearly
@@ -114,21 +133,11 @@ std::optional<bool> exponential_sum_is_zero(const GiNaC::ex& e) {
       rest *= f;
       return true;
     };
-    if (is_a<GiNaC::mul>(t)) {
-      for (size_t i = 0; i < t.nops(); ++i)
-        if (!factor(t.op(i))) return false;
-    } else if (!factor(t)) {
-      return false;
-    }
+    if (!each_factor(t, factor)) return false;
     by_exponent[r] += rest;
     return true;
   };
-  if (is_a<GiNaC::add>(e)) {
-    for (size_t i = 0; i < e.nops(); ++i)
-      if (!add(e.op(i))) return std::nullopt;
-  } else if (!add(e)) {
-    return std::nullopt;
-  }
+  if (!each_term(e, add)) return std::nullopt;
   bool zero = true;
   for (const auto& [r, c] : by_exponent) {
     const auto z = radical_sum_is_zero(GiNaC::expand(c));
@@ -140,6 +149,9 @@ std::optional<bool> exponential_sum_is_zero(const GiNaC::ex& e) {
 
 }  // namespace
 
+// A polynomial in pi whose coefficients are sums of rational multiples of square roots of
+// rationals (the values at the sampler's points of acos(cos t) - t, 2 pi/3 - 4 pi/3): pi is
+// transcendental (Lindemann), so it vanishes exactly when every coefficient does.
 std::optional<bool> exact_is_zero(const GiNaC::ex& v) {
   const GiNaC::ex e = GiNaC::expand(v);
   if (!e.has(GiNaC::Pi)) {
@@ -160,28 +172,5 @@ std::optional<bool> exact_is_zero(const GiNaC::ex& v) {
   }
   return zero;
 }
-
-namespace {
-
-std::optional<bool> radical_sum_is_zero(const GiNaC::ex& e) {
-  std::map<numeric, numeric, std::less<>> by_radicand;
-  auto add = [&](const GiNaC::ex& t) {
-    const auto f = term_form(t);
-    if (!f) return false;
-    by_radicand[f->second] += f->first;
-    return true;
-  };
-  if (is_a<GiNaC::add>(e)) {
-    for (size_t i = 0; i < e.nops(); ++i)
-      if (!add(e.op(i))) return std::nullopt;
-  } else if (!add(e)) {
-    return std::nullopt;
-  }
-  for (const auto& [k, c] : by_radicand)
-    if (!c.is_zero()) return false;
-  return true;
-}
-
-}  // namespace
 
 }  // namespace dc::check

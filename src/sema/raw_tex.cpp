@@ -273,6 +273,21 @@ class AllowlistParser {
   void argument(const Control& of, Unbraced unbraced) {
     skip_spaces();
     if (at_end()) refuse(of.at, of.length, of.text() + " needs an argument here", {"write it in braces after it"});
+    const auto accepts = [&](const TexCommand& cmd) {
+      return cmd.args == TexArgs::math_char || (unbraced == Unbraced::any_symbol && cmd.args == TexArgs::none);
+    };
+    const auto refuse_unbraced = [&](const Control& a) {
+      refuse(a.at, a.length, "the argument " + a.text() + " of " + of.text() + " must be in braces",
+             {"write " + of.tex() + "{" + a.tex() + "...}"});
+    };
+    argument_after(of.text(), accepts, refuse_unbraced);
+  }
+
+  // What follows a command or script that takes an argument: a group, one character, or one
+  // command that `accepts` takes without braces (else `refuse_unbraced` says to brace it).
+  // `taker` names the command or script in messages.
+  template <class Accepts, class RefuseUnbraced>
+  void argument_after(const std::string& taker, Accepts accepts, RefuseUnbraced refuse_unbraced) {
     const char c = peek();
     if (c == '{') {
       const std::size_t at = i_++;
@@ -280,15 +295,11 @@ class AllowlistParser {
     }
     if (c == '\\') {
       const Control a = control();
-      const TexCommand& cmd = allowed(a);
-      const bool ok = cmd.args == TexArgs::math_char || (unbraced == Unbraced::any_symbol && cmd.args == TexArgs::none);
-      if (!ok)
-        refuse(a.at, a.length, "the argument " + a.text() + " of " + of.text() + " must be in braces",
-               {"write " + of.tex() + "{" + a.tex() + "...}"});
+      if (!accepts(allowed(a))) refuse_unbraced(a);
       return;
     }
     if (c == '}' || c == '^' || c == '_' || c == '\'' || c == '[' || c == ']')
-      refuse(i_, 1, of.text() + " needs an argument before this '" + std::string(1, c) + "'",
+      refuse(i_, 1, taker + " needs an argument before this '" + std::string(1, c) + "'",
              {"write its argument in braces"});
     if (!is_math_char(c)) refuse_character(i_);
     ++i_;
@@ -311,23 +322,12 @@ class AllowlistParser {
     skip_spaces();
     const std::string what = std::string("'") + script + "'";
     if (at_end()) refuse(script_at, 1, what + " needs an argument", {"write x" + std::string(1, script) + "{...}"});
-    const char c = peek();
-    if (c == '{') {
-      const std::size_t at = i_++;
-      return list(Stop::brace, false, at);
-    }
-    if (c == '\\') {
-      const Control a = control();
-      const TexCommand& cmd = allowed(a);
-      if (cmd.args != TexArgs::math_char)
-        refuse(a.at, a.length, a.text() + " after " + what + " must be in braces",
-               {"write " + std::string(1, script) + "{" + a.tex() + "}"});
-      return;
-    }
-    if (c == '}' || c == '^' || c == '_' || c == '\'' || c == '[' || c == ']')
-      refuse(i_, 1, what + " needs an argument before this '" + std::string(1, c) + "'", {"write its argument in braces"});
-    if (!is_math_char(c)) refuse_character(i_);
-    ++i_;
+    const auto accepts = [](const TexCommand& cmd) { return cmd.args == TexArgs::math_char; };
+    const auto refuse_unbraced = [&](const Control& a) {
+      refuse(a.at, a.length, a.text() + " after " + what + " must be in braces",
+             {"write " + std::string(1, script) + "{" + a.tex() + "}"});
+    };
+    argument_after(what, accepts, refuse_unbraced);
   }
 
   // A run of primes: one superscript, merged with a '^' that follows at once (x'^2).
