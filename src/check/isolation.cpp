@@ -17,6 +17,7 @@
 #include <random>
 
 #include "check/format.h"
+#include "check/result_json.h"
 #include "check/step_checker.h"
 #include "core/evaluate.h"
 
@@ -49,19 +50,7 @@ const std::string& run_secret() {
 
 // ---- the result as JSON: every field of StepResult, so that nothing is lost in the child ----
 
-Json to_json(const std::vector<Assignment>& v) {
-  Json j = Json::array();
-  for (const auto& a : v) j.push_back({a.name, a.value});
-  return j;
-}
-
-std::vector<Assignment> assignments(const Json& j) {
-  std::vector<Assignment> v;
-  for (const auto& a : j) v.push_back({a[0].get<std::string>(), a[1].get<std::string>()});
-  return v;
-}
-
-Json to_json(const StepResult& r) {
+Json result_to_json(const StepResult& r) {
   Json j;
   j["verdict"] = int(r.verdict());
   if (r.verdict() == core::Verdict::proved) j["proved_by"] = run_secret();
@@ -69,11 +58,7 @@ Json to_json(const StepResult& r) {
   j["nonnegative"] = r.nonnegative;
   j["used"] = r.used;
   j["certificate"] = r.certificate;
-  if (r.counterexample) {
-    const auto& c = *r.counterexample;
-    j["counterexample"] = {{"point", to_json(c.point)}, {"lhs", c.lhs},           {"rhs", c.rhs},
-                           {"lhs_value", c.lhs_value},  {"rhs_value", c.rhs_value}, {"exact", c.exact}};
-  }
+  if (r.counterexample) j["counterexample"] = *r.counterexample;
   j["type"] = r.type;
   j["residual"] = r.residual;
   j["residual_value"] = r.residual_value;
@@ -84,13 +69,11 @@ Json to_json(const StepResult& r) {
     j["shown_conditions"].push_back({serialize_form(*c.lhs), c.nonzero, to_text(c.rhs), c.text});
   j["message"] = r.message;
   j["hints"] = r.hints;
-  j["witness"] = to_json(r.witness);
+  j["witness"] = r.witness;
   j["no_admissible_point"] = r.no_admissible_point;
   j["discharged"] = r.discharged;
   j["contradiction"] = r.contradiction;
-  j["cross_check"] = {{"points", r.cross_check.points},       {"max_difference", r.cross_check.max_difference},
-                      {"agrees", r.cross_check.agrees},       {"raised", r.cross_check.raised},
-                      {"undecided", r.cross_check.undecided}, {"note", r.cross_check.note}};
+  j["cross_check"] = r.cross_check;
   j["seconds"] = r.seconds;
   return j;
 }
@@ -109,15 +92,7 @@ StepResult step_from_json(const Json& j) {
   r.nonnegative = j.at("nonnegative").get<std::vector<std::string>>();
   r.used = j.at("used").get<std::vector<std::string>>();
   r.certificate = j.at("certificate").get<std::vector<std::vector<std::string>>>();
-  if (j.contains("counterexample")) {
-    const Json& c = j["counterexample"];
-    r.counterexample = Counterexample{assignments(c.at("point")),
-                                      c.at("lhs").get<std::vector<std::string>>(),
-                                      c.at("rhs").get<std::vector<std::string>>(),
-                                      c.at("lhs_value").get<std::string>(),
-                                      c.at("rhs_value").get<std::string>(),
-                                      c.at("exact").get<bool>()};
-  }
+  if (j.contains("counterexample")) r.counterexample = j["counterexample"].get<Counterexample>();
   r.type = j.at("type").get<std::string>();
   r.residual = j.at("residual").get<std::vector<std::string>>();
   r.residual_value = j.at("residual_value").get<std::string>();
@@ -128,17 +103,11 @@ StepResult step_from_json(const Json& j) {
                                   GiNaC::numeric(c[2].get<std::string>().c_str()), c[3].get<std::string>()});
   r.message = j.at("message").get<std::string>();
   r.hints = j.at("hints").get<std::vector<std::string>>();
-  r.witness = assignments(j.at("witness"));
+  r.witness = j.at("witness").get<std::vector<Assignment>>();
   r.no_admissible_point = j.at("no_admissible_point").get<bool>();
   r.discharged = j.at("discharged").get<std::vector<std::string>>();
   r.contradiction = j.at("contradiction").get<std::string>();
-  const Json& x = j.at("cross_check");
-  r.cross_check.points = x.at("points").get<unsigned>();
-  r.cross_check.max_difference = x.at("max_difference").get<double>();
-  r.cross_check.agrees = x.at("agrees").get<bool>();
-  r.cross_check.raised = x.at("raised").get<unsigned>();
-  r.cross_check.undecided = x.at("undecided").get<unsigned>();
-  r.cross_check.note = x.at("note").get<std::string>();
+  r.cross_check = j.at("cross_check").get<CrossCheck>();
   r.seconds = j.at("seconds").get<double>();
   return r;
 }
@@ -360,7 +329,7 @@ StepOutcome unfinished(const Watch& w, int status, const rusage& usage, const St
 
 std::string serialize(const StepOutcome& o) {
   Json j;
-  j["result"] = to_json(o.result);
+  j["result"] = result_to_json(o.result);
   j["input_error"] = o.input_error;
   j["code"] = int(o.code);
   j["message"] = o.message;

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "check/format.h"
+#include "check/result_json.h"
 #include "report/summary.h"
 
 namespace dc::report {
@@ -25,13 +26,7 @@ std::string_view severity_name(diag::Severity s) {
 
 /// A double as JSON: nlohmann would silently write NaN and infinities as null anyway; saying so
 /// here makes it a documented case ("max_difference": null) rather than an accident.
-Json number(double d) { return std::isfinite(d) ? Json(d) : Json(nullptr); }
-
-Json strings(const std::vector<std::string>& v) {
-  Json a = Json::array();
-  for (const auto& s : v) a.push_back(s);
-  return a;
-}
+Json number(double d) { return check::finite_or_null<Json>(d); }
 
 Json diagnostic(const diag::Diagnostic& d, const check::FileResult& f) {
   Json j;
@@ -47,25 +42,7 @@ Json diagnostic(const diag::Diagnostic& d, const check::FileResult& f) {
     j["line"] = nullptr;
     j["column"] = nullptr;
   }
-  j["notes"] = strings(d.notes);
-  return j;
-}
-
-// a point: [{"name": "x", "value": "1/2"}, ...]
-Json assignments(const std::vector<check::Assignment>& point) {
-  Json j = Json::array();
-  for (const auto& a : point) j.push_back(Json{{"name", a.name}, {"value", a.value}});
-  return j;
-}
-
-Json counterexample(const check::Counterexample& ce) {
-  Json j;
-  j["point"] = assignments(ce.point);
-  j["lhs"] = strings(ce.lhs);
-  j["rhs"] = strings(ce.rhs);
-  j["lhs_value"] = ce.lhs_value;
-  j["rhs_value"] = ce.rhs_value;
-  j["exact"] = ce.exact;
+  j["notes"] = d.notes;
   return j;
 }
 
@@ -85,30 +62,23 @@ Json step(const check::StepResult& s) {
   j["rhs_text"] = s.rhs_text;
   j["verdict"] = std::string(core::verdict_name(s.verdict()));
   j["type"] = s.type;
-  j["nonzero"] = strings(s.nonzero);
-  j["nonnegative"] = strings(s.nonnegative);
+  j["nonzero"] = s.nonzero;
+  j["nonnegative"] = s.nonnegative;
   j["conditions"] = shown(s.shown_conditions);
-  j["used"] = strings(s.used);
-  j["cited"] = strings(s.cited);
-  j["uncited"] = strings(s.uncited);
-  Json cert = Json::array();
-  for (const auto& c : s.certificate) cert.push_back(strings(c));
-  j["certificate"] = std::move(cert);
-  j["counterexample"] = s.counterexample ? counterexample(*s.counterexample) : Json(nullptr);
-  j["residual"] = strings(s.residual);
+  j["used"] = s.used;
+  j["cited"] = s.cited;
+  j["uncited"] = s.uncited;
+  j["certificate"] = s.certificate;
+  j["counterexample"] = s.counterexample ? Json(*s.counterexample) : Json(nullptr);
+  j["residual"] = s.residual;
   j["residual_value"] = s.residual_value;
   j["residual_shown"] = s.residual_shown;
   j["message"] = s.message;
-  j["hints"] = strings(s.hints);
-  j["witness"] = assignments(s.witness);
+  j["hints"] = s.hints;
+  j["witness"] = s.witness;
   j["no_admissible_point"] = s.no_admissible_point;
-  j["discharged"] = strings(s.discharged);
-  j["cross_check"] = Json{{"points", s.cross_check.points},
-                          {"max_difference", number(s.cross_check.max_difference)},
-                          {"agrees", s.cross_check.agrees},
-                          {"raised", s.cross_check.raised},
-                          {"undecided", s.cross_check.undecided},
-                          {"note", s.cross_check.note}};
+  j["discharged"] = s.discharged;
+  j["cross_check"] = s.cross_check;
   j["seconds"] = number(s.seconds);
   return j;
 }
@@ -158,12 +128,12 @@ Json file(const check::FileResult& f) {
                          {"line", e.line},
                          {"type", e.value.type.name()},
                          {"value", comps.empty() ? std::string() : check::join_value(e.value.type, comps)},
-                         {"components", strings(comps)},
-                         {"nonzero", strings(e.nonzero)},
+                         {"components", comps},
+                         {"nonzero", e.nonzero},
                          {"conditions", shown(e.shown_conditions)}});
   }
   j["emits"] = std::move(emits);
-  j["internal_errors"] = strings(f.internal_errors);
+  j["internal_errors"] = f.internal_errors;
   return j;
 }
 

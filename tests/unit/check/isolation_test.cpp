@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <csignal>
 #include <thread>
 #include <new>
@@ -98,4 +100,28 @@ TEST_CASE("exceptions become verdicts or input errors", "[isolation]") {
     CHECK(out[2].input_error);
     CHECK(out[2].code == dc::diag::Code::division_by_zero);
   }
+}
+
+// The child's result crosses the pipe as JSON and is read back in the parent: what the twin
+// measured must survive, including a difference that is not finite (written as null), which
+// reading as a double would once have turned into an exception for the whole step.
+TEST_CASE("a step's result survives the pipe, a non-finite difference included", "[isolation]") {
+  dc::check::StepOutcome sent;
+  sent.result.set_unproved(dc::check::Unproved::refuted);
+  sent.result.counterexample = dc::check::Counterexample{{{"x", "1/2"}, {"y", "-3"}}, {"1"}, {"2"}, "1", "2", true};
+  sent.result.witness = {{"t", "7"}};
+  sent.result.cross_check = {3, std::numeric_limits<double>::infinity(), false};
+  sent.result.cross_check.note = "the twin overflowed";
+  const StepResult got = dc::check::deserialize(dc::check::serialize(sent)).result;
+  CHECK(got.verdict() == Verdict::refuted);
+  REQUIRE(got.counterexample);
+  CHECK(got.counterexample->point.size() == 2);
+  CHECK(got.counterexample->point[1].name == "y");
+  CHECK(got.counterexample->point[1].value == "-3");
+  CHECK(got.counterexample->rhs_value == "2");
+  CHECK(got.witness.size() == 1);
+  CHECK(got.cross_check.points == 3);
+  CHECK_FALSE(got.cross_check.agrees);
+  CHECK_FALSE(std::isfinite(got.cross_check.max_difference));
+  CHECK(got.cross_check.note == "the twin overflowed");
 }
