@@ -5,10 +5,9 @@
 #   first_contact_test.sh DERIVCHECK SOURCE_DIR
 set -uo pipefail
 bin=$(realpath "$1") src=$(realpath "$2")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+derivcheck=$bin
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+work=$tmp
 cd "$work" || exit 2
 
 # .tex and .md: one error each, E503, saying what the file is and what reads .deriv files
@@ -49,5 +48,4 @@ grep -q '1 warning about the file itself not shown' err.txt || fail "expand does
 "$bin" "${args[@]}" --verbose >/dev/null 2>err.txt
 grep -q 'W401' err.txt || fail "expand --verbose does not print the file's warning: $(cat err.txt)"
 
-echo "$failures failures"
-[ "$failures" -eq 0 ]
+finish "first contact"

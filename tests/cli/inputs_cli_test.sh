@@ -5,20 +5,7 @@
 #   inputs_cli_test.sh DERIVCHECK PROBE SCHEMA
 set -uo pipefail
 derivcheck=$1 probe=$2 schema=$3
-tmp=$(mktemp -d)
-trap 'chmod -R u+rwx "$tmp" 2>/dev/null; rm -rf "$tmp"' EXIT
-fails=0
-fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
-run() {  # run ARGS...: derivcheck with a time limit; sets rc, out and err
-  timeout 20 "$derivcheck" "$@" >"$tmp/out" 2>"$tmp/err"
-  rc=$?
-  out=$(cat "$tmp/out") err=$(cat "$tmp/err")
-}
-expect_rc() { [ "$rc" = "$1" ] || fail "$2: exit $rc, expected $1 (124: timed out)
-stdout: $out
-stderr: $err"; }
-expect_in() { grep -qF -- "$1" <<<"$2" || fail "$3: no line '$1' in:
-$2"; }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 good='real a
 claim fine:
@@ -117,5 +104,4 @@ if [ "${as_user[0]:-}" != skip ]; then
   expect_in "✓ claim fine" "$out" "the readable file is still checked"
 fi
 
-[ "$fails" = 0 ] || { echo "$fails failures" >&2; exit 1; }
-echo "inputs: all cases passed"
+finish inputs

@@ -7,20 +7,8 @@
 #   spot_cli_test.sh DERIVCHECK SOURCE_DIR
 set -uo pipefail
 derivcheck=$1 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
-run() {  # run ARGS...: derivcheck with a time limit; sets rc, out and err
-  timeout 60 "$derivcheck" "$@" >"$tmp/out" 2>"$tmp/err"
-  rc=$?
-  out=$(cat "$tmp/out") err=$(cat "$tmp/err")
-}
-expect_rc() { [ "$rc" = "$1" ] || fail "$2: exit $rc, expected $1 (124: timed out)
-stdout: $out
-stderr: $err"; }
-expect_in() { grep -qF -- "$1" <<<"$2" || fail "$3: no line '$1' in:
-$2"; }
+run_timeout=60
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 unit="$src/derivations/rotation_unit.deriv"
 cond="$src/derivations/pure_quaternions_conditional.deriv"
 
@@ -83,5 +71,4 @@ expect_in "[E501]" "$err" "a missing file"
 run spot "$unit" --block no_such_block
 expect_rc 2 "an unknown block"
 
-[ $fails = 0 ] && echo "spot: all passed"
-exit $((fails > 0))
+finish spot

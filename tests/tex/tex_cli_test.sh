@@ -5,10 +5,9 @@
 #   tex_cli_test.sh DERIVCHECK SOURCE_DIR
 set -uo pipefail
 bin=$(realpath "$1") src=$(realpath "$2")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+derivcheck=$bin
+source "$(dirname "${BASH_SOURCE[0]}")/../cli/lib.sh"
+work=$tmp
 cd "$src" || exit 2
 
 out=$("$bin" tex --color=never examples/slides/*.tex 2>&1); code=$?
@@ -80,5 +79,4 @@ out=$("$bin" tex derivations/rotation_unit.deriv 2>&1); code=$?
 [ "$code" -eq 65 ] || fail "a .deriv given to tex: exit $code"
 grep -q 'not a LaTeX file.*derivcheck check reads it \[E503\]' <<<"$out" || fail ".deriv to tex: $out"
 
-echo "$failures failures"
-[ "$failures" -eq 0 ]
+finish "tex"
