@@ -14,10 +14,12 @@
 #include "numeric/evaluate.h"
 #include "numeric/tape.h"
 #include "sema/elaborate.h"
+#include "support/uniform.h"
 #include "support/corpus_files.h"
 #include "syntax/parser.h"
 
 using namespace dc;
+using dc::test::uniform;
 using core::Op;
 using core::Term;
 using core::TermPtr;
@@ -26,8 +28,6 @@ using core::Type;
 namespace {
 
 constexpr std::uint64_t kSeed = 20261219;
-
-double uniform(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53 * 4 - 2; }  // [-2, 2)
 
 bool same_bits(double a, double b) {
   if (std::isnan(a) && std::isnan(b)) return true;

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <random>
 
+#include "support/uniform.h"
 #include "core/algebra.h"
 #include "core/evaluate.h"
 #include "numeric/compare.h"
@@ -15,6 +16,7 @@
 #include "numeric/evaluate.h"
 
 using namespace dc;
+using dc::test::uniform;
 using core::Op;
 using core::Term;
 using core::TermPtr;
@@ -23,8 +25,6 @@ using core::Type;
 namespace {
 
 constexpr std::uint64_t kSeed = 20261212;
-
-double uniform(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53 * 4 - 2; }  // [-2, 2)
 
 struct Sym {
   GiNaC::symbol s;
