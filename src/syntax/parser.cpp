@@ -157,111 +157,133 @@ class Parser {
   Span from(Span begin) const { return begin.to(last_); }
 
   // ---- statements ----
+  // One method per statement, each under its production (docs/language.md, "Grammar").
   Item statement() {
     const Token kw = next();
-    const Span b = kw.span;
     const std::string_view w = kw.text;
-    if (w == "title" || w == "source") {
-      const Token& s = expect(Tok::string, "a string");
-      Meta m{std::string(w), string_value(s.text), from(b)};
-      end_of_line();
-      return m;
-    }
-    if (w == "real" || w == "vector" || w == "quaternion") {
-      Declaration d;
-      d.kind = w == "real" ? Declaration::Kind::real : w == "vector" ? Declaration::Kind::vector : Declaration::Kind::quaternion;
-      d.names.push_back(name());
-      while (accept(Tok::comma)) d.names.push_back(name());
-      if (accept(Tok::equals)) {
-        if (d.names.size() != 1)
-          fail(Code::unexpected_token, last_, "only a single name can be given a value",
-               {"declare the others on a line of their own"});
-        if (d.kind == Declaration::Kind::real)
-          fail(Code::unexpected_token, last_, "a real symbol cannot be given a value",
-               {"use 'let NAME = expr' for an abbreviation"});
-        d.init = expression();
-      }
-      d.span = from(b);
-      end_of_line();
-      return d;
-    }
-    if (w == "let") {
-      Let l;
-      l.name = name();
-      expect(Tok::equals);
-      l.value = expression();
-      l.span = from(b);
-      end_of_line();
-      return l;
-    }
-    if (w == "def") {
-      Def d;
-      d.name = name();
-      expect(Tok::lparen);
-      ++depth_;
-      if (!at(Tok::rparen)) {
-        d.params.push_back(name("a parameter name"));
-        while (accept(Tok::comma)) d.params.push_back(name("a parameter name"));
-      }
-      expect(Tok::rparen);
-      --depth_;
-      expect(Tok::equals);
-      d.body = expression();
-      d.span = from(b);
-      end_of_line();
-      return d;
-    }
-    if (w == "notation") {
-      Notation n;
-      n.name = name();
-      // notation pure(p) "\mathbf{p}": a notation for a function applied to a name
-      if (at(Tok::lparen) && toks_[pos_].kind == Tok::lparen) {
-        n.function = n.name;
-        next();
-        ++depth_;
-        n.name = name("the name the function is applied to");
-        close(Tok::rparen, n.function.span);
-      }
-      const Token& s = expect(Tok::string, "a string with the LaTeX for the name");
-      n.tex = string_value(s.text);
-      n.tex_span = s.span;
-      n.span = from(b);
-      end_of_line();
-      return n;
-    }
+    if (w == "title" || w == "source") return meta(kw);
+    if (w == "real" || w == "vector" || w == "quaternion") return declaration(kw);
+    if (w == "let") return let(kw);
+    if (w == "def") return def(kw);
+    if (w == "notation") return notation(kw);
     if (w == "assume") {
-      Assume a = assume_rest(b);
+      Assume a = assume_rest(kw.span);
       end_of_line();
       return a;
     }
-    if (w == "emit") {
-      Emit e;
-      e.name = name("the emitted value's name");
-      const Token& s = expect(Tok::string, "a string with the LaTeX shown left of the value");
-      e.title = string_value(s.text);
-      e.title_span = s.span;
-      expect(Tok::equals);
-      e.value = expression();
-      e.span = from(b);
-      end_of_line();
-      return e;
-    }
-    if (w == "table") {
-      Table t;
-      t.name = name("the table's name");
-      if (at(Tok::string)) {
-        const Token& title_token = next();
-        t.title = string_value(title_token.text);
-        t.title_parts = title(title_token);
-      }
-      expect(Tok::colon, "':' after the table's name and title");
-      t.rows.push_back(name("the name of a claim or derivation"));
-      while (accept(Tok::comma)) t.rows.push_back(name("the name of a claim or derivation"));
-      t.span = from(b);
-      end_of_line();
-      return t;
-    }
+    if (w == "emit") return emit(kw);
+    if (w == "table") return table(kw);
     return block(kw);
+  }
+
+  // "title" STRING | "source" STRING
+  Meta meta(const Token& kw) {
+    const Token& s = expect(Tok::string, "a string");
+    Meta m{std::string(kw.text), string_value(s.text), from(kw.span)};
+    end_of_line();
+    return m;
+  }
+
+  // ("real" | "vector" | "quaternion") NAME { "," NAME } [ "=" expr ]
+  Declaration declaration(const Token& kw) {
+    const std::string_view w = kw.text;
+    Declaration d;
+    d.kind = w == "real" ? Declaration::Kind::real : w == "vector" ? Declaration::Kind::vector : Declaration::Kind::quaternion;
+    d.names.push_back(name());
+    while (accept(Tok::comma)) d.names.push_back(name());
+    if (accept(Tok::equals)) {
+      if (d.names.size() != 1)
+        fail(Code::unexpected_token, last_, "only a single name can be given a value",
+             {"declare the others on a line of their own"});
+      if (d.kind == Declaration::Kind::real)
+        fail(Code::unexpected_token, last_, "a real symbol cannot be given a value",
+             {"use 'let NAME = expr' for an abbreviation"});
+      d.init = expression();
+    }
+    d.span = from(kw.span);
+    end_of_line();
+    return d;
+  }
+
+  // "let" NAME "=" expr
+  Let let(const Token& kw) {
+    Let l;
+    l.name = name();
+    expect(Tok::equals);
+    l.value = expression();
+    l.span = from(kw.span);
+    end_of_line();
+    return l;
+  }
+
+  // "def" NAME "(" [ NAME { "," NAME } ] ")" "=" expr
+  Def def(const Token& kw) {
+    Def d;
+    d.name = name();
+    expect(Tok::lparen);
+    ++depth_;
+    if (!at(Tok::rparen)) {
+      d.params.push_back(name("a parameter name"));
+      while (accept(Tok::comma)) d.params.push_back(name("a parameter name"));
+    }
+    expect(Tok::rparen);
+    --depth_;
+    expect(Tok::equals);
+    d.body = expression();
+    d.span = from(kw.span);
+    end_of_line();
+    return d;
+  }
+
+  // "notation" NAME STRING | "notation" NAME "(" NAME ")" STRING
+  Notation notation(const Token& kw) {
+    Notation n;
+    n.name = name();
+    // notation pure(p) "\mathbf{p}": a notation for a function applied to a name
+    if (at(Tok::lparen) && toks_[pos_].kind == Tok::lparen) {
+      n.function = n.name;
+      next();
+      ++depth_;
+      n.name = name("the name the function is applied to");
+      close(Tok::rparen, n.function.span);
+    }
+    const Token& s = expect(Tok::string, "a string with the LaTeX for the name");
+    n.tex = string_value(s.text);
+    n.tex_span = s.span;
+    n.span = from(kw.span);
+    end_of_line();
+    return n;
+  }
+
+  // "emit" NAME STRING "=" expr
+  Emit emit(const Token& kw) {
+    Emit e;
+    e.name = name("the emitted value's name");
+    const Token& s = expect(Tok::string, "a string with the LaTeX shown left of the value");
+    e.title = string_value(s.text);
+    e.title_span = s.span;
+    expect(Tok::equals);
+    e.value = expression();
+    e.span = from(kw.span);
+    end_of_line();
+    return e;
+  }
+
+  // "table" NAME [ STRING ] ":" NAME { "," NAME }
+  Table table(const Token& kw) {
+    Table t;
+    t.name = name("the table's name");
+    if (at(Tok::string)) {
+      const Token& title_token = next();
+      t.title = string_value(title_token.text);
+      t.title_parts = title(title_token);
+    }
+    expect(Tok::colon, "':' after the table's name and title");
+    t.rows.push_back(name("the name of a claim or derivation"));
+    while (accept(Tok::comma)) t.rows.push_back(name("the name of a claim or derivation"));
+    t.span = from(kw.span);
+    end_of_line();
+    return t;
   }
 
   Assume assume_rest(Span b) {
@@ -652,56 +674,15 @@ class Parser {
     return Expr::make(K::index, from(base->span), std::move(parts));
   }
 
+  // primary = NUMBER | NAME | NAME "(" [ expr { "," expr } ] ")" | "(" expr ")"
+  //         | "(" expr "," expr ")" | "[" expr { "," expr } "]" | "|" expr "|"
   ExprPtr primary() {
     const Token& t = peek();
     switch (t.kind) {
       case Tok::number: next(); return Expr::make(K::number, t.span, {}, std::string(t.text));
-      case Tok::ident: {
-        if (is_keyword(t.text) && t.text != "vector")
-          fail(Code::unexpected_token, t.span, "expected an expression, found the keyword '" + std::string(t.text) + "'");
-        next();
-        const Token id = t;
-        if (at(Tok::lparen) && toks_[pos_].kind == Tok::lparen) {  // a call: '(' right after the name
-          const Nest n(*this, peek().span);
-          next();
-          ++depth_;
-          std::vector<ExprPtr> args;
-          if (!at(Tok::rparen)) {
-            args.push_back(expression());
-            while (accept(Tok::comma)) args.push_back(expression());
-          }
-          close(Tok::rparen, id.span);
-          return Expr::make(K::call, from(id.span), std::move(args), std::string(id.text));
-        }
-        return Expr::make(K::name, id.span, {}, std::string(id.text));
-      }
-      case Tok::lparen: {
-        const Nest n(*this, t.span);
-        const Span b = next().span;
-        ++depth_;
-        std::vector<ExprPtr> parts{expression()};
-        while (accept(Tok::comma)) parts.push_back(expression());
-        close(Tok::rparen, b);
-        if (parts.size() == 1) return Expr::make(K::group, from(b), std::move(parts));
-        if (parts.size() != 2)
-          fail(Code::unexpected_token, from(b), "a quaternion is written as a pair (scalar, vector)",
-               {"found " + std::to_string(parts.size()) + " parts; a vector is written [a, b, c]"});
-        return Expr::make(K::pair, from(b), std::move(parts));
-      }
-      case Tok::lbracket: {
-        const Nest n(*this, t.span);
-        const Span b = next().span;
-        ++depth_;
-        std::vector<ExprPtr> elems;
-        if (!at(Tok::rbracket)) {
-          elems.push_back(expression());
-          while (accept(Tok::comma)) elems.push_back(expression());
-        }
-        close(Tok::rbracket, b);
-        const bool rows = !elems.empty() && elems[0]->kind == K::vector &&
-                          file_.slice(elems[0]->span).substr(0, 1) == "[";
-        return Expr::make(rows ? K::matrix : K::vector, from(b), std::move(elems));
-      }
+      case Tok::ident: return name_or_call();
+      case Tok::lparen: return group_or_pair();
+      case Tok::lbracket: return vector_or_matrix();
       case Tok::bar: {
         const Nest n(*this, t.span);
         const Span b = next().span;
@@ -716,6 +697,55 @@ class Parser {
       case Tok::invalid: throw SyntaxError{};  // already reported by the lexer
       default: expected("an expression");
     }
+  }
+
+  // NAME | NAME "(" [ expr { "," expr } ] ")": a call when '(' follows the name directly
+  ExprPtr name_or_call() {
+    const Token& t = peek();  // a keyword is refused before it is consumed: `end` still ends the block
+    if (is_keyword(t.text) && t.text != "vector")
+      fail(Code::unexpected_token, t.span, "expected an expression, found the keyword '" + std::string(t.text) + "'");
+    const Token id = next();
+    if (!(at(Tok::lparen) && toks_[pos_].kind == Tok::lparen)) return Expr::make(K::name, id.span, {}, std::string(id.text));
+    const Nest n(*this, peek().span);
+    next();
+    ++depth_;
+    std::vector<ExprPtr> args;
+    if (!at(Tok::rparen)) {
+      args.push_back(expression());
+      while (accept(Tok::comma)) args.push_back(expression());
+    }
+    close(Tok::rparen, id.span);
+    return Expr::make(K::call, from(id.span), std::move(args), std::string(id.text));
+  }
+
+  // "(" expr ")" | "(" expr "," expr ")": a group or a quaternion (scalar, vector)
+  ExprPtr group_or_pair() {
+    const Nest n(*this, peek().span);
+    const Span b = next().span;
+    ++depth_;
+    std::vector<ExprPtr> parts{expression()};
+    while (accept(Tok::comma)) parts.push_back(expression());
+    close(Tok::rparen, b);
+    if (parts.size() == 1) return Expr::make(K::group, from(b), std::move(parts));
+    if (parts.size() != 2)
+      fail(Code::unexpected_token, from(b), "a quaternion is written as a pair (scalar, vector)",
+           {"found " + std::to_string(parts.size()) + " parts; a vector is written [a, b, c]"});
+    return Expr::make(K::pair, from(b), std::move(parts));
+  }
+
+  // "[" expr { "," expr } "]": a vector, or a matrix when its first element is a bracketed row
+  ExprPtr vector_or_matrix() {
+    const Nest n(*this, peek().span);
+    const Span b = next().span;
+    ++depth_;
+    std::vector<ExprPtr> elems;
+    if (!at(Tok::rbracket)) {
+      elems.push_back(expression());
+      while (accept(Tok::comma)) elems.push_back(expression());
+    }
+    close(Tok::rbracket, b);
+    const bool rows = !elems.empty() && elems[0]->kind == K::vector && file_.slice(elems[0]->span).substr(0, 1) == "[";
+    return Expr::make(rows ? K::matrix : K::vector, from(b), std::move(elems));
   }
 
   void close(Tok k, Span opened) {
