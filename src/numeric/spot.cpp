@@ -66,6 +66,42 @@ void tree_walk(SpotResult& r, const core::Term& lhs, const core::Term& rhs, cons
   }
 }
 
+// Draws up to `want` admissible points into `lanes` (and the tape runner's inputs, through
+// `column`: tape input -> sampled symbol); how many it drew, fewer when max_draws ran out.
+unsigned draw_batch(SpotResult& r, SpotSampler& sampler, unsigned want, std::uint64_t max_draws,
+                    std::vector<std::vector<double>>& lanes, TapeRunner* runner,
+                    const std::vector<std::size_t>& column) {
+  unsigned n = 0;
+  std::vector<double> x;
+  while (n < want && r.drawn < max_draws) {
+    ++r.drawn;
+    if (!sampler.next(x)) {
+      ++r.not_admissible;
+      continue;
+    }
+    lanes[n] = x;
+    if (runner)
+      for (std::size_t k = 0; k < column.size(); ++k) runner->input(k)[n] = x[column[k]];
+    ++n;
+  }
+  return n;
+}
+
+// The tape's two sides at the batch's n points, compared point by point.
+void compare_batch(SpotResult& r, TapeRunner& runner, unsigned n, std::size_t components,
+                   const std::vector<std::vector<double>>& lanes) {
+  runner.run(n);
+  for (unsigned i = 0; i < n; ++i) {
+    if (runner.outside(i)) {
+      ++r.outside;
+      continue;
+    }
+    // the largest differences do not depend on the order of the components: storage order
+    const double *a = runner.raw(0, i), *b = runner.raw(1, i);
+    record(r, components, [&](std::size_t c) { return a[c]; }, [&](std::size_t c) { return b[c]; }, lanes[i]);
+  }
+}
+
 }  // namespace
 
 SpotResult spot_step(const core::Term& lhs, const core::Term& rhs, const std::vector<SpotCondition>& conditions,
@@ -99,40 +135,20 @@ SpotResult spot_step(const core::Term& lhs, const core::Term& rhs, const std::ve
   }
   const std::uint64_t max_draws = kDrawsPerPoint * std::uint64_t(options.points) + 1000;
   std::vector<std::vector<double>> lanes(batch, std::vector<double>(r.symbols.size()));
-  std::vector<double> x;
   const auto start = std::chrono::steady_clock::now();
+  const auto past_budget = [&] {
+    return options.seconds > 0 &&
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.seconds;
+  };
   while (r.points < options.points && r.drawn < max_draws) {
-    if (options.seconds > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.seconds) {
+    if (past_budget()) {
       r.out_of_time = true;
       break;
     }
-    unsigned n = 0;
     const unsigned want = std::min(batch, options.points - r.points);
-    while (n < want && r.drawn < max_draws) {
-      ++r.drawn;
-      if (!sampler->next(x)) {
-        ++r.not_admissible;
-        continue;
-      }
-      lanes[n] = x;
-      if (runner)
-        for (std::size_t k = 0; k < column.size(); ++k) runner->input(k)[n] = x[column[k]];
-      ++n;
-    }
-    if (!runner) {
-      tree_walk(r, lhs, rhs, {lanes.begin(), lanes.begin() + n});
-      continue;
-    }
-    runner->run(n);
-    for (unsigned i = 0; i < n; ++i) {
-      if (runner->outside(i)) {
-        ++r.outside;
-        continue;
-      }
-      // the largest differences do not depend on the order of the components: storage order
-      const double *a = runner->raw(0, i), *b = runner->raw(1, i);
-      record(r, components, [&](std::size_t c) { return a[c]; }, [&](std::size_t c) { return b[c]; }, lanes[i]);
-    }
+    const unsigned n = draw_batch(r, *sampler, want, max_draws, lanes, runner ? &*runner : nullptr, column);
+    if (runner) compare_batch(r, *runner, n, components, lanes);
+    else tree_walk(r, lhs, rhs, {lanes.begin(), lanes.begin() + n});
   }
   return r;
 }
