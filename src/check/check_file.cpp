@@ -7,6 +7,7 @@
 #include "check/shown_conditions.h"
 #include "check/isolation.h"
 #include "check/read_input.h"
+#include "check/cases_step.h"
 #include "check/step_checker.h"
 #include "core/evaluate.h"
 #include "diag/codes.h"
@@ -74,7 +75,8 @@ std::vector<StepJob> step_jobs(const sema::Program& prog, const CheckOptions& op
     for (const auto& st : cb.steps)
       jobs.push_back([&prog, &cb, &st, &options] {
         const auto premises = premises_in_force(prog, cb, st);
-        return check_step(st.lhs, st.rhs, prog, premises, candidates_for(prog, st, premises), options);
+        if (st.cases) return check_cases_step(st, prog, premises, options);
+        return check_step(st.lhs, st.rhs, prog, premises, candidates_for(prog, st, premises), options, relation_of(st.relation));
       });
   }
   return jobs;

@@ -6,6 +6,7 @@
 #include "check/certified_sign.h"
 #include "check/exact_zero.h"
 #include "check/premise_shape.h"
+#include "search/sum_of_squares.h"
 
 namespace dc::check {
 
@@ -103,7 +104,17 @@ std::vector<Condition> conditions_of(const std::vector<std::pair<std::vector<ex>
 ConstrainedSampler::ConstrainedSampler(const sema::Program& program, std::uint64_t seed, std::vector<Condition> conditions)
     : program_(program), base_(program, seed), rng_(seed ^ 0x5bd1e995u) {
   // shapes are matched on the solving form, so that |x| = 1 ranks and is solved as norm2(x) = 1
-  for (auto& c : conditions) conditions_.push_back({c, c.kind == Condition::Kind::zero ? solving_form(c.e) : c.e});
+  for (auto& c : conditions) {
+    if (c.kind != Condition::Kind::zero) {
+      conditions_.push_back({c, c.e});
+      continue;
+    }
+    // a sum of squares that vanishes, norm2(a - b) = 0: each base does, and each is solved
+    const ex form = solving_form(c.e);
+    const auto squares = search::sum_of_squares(numerator(form), 40);
+    if (!squares) conditions_.push_back({c, form});
+    for (std::size_t i = 0; squares && i < squares->size(); ++i) conditions_.push_back({c, (*squares)[i].base});
+  }
   // spheres first, then orthogonality, then the rest: a condition solved for one symbol locks
   // the others it mentions, so the most constraining shapes must be placed before
   auto rank = [](const Placed& p) {
@@ -303,13 +314,44 @@ std::optional<ExactPoint> ConstrainedSampler::point(unsigned n, const std::vecto
     for (const auto& x : s)
       if (have.insert(x).second) all.push_back(GiNaC::ex_to<GiNaC::symbol>(x));
   }
-  ExactPoint p = base_.point(n, all, angles);
+  const ExactPoint base = base_.point(n, all, angles);
+  if (auto p = place(base, {})) return p;
+  // none: again with one declared vector or quaternion at 0, where f g = f h holds (solving
+  // for one symbol at a time never lands there); afterwards the random draws go on as they
+  // would have without these tries, so that later attempts stay what they were
+  const auto after = rng_;
+  std::optional<ExactPoint> found;
+  for (const auto& group : groups_among(all)) {
+    if ((found = place(base, group))) break;
+  }
+  rng_ = after;
+  return found;
+}
+
+std::optional<ExactPoint> ConstrainedSampler::place(ExactPoint p, const std::vector<GiNaC::symbol>& zero) {
   SymbolSet locked;
+  for (const auto& z : zero) {
+    p[z] = 0;
+    locked.insert(z);
+  }
   frame(p, locked);
   for (const auto& [c, form] : conditions_)
     if (c.kind == Condition::Kind::zero && !solve(form, p, locked)) return std::nullopt;
   if (!satisfies(p)) return std::nullopt;
   return p;
+}
+
+// the components of each declared vector and quaternion among the symbols, by the group's name
+std::vector<std::vector<GiNaC::symbol>> ConstrainedSampler::groups_among(const std::vector<GiNaC::symbol>& symbols) const {
+  std::map<std::string, std::vector<GiNaC::symbol>> groups;
+  for (const auto& info : program_.symbols) {
+    if (info.group_kind == sema::SymbolInfo::Group::none) continue;
+    for (const auto& s : symbols)
+      if (s.is_equal(info.symbol)) groups[info.group].push_back(s);
+  }
+  std::vector<std::vector<GiNaC::symbol>> out;
+  for (auto& [name, members] : groups) out.push_back(std::move(members));
+  return out;
 }
 
 bool ConstrainedSampler::satisfies(const ExactPoint& p) const {

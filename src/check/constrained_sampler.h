@@ -7,7 +7,8 @@
 // rational rotation matrix (the rotation of a random rational quaternion: rational and
 // orthonormal); other sphere conditions get stereographic rational points; a condition linear
 // in a free symbol is solved for it; cos(k a) = r and sin(k a) = r are solved for the angle
-// a; a quadratic with a square discriminant is solved exactly.
+// a; a quadratic with a square discriminant is solved exactly. When that places no point, the
+// same attempt is tried with one declared vector or quaternion set to 0 (f g = f h at f = 0).
 #include <cstdint>
 #include <optional>
 #include <random>
@@ -37,6 +38,8 @@ class ConstrainedSampler {
   bool satisfies(const ExactPoint& p) const;
 
  private:
+  std::optional<ExactPoint> place(ExactPoint p, const std::vector<GiNaC::symbol>& zero);
+  std::vector<std::vector<GiNaC::symbol>> groups_among(const std::vector<GiNaC::symbol>& symbols) const;
   bool solve(const GiNaC::ex& g, ExactPoint& p, SymbolSet& locked);
   bool solve_shapes(const GiNaC::ex& g, ExactPoint& p, SymbolSet& locked);
   void frame(ExactPoint& p, SymbolSet& locked);

@@ -1,6 +1,7 @@
 #include "check/premise_search.h"
 
 #include "core/factor.h"
+#include "search/sum_of_squares.h"
 
 namespace dc::check {
 
@@ -55,6 +56,42 @@ struct Searcher {
       }
   }
 
+  // a_i = 0 for every square of a premise sum_i c_i a_i^2 = 0 (the reals' positivity, checked
+  // by the core as a `squares` proof); once per setting, and only after the plain search failed,
+  // so that it changes no proof found without it. True if it added lemmas.
+  bool squares_derived = false;
+  bool derive_square_lemmas() {
+    if (squares_derived) return false;
+    squares_derived = true;
+    const std::size_t before = lemmas.size();
+    const auto& g = s.generators();
+    for (std::size_t k = 0; k < g.size(); ++k) {
+      if (s.generator_premise()[k] < 0) continue;
+      for (const int sign : {1, -1}) {
+        const auto found = search::sum_of_squares(sign * g[k]);
+        if (!found) continue;
+        add_square_lemmas(*found, k, sign);
+        break;
+      }
+    }
+    return lemmas.size() > before;
+  }
+
+  void add_square_lemmas(const std::vector<search::WeightedSquare>& found, std::size_t k, int sign) {
+    ZeroProof total;  // the sum is sign * generator k
+    total.cofactors.assign(s.generators().size(), 0);
+    total.cofactors[k] = sign;
+    const auto sum = std::make_shared<const ZeroProof>(total);
+    ZeroProof p;
+    p.kind = ZeroProof::Kind::squares;
+    for (const auto& w : found) p.squares.push_back({w.weight, w.base});
+    p.sub = sum;
+    for (std::size_t i = 0; i < found.size(); ++i) {
+      p.which = i;
+      lemmas.push_back({GiNaC::expand(found[i].base), std::make_shared<const ZeroProof>(p)});
+    }
+  }
+
   // f = +-(t - u) with t a non-negative variable: prove t^2 - u^2 vanishes
   std::optional<ZeroProof> sign(const GiNaC::ex& f) {
     for (const auto& t : s.nonnegative_variables()) {
@@ -90,6 +127,8 @@ struct Searcher {
     // with lemmas (derived t = u) in the ideal when there are any: one Groebner run, not two
     if (auto p = ideal(f, !lemmas.empty())) return p;
     if (auto p = sign(f)) return p;
+    if (derive_square_lemmas())
+      if (auto p = ideal(f, true)) return p;
     // factoring is expensive for large polynomials, and pays off only for small ones
     if (f.nops() > 400) return std::nullopt;
     // one factor that vanishes is enough (FLINT's factors, checked by the core as it multiplies
@@ -120,7 +159,7 @@ struct Searcher {
 
 ProofSearch search_zero_proofs(const core::Setting& setting, const search::Budget& budget) {
   ProofSearch out;
-  Searcher searcher{setting, budget, false, {}};
+  Searcher searcher{setting, budget, false, {}, false};
   try {
     // premises that contradict each other prove anything: say so instead
     if (!setting.generators().empty()) {

@@ -1,8 +1,10 @@
 #pragma once
 // Untrusted search for ZeroProofs (core/zero_proof.h) under premises: ideal membership by a
-// Groebner basis with cofactors (search/groebner.h), then a factor of the target that
-// vanishes, then the sign case t = u for a root t and a non-negative u. The core checks
-// whatever this proposes.
+// Groebner basis with cofactors (search/groebner.h), then the sign case t = u for a root t and
+// a non-negative u, then the squares of premises that are sums of squares (search/
+// sum_of_squares.h: over the reals each square vanishes) as lemmas, then a factor of the
+// target that vanishes. Premises e != 0 are in the setting's generators as 1 - t e (the core
+// builds them). The core checks whatever this proposes.
 #include <optional>
 #include <vector>
 

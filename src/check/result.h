@@ -71,17 +71,20 @@ class ChildVerdict;  // isolation.cpp: a proved verdict sent by the checking chi
 struct StepResult {
   /// A result for the step lhs = rhs: only a core::Theorem about exactly these terms makes it
   /// proved. A default-constructed result belongs to no step and is never proved.
-  static StepResult for_step(core::TermPtr lhs, core::TermPtr rhs) {
+  static StepResult for_step(core::TermPtr lhs, core::TermPtr rhs,
+                             core::Premise::Relation relation = core::Premise::Relation::eq) {
     StepResult r;
     r.lhs_term_ = std::move(lhs);
     r.rhs_term_ = std::move(rhs);
+    r.relation_ = relation;
     return r;
   }
 
   /// proved exactly when a Theorem about this step's terms is recorded (or, in the parent of an
   /// isolated check, when the child that checked the step said so: isolation.cpp).
   core::Verdict verdict() const {
-    if (proved_in_child_ || (theorem_ && lhs_term_ && theorem_->lhs_term() == lhs_term_ && theorem_->rhs_term() == rhs_term_))
+    if (proved_in_child_ || (theorem_ && lhs_term_ && theorem_->lhs_term() == lhs_term_ && theorem_->rhs_term() == rhs_term_ &&
+                             theorem_->statement().relation() == relation_))
       return core::Verdict::proved;
     return verdict_of(unproved_);
   }
@@ -89,7 +92,8 @@ struct StepResult {
   /// Records the proof. Refused (false, nothing changes) unless the theorem's lhs and rhs are
   /// this step's terms, the very ones it was made for.
   bool set_proved(const core::Theorem& t) {
-    if (!lhs_term_ || t.lhs_term() != lhs_term_ || t.rhs_term() != rhs_term_) return false;
+    if (!lhs_term_ || t.lhs_term() != lhs_term_ || t.rhs_term() != rhs_term_ || t.statement().relation() != relation_)
+      return false;
     theorem_ = t;
     return true;
   }
@@ -131,6 +135,7 @@ struct StepResult {
 
  private:
   core::TermPtr lhs_term_, rhs_term_;
+  core::Premise::Relation relation_ = core::Premise::Relation::eq;  // an equation, or an inequality
   std::optional<core::Theorem> theorem_;
   Unproved unproved_ = Unproved::unknown;
   bool proved_in_child_ = false;

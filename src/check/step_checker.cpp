@@ -11,6 +11,7 @@
 #include "check/constrained_sampler.h"
 #include "check/cross_check.h"
 #include "check/format.h"
+#include "check/order_step.h"
 #include "check/premise_search.h"
 #include "check/recognise.h"
 #include "check/residual.h"
@@ -54,31 +55,7 @@ core::Value at_point(const core::Value& v, const ExactPoint& p) {
   return core::map_components(v, [&](const GiNaC::ex& e) { return GiNaC::normal(GiNaC::expand(substitute(e, p))); });
 }
 
-core::Premise::Relation relation_of(syntax::Relation::Kind k) {
-  using R = core::Premise::Relation;
-  switch (k) {
-    case syntax::Relation::Kind::eq: return R::eq;
-    case syntax::Relation::Kind::ne: return R::ne;
-    case syntax::Relation::Kind::gt: return R::gt;
-    case syntax::Relation::Kind::ge: return R::ge;
-    case syntax::Relation::Kind::lt: return R::lt;
-    case syntax::Relation::Kind::le: return R::le;
-  }
-  return R::eq;
-}
-
 core::PremiseTerm premise_term(const sema::Assumption& a) { return {a.name, relation_of(a.relation), a.lhs, a.rhs}; }
-
-// The premises the core evaluates with the step.
-std::vector<core::PremiseTerm> premise_terms(const std::vector<sema::Assumption>& assumptions) {
-  std::vector<core::PremiseTerm> out;
-#ifndef DERIVCHECK_SABOTAGE_IGNORE_ASSUMPTIONS  // a sabotaged build, made only in tests/sabotage
-  for (const auto& a : assumptions) out.push_back(premise_term(a));
-#else
-  (void)assumptions;
-#endif
-  return out;
-}
 
 // An evaluated premise as the sampler takes it: one condition per component.
 std::vector<Condition> sampler_conditions(const core::Premise& p) {
@@ -109,8 +86,11 @@ struct Step {
 };
 
 Step make_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, const std::vector<sema::Assumption>& assumptions,
-               const CheckOptions& options) {
-  Step s{core::state(lhs_t, rhs_t, premise_terms(assumptions), options.limits), {}, {}, {}, {}};
+               const CheckOptions& options, core::Premise::Relation relation) {
+  Step s{relation == core::Premise::Relation::eq
+             ? core::state(lhs_t, rhs_t, premise_terms(assumptions), options.limits)
+             : core::state_order(lhs_t, relation, rhs_t, premise_terms(assumptions), options.limits),
+         {}, {}, {}, {}};
   for (const auto& p : s.statement.premises()) {
     s.premise_conditions.push_back(sampler_conditions(p));
     s.conditions.insert(s.conditions.end(), s.premise_conditions.back().begin(), s.premise_conditions.back().end());
@@ -171,8 +151,10 @@ class PointSearch {
       const auto p = sampler_.point(n, step_.symbols, step_.angles);
       if (!p || !defined_at(step_.statement.domain(), *p)) continue;
       bool exact = true, differs = false;
+      const auto relation = step_.statement.relation();
       for (const auto& d : diffs_)
-        if (!is_zero_at(d, *p, exact)) differs = true;
+        if (relation == core::Premise::Relation::eq ? !is_zero_at(d, *p, exact) : order_fails_at(relation, d, *p, exact))
+          differs = true;
       if (!differs) continue;
       if (!witness || exact) witness = *p, exact_ = exact;
     }
@@ -367,6 +349,10 @@ void certificate_texts(StepResult& r, const std::vector<core::ZeroProof>& proofs
       if (row.empty()) row.push_back("0");
     } else if (p.kind == core::ZeroProof::Kind::factor) {
       row.push_back("factor " + printer.print(p.factor) + " (cofactor " + printer.print(p.cofactor) + ")");
+    } else if (p.kind == core::ZeroProof::Kind::squares) {
+      std::string text = "square: ";  // one of the squares of a vanishing sum of squares
+      text += printer.print(p.squares.at(p.which).second);
+      row.push_back(text);
     } else {
       row.push_back("sign: " + printer.print(p.t) + " = " + printer.print(p.u));
     }
@@ -389,6 +375,13 @@ struct Context {
 // certificate in r), or nullopt with whether the search ran out of budget or met inconsistent
 // premises.
 std::optional<core::Theorem> prove_step(StepResult& r, Context& cx, bool& hit_limit, bool& inconsistent) {
+  if (cx.step.statement.relation() != core::Premise::Relation::eq) {
+    std::vector<std::string> certificate;
+    auto proved = prove_order_step(cx.step.statement, cx.printer, certificate);
+    if (proved) r.certificate.push_back(certificate);
+    renumber_abstraction_variables(r.certificate);
+    return proved;
+  }
   if (auto exact = core::prove_equal(cx.step.statement)) return exact;
   cx.trace.phase("prove_equal");
   UnderPremises found = prove_under(cx.step.statement, all_premises(cx.step.statement), cx.printer);
@@ -426,7 +419,10 @@ void explain_failure(StepResult& r, Context& cx, PointSearch& search, unsigned s
     ce.exact = search.exact();
     r.counterexample = ce;
     r.set_unproved(Unproved::refuted);
-    r.cross_check = twin_confirms_difference(*s.lhs_term(), *s.rhs_term(), p, lp, rp);
+    if (s.relation() == core::Premise::Relation::eq)
+      r.cross_check = twin_confirms_difference(*s.lhs_term(), *s.rhs_term(), p, lp, rp);
+    else
+      r.cross_check.note = "the twin compares equations only: an inequality's counterexample is exact";
   } else {
     // no point satisfies the assumptions here: do they contradict each other?
     if (const auto c = contradiction(s, cx.printer))  // nullopt without premises
@@ -438,8 +434,9 @@ void explain_failure(StepResult& r, Context& cx, PointSearch& search, unsigned s
                             : "not proved, and no counterexample found at " + std::to_string(cx.options.samples) + " points";
     r.cross_check.agrees = true;  // unknown makes no claim for the twin to contradict
   }
-  // would it hold under a condition the author did not state?
+  // would it hold under a condition the author did not state? (equations only)
   for (const auto& c : cx.candidates) {
+    if (s.relation() != core::Premise::Relation::eq) break;
     std::optional<core::Statement> more;
     try {
       more = core::with_premise(s, premise_term(c.premise), cx.options.limits);
@@ -463,6 +460,11 @@ void explain_failure(StepResult& r, Context& cx, PointSearch& search, unsigned s
 void cross_check_proved(StepResult& r, Context& cx, const std::optional<ExactPoint>& admissible) {
   const Step& step = cx.step;
   const core::Statement& s = step.statement;
+  if (s.relation() != core::Premise::Relation::eq) {
+    r.cross_check.note = "the twin compares equations only: an inequality rests on the core's certificate alone";
+    if (!admissible && !step.conditions.empty()) r.no_admissible_point = true;
+    return;
+  }
   ConstrainedSampler twin_sampler(cx.program, cx.options.seed + 1, step.conditions);
   unsigned next = 0;
   auto draw = [&](std::uint64_t) -> std::optional<GiNaC::exmap> {
@@ -481,6 +483,30 @@ void cross_check_proved(StepResult& r, Context& cx, const std::optional<ExactPoi
 
 }  // namespace
 
+// The premises the core evaluates with the step.
+std::vector<core::PremiseTerm> premise_terms(const std::vector<sema::Assumption>& assumptions) {
+  std::vector<core::PremiseTerm> out;
+#ifndef DERIVCHECK_SABOTAGE_IGNORE_ASSUMPTIONS  // a sabotaged build, made only in tests/sabotage
+  for (const auto& a : assumptions) out.push_back(premise_term(a));
+#else
+  (void)assumptions;
+#endif
+  return out;
+}
+
+core::Premise::Relation relation_of(syntax::Relation::Kind k) {
+  using R = core::Premise::Relation;
+  switch (k) {
+    case syntax::Relation::Kind::eq: return R::eq;
+    case syntax::Relation::Kind::ne: return R::ne;
+    case syntax::Relation::Kind::gt: return R::gt;
+    case syntax::Relation::Kind::ge: return R::ge;
+    case syntax::Relation::Kind::lt: return R::lt;
+    case syntax::Relation::Kind::le: return R::le;
+  }
+  return R::eq;
+}
+
 diag::Code eval_error_code(core::EvalError::Kind k) {
   using K = core::EvalError::Kind;
   switch (k) {
@@ -494,12 +520,12 @@ diag::Code eval_error_code(core::EvalError::Kind k) {
 
 StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, const sema::Program& program,
                       const std::vector<sema::Assumption>& assumptions, const std::vector<Candidate>& candidates,
-                      const CheckOptions& options) {
+                      const CheckOptions& options, core::Premise::Relation relation) {
   const auto start = std::chrono::steady_clock::now();
-  StepResult r = StepResult::for_step(lhs_t, rhs_t);
+  StepResult r = StepResult::for_step(lhs_t, rhs_t, relation);
   std::optional<Step> step;
   try {
-    step = make_step(lhs_t, rhs_t, assumptions, options);
+    step = make_step(lhs_t, rhs_t, assumptions, options, relation);
   } catch (const core::LimitError& e) {
     r.set_unproved(Unproved::limit);
     r.message = e.what();

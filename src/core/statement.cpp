@@ -24,6 +24,16 @@ Statement state(const TermPtr& lhs, const TermPtr& rhs, const std::vector<Premis
   return Statement(std::move(d));
 }
 
+Statement state_order(const TermPtr& lhs, Premise::Relation relation, const TermPtr& rhs,
+                      const std::vector<PremiseTerm>& premises, const Limits& limits) {
+  if (relation == Premise::Relation::ne) throw std::logic_error("state_order: != is not an order");
+  if (!lhs || !rhs || !lhs->type.is_scalar() || !rhs->type.is_scalar()) throw std::logic_error("state_order: scalar sides");
+  const Statement s = state(lhs, rhs, premises, limits);
+  auto d = std::make_shared<Statement::Data>(*s.d_);
+  d->relation = relation;
+  return Statement(std::move(d));
+}
+
 Statement with_premise(const Statement& s, const PremiseTerm& premise, const Limits& limits) {
   auto d = std::make_shared<Statement::Data>(*s.d_);
   d->premises.push_back(evaluate_premise(premise, d->domain, limits));

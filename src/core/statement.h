@@ -34,6 +34,9 @@ class Statement {
   const TermPtr& rhs_term() const { return d_->rhs_term; }
   const Value& lhs() const { return d_->lhs; }
   const Value& rhs() const { return d_->rhs; }
+  /// How the sides compare: eq (an equation, componentwise), or le, lt, ge, gt (scalars:
+  /// core/inequality.h). Only the rules for that relation prove the statement.
+  Premise::Relation relation() const { return d_->relation; }
   /// Every divisor and root argument met evaluating the sides and the premises.
   const Domain& domain() const { return d_->domain; }
   const std::vector<Premise>& premises() const { return d_->premises; }
@@ -44,6 +47,7 @@ class Statement {
   struct Data {
     TermPtr lhs_term, rhs_term;
     Value lhs, rhs;
+    Premise::Relation relation = Premise::Relation::eq;
     Domain domain;
     std::vector<Premise> premises;
   };
@@ -51,11 +55,18 @@ class Statement {
   std::shared_ptr<const Data> d_;
   friend Statement state(const TermPtr&, const TermPtr&, const std::vector<PremiseTerm>&, const Limits&);
   friend Statement with_premise(const Statement&, const PremiseTerm&, const Limits&);
+  friend Statement state_order(const TermPtr&, Premise::Relation, const TermPtr&, const std::vector<PremiseTerm>&,
+                               const Limits&);
 };
 
 /// Evaluates lhs, rhs and the premises, in that order, into one domain. Throws what evaluate
 /// throws (EvalError, LimitError).
 Statement state(const TermPtr& lhs, const TermPtr& rhs, const std::vector<PremiseTerm>& premises, const Limits& limits);
+
+/// The same for lhs REL rhs with REL one of le, lt, ge, gt (scalar sides); eq as `state`.
+/// Throws std::logic_error for ne or sides that are not scalars.
+Statement state_order(const TermPtr& lhs, Premise::Relation relation, const TermPtr& rhs,
+                      const std::vector<PremiseTerm>& premises, const Limits& limits);
 
 /// The statement with one more premise, evaluated into a copy of its domain.
 Statement with_premise(const Statement& s, const PremiseTerm& premise, const Limits& limits);

@@ -4,14 +4,16 @@
 #include <stdexcept>
 
 #include "core/fraction.h"
+#include "core/nonzero_premise.h"
 #include "core/rational_identity.h"
+#include "core/sum_of_squares.h"
 #include "core/symbol_order.h"
 
 namespace dc::core {
 
 std::optional<Theorem> prove_equal(const Statement& statement) {
   const Value &lhs = statement.lhs(), &rhs = statement.rhs();
-  if (!(lhs.type == rhs.type)) return std::nullopt;
+  if (statement.relation() != Premise::Relation::eq || !(lhs.type == rhs.type)) return std::nullopt;
   for (size_t i = 0; i < lhs.c.size(); ++i) {
     // the fast path for rational functions (FLINT); GiNaC's normal() for everything else
     if (const auto same = equal_rational_functions(lhs.c[i], rhs.c[i])) {
@@ -100,6 +102,10 @@ bool verify_zero(const GiNaC::ex& p, const ZeroProof& proof, const Setting& s, s
       used.insert(used.end(), local.begin(), local.end());
       return true;
     }
+    case ZeroProof::Kind::squares: {
+      const auto sum = square_sum_for(p, proof);
+      return sum && proof.sub && verify_zero(*sum, *proof.sub, s, used, depth + 1);
+    }
   }
   return false;
 }
@@ -139,6 +145,16 @@ Setting Setting::build(const Statement& statement, bool claim, const std::vector
     }
   for (size_t i = 0; i < premises.size(); ++i) {
     const auto& p = premises[i];
+    if (p.relation == R::ne) {  // 1 - t g, t fresh (core/nonzero_premise.h)
+      std::vector<GiNaC::ex> numerators;
+      for (const auto& d : component_differences(p.lhs, p.rhs))
+        numerators.push_back(GiNaC::expand(lowest_terms(s.abstraction_.translate(d)).first));
+      std::string name = "%n";  // "%": apart from every name a file can declare
+      name += std::to_string(i + 1);
+      s.generators_.push_back(nonzero_generator(numerators, GiNaC::symbol(name)));
+      s.generator_premise_.push_back(int(i));
+      continue;
+    }
     for (const auto& d : component_differences(p.lhs, p.rhs)) {
       const auto [num, den] = lowest_terms(s.abstraction_.translate(d));
       if (p.relation == R::eq) {
@@ -166,7 +182,7 @@ Setting Setting::build(const Statement& statement, bool claim, const std::vector
 }
 
 std::optional<Theorem> prove_under_premises(const Setting& setting, const std::vector<ZeroProof>& proofs) {
-  if (proofs.size() != setting.targets().size()) return std::nullopt;
+  if (setting.statement().relation() != Premise::Relation::eq || proofs.size() != setting.targets().size()) return std::nullopt;
   std::vector<int> used;
   for (size_t k = 0; k < proofs.size(); ++k)
     if (!verify_zero(setting.targets()[k], proofs[k], setting, used)) return std::nullopt;

@@ -6,7 +6,9 @@
 // A Theorem states, like HOL Light's Sequent(hyps, concl): its statement's lhs = rhs,
 // componentwise, for all real values of the symbols where every `nonzero` condition holds (the
 // divisors the evaluation met), every `nonnegative` condition holds (arguments of sqrt), and
-// every premise it names holds. The statement (terms and values) is the core's own evaluation.
+// every premise it names holds; lhs REL rhs instead when the statement is an inequality
+// (Statement::relation, core/inequality.h). The statement (terms and values) is the core's own
+// evaluation.
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,7 +25,8 @@ namespace dc::core {
 class Setting {
  public:
   /// Generators a ZeroProof's ideal cofactors refer to, in order: the components of every
-  /// equality premise (numerators of lhs - rhs, translated), then the definitional relations.
+  /// equality premise (numerators of lhs - rhs, translated), one 1 - t g for each premise
+  /// e != 0 (core/nonzero_premise.h), then the definitional relations.
   const std::vector<GiNaC::ex>& generators() const { return generators_; }
   /// For each generator, the index of its premise, or -1 for a definitional relation.
   const std::vector<int>& generator_premise() const { return generator_premise_; }
@@ -75,6 +78,7 @@ struct Discharge {
 };
 
 class Infeasibility;
+struct OrderCertificate;
 
 class Theorem {
  public:
@@ -99,6 +103,8 @@ class Theorem {
   friend std::optional<Theorem> prove_equal(const Statement&);
   friend std::optional<Theorem> prove_under_premises(const Setting&, const std::vector<ZeroProof>&);
   friend std::optional<Theorem> discharge(const Theorem&, const Infeasibility&);
+  friend std::optional<Theorem> prove_order(const Setting&, const OrderCertificate&);  // core/inequality.h
+  friend std::optional<Theorem> prove_by_cases(const Statement&, const Theorem&, const Theorem&);  // core/cases.h
 };
 
 /// lhs - rhs is identically zero as a rational function, component by component. The

@@ -7,6 +7,8 @@
 //   factor  p = h f, and f vanishes                 (one factor of a product is enough)
 //   sign    p = +-(t - u), t >= 0 by definition, u >= 0 provably, and t^2 - u^2 vanishes
 //           (then (t - u)(t + u) = 0 with t + u >= 0, and t + u = 0 forces t = u = 0)
+//   squares p = +-a_k, and sum_i c_i a_i^2 vanishes with every c_i > 0 (over the reals each
+//           a_i does then: core/sum_of_squares.h)
 #include <ginac/ginac.h>
 
 #include <memory>
@@ -15,14 +17,17 @@
 namespace dc::core {
 
 struct ZeroProof {
-  enum class Kind { ideal, factor, sign } kind = Kind::ideal;
+  enum class Kind { ideal, factor, sign, squares } kind = Kind::ideal;
   std::vector<GiNaC::ex> cofactors;  // ideal: one per generator (hypotheses first, then relations),
                                      // then one per lemma
   std::vector<std::pair<GiNaC::ex, std::shared_ptr<const ZeroProof>>> lemmas;  // ideal: l_j and its proof
   GiNaC::ex cofactor;                // factor: h
   GiNaC::ex factor;                  // factor: f
   GiNaC::ex t, u;                    // sign
-  std::shared_ptr<const ZeroProof> sub;  // factor: proof for f; sign: proof for t^2 - u^2
+  std::vector<std::pair<GiNaC::ex, GiNaC::ex>> squares;  // squares: (c_i, a_i)
+  std::size_t which = 0;                                  // squares: k
+  std::shared_ptr<const ZeroProof> sub;  // factor: proof for f; sign: proof for t^2 - u^2;
+                                         // squares: proof for sum_i c_i a_i^2
 };
 
 }  // namespace dc::core

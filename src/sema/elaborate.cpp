@@ -282,7 +282,17 @@ class Elaborator {
                     {"the side before '=' is at " + diag::position(src_, b.steps[i - 1].span)});
         continue;
       }
-      cb.steps.push_back({l, r, &b.steps[i - 1], &b.steps[i], syntax::step_number(b, i)});
+      if (b.steps[i].relation != syntax::Relation::Kind::eq && !l->type.is_scalar()) {
+        sink_.error(Code::shape_mismatch, b.steps[i].equals, "an inequality compares scalars, not a " + l->type.name(),
+                    {"compare norms or components: norm(x) <= 1, x[1] >= 0"});
+        continue;
+      }
+      cb.steps.push_back({l, r, &b.steps[i - 1], &b.steps[i], syntax::step_number(b, i), b.steps[i].relation, {}});
+      try {
+        cb.steps.back().cases = case_split(b.steps[i]);
+      } catch (const TypeError&) {
+        cb.steps.pop_back();
+      }
     }
     cb.well_typed = !b.has_errors && sink_.error_count() == errors_before &&
                     cb.steps.size() + 1 + chain_starts == b.steps.size();
@@ -300,6 +310,19 @@ class Elaborator {
     if (a.relation.kind != RK::eq && a.relation.kind != RK::ne && !l->type.is_scalar())
       error(Code::shape_mismatch, a.relation.span, "an inequality compares scalars, not a " + l->type.name());
     return {a.name.text, a.relation.kind, l, r, &a};
+  }
+
+  // `by cases e >= 0`: the case as an assumption, named for what it is (a file's names have no
+  // spaces, so it never meets one of them)
+  std::optional<Assumption> case_split(const syntax::Step& s) {
+    if (!s.cases) return std::nullopt;
+    TermPtr l = elab(*s.cases->lhs), r = elab(*s.cases->rhs);
+    std::tie(l, r) = unify_sides(l, r);
+    if (!l->type.is_scalar() || !r->type.is_scalar()) {
+      error(Code::shape_mismatch, s.cases->span, "a case split compares scalars, not a " + (l->type.is_scalar() ? r : l)->type.name());
+      return std::nullopt;
+    }
+    return Assumption{"case 1", s.cases->kind, l, r, nullptr};
   }
 
   // Equations compare equal shapes; a scalar meets a quaternion as (s, 0), and the literal 0

@@ -2,6 +2,7 @@
 // What the type checker makes of a file: declared symbols, the notation table, and for every
 // block its steps as pairs of typed terms ready for the checker.
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,6 +33,8 @@ struct CheckedStep {
   const syntax::Step* from = nullptr;  // the expression before the '='
   const syntax::Step* to = nullptr;    // the expression after it; its citations are the step's
   unsigned index = 0;                  // 1-based step number in the block
+  syntax::Relation::Kind relation = syntax::Relation::Kind::eq;  // =, or an inequality's <=, <, >=, >
+  std::optional<Assumption> cases{};  // `by cases e >= 0`: the first case (check/cases_step.h)
 };
 
 /// Notations are in force from their line on, until the name is given another one (a lecture

@@ -121,6 +121,11 @@ struct Step {
   // an aligned continuation line there); ascending
   std::vector<std::uint32_t> breaks;
   Span equals;  // the '=' before it, where its verdict is reported (empty for a chain's start)
+  // that relation: =, or <=, <, >=, > for an inequality (issue 14; ne never)
+  Relation::Kind relation = Relation::Kind::eq;
+  // `by cases e >= 0` (or >, <=, <): the step is checked under the case and under its
+  // complement, and holds when both do (issue 14)
+  std::optional<Relation> cases;
   // the first expression of a further equation of a conjunction (`a = b and c = d`: c): no step
   // ends in it, and the step after it starts from it
   bool starts_chain = false;

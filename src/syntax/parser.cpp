@@ -406,10 +406,9 @@ class Parser {
       end_of_line();
       return;
     }
-    if (t.kind == Tok::equals) {
+    if (at_step_relation()) {
       if (!in_chain) fail(Code::unexpected_token, t.span, "a step starts with '=' but there is nothing before it");
-      const Span equals = next().span;
-      blk.steps.push_back(step(equals));
+      next_step(blk);
     } else {
       if (in_chain)
         fail(Code::unexpected_token, t.span, "expected '=' to start the next step, found " + found(t),
@@ -418,10 +417,7 @@ class Parser {
       in_chain = true;
     }
     // a claim may be written on one line: lhs = rhs
-    while (at(Tok::equals)) {
-      const Span equals = next().span;
-      blk.steps.push_back(step(equals));
-    }
+    while (at_step_relation()) next_step(blk);
     while (at_word("and")) conjunction(blk);
     end_of_line();
   }
@@ -439,11 +435,29 @@ class Parser {
     start.starts_chain = true;
     start.conjunction = and_span;
     blk.steps.push_back(std::move(start));
-    if (!at(Tok::equals)) expected("'=' (each part of a conjunction is an equation)");
-    while (at(Tok::equals)) {
-      const Span equals = next().span;
-      blk.steps.push_back(step(equals));
-    }
+    if (!at_step_relation()) expected("'=' (each part of a conjunction is an equation)");
+    while (at_step_relation()) next_step(blk);
+  }
+
+  // `by cases e >= 0`: the word, then not the end of the citations (a fact named cases)
+  bool at_cases() {
+    if (!at_word("cases")) return false;
+    const Tok after = toks_[pos_ + 1].kind;
+    return after != Tok::comma && after != Tok::newline && after != Tok::eof;
+  }
+
+  // = or, for an inequality, <=, <, >=, > between two expressions of a chain (not !=)
+  bool at_step_relation() {
+    const auto r = relation_kind(peek().kind);
+    return r && *r != Relation::Kind::ne;
+  }
+
+  // the relation and the expression after it, as the next step of the block
+  void next_step(Block& blk) {
+    const Relation::Kind relation = *relation_kind(peek().kind);
+    const Span equals = next().span;
+    blk.steps.push_back(step(equals));
+    blk.steps.back().relation = relation;
   }
 
   Step step(Span equals = {}) {
@@ -454,6 +468,14 @@ class Parser {
     take_breaks(s);
     if (at_word("by")) {
       next();
+      if (at_cases()) {
+        next();
+        s.cases = relation();
+        if (s.cases->kind == Relation::Kind::eq || s.cases->kind == Relation::Kind::ne)
+          fail(Code::unexpected_token, s.cases->span, "a case split is an order: by cases t >= 0",
+               {"the step is checked where t >= 0 and where t < 0"});
+        if (!accept(Tok::comma)) return s;
+      }
       s.by.push_back(name("the name of an assumption or claim"));
       while (accept(Tok::comma)) s.by.push_back(name("the name of an assumption or claim"));
     }

@@ -1,5 +1,5 @@
 derivcheck_unit_test(test_core
-  SOURCES core/algebra_test.cpp core/theorem_test.cpp core/polynomial_test.cpp core/factor_test.cpp core/fraction_test.cpp
+  SOURCES core/algebra_test.cpp core/theorem_test.cpp core/real_reasoning_test.cpp core/polynomial_test.cpp core/factor_test.cpp core/fraction_test.cpp
   LIBS derivcheck::core)
 derivcheck_unit_test(test_numeric
   SOURCES numeric/twin_test.cpp numeric/ball_test.cpp
@@ -36,5 +36,5 @@ derivcheck_unit_test(test_tex
   SOURCES tex/math_reader_test.cpp tex/displays_test.cpp tex/check_tex_test.cpp
   LIBS derivcheck::tex)
 derivcheck_unit_test(test_language
-  SOURCES sema/issue14_test.cpp
+  SOURCES sema/issue14_test.cpp sema/real_reasoning_test.cpp
   LIBS derivcheck::check)

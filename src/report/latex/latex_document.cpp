@@ -1,6 +1,7 @@
 #include "report/latex/latex_document.h"
 
 #include <cstdlib>
+#include <optional>
 #include <filesystem>
 #include <set>
 
@@ -20,6 +21,43 @@ using core::Verdict;
 
 const char* const kRefutedMark = "\\overset{\\times}{\\neq}";
 const char* const kUnknownMark = "\\overset{?}{=}";
+
+// An inequality's step prints its relation where an equation's prints '=' (issue 14): the
+// mark's last '=' becomes it, and a refuted one is crossed out.
+std::string with_relation(const std::string& mark, syntax::Relation::Kind r) {
+  using K = syntax::Relation::Kind;
+  if (r == K::eq || r == K::ne) return mark;
+  const std::string rel = r == K::le ? "\\le" : r == K::lt ? "<" : r == K::ge ? "\\ge" : ">";
+  if (mark == kRefutedMark || mark == "\\neq") {
+    std::string crossed = "\\overset{\\times}{\\not";
+    crossed += rel;
+    crossed += "}";
+    return crossed;
+  }
+  const std::size_t at = mark.rfind('=');
+  if (at == std::string::npos) return mark;
+  std::string out = mark.substr(0, at);
+  out += rel;
+  out += mark.substr(at + 1);
+  return out;
+}
+
+// What a chain of steps shows between its ends: = when every step is an equation, <= (<) when
+// each is = or <= (and one <), and so on; nullopt when the directions are mixed.
+std::optional<syntax::Relation::Kind> chain_relation(const syntax::Block& b) {
+  using K = syntax::Relation::Kind;
+  bool below = false, above = false, strict = false;
+  for (std::size_t i = 1; i < b.steps.size(); ++i) {
+    const K r = b.steps[i].relation;
+    below = below || r == K::le || r == K::lt;
+    above = above || r == K::ge || r == K::gt;
+    strict = strict || r == K::lt || r == K::gt;
+  }
+  if (below && above) return std::nullopt;
+  if (below) return strict ? K::lt : K::le;
+  if (above) return strict ? K::gt : K::ge;
+  return K::eq;
+}
 
 std::string join(const std::vector<std::string>& v, const std::string& sep) {
   std::string s;
@@ -301,7 +339,7 @@ class FileRenderer {
       std::string lhs;
       if (i == 1) lhs = step_tex(b.steps[0], pr);
       else if (b.steps[i - 1].starts_chain) lhs = "\\text{and } " + step_tex(b.steps[i - 1], pr);
-      texts.push_back({lhs, mark_for(s), step_tex(b.steps[i], pr)});
+      texts.push_back({lhs, with_relation(mark_for(s), b.steps[i].relation), step_tex(b.steps[i], pr)});
       if (!s) continue;
       const std::string which = single ? std::string("This does not hold") : "Step " + std::to_string(number) + " does not hold";
       if (s->verdict() == Verdict::proved) {
@@ -376,11 +414,13 @@ class FileRenderer {
           const std::string rel = !st ? kUnknownMark
                                   : st->verdict() == Verdict::proved ? "="
                                   : st->verdict() == Verdict::refuted ? "\\neq" : kUnknownMark;
-          formula += " " + rel + " " + pr.expr(*b.steps[i].expr);
+          formula += " " + with_relation(rel, b.steps[i].relation) + " " + pr.expr(*b.steps[i].expr);
         }
       } else {
-        formula = pr.expr(*b.steps.front().expr) + " " + (all_proved ? "=" : kUnknownMark) + " " +
-                  pr.expr(*b.steps.back().expr);
+        const auto chain = chain_relation(b);
+        formula = pr.expr(*b.steps.front().expr) + " " +
+                  (all_proved && chain ? with_relation("=", *chain) : with_relation(kUnknownMark, chain.value_or(syntax::Relation::Kind::eq))) +
+                  " " + pr.expr(*b.steps.back().expr);
       }
       std::vector<std::string> assumptions;
       for (const auto& a : cb.assumptions)

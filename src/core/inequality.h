@@ -1,0 +1,38 @@
+#pragma once
+// Rule `prove_order`: a scalar inequality lhs REL rhs (REL one of <=, <, >=, >) from a
+// sum-of-squares certificate (issue 14). With e the difference that must be >= 0 (rhs - lhs for
+// <= and <, lhs - rhs for >= and >), translated by the setting as n/d, the certificate shows
+//   n d = sum_k w_k b_k^2 f_k + sum_i h_i g_i
+// by expansion: w_k >= 0 rational, b_k polynomials with rational coefficients, f_k = 1, a
+// premise's expression that is >= 0 (or > 0), or a variable >= 0 by definition (a root, an
+// absolute value), g_i the setting's generators (which vanish), h_i any polynomials.
+//
+// Why this is sound: at a real point where the premises hold and the sides are defined, every
+// term w_k b_k^2 f_k is >= 0 and every g_i is 0, so n d >= 0, and e = n d / d^2 >= 0 where
+// d != 0 (a condition of the Theorem). For a strict relation one term must be > 0 everywhere:
+// w_k > 0 and b_k a nonzero constant, with f_k = 1 or a strict premise (e > 0).
+#include <optional>
+
+#include "core/theorem.h"
+
+namespace dc::core {
+
+struct OrderCertificate {
+  struct Term {
+    GiNaC::ex weight, base;
+    // -1: f = 1; 0 .. n-1: setting.nonnegative()[factor]; n ..: setting.nonnegative_variables()[factor - n]
+    int factor = -1;
+  };
+  std::vector<Term> terms;
+  std::vector<GiNaC::ex> cofactors;  // one per generator of the setting
+};
+
+/// The Theorem lhs REL rhs for the setting's statement (an inequality), when the certificate
+/// checks; nullopt otherwise, and for a statement that is an equation.
+std::optional<Theorem> prove_order(const Setting& setting, const OrderCertificate& certificate);
+
+/// e's numerator times its denominator, as prove_order checks it: the polynomial whose sign is
+/// the inequality's (for the search, which must propose a certificate for exactly this).
+GiNaC::ex order_target(const Setting& setting);
+
+}  // namespace dc::core
