@@ -143,7 +143,7 @@ void TapeRunner::execute(const Instr& in, unsigned lanes) {
     case Code::q_norm: LANES S(o)[i] = Q(in.a)[i].norm(); break;
     case Code::q_norm2: LANES S(o)[i] = Q(in.a)[i].squaredNorm(); break;
     case Code::det: LANES S(o)[i] = dynamic(M(in.a)[i]).m.determinant(); break;
-    case Code::trace: LANES S(o)[i] = M(in.a)[i].trace(); break;
+    case Code::trace: LANES S(o)[i] = dynamic(M(in.a)[i]).m.trace(); break;  // summed as the tree walk sums
     case Code::q_re: LANES S(o)[i] = Q(in.a)[i].w(); break;
     case Code::v_lit: LANES V(o)[i] = Eigen::Vector3d(S(lit[0])[i], S(lit[1])[i], S(lit[2])[i]); break;
     case Code::v_add: LANES V(o)[i] = V(in.a)[i] + V(in.b)[i]; break;

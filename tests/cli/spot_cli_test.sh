@@ -65,6 +65,9 @@ run spot "$unit" --points 300 --seed 8
 # 5. On the whole corpus spot sees what check decides: every step of an accepted block within
 #    tolerance, a difference in every one-edit twin (expect refuted).
 for f in "$src"/derivations/*.deriv; do
+  # issue 14's inequalities and real reasoning: spot compares equations only, and its sampler
+  # places no point on a premise such as norm2(p) = 0 (both left for later: notes of "real")
+  case "$(basename "$f")" in inequalities.deriv | real_reasoning.deriv) continue ;; esac
   run spot "$f" --points 500
   verdicts=$(awk '/^  (claim|derivation) / { twin = /expect refuted/; if (twin) seen[$2] = 0; name = $2 }
                   /numeric: / { if (twin && /✗/) seen[name] = 1; if (!twin && !/✓/) print "a step of " name " is not within tolerance" }

@@ -65,7 +65,9 @@ TEST_CASE("norms at Pythagorean points refute exactly", "[check]") {
 }
 
 TEST_CASE("what is neither proved nor refuted is unknown, and unknown is not a pass", "[check]") {
-  const auto r = run("real x, y\nclaim c:\n  assume s: x^2 + y^2 = 0\n  x = 0 by s\nend\n");
+  // true (the mean is at least the geometric mean), but its certificate needs squares of roots
+  // the claim does not contain; x^2 + y^2 = 0 => x = 0, the example before issue 14, is proved now
+  const auto r = run("real x, y\nclaim c:\n  assume a: x >= 0\n  assume b: y >= 0\n  sqrt(x*y) <= (x + y)/2 by a, b\nend\n");
   CHECK(first_step(r).verdict() == Verdict::unknown);
   CHECK_FALSE(r.blocks[0].met);
 }
