@@ -7,6 +7,8 @@ ROWS = [("slide20", "slide-20 derivation (6 steps)"),
         ("compose2_explicit", "`R(q₁q₂) = R(q₁)R(q₂)`, explicit R"),
         ("compose6_polynomial", "`R(q₁⋯q₆) = R(q₁)⋯R(q₆)`, polynomial R"),
         ("compose6_rational", "the same, rational R as `matrix_of(q p q⁻¹)`"),
+        ("compose6_chain", "the same by 5 instances of `R(gh) = R(g)R(h)` (`by compose[g := …]`)"),
+        ("compose12_chain", "`R(q₁⋯q₁₂)`, rational R, by 11 instances"),
         ("spot", "10⁶ numeric spot checks of a rotation identity"),
         ("spot_tree_walk", "the same by the tree walk (the twin before the tape)")]
 TOOLS = [("derivcheck", "derivcheck"), ("sympy", "SymPy"), ("maxima", "Maxima")]

@@ -174,7 +174,9 @@ int main(int argc, char** argv) {
   const std::vector<std::pair<std::string, std::string>> files = {{"slide20", "slide20.deriv"},
                                                                   {"compose2_explicit", "compose2_explicit.deriv"},
                                                                   {"compose6_polynomial", "compose6_polynomial.deriv"},
-                                                                  {"compose6_rational", "compose6_rational.deriv"}};
+                                                                  {"compose6_rational", "compose6_rational.deriv"},
+                                                                  {"compose6_chain", "compose6_chain.deriv"},
+                                                                  {"compose12_chain", "compose12_chain.deriv"}};
   for (const auto& [id, file] : files)
     if (wanted(id)) row(id, runs, [&] { return check(file); });
   if (only == "twin") {  // not a row of the table: the cross-check's Eigen cost per step (docs/performance.md)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "check/cited_step.h"
 #include "check/format.h"
 #include "check/shown_conditions.h"
 #include "check/isolation.h"
@@ -66,16 +67,28 @@ std::vector<Candidate> candidates_for(const sema::Program& prog, const sema::Che
   return out;
 }
 
+// One step: by check_step, or by the claims it cites (cited_step.h). A claim's results are kept
+// for the steps that cite it.
+StepResult check_one(const sema::Program& prog, const sema::CheckedBlock& cb, const sema::CheckedStep& st,
+                     const CheckOptions& options, Lemmas& lemmas) {
+  const auto premises = premises_in_force(prog, cb, st);
+  auto ordinary = [&] { return check_step(st.lhs, st.rhs, prog, premises, candidates_for(prog, st, premises), options); };
+  StepResult r = st.instances.empty() ? ordinary() : check_cited(prog, st, premises, options, lemmas, ordinary);
+  if (cb.ast->kind == syntax::Block::Kind::claim) lemmas.store(st, r);
+  return r;
+}
+
 // One job per step of every well-typed block, in file order.
 std::vector<StepJob> step_jobs(const sema::Program& prog, const CheckOptions& options) {
   std::vector<StepJob> jobs;
+  auto lemmas = std::make_shared<Lemmas>(Lemmas::Check());
+  *lemmas = Lemmas([&prog, &options, weak = std::weak_ptr<Lemmas>(lemmas)](const sema::CheckedBlock& cb, const sema::CheckedStep& st) {
+    return check_one(prog, cb, st, options, *weak.lock());
+  });
   for (const auto& cb : prog.blocks) {
     if (!cb.well_typed) continue;
     for (const auto& st : cb.steps)
-      jobs.push_back([&prog, &cb, &st, &options] {
-        const auto premises = premises_in_force(prog, cb, st);
-        return check_step(st.lhs, st.rhs, prog, premises, candidates_for(prog, st, premises), options);
-      });
+      jobs.push_back([&prog, &cb, &st, &options, lemmas] { return check_one(prog, cb, st, options, *lemmas); });
   }
   return jobs;
 }
@@ -158,6 +171,11 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
         r.lhs_text = one_line(src.slice(st.from->expr->span));
         r.rhs_text = one_line(src.slice(st.to->expr->span));
         r.cited = names(st.to->by);
+        if (!r.instance_error.empty()) {
+          const auto inst = std::find_if(st.instances.begin(), st.instances.end(), [](const auto& i) { return i.ast; });
+          sink.error(diag::Code::instance_mismatch, inst == st.instances.end() ? st.to->span : inst->citation->span.to(inst->ast->span),
+                     r.instance_error, {"a claim is cited as NAME[x := EXPR, ...]; see docs/language.md, 'Citing a claim'"});
+        }
         if (r.verdict() == Verdict::proved) {
           for (const auto& u : r.used)
             if (std::find(r.cited.begin(), r.cited.end(), u) == r.cited.end()) {

@@ -84,6 +84,8 @@ Json to_json(const StepResult& r) {
     j["shown_conditions"].push_back({serialize_form(*c.lhs), c.nonzero, to_text(c.rhs), c.text});
   j["message"] = r.message;
   j["hints"] = r.hints;
+  j["instance"] = r.instance;
+  j["instance_error"] = r.instance_error;
   j["witness"] = to_json(r.witness);
   j["no_admissible_point"] = r.no_admissible_point;
   j["discharged"] = r.discharged;
@@ -128,6 +130,8 @@ StepResult step_from_json(const Json& j) {
                                   GiNaC::numeric(c[2].get<std::string>().c_str()), c[3].get<std::string>()});
   r.message = j.at("message").get<std::string>();
   r.hints = j.at("hints").get<std::vector<std::string>>();
+  r.instance = j.at("instance").get<std::string>();
+  r.instance_error = j.at("instance_error").get<std::string>();
   r.witness = assignments(j.at("witness"));
   r.no_admissible_point = j.at("no_admissible_point").get<bool>();
   r.discharged = j.at("discharged").get<std::vector<std::string>>();

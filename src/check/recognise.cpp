@@ -255,4 +255,12 @@ FormPtr Recogniser::value(const core::Value& v) const {
   return nullptr;
 }
 
+const Recogniser& recogniser_for(const sema::Program& program) {
+  if (!program.derived || program.derived_for != &program) {
+    program.derived = std::make_shared<const Recogniser>(program);
+    program.derived_for = &program;
+  }
+  return *static_cast<const Recogniser*>(program.derived.get());
+}
+
 }  // namespace dc::check

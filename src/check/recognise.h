@@ -45,4 +45,8 @@ class Recogniser {
   std::vector<Invariant> invariants_;               // most terms first
 };
 
+/// The program's recogniser, built once per program (its invariants cost more than most steps)
+/// and shared by every step of it.
+const Recogniser& recogniser_for(const sema::Program& program);
+
 }  // namespace dc::check

@@ -120,6 +120,11 @@ struct StepResult {
   std::string residual_shown;            // residual_form printed in the file language; empty without one
   std::string message;                   // for limit/unknown: why; for a hint: what would fix it
   std::vector<std::string> hints;        // e.g. "holds if |q| = 1"
+  // a claim cited as an instance (issue 15): the one that proved the step, with its
+  // substitution ("compose[g := q1, h := q2*q3]"); or, when the cited instance does not give
+  // the step, what it would have had to be (error E410)
+  std::string instance;
+  std::string instance_error;
   // a proved step's conditions and assumptions settled: a point where they all hold (exact), or
   // none found and no proof that they never hold (warning W403; --strict fails the step)
   std::vector<Assignment> witness;

@@ -1,6 +1,7 @@
 #pragma once
 // Checks one step (or claim): the strongest verdict the strategies reach, with its evidence,
 // cross-checked by the Eigen twin. Strategies search; only core::prove_* say `proved`.
+#include "check/constrained_sampler.h"
 #include "check/options.h"
 #include "check/result.h"
 #include "sema/program.h"
@@ -28,5 +29,16 @@ struct Candidate {
 StepResult check_step(const core::TermPtr& lhs, const core::TermPtr& rhs, const sema::Program& program,
                       const std::vector<sema::Assumption>& premises, const std::vector<Candidate>& candidates,
                       const CheckOptions& options);
+
+/// The premises the core evaluates with a step: the assumptions in force.
+std::vector<core::PremiseTerm> premise_terms(const std::vector<sema::Assumption>& assumptions);
+
+/// An evaluated premise as the samplers take it: one condition per component.
+std::vector<Condition> premise_conditions(const core::Premise& p);
+
+/// Only the search for a counterexample (a cited instance that does not give the step): refuted
+/// at an exact point where the assumptions hold, else unknown. Throws StepInputError.
+StepResult refute_by_points(const core::TermPtr& lhs, const core::TermPtr& rhs, const sema::Program& program,
+                            const std::vector<sema::Assumption>& premises, const CheckOptions& options);
 
 }  // namespace dc::check

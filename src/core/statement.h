@@ -51,6 +51,7 @@ class Statement {
   std::shared_ptr<const Data> d_;
   friend Statement state(const TermPtr&, const TermPtr&, const std::vector<PremiseTerm>&, const Limits&);
   friend Statement with_premise(const Statement&, const PremiseTerm&, const Limits&);
+  friend struct InstanceRule;  // instance.cpp: a step's statement, its sides not evaluated
 };
 
 /// Evaluates lhs, rhs and the premises, in that order, into one domain. Throws what evaluate

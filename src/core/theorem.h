@@ -99,6 +99,7 @@ class Theorem {
   friend std::optional<Theorem> prove_equal(const Statement&);
   friend std::optional<Theorem> prove_under_premises(const Setting&, const std::vector<ZeroProof>&);
   friend std::optional<Theorem> discharge(const Theorem&, const Infeasibility&);
+  friend struct InstanceRule;  // instance.cpp: a claim cited as an instance
 };
 
 /// lhs - rhs is identically zero as a rational function, component by component. The

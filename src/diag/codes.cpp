@@ -27,6 +27,7 @@ std::string_view code_name(Code c) {
     case Code::invalid_notation: return "E213";
     case Code::index_out_of_range: return "E214";
     case Code::non_constant_index: return "E215";
+    case Code::bad_instance: return "E220";
     case Code::division_by_zero: return "E301";
     case Code::not_linear: return "E302";
     case Code::size_limit: return "E303";
@@ -36,6 +37,7 @@ std::string_view code_name(Code c) {
     case Code::unneeded_citation: return "W402";
     case Code::no_admissible_point: return "W403";
     case Code::contradictory_assumptions: return "E404";
+    case Code::instance_mismatch: return "E410";
     case Code::cannot_read: return "E501";
     case Code::cannot_write: return "E502";
     case Code::not_a_derivation: return "E503";

@@ -33,6 +33,7 @@ enum class Code {
   invalid_notation,      // E213
   index_out_of_range,    // E214
   non_constant_index,    // E215
+  bad_instance,          // E220
   // evaluation
   division_by_zero,      // E301
   not_linear,            // E302
@@ -44,6 +45,7 @@ enum class Code {
   unneeded_citation,     // W402
   no_admissible_point,   // W403
   contradictory_assumptions,  // E404
+  instance_mismatch,     // E410
   // files and output
   cannot_read,           // E501
   cannot_write,          // E502

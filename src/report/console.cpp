@@ -60,7 +60,12 @@ void print_step(std::ostream& out, const check::StepResult& s, const check::Bloc
   if (s.counterexample && !s.counterexample->exact) out << " (numerically)";
   std::vector<std::string> conds;
   for (const auto& c : s.shown_conditions) conds.push_back(elide_condition(c.text));
-  if (!s.used.empty()) out << ", using " << join(s.used, ", ");
+  // a cited instance: the claim shows with its substitution, not among the assumptions used
+  std::vector<std::string> used = s.used;
+  const std::string claim = s.instance.substr(0, s.instance.find('['));
+  if (!s.instance.empty()) used.erase(std::remove(used.begin(), used.end(), claim), used.end());
+  if (!used.empty()) out << ", using " << join(used, ", ");
+  if (!s.instance.empty()) out << ", by " << s.instance;
   if (!conds.empty()) out << st.dim() << " where " << join(conds, ", ") << st.reset();
   out << "\n";
   // from LaTeX: what derivcheck understood the TeX to say, so that a misreading shows at once

@@ -100,6 +100,7 @@ Json step(const check::StepResult& s) {
   j["residual_shown"] = s.residual_shown;
   j["message"] = s.message;
   j["hints"] = strings(s.hints);
+  if (!s.instance.empty()) j["instance"] = s.instance;  // only for a cited instance: older reports stay as they were
   j["witness"] = assignments(s.witness);
   j["no_admissible_point"] = s.no_admissible_point;
   j["discharged"] = strings(s.discharged);

@@ -135,6 +135,7 @@ std::string step_details(const std::string& path, const check::StepResult& s) {
   if (s.counterexample && !s.counterexample->exact) t += " (numerically)";
   t += "\n  claimed: " + s.lhs_text + " = " + s.rhs_text + "\n";
   if (!s.cited.empty()) t += "  cited: " + join(s.cited, ", ") + "\n";
+  if (!s.instance.empty()) t += "  instance: " + s.instance + "\n";
   if (s.counterexample) {
     const auto& ce = *s.counterexample;
     std::vector<std::string> at;

@@ -1,6 +1,7 @@
 #include "sema/elaborate.h"
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 #include <set>
 
@@ -258,14 +259,18 @@ class Elaborator {
       }
     }
     std::vector<TermPtr> terms;
-    for (const auto& s : b.steps) {
+    std::vector<std::vector<CheckedInstance>> instances(b.steps.size());
+    for (std::size_t i = 0; i < b.steps.size(); ++i) {
+      const syntax::Step& s = b.steps[i];
       try {
         terms.push_back(elab(*s.expr));
+        instances[i] = cited_instances(s, b);
         for (const auto& c : s.by)
           if (!facts_.count(c.text) && !local.count(c.text))
             error(Code::unknown_citation, c.span, "'" + c.text + "' is not an assumption or claim", suggest_fact(c.text));
       } catch (const TypeError&) {
-        terms.push_back(nullptr);
+        if (terms.size() == i) terms.push_back(nullptr);
+        else terms[i] = nullptr;
       }
     }
     std::size_t chain_starts = 0;  // the first expressions of the later equations of a conjunction
@@ -282,12 +287,148 @@ class Elaborator {
                     {"the side before '=' is at " + diag::position(src_, b.steps[i - 1].span)});
         continue;
       }
-      cb.steps.push_back({l, r, &b.steps[i - 1], &b.steps[i], syntax::step_number(b, i)});
+      cb.steps.push_back({l, r, &b.steps[i - 1], &b.steps[i], syntax::step_number(b, i), std::move(instances[i])});
     }
+    if (b.kind == syntax::Block::Kind::claim) cb.generics = generics_of(terms);
     cb.well_typed = !b.has_errors && sink_.error_count() == errors_before &&
                     cb.steps.size() + 1 + chain_starts == b.steps.size();
     facts_.emplace(b.name.text, b.name.span);
     prog_.blocks.push_back(std::move(cb));
+  }
+
+  // ---------------- instances (issue 15) ----------------
+  // The term of a name declared `real x`, `vector x` or `quaternion x` without a value: made of
+  // fresh symbols, so a claim about it holds for every value and may be instantiated.
+  TermPtr generic_term(const std::string& name) const {
+    const auto it = env_.find(name);
+    if (it == env_.end() || it->second.kind != Binding::Kind::value || !it->second.component_of.empty()) return nullptr;
+    const TermPtr& t = it->second.term;
+    std::vector<TermPtr> leaves;
+    if (t->op == Op::symbol) leaves = {t};
+    else if (t->op == Op::vector_lit) leaves = t->args;
+    else if (t->op == Op::pair && t->args[1]->op == Op::vector_lit) leaves = {t->args[0], t->args[1]->args[0], t->args[1]->args[1], t->args[1]->args[2]};
+    for (const auto& l : leaves) {
+      const SymbolInfo* info = l->op == Op::symbol ? prog_.symbol_info(GiNaC::ex_to<GiNaC::symbol>(l->atom)) : nullptr;
+      if (!info || (t->op == Op::symbol ? info->name != name || !info->group.empty() : info->group != name)) return nullptr;
+    }
+    return leaves.empty() ? nullptr : t;
+  }
+
+  // The generic names the claim's steps use, in the order the file declared them.
+  std::vector<std::pair<std::string, TermPtr>> generics_of(const std::vector<TermPtr>& terms) const {
+    std::vector<GiNaC::symbol> used;
+    for (const auto& t : terms)
+      if (t)
+        for (const auto& x : core::symbols_of(*t)) used.push_back(x);
+    std::vector<std::pair<std::string, TermPtr>> out;
+    for (const auto& nv : prog_.names) {
+      const TermPtr g = nv.declared ? generic_term(nv.name) : nullptr;
+      if (!g || std::any_of(out.begin(), out.end(), [&](const auto& o) { return o.first == nv.name; })) continue;
+      const auto mine = core::symbols_of(*g);
+      if (std::any_of(mine.begin(), mine.end(), [&](const GiNaC::symbol& x) {
+            return std::any_of(used.begin(), used.end(), [&](const GiNaC::symbol& u) { return u.is_equal(x); });
+          }))
+        out.emplace_back(nv.name, g);
+    }
+    return out;
+  }
+
+  // The claims a step cites, with the replacements of `by NAME[x := EXPR, ...]` typed (E220).
+  std::vector<CheckedInstance> cited_instances(const syntax::Step& s, const syntax::Block& self) {
+    std::vector<CheckedInstance> out;
+    for (std::size_t k = 0; k < s.by.size(); ++k) {
+      const syntax::Name& c = s.by[k];
+      const syntax::Instance* inst = nullptr;
+      for (const auto& i : s.instances)
+        if (i.citation == k) inst = &i;
+      if (inst && c.text == self.name.text)
+        error(Code::bad_instance, c.span, "'" + c.text + "' cites itself: a claim can only cite claims proved before it",
+              {"cycles are not allowed; cite a claim defined above this one"});
+      std::size_t block = 0;
+      while (block < prog_.blocks.size() && prog_.blocks[block].ast->name.text != c.text) ++block;
+      if (block == prog_.blocks.size() || prog_.blocks[block].ast->kind != syntax::Block::Kind::claim) {
+        if (inst)
+          error(Code::bad_instance, c.span, "'" + c.text + "' is not a claim defined before this step",
+                {"only a claim can be cited as an instance NAME[x := EXPR, ...]"});
+        continue;
+      }
+      CheckedInstance ci{block, {}, c.text, {}, &c, inst};
+      if (inst) {
+        ci.replacements = replacements(*inst, prog_.blocks[block]);
+        ci.text += one_line(src_.slice(inst->span));
+        ci.expected = expected_equations(*inst, prog_.blocks[block]);
+      }
+      out.push_back(std::move(ci));
+    }
+    return out;
+  }
+
+  // The claim's equations as written, with each replaced name written over by its replacement
+  // (in parentheses unless it is a name): the instance a message shows.
+  std::vector<std::string> expected_equations(const syntax::Instance& inst, const CheckedBlock& claim) const {
+    std::map<std::string, std::string> by;
+    for (const auto& r : inst.replacements) {
+      const std::string text = one_line(src_.slice(r.expr->span));
+      by[r.symbol.text] = r.expr->kind == K::name ? text : "(" + text + ")";
+    }
+    std::vector<std::string> out;
+    for (const auto& st : claim.steps)
+      out.push_back(rename(one_line(src_.slice(st.from->expr->span)), by) + " = " + rename(one_line(src_.slice(st.to->expr->span)), by));
+    return out;
+  }
+
+  // the source text on one line, without the author's \\ line breaks
+  static std::string one_line(std::string_view text) {
+    std::string out;
+    for (char c : text) {
+      const bool space = c == ' ' || c == '\n' || c == '\t' || c == '\r';
+      if (c == '\\' || (space && (out.empty() || out.back() == ' '))) continue;
+      out += space ? ' ' : c;
+    }
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    return out;
+  }
+
+  // every whole identifier of `text` that `by` maps, replaced
+  static std::string rename(const std::string& text, const std::map<std::string, std::string>& by) {
+    std::string out;
+    auto ident = [](char c, bool first) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || (!first && std::isdigit(static_cast<unsigned char>(c))); };
+    for (std::size_t i = 0; i < text.size();) {
+      if (!ident(text[i], true) || (i > 0 && ident(text[i - 1], false))) {
+        out += text[i++];
+        continue;
+      }
+      std::size_t j = i;
+      while (j < text.size() && ident(text[j], false)) ++j;
+      const auto it = by.find(text.substr(i, j - i));
+      out += it == by.end() ? text.substr(i, j - i) : it->second;
+      i = j;
+    }
+    return out;
+  }
+
+  std::vector<CheckedInstance::Replacement> replacements(const syntax::Instance& inst, const CheckedBlock& claim) {
+    std::vector<CheckedInstance::Replacement> out;
+    const std::string of = "claim '" + claim.ast->name.text + "'";
+    for (const auto& r : inst.replacements) {
+      const auto g = std::find_if(claim.generics.begin(), claim.generics.end(), [&](const auto& x) { return x.first == r.symbol.text; });
+      if (g == claim.generics.end()) {
+        std::string names;
+        for (const auto& x : claim.generics) names += (names.empty() ? "" : ", ") + x.first;
+        error(Code::bad_instance, r.symbol.span, "'" + r.symbol.text + "' is not a generic symbol of " + of,
+              {names.empty() ? of + " has no generic symbols (declared real, vector or quaternion without a value)"
+                             : "its generic symbols: " + names});
+      }
+      if (std::any_of(out.begin(), out.end(), [&](const auto& o) { return o.name == r.symbol.text; }))
+        error(Code::bad_instance, r.symbol.span, "'" + r.symbol.text + "' is replaced twice");
+      TermPtr t = elab(*r.expr);
+      if (g->second->type.is_quaternion() && t->type.is_scalar()) t = promote(t);
+      if (!(t->type == g->second->type))
+        error(Code::bad_instance, r.expr->span,
+              "'" + r.symbol.text + "' is a " + g->second->type.name() + " but its replacement is a " + t->type.name());
+      out.push_back({r.symbol.text, g->second, t});
+    }
+    return out;
   }
 
   Assumption assumption(const syntax::Assume& a) {

@@ -2,6 +2,7 @@
 // What the type checker makes of a file: declared symbols, the notation table, and for every
 // block its steps as pairs of typed terms ready for the checker.
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,11 +28,29 @@ struct Assumption {
   const syntax::Assume* ast = nullptr;
 };
 
+/// A claim cited in `by`: as an instance `NAME[x := EXPR, ...]` (its generic symbols replaced),
+/// or by its name alone, which the checker first tries to match (issue 15).
+struct CheckedInstance {
+  struct Replacement {
+    std::string name;              // "g"
+    core::TermPtr generic, term;   // g's term (its fresh symbols) and what replaces it
+  };
+  std::size_t block = 0;                  // the claim, an index into Program::blocks (an earlier block)
+  std::vector<Replacement> replacements;  // empty: cited by its name alone
+  // for reports: the citation as written ("compose[g := q1, h := q2*q3]"), and each equation of
+  // the claim with the replacements written in ("R(q1*(q2*q3)) = R(q1)*R(q2*q3)")
+  std::string text;
+  std::vector<std::string> expected;
+  const syntax::Name* citation = nullptr;
+  const syntax::Instance* ast = nullptr;  // null: cited by its name alone
+};
+
 struct CheckedStep {
   core::TermPtr lhs, rhs;
   const syntax::Step* from = nullptr;  // the expression before the '='
   const syntax::Step* to = nullptr;    // the expression after it; its citations are the step's
   unsigned index = 0;                  // 1-based step number in the block
+  std::vector<CheckedInstance> instances;  // the claims among its citations
 };
 
 /// Notations are in force from their line on, until the name is given another one (a lecture
@@ -45,6 +64,9 @@ struct CheckedBlock {
   std::vector<Assumption> assumptions;  // in force for every step
   std::vector<CheckedStep> steps;
   NotationTable notation;               // in force at the block
+  // a claim's generic names (declared without a value) that its steps use, with their terms:
+  // what a citation of it may replace
+  std::vector<std::pair<std::string, core::TermPtr>> generics;
 };
 
 /// A name the file bound to a value (declared or `let`), with its term: printers need its shape.
@@ -78,6 +100,11 @@ struct Program {
   std::vector<NamedValue> names;              // in binding order
   std::vector<CheckedEmit> emits;
   std::vector<CheckedTable> tables;
+
+  /// What a later layer derives from the program once and reuses for every step (the checker's
+  /// vocabulary, check/recognise.h): kept here so that it lives and dies with the program.
+  mutable std::shared_ptr<const void> derived;
+  mutable const Program* derived_for = nullptr;  // the program `derived` was made for (not a copy of it)
 
   const SymbolInfo* symbol_info(const GiNaC::symbol& s) const;
   const NamedValue* named_value(std::string_view name) const;

@@ -112,10 +112,24 @@ struct Assume {
   Span span;
 };
 
+/// `x := EXPR` inside `by NAME[...]`: the claim's generic symbol x replaced by EXPR.
+struct Replacement {
+  Name symbol;
+  ExprPtr expr;
+};
+
+/// `by NAME[x := EXPR, ...]`: the cited claim used as an instance (docs/language.md).
+struct Instance {
+  std::size_t citation = 0;  // index into Step::by: the claim's name
+  std::vector<Replacement> replacements;
+  Span span;                 // from '[' to ']'
+};
+
 /// One expression of a chain, with the facts cited for the step that ends in it.
 struct Step {
   ExprPtr expr;
   std::vector<Name> by;
+  std::vector<Instance> instances;  // the citations of `by` written with [...]
   Span span;
   // where the author wrote \\ inside expr: the offset of the token after each (LaTeX starts
   // an aligned continuation line there); ascending

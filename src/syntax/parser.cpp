@@ -454,10 +454,32 @@ class Parser {
     take_breaks(s);
     if (at_word("by")) {
       next();
-      s.by.push_back(name("the name of an assumption or claim"));
-      while (accept(Tok::comma)) s.by.push_back(name("the name of an assumption or claim"));
+      citation(s);
+      while (accept(Tok::comma)) citation(s);
     }
     return s;
+  }
+
+  // by NAME, or by NAME[x := EXPR, ...]: a claim cited as an instance of its generic symbols
+  void citation(Step& s) {
+    s.by.push_back(name("the name of an assumption or claim"));
+    if (!at(Tok::lbracket) || toks_[pos_].kind != Tok::lbracket) return;  // '[' right after the name
+    Instance inst;
+    inst.citation = s.by.size() - 1;
+    const Nest n(*this, peek().span);
+    const Span b = next().span;
+    ++depth_;
+    do {
+      Replacement r;
+      r.symbol = name("the name of one of the claim's symbols");
+      expect(Tok::colon, "':=' after the symbol's name");
+      expect(Tok::equals, "':=' after the symbol's name");
+      r.expr = expression();
+      inst.replacements.push_back(std::move(r));
+    } while (accept(Tok::comma));
+    close(Tok::rbracket, b);
+    inst.span = from(b);
+    s.instances.push_back(std::move(inst));
   }
 
   // A title string: text, and math between $ signs in the expression syntax. A literal dollar

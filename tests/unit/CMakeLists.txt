@@ -1,5 +1,5 @@
 derivcheck_unit_test(test_core
-  SOURCES core/algebra_test.cpp core/theorem_test.cpp core/polynomial_test.cpp core/factor_test.cpp core/fraction_test.cpp
+  SOURCES core/algebra_test.cpp core/theorem_test.cpp core/polynomial_test.cpp core/factor_test.cpp core/fraction_test.cpp core/instance_test.cpp
   LIBS derivcheck::core)
 derivcheck_unit_test(test_numeric
   SOURCES numeric/twin_test.cpp numeric/ball_test.cpp
@@ -19,7 +19,7 @@ derivcheck_unit_test(test_syntax
   LIBS derivcheck::syntax)
 derivcheck_unit_test(test_check
   SOURCES check/checker_test.cpp check/read_input_test.cpp check/isolation_test.cpp check/numeric_soundness_test.cpp
-          check/recognise_test.cpp check/step_result_test.cpp
+          check/recognise_test.cpp check/step_result_test.cpp check/cited_step_test.cpp
   LIBS derivcheck::check)
 derivcheck_unit_test(test_latex
   SOURCES latex/tex_expr_test.cpp latex/tex_poly_test.cpp latex/rq_test.cpp latex/escape_test.cpp
