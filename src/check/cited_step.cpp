@@ -83,35 +83,55 @@ void add_renaming(const core::Replacement& r, const sema::Program& program, Rena
                                      : by[term_text(*r.generic, program)] + "[" + std::to_string(mine.size() == 3 ? k + 1 : k) + "]";
 }
 
-// t with the point's values for its symbols, as number terms: evaluated, the replacements'
-// values there, without substituting into their (possibly very large) expressions
-TermPtr at_point(const TermPtr& t, const ExactPoint& p, std::map<const core::Term*, TermPtr>& memo) {
+// The symbols matrix_of differentiates by, in t: they stay symbols when t is evaluated at a point.
+using SymbolSet = std::set<GiNaC::ex, GiNaC::ex_is_less>;
+void binder_symbols(const TermPtr& t, SymbolSet& out, std::set<const core::Term*>& seen) {
+  if (!seen.insert(t.get()).second) return;
+  if (t->op == core::Op::matrix_of)
+    for (const auto& x : core::symbols_of(*t->args[1])) out.insert(x);
+  for (const auto& a : t->args) binder_symbols(a, out, seen);
+}
+
+// t with the point's values for its symbols as number terms (all but matrix_of's variables)
+TermPtr at_point(const TermPtr& t, const ExactPoint& p, const SymbolSet& bound, std::map<const core::Term*, TermPtr>& memo) {
   if (const auto it = memo.find(t.get()); it != memo.end()) return it->second;
   TermPtr out = t;
   if (t->op == core::Op::symbol) {
-    if (const auto v = p.find(t->atom); v != p.end()) out = core::Term::make(core::Op::number, t->type, {}, v->second);
+    if (const auto v = p.find(t->atom); v != p.end() && !bound.count(t->atom)) out = core::Term::make(core::Op::number, t->type, {}, v->second);
   } else if (!t->args.empty()) {
     std::vector<TermPtr> args;
-    for (const auto& a : t->args) args.push_back(at_point(a, p, memo));
+    for (const auto& a : t->args) args.push_back(at_point(a, p, bound, memo));
     out = core::Term::make(t->op, t->type, std::move(args), t->atom, t->n);
   }
   return memo[t.get()] = out;
+}
+
+// The exact value of t at p, evaluated from the term with the point's numbers put in (so that
+// nothing is substituted into a large expression), or nullopt where t is undefined.
+std::optional<core::Value> value_at(const TermPtr& t, const ExactPoint& p) {
+  SymbolSet bound;
+  std::set<const core::Term*> seen;
+  binder_symbols(t, bound, seen);
+  std::map<const core::Term*, TermPtr> memo;
+  try {
+    core::Domain d;
+    core::Value v = core::evaluate(*at_point(t, p, bound, memo), d);
+    for (auto& c : v.c) c = GiNaC::normal(substitute(c, p));
+    return v;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
 }
 
 // The claim's conditions, instantiated, hold at p (the step's own and its premises the
 // sampler has made hold).
 bool instance_holds_at(const core::Theorem& lemma, const std::vector<core::Replacement>& s, const ExactPoint& p) {
   GiNaC::exmap values;
-  std::map<const core::Term*, TermPtr> memo;
-  try {
-    for (const auto& r : s) {
-      core::Domain d;
-      const core::Value v = core::evaluate(*at_point(r.term, p, memo), d);
-      const auto ls = leaves(r.generic);
-      for (std::size_t k = 0; k < ls.size(); ++k) values[ls[k]->atom] = v.c[k];
-    }
-  } catch (const std::exception&) {
-    return false;  // undefined there
+  for (const auto& r : s) {
+    const auto v = value_at(r.term, p);
+    if (!v) return false;  // undefined there
+    const auto ls = leaves(r.generic);
+    for (std::size_t k = 0; k < ls.size(); ++k) values[ls[k]->atom] = v->c[k];
   }
   for (const auto& c : lemma.nonzero()) {
     bool exact = true;
@@ -292,7 +312,7 @@ std::optional<StepResult> matched_instance(const sema::Program& program, const s
         std::vector<core::Replacement> s;
         std::string text = claim.ast->name.text + "[";
         for (std::size_t i = 0; i < bound.size(); ++i)
-          if (bound[i]) {
+          if (bound[i] && !same_leaves(bound[i], claim.generics[i].second)) {  // x := x is no replacement
             s.push_back({claim.generics[i].second, bound[i]});
             text += (s.size() > 1 ? ", " : "") + claim.generics[i].first + " := " + term_text(*bound[i], program);
           }
@@ -304,6 +324,48 @@ std::optional<StepResult> matched_instance(const sema::Program& program, const s
         if (!proved) return std::nullopt;
       }
   return std::nullopt;
+}
+
+// Only the search for a counterexample, for a cited instance that does not give the step: exact
+// points where the assumptions hold, the sides evaluated there from their terms. Refuted at one
+// where they differ (an exact one preferred), else unknown. No residual: a cited instance's
+// sides are products too large to normalise within a step's budget.
+StepResult refuted_by_points(const sema::CheckedStep& st, const std::vector<sema::Assumption>& assumptions,
+                             const sema::Program& program, const CheckOptions& options) {
+  StepResult r = StepResult::for_step(st.lhs, st.rhs);
+  r.set_unproved(Unproved::unknown);
+  r.cross_check.agrees = true;  // unknown makes no claim for the twin to contradict
+  r.type = st.lhs->type.name();
+  const TermPtr zero = core::Term::make(core::Op::number, core::Type::scalar(), {}, 0);
+  const core::Statement premises = core::state(zero, zero, premise_terms(assumptions), options.limits);
+  std::vector<Condition> conditions;
+  std::vector<GiNaC::ex> expressions;
+  for (const auto& p : premises.premises())
+    for (const auto& c : premise_conditions(p)) conditions.push_back(c), expressions.push_back(c.e);
+  std::vector<GiNaC::symbol> symbols;
+  std::vector<const core::Term*> terms{st.lhs.get(), st.rhs.get()};
+  for (const auto& a : assumptions) terms.push_back(a.lhs.get()), terms.push_back(a.rhs.get());
+  for (const auto* t : terms)
+    for (const auto& x : core::symbols_of(*t))
+      if (std::none_of(symbols.begin(), symbols.end(), [&](const GiNaC::symbol& y) { return y.is_equal(x); })) symbols.push_back(x);
+  ConstrainedSampler sampler(program, options.seed, conditions);
+  const auto angles = angle_symbols(expressions);
+  for (unsigned n = 0; n < options.samples && !(r.counterexample && r.counterexample->exact); ++n) {
+    const auto p = sampler.point(n, symbols, angles);
+    const auto l = p ? value_at(st.lhs, *p) : std::nullopt, rr = l ? value_at(st.rhs, *p) : std::nullopt;
+    if (!rr) continue;
+    bool exact = true, differs = false;
+    for (std::size_t i = 0; i < l->c.size(); ++i) differs = !is_zero_at(l->c[i] - rr->c[i], {}, exact) || differs;
+    if (!differs || (r.counterexample && !exact)) continue;
+    const TextPrinter printer(program);
+    Counterexample ce{describe_point(*p, program), printer.components(*l), printer.components(*rr), {}, {}, exact};
+    ce.lhs_value = join_value(l->type, ce.lhs);
+    ce.rhs_value = join_value(rr->type, ce.rhs);
+    r.counterexample = ce;
+    r.set_unproved(Unproved::refuted);
+    r.cross_check = twin_confirms_difference(*st.lhs, *st.rhs, *p, *l, *rr);
+  }
+  return r;
 }
 
 StepResult not_proved_claim(const sema::CheckedStep& st, const sema::CheckedInstance& inst, const sema::Program& program) {
@@ -354,7 +416,7 @@ StepResult check_cited(const sema::Program& program, const sema::CheckedStep& st
     throw StepInputError(eval_error_code(e.kind), e.what());
   }
   if (expected.empty()) return ordinary();  // only claims cited by name, none matched: as before
-  StepResult r = refute_by_points(st.lhs, st.rhs, program, premises, options);
+  StepResult r = refuted_by_points(st, premises, program, options);
   if (r.verdict() == core::Verdict::refuted) {
     r.hints.push_back(expected);
     return r;

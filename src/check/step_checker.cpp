@@ -538,42 +538,4 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
 
 std::vector<Condition> premise_conditions(const core::Premise& p) { return sampler_conditions(p); }
 
-StepResult refute_by_points(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, const sema::Program& program,
-                            const std::vector<sema::Assumption>& assumptions, const CheckOptions& options) {
-  StepResult r = StepResult::for_step(lhs_t, rhs_t);
-  std::optional<Step> step;
-  try {
-    step = make_step(lhs_t, rhs_t, assumptions, options);
-  } catch (const core::LimitError& e) {
-    r.set_unproved(Unproved::limit);
-    r.message = e.what();
-    return r;
-  } catch (const core::EvalError& e) {
-    throw StepInputError(eval_error_code(e.kind), e.what());
-  }
-  r.type = step->statement.lhs().type.name();
-  PointSearch search(*step, program, options.seed);
-  search.run(0, options.samples);
-  r.set_unproved(Unproved::unknown);
-  r.cross_check.agrees = true;
-  if (!search.witness) return r;
-  // the counterexample as explain_failure gives it, without the residual: a cited instance's
-  // sides are products too large to normalise within a step's budget
-  const ExactPoint& p = *search.witness;
-  const TextPrinter printer(program);
-  const core::Statement& s = step->statement;
-  Counterexample ce;
-  ce.point = describe_point(p, program);
-  const core::Value lp = at_point(s.lhs(), p), rp = at_point(s.rhs(), p);
-  ce.lhs = printer.components(lp);
-  ce.rhs = printer.components(rp);
-  ce.lhs_value = join_value(lp.type, ce.lhs);
-  ce.rhs_value = join_value(rp.type, ce.rhs);
-  ce.exact = search.exact();
-  r.counterexample = ce;
-  r.set_unproved(Unproved::refuted);
-  r.cross_check = twin_confirms_difference(*s.lhs_term(), *s.rhs_term(), p, lp, rp);
-  return r;
-}
-
 }  // namespace dc::check

@@ -36,9 +36,4 @@ std::vector<core::PremiseTerm> premise_terms(const std::vector<sema::Assumption>
 /// An evaluated premise as the samplers take it: one condition per component.
 std::vector<Condition> premise_conditions(const core::Premise& p);
 
-/// Only the search for a counterexample (a cited instance that does not give the step): refuted
-/// at an exact point where the assumptions hold, else unknown. Throws StepInputError.
-StepResult refute_by_points(const core::TermPtr& lhs, const core::TermPtr& rhs, const sema::Program& program,
-                            const std::vector<sema::Assumption>& premises, const CheckOptions& options);
-
 }  // namespace dc::check

@@ -101,9 +101,9 @@ TEST_CASE("by NAME alone matches the claim, or is checked as before", "[check][i
 
 TEST_CASE("malformed instances are error E220", "[check][instance]") {
   const std::vector<std::string> bad = {
-      "derivation d:\n    R(q1*q2)\n  = R(q1)*R(q2) by compose[g := q1, k := q2]\nend\n",     // not a symbol of the claim
-      "derivation d:\n    R(q1*q2)\n  = R(q1)*R(q2) by compose[g := q1, g := q2]\nend\n",     // twice
-      "derivation d:\n    R(q1*q2)\n  = R(q1)*R(q2) by compose[g := p, h := q2]\nend\n",      // a vector for a quaternion
+      "derivation e:\n    R(q1*q2)\n  = R(q1)*R(q2) by compose[g := q1, k := q2]\nend\n",     // not a symbol of the claim
+      "derivation e:\n    R(q1*q2)\n  = R(q1)*R(q2) by compose[g := q1, g := q2]\nend\n",     // twice
+      "derivation e:\n    R(q1*q2)\n  = R(q1)*R(q2) by compose[g := p, h := q2]\nend\n",      // a vector for a quaternion
       "derivation e:\n    R(q1*q2)\n  = R(q1)*R(q2) by d[g := q1, h := q2]\nend\n",            // not a claim
       "claim self:\n  R(q1*q2) = R(q1)*R(q2) by self[g := q1, h := q2]\nend\n",                 // a cycle
   };
