@@ -57,6 +57,7 @@ core::Value at_point(const core::Value& v, const ExactPoint& p) {
 
 core::PremiseTerm premise_term(const sema::Assumption& a) { return {a.name, relation_of(a.relation), a.lhs, a.rhs}; }
 
+
 // An evaluated premise as the sampler takes it: one condition per component.
 std::vector<Condition> sampler_conditions(const core::Premise& p) {
   using CK = Condition::Kind;
@@ -561,5 +562,7 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
+
+std::vector<Condition> premise_conditions(const core::Premise& p) { return sampler_conditions(p); }
 
 }  // namespace dc::check

@@ -1,6 +1,7 @@
 #pragma once
 // Checks one step (or claim): the strongest verdict the strategies reach, with its evidence,
 // cross-checked by the Eigen twin. Strategies search; only core::prove_* say `proved`.
+#include "check/constrained_sampler.h"
 #include "check/options.h"
 #include "check/result.h"
 #include "sema/program.h"
@@ -36,5 +37,11 @@ struct Candidate {
 StepResult check_step(const core::TermPtr& lhs, const core::TermPtr& rhs, const sema::Program& program,
                       const std::vector<sema::Assumption>& premises, const std::vector<Candidate>& candidates,
                       const CheckOptions& options, core::Premise::Relation relation = core::Premise::Relation::eq);
+
+/// The premises the core evaluates with a step: the assumptions in force.
+std::vector<core::PremiseTerm> premise_terms(const std::vector<sema::Assumption>& assumptions);
+
+/// An evaluated premise as the samplers take it: one condition per component.
+std::vector<Condition> premise_conditions(const core::Premise& p);
 
 }  // namespace dc::check

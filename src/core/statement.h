@@ -57,6 +57,7 @@ class Statement {
   friend Statement with_premise(const Statement&, const PremiseTerm&, const Limits&);
   friend Statement state_order(const TermPtr&, Premise::Relation, const TermPtr&, const std::vector<PremiseTerm>&,
                                const Limits&);
+  friend struct InstanceRule;  // instance.cpp: a step's statement, its sides not evaluated
 };
 
 /// Evaluates lhs, rhs and the premises, in that order, into one domain. Throws what evaluate

@@ -105,6 +105,7 @@ class Theorem {
   friend std::optional<Theorem> discharge(const Theorem&, const Infeasibility&);
   friend std::optional<Theorem> prove_order(const Setting&, const OrderCertificate&);  // core/inequality.h
   friend std::optional<Theorem> prove_by_cases(const Statement&, const Theorem&, const Theorem&);  // core/cases.h
+  friend struct InstanceRule;  // instance.cpp: a claim cited as an instance
 };
 
 /// lhs - rhs is identically zero as a rational function, component by component. The

@@ -8,6 +8,7 @@
 #include "core/statement.h"
 #include "core/cases.h"
 #include "core/inequality.h"
+#include "core/instance.h"
 #include "core/theorem.h"
 
 using namespace dc::core;
@@ -202,4 +203,21 @@ TEST_CASE("prove_by_cases: two cases that cover every real t, of this very state
   CHECK_FALSE(prove_by_cases(s, in_case(s, "given", R::ge, sym(t)), neg));
   // the statement itself, without a case, is no case
   CHECK_FALSE(prove_by_cases(s, *prove_equal(s), neg));
+}
+
+// An inequality is not an equation: citing 2 x y <= x^2 + y^2 as an instance would let a step
+// replace 2 x y by x^2 + y^2 anywhere (and so "prove" 2 x y = x^2 + y^2). instantiate refuses it.
+TEST_CASE("instantiate refuses a proved inequality as the claim cited", "[core][real][order][instance]") {
+  symbol x("x"), y("y");
+  const TermPtr lhs = op(Op::scale, {num(2), op(Op::scale, {sym(x), sym(y)})});
+  const TermPtr rhs = op(Op::add, {square(x), square(y)});
+  const Setting s = make_setting(state_order(lhs, R::le, rhs, {}, {}), {});
+  OrderCertificate c;
+  c.terms.push_back({1, x - y, -1});
+  const auto inequality = prove_order(s, c);
+  REQUIRE(inequality);
+  std::string why;
+  // the step 2 x y = x^2 + y^2, "by" the inequality with nothing replaced
+  CHECK_FALSE(instantiate(*inequality, "amgm", {}, lhs, rhs, {}, {}, why));
+  CHECK(why.find("inequality") != std::string::npos);
 }
