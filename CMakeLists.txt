@@ -71,7 +71,7 @@ endif()
 add_subdirectory(src)
 # every layer from the core up, and the binary, share one precompiled GiNaC header
 foreach(target derivcheck_core derivcheck_numeric derivcheck_search derivcheck_sema derivcheck_check
-               derivcheck_report derivcheck_expand derivcheck_cli derivcheck)
+               derivcheck_report derivcheck_expand derivcheck_expand_command derivcheck_cli derivcheck)
   derivcheck_precompile(${target})
 endforeach()
 

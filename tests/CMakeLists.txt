@@ -38,6 +38,10 @@ add_subdirectory(sabotage)  # builds with one check removed: the tests must catc
 add_test(NAME golden_expand_cli
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/expand/cli_test.sh $<TARGET_FILE:derivcheck> ${PROJECT_SOURCE_DIR})
 
+# A file with an expand block is checked once: one evaluation per reported step (DERIVCHECK_TRACE).
+add_test(NAME expand_block_checked_once
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/expand/trace_test.sh $<TARGET_FILE:derivcheck> ${PROJECT_SOURCE_DIR})
+
 # Random well-typed claims of known truth through the binary (label slow; tests/property/README.md).
 add_subdirectory(property)
 # The same verdicts under seeds 1-20, for the corpus and the assumption-heavy tests/seeds/.

@@ -1,6 +1,6 @@
 # Strategies and the step checker: search proposes, the core (core/theorem.h) decides.
 add_library(derivcheck_check format.cpp form.cpp recognise.cpp shown_conditions.cpp sampler.cpp exact_zero.cpp certified_sign.cpp premise_shape.cpp constrained_sampler.cpp premise_search.cpp infeasibility_search.cpp settle.cpp cross_check.cpp residual.cpp step_checker.cpp isolation.cpp read_input.cpp check_file.cpp)
 add_library(derivcheck::check ALIAS derivcheck_check)
-target_link_libraries(derivcheck_check PUBLIC derivcheck::sema derivcheck::numeric derivcheck::search
+target_link_libraries(derivcheck_check PUBLIC derivcheck::sema derivcheck::expand derivcheck::numeric derivcheck::search
                                         PRIVATE nlohmann_json::nlohmann_json)
 derivcheck_target_settings(derivcheck_check)

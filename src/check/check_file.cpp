@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 #include "check/format.h"
 #include "check/shown_conditions.h"
@@ -11,6 +12,8 @@
 #include "core/evaluate.h"
 #include "diag/codes.h"
 #include "diag/render.h"
+#include "expand/block_expander.h"
+#include "expand/print.h"
 #include "sema/elaborate.h"
 #include "syntax/parser.h"
 
@@ -112,128 +115,171 @@ std::vector<sema::Assumption> premises_in_force(const sema::Program& prog, const
   return premises;
 }
 
-FileResult check_source(std::string path, std::string text, const CheckOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  auto parsed = std::make_shared<ParsedFile>(ParsedFile{diag::SourceFile(path, std::move(text)), {}, {}});
-  diag::Sink sink;
+namespace {
+
+// Phase 1: the file parsed and type-checked into one program; `expand` blocks are written
+// by the expander during type checking (sema/expansion.h) and are derivations from then on.
+std::shared_ptr<ParsedFile> front_end(std::string path, std::string text, const CheckOptions& options, diag::Sink& sink) {
+  auto parsed = std::make_shared<ParsedFile>(ParsedFile{diag::SourceFile(std::move(path), std::move(text)), {}, {}});
   parsed->ast = syntax::parse(parsed->source, sink);
   parsed->program = sema::elaborate(parsed->ast, parsed->source, sink,
-                                    options.unsafe_tex ? sema::TexTrust::trusted : sema::TexTrust::untrusted);
-  const sema::Program& prog = parsed->program;
-  const diag::SourceFile& src = parsed->source;
+                                    options.unsafe_tex ? sema::TexTrust::trusted : sema::TexTrust::untrusted,
+                                    &expand::block_expander());
+  return parsed;
+}
 
-  FileResult fr;
-  fr.path = path;
-  fr.title = prog.title;
-  fr.source = prog.source;
-  // every step of the file, checked in one budgeted child process (isolation.h)
-  std::vector<StepOutcome> outcomes = run_isolated(step_jobs(prog, options), options.budget);
-  std::size_t next_outcome = 0;
-  for (const auto& cb : prog.blocks) {
-    const syntax::Block& b = *cb.ast;
-    BlockResult br;
-    br.name = b.name.text;
-    br.title = b.title;
-    br.kind = b.kind == syntax::Block::Kind::claim ? "claim" : "derivation";
-    br.line = src.location(b.span.begin).line;
-    br.expect = b.expect.value_or(syntax::Expectation::proved);
-    br.well_typed = cb.well_typed;
-    std::vector<std::string> contradictions;
-    if (cb.well_typed) {
-      for (const auto& st : cb.steps) {
-        StepResult r;
-        const std::vector<sema::Assumption> premises = premises_in_force(prog, cb, st);
-        StepOutcome& outcome = outcomes[next_outcome++];
-        if (outcome.input_error) {
-          sink.error(outcome.code, st.to->span, outcome.message);
-          br.well_typed = false;
-          continue;
-        }
-        r = std::move(outcome.result);
-        r.index = st.index;
-        // a step is where its '=' is: the column editors and CI annotations jump to
-        const auto loc = src.location((st.to->equals.end > st.to->equals.begin ? st.to->equals : st.to->span).begin);
-        r.line = loc.line;
-        r.column = loc.column;
-        r.lhs_text = one_line(src.slice(st.from->expr->span));
-        r.rhs_text = one_line(src.slice(st.to->expr->span));
-        r.cited = names(st.to->by);
-        if (r.verdict() == Verdict::proved) {
-          for (const auto& u : r.used)
-            if (std::find(r.cited.begin(), r.cited.end(), u) == r.cited.end()) {
-              sink.warning(diag::Code::uncited_assumption, st.to->span,
-                           "this step needs the assumption '" + u + "' but does not cite it",
-                           {"add 'by " + u + "' at the end of the step"});
-              r.uncited.push_back(u);
-            }
-          for (const auto& c : st.to->by) {
-            const bool is_assumption =
-                std::any_of(premises.begin(), premises.end(), [&](const sema::Assumption& a) { return a.name == c.text; });
-            if (is_assumption && std::find(r.used.begin(), r.used.end(), c.text) == r.used.end())
-              sink.add({diag::Severity::note, diag::Code::unneeded_citation, "this step cites '" + c.text + "' but does not need it",
-                        c.span, {}});
-          }
-        }
-        if (!r.contradiction.empty() && std::find(contradictions.begin(), contradictions.end(), r.contradiction) == contradictions.end()) {
-          // once per block and set of assumptions: every later step would say the same
-          contradictions.push_back(r.contradiction);
-          sink.error(diag::Code::contradictory_assumptions, st.to->span, r.contradiction,
-                     {"a contradiction proves anything, so no step that uses these assumptions is accepted"});
-        }
-        if (r.verdict() == Verdict::proved && r.no_admissible_point)
-          sink.warning(diag::Code::no_admissible_point, st.to->span,
-                       "proved, but no point was found where its assumptions and conditions hold together" +
-                           (r.cross_check.note.empty() ? std::string() : " (" + r.cross_check.note + ")"),
-                       {"if they never hold, the proof says nothing; --strict fails such a step"});
-        if (r.verdict() == Verdict::error)
-          fr.internal_errors.push_back(diag::position(src, st.to->span) + ": " + r.message);
-        if (!r.cross_check.agrees) {
-          fr.internal_errors.push_back(diag::position(src, st.to->span) + ": the exact verdict '" +
-                                       std::string(core::verdict_name(r.verdict())) +
-                                       "' and the Eigen cross-check disagree (relative difference " +
-                                       std::to_string(r.cross_check.max_difference) + ", seed " +
-                                       std::to_string(options.seed) + ")");
-        }
-        br.steps.push_back(std::move(r));
-      }
+// What a file's steps share while their results are gathered.
+struct FileContext {
+  const sema::Program& prog;
+  const diag::SourceFile& src;
+  const CheckOptions& options;
+  diag::Sink& sink;
+  FileResult& fr;
+};
+
+// W401 for an assumption the step needed but did not cite; W402 for one it cited but did not need.
+void citation_diagnostics(FileContext& cx, const sema::CheckedStep& st, const std::vector<sema::Assumption>& premises,
+                          StepResult& r) {
+  for (const auto& u : r.used)
+    if (std::find(r.cited.begin(), r.cited.end(), u) == r.cited.end()) {
+      cx.sink.warning(diag::Code::uncited_assumption, st.to->span, "this step needs the assumption '" + u + "' but does not cite it",
+                      {"add 'by " + u + "' at the end of the step"});
+      r.uncited.push_back(u);
     }
-    br.met = block_met(br, options.strict);
-    fr.blocks.push_back(std::move(br));
+  for (const auto& c : st.to->by) {
+    const bool is_assumption =
+        std::any_of(premises.begin(), premises.end(), [&](const sema::Assumption& a) { return a.name == c.text; });
+    if (is_assumption && std::find(r.used.begin(), r.used.end(), c.text) == r.used.end())
+      cx.sink.add({diag::Severity::note, diag::Code::unneeded_citation, "this step cites '" + c.text + "' but does not need it",
+                   c.span, {}});
   }
-  // emit blocks: the value is computed here so that renderers only print
-  for (const auto& ce : prog.emits) {
-    if (!ce.term) continue;
-    EmitResult er;
-    er.name = ce.ast->name.text;
-    er.line = src.location(ce.ast->span.begin).line;
-    core::Domain domain;
-    try {
-      er.value = core::evaluate(*ce.term, domain, options.limits);
-    } catch (const core::LimitError& e) {
-      sink.error(diag::Code::size_limit, ce.ast->value->span, std::string("cannot compute the value: ") + e.what());
-      continue;
-    } catch (const core::EvalError& e) {
-      const bool linear = e.kind == core::EvalError::Kind::not_linear;
-      sink.error(eval_error_code(e.kind), ce.ast->value->span, e.what(),
-                 linear ? std::vector<std::string>{"matrix_of(e, p) is the matrix M with e = M p; e must be linear in p"}
-                        : std::vector<std::string>{});
+}
+
+// E404 once per block and set of assumptions, W403, and the internal errors (exit 70).
+void verdict_diagnostics(FileContext& cx, const sema::CheckedStep& st, const StepResult& r,
+                         std::vector<std::string>& contradictions) {
+  if (!r.contradiction.empty() && std::find(contradictions.begin(), contradictions.end(), r.contradiction) == contradictions.end()) {
+    contradictions.push_back(r.contradiction);  // every later step would say the same
+    cx.sink.error(diag::Code::contradictory_assumptions, st.to->span, r.contradiction,
+                  {"a contradiction proves anything, so no step that uses these assumptions is accepted"});
+  }
+  if (r.verdict() == Verdict::proved && r.no_admissible_point)
+    cx.sink.warning(diag::Code::no_admissible_point, st.to->span,
+                    "proved, but no point was found where its assumptions and conditions hold together" +
+                        (r.cross_check.note.empty() ? std::string() : " (" + r.cross_check.note + ")"),
+                    {"if they never hold, the proof says nothing; --strict fails such a step"});
+  if (r.verdict() == Verdict::error) cx.fr.internal_errors.push_back(diag::position(cx.src, st.to->span) + ": " + r.message);
+  if (!r.cross_check.agrees)
+    cx.fr.internal_errors.push_back(diag::position(cx.src, st.to->span) + ": the exact verdict '" +
+                                    std::string(core::verdict_name(r.verdict())) +
+                                    "' and the Eigen cross-check disagree (relative difference " +
+                                    std::to_string(r.cross_check.max_difference) + ", seed " + std::to_string(cx.options.seed) + ")");
+}
+
+// A step's result: the checker's outcome with its place in the file, its text and citations.
+StepResult step_result(FileContext& cx, const sema::CheckedBlock& cb, const sema::CheckedStep& st, StepOutcome& outcome,
+                       std::vector<std::string>& contradictions) {
+  StepResult r = std::move(outcome.result);
+  r.index = st.index;
+  // a step is where its '=' is: the column editors and CI annotations jump to
+  const auto loc = cx.src.location((st.to->equals.end > st.to->equals.begin ? st.to->equals : st.to->span).begin);
+  r.line = loc.line;
+  r.column = loc.column;
+  r.lhs_text = step_text(cx.src, cb, *st.from);
+  r.rhs_text = step_text(cx.src, cb, *st.to);
+  r.cited = names(st.to->by);
+  if (r.verdict() == Verdict::proved) citation_diagnostics(cx, st, premises_in_force(cx.prog, cb, st), r);
+  verdict_diagnostics(cx, st, r, contradictions);
+  return r;
+}
+
+// A block's result; its steps take their outcomes from `next` on, in order.
+BlockResult block_result(FileContext& cx, const sema::CheckedBlock& cb, std::vector<StepOutcome>::iterator& next) {
+  const syntax::Block& b = *cb.ast;
+  BlockResult br;
+  br.name = b.name.text;
+  br.title = b.title;
+  br.kind = b.kind == syntax::Block::Kind::claim ? "claim" : "derivation";
+  br.line = cx.src.location(b.span.begin).line;
+  br.expect = b.expect.value_or(syntax::Expectation::proved);
+  br.well_typed = cb.well_typed;
+  std::vector<std::string> contradictions;
+  for (const auto& st : cb.steps) {
+    if (!cb.well_typed) break;  // not checked: no outcomes
+    StepOutcome& outcome = *next++;
+    if (outcome.input_error) {
+      cx.sink.error(outcome.code, st.to->span, outcome.message);
+      br.well_typed = false;
       continue;
     }
-    const TextPrinter printer(prog);
-    for (const auto& c : core::nonzero_conditions(domain)) er.nonzero.push_back(printer.print(c) + " != 0");
-    std::sort(er.nonzero.begin(), er.nonzero.end());  // as printed: GiNaC's order varies between runs
-    er.shown_conditions = show_conditions(core::nonzero_conditions(domain), {}, Recogniser(prog), printer);
-    fr.emits.push_back(std::move(er));
+    br.steps.push_back(step_result(cx, cb, st, outcome, contradictions));
   }
-  // in source order, whichever pass found them
+  br.met = block_met(br, cx.options.strict);
+  return br;
+}
+
+// An emit's value, computed here so that renderers only print; nothing if it cannot be computed.
+std::optional<EmitResult> emit_result(FileContext& cx, const sema::CheckedEmit& ce) {
+  EmitResult er;
+  er.name = ce.ast->name.text;
+  er.line = cx.src.location(ce.ast->span.begin).line;
+  core::Domain domain;
+  try {
+    er.value = core::evaluate(*ce.term, domain, cx.options.limits);
+  } catch (const core::LimitError& e) {
+    cx.sink.error(diag::Code::size_limit, ce.ast->value->span, std::string("cannot compute the value: ") + e.what());
+    return std::nullopt;
+  } catch (const core::EvalError& e) {
+    const bool linear = e.kind == core::EvalError::Kind::not_linear;
+    cx.sink.error(eval_error_code(e.kind), ce.ast->value->span, e.what(),
+                  linear ? std::vector<std::string>{"matrix_of(e, p) is the matrix M with e = M p; e must be linear in p"}
+                         : std::vector<std::string>{});
+    return std::nullopt;
+  }
+  const TextPrinter printer(cx.prog);
+  for (const auto& c : core::nonzero_conditions(domain)) er.nonzero.push_back(printer.print(c) + " != 0");
+  std::sort(er.nonzero.begin(), er.nonzero.end());  // as printed: GiNaC's order varies between runs
+  er.shown_conditions = show_conditions(core::nonzero_conditions(domain), {}, Recogniser(cx.prog), printer);
+  return er;
+}
+
+// The diagnostics of every phase, in source order, rendered.
+void collect_diagnostics(FileResult& fr, const diag::Sink& sink, const diag::SourceFile& src) {
   fr.diagnostics = sink.all();
   std::stable_sort(fr.diagnostics.begin(), fr.diagnostics.end(),
                    [](const diag::Diagnostic& a, const diag::Diagnostic& b) { return a.span.begin < b.span.begin; });
   for (const auto& d : fr.diagnostics) fr.rendered_diagnostics.push_back(diag::render(d, src));
   fr.diagnostics_dropped = sink.dropped();
   if (sink.dropped() > 0)
-    fr.rendered_diagnostics.push_back(path + ": note: " + std::to_string(sink.dropped()) + " more diagnostics not shown\n");
+    fr.rendered_diagnostics.push_back(fr.path + ": note: " + std::to_string(sink.dropped()) + " more diagnostics not shown\n");
   fr.bad_input = sink.has_errors();
+}
+
+}  // namespace
+
+std::string step_text(const diag::SourceFile& src, const sema::CheckedBlock& cb, const syntax::Step& step) {
+  if (cb.generated) return expand::print_expr(*step.expr);
+  return one_line(src.slice(step.expr->span));
+}
+
+FileResult check_source(std::string path, std::string text, const CheckOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  diag::Sink sink;
+  FileResult fr;
+  fr.path = path;
+  std::shared_ptr<ParsedFile> parsed = front_end(std::move(path), std::move(text), options, sink);
+  const sema::Program& prog = parsed->program;
+  fr.title = prog.title;
+  fr.source = prog.source;
+  FileContext cx{prog, parsed->source, options, sink, fr};
+  // every step of the file, checked in one budgeted child process (isolation.h)
+  std::vector<StepOutcome> outcomes = run_isolated(step_jobs(prog, options), options.budget);
+  auto next = outcomes.begin();
+  for (const auto& cb : prog.blocks) fr.blocks.push_back(block_result(cx, cb, next));
+  for (const auto& ce : prog.emits)
+    if (ce.term)
+      if (auto er = emit_result(cx, ce)) fr.emits.push_back(std::move(*er));
+  collect_diagnostics(fr, sink, parsed->source);
   fr.parsed = std::move(parsed);
   fr.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return fr;

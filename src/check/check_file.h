@@ -19,6 +19,12 @@ std::string one_line(std::string_view text);
 std::vector<sema::Assumption> premises_in_force(const sema::Program& prog, const sema::CheckedBlock& cb,
                                                 const sema::CheckedStep& st);
 
+/// A step's expression as reports show it: its source on one line; a step that expand wrote
+/// has no source of its own (its span is the expand block's) and is printed.
+std::string step_text(const diag::SourceFile& src, const sema::CheckedBlock& cb, const syntax::Step& step);
+
+/// Parses and type-checks the text (expand blocks written by the expander on the way), checks
+/// every step, computes every emit, and gathers the diagnostics of all of it.
 FileResult check_source(std::string path, std::string text, const CheckOptions& options);
 
 /// Reads the file (check/read_input.h; a file that cannot be read becomes an E501 diagnostic

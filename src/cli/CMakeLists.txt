@@ -8,7 +8,7 @@ target_link_libraries(derivcheck_cli PUBLIC derivcheck::report
 derivcheck_target_settings(derivcheck_cli)
 
 add_executable(derivcheck main.cpp)
-target_link_libraries(derivcheck PRIVATE derivcheck::cli derivcheck::report derivcheck::expand derivcheck::tex CLI11::CLI11)
+target_link_libraries(derivcheck PRIVATE derivcheck::cli derivcheck::report derivcheck::expand_command derivcheck::tex CLI11::CLI11)
 derivcheck_target_settings(derivcheck)
 # The name an installed package defines (derivcheckConfig.cmake), so that derivcheck_add_tests()
 # is the same code whether derivcheck is found or vendored with add_subdirectory.

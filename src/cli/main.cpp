@@ -15,8 +15,7 @@
 #include "cli/report_request.h"
 #include "cli/spot_command.h"
 #include "diag/codes.h"
-#include "expand/blocks.h"
-#include "expand/expand.h"
+#include "expand/command.h"
 #include "cli/latex_output.h"
 #include "report/atomic_directory.h"
 #include "report/atomic_file.h"
@@ -93,12 +92,11 @@ dc::check::RunResult check_all(const std::vector<std::string>& paths, const dc::
   run.seed = options.seed;
   run.version = kVersion;
   const auto start = std::chrono::steady_clock::now();
-  // expand blocks are replaced by their generated derivations, which are then checked
   for (const auto& in : cli::collect_inputs(paths)) {
     if (!in.unlisted.empty()) run.files.push_back(check::unreadable_file(in.path, "directory", in.unlisted));
     else if (const std::string why = cli::not_a_derivation(in.path); !why.empty())
       run.files.push_back(wrong_kind_of_file(in.path, why));
-    else run.files.push_back(expand::check_file_with_expansions(in.path, options));
+    else run.files.push_back(check::check_file(in.path, options));
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
@@ -451,6 +449,109 @@ void add_check_options(CLI::App* cmd, dc::check::CheckOptions& options, dc::repo
   add_budget_options(cmd, options, memory_mib);
 }
 
+// Everything the command line sets, for every subcommand.
+struct Args {
+  dc::check::CheckOptions options;
+  dc::report::ConsoleOptions console;
+  std::string color = "auto", format = "console", annotated;
+  std::vector<std::string> paths, latex_paths, report_specs;
+  double memory_mib = double(dc::check::CheckOptions{}.budget.memory_bytes >> 20);
+  LatexArgs latex;
+  ExpandArgs expand;
+  dc::cli::SpotArgs spot;
+};
+
+struct Subcommands {
+  CLI::App *check = nullptr, *tex = nullptr, *latex = nullptr, *expand = nullptr, *spot = nullptr;
+};
+
+// check and tex: the same checker, on .deriv files and on the displays of LaTeX sources.
+void add_check_and_tex(CLI::App& app, Args& a, Subcommands& s) {
+  s.check = app.add_subcommand("check", "check every step of the given .deriv files (directories: recursively)");
+  s.check->add_option("paths", a.paths, "files or directories")->required();
+  s.tex = app.add_subcommand("tex", "check the equations of LaTeX (Beamer) sources where they stand (docs/tex.md)");
+  s.tex->add_option("paths", a.paths, ".tex files")->required();
+  s.tex->add_option("--annotate", a.annotated,
+                    "also write a copy of the (one) input with a mark on each checked row (proved, refuted, ?) and "
+                    "a footnote for each step not proved; it compiles as the original does");
+  for (CLI::App* cmd : {s.check, s.tex})
+    add_check_options(cmd, a.options, a.console, a.color, a.format, a.report_specs, a.memory_mib);
+  s.check->footer(std::string(kReports) + kExitCodes);
+  s.tex->footer(std::string(kReports) + kExitCodes +
+                "A display that is found but not understood is warning W601; --strict makes it a failure.\n");
+}
+
+void add_latex(CLI::App& app, Args& a, Subcommands& s) {
+  CLI::App* latex = s.latex = app.add_subcommand("latex", "check the given .deriv files and typeset them in LaTeX, in their notation");
+  latex->add_option("paths", a.latex_paths, "files or directories")->required();
+  latex->add_option("-o,--output", a.latex.out,
+                    "with --standalone: the .tex file; otherwise the directory for one fragment per block, "
+                    "replaced as a whole; - for standard output (the fragments one after the other)")
+      ->required();
+  latex->add_flag("--standalone", a.latex.standalone, "write one document that compiles as is");
+  latex->add_option("--env", a.latex.env, "the math environment of each block: align* (default) or aligned")
+      ->check(CLI::IsMember({"align*", "aligned"}));
+  latex->add_option("--mark", a.latex.mark,
+                    "the TeX for a step that needed an assumption (default \\overset{*}{=}; the note repeats the "
+                    "symbol above the relation of \\overset or \\stackrel)");
+  add_layout_options(*latex, a.latex.layout);
+  latex->add_option("--seed", a.options.seed, "seed of every randomized search");
+  add_budget_options(latex, a.options, a.memory_mib);
+  add_max_input_bytes(*latex, a.options);
+  add_unsafe_tex(*latex, a.options);
+  latex->footer(std::string(kExitCodes) +
+                "A file with bad input (65) is left out and reported; the others are typeset. Nothing is\n"
+                "written on exit 70, or when no file could be typeset. Outputs are written all or nothing:\n"
+                "the document atomically; the fragment directory is replaced whole, and only if it holds\n"
+                "nothing but fragments derivcheck wrote. -o - is standard output (messages go to stderr).\n");
+}
+
+void add_expand(CLI::App& app, Args& a, Subcommands& s) {
+  CLI::App* expand = s.expand = app.add_subcommand(
+      "expand", "rewrite a quaternion product in small named steps, print it as a derivation, and check it");
+  expand->add_option("file", a.expand.file, "the .deriv file whose declarations, claims and assumptions are used")->required();
+  expand->add_option("--expr", a.expand.expr, "the expression, e.g. 'q*pure(p)*conj(q)'")->required();
+  expand->add_option("--target", a.expand.target, "'matrix-of p': bring the vector part to the form (M) p");
+  expand->add_option("--emit", a.expand.emit, "deriv (default): the block in the file language; latex: its LaTeX")
+      ->check(CLI::IsMember({"deriv", "latex"}));
+  expand->add_option("-o,--output", a.expand.out, "write to this file (atomically; - is stdout) instead of stdout");
+  expand->add_option("--name", a.expand.name, "the generated block's name (default: expansion)");
+  expand->add_option("--title", a.expand.title, "the generated block's title");
+  expand->add_option("--seed", a.options.seed, "seed of the checker's randomized search");
+  expand->add_flag("--verbose,-v", a.expand.verbose, "also print the file's own warnings (derivcheck check shows them)");
+  add_max_input_bytes(*expand, a.options);
+  add_unsafe_tex(*expand, a.options);
+  expand->footer("Exit codes:\n  0   every generated step was proved\n  1   some step was not\n  2   usage error\n"
+                 "  3   the steps not proved all hit a size or time limit (verdict limit)\n"
+                 "  65  bad input: the file has errors or cannot be read, or the expression cannot be expanded\n"
+                 "  70  internal error\n");
+}
+
+// The chosen subcommand, once what CLI11 cannot check is settled: distinct report files, the
+// colour, the memory budget in bytes.
+int dispatch(const Subcommands& s, Args& a) {
+  std::vector<dc::cli::ReportRequest> reports;
+  for (const auto& spec : a.report_specs)
+    reports.push_back(std::get<dc::cli::ReportRequest>(dc::cli::parse_report_request(spec)));
+  if (const std::string e = dc::cli::check_distinct_files(reports); !e.empty()) {
+    std::cerr << "derivcheck: error: " << e << "\n";
+    return dc::cli::usage;
+  }
+  a.console.color = a.color == "always" || (a.color == "auto" && isatty(STDOUT_FILENO));
+  a.options.budget.memory_bytes = std::size_t(a.memory_mib * double(1 << 20));
+  try {
+    if (*s.check) return run_check(a.paths, a.options, a.console, a.format, reports);
+    if (*s.tex) return run_tex(a.paths, a.options, a.console, a.format, reports, a.annotated);
+    if (*s.latex) return run_latex(a.latex_paths, a.options, a.latex, a.console);
+    if (*s.expand) return run_expand(a.expand, a.options);
+    if (*s.spot) return dc::cli::run_spot(a.spot, kVersion);
+  } catch (const std::exception& e) {
+    std::cerr << "derivcheck: internal error: " << e.what() << "\n";
+    return dc::cli::internal_error;
+  }
+  return dc::cli::usage;
+}
+
 int run_main(int argc, char** argv) {
   CLI::App app{"derivcheck: proves or refutes every line of the derivations on your slides"};
   app.set_version_flag("--version", std::string("derivcheck ") + kVersion);
@@ -459,103 +560,19 @@ int run_main(int argc, char** argv) {
              "In CI: `cmake --install` installs a CMake package; with find_package(derivcheck) a\n"
              "CMakeLists.txt calls derivcheck_add_tests(DIRECTORY <dir>) for one CTest test per\n"
              ".deriv file (docs/ci.md).");
-
-  dc::check::CheckOptions options;
-  dc::report::ConsoleOptions console;
-  std::string color = "auto";
-  std::vector<std::string> paths;
-  std::vector<std::string> report_specs;
-
-  CLI::App* check = app.add_subcommand("check", "check every step of the given .deriv files (directories: recursively)");
-  check->add_option("paths", paths, "files or directories")->required();
-  CLI::App* tex = app.add_subcommand("tex", "check the equations of LaTeX (Beamer) sources where they stand (docs/tex.md)");
-  tex->add_option("paths", paths, ".tex files")->required();
-  std::string annotated;
-  tex->add_option("--annotate", annotated,
-                  "also write a copy of the (one) input with a mark on each checked row (proved, refuted, ?) and "
-                  "a footnote for each step not proved; it compiles as the original does");
-  std::string format = "console";
-  double memory_mib = double(options.budget.memory_bytes >> 20);
-  for (CLI::App* cmd : {check, tex}) add_check_options(cmd, options, console, color, format, report_specs, memory_mib);
-  check->footer(std::string(kReports) + kExitCodes);
-  tex->footer(std::string(kReports) + kExitCodes +
-              "A display that is found but not understood is warning W601; --strict makes it a failure.\n");
-
-
-  LatexArgs latex_args;
-  std::vector<std::string> latex_paths;
-  CLI::App* latex = app.add_subcommand("latex", "check the given .deriv files and typeset them in LaTeX, in their notation");
-  latex->add_option("paths", latex_paths, "files or directories")->required();
-  latex->add_option("-o,--output", latex_args.out,
-                    "with --standalone: the .tex file; otherwise the directory for one fragment per block, "
-                    "replaced as a whole; - for standard output (the fragments one after the other)")
-      ->required();
-  latex->add_flag("--standalone", latex_args.standalone, "write one document that compiles as is");
-  latex->add_option("--env", latex_args.env, "the math environment of each block: align* (default) or aligned")
-      ->check(CLI::IsMember({"align*", "aligned"}));
-  latex->add_option("--mark", latex_args.mark,
-                    "the TeX for a step that needed an assumption (default \\overset{*}{=}; the note repeats the "
-                    "symbol above the relation of \\overset or \\stackrel)");
-  add_layout_options(*latex, latex_args.layout);
-  latex->add_option("--seed", options.seed, "seed of every randomized search");
-  add_budget_options(latex, options, memory_mib);
-  add_max_input_bytes(*latex, options);
-  add_unsafe_tex(*latex, options);
-  latex->footer(std::string(kExitCodes) +
-                "A file with bad input (65) is left out and reported; the others are typeset. Nothing is\n"
-                "written on exit 70, or when no file could be typeset. Outputs are written all or nothing:\n"
-                "the document atomically; the fragment directory is replaced whole, and only if it holds\n"
-                "nothing but fragments derivcheck wrote. -o - is standard output (messages go to stderr).\n");
-
-  ExpandArgs expand_args;
-  CLI::App* expand = app.add_subcommand(
-      "expand", "rewrite a quaternion product in small named steps, print it as a derivation, and check it");
-  expand->add_option("file", expand_args.file, "the .deriv file whose declarations, claims and assumptions are used")->required();
-  expand->add_option("--expr", expand_args.expr, "the expression, e.g. 'q*pure(p)*conj(q)'")->required();
-  expand->add_option("--target", expand_args.target, "'matrix-of p': bring the vector part to the form (M) p");
-  expand->add_option("--emit", expand_args.emit, "deriv (default): the block in the file language; latex: its LaTeX")
-      ->check(CLI::IsMember({"deriv", "latex"}));
-  expand->add_option("-o,--output", expand_args.out, "write to this file (atomically; - is stdout) instead of stdout");
-  expand->add_option("--name", expand_args.name, "the generated block's name (default: expansion)");
-  expand->add_option("--title", expand_args.title, "the generated block's title");
-  expand->add_option("--seed", options.seed, "seed of the checker's randomized search");
-  expand->add_flag("--verbose,-v", expand_args.verbose, "also print the file's own warnings (derivcheck check shows them)");
-  add_max_input_bytes(*expand, options);
-  add_unsafe_tex(*expand, options);
-  expand->footer("Exit codes:\n  0   every generated step was proved\n  1   some step was not\n  2   usage error\n"
-                 "  3   the steps not proved all hit a size or time limit (verdict limit)\n"
-                 "  65  bad input: the file has errors or cannot be read, or the expression cannot be expanded\n"
-                 "  70  internal error\n");
-
-  dc::cli::SpotArgs spot_args;
-  CLI::App* spot = dc::cli::add_spot_command(app, spot_args);
-
+  Args a;
+  Subcommands s;
+  add_check_and_tex(app, a, s);
+  add_latex(app, a, s);
+  add_expand(app, a, s);
+  s.spot = dc::cli::add_spot_command(app, a.spot);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : dc::cli::usage;
   }
-  std::vector<dc::cli::ReportRequest> reports;
-  for (const auto& spec : report_specs)
-    reports.push_back(std::get<dc::cli::ReportRequest>(dc::cli::parse_report_request(spec)));
-  if (const std::string e = dc::cli::check_distinct_files(reports); !e.empty()) {
-    std::cerr << "derivcheck: error: " << e << "\n";
-    return dc::cli::usage;
-  }
-  console.color = color == "always" || (color == "auto" && isatty(STDOUT_FILENO));
-  options.budget.memory_bytes = std::size_t(memory_mib * double(1 << 20));
-  try {
-    if (*check) return run_check(paths, options, console, format, reports);
-    if (*tex) return run_tex(paths, options, console, format, reports, annotated);
-    if (*latex) return run_latex(latex_paths, options, latex_args, console);
-    if (*expand) return run_expand(expand_args, options);
-    if (*spot) return dc::cli::run_spot(spot_args, kVersion);
-  } catch (const std::exception& e) {
-    std::cerr << "derivcheck: internal error: " << e.what() << "\n";
-    return dc::cli::internal_error;
-  }
-  return dc::cli::usage;
+  return dispatch(s, a);
 }
 
 }  // namespace

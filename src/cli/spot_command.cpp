@@ -14,6 +14,7 @@
 #include "cli/exit_codes.h"
 #include "diag/codes.h"
 #include "diag/render.h"
+#include "expand/block_expander.h"
 #include "numeric/spot.h"
 #include "report/atomic_file.h"
 #include "report/output_file.h"
@@ -74,8 +75,8 @@ StepSpot spot(const sema::Program& prog, const diag::SourceFile& src, const sema
   const auto loc = src.location((st.to->equals.end > st.to->equals.begin ? st.to->equals : st.to->span).begin);
   s.line = loc.line;
   s.column = loc.column;
-  s.lhs = check::one_line(src.slice(st.from->expr->span));
-  s.rhs = check::one_line(src.slice(st.to->expr->span));
+  s.lhs = check::step_text(src, cb, *st.from);
+  s.rhs = check::step_text(src, cb, *st.to);
   std::vector<numeric::SpotCondition> conditions;
   for (const sema::Assumption& a : check::premises_in_force(prog, cb, st)) {
     conditions.push_back(condition_of(a));
@@ -304,7 +305,7 @@ int run_spot(const SpotArgs& args, const std::string& version) {
   const diag::SourceFile src(args.file, in.text);
   diag::Sink sink;
   const syntax::File ast = syntax::parse(src, sink);
-  const sema::Program prog = sema::elaborate(ast, src, sink);
+  const sema::Program prog = sema::elaborate(ast, src, sink, sema::TexTrust::untrusted, &expand::block_expander());
   if (sink.has_errors()) {
     std::vector<std::string> rendered;
     for (const auto& d : sink.all())

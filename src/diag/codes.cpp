@@ -32,6 +32,7 @@ std::string_view code_name(Code c) {
     case Code::size_limit: return "E303";
     case Code::negative_root: return "E304";
     case Code::undefined_value: return "E305";
+    case Code::cannot_expand: return "E310";
     case Code::uncited_assumption: return "W401";
     case Code::unneeded_citation: return "W402";
     case Code::no_admissible_point: return "W403";

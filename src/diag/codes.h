@@ -39,6 +39,7 @@ enum class Code {
   size_limit,            // E303
   negative_root,         // E304
   undefined_value,       // E305
+  cannot_expand,         // E310: an expand block whose expression the expander's rules do not cover
   // warnings
   uncited_assumption,    // W401
   unneeded_citation,     // W402

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "diag/hints.h"
@@ -64,8 +65,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 class Elaborator {
  public:
-  Elaborator(const syntax::SourceFile& src, diag::Sink& sink, TexTrust tex_trust)
-      : src_(src), sink_(sink), tex_trust_(tex_trust) {}
+  Elaborator(const syntax::SourceFile& src, diag::Sink& sink, TexTrust tex_trust, const Expander* expander = nullptr)
+      : src_(src), sink_(sink), tex_trust_(tex_trust), expander_(expander) {}
 
   Program run(const syntax::File& file) {
     prog_.ast = &file;
@@ -76,6 +77,21 @@ class Elaborator {
       }
     }
     return std::move(prog_);
+  }
+
+  // The term of e among a program's names and definitions, or null (type_in in sema/expansion.h).
+  TermPtr typed_among(const Program& p, const Expr& e) {
+    for (const auto& s : p.symbols)
+      env_[s.name] = Binding{Binding::Kind::value, Term::make(Op::symbol, Type::scalar(), {}, s.symbol), nullptr, {}};
+    if (p.ast)
+      for (const auto& item : p.ast->items)
+        if (const auto* d = std::get_if<syntax::Def>(&item)) env_[d->name.text] = Binding{Binding::Kind::def, nullptr, d, {}};
+    for (const auto& nv : p.names) env_[nv.name] = Binding{Binding::Kind::value, nv.term, nullptr, {}};
+    try {
+      return elab(e);
+    } catch (const TypeError&) {
+      return nullptr;
+    }
   }
 
  private:
@@ -288,6 +304,42 @@ class Elaborator {
                     cb.steps.size() + 1 + chain_starts == b.steps.size();
     facts_.emplace(b.name.text, b.name.span);
     prog_.blocks.push_back(std::move(cb));
+  }
+
+  // expand NAME: the expander writes the steps, which are then checked as the derivation NAME,
+  // in place (sema/expansion.h). A block that cannot be expanded stays, not checked.
+  void item_(const syntax::Expand& x) {
+    auto generated = std::make_shared<syntax::Block>();
+    generated->kind = syntax::Block::Kind::derivation;
+    generated->name = x.name;
+    generated->title = x.title;
+    generated->title_parts = x.title_parts;
+    generated->span = x.span;
+    if (auto steps = x.has_errors || !x.expr ? std::nullopt : expansion(x)) generated->steps = std::move(*steps);
+    generated->has_errors = generated->steps.empty();
+    item_(*generated);  // throws before adding the block if its name is taken
+    prog_.blocks.back().expansion = &x;
+    prog_.blocks.back().generated = std::move(generated);
+  }
+
+  // The expander's steps for the block, or nothing (the error reported).
+  std::optional<std::vector<syntax::Step>> expansion(const syntax::Expand& x) {
+    TermPtr term;
+    try {
+      term = elab(*x.expr);
+    } catch (const TypeError&) {
+      return std::nullopt;
+    }
+    if (!expander_) {
+      sink_.error(Code::cannot_expand, x.name.span, "expand blocks are written by derivcheck check and latex, not here");
+      return std::nullopt;
+    }
+    Expansion got = expander_->expand({x, *term, prog_});
+    if (!got.error.empty() || got.steps.empty()) {
+      sink_.error(Code::cannot_expand, x.expr->span, got.error, got.notes);
+      return std::nullopt;
+    }
+    return std::move(got.steps);
   }
 
   Assumption assumption(const syntax::Assume& a) {
@@ -741,6 +793,7 @@ class Elaborator {
   const syntax::SourceFile& src_;
   diag::Sink& sink_;
   TexTrust tex_trust_;
+  const Expander* expander_ = nullptr;
   Program prog_;
   std::map<std::string, Binding> env_;
   std::map<std::string, syntax::Span> facts_;  // blocks and assumptions, for citations
@@ -752,8 +805,14 @@ class Elaborator {
 }  // namespace
 
 Program elaborate(const syntax::File& file, const syntax::SourceFile& source, diag::Sink& sink,
-                  TexTrust tex_trust) {
-  return Elaborator(source, sink, tex_trust).run(file);
+                  TexTrust tex_trust, const Expander* expander) {
+  return Elaborator(source, sink, tex_trust, expander).run(file);
+}
+
+core::TermPtr type_in(const Program& program, const syntax::Expr& e) {
+  const syntax::SourceFile nowhere("<expand>", "");
+  diag::Sink unreported;
+  return Elaborator(nowhere, unreported, TexTrust::untrusted).typed_among(program, e);
 }
 
 }  // namespace dc::sema

@@ -2,6 +2,7 @@
 // What the type checker makes of a file: declared symbols, the notation table, and for every
 // block its steps as pairs of typed terms ready for the checker.
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,6 +42,10 @@ using NotationTable = std::map<std::string, std::string>;
 
 struct CheckedBlock {
   const syntax::Block* ast = nullptr;
+  // an `expand` block: the block it was written from, and the derivation the expander wrote for
+  // it (ast points at it; its steps' spans point into the expand block)
+  const syntax::Expand* expansion = nullptr;
+  std::shared_ptr<const syntax::Block> generated;
   bool well_typed = true;
   std::vector<Assumption> assumptions;  // in force for every step
   std::vector<CheckedStep> steps;

@@ -170,7 +170,20 @@ struct Table {
   Span span;
 };
 
-using Item = std::variant<Meta, Declaration, Let, Def, Notation, Assume, Block, Emit, Table>;
+/// expand NAME "title": EXPR [towards matrix_of P] end: a derivation that derivcheck writes
+/// (docs/expand.md). sema hands the typed expression to the expander (sema/expansion.h) and
+/// checks the steps it returns as a derivation named NAME, every span pointing into this block.
+struct Expand {
+  Name name;
+  std::string title;
+  Title title_parts;
+  ExprPtr expr;      // null when the block is malformed
+  Name target;       // the P of `towards matrix_of P`; empty text without a target
+  Span span;
+  bool has_errors = false;  // the parser reported an error inside the block: it is not expanded
+};
+
+using Item = std::variant<Meta, Declaration, Let, Def, Notation, Assume, Block, Emit, Table, Expand>;
 
 struct File {
   std::vector<Item> items;

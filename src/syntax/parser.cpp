@@ -16,7 +16,7 @@ using K = Expr::Kind;
 
 constexpr std::array kStatementKeywords = {"title", "source", "real",   "vector",     "quaternion",
                                            "let",   "def",    "notation", "assume",     "claim",
-                                           "derivation", "emit", "table"};
+                                           "derivation", "emit", "table", "expand"};
 constexpr std::array kOtherKeywords = {"end", "by", "expect", "and"};
 
 bool is_statement_keyword(std::string_view w) {
@@ -62,7 +62,7 @@ class Parser {
         else if (t.kind != Tok::invalid)
           sink_.error(Code::unknown_statement, t.span, "expected a declaration or a block, found " + found(t),
                       {"statements start with title, source, real, vector, quaternion, let, def, notation, "
-                       "assume, claim, derivation, emit or table"});
+                       "assume, claim, derivation, emit, table or expand"});
         reported_junk = true;
       }
       skip_line();
@@ -261,7 +261,71 @@ class Parser {
       end_of_line();
       return t;
     }
+    if (w == "expand") return expand_block(kw);
     return block(kw);
+  }
+
+  // expand NAME ["title"] ':' NEWLINE EXPR ['towards' 'matrix_of' NAME] NEWLINE 'end'
+  // An error inside keeps the block (not expanded) and resumes after its 'end', so that the
+  // block stays in the summary and its 'end' is not reported as stray.
+  Expand expand_block(const Token& kw) {
+    Expand x;
+    x.name = name("the block's name");
+    if (at(Tok::string)) {
+      const Token& title_token = next();
+      x.title = string_value(title_token.text);
+      x.title_parts = title(title_token);
+    }
+    try {
+      expand_body(x, kw.span);
+    } catch (const SyntaxError&) {
+      x.has_errors = true;
+      skip_past_end();
+    }
+    if (x.span.end == 0) x.span = from(kw.span);
+    return x;
+  }
+
+  void expand_body(Expand& x, Span begin) {
+    expect(Tok::colon, "':' after the expand block's name and title");
+    if (!at(Tok::newline) && !at(Tok::eof))
+      fail(Code::unexpected_token, peek().span, "the expression of an expand block goes on a line of its own",
+           {"write: expand " + x.name.text + ":, the expression on the next line, then end"});
+    skip_newlines();
+    if (at(Tok::eof) || at_word("end") || (at(Tok::ident) && is_statement_keyword(peek().text)))
+      fail(Code::unexpected_token, peek().span, "expected the expression to expand, found " + found(peek()));
+    x.expr = expression();
+    if (at_word("towards")) {
+      next();
+      if (!at_word("matrix_of")) expected("'matrix_of' after 'towards'");
+      next();
+      x.target = name("the vector of matrix_of");
+    }
+    end_of_line();
+    skip_newlines();
+    if (at(Tok::eof) || (at(Tok::ident) && is_statement_keyword(peek().text))) {
+      sink_.error(Code::unclosed_block, x.name.span, "expand block '" + x.name.text + "' is not closed",
+                  {"an expand block holds one expression: add 'end' on the line after it"});
+      x.has_errors = true;
+      return;
+    }
+    if (!at_word("end")) expected("'end' (an expand block holds one expression)");
+    next();
+    x.span = from(begin);
+    end_of_line();
+  }
+
+  // After an error in an expand block: past its 'end', or up to the next statement.
+  void skip_past_end() {
+    skip_line();
+    while (true) {
+      skip_newlines();
+      const Token& t = toks_[pos_];
+      if (t.kind == Tok::eof || (t.kind == Tok::ident && is_statement_keyword(t.text))) return;
+      const bool end = t.kind == Tok::ident && t.text == "end";
+      skip_line();
+      if (end) return;
+    }
   }
 
   Assume assume_rest(Span b) {

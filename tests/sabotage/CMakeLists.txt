@@ -8,7 +8,7 @@
 function(derivcheck_sabotaged name definition source)
   add_executable(${name} ${PROJECT_SOURCE_DIR}/src/cli/main.cpp ${PROJECT_SOURCE_DIR}/${source})
   target_compile_definitions(${name} PRIVATE ${definition} DERIVCHECK_VERSION="${PROJECT_VERSION}")
-  target_link_libraries(${name} PRIVATE derivcheck::cli derivcheck::report derivcheck::expand derivcheck::tex CLI11::CLI11
+  target_link_libraries(${name} PRIVATE derivcheck::cli derivcheck::report derivcheck::expand_command derivcheck::tex CLI11::CLI11
                                         nlohmann_json::nlohmann_json)
   derivcheck_target_settings(${name})
 endfunction()

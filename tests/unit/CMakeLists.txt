@@ -26,8 +26,8 @@ derivcheck_unit_test(test_latex
           latex/golden_test.cpp latex/emit_test.cpp latex/step_lines_test.cpp latex/raw_tex_test.cpp
   LIBS derivcheck::report)
 derivcheck_unit_test(test_expand
-  SOURCES expand/expand_test.cpp
-  LIBS derivcheck::expand)
+  SOURCES expand/expand_test.cpp expand/block_test.cpp
+  LIBS derivcheck::expand_command)
 derivcheck_unit_test(test_cli
   SOURCES cli/exit_codes_test.cpp cli/inputs_test.cpp
   LIBS derivcheck::cli)

@@ -50,6 +50,9 @@ class FileRenderer {
       if (const auto* b = std::get_if<syntax::Block>(&item)) {
         if (!selected(*b)) continue;
         if (const auto* cb = checked_block(*b)) out.push_back(block(*cb));
+      } else if (const auto* x = std::get_if<syntax::Expand>(&item)) {  // the derivation written for it
+        for (const auto& cb : prog_.blocks)
+          if (cb.expansion == x && selected(*cb.ast)) out.push_back(block(cb));
       } else if (const auto* e = std::get_if<syntax::Emit>(&item)) {
         if (!selected(e->name.text)) continue;
         for (const auto& ce : prog_.emits)
@@ -452,6 +455,7 @@ std::string unknown_block_names(const check::RunResult& run, const Layout& layou
     if (!f.parsed) continue;
     for (const auto& item : f.parsed->ast.items) {
       if (const auto* b = std::get_if<syntax::Block>(&item)) known.insert(b->name.text);
+      if (const auto* x = std::get_if<syntax::Expand>(&item)) known.insert(x->name.text);
       if (const auto* e = std::get_if<syntax::Emit>(&item)) known.insert(e->name.text);
       if (const auto* t = std::get_if<syntax::Table>(&item)) known.insert(t->name.text);
     }

@@ -8,8 +8,7 @@
 #include "core/evaluate.h"
 
 #include "check/check_file.h"
-#include "expand/blocks.h"
-#include "expand/expand.h"
+#include "expand/command.h"
 #include "expand/print.h"
 #include "support/golden.h"
 
@@ -42,7 +41,7 @@ std::string normal(const std::string& expr, const std::string& target = {}) {
   const auto f = header_file();
   dc::expand::ExpandOptions o;
   o.target = target;
-  return dc::expand::normal_form(f.ast(), f.program(), *dc::expand::parse_expression(expr), o);
+  return dc::expand::normal_form(f.program(), *dc::expand::parse_expression(expr), o);
 }
 
 // The claim `lhs = rhs` in the header's declarations, as the checker sees it.
@@ -259,11 +258,14 @@ TEST_CASE("expand refuses what its rules do not cover", "[expand][errors]") {
                   dc::expand::ExpandError);  // the file has errors
 }
 
-TEST_CASE("expand blocks in files are replaced by the generated derivation and checked", "[expand][blocks]") {
+TEST_CASE("expand blocks in files are read by the parser, expanded in type checking and checked", "[expand][blocks]") {
   const std::string file = "tests/golden/expand/block.deriv";
   const std::string text = dc::test::read_text(dc::test::source_dir() / file);
-  REQUIRE(dc::expand::has_expand_blocks(text));
-  const auto r = dc::expand::check_source_with_expansions(file, text, CheckOptions{});
+  const auto r = dc::check::check_source(file, text, CheckOptions{});
+  REQUIRE(r.parsed);
+  const auto& items = r.parsed->ast.items;  // the parser read the block, and sema checked what expand wrote for it
+  REQUIRE(std::count_if(items.begin(), items.end(), [](const auto& i) { return std::holds_alternative<dc::syntax::Expand>(i); }) == 1);
+  CHECK(r.parsed->program.blocks.at(1).expansion != nullptr);
   for (const auto& d : r.rendered_diagnostics) INFO(d);
   REQUIRE_FALSE(r.bad_input);
   REQUIRE(r.blocks.size() == 3);
@@ -280,19 +282,18 @@ TEST_CASE("a malformed or unexpandable expand block is bad input", "[expand][blo
   const std::string head = "vector p, x\nquaternion g\nreal a\n";
   auto bad = [&](const std::string& body, const std::string& code) {
     INFO(body);
-    const auto r = dc::expand::check_source_with_expansions("b.deriv", head + body, CheckOptions{});
+    const auto r = dc::check::check_source("b.deriv", head + body, CheckOptions{});
     CHECK(r.bad_input);
     bool found = false;
     for (const auto& d : r.rendered_diagnostics) found = found || d.find("[" + code + "]") != std::string::npos;
     CHECK(found);
   };
-  bad("expand e:\n  g*pure(p)\nend\n", "E302");                 // a generic quaternion has no pair to unfold
-  bad("expand e:\n  pure(x)*pure(p)\n", "E101");                // not closed
+  bad("expand e:\n  g*pure(p)\nend\n", "E310");                 // a generic quaternion has no pair to unfold
+  bad("expand e:\n  pure(x)*pure(p)\n", "E102");                // not closed
   bad("expand e: pure(x)*pure(p)\nend\n", "E101");              // the expression goes on its own line
-  bad("expand e:\n  pure(x)*pure(p) towards matrix_of a\nend\n", "E302");  // the target is not a vector
+  bad("expand e:\n  pure(x)*pure(p) towards matrix_of a\nend\n", "E310");  // the target is not a vector
   // a wrong generated step would be refuted like any other: the checker is the judge
-  const auto ok = dc::expand::check_source_with_expansions("b.deriv", head + "expand e:\n  pure(x)*pure(p)\nend\n", CheckOptions{});
+  const auto ok = dc::check::check_source("b.deriv", head + "expand e:\n  pure(x)*pure(p)\nend\n", CheckOptions{});
   CHECK_FALSE(ok.bad_input);
   CHECK(ok.blocks.at(0).met);
-  CHECK_FALSE(dc::expand::has_expand_blocks(head + "claim c:\n  a = a\nend\n"));
 }
