@@ -62,7 +62,7 @@ class Parser {
         else if (t.kind != Tok::invalid)
           sink_.error(Code::unknown_statement, t.span, "expected a declaration or a block, found " + found(t),
                       {"statements start with title, source, real, vector, quaternion, let, def, notation, "
-                       "assume, claim, derivation, emit, table or expand"});
+                       "assume, claim, derivation, emit or table"});
         reported_junk = true;
       }
       skip_line();
