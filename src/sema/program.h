@@ -63,6 +63,10 @@ using NotationTable = std::map<std::string, std::string>;
 
 struct CheckedBlock {
   const syntax::Block* ast = nullptr;
+  // an `expand` block: the block it was written from, and the derivation the expander wrote for
+  // it (ast points at it; its steps' spans point into the expand block)
+  const syntax::Expand* expansion = nullptr;
+  std::shared_ptr<const syntax::Block> generated;
   bool well_typed = true;
   std::vector<Assumption> assumptions;  // in force for every step
   std::vector<CheckedStep> steps;
