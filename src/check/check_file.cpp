@@ -18,8 +18,6 @@ namespace dc::check {
 
 namespace {
 
-using core::Verdict;
-
 bool block_met(const BlockResult& b, bool strict) {
   if (!b.well_typed || b.steps.empty()) return false;
   if (strict)
@@ -189,7 +187,7 @@ FileResult check_source(std::string path, std::string text, const CheckOptions& 
           fr.internal_errors.push_back(diag::position(src, st.to->span) + ": " + r.message);
         if (!r.cross_check.agrees) {
           fr.internal_errors.push_back(diag::position(src, st.to->span) + ": the exact verdict '" +
-                                       std::string(core::verdict_name(r.verdict())) +
+                                       std::string(check::verdict_name(r.verdict())) +
                                        "' and the Eigen cross-check disagree (relative difference " +
                                        std::to_string(r.cross_check.max_difference) + ", seed " +
                                        std::to_string(options.seed) + ")");

@@ -64,7 +64,7 @@ std::vector<Assignment> assignments(const Json& j) {
 Json to_json(const StepResult& r) {
   Json j;
   j["verdict"] = int(r.verdict());
-  if (r.verdict() == core::Verdict::proved) j["proved_by"] = run_secret();
+  if (r.verdict() == check::Verdict::proved) j["proved_by"] = run_secret();
   j["nonzero"] = r.nonzero;
   j["nonnegative"] = r.nonnegative;
   j["used"] = r.used;
@@ -97,7 +97,7 @@ Json to_json(const StepResult& r) {
 
 StepResult step_from_json(const Json& j) {
   StepResult r;
-  const auto verdict = core::Verdict(j.at("verdict").get<int>());
+  const auto verdict = check::Verdict(j.at("verdict").get<int>());
   if (const auto u = unproved_of(verdict)) {
     r.set_unproved(*u);
   } else if (j.contains("proved_by") && j["proved_by"] == run_secret()) {

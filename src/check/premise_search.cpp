@@ -1,6 +1,6 @@
 #include "check/premise_search.h"
 
-#include "core/factor.h"
+#include "search/factor.h"
 
 namespace dc::check {
 
@@ -94,7 +94,7 @@ struct Searcher {
     if (f.nops() > 400) return std::nullopt;
     // one factor that vanishes is enough (FLINT's factors, checked by the core as it multiplies
     // them back; GiNaC's factor() throws on exponents past 32 bits)
-    const auto flint = core::numerator_factors({f});
+    const auto flint = search::numerator_factors({f});
     if (!flint[0]) return std::nullopt;
     for (GiNaC::ex g : *flint[0]) {
       g = GiNaC::expand(g);

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "check/form.h"
+#include "check/verdict.h"
 #include "core/theorem.h"
 #include "core/value.h"
-#include "core/verdict.h"
 #include "diag/diagnostic.h"
 #include "sema/program.h"
 #include "syntax/ast.h"
@@ -42,26 +42,26 @@ struct CrossCheck {
 /// The verdicts a step can be given without a Theorem: every one but `proved`.
 enum class Unproved { refuted, vacuous, unknown, limit, error };
 
-constexpr core::Verdict verdict_of(Unproved u) {
+constexpr check::Verdict verdict_of(Unproved u) {
   switch (u) {
-    case Unproved::refuted: return core::Verdict::refuted;
-    case Unproved::vacuous: return core::Verdict::vacuous;
-    case Unproved::unknown: return core::Verdict::unknown;
-    case Unproved::limit: return core::Verdict::limit;
-    case Unproved::error: return core::Verdict::error;
+    case Unproved::refuted: return check::Verdict::refuted;
+    case Unproved::vacuous: return check::Verdict::vacuous;
+    case Unproved::unknown: return check::Verdict::unknown;
+    case Unproved::limit: return check::Verdict::limit;
+    case Unproved::error: return check::Verdict::error;
   }
-  return core::Verdict::unknown;
+  return check::Verdict::unknown;
 }
 
 /// The same, back; nullopt for proved.
-constexpr std::optional<Unproved> unproved_of(core::Verdict v) {
+constexpr std::optional<Unproved> unproved_of(check::Verdict v) {
   switch (v) {
-    case core::Verdict::refuted: return Unproved::refuted;
-    case core::Verdict::vacuous: return Unproved::vacuous;
-    case core::Verdict::unknown: return Unproved::unknown;
-    case core::Verdict::limit: return Unproved::limit;
-    case core::Verdict::error: return Unproved::error;
-    case core::Verdict::proved: break;
+    case check::Verdict::refuted: return Unproved::refuted;
+    case check::Verdict::vacuous: return Unproved::vacuous;
+    case check::Verdict::unknown: return Unproved::unknown;
+    case check::Verdict::limit: return Unproved::limit;
+    case check::Verdict::error: return Unproved::error;
+    case check::Verdict::proved: break;
   }
   return std::nullopt;
 }
@@ -80,9 +80,9 @@ struct StepResult {
 
   /// proved exactly when a Theorem about this step's terms is recorded (or, in the parent of an
   /// isolated check, when the child that checked the step said so: isolation.cpp).
-  core::Verdict verdict() const {
+  check::Verdict verdict() const {
     if (proved_in_child_ || (theorem_ && lhs_term_ && theorem_->lhs_term() == lhs_term_ && theorem_->rhs_term() == rhs_term_))
-      return core::Verdict::proved;
+      return check::Verdict::proved;
     return verdict_of(unproved_);
   }
   const std::optional<core::Theorem>& theorem() const { return theorem_; }

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "core/factor.h"
 #include "core/positivity.h"
+#include "search/factor.h"
 
 namespace dc::check {
 
@@ -101,7 +101,7 @@ std::vector<ex> condition_factors(const std::vector<ex>& nonzero) {
       else polys.push_back(atoms.replace(n));
     }
     for (const auto& w : whole) add_once(out, w);
-    const auto factors = core::numerator_factors(polys);
+    const auto factors = search::numerator_factors(polys);
     std::vector<ex> next;
     for (std::size_t i = 0; i < polys.size(); ++i) {
       if (!factors[i]) {

@@ -19,7 +19,7 @@ namespace dc::check {
 /// The distinct factors f of the numerators of the conditions, with  (all c != 0) <=> (all
 /// f != 0): sqrt(x) != 0 becomes x != 0, f^k != 0 becomes f != 0, constants are dropped, and
 /// factors equal up to a constant factor are kept once. Factoring is FLINT's, checked (it must
-/// multiply back, core/factor.h), with square roots as variables; a condition past the size
+/// multiply back, search/factor.h), with square roots as variables; a condition past the size
 /// cap is kept whole.
 std::vector<GiNaC::ex> condition_factors(const std::vector<GiNaC::ex>& nonzero);
 

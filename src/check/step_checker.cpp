@@ -18,13 +18,14 @@
 #include "check/settle.h"
 #include "core/abstraction.h"
 #include "core/statement.h"
+#include "core/symbol_order.h"
 #include "core/theorem.h"
+#include "search/factor.h"
+#include "sema/type_name.h"
 
 namespace dc::check {
 
 namespace {
-
-using core::Verdict;
 
 // DERIVCHECK_TRACE=1 prints how long each phase of each step took (to stderr): for finding
 // what makes a file slow.
@@ -42,11 +43,7 @@ struct Trace {
 std::vector<GiNaC::symbol> all_symbols(const std::vector<const core::Term*>& terms) {
   std::vector<GiNaC::symbol> s;
   for (const core::Term* t : terms)
-    for (const auto& x : core::symbols_of(*t)) {
-      bool dup = false;
-      for (const auto& y : s) dup = dup || y.is_equal(x);
-      if (!dup) s.push_back(x);
-    }
+    for (const auto& x : core::symbols_of(*t)) core::add_symbol(x, s);
   return s;
 }
 
@@ -224,6 +221,7 @@ UnderPremises prove_under(const core::Statement& s, const std::vector<std::size_
   if (!found.proofs) return out;
   out.theorem = core::prove_under_premises(setting, *found.proofs);
   if (!out.theorem) return out;
+  out.theorem = search::factor_conditions(*out.theorem);
   out.proofs = *found.proofs;
   for (std::size_t i = 0; with_labels && i < setting.generators().size(); ++i) {
     const int k = setting.generator_premise()[i];
@@ -389,7 +387,7 @@ struct Context {
 // certificate in r), or nullopt with whether the search ran out of budget or met inconsistent
 // premises.
 std::optional<core::Theorem> prove_step(StepResult& r, Context& cx, bool& hit_limit, bool& inconsistent) {
-  if (auto exact = core::prove_equal(cx.step.statement)) return exact;
+  if (auto exact = core::prove_equal(cx.step.statement)) return search::factor_conditions(*exact);
   cx.trace.phase("prove_equal");
   UnderPremises found = prove_under(cx.step.statement, all_premises(cx.step.statement), cx.printer);
   cx.trace.phase("prove_under");
@@ -508,7 +506,7 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
     throw StepInputError(eval_error_code(e.kind), e.what());
   }
   Context cx{*step, program, candidates, options, TextPrinter(program), {}};
-  r.type = step->statement.lhs().type.name();
+  r.type = sema::type_name(step->statement.lhs().type);
   PointSearch search(*step, program, options.seed);
   cx.trace.phase("evaluate");
   const unsigned screen = std::min(3u, options.samples);

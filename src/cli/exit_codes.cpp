@@ -6,7 +6,7 @@ namespace dc::cli {
 
 namespace {
 
-using core::Verdict;
+using check::Verdict;
 
 bool has_verdict(const check::BlockResult& b, Verdict v) {
   return std::any_of(b.steps.begin(), b.steps.end(), [&](const check::StepResult& s) { return s.verdict() == v; });

@@ -380,12 +380,12 @@ int run_expand(const ExpandArgs& args, const dc::check::CheckOptions& options) {
   const auto& r = out.result();
   unsigned proved = 0, limited = 0, failed = 0;
   for (const auto& st : r.steps) {
-    limited += st.verdict() == core::Verdict::limit;
-    failed += st.verdict() == core::Verdict::error;
-    if (st.verdict() == core::Verdict::proved) ++proved;
+    limited += st.verdict() == check::Verdict::limit;
+    failed += st.verdict() == check::Verdict::error;
+    if (st.verdict() == check::Verdict::proved) ++proved;
     else
       std::cerr << "derivcheck: expand: step " << st.index << " (line " << st.line << " after appending): "
-                << core::verdict_name(st.verdict()) << (st.message.empty() ? "" : ": " + st.message) << "\n";
+                << check::verdict_name(st.verdict()) << (st.message.empty() ? "" : ": " + st.message) << "\n";
   }
   if (const std::size_t n = print_expand_diagnostics(out.checked, in.text.size(), args.verbose))
     std::cerr << "derivcheck: expand: " << n << (n == 1 ? " warning" : " warnings")

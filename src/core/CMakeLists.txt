@@ -1,7 +1,7 @@
 # The trusted core: the algebra, terms and their exact evaluation, and the checks that make
-# Theorems. It depends on GiNaC/CLN only: no parsing, printing, search or Eigen.
+# Theorems. It depends on GiNaC/CLN and FLINT only: no parsing, printing, search or Eigen.
 add_library(derivcheck_core
-  type.cpp value.cpp domain.cpp algebra.cpp term.cpp evaluate.cpp statement.cpp abstraction.cpp polynomial.cpp symbol_order.cpp fraction.cpp factor.cpp rational_identity.cpp theorem.cpp positivity.cpp real_system.cpp)
+  domain.cpp algebra.cpp term.cpp evaluate.cpp statement.cpp abstraction.cpp symbol_order.cpp fraction.cpp theorem.cpp positivity.cpp real_system.cpp)
 add_library(derivcheck::core ALIAS derivcheck_core)
 target_include_directories(derivcheck_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(derivcheck_core PUBLIC PkgConfig::GINAC derivcheck_flint)

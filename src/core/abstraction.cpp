@@ -1,7 +1,7 @@
 #include "core/abstraction.h"
 
+#include <algorithm>
 #include <initializer_list>
-
 
 namespace dc::core {
 
@@ -10,11 +10,15 @@ namespace {
 using GiNaC::ex;
 using GiNaC::numeric;
 
-bool is_trig(const ex& e, std::string& name) {
-  if (!is_a<GiNaC::function>(e)) return false;
-  name = GiNaC::ex_to<GiNaC::function>(e).get_name();
-  return name == "sin" || name == "cos" || name == "tan";
+// sin, cos, abs, ...: the name of a function, "" for anything else
+std::string function_name(const ex& e) { return is_a<GiNaC::function>(e) ? GiNaC::ex_to<GiNaC::function>(e).get_name() : ""; }
+
+bool is_function_named(const ex& e, std::initializer_list<const char*> names) {
+  const std::string n = function_name(e);
+  return !n.empty() && std::any_of(names.begin(), names.end(), [&](const char* m) { return n == m; });
 }
+
+bool is_trig(const ex& e) { return is_function_named(e, {"sin", "cos", "tan"}); }
 
 // An angle atom: a symbol, or anything else that is not a number (sqrt(x), |x|, sin(t), pi-free
 // functions): sin(|x|) and sin(2|x|) share the base angle |x| as sin(t) and sin(2t) share t.
@@ -65,9 +69,7 @@ bool linear_form(const ex& arg, std::vector<std::pair<ex, numeric>>& terms, ex& 
 }
 
 // every symbol derivcheck makes is real: conjugate(e) is e (GiNaC writes |x|^2 as x conjugate(x))
-bool is_conjugate(const ex& e) {
-  return is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "conjugate";
-}
+bool is_conjugate(const ex& e) { return function_name(e) == "conjugate"; }
 
 struct WithoutConjugate : GiNaC::map_function {
   ex operator()(const ex& e) override { return is_conjugate(e) ? (*this)(e.op(0)) : e.map(*this); }
@@ -80,7 +82,7 @@ ex without_conjugate(const ex& e) {
 
 // k |u| -> k u; anything else unchanged
 ex without_abs(const ex& arg) {
-  auto is_abs = [](const ex& x) { return is_a<GiNaC::function>(x) && GiNaC::ex_to<GiNaC::function>(x).get_name() == "abs"; };
+  auto is_abs = [](const ex& x) { return function_name(x) == "abs"; };
   if (is_abs(arg)) return arg.op(0);
   if (is_a<GiNaC::mul>(arg) && arg.nops() == 2)
     for (int i = 0; i < 2; ++i)
@@ -94,17 +96,8 @@ numeric rational_gcd(const numeric& a, const numeric& b) {
   return GiNaC::gcd(GiNaC::abs(p * s), GiNaC::abs(r * q)) / (q * s);
 }
 
-bool is_function_named(const ex& e, std::initializer_list<const char*> names) {
-  if (!is_a<GiNaC::function>(e)) return false;
-  const std::string n = GiNaC::ex_to<GiNaC::function>(e).get_name();
-  for (const char* m : names)
-    if (n == m) return true;
-  return false;
-}
-
 void collect_angles(const ex& e, GiNaC::exmap& base) {
-  std::string name;
-  if (is_trig(e, name)) {
+  if (is_trig(e)) {
     std::vector<std::pair<ex, numeric>> terms;
     ex rest;
     if (linear_form(e.op(0), terms, rest)) {
@@ -131,14 +124,9 @@ Abstraction::Abstraction(const std::vector<ex>& all) {
 ex Abstraction::variable_for(const ex& atom, AbstractVariable::Kind kind, const ex& argument) {
   for (const auto& v : vars_)
     if (v.atom.is_equal(atom)) return v.var;
-  const char* prefix = kind == AbstractVariable::Kind::arccos       ? "a"
-                       : kind == AbstractVariable::Kind::exponential ? "e"
-                       : kind == AbstractVariable::Kind::root       ? "t"
-                       : kind == AbstractVariable::Kind::absolute ? "t"
-                       : kind == AbstractVariable::Kind::cosine   ? "c"
-                       : kind == AbstractVariable::Kind::sine     ? "s"
-                                                                  : "u";
-  GiNaC::symbol v(std::string("%") + prefix + std::to_string(vars_.size() + 1));
+  // %t3: a root or an absolute value, %c1 and %s2 cos and sin, %a acos, %e exp, %u the rest
+  constexpr const char* prefix[] = {"t", "t", "c", "s", "u", "u", "a", "e"};  // in the order of Kind
+  GiNaC::symbol v(std::string("%") + prefix[int(kind)] + std::to_string(vars_.size() + 1));
   vars_.push_back({v, atom, kind, argument});
   return v;
 }
@@ -208,8 +196,8 @@ ex Abstraction::translate_trig(bool sine, const ex& arg) {
 
 ex Abstraction::translate(const ex& e) {
   if (is_a<GiNaC::symbol>(e) || is_a<GiNaC::numeric>(e)) return e;
-  std::string name;
-  if (is_trig(e, name)) {
+  const std::string name = function_name(e);
+  if (is_trig(e)) {
     // the argument is not translated: its atoms are angles (cos |x| is a variable of its own,
     // with cos^2 |x| + sin^2 |x| = 1), and translating pi or |x| first would hide them
     const ex arg = without_conjugate(e.op(0));  // cos(conjugate(c)), from |cos c|^2
@@ -220,7 +208,7 @@ ex Abstraction::translate(const ex& e) {
   // every symbol derivcheck makes stands for a real number, and so does every expression in
   // them where it is defined: GiNaC's conjugate (from abs(x)^2 = x conjugate(x)) is the identity
   if (is_conjugate(e)) return translate(e.op(0));
-  if (is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "abs") {
+  if (name == "abs") {
     const ex arg = GiNaC::normal(translate(e.op(0)));
     if (is_a<GiNaC::numeric>(arg)) return GiNaC::abs(GiNaC::ex_to<numeric>(arg));
     return variable_for(GiNaC::abs(arg), AbstractVariable::Kind::absolute, arg);
@@ -246,8 +234,8 @@ ex Abstraction::translate(const ex& e) {
     return GiNaC::mul(parts);
   }
   // acos(e) in [0, pi]: a variable known to be >= 0; exp(e): one known to be > 0
-  if (is_function_named(e, {"acos"})) return variable_for(e, AbstractVariable::Kind::arccos, e.op(0));
-  if (is_function_named(e, {"exp"})) return variable_for(e, AbstractVariable::Kind::exponential, e.op(0));
+  if (name == "acos") return variable_for(e, AbstractVariable::Kind::arccos, e.op(0));
+  if (name == "exp") return variable_for(e, AbstractVariable::Kind::exponential, e.op(0));
   if (is_a<GiNaC::constant>(e)) {
     // pi (and GiNaC's other constants, all positive): a variable known to be > 0
     const GiNaC::ex v = GiNaC::evalf(e);
@@ -281,36 +269,27 @@ std::vector<ex> Abstraction::relations() const {
             out.push_back(v.var - w.var);
         }
         break;
-      case AbstractVariable::Kind::sine:
-      case AbstractVariable::Kind::positive_constant:
-      case AbstractVariable::Kind::opaque:
-      case AbstractVariable::Kind::arccos:
-      case AbstractVariable::Kind::exponential: break;
+      default: break;  // sine is paired with its cosine; the others have no relation
     }
   }
   out.insert(out.end(), known_values_.begin(), known_values_.end());
   return out;
 }
 
-std::vector<GiNaC::symbol> Abstraction::nonnegative() const {
+std::vector<GiNaC::symbol> Abstraction::of_kinds(std::initializer_list<AbstractVariable::Kind> kinds) const {
   std::vector<GiNaC::symbol> out;
   for (const auto& v : vars_)
-    if (v.kind == AbstractVariable::Kind::root || v.kind == AbstractVariable::Kind::absolute ||
-        v.kind == AbstractVariable::Kind::arccos)
-      out.push_back(v.var);
+    if (std::find(kinds.begin(), kinds.end(), v.kind) != kinds.end()) out.push_back(v.var);
   return out;
 }
 
-}  // namespace dc::core
-
-namespace dc::core {
+std::vector<GiNaC::symbol> Abstraction::nonnegative() const {
+  using K = AbstractVariable::Kind;
+  return of_kinds({K::root, K::absolute, K::arccos});
+}
 
 std::vector<GiNaC::symbol> Abstraction::positive() const {
-  std::vector<GiNaC::symbol> out;
-  for (const auto& v : vars_)
-    if (v.kind == AbstractVariable::Kind::positive_constant || v.kind == AbstractVariable::Kind::exponential)
-      out.push_back(v.var);
-  return out;
+  return of_kinds({AbstractVariable::Kind::positive_constant, AbstractVariable::Kind::exponential});
 }
 
 }  // namespace dc::core

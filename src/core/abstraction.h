@@ -17,6 +17,7 @@
 // variable holds for the value of the atom).
 #include <ginac/ginac.h>
 
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,7 @@ class Abstraction {
   std::pair<GiNaC::ex, GiNaC::ex> multiple_angle(const GiNaC::numeric& n, const GiNaC::ex& c, const GiNaC::ex& s);
   GiNaC::ex variable_for(const GiNaC::ex& atom, AbstractVariable::Kind kind, const GiNaC::ex& argument);
   std::pair<GiNaC::ex, GiNaC::ex> cos_sin_of_base(const GiNaC::ex& base);  // (c, s) variables
+  std::vector<GiNaC::symbol> of_kinds(std::initializer_list<AbstractVariable::Kind> kinds) const;
 
   std::vector<AbstractVariable> vars_;
   GiNaC::exmap angle_base_;  // angle symbol -> its base multiple (a rational)

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "core/rational_identity.h"
+#include "core/fraction.h"
 
 namespace dc::core::alg {
 
@@ -53,12 +53,7 @@ Value add(const Value& a, const Value& b) {
   return r;
 }
 
-Value sub(const Value& a, const Value& b) {
-  require(a.type == b.type, "sub");
-  Value r = a;
-  for (size_t i = 0; i < r.c.size(); ++i) r.c[i] = a.c[i] - b.c[i];
-  return r;
-}
+Value sub(const Value& a, const Value& b) { return add(a, neg(b)); }  // a - b is a + (-1) b in GiNaC too
 
 Value neg(const Value& a) { return scale(-1, a); }
 
@@ -189,16 +184,6 @@ Value power(const Value& base, long n, Domain& d) {
   for (long i = 0; i < n; ++i) r = mul(r, b);
   return r;
 }
-
-namespace {
-
-// e is identically zero as a function (rational functions by FLINT, the rest by normal()).
-bool identically_zero(const ex& e) {
-  if (const auto z = equal_rational_functions(e, 0)) return *z;
-  return GiNaC::normal(GiNaC::expand(e)).is_zero();
-}
-
-}  // namespace
 
 Value matrix_of(const Value& e, const Value& p) {
   require(e.type.is_vector() && p.type.is_vector(), "matrix_of");

@@ -2,19 +2,38 @@
 
 #include <algorithm>
 
-#include "core/factor.h"
+#include "core/fraction.h"
 
 namespace dc::core {
 
 namespace {
+
 bool contains(const std::vector<GiNaC::ex>& v, const GiNaC::ex& e) {
   return std::any_of(v.begin(), v.end(), [&](const GiNaC::ex& x) { return x.is_equal(e); });
 }
-bool has_conjugate(const GiNaC::ex& e) {
-  if (is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "conjugate") return true;
-  for (size_t i = 0; i < e.nops(); ++i)
-    if (has_conjugate(e.op(i))) return true;
-  return false;
+
+// c once, up to sign; a non-zero number is no condition (the number 0 is kept: it never holds)
+void add_condition(std::vector<GiNaC::ex>& conditions, const GiNaC::ex& c) {
+  if (is_a<GiNaC::numeric>(c) && !c.is_zero()) return;
+  if ((is_a<GiNaC::mul>(c) || is_a<GiNaC::add>(c)) && contains(conditions, GiNaC::expand(-c))) return;
+  if (!contains(conditions, c)) conditions.push_back(c);
+}
+
+// c != 0 wherever every factor f is defined and non-zero: c^m = prod f^(m k) for the m that
+// makes every m k an integer (a root's branch then plays no part: sqrt(1 - x^2)^2 is
+// (1 - x)(1 + x)). By FLINT for rational functions, GiNaC's expansion otherwise.
+bool multiplies_back(const GiNaC::ex& c, const Factoring& factors) {
+  GiNaC::numeric m = 1;
+  for (const auto& [f, k] : factors) {
+    if (!k.is_rational() || !k.is_positive()) return false;
+    m = GiNaC::lcm(m, k.denom());
+  }
+  if (m > 4) return false;  // no proposal needs more than square roots
+  GiNaC::ex product = 1;
+  for (const auto& [f, k] : factors) product *= GiNaC::pow(f, k * m);
+  const GiNaC::ex power = GiNaC::pow(c, m);
+  if (const auto same = equal_rational_functions(power, product)) return *same;
+  return GiNaC::expand(power - product).is_zero();
 }
 
 }  // namespace
@@ -30,44 +49,22 @@ void Domain::require_nonnegative(const GiNaC::ex& e) {
 }
 
 std::vector<GiNaC::ex> nonzero_conditions(const Domain& d) {
-  std::vector<GiNaC::ex> factors;
-  auto add_factor = [&](GiNaC::ex f) {
-    if (is_a<GiNaC::numeric>(f)) return;
-    // a factor and its negative vanish together: keep one sign
-    if (is_a<GiNaC::mul>(f) || is_a<GiNaC::add>(f)) {
-      GiNaC::ex neg = GiNaC::expand(-f);
-      if (contains(factors, neg)) return;
-    }
-    if (!contains(factors, f)) factors.push_back(f);
-  };
-  // rational functions: FLINT's factorisation, checked (factor.h)
-  const auto flint = numerator_factors(d.nonzero);
-  for (std::size_t i = 0; i < d.nonzero.size(); ++i)
-    if (flint[i])
-      for (const auto& f : *flint[i]) add_factor(f);
-  // the rest (roots, sin and cos ...): GiNaC's factor(), far too slow on large expressions,
-  // which are kept whole instead
-  constexpr size_t kFactorable = 64;
-  for (std::size_t i = 0; i < d.nonzero.size(); ++i) {
-    if (flint[i]) continue;
-    const GiNaC::ex n = GiNaC::expand(GiNaC::normal(d.nonzero[i]).numer());
-    const size_t terms = is_a<GiNaC::add>(n) ? n.nops() : 1;
-    // GiNaC 1.8's factor() crashes on conjugate(): what holds one is kept whole
-    const GiNaC::ex f = terms <= kFactorable && !has_conjugate(n) ? GiNaC::factor(n) : n;
-    GiNaC::exvector parts;
-    if (is_a<GiNaC::mul>(f)) {
-      for (size_t k = 0; k < f.nops(); ++k) parts.push_back(f.op(k));
-    } else {
-      parts.push_back(f);
-    }
-    for (auto p : parts) {
-      if (is_a<GiNaC::power>(p) && p.op(1).info(GiNaC::info_flags::posint)) p = p.op(0);
-      // sqrt(e) != 0 iff e != 0
-      if (is_a<GiNaC::power>(p) && p.op(1).is_equal(GiNaC::ex(GiNaC::numeric(1, 2)))) p = p.op(0);
-      add_factor(GiNaC::expand(p));
-    }
+  std::vector<GiNaC::ex> out;
+  for (const auto& e : d.nonzero) add_condition(out, numerator(e));
+  return out;
+}
+
+std::vector<GiNaC::ex> split_conditions(const std::vector<GiNaC::ex>& conditions,
+                                        const std::vector<std::optional<Factoring>>& proposals) {
+  std::vector<GiNaC::ex> out;
+  for (std::size_t i = 0; i < conditions.size(); ++i) {
+    const std::optional<Factoring>* p = i < proposals.size() ? &proposals[i] : nullptr;
+    if (p && *p && multiplies_back(conditions[i], **p))
+      for (const auto& [f, k] : **p) add_condition(out, f);
+    else
+      add_condition(out, conditions[i]);
   }
-  return factors;  // in the order found; reports sort them as printed
+  return out;
 }
 
 }  // namespace dc::core

@@ -3,7 +3,7 @@
 #include <map>
 
 #include "core/algebra.h"
-#include "core/rational_identity.h"
+#include "core/fraction.h"
 
 namespace dc::core {
 
@@ -23,12 +23,18 @@ class Evaluator {
  private:
   GiNaC::ex scalar(const TermPtr& t) { return eval(*t).s(); }
 
-  GiNaC::ex nonzero_divisor(const GiNaC::ex& s) {
+  GiNaC::ex nonzero_divisor(const GiNaC::ex& s, const char* what = "division by zero") {
     // FLINT decides rational functions without GiNaC's expand (slow on the squared norm of a
     // product of quaternions)
     const auto zero = equal_rational_functions(s, 0);
-    if (zero ? *zero : GiNaC::expand(s).is_zero()) throw EvalError(EvalError::Kind::division_by_zero, "division by zero");
+    if (zero ? *zero : GiNaC::expand(s).is_zero()) throw EvalError(EvalError::Kind::division_by_zero, what);
     return s;
+  }
+
+  // x, refused if |x|^2 is identically zero (N(x) and inv(x) divide by it)
+  const Value& nonzero_norm(const Value& x) {
+    nonzero_divisor(alg::norm2(x));
+    return x;
   }
 
   // GiNaC signals 0^0, poles (tan(pi/2)) and the like with std exceptions from its automatic
@@ -39,8 +45,6 @@ class Evaluator {
     } catch (const EvalError&) {
       throw;
     } catch (const LimitError&) {
-      throw;
-    } catch (const std::bad_alloc&) {
       throw;
     } catch (const GiNaC::pole_error& e) {
       throw EvalError(EvalError::Kind::undefined, std::string("undefined value (a pole): ") + e.what());
@@ -79,19 +83,11 @@ class Evaluator {
       case Op::dot: return Value::scalar(A::dot(eval(*a[0]), eval(*a[1])));
       case Op::cross: return A::cross(eval(*a[0]), eval(*a[1]));
       case Op::skew: return A::skew(eval(*a[0]));
-      case Op::normalize: {
-        Value x = eval(*a[0]);
-        nonzero_divisor(A::norm2(x));
-        return A::normalize(x, domain_);
-      }
+      case Op::normalize: return A::normalize(nonzero_norm(eval(*a[0])), domain_);
       case Op::pure: return A::pure(eval(*a[0]));
       case Op::promote: return A::promote(eval(*a[0]));
       case Op::conj: return A::conj(eval(*a[0]));
-      case Op::inv: {
-        Value q = eval(*a[0]);
-        nonzero_divisor(A::norm2(q));
-        return A::inv(q, domain_);
-      }
+      case Op::inv: return A::inv(nonzero_norm(eval(*a[0])), domain_);
       case Op::re: return A::re(eval(*a[0]));
       case Op::vec: return A::vec(eval(*a[0]));
       case Op::norm: return Value::scalar(A::norm(eval(*a[0]), domain_));
@@ -124,10 +120,7 @@ class Evaluator {
       case Op::entry: return Value::scalar(eval(*a[0]).c.at(static_cast<std::size_t>(t.n)));
       case Op::matinv: {
         Value m = eval(*a[0]);
-        const GiNaC::ex det = A::det(m);
-        const auto singular = equal_rational_functions(det, 0);
-        if (singular ? *singular : GiNaC::expand(det).is_zero())
-          throw EvalError(EvalError::Kind::division_by_zero, "inv: the matrix is singular (its determinant is identically 0)");
+        nonzero_divisor(A::det(m), "inv: the matrix is singular (its determinant is identically 0)");
         return A::matrix_inverse(m, domain_);
       }
       case Op::exp: return Value::scalar(GiNaC::exp(scalar(a[0])));
@@ -154,7 +147,7 @@ class Evaluator {
       case Op::qexp: return A::quaternion_exp(eval(*a[0]), domain_);
       case Op::qlog: {
         Value q = eval(*a[0]);
-        nonzero_divisor(A::norm2(A::vec(q)));
+        nonzero_norm(A::vec(q));
         return A::quaternion_log(q, domain_);
       }
     }

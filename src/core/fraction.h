@@ -1,60 +1,40 @@
 #pragma once
-// Rational functions as fractions of FLINT polynomials: the common ground of the core's fast
-// identity check (rational_identity.h), the factoring of divisors into side conditions
-// (factor.h) and lowest terms (below). A Fraction num/den denotes the expression wherever
-// den != 0; conversion cancels nothing, so equal denominators are recognised and kept as they
-// are, and only lowest_terms() pays for gcds (FLINT's, far faster than GiNaC's).
-#include "core/polynomial.h"
+// Rational functions in FLINT: the core's one conversion from GiNaC to FLINT's fmpq_mpoly, and
+// the three questions it answers with it. GiNaC's normal() computes polynomial gcds of
+// everything it touches and becomes the bottleneck on products of rotation matrices; here an
+// expression is brought to a fraction num/den without any gcd (equal denominators are
+// recognised and kept, each distinct subexpression converted once), and a/b = c/d is decided by
+// a d = c b in exact FLINT arithmetic, measured ~45x faster than GiNaC's expand on large products.
+// Only lowest_terms pays for a gcd (FLINT's, far faster than GiNaC's).
+//
+// The polynomial ring is Q[the expression's symbols], ordered by name (symbol_order.h): the
+// signs FLINT gives a gcd follow the ring's order, which must be the same in every run.
+#include <ginac/ginac.h>
 
 #include <optional>
-#include <unordered_map>
-#include <unordered_set>
 #include <utility>
-#include <vector>
 
 namespace dc::core {
 
-struct Fraction {
-  Poly num, den;
-};
+/// true / false when both are rational functions with rational coefficients in symbols;
+/// nullopt when either holds anything else (roots, functions, pi, floating-point numbers) or a
+/// denominator that is the zero polynomial.
+std::optional<bool> equal_rational_functions(const GiNaC::ex& a, const GiNaC::ex& b);
 
-struct ExHash {
-  std::size_t operator()(const GiNaC::ex& e) const { return e.gethash(); }
-};
-using ExSet = std::unordered_set<GiNaC::ex, ExHash, GiNaC::ex_is_equal>;
+/// e is zero as a function: decided by FLINT for rational functions, by GiNaC's expand and
+/// normal for anything else.
+bool identically_zero(const GiNaC::ex& e);
 
-/// Adds the symbols of e to out (once each) and clears ok unless e is a rational function with
-/// rational coefficients in symbols. Each distinct node is visited once (seen): the expressions
-/// are DAGs with much sharing.
-void collect_rational_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& out, bool& ok, ExSet& seen);
-
-/// Converts expressions of one ring to fractions, each distinct subexpression once: a product
-/// of quaternions refers to each factor's components many times, and converting every node
-/// once keeps the work linear in the size of the DAG.
-class FractionConverter {
- public:
-  explicit FractionConverter(const PolyRing& ring) : ring_(ring) {}
-  /// nullopt if e is not a rational function in the ring's symbols, or divides by the zero
-  /// polynomial.
-  std::optional<Fraction> convert(const GiNaC::ex& e);
-
- private:
-  std::optional<Fraction> compute(const GiNaC::ex& e);
-  Poly one() const;
-  Poly power(const Poly& base, long n) const;
-
-  const PolyRing& ring_;
-  std::unordered_map<GiNaC::ex, Fraction, ExHash, GiNaC::ex_is_equal> memo_;
-};
-
-/// e as numerator and denominator without a common factor (FLINT's gcd), the job of GiNaC's
-/// numer_denom() for rational functions, which GiNaC does with much slower gcds; nullopt when e
-/// is not a rational function in symbols (the caller uses GiNaC then). The pair is equal to
-/// e as a rational function; the constant factor may differ from GiNaC's.
-std::optional<std::pair<GiNaC::ex, GiNaC::ex>> reduced_fraction(const GiNaC::ex& e);
-
-/// Numerator and denominator of e without a common factor: reduced_fraction() where e is a
-/// rational function in symbols, GiNaC's numer_denom() for anything else (roots, functions).
+/// Numerator and denominator of e without a common factor, the denominator monic under the
+/// ring's order (1 when it is a constant), so that the same rational function always gives the
+/// same pair whatever form it came in; GiNaC's numer_denom() for what is not a rational
+/// function in symbols (roots, functions).
 std::pair<GiNaC::ex, GiNaC::ex> lowest_terms(const GiNaC::ex& e);
+
+/// The numerator of e as a condition e != 0 states it, expanded: of the fraction without gcds
+/// for a rational function (its denominator's factors are divisors recorded on their own),
+/// GiNaC's normal(e).numer() for anything else. e != 0 exactly where it is != 0, wherever e is
+/// defined.
+GiNaC::ex numerator(const GiNaC::ex& e);
 
 }  // namespace dc::core

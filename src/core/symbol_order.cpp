@@ -17,13 +17,13 @@ bool ByName::operator()(const GiNaC::ex& a, const GiNaC::ex& b) const {
 
 void sort_by_name(std::vector<GiNaC::symbol>& vars) { std::sort(vars.begin(), vars.end(), ByName()); }
 
+void add_symbol(const GiNaC::ex& s, std::vector<GiNaC::symbol>& out) {
+  if (std::none_of(out.begin(), out.end(), [&](const GiNaC::symbol& o) { return s.is_equal(o); }))
+    out.push_back(GiNaC::ex_to<GiNaC::symbol>(s));
+}
+
 void add_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& out) {
-  if (is_a<GiNaC::symbol>(e)) {
-    for (const auto& s : out)
-      if (e.is_equal(s)) return;
-    out.push_back(GiNaC::ex_to<GiNaC::symbol>(e));
-    return;
-  }
+  if (is_a<GiNaC::symbol>(e)) add_symbol(e, out);
   for (size_t i = 0; i < e.nops(); ++i) add_symbols(e.op(i), out);
 }
 

@@ -18,6 +18,10 @@ struct ByName {
 
 void sort_by_name(std::vector<GiNaC::symbol>& vars);
 
+/// Appends the symbol s to out unless out holds it already: the one "add the symbol if it is not
+/// there yet" (lists of symbols are short, a few dozen at most: a linear search).
+void add_symbol(const GiNaC::ex& s, std::vector<GiNaC::symbol>& out);
+
 /// Appends every symbol of e that out does not hold yet.
 void add_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& out);
 

@@ -2,17 +2,14 @@
 
 #include <set>
 
+#include "core/symbol_order.h"
+
 namespace dc::core {
 
 namespace {
 void collect(const Term& t, std::vector<GiNaC::symbol>& out, std::set<const Term*>& seen) {
   if (!seen.insert(&t).second) return;
-  if (t.op == Op::symbol) {
-    const auto& s = GiNaC::ex_to<GiNaC::symbol>(t.atom);
-    for (const auto& o : out)
-      if (o.is_equal(s)) return;
-    out.push_back(s);
-  }
+  if (t.op == Op::symbol) add_symbol(t.atom, out);
   for (const auto& a : t.args) collect(*a, out, seen);
 }
 }  // namespace

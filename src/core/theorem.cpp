@@ -1,10 +1,10 @@
 #include "core/theorem.h"
 
 #include <algorithm>
+#include <numeric>
 #include <stdexcept>
 
 #include "core/fraction.h"
-#include "core/rational_identity.h"
 #include "core/symbol_order.h"
 
 namespace dc::core {
@@ -14,11 +14,8 @@ std::optional<Theorem> prove_equal(const Statement& statement) {
   if (!(lhs.type == rhs.type)) return std::nullopt;
   for (size_t i = 0; i < lhs.c.size(); ++i) {
     // the fast path for rational functions (FLINT); GiNaC's normal() for everything else
-    if (const auto same = equal_rational_functions(lhs.c[i], rhs.c[i])) {
-      if (!*same) return std::nullopt;
-      continue;
-    }
-    if (!GiNaC::normal(GiNaC::expand(lhs.c[i] - rhs.c[i])).is_zero()) return std::nullopt;
+    const auto same = equal_rational_functions(lhs.c[i], rhs.c[i]);
+    if (same ? !*same : !GiNaC::normal(GiNaC::expand(lhs.c[i] - rhs.c[i])).is_zero()) return std::nullopt;
   }
   Theorem t(statement);
   t.nonzero_ = nonzero_conditions(statement.domain());
@@ -88,10 +85,9 @@ bool verify_zero(const GiNaC::ex& p, const ZeroProof& proof, const Setting& s, s
       return verify_zero(proof.factor, *proof.sub, s, used, depth + 1);
     }
     case ZeroProof::Kind::sign: {
-      if (!proof.sub || !is_a<GiNaC::symbol>(proof.t)) return false;
-      bool t_nonneg = false;
-      for (const auto& v : s.nonnegative_variables()) t_nonneg = t_nonneg || proof.t.is_equal(v);
-      if (!t_nonneg || proof.u.has(proof.t)) return false;
+      const auto& nonneg = s.nonnegative_variables();
+      const bool t_nonneg = std::any_of(nonneg.begin(), nonneg.end(), [&](const GiNaC::symbol& v) { return proof.t.is_equal(v); });
+      if (!proof.sub || !is_a<GiNaC::symbol>(proof.t) || !t_nonneg || proof.u.has(proof.t)) return false;
       const GiNaC::ex diff = proof.t - proof.u;
       if (!GiNaC::expand(p - diff).is_zero() && !GiNaC::expand(p + diff).is_zero()) return false;
       std::vector<int> local;
@@ -114,7 +110,7 @@ Setting make_setting(const Statement& statement, const std::vector<std::size_t>&
 
 Setting make_premise_setting(const Statement& statement, const std::vector<GiNaC::ex>& also) {
   std::vector<std::size_t> all(statement.premises().size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  std::iota(all.begin(), all.end(), std::size_t{0});
   return Setting::build(statement, false, all, also);
 }
 
@@ -144,13 +140,11 @@ Setting Setting::build(const Statement& statement, bool claim, const std::vector
       if (p.relation == R::eq) {
         s.generators_.push_back(GiNaC::expand(num));
         s.generator_premise_.push_back(int(i));
-      } else if (p.relation == R::ge || p.relation == R::gt || p.relation == R::le || p.relation == R::lt) {
+      } else if (p.relation != R::ne && den.is_equal(GiNaC::ex(1))) {
         // e >= 0 with e = lhs - rhs (or rhs - lhs for <=, <); only usable when e is a polynomial
-        if (den.is_equal(GiNaC::ex(1))) {
-          const bool flip = p.relation == R::le || p.relation == R::lt;
-          s.nonnegative_.push_back(GiNaC::expand(flip ? -num : num));
-          s.nonnegative_premise_.push_back(int(i));
-        }
+        const bool flip = p.relation == R::le || p.relation == R::lt;
+        s.nonnegative_.push_back(GiNaC::expand(flip ? -num : num));
+        s.nonnegative_premise_.push_back(int(i));
       }
     }
   }
@@ -182,6 +176,12 @@ std::optional<Theorem> prove_under_premises(const Setting& setting, const std::v
   std::sort(used.begin(), used.end());
   used.erase(std::unique(used.begin(), used.end()), used.end());
   for (int i : used) t.hypotheses_.push_back(setting.premises()[size_t(i)].name);
+  return t;
+}
+
+Theorem factor_conditions(const Theorem& theorem, const std::vector<std::optional<Factoring>>& proposals) {
+  Theorem t = theorem;
+  t.nonzero_ = split_conditions(theorem.nonzero_, proposals);
   return t;
 }
 

@@ -99,10 +99,11 @@ class Theorem {
   friend std::optional<Theorem> prove_equal(const Statement&);
   friend std::optional<Theorem> prove_under_premises(const Setting&, const std::vector<ZeroProof>&);
   friend std::optional<Theorem> discharge(const Theorem&, const Infeasibility&);
+  friend Theorem factor_conditions(const Theorem&, const std::vector<std::optional<Factoring>>&);
 };
 
 /// lhs - rhs is identically zero as a rational function, component by component. The
-/// conditions are the statement's domain.
+/// conditions are the statement's domain (nonzero_conditions: the divisors' numerators, whole).
 std::optional<Theorem> prove_equal(const Statement& statement);
 
 /// The same for two terms without premises, evaluated here.
@@ -112,5 +113,9 @@ std::optional<Theorem> prove_equal(const TermPtr& lhs, const TermPtr& rhs, const
 /// each checked against the setting. The theorem names the premises the proofs used; its
 /// conditions are the statement's domain and the denominators the numerators were cleared of.
 std::optional<Theorem> prove_under_premises(const Setting& setting, const std::vector<ZeroProof>& proofs);
+
+/// The same theorem with each condition c != 0 (in the order of nonzero()) split into the
+/// factors its proposal names, where they multiply back to c (domain.h, split_conditions).
+Theorem factor_conditions(const Theorem& theorem, const std::vector<std::optional<Factoring>>& proposals);
 
 }  // namespace dc::core

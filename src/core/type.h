@@ -2,8 +2,6 @@
 // The shapes derivcheck computes with. A vector is a 3x1 matrix and a row vector a 1x3 one, so
 // that one matrix product covers matrix-vector, outer (x y^T) and inner (x^T y) products; a 1x1
 // result collapses to a scalar. Quaternions are their own kind: (scalar, vector) pairs.
-#include <string>
-
 namespace dc::core {
 
 struct Type {
@@ -26,9 +24,6 @@ struct Type {
 
   /// Number of scalar components (a quaternion has four: w, x, y, z).
   unsigned size() const { return is_quaternion() ? 4 : (is_scalar() ? 1 : rows * cols); }
-
-  /// "scalar", "vector", "row vector", "3x3 matrix", "quaternion": the words diagnostics use.
-  std::string name() const;
 
   friend bool operator==(const Type&, const Type&) = default;
 };

@@ -4,6 +4,7 @@
 // components of two values.
 #include <ginac/ginac.h>
 
+#include <stdexcept>
 #include <vector>
 
 #include "core/type.h"
@@ -19,7 +20,10 @@ struct Value {
   static Value vector(const GiNaC::ex& x, const GiNaC::ex& y, const GiNaC::ex& z) {
     return {Type::vector(), {x, y, z}};
   }
-  static Value matrix(unsigned rows, unsigned cols, std::vector<GiNaC::ex> entries);
+  static Value matrix(unsigned rows, unsigned cols, std::vector<GiNaC::ex> entries) {
+    if (entries.size() != rows * cols) throw std::logic_error("Value::matrix: wrong number of entries");
+    return {Type::matrix(rows, cols), std::move(entries)};
+  }
   static Value quaternion(const GiNaC::ex& w, const GiNaC::ex& x, const GiNaC::ex& y,
                           const GiNaC::ex& z) {
     return {Type::quaternion(), {w, x, y, z}};

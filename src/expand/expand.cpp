@@ -905,7 +905,7 @@ Outcome expand_in_file(const std::string& path, const std::string& text, const R
   const check::BlockResult& r = out.checked.blocks[out.block_index];
   out.proved = !out.checked.bad_input && r.well_typed && r.steps.size() + 1 == steps.size() &&
                std::all_of(r.steps.begin(), r.steps.end(),
-                           [](const check::StepResult& s) { return s.verdict() == core::Verdict::proved && s.uncited.empty(); });
+                           [](const check::StepResult& s) { return s.verdict() == check::Verdict::proved && s.uncited.empty(); });
   // LaTeX: the block rendered as `derivcheck latex` renders it, in the file's notation
   check::RunResult run;
   run.files.push_back(out.checked);

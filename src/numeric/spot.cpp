@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "core/symbol_order.h"
 #include "numeric/evaluate.h"
 #include "numeric/tape.h"
 
@@ -19,11 +20,7 @@ constexpr std::uint64_t kDrawsPerPoint = 20;
 
 std::vector<GiNaC::symbol> symbols_of_step(const core::Term& lhs, const core::Term& rhs) {
   std::vector<GiNaC::symbol> out = core::symbols_of(lhs);
-  for (const auto& s : core::symbols_of(rhs)) {
-    bool seen = false;
-    for (const auto& t : out) seen = seen || t.is_equal(s);
-    if (!seen) out.push_back(s);
-  }
+  for (const auto& s : core::symbols_of(rhs)) core::add_symbol(s, out);
   return out;
 }
 

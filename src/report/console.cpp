@@ -8,7 +8,7 @@ namespace dc::report {
 
 namespace {
 
-using core::Verdict;
+using check::Verdict;
 
 struct Style {
   bool on;
@@ -56,7 +56,7 @@ void print_step(std::ostream& out, const check::StepResult& s, const check::Bloc
                 const Style& st, const ConsoleOptions& opt, bool read_from_tex) {
   out << "      " << mark(s.verdict(), st) << " ";
   if (b.kind == "derivation" || b.steps.size() > 1) out << "step " << s.index << ", ";
-  out << step_location(path, s) << ": " << core::verdict_name(s.verdict());
+  out << step_location(path, s) << ": " << check::verdict_name(s.verdict());
   if (s.counterexample && !s.counterexample->exact) out << " (numerically)";
   std::vector<std::string> conds;
   for (const auto& c : s.shown_conditions) conds.push_back(elide_condition(c.text));
@@ -139,7 +139,7 @@ void print_block(std::ostream& out, const check::BlockResult& b, const std::stri
   if (!b.well_typed) out << ": not checked (errors above)";
   else if (!b.met) {
     const bool all_proved = !b.steps.empty() && std::all_of(b.steps.begin(), b.steps.end(), [](const auto& s) {
-      return s.verdict() == core::Verdict::proved;
+      return s.verdict() == check::Verdict::proved;
     });
     if (b.expect == syntax::Expectation::refuted) out << ": NOT REFUTED";
     else if (all_proved) out << ": NOT MET (--strict: a step needs an assumption it does not cite)";

@@ -10,7 +10,7 @@ namespace dc::report {
 
 namespace {
 
-using core::Verdict;
+using check::Verdict;
 
 constexpr std::size_t kMaxDetail = 240;  // one line each: a long counterexample is cut
 
@@ -55,7 +55,7 @@ void print_internal_error(std::ostream& out, const std::string& path, const std:
 }
 
 std::string what_failed(const check::StepResult& s) {
-  std::string t(core::verdict_name(s.verdict()));
+  std::string t(check::verdict_name(s.verdict()));
   if (s.counterexample) {
     std::string at;
     for (const auto& a : s.counterexample->point) at += (at.empty() ? "" : ", ") + a.name + " = " + a.value;

@@ -5,6 +5,7 @@
 
 #include "check/format.h"
 #include "report/summary.h"
+#include "sema/type_name.h"
 
 namespace dc::report {
 
@@ -83,7 +84,7 @@ Json step(const check::StepResult& s) {
   j["column"] = s.column;
   j["lhs_text"] = s.lhs_text;
   j["rhs_text"] = s.rhs_text;
-  j["verdict"] = std::string(core::verdict_name(s.verdict()));
+  j["verdict"] = std::string(check::verdict_name(s.verdict()));
   j["type"] = s.type;
   j["nonzero"] = strings(s.nonzero);
   j["nonnegative"] = strings(s.nonnegative);
@@ -156,7 +157,7 @@ Json file(const check::FileResult& f) {
     }
     emits.push_back(Json{{"name", e.name},
                          {"line", e.line},
-                         {"type", e.value.type.name()},
+                         {"type", sema::type_name(e.value.type)},
                          {"value", comps.empty() ? std::string() : check::join_value(e.value.type, comps)},
                          {"components", strings(comps)},
                          {"nonzero", strings(e.nonzero)},

@@ -11,7 +11,7 @@ namespace dc::report {
 
 namespace {
 
-using core::Verdict;
+using check::Verdict;
 
 // A residual can be megabytes of polynomial; CI views choke on that, and the JSON report has it
 // whole.
@@ -131,7 +131,7 @@ const check::StepResult* failing_step(const check::BlockResult& b) {
 /// What a reader of a CI log needs about one step to fix it without rerunning: the claim,
 /// where it fails, by how much, and what might help.
 std::string step_details(const std::string& path, const check::StepResult& s) {
-  std::string t = step_name(path, s) + ": " + std::string(core::verdict_name(s.verdict()));
+  std::string t = step_name(path, s) + ": " + std::string(check::verdict_name(s.verdict()));
   if (s.counterexample && !s.counterexample->exact) t += " (numerically)";
   t += "\n  claimed: " + s.lhs_text + " = " + s.rhs_text + "\n";
   if (!s.cited.empty()) t += "  cited: " + join(s.cited, ", ") + "\n";
@@ -167,8 +167,8 @@ void add_failure(pugi::xml_node tc, const check::BlockResult& b, const std::stri
     for (const auto& s : b.steps) {
       if (s.verdict() == Verdict::proved) continue;
       if (wrong++ == 0) {
-        message = step_name(path, s) + ": " + std::string(core::verdict_name(s.verdict()));
-        type = std::string(core::verdict_name(s.verdict()));
+        message = step_name(path, s) + ": " + std::string(check::verdict_name(s.verdict()));
+        type = std::string(check::verdict_name(s.verdict()));
       }
       details += step_details(path, s);
     }

@@ -13,12 +13,12 @@ Summary summarize(const check::RunResult& run) {
       s.blocks_met += b.met;
       for (const auto& st : b.steps) {
         switch (st.verdict()) {
-          case core::Verdict::proved: ++s.proved; break;
-          case core::Verdict::refuted: ++s.refuted; break;
-          case core::Verdict::unknown: ++s.unknown; break;
-          case core::Verdict::vacuous: ++s.vacuous; break;
-          case core::Verdict::limit: ++s.limit; break;
-          case core::Verdict::error: ++s.error; break;
+          case check::Verdict::proved: ++s.proved; break;
+          case check::Verdict::refuted: ++s.refuted; break;
+          case check::Verdict::unknown: ++s.unknown; break;
+          case check::Verdict::vacuous: ++s.vacuous; break;
+          case check::Verdict::limit: ++s.limit; break;
+          case check::Verdict::error: ++s.error; break;
         }
       }
     }

@@ -7,17 +7,9 @@
 #include <string>
 #include <utility>
 
-#include "core/polynomial.h"
+#include "search/polynomial.h"
 
 namespace dc::search {
-
-// FLINT polynomials and their conversion live in the core (which uses them for fast exact
-// identity checks); the search only computes with them.
-using core::Poly;
-using core::PolyRing;
-using core::Rational;
-using core::to_ex;
-using core::to_poly;
 
 namespace {
 

@@ -37,7 +37,7 @@ struct MembershipResult {
 /// is the normal form of f modulo the reduced Groebner basis (unique, non-zero, expanded) and
 /// cofactors is empty. When limit, cofactors is empty and remainder is 0.
 /// Throws std::invalid_argument if f or a generator is not a polynomial with rational
-/// coefficients in vars (see to_poly in core/polynomial.h), or if vars repeats a symbol.
+/// coefficients in vars (see to_poly in search/polynomial.h), or if vars repeats a symbol.
 MembershipResult ideal_membership(const GiNaC::ex& f, const std::vector<GiNaC::ex>& gens,
                                   const std::vector<GiNaC::symbol>& vars, const Budget& budget = {});
 

@@ -8,6 +8,7 @@
 #include "diag/render.h"
 #include "sema/builtins.h"
 #include "sema/raw_tex.h"
+#include "sema/type_name.h"
 #include "syntax/parser.h"
 
 namespace dc::sema {
@@ -92,7 +93,7 @@ class Elaborator {
       if (d.kind == DK::quaternion && t->type.is_scalar()) t = promote(t);
       if (!(t->type == want))
         error(Code::shape_mismatch, d.init->span,
-              "'" + n.text + "' is declared a " + want.name() + " but its value is a " + t->type.name());
+              "'" + n.text + "' is declared a " + type_name(want) + " but its value is a " + type_name(t->type));
       bind(n, Binding{Binding::Kind::value, t, nullptr, n.span}, true);
       return;
     }
@@ -278,7 +279,7 @@ class Elaborator {
       auto [l, r] = unify_sides(terms[i - 1], terms[i]);
       if (!(l->type == r->type)) {
         sink_.error(Code::shape_mismatch, b.steps[i].span,
-                    "the two sides have different shapes: " + terms[i - 1]->type.name() + " and " + terms[i]->type.name(),
+                    "the two sides have different shapes: " + type_name(terms[i - 1]->type) + " and " + type_name(terms[i]->type),
                     {"the side before '=' is at " + diag::position(src_, b.steps[i - 1].span)});
         continue;
       }
@@ -296,9 +297,9 @@ class Elaborator {
     std::tie(l, r) = unify_sides(l, r);
     if (!(l->type == r->type))
       error(Code::shape_mismatch, a.relation.span,
-            "the two sides have different shapes: " + l->type.name() + " and " + r->type.name());
+            "the two sides have different shapes: " + type_name(l->type) + " and " + type_name(r->type));
     if (a.relation.kind != RK::eq && a.relation.kind != RK::ne && !l->type.is_scalar())
-      error(Code::shape_mismatch, a.relation.span, "an inequality compares scalars, not a " + l->type.name());
+      error(Code::shape_mismatch, a.relation.span, "an inequality compares scalars, not a " + type_name(l->type));
     return {a.name.text, a.relation.kind, l, r, &a};
   }
 
@@ -417,7 +418,7 @@ class Elaborator {
       case K::div: {
         TermPtr a = elab(*e.args[0]), b = elab(*e.args[1]);
         if (!b->type.is_scalar())
-          error(Code::division_by_non_scalar, e.args[1]->span, "cannot divide by a " + b->type.name(),
+          error(Code::division_by_non_scalar, e.args[1]->span, "cannot divide by a " + type_name(b->type),
                 {"'/' divides by scalars only; for a quaternion use *inv(q), for a matrix its inverse"});
         if (b->op == Op::number && b->atom.is_zero()) error(Code::division_by_zero, e.args[1]->span, "division by zero");
         if (a->op == Op::number && b->op == Op::number)
@@ -428,7 +429,7 @@ class Elaborator {
       case K::transpose: {
         TermPtr a = elab(*e.args[0]);
         if (!a->type.is_matrix())
-          error(Code::shape_mismatch, e.span, "cannot transpose a " + a->type.name(),
+          error(Code::shape_mismatch, e.span, "cannot transpose a " + type_name(a->type),
                 {"^T applies to vectors and matrices"});
         return Term::make(Op::transpose, Type::matrix(a->type.cols, a->type.rows), {a});
       }
@@ -454,17 +455,17 @@ class Elaborator {
       case K::pair: {
         TermPtr s = elab(*e.args[0]), v = elab(*e.args[1]);
         if (!s->type.is_scalar())
-          error(Code::shape_mismatch, e.args[0]->span, "the first part of a quaternion (s, v) is a scalar, found a " + s->type.name());
+          error(Code::shape_mismatch, e.args[0]->span, "the first part of a quaternion (s, v) is a scalar, found a " + type_name(s->type));
         if (is_zero_literal(*v)) v = Term::make(Op::vector_lit, Type::vector(), {number(0), number(0), number(0)});
         if (!v->type.is_vector())
-          error(Code::shape_mismatch, e.args[1]->span, "the second part of a quaternion (s, v) is a vector, found a " + v->type.name());
+          error(Code::shape_mismatch, e.args[1]->span, "the second part of a quaternion (s, v) is a vector, found a " + type_name(v->type));
         return Term::make(Op::pair, Type::quaternion(), {s, v});
       }
       case K::index: return index(e);
       case K::bars: {
         TermPtr a = elab(*e.args[0]);
         if (a->type.is_matrix() && !a->type.is_vector())
-          error(Code::shape_mismatch, e.span, "|...| of a " + a->type.name() + " is not defined",
+          error(Code::shape_mismatch, e.span, "|...| of a " + type_name(a->type) + " is not defined",
                 {"|x| is the norm of a vector or quaternion, or the absolute value of a scalar; use det() for a determinant"});
         return Term::make(Op::norm, Type::scalar(), {a});
       }
@@ -474,7 +475,7 @@ class Elaborator {
 
   TermPtr scalar_arg(const Expr& e, std::string_view what) {
     TermPtr t = elab(e);
-    if (!t->type.is_scalar()) error(Code::shape_mismatch, e.span, std::string(what) + " must be a scalar, found a " + t->type.name());
+    if (!t->type.is_scalar()) error(Code::shape_mismatch, e.span, std::string(what) + " must be a scalar, found a " + type_name(t->type));
     return t;
   }
 
@@ -503,7 +504,7 @@ class Elaborator {
     const bool sub = e.kind == K::sub;
     if (!(a->type == b->type))
       error(Code::shape_mismatch, e.span,
-            std::string("cannot ") + (sub ? "subtract a " : "add a ") + b->type.name() + (sub ? " from a " : " to a ") + a->type.name());
+            std::string("cannot ") + (sub ? "subtract a " : "add a ") + type_name(b->type) + (sub ? " from a " : " to a ") + type_name(a->type));
     if (a->op == Op::number && b->op == Op::number) {
       const auto x = GiNaC::ex_to<GiNaC::numeric>(a->atom), y = GiNaC::ex_to<GiNaC::numeric>(b->atom);
       return number(sub ? x - y : x + y);
@@ -528,16 +529,16 @@ class Elaborator {
         error(Code::shape_mismatch, e.span, "cannot multiply a vector by a vector",
               {"use dot(x, y) for the scalar product, cross(x, y) for the vector product, x*y^T for the outer product, "
                "or pure(x)*pure(y) for the quaternion product"});
-      error(Code::shape_mismatch, e.span, "cannot multiply a " + ta.name() + " by a " + tb.name(),
+      error(Code::shape_mismatch, e.span, "cannot multiply a " + type_name(ta) + " by a " + type_name(tb),
             {"the number of columns on the left must equal the number of rows on the right"});
     }
     if (ta.is_quaternion() || tb.is_quaternion()) {
       const bool left_vec = ta.is_vector(), right_vec = tb.is_vector();
-      error(Code::shape_mismatch, e.span, "cannot multiply a " + ta.name() + " by a " + tb.name(),
+      error(Code::shape_mismatch, e.span, "cannot multiply a " + type_name(ta) + " by a " + type_name(tb),
             {(left_vec || right_vec) ? "a vector takes part in a quaternion product as pure(x) = (0, x)"
                                      : "quaternions multiply with quaternions and scalars"});
     }
-    error(Code::shape_mismatch, e.span, "cannot multiply a " + ta.name() + " by a " + tb.name());
+    error(Code::shape_mismatch, e.span, "cannot multiply a " + type_name(ta) + " by a " + type_name(tb));
   }
 
   std::optional<long> integer_constant(const Expr& e) {
@@ -600,18 +601,18 @@ class Elaborator {
     long n = 0;
     if (t.is_quaternion() || (t.is_matrix() && (t.rows == 1 || t.cols == 1))) {
       if (at.size() != 1)
-        error(Code::shape_mismatch, e.span, "a " + t.name() + " takes one index, found " + std::to_string(at.size()),
+        error(Code::shape_mismatch, e.span, "a " + type_name(t) + " takes one index, found " + std::to_string(at.size()),
               {t.is_quaternion() ? "q[0] is the scalar part, q[1], q[2], q[3] the vector's components"
                                  : "x[1], x[2], x[3] are the components of a vector"});
       if (t.is_quaternion()) check(0, 0, 3, "a quaternion (0 is the scalar part)");
-      else check(0, 1, long(t.size()), "a " + t.name());
+      else check(0, 1, long(t.size()), "a " + type_name(t));
       n = t.is_quaternion() ? at[0] : at[0] - 1;
     } else {
       if (at.size() != 2)
-        error(Code::shape_mismatch, e.span, "a " + t.name() + " takes two indices, found " + std::to_string(at.size()),
+        error(Code::shape_mismatch, e.span, "a " + type_name(t) + " takes two indices, found " + std::to_string(at.size()),
               {"M[i, j] is the entry in row i, column j"});
-      check(0, 1, long(t.rows), "the rows of a " + t.name());
-      check(1, 1, long(t.cols), "the columns of a " + t.name());
+      check(0, 1, long(t.rows), "the rows of a " + type_name(t));
+      check(1, 1, long(t.cols), "the columns of a " + type_name(t));
       n = (at[0] - 1) * long(t.cols) + (at[1] - 1);
     }
     return Term::make(Op::entry, Type::scalar(), {base}, 0, n);
@@ -622,7 +623,7 @@ class Elaborator {
     auto it = env_.find(e.text);
     if (it == env_.end()) error(Code::unknown_name, e.span.to(e.span), "unknown function '" + e.text + "'", suggest(e.text));
     if (it->second.kind != Binding::Kind::def)
-      error(Code::not_a_function, e.span, "'" + e.text + "' is a " + it->second.term->type.name() + ", not a function",
+      error(Code::not_a_function, e.span, "'" + e.text + "' is a " + type_name(it->second.term->type) + ", not a function",
             {"write a product with '*': " + e.text + "*(...)"});
     const syntax::Def& d = *it->second.def;
     if (d.params.size() != e.args.size())
@@ -666,7 +667,7 @@ class Elaborator {
     auto need = [&](std::size_t i, bool ok, const char* what) {
       if (!ok)
         error(Code::shape_mismatch, e.args[i]->span,
-              "'" + std::string(b.name) + "' expects " + what + ", found a " + a[i]->type.name(), {std::string(b.signature)});
+              "'" + std::string(b.name) + "' expects " + what + ", found a " + type_name(a[i]->type), {std::string(b.signature)});
     };
     auto make = [&](Type t) { return Term::make(b.op, t, a); };
     switch (b.op) {

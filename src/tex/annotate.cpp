@@ -9,7 +9,7 @@ namespace dc::tex {
 
 namespace {
 
-using core::Verdict;
+using check::Verdict;
 
 struct Insertion {
   std::uint32_t offset;
@@ -44,7 +44,7 @@ std::string escaped(const std::string& s) {
 }
 
 std::string why_not_proved(const check::StepResult& s) {
-  std::string why = "derivcheck: line " + std::to_string(s.line) + ": " + std::string(core::verdict_name(s.verdict()));
+  std::string why = "derivcheck: line " + std::to_string(s.line) + ": " + std::string(check::verdict_name(s.verdict()));
   if (s.counterexample) {
     std::string at;
     for (const auto& a : s.counterexample->point) at += (at.empty() ? "" : ", ") + a.name + " = " + a.value;

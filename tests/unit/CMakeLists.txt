@@ -1,6 +1,10 @@
 derivcheck_unit_test(test_core
-  SOURCES core/algebra_test.cpp core/theorem_test.cpp core/polynomial_test.cpp core/factor_test.cpp core/fraction_test.cpp
+  SOURCES core/algebra_test.cpp core/theorem_test.cpp core/conditions_test.cpp core/fraction_test.cpp
   LIBS derivcheck::core)
+# The trusted core stays small: its code lines under the limit src/core/README.md states (a
+# ratchet at today's size; issue 11 asks for under 1,600).
+add_test(NAME core_lines COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/core-lines --max 1820)
+set_tests_properties(core_lines PROPERTIES LABELS unit)
 derivcheck_unit_test(test_numeric
   SOURCES numeric/twin_test.cpp numeric/ball_test.cpp
   LIBS derivcheck::numeric)

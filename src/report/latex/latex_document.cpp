@@ -16,7 +16,7 @@ namespace dc::report::latex {
 
 namespace {
 
-using core::Verdict;
+using check::Verdict;
 
 const char* const kRefutedMark = "\\overset{\\times}{\\neq}";
 const char* const kUnknownMark = "\\overset{?}{=}";

@@ -12,7 +12,7 @@
 #include "diag/render.h"
 
 using namespace dc;
-using core::Verdict;
+using check::Verdict;
 
 using test::first_step;
 using test::run;

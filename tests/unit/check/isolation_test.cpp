@@ -17,7 +17,7 @@
 using dc::check::StepBudget;
 using dc::check::StepJob;
 using dc::check::StepResult;
-using dc::core::Verdict;
+using dc::check::Verdict;
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include "check/premise_shape.h"
 
 using namespace dc;
-using core::Verdict;
+using check::Verdict;
 using GiNaC::ex;
 
 using test::first_step;

@@ -115,7 +115,7 @@ TEST_CASE("conditions: a factor the assumptions imply is not printed, with the p
       "claim c:\n  cross(n, m)/(norm2(n)*norm2(cross(n, m))) = cross(n, m)/norm2(cross(n, m)) by unit_n\nend\n");
   REQUIRE_FALSE(fr.bad_input);
   const auto& s = dc::test::first_step(fr);
-  REQUIRE(s.verdict() == dc::core::Verdict::proved);
+  REQUIRE(s.verdict() == dc::check::Verdict::proved);
   std::vector<std::string> texts;
   for (const auto& c : s.shown_conditions) texts.push_back(c.text);
   CHECK(texts == std::vector<std::string>{"|cross(n, m)|^2 != 0"});
@@ -126,7 +126,7 @@ TEST_CASE("a residual is read back, and survives the step's child process", "[ch
   const FileResult fr = dc::test::run("quaternion q\nclaim c:\n  expect refuted\n  I3/norm2(q) = I3\nend\n");
   REQUIRE_FALSE(fr.bad_input);
   const auto& s = dc::test::first_step(fr);
-  REQUIRE(s.verdict() == dc::core::Verdict::refuted);
+  REQUIRE(s.verdict() == dc::check::Verdict::refuted);
   CHECK(s.residual_shown == "((1 - |q|^2)/|q|^2)*I3");
   REQUIRE(s.residual_form);
   // sent as text from the child, the form's leaves are parsed back in the program

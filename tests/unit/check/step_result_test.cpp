@@ -16,7 +16,7 @@ using dc::core::Op;
 using dc::core::Term;
 using dc::core::TermPtr;
 using dc::core::Type;
-using dc::core::Verdict;
+using dc::check::Verdict;
 
 namespace {
 

@@ -7,7 +7,7 @@
 namespace {
 
 using namespace dc;
-using core::Verdict;
+using check::Verdict;
 
 check::BlockResult block(std::vector<Verdict> verdicts, syntax::Expectation expect = syntax::Expectation::proved) {
   check::BlockResult b;

@@ -10,7 +10,7 @@
 #include "check/check_file.h"
 #include "support/corpus_files.h"
 
-using dc::core::Verdict;
+using dc::check::Verdict;
 
 namespace {
 

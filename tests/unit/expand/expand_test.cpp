@@ -16,7 +16,7 @@
 namespace {
 
 using dc::check::CheckOptions;
-using dc::core::Verdict;
+using dc::check::Verdict;
 
 const std::string kHeader =
     "real q0, a, b\n"

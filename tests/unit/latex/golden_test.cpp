@@ -54,15 +54,15 @@ TEST_CASE("golden: every mark, in align* and in aligned with a custom mark", "[l
   REQUIRE(blocks.size() == 4);
   REQUIRE(blocks[0].name == "unit_rotation");
   for (auto& s : blocks[0].steps) {
-    REQUIRE(s.verdict() == dc::core::Verdict::proved);
+    REQUIRE(s.verdict() == dc::check::Verdict::proved);
     s.used = {"unit"};
     s.counterexample.reset();
     s.residual.clear();
     s.message.clear();
   }
-  CHECK(blocks[1].steps.at(0).verdict() == dc::core::Verdict::refuted);
-  CHECK(blocks[2].steps.at(0).verdict() == dc::core::Verdict::unknown);
-  CHECK(blocks[3].steps.at(0).verdict() == dc::core::Verdict::proved);
+  CHECK(blocks[1].steps.at(0).verdict() == dc::check::Verdict::refuted);
+  CHECK(blocks[2].steps.at(0).verdict() == dc::check::Verdict::unknown);
+  CHECK(blocks[3].steps.at(0).verdict() == dc::check::Verdict::proved);
   dc::test::check_golden(kDir + "marks.tex", dc::report::latex::render_document(run, options()));
   auto o = options();
   o.env = "aligned";

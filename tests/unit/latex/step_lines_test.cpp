@@ -79,7 +79,7 @@ TEST_CASE("lengths for --width", "[latex][lines]") {
 TEST_CASE("the author's \\\\ in a step reaches the printer; the checker ignores it", "[latex][lines]") {
   const auto fr = dc::test::check_text("real a, b\nclaim c:\n  (a + b)^2 = a^2 + 2*a*b \\\\ + b^2\nend\n");
   REQUIRE(fr.blocks.size() == 1);
-  CHECK(fr.blocks[0].steps[0].verdict() == dc::core::Verdict::proved);
+  CHECK(fr.blocks[0].steps[0].verdict() == dc::check::Verdict::proved);
   const auto& step = std::get<dc::syntax::Block>(fr.parsed->ast.items.back()).steps[1];
   REQUIRE(step.breaks.size() == 1);
   const auto& prog = fr.parsed->program;

@@ -15,7 +15,7 @@
 #include "core/theorem.h"
 #include "search/groebner.h"
 #include "core/fraction.h"
-#include "core/polynomial.h"
+#include "search/polynomial.h"
 #include "support/generic.h"
 
 using namespace dc::core;
@@ -24,8 +24,8 @@ using dc::search::groebner_basis;
 using dc::search::ideal_membership;
 using dc::search::Membership;
 using dc::search::MembershipResult;
-using dc::core::Poly;
-using dc::core::PolyRing;
+using dc::search::Poly;
+using dc::search::PolyRing;
 using GiNaC::ex;
 using GiNaC::symbol;
 
@@ -92,7 +92,7 @@ Poly remainder(const Poly& p, const std::vector<Poly>& basis) {
 bool is_reduced_groebner_basis(const std::vector<ex>& gb, const std::vector<ex>& gens, const std::vector<symbol>& vars) {
   const PolyRing ring(vars);
   std::vector<Poly> b;
-  for (const auto& e : gb) b.push_back(*dc::core::to_poly(e, ring));
+  for (const auto& e : gb) b.push_back(*dc::search::to_poly(e, ring));
   for (std::size_t i = 0; i < b.size(); ++i) {
     const Poly li = leading_term(b[i]);
     Poly one(ring);
@@ -120,7 +120,7 @@ bool is_reduced_groebner_basis(const std::vector<ex>& gb, const std::vector<ex>&
     }
   }
   for (const auto& g : gens)
-    if (!remainder(*dc::core::to_poly(g, ring), b).is_zero()) return false;
+    if (!remainder(*dc::search::to_poly(g, ring), b).is_zero()) return false;
   for (const auto& e : gb)
     if (!certify(e, gens, vars)) return false;
   return true;

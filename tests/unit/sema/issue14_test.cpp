@@ -8,7 +8,7 @@
 #include <string>
 
 using namespace dc;
-using core::Verdict;
+using check::Verdict;
 using test::first_step;
 using test::run;
 

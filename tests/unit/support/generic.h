@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/algebra.h"
-#include "core/rational_identity.h"
+#include "core/fraction.h"
 
 namespace dc::test {
 

@@ -6,7 +6,7 @@
 
 namespace {
 
-using dc::core::Verdict;
+using dc::check::Verdict;
 
 dc::check::CheckOptions in_process() {
   dc::check::CheckOptions o;

@@ -14,7 +14,7 @@
 
 #include "check/check_file.h"
 
-using dc::core::Verdict;
+using dc::check::Verdict;
 
 namespace {
 

@@ -1,10 +1,9 @@
 #pragma once
 // Exact polynomials: GiNaC expressions that are polynomials with rational coefficients in an
 // ordered list of symbols, moved into FLINT's sparse fmpq_mpoly, where multiplication and
-// Groebner-basis arithmetic are orders of magnitude faster than on GiNaC trees. The core uses
-// them for exact identities (rational_identity.h) and for factoring divisors (factor.h); the
-// untrusted search for its Groebner bases, whose results go back to the core as GiNaC
-// expressions and are checked there.
+// Groebner-basis arithmetic are orders of magnitude faster than on GiNaC trees. The untrusted
+// search computes with them (groebner.h, factor.h); whatever it finds goes back to the core as
+// GiNaC expressions and is checked there (the core has its own conversion, core/fraction.h).
 //
 // GiNaC comes first: FLINT defines `ulong` as a macro, which must not leak into GiNaC's headers.
 #include <ginac/ginac.h>
@@ -16,7 +15,7 @@
 #include <optional>
 #include <vector>
 
-namespace dc::core {
+namespace dc::search {
 
 /// The ring Q[vars] under degrevlex with vars[0] > vars[1] > ...; owns the FLINT context.
 /// Every Poly keeps a pointer to its ring, so a ring must outlive its polynomials (it can be
@@ -100,4 +99,4 @@ std::optional<Poly> to_poly(const GiNaC::ex& e, const PolyRing& ring);
 /// The expanded GiNaC expression of a polynomial, in the ring's symbols.
 GiNaC::ex to_ex(const Poly& p);
 
-}  // namespace dc::core
+}  // namespace dc::search

@@ -1,4 +1,4 @@
-#include "core/polynomial.h"
+#include "search/polynomial.h"
 
 #include <climits>
 #include <memory>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
-namespace dc::core {
+namespace dc::search {
 
 namespace {
 
@@ -218,4 +218,4 @@ GiNaC::ex to_ex(const Poly& p) {
   return GiNaC::add(terms);
 }
 
-}  // namespace dc::core
+}  // namespace dc::search

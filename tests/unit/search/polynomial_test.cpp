@@ -4,12 +4,12 @@
 
 #include <stdexcept>
 
-#include "core/polynomial.h"
+#include "search/polynomial.h"
 
-using dc::core::Poly;
-using dc::core::PolyRing;
-using dc::core::to_ex;
-using dc::core::to_poly;
+using dc::search::Poly;
+using dc::search::PolyRing;
+using dc::search::to_ex;
+using dc::search::to_poly;
 using GiNaC::ex;
 using GiNaC::symbol;
 
@@ -22,7 +22,7 @@ bool round_trips(const ex& e, const PolyRing& ring) {
 
 }  // namespace
 
-TEST_CASE("polynomials round-trip through FLINT", "[core][polynomial]") {
+TEST_CASE("polynomials round-trip through FLINT", "[search][polynomial]") {
   symbol x("x"), y("y"), z("z");
   const PolyRing ring({x, y, z});
   CHECK(round_trips(0, ring));
@@ -39,7 +39,7 @@ TEST_CASE("polynomials round-trip through FLINT", "[core][polynomial]") {
   CHECK(round_trips(y * y, ring));
 }
 
-TEST_CASE("to_ex gives the expanded polynomial in the ring's symbols", "[core][polynomial]") {
+TEST_CASE("to_ex gives the expanded polynomial in the ring's symbols", "[search][polynomial]") {
   symbol a("a"), b("b");
   const PolyRing ring({a, b});
   const auto p = to_poly((a + b) * (a - b), ring);
@@ -48,7 +48,7 @@ TEST_CASE("to_ex gives the expanded polynomial in the ring's symbols", "[core][p
   CHECK(p->length() == 2);
 }
 
-TEST_CASE("an expression whose negative powers cancel on expansion is accepted", "[core][polynomial]") {
+TEST_CASE("an expression whose negative powers cancel on expansion is accepted", "[search][polynomial]") {
   symbol x("x");
   const PolyRing ring({x});
   const auto p = to_poly(x * (1 / x + 1), ring);
@@ -56,7 +56,7 @@ TEST_CASE("an expression whose negative powers cancel on expansion is accepted",
   CHECK((to_ex(*p) - (x + 1)).expand().is_zero());
 }
 
-TEST_CASE("non-polynomials are refused, not crashed on", "[core][polynomial]") {
+TEST_CASE("non-polynomials are refused, not crashed on", "[search][polynomial]") {
   symbol x("x"), y("y"), w("w");
   const PolyRing ring({x, y});
   CHECK_FALSE(to_poly(x + w, ring));                         // a symbol outside the ring
@@ -73,19 +73,19 @@ TEST_CASE("non-polynomials are refused, not crashed on", "[core][polynomial]") {
   CHECK_FALSE(to_poly(GiNaC::lst{x, y}, ring));              // not even a scalar
 }
 
-TEST_CASE("an empty ring holds the rational constants", "[core][polynomial]") {
+TEST_CASE("an empty ring holds the rational constants", "[search][polynomial]") {
   const PolyRing ring({});
   CHECK(round_trips(ex(-5) / 8, ring));
   symbol x("x");
   CHECK_FALSE(to_poly(x, ring));
 }
 
-TEST_CASE("a repeated symbol is an error", "[core][polynomial]") {
+TEST_CASE("a repeated symbol is an error", "[search][polynomial]") {
   symbol x("x");
   CHECK_THROWS_AS(PolyRing({x, x}), std::invalid_argument);
 }
 
-TEST_CASE("term 0 is the degrevlex leading term, vars[0] largest", "[core][polynomial]") {
+TEST_CASE("term 0 is the degrevlex leading term, vars[0] largest", "[search][polynomial]") {
   symbol x("x"), y("y"), z("z");
   const PolyRing ring({x, y, z});
   const auto lead = [&](const ex& e) {
@@ -100,7 +100,7 @@ TEST_CASE("term 0 is the degrevlex leading term, vars[0] largest", "[core][polyn
   CHECK(lead(z + y + x).is_equal(x));
 }
 
-TEST_CASE("Poly has value semantics", "[core][polynomial]") {
+TEST_CASE("Poly has value semantics", "[search][polynomial]") {
   symbol x("x"), y("y");
   const PolyRing ring({x, y});
   const Poly a = *to_poly(x + y, ring);

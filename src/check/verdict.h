@@ -7,7 +7,7 @@
 // reported with its message; the other steps are still checked).
 #include <string_view>
 
-namespace dc::core {
+namespace dc::check {
 
 enum class Verdict { proved, refuted, vacuous, unknown, limit, error };
 
@@ -23,4 +23,4 @@ constexpr std::string_view verdict_name(Verdict v) {
   return "unknown";
 }
 
-}  // namespace dc::core
+}  // namespace dc::check
