@@ -67,13 +67,13 @@ StepResult check_cases_step(const sema::CheckedStep& step, const sema::Program& 
     results.push_back(check_step(step.lhs, step.rhs, program, with, {}, options, relation_of(step.relation)));
   }
   for (std::size_t i = 0; i < 2; ++i)
-    if (results[i].verdict() == core::Verdict::refuted) {
+    if (results[i].verdict() == check::Verdict::refuted) {
       std::string message = case_name(i, cases[i]);
       if (!results[i].message.empty()) message += ": " + results[i].message;
       results[i].message = message;
       return results[i];
     }
-  if (results[0].verdict() == core::Verdict::proved && results[1].verdict() == core::Verdict::proved)
+  if (results[0].verdict() == check::Verdict::proved && results[1].verdict() == check::Verdict::proved)
     if (const auto t = combine(step, premises, options, results[0], results[1])) {
       StepResult r = results[0];  // its evidence, with the theorem of both cases
       if (!r.set_proved(*t)) throw std::logic_error("check_cases_step: a theorem about another step");
@@ -85,7 +85,7 @@ StepResult check_cases_step(const sema::CheckedStep& step, const sema::Program& 
       r.seconds += results[1].seconds;
       return r;
     }
-  const std::size_t failed = results[0].verdict() != core::Verdict::proved ? 0 : 1;
+  const std::size_t failed = results[0].verdict() != check::Verdict::proved ? 0 : 1;
   StepResult r = StepResult::for_step(step.lhs, step.rhs, relation_of(step.relation));
   const auto v = unproved_of(results[failed].verdict());
   r.set_unproved(v && *v != Unproved::vacuous ? *v : Unproved::unknown);

@@ -23,8 +23,6 @@ namespace dc::check {
 
 namespace {
 
-using core::Verdict;
-
 bool block_met(const BlockResult& b, bool strict) {
   if (!b.well_typed || b.steps.empty()) return false;
   if (strict)
@@ -198,7 +196,7 @@ void verdict_diagnostics(FileContext& cx, const sema::CheckedStep& st, const Ste
   if (r.verdict() == Verdict::error) cx.fr.internal_errors.push_back(diag::position(cx.src, st.to->span) + ": " + r.message);
   if (!r.cross_check.agrees)
     cx.fr.internal_errors.push_back(diag::position(cx.src, st.to->span) + ": the exact verdict '" +
-                                    std::string(core::verdict_name(r.verdict())) +
+                                    std::string(check::verdict_name(r.verdict())) +
                                     "' and the Eigen cross-check disagree (relative difference " +
                                     std::to_string(r.cross_check.max_difference) + ", seed " + std::to_string(cx.options.seed) + ")");
 }

@@ -248,7 +248,7 @@ std::optional<Found> instance_of(const sema::CheckedBlock& claim, const std::vec
   proved = false;
   for (const auto& cs : claim.steps) {
     const StepResult& lemma = lemmas.result(claim, cs);
-    if (lemma.verdict() != core::Verdict::proved || !lemma.theorem()) continue;
+    if (lemma.verdict() != check::Verdict::proved || !lemma.theorem()) continue;
     proved = true;
     if (auto t = core::instantiate(*lemma.theorem(), claim.ast->name.text, s, st.lhs, st.rhs, premises, options.limits, why))
       return Found{*t, &lemma};
@@ -417,7 +417,7 @@ StepResult check_cited(const sema::Program& program, const sema::CheckedStep& st
   }
   if (expected.empty()) return ordinary();  // only claims cited by name, none matched: as before
   StepResult r = refuted_by_points(st, premises, program, options);
-  if (r.verdict() == core::Verdict::refuted) {
+  if (r.verdict() == check::Verdict::refuted) {
     r.hints.push_back(expected);
     return r;
   }

@@ -61,7 +61,7 @@ bool all_proved(const Outcome& out, std::size_t generated_steps) {
   const check::BlockResult& r = out.result();
   return !out.checked.bad_input && r.well_typed && r.steps.size() + 1 == generated_steps &&
          std::all_of(r.steps.begin(), r.steps.end(),
-                     [](const check::StepResult& s) { return s.verdict() == core::Verdict::proved && s.uncited.empty(); });
+                     [](const check::StepResult& s) { return s.verdict() == check::Verdict::proved && s.uncited.empty(); });
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "check/format.h"
 #include "check/result_json.h"
 #include "report/summary.h"
+#include "sema/type_name.h"
 
 namespace dc::report {
 
@@ -60,7 +61,7 @@ Json step(const check::StepResult& s) {
   j["column"] = s.column;
   j["lhs_text"] = s.lhs_text;
   j["rhs_text"] = s.rhs_text;
-  j["verdict"] = std::string(core::verdict_name(s.verdict()));
+  j["verdict"] = std::string(check::verdict_name(s.verdict()));
   j["type"] = s.type;
   j["nonzero"] = s.nonzero;
   j["nonnegative"] = s.nonnegative;
@@ -127,7 +128,7 @@ Json file(const check::FileResult& f) {
     }
     emits.push_back(Json{{"name", e.name},
                          {"line", e.line},
-                         {"type", e.value.type.name()},
+                         {"type", sema::type_name(e.value.type)},
                          {"value", comps.empty() ? std::string() : check::join_value(e.value.type, comps)},
                          {"components", comps},
                          {"nonzero", e.nonzero},

@@ -11,7 +11,7 @@
 #include "check/check_file.h"
 
 using namespace dc;
-using core::Verdict;
+using check::Verdict;
 
 namespace {
 
