@@ -13,6 +13,7 @@
 #include "check/step_checker.h"
 #include "check/term_text.h"
 #include "core/instance.h"
+#include "sema/type_name.h"
 
 namespace dc::check {
 
@@ -206,7 +207,7 @@ StepResult record_instance(const core::Theorem& t, const StepResult& lemma, cons
   if (!r.set_proved(t)) throw std::logic_error("check_cited: a theorem about another step");
   r.instance = text;
   r.used = t.hypotheses();
-  r.type = t.lhs_term()->type.name();
+  r.type = sema::type_name(t.lhs_term()->type);
   Renaming by;
   GiNaC::exmap values;
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -335,7 +336,7 @@ StepResult refuted_by_points(const sema::CheckedStep& st, const std::vector<sema
   StepResult r = StepResult::for_step(st.lhs, st.rhs);
   r.set_unproved(Unproved::unknown);
   r.cross_check.agrees = true;  // unknown makes no claim for the twin to contradict
-  r.type = st.lhs->type.name();
+  r.type = sema::type_name(st.lhs->type);
   const TermPtr zero = core::Term::make(core::Op::number, core::Type::scalar(), {}, 0);
   const core::Statement premises = core::state(zero, zero, premise_terms(assumptions), options.limits);
   std::vector<Condition> conditions;

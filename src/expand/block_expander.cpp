@@ -2,6 +2,7 @@
 
 #include "expand/expand.h"
 #include "expand/print.h"
+#include "sema/type_name.h"
 
 namespace dc::expand {
 
@@ -30,7 +31,7 @@ class BlockExpander final : public sema::Expander {
     const syntax::Expand& block = request.block;
     try {
       if (!request.term.type.is_quaternion())
-        throw ExpandError("'" + print_expr(*block.expr) + "' is a " + request.term.type.name() + ", not a quaternion");
+        throw ExpandError("'" + print_expr(*block.expr) + "' is a " + sema::type_name(request.term.type) + ", not a quaternion");
       for (const Step& s : expand_steps(request.program, *block.expr, {block.target.text}))
         out.steps.push_back(written(s, block.expr->span));
     } catch (const ExpandError& e) {

@@ -305,7 +305,7 @@ class Elaborator {
         continue;
       }
       if (b.steps[i].relation != syntax::Relation::Kind::eq && !l->type.is_scalar()) {
-        sink_.error(Code::shape_mismatch, b.steps[i].equals, "an inequality compares scalars, not a " + l->type.name(),
+        sink_.error(Code::shape_mismatch, b.steps[i].equals, "an inequality compares scalars, not a " + type_name(l->type),
                     {"compare norms or components: norm(x) <= 1, x[1] >= 0"});
         continue;
       }
@@ -453,7 +453,7 @@ class Elaborator {
       if (g->second->type.is_quaternion() && t->type.is_scalar()) t = promote(t);
       if (!(t->type == g->second->type))
         error(Code::bad_instance, r.expr->span,
-              "'" + r.symbol.text + "' is a " + g->second->type.name() + " but its replacement is a " + t->type.name());
+              "'" + r.symbol.text + "' is a " + type_name(g->second->type) + " but its replacement is a " + type_name(t->type));
       out.push_back({r.symbol.text, g->second, t});
     }
     return out;
@@ -514,7 +514,7 @@ class Elaborator {
     TermPtr l = elab(*s.cases->lhs), r = elab(*s.cases->rhs);
     std::tie(l, r) = unify_sides(l, r);
     if (!l->type.is_scalar() || !r->type.is_scalar()) {
-      error(Code::shape_mismatch, s.cases->span, "a case split compares scalars, not a " + (l->type.is_scalar() ? r : l)->type.name());
+      error(Code::shape_mismatch, s.cases->span, "a case split compares scalars, not a " + type_name((l->type.is_scalar() ? r : l)->type));
       return std::nullopt;
     }
     return Assumption{"case 1", s.cases->kind, l, r, nullptr};

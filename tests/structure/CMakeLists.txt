@@ -8,7 +8,7 @@ add_test(NAME "structure: every include is downward in the layering"
 add_test(NAME "structure: the layering test reports an upward include"
          COMMAND Python3::Interpreter ${layering} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/upward_include)
 set_tests_properties("structure: the layering test reports an upward include" PROPERTIES
-                     PASS_REGULAR_EXPRESSION "src/low/low.cpp:1: includes high/, but low depends only on nothing")
+                     PASS_REGULAR_EXPRESSION "src/low/low.cpp:1: includes high/high.h \\(derivcheck_high\\), but derivcheck_low links only nothing")
 set_tests_properties("structure: every include is downward in the layering"
                      "structure: the layering test reports an upward include"
                      PROPERTIES LABELS structure SKIP_RETURN_CODE 77)

@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
-"""The layering, enforced: every `#include "LAYER/..."` in src/<layer>/ names its own layer or one
-the layer's CMake target depends on (directly or through the targets it links). Every target's
+"""The layering, enforced: every `#include "LAYER/FILE"` in src/ names a file of the including
+file's own CMake target or of a target it links (directly or through the targets those link).
+A file belongs to the target that lists it (a header: the target of its .cpp, else the
+folder's main target derivcheck_<folder>). Every target's
 include directory is src/, so the compiler would accept any include, and the linker catches a
 wrong one only for non-inline symbols; this test catches the rest (templates, inline functions,
 types used only in headers). It also checks that the dependency graph has no cycle and that
@@ -13,27 +15,55 @@ import re
 import sys
 
 TARGET_LINK = re.compile(r"target_link_libraries\(\s*(\S+)(.*?)\)", re.S)
-OWN_LIBRARY = re.compile(r"derivcheck::([a-z]+)")
-INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/', re.M)
+TARGET_DEF = re.compile(r"add_(?:library|executable)\(\s*(\S+)(.*?)\)", re.S)
+OWN_LIBRARY = re.compile(r"derivcheck(?:::|_)([a-z_]+)")
+INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+/[A-Za-z0-9_/.]+)"', re.M)
 
 
-def declared_dependencies(src: pathlib.Path) -> dict:
-    """layer -> the derivcheck layers its library links (the executable's links count for cli)."""
-    deps = {}
+def target_name(token: str) -> str:
+    """derivcheck::check and derivcheck_check are the same target, derivcheck_check."""
+    m = OWN_LIBRARY.fullmatch(token)
+    return "derivcheck_" + m.group(1) if m else token
+
+
+def targets(src: pathlib.Path):
+    """(sources: file -> target, deps: target -> the project targets it links, folders: target -> folder)."""
+    sources, deps, folders = {}, {}, {}
     for cmake in sorted(src.glob("*/CMakeLists.txt")):
-        layer = cmake.parent.name
-        linked = set()
-        for _target, args in TARGET_LINK.findall(cmake.read_text()):
-            linked |= set(OWN_LIBRARY.findall(args))
-        linked.discard("derivcheck")  # the executable's alias, not a layer
-        linked.discard(layer)
-        deps[layer] = linked
-    return deps
+        folder = cmake.parent.name
+        text = cmake.read_text()
+        for name, args in TARGET_DEF.findall(text):
+            if "ALIAS" in args or "INTERFACE" in args:
+                continue
+            deps.setdefault(name, set())
+            folders[name] = folder
+            for f in args.split():
+                if f.endswith(".cpp"):
+                    sources[f"{folder}/{f}"] = name
+        for name, args in TARGET_LINK.findall(text):
+            linked = {target_name(t) for t in re.findall(r"derivcheck(?:::|_)[a-z_]+", args)}
+            deps.setdefault(name, set()).update(linked - {"derivcheck_derivcheck", name})
+    return sources, deps, folders
 
 
-def closure(deps: dict, layer: str, seen=None) -> set:
+def owner(path: str, sources: dict, folders: dict):
+    """The target a file of src/ belongs to: its own for a listed source; a header the target of
+    the source of the same name, else the folder's main target (derivcheck_<folder>)."""
+    if path in sources:
+        return sources[path]
+    stem = path.rsplit(".", 1)[0]
+    if stem + ".cpp" in sources:
+        return sources[stem + ".cpp"]
+    folder = path.split("/", 1)[0]
+    main = "derivcheck_" + folder
+    if main in folders:
+        return main
+    return next((t for t, f in folders.items() if f == folder), None)
+
+
+def closure(deps: dict, target: str, seen=None) -> set:
     seen = set() if seen is None else seen
-    for d in deps.get(layer, ()):
+    for d in deps.get(target, ()):
         if d not in seen:
             seen.add(d)
             closure(deps, d, seen)
@@ -41,44 +71,46 @@ def closure(deps: dict, layer: str, seen=None) -> set:
 
 
 def cycles(deps: dict) -> list:
-    return sorted(layer for layer in deps if layer in closure(deps, layer))
+    return sorted(t for t in deps if t in closure(deps, t))
 
 
-def include_violations(src: pathlib.Path, deps: dict) -> list:
+def include_violations(src: pathlib.Path, sources: dict, deps: dict, folders: dict) -> list:
     out = []
-    for layer in sorted(deps):
-        allowed = closure(deps, layer) | {layer}
-        for path in sorted((src / layer).rglob("*")):
-            if path.suffix not in (".h", ".cpp"):
-                continue
-            text = path.read_text(encoding="utf-8")
-            for m in INCLUDE.finditer(text):
-                target = m.group(1)
-                if (src / target).is_dir() and target not in allowed:
-                    line = text.count("\n", 0, m.start()) + 1
-                    out.append(f"{path.relative_to(src.parent)}:{line}: includes {target}/, "
-                               f"but {layer} depends only on {', '.join(sorted(allowed - {layer})) or 'nothing'}")
+    for path in sorted(p for p in src.rglob("*") if p.suffix in (".h", ".cpp")):
+        rel = str(path.relative_to(src))
+        me = owner(rel, sources, folders)
+        if me is None:
+            continue
+        allowed = closure(deps, me) | {me}
+        text = path.read_text(encoding="utf-8")
+        for m in INCLUDE.finditer(text):
+            if not (src / m.group(1)).exists():
+                continue  # a system or generated header
+            target = owner(m.group(1), sources, folders)
+            if target is not None and target not in allowed:
+                line = text.count("\n", 0, m.start()) + 1
+                below = ", ".join(sorted(allowed - {me})) or "nothing"
+                out.append(f"src/{rel}:{line}: includes {m.group(1)} ({target}), but {me} links only {below}")
     return out
 
 
-def undocumented_layers(root: pathlib.Path, deps: dict) -> list:
+def undocumented_layers(root: pathlib.Path, folders: dict) -> list:
     readme = (root / "README.md").read_text(encoding="utf-8")
-    return [layer for layer in sorted(deps) if f"src/{layer}/" not in readme]
+    return sorted({f for f in folders.values() if f"src/{f}/" not in readme})
 
 
 def main() -> int:
     root = pathlib.Path(sys.argv[1])
     src = root / "src"
-    deps = declared_dependencies(src)
-    problems = include_violations(src, deps)
-    problems += [f"src/{layer}/CMakeLists.txt: {layer} depends on itself through {sorted(closure(deps, layer))}"
-                 for layer in cycles(deps)]
-    problems += [f"README.md: the layout does not name src/{layer}/" for layer in undocumented_layers(root, deps)]
+    sources, deps, folders = targets(src)
+    problems = include_violations(src, sources, deps, folders)
+    problems += [f"src/{folders[t]}/CMakeLists.txt: {t} depends on itself" for t in cycles(deps)]
+    problems += [f"README.md: the layout does not name src/{f}/" for f in undocumented_layers(root, folders)]
     for p in problems:
         print(p)
     if not problems:
-        total = sum(1 for _ in src.rglob("*.[ch]*"))
-        print(f"layering: {len(deps)} layers, {total} files, every include is downward")
+        total = sum(1 for p in src.rglob("*") if p.suffix in (".h", ".cpp"))
+        print(f"layering: {len(deps)} targets, {total} files, every include is downward")
     return 1 if problems else 0
 
 

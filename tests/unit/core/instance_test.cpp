@@ -62,8 +62,9 @@ TEST_CASE("an instance of compose proves the step, products associated either wa
   CHECK(t->lhs_term() == lhs);  // it states the step, so StepResult::set_proved accepts it
   CHECK(t->rhs_term() == rhs);
   CHECK(t->hypotheses() == std::vector<std::string>{"compose"});
-  // the claim's conditions instantiated: |q1|^2 != 0 and |q2 q3|^2 != 0, nothing expanded
-  REQUIRE(t->nonzero().size() == 2);
+  // the claim's conditions instantiated, nothing expanded: the core states each divisor's
+  // numerator whole (|g h|^2, |g|^2, |h|^2; search::factor_conditions splits them afterwards)
+  REQUIRE(t->nonzero().size() == 3);
   const GiNaC::ex n1 = q1.w * q1.w + q1.x * q1.x + q1.y * q1.y + q1.z * q1.z;
   CHECK(std::any_of(t->nonzero().begin(), t->nonzero().end(), [&](const GiNaC::ex& c) { return (c - n1).expand().is_zero(); }));
   // the other direction, and the claim used right to left
@@ -76,8 +77,8 @@ TEST_CASE("an instance inside a context: one factor of a product replaced by a p
   const TermPtr lhs = mm(R(q1.t), R(ham(q2.t, q3.t))), rhs = mm(mm(R(q1.t), R(q2.t)), R(q3.t));
   const auto t = cite(compose(), {{g.t, q2.t}, {h.t, q3.t}}, lhs, rhs, why);
   REQUIRE(t);
-  // the untouched R(q1) is evaluated: its divisor |q1|^2 is a condition too
-  CHECK(t->nonzero().size() == 3);
+  // the untouched R(q1) is evaluated: its divisor |q1|^2 is a condition too, beside the claim's three
+  CHECK(t->nonzero().size() == 4);
   // the reverse: a run of two factors replaced by one
   CHECK(cite(compose(), {{g.t, q2.t}, {h.t, q3.t}}, rhs, lhs, why));
 }
