@@ -21,7 +21,7 @@ packages=(
   texlive-latex-base texlive-latex-recommended texlive-fonts-recommended  # compile generated LaTeX in tests
   texlive-pictures                 # pgf (pgfmath.sty), which Beamer needs: slides with \input fragments
   poppler-utils                    # pdftoppm: PNG previews of generated PDFs
-  python3 universal-ctags clang-format  # the house-rule tests (tests/structure/): layering, function length, format
+  python3 universal-ctags clang-format clang-tidy  # house rules: tests/structure/ (layering, function length), scripts/format, scripts/tidy
 )
 if [ "${1:-}" = --bench ]; then
   packages+=(python3-sympy python3-numpy maxima)  # the peers of the table in docs/performance.md

@@ -258,13 +258,8 @@ class Elaborator {
       }
   }
 
-  void item_(const syntax::Block& b) {
-    check_new_output(b.name);
-    check_title(b.title_parts);
-    CheckedBlock cb;
-    cb.ast = &b;
-    cb.notation = prog_.notation;
-    const std::size_t errors_before = sink_.error_count();
+  // The block's own assumptions, typed into cb (a duplicate name is E202), by name.
+  std::map<std::string, Assumption> block_assumptions(const syntax::Block& b, CheckedBlock& cb) {
     std::map<std::string, Assumption> local;
     for (const auto& a : b.assumes) {
       try {
@@ -275,21 +270,37 @@ class Elaborator {
       } catch (const TypeError&) {
       }
     }
+    return local;
+  }
+
+  // The typed term of the i-th expression of a chain and the claims it cites, its citations
+  // checked; null after a type error (reported).
+  TermPtr chain_term(const syntax::Block& b, std::size_t i, const std::map<std::string, Assumption>& local,
+                     std::vector<CheckedInstance>& instances) {
+    const syntax::Step& s = b.steps[i];
+    try {
+      TermPtr t = elab(*s.expr);
+      instances = cited_instances(s, b);
+      for (const auto& c : s.by)
+        if (!facts_.count(c.text) && !local.count(c.text))
+          error(Code::unknown_citation, c.span, "'" + c.text + "' is not an assumption or claim", suggest_fact(c.text));
+      return t;
+    } catch (const TypeError&) {
+      return nullptr;
+    }
+  }
+
+  void item_(const syntax::Block& b) {
+    check_new_output(b.name);
+    check_title(b.title_parts);
+    CheckedBlock cb;
+    cb.ast = &b;
+    cb.notation = prog_.notation;
+    const std::size_t errors_before = sink_.error_count();
+    const std::map<std::string, Assumption> local = block_assumptions(b, cb);
     std::vector<TermPtr> terms;
     std::vector<std::vector<CheckedInstance>> instances(b.steps.size());
-    for (std::size_t i = 0; i < b.steps.size(); ++i) {
-      const syntax::Step& s = b.steps[i];
-      try {
-        terms.push_back(elab(*s.expr));
-        instances[i] = cited_instances(s, b);
-        for (const auto& c : s.by)
-          if (!facts_.count(c.text) && !local.count(c.text))
-            error(Code::unknown_citation, c.span, "'" + c.text + "' is not an assumption or claim", suggest_fact(c.text));
-      } catch (const TypeError&) {
-        if (terms.size() == i) terms.push_back(nullptr);
-        else terms[i] = nullptr;
-      }
-    }
+    for (std::size_t i = 0; i < b.steps.size(); ++i) terms.push_back(chain_term(b, i, local, instances[i]));
     std::size_t chain_starts = 0;  // the first expressions of the later equations of a conjunction
     for (std::size_t i = 1; i < b.steps.size(); ++i) {
       if (b.steps[i].starts_chain) {
@@ -618,6 +629,70 @@ class Elaborator {
   static TermPtr number(const GiNaC::numeric& n) { return Term::make(Op::number, Type::scalar(), {}, n); }
   static TermPtr promote(const TermPtr& s) { return Term::make(Op::promote, Type::quaternion(), {s}); }
 
+  // a / b: a divided by a scalar (a constant divisor is folded; 0 is an error)
+  TermPtr quotient(const Expr& e) {
+    TermPtr a = elab(*e.args[0]), b = elab(*e.args[1]);
+    if (!b->type.is_scalar())
+      error(Code::division_by_non_scalar, e.args[1]->span, "cannot divide by a " + type_name(b->type),
+            {"'/' divides by scalars only; for a quaternion use *inv(q), for a matrix its inverse"});
+    if (b->op == Op::number && b->atom.is_zero()) error(Code::division_by_zero, e.args[1]->span, "division by zero");
+    if (a->op == Op::number && b->op == Op::number)
+      return number(GiNaC::ex_to<GiNaC::numeric>(a->atom) / GiNaC::ex_to<GiNaC::numeric>(b->atom));
+    return Term::make(Op::div, a->type, {a, b});
+  }
+
+  // x^T, of a vector or a matrix
+  TermPtr transpose(const Expr& e) {
+    TermPtr a = elab(*e.args[0]);
+    if (!a->type.is_matrix())
+      error(Code::shape_mismatch, e.span, "cannot transpose a " + type_name(a->type),
+            {"^T applies to vectors and matrices"});
+    return Term::make(Op::transpose, Type::matrix(a->type.cols, a->type.rows), {a});
+  }
+
+  // [a, b, c]: three scalar components
+  TermPtr vector_literal(const Expr& e) {
+    if (e.args.size() != 3)
+      error(Code::shape_mismatch, e.span,
+            "a vector has 3 components, found " + std::to_string(e.args.size()));
+    std::vector<TermPtr> c;
+    for (const auto& a : e.args) c.push_back(scalar_arg(*a, "a vector component"));
+    return Term::make(Op::vector_lit, Type::vector(), c);
+  }
+
+  // [[...], [...], [...]]: three rows of three scalar entries
+  TermPtr matrix_literal(const Expr& e) {
+    if (e.args.size() != 3)
+      error(Code::shape_mismatch, e.span, "a matrix here has 3 rows, found " + std::to_string(e.args.size()));
+    std::vector<TermPtr> c;
+    for (const auto& row : e.args) {
+      if (row->kind != K::vector || row->args.size() != 3)
+        error(Code::shape_mismatch, row->span, "each row of a matrix is written [a, b, c]");
+      for (const auto& a : row->args) c.push_back(scalar_arg(*a, "a matrix entry"));
+    }
+    return Term::make(Op::matrix_lit, Type::matrix(3, 3), c);
+  }
+
+  // (s, v): a quaternion from a scalar and a vector (0 as the vector: the zero vector)
+  TermPtr pair(const Expr& e) {
+    TermPtr s = elab(*e.args[0]), v = elab(*e.args[1]);
+    if (!s->type.is_scalar())
+      error(Code::shape_mismatch, e.args[0]->span, "the first part of a quaternion (s, v) is a scalar, found a " + type_name(s->type));
+    if (is_zero_literal(*v)) v = Term::make(Op::vector_lit, Type::vector(), {number(0), number(0), number(0)});
+    if (!v->type.is_vector())
+      error(Code::shape_mismatch, e.args[1]->span, "the second part of a quaternion (s, v) is a vector, found a " + type_name(v->type));
+    return Term::make(Op::pair, Type::quaternion(), {s, v});
+  }
+
+  // |x|: the norm of a vector or quaternion, the absolute value of a scalar
+  TermPtr bars(const Expr& e) {
+    TermPtr a = elab(*e.args[0]);
+    if (a->type.is_matrix() && !a->type.is_vector())
+      error(Code::shape_mismatch, e.span, "|...| of a " + type_name(a->type) + " is not defined",
+            {"|x| is the norm of a vector or quaternion, or the absolute value of a scalar; use det() for a determinant"});
+    return Term::make(Op::norm, Type::scalar(), {a});
+  }
+
   TermPtr elab(const Expr& e) {
     switch (e.kind) {
       case K::number: return number(parse_number(e.text));
@@ -632,60 +707,14 @@ class Elaborator {
       case K::add:
       case K::sub: return additive(e);
       case K::mul: return product(e);
-      case K::div: {
-        TermPtr a = elab(*e.args[0]), b = elab(*e.args[1]);
-        if (!b->type.is_scalar())
-          error(Code::division_by_non_scalar, e.args[1]->span, "cannot divide by a " + type_name(b->type),
-                {"'/' divides by scalars only; for a quaternion use *inv(q), for a matrix its inverse"});
-        if (b->op == Op::number && b->atom.is_zero()) error(Code::division_by_zero, e.args[1]->span, "division by zero");
-        if (a->op == Op::number && b->op == Op::number)
-          return number(GiNaC::ex_to<GiNaC::numeric>(a->atom) / GiNaC::ex_to<GiNaC::numeric>(b->atom));
-        return Term::make(Op::div, a->type, {a, b});
-      }
+      case K::div: return quotient(e);
       case K::power: return power(e);
-      case K::transpose: {
-        TermPtr a = elab(*e.args[0]);
-        if (!a->type.is_matrix())
-          error(Code::shape_mismatch, e.span, "cannot transpose a " + type_name(a->type),
-                {"^T applies to vectors and matrices"});
-        return Term::make(Op::transpose, Type::matrix(a->type.cols, a->type.rows), {a});
-      }
-      case K::vector: {
-        if (e.args.size() != 3)
-          error(Code::shape_mismatch, e.span,
-                "a vector has 3 components, found " + std::to_string(e.args.size()));
-        std::vector<TermPtr> c;
-        for (const auto& a : e.args) c.push_back(scalar_arg(*a, "a vector component"));
-        return Term::make(Op::vector_lit, Type::vector(), c);
-      }
-      case K::matrix: {
-        if (e.args.size() != 3)
-          error(Code::shape_mismatch, e.span, "a matrix here has 3 rows, found " + std::to_string(e.args.size()));
-        std::vector<TermPtr> c;
-        for (const auto& row : e.args) {
-          if (row->kind != K::vector || row->args.size() != 3)
-            error(Code::shape_mismatch, row->span, "each row of a matrix is written [a, b, c]");
-          for (const auto& a : row->args) c.push_back(scalar_arg(*a, "a matrix entry"));
-        }
-        return Term::make(Op::matrix_lit, Type::matrix(3, 3), c);
-      }
-      case K::pair: {
-        TermPtr s = elab(*e.args[0]), v = elab(*e.args[1]);
-        if (!s->type.is_scalar())
-          error(Code::shape_mismatch, e.args[0]->span, "the first part of a quaternion (s, v) is a scalar, found a " + type_name(s->type));
-        if (is_zero_literal(*v)) v = Term::make(Op::vector_lit, Type::vector(), {number(0), number(0), number(0)});
-        if (!v->type.is_vector())
-          error(Code::shape_mismatch, e.args[1]->span, "the second part of a quaternion (s, v) is a vector, found a " + type_name(v->type));
-        return Term::make(Op::pair, Type::quaternion(), {s, v});
-      }
+      case K::transpose: return transpose(e);
+      case K::vector: return vector_literal(e);
+      case K::matrix: return matrix_literal(e);
+      case K::pair: return pair(e);
       case K::index: return index(e);
-      case K::bars: {
-        TermPtr a = elab(*e.args[0]);
-        if (a->type.is_matrix() && !a->type.is_vector())
-          error(Code::shape_mismatch, e.span, "|...| of a " + type_name(a->type) + " is not defined",
-                {"|x| is the norm of a vector or quaternion, or the absolute value of a scalar; use det() for a determinant"});
-        return Term::make(Op::norm, Type::scalar(), {a});
-      }
+      case K::bars: return bars(e);
     }
     throw std::logic_error("elaborate: unknown expression kind");
   }

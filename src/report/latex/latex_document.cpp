@@ -387,6 +387,32 @@ class FileRenderer {
     return Piece{ce.ast->name.text, "emit", {}, display(layout.rows, notes, layout.size)};
   }
 
+  // A table row's formula: a claim's equations with each relation as its step's verdict gives
+  // it (=, \\neq, or the unknown mark); a derivation as its first and last expressions.
+  std::string table_formula(const syntax::Block& b, const check::BlockResult* br, bool all_proved, const Printers& pr) const {
+    std::string formula;
+    if (b.kind == syntax::Block::Kind::claim) {
+      formula = pr.expr(*b.steps[0].expr);
+      for (std::size_t i = 1; i < b.steps.size(); ++i) {
+        if (b.steps[i].starts_chain) {
+          formula += " \\quad\\text{and}\\quad " + pr.expr(*b.steps[i].expr);
+          continue;
+        }
+        const check::StepResult* st = step_result(br, syntax::step_number(b, i));
+        const std::string rel = !st ? kUnknownMark
+                                : st->verdict() == Verdict::proved ? "="
+                                : st->verdict() == Verdict::refuted ? "\\neq" : kUnknownMark;
+        formula += " " + with_relation(rel, b.steps[i].relation) + " " + pr.expr(*b.steps[i].expr);
+      }
+    } else {
+      const auto chain = chain_relation(b);
+      formula = pr.expr(*b.steps.front().expr) + " " +
+                (all_proved && chain ? with_relation("=", *chain) : with_relation(kUnknownMark, chain.value_or(syntax::Relation::Kind::eq))) +
+                " " + pr.expr(*b.steps.back().expr);
+    }
+    return formula;
+  }
+
   Piece table(const sema::CheckedTable& ct) {
     const Printers pr(prog_, ct.notation, opt_.layout.parens);
     Piece p{ct.ast->name.text, "table", title_tex(ct.ast->title_parts, ct.ast->name.text, pr), {}};
@@ -405,26 +431,7 @@ class FileRenderer {
           all_proved = all_proved && st.verdict() == Verdict::proved;
           refuted = refuted || st.verdict() == Verdict::refuted;
         }
-      std::string formula;
-      if (b.kind == syntax::Block::Kind::claim) {
-        formula = pr.expr(*b.steps[0].expr);
-        for (std::size_t i = 1; i < b.steps.size(); ++i) {
-          if (b.steps[i].starts_chain) {
-            formula += " \\quad\\text{and}\\quad " + pr.expr(*b.steps[i].expr);
-            continue;
-          }
-          const check::StepResult* st = step_result(br, syntax::step_number(b, i));
-          const std::string rel = !st ? kUnknownMark
-                                  : st->verdict() == Verdict::proved ? "="
-                                  : st->verdict() == Verdict::refuted ? "\\neq" : kUnknownMark;
-          formula += " " + with_relation(rel, b.steps[i].relation) + " " + pr.expr(*b.steps[i].expr);
-        }
-      } else {
-        const auto chain = chain_relation(b);
-        formula = pr.expr(*b.steps.front().expr) + " " +
-                  (all_proved && chain ? with_relation("=", *chain) : with_relation(kUnknownMark, chain.value_or(syntax::Relation::Kind::eq))) +
-                  " " + pr.expr(*b.steps.back().expr);
-      }
+      const std::string formula = table_formula(b, br, all_proved, pr);
       std::vector<std::string> assumptions;
       for (const auto& a : cb.assumptions)
         if (a.ast) assumptions.push_back("$" + pr.relation(a.ast->relation) + "$");
