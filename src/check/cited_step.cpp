@@ -236,6 +236,12 @@ StepResult record_instance(const core::Theorem& t, const StepResult& lemma, cons
   std::sort(r.nonzero.begin(), r.nonzero.end());
   std::sort(r.nonnegative.begin(), r.nonnegative.end());
   std::sort(r.shown_conditions.begin(), r.shown_conditions.end(), [](const auto& a, const auto& b) { return a.text < b.text; });
+  // a condition of the step's own that the claim's, renamed, states again is shown once
+  r.nonzero.erase(std::unique(r.nonzero.begin(), r.nonzero.end()), r.nonzero.end());
+  r.nonnegative.erase(std::unique(r.nonnegative.begin(), r.nonnegative.end()), r.nonnegative.end());
+  r.shown_conditions.erase(std::unique(r.shown_conditions.begin(), r.shown_conditions.end(),
+                                       [](const auto& a, const auto& b) { return a.text == b.text; }),
+                           r.shown_conditions.end());
   admissible_and_twin(r, t, *lemma.theorem(), s, own_nonzero, own_nonnegative, program, options);
   return r;
 }

@@ -113,3 +113,19 @@ TEST_CASE("malformed instances are error E220", "[check][instance]") {
     CHECK(r.bad_input);
   }
 }
+
+// The step's own divisors (here under the scale 1/|q1 q2|^2) and the claim's conditions, renamed,
+// can print the same; each condition is listed once.
+TEST_CASE("a condition that the step and the cited claim both state is listed once", "[check][instance]") {
+  const auto r = test::run(kCompose +
+                           "claim scaled:\n  1/norm2(q1*q2)*R(q1*q2) = 1/norm2(q1*q2)*(R(q1)*R(q2)) by compose[g := q1, h := q2]\nend\n");
+  const auto& s = step(r, 1, 0);
+  REQUIRE(s.verdict() == Verdict::proved);
+  // (the scale's own divisor |q1 q2|^2 is listed whole in `nonzero`: an instance's own
+  // conditions are not factored, to keep the rule free of polynomial work)
+  CHECK(std::count(s.nonzero.begin(), s.nonzero.end(), "|q1|^2 != 0") == 1);
+  CHECK(std::count(s.nonzero.begin(), s.nonzero.end(), "|q2|^2 != 0") == 1);
+  std::vector<std::string> shown;
+  for (const auto& c : s.shown_conditions) shown.push_back(c.text);
+  CHECK(shown == std::vector<std::string>{"|q1|^2 != 0", "|q2|^2 != 0"});
+}
