@@ -274,11 +274,7 @@ class Parser {
   Table table(const Token& kw) {
     Table t;
     t.name = name("the table's name");
-    if (at(Tok::string)) {
-      const Token& title_token = next();
-      t.title = string_value(title_token.text);
-      t.title_parts = title(title_token);
-    }
+    optional_title(t.title, t.title_parts);
     expect(Tok::colon, "':' after the table's name and title");
     t.rows.push_back(name("the name of a claim or derivation"));
     while (accept(Tok::comma)) t.rows.push_back(name("the name of a claim or derivation"));
@@ -293,11 +289,7 @@ class Parser {
   Expand expand_block(const Token& kw) {
     Expand x;
     x.name = name("the block's name");
-    if (at(Tok::string)) {
-      const Token& title_token = next();
-      x.title = string_value(title_token.text);
-      x.title_parts = title(title_token);
-    }
+    optional_title(x.title, x.title_parts);
     try {
       expand_body(x, kw.span);
     } catch (const SyntaxError&) {
@@ -382,11 +374,7 @@ class Parser {
     Block blk;
     blk.kind = kw.text == "claim" ? Block::Kind::claim : Block::Kind::derivation;
     blk.name = name("the block's name");
-    if (at(Tok::string)) {
-      const Token& title_token = next();
-      blk.title = string_value(title_token.text);
-      blk.title_parts = title(title_token);
-    }
+    optional_title(blk.title, blk.title_parts);
     const std::size_t errors_before = sink_.error_count(), thrown_before = syntax_errors_thrown;
     header_colon(blk);
     blk.span = from(kw.span);
@@ -588,6 +576,14 @@ class Parser {
     close(Tok::rbracket, b);
     inst.span = from(b);
     s.instances.push_back(std::move(inst));
+  }
+
+  // [ STRING ] after a block's, table's or expand block's name: its title, as text and parsed
+  void optional_title(std::string& text, Title& parts) {
+    if (!at(Tok::string)) return;
+    const Token& title_token = next();
+    text = string_value(title_token.text);
+    parts = title(title_token);
   }
 
   // A title string: text, and math between $ signs in the expression syntax. A literal dollar
