@@ -27,7 +27,8 @@ std::string composition_claim(int k) {
     lhs += std::string(i > 1 ? "*" : "") + "g" + std::to_string(i);
     rhs += std::string(i > 1 ? "*" : "") + "R(g" + std::to_string(i) + ")";
   }
-  return decl + "\ndef R(a) = matrix_of(vec(a*pure(p)*inv(a)), p)\nvector p\nclaim c:\n  R(" + lhs + ") = " + rhs + "\nend\n";
+  return decl + "\ndef R(a) = matrix_of(vec(a*pure(p)*inv(a)), p)\nvector p\nclaim c:\n  R(" + lhs +
+         ") = " + rhs + "\nend\n";
 }
 
 }  // namespace
@@ -60,10 +61,13 @@ std::string corpus_block(const std::string& file, const std::vector<std::string>
       seen_block = true;
       in_block = false;
       for (const auto& block : blocks)
-        in_block = in_block || line.find(" " + block + " ") != std::string::npos || line.find(" " + block + ":") != std::string::npos;
+        in_block = in_block || line.find(" " + block + " ") != std::string::npos ||
+                   line.find(" " + block + ":") != std::string::npos;
     }
-    if (in_block) body += line + "\n";
-    else if (!seen_block) head += line + "\n";
+    if (in_block)
+      body += line + "\n";
+    else if (!seen_block)
+      head += line + "\n";
     if (in_block && line == "end") in_block = false;
   }
   return head + body;
@@ -73,14 +77,18 @@ TEST_CASE("the q p conj(q) derivation with its |q| = 1 line", "[bench][qpq]") {
   const std::string src = corpus_block("rotation_unit.deriv", {"outer", "qpq"});
   dc::check::CheckOptions options;
   for (const auto& b : dc::check::check_source("qpq.deriv", src, options).blocks) REQUIRE(b.met);
-  BENCHMARK("rotation_unit.deriv: qpq (6 steps)") { return dc::check::check_source("qpq.deriv", src, options).blocks.size(); };
+  BENCHMARK("rotation_unit.deriv: qpq (6 steps)") {
+    return dc::check::check_source("qpq.deriv", src, options).blocks.size();
+  };
 }
 
 TEST_CASE("the axis-angle identity", "[bench][axis-angle]") {
   const std::string src = corpus_block("rotation_unit.deriv", {"axis_angle"});
   dc::check::CheckOptions options;
   for (const auto& b : dc::check::check_source("aa.deriv", src, options).blocks) REQUIRE(b.met);
-  BENCHMARK("rotation_unit.deriv: axis_angle") { return dc::check::check_source("aa.deriv", src, options).blocks.size(); };
+  BENCHMARK("rotation_unit.deriv: axis_angle") {
+    return dc::check::check_source("aa.deriv", src, options).blocks.size();
+  };
 }
 
 TEST_CASE("R(q1 ... qk) = R(q1) ... R(qk)", "[bench][composition]") {
@@ -88,7 +96,9 @@ TEST_CASE("R(q1 ... qk) = R(q1) ... R(qk)", "[bench][composition]") {
   for (int k = 2; k <= 3; ++k) {
     const std::string src = composition_claim(k);
     REQUIRE(dc::check::check_source("bench.deriv", src, options).blocks[0].met);
-    BENCHMARK("k = " + std::to_string(k)) { return dc::check::check_source("bench.deriv", src, options).blocks[0].met; };
+    BENCHMARK("k = " + std::to_string(k)) {
+      return dc::check::check_source("bench.deriv", src, options).blocks[0].met;
+    };
   }
 }
 
@@ -99,6 +109,8 @@ TEST_CASE("R(q1 ... qk) = R(q1) ... R(qk), large k", "[.][bench][composition-lar
   for (int k = 4; k <= 6; ++k) {
     const std::string src = composition_claim(k);
     REQUIRE(dc::check::check_source("bench.deriv", src, options).blocks[0].met);
-    BENCHMARK("k = " + std::to_string(k)) { return dc::check::check_source("bench.deriv", src, options).blocks[0].met; };
+    BENCHMARK("k = " + std::to_string(k)) {
+      return dc::check::check_source("bench.deriv", src, options).blocks[0].met;
+    };
   }
 }

@@ -56,11 +56,14 @@ void row(const std::string& id, unsigned runs, const std::function<std::string()
     cpu.push_back(cpu_seconds() - c0);
     wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
   }
-  std::printf("%s\t%.4f\t%.4f\t%u\t%s\n", id.c_str(), median(wall), median(cpu), runs, note.c_str());
+  std::printf("%s\t%.4f\t%.4f\t%u\t%s\n", id.c_str(), median(wall), median(cpu), runs,
+              note.c_str());
   std::fflush(stdout);
 }
 
-std::string workload(const std::string& name) { return std::string(DERIVCHECK_SOURCE_DIR) + "/bench/workloads/" + name; }
+std::string workload(const std::string& name) {
+  return std::string(DERIVCHECK_SOURCE_DIR) + "/bench/workloads/" + name;
+}
 
 std::string check(const std::string& file) {
   dc::check::CheckOptions options;
@@ -101,8 +104,9 @@ struct Spot {
     o.batch = batch;
     const auto r = dc::numeric::spot_step(*st.lhs, *st.rhs, conditions, o);
     char note[160];
-    std::snprintf(note, sizeof note, "%u points, %llu drawn, max rel %.2g%s", r.points, static_cast<unsigned long long>(r.drawn),
-                  r.max_rel, r.within(1e-9) ? "" : " NOT WITHIN 1e-9");
+    std::snprintf(note, sizeof note, "%u points, %llu drawn, max rel %.2g%s", r.points,
+                  static_cast<unsigned long long>(r.drawn), r.max_rel,
+                  r.within(1e-9) ? "" : " NOT WITHIN 1e-9");
     return note;
   }
 };
@@ -116,8 +120,9 @@ double twin_per_step(bool tape) {
   std::vector<dc::syntax::File> asts;
   std::vector<dc::sema::Program> progs;
   sources.reserve(16), asts.reserve(16), progs.reserve(16);
-  for (const char* f : {"pure_quaternions.deriv", "pure_quaternions_conditional.deriv", "quaternion_basics.deriv",
-                        "reflections.deriv", "rotation_matrix.deriv", "rotation_unit.deriv"}) {
+  for (const char* f :
+       {"pure_quaternions.deriv", "pure_quaternions_conditional.deriv", "quaternion_basics.deriv",
+        "reflections.deriv", "rotation_matrix.deriv", "rotation_unit.deriv"}) {
     std::ifstream in(std::string(DERIVCHECK_SOURCE_DIR) + "/derivations/" + f);
     std::stringstream ss;
     ss << in.rdbuf();
@@ -136,15 +141,18 @@ double twin_per_step(bool tape) {
       for (const auto& s : dc::core::symbols_of(*t)) p[s] = 0.5;
     std::optional<dc::numeric::Tape> compiled;
     std::optional<dc::numeric::TapeRunner> runner;
-    if (tape) compiled = dc::numeric::Tape::compile({l.get(), r.get()}), runner.emplace(*compiled, 1);
+    if (tape)
+      compiled = dc::numeric::Tape::compile({l.get(), r.get()}), runner.emplace(*compiled, 1);
     for (int k = 0; k < 6; ++k) {
       for (auto& [s, v] : p) v += 0.125;
       if (tape) {
-        for (std::size_t i = 0; i < compiled->inputs().size(); ++i) runner->input(i)[0] = p.at(compiled->inputs()[i]);
+        for (std::size_t i = 0; i < compiled->inputs().size(); ++i)
+          runner->input(i)[0] = p.at(compiled->inputs()[i]);
         runner->run(1);
         sink_value += runner->components(0, 0)[0] + runner->components(1, 0)[0];
       } else {
-        sink_value += dc::numeric::evaluate(*l, p).components()[0] + dc::numeric::evaluate(*r, p).components()[0];
+        sink_value += dc::numeric::evaluate(*l, p).components()[0] +
+                      dc::numeric::evaluate(*r, p).components()[0];
       }
     }
   }
@@ -160,35 +168,47 @@ int main(int argc, char** argv) {
   bool tree_walk = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--runs" && i + 1 < argc) runs = unsigned(std::stoul(argv[++i]));
-    else if (a == "--points" && i + 1 < argc) points = unsigned(std::stoul(argv[++i]));
-    else if (a == "--only" && i + 1 < argc) only = argv[++i];
-    else if (a == "--tree-walk") tree_walk = true;
-    else if (a == "--batch" && i + 1 < argc) batch = unsigned(std::stoul(argv[++i]));
+    if (a == "--runs" && i + 1 < argc)
+      runs = unsigned(std::stoul(argv[++i]));
+    else if (a == "--points" && i + 1 < argc)
+      points = unsigned(std::stoul(argv[++i]));
+    else if (a == "--only" && i + 1 < argc)
+      only = argv[++i];
+    else if (a == "--tree-walk")
+      tree_walk = true;
+    else if (a == "--batch" && i + 1 < argc)
+      batch = unsigned(std::stoul(argv[++i]));
     else {
-      std::fprintf(stderr, "usage: bench_table [--runs N] [--points N] [--only ID] [--tree-walk] [--batch N]\n");
+      std::fprintf(
+          stderr,
+          "usage: bench_table [--runs N] [--points N] [--only ID] [--tree-walk] [--batch N]\n");
       return 2;
     }
   }
   auto wanted = [&](const std::string& id) { return only.empty() || only == id; };
-  const std::vector<std::pair<std::string, std::string>> files = {{"slide20", "slide20.deriv"},
-                                                                  {"compose2_explicit", "compose2_explicit.deriv"},
-                                                                  {"compose6_polynomial", "compose6_polynomial.deriv"},
-                                                                  {"compose6_rational", "compose6_rational.deriv"},
-                                                                  {"compose6_chain", "compose6_chain.deriv"},
-                                                                  {"compose12_chain", "compose12_chain.deriv"}};
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"slide20", "slide20.deriv"},
+      {"compose2_explicit", "compose2_explicit.deriv"},
+      {"compose6_polynomial", "compose6_polynomial.deriv"},
+      {"compose6_rational", "compose6_rational.deriv"},
+      {"compose6_chain", "compose6_chain.deriv"},
+      {"compose12_chain", "compose12_chain.deriv"}};
   for (const auto& [id, file] : files)
     if (wanted(id)) row(id, runs, [&] { return check(file); });
-  if (only == "twin") {  // not a row of the table: the cross-check's Eigen cost per step (docs/performance.md)
+  if (only ==
+      "twin") {  // not a row of the table: the cross-check's Eigen cost per step (docs/performance.md)
     std::vector<double> walk, tape;
-    for (unsigned i = 0; i < runs; ++i) walk.push_back(twin_per_step(false)), tape.push_back(twin_per_step(true));
-    std::printf("twin per step: tree walk %.1f us, tape %.1f us (CPU, medians of %u)\n", median(walk) * 1e6, median(tape) * 1e6, runs);
+    for (unsigned i = 0; i < runs; ++i)
+      walk.push_back(twin_per_step(false)), tape.push_back(twin_per_step(true));
+    std::printf("twin per step: tree walk %.1f us, tape %.1f us (CPU, medians of %u)\n",
+                median(walk) * 1e6, median(tape) * 1e6, runs);
   }
   if (wanted("spot") || wanted("spot_tree_walk")) {
     Spot spot;
     if (batch > 0) spot.batch = batch;
     if (wanted("spot")) row("spot", runs, [&] { return spot.run(points, false); });
-    if (tree_walk || only == "spot_tree_walk") row("spot_tree_walk", 1, [&] { return spot.run(points, true); });
+    if (tree_walk || only == "spot_tree_walk")
+      row("spot_tree_walk", 1, [&] { return spot.run(points, true); });
   }
   return 0;
 }

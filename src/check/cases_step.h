@@ -9,6 +9,7 @@
 namespace dc::check {
 
 StepResult check_cases_step(const sema::CheckedStep& step, const sema::Program& program,
-                            const std::vector<sema::Assumption>& premises, const CheckOptions& options);
+                            const std::vector<sema::Assumption>& premises,
+                            const CheckOptions& options);
 
 }  // namespace dc::check

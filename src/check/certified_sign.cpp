@@ -16,7 +16,9 @@ using numeric::BigBall;
 
 constexpr std::array<long, 4> kDigits = {50, 100, 200, 400};
 
-Sign sign_of_ball(const BigBall& b) { return b.mid.is_negative() ? Sign::negative : Sign::positive; }
+Sign sign_of_ball(const BigBall& b) {
+  return b.mid.is_negative() ? Sign::negative : Sign::positive;
+}
 
 // Two balls at successive precisions that both exclude 0 and overlap: the value is theirs.
 Sign ball_sign(const ex& v) {
@@ -29,7 +31,8 @@ Sign ball_sign(const ex& v) {
       previous.reset();
       continue;
     }
-    if (previous && GiNaC::abs(previous->mid - b.mid) <= previous->rad + b.rad && sign_of_ball(*previous) == sign_of_ball(b))
+    if (previous && GiNaC::abs(previous->mid - b.mid) <= previous->rad + b.rad &&
+        sign_of_ball(*previous) == sign_of_ball(b))
       return sign_of_ball(b);
     previous = b;
   }
@@ -42,7 +45,8 @@ SignAnswer certified_sign(const ex& value) {
   const ex v = GiNaC::normal(GiNaC::expand(value));
   if (is_a<GiNaC::numeric>(v)) {
     const GiNaC::numeric n = GiNaC::ex_to<GiNaC::numeric>(v);
-    if (n.is_rational()) return {n.is_zero() ? Sign::zero : n.is_negative() ? Sign::negative : Sign::positive, true};
+    if (n.is_rational())
+      return {n.is_zero() ? Sign::zero : n.is_negative() ? Sign::negative : Sign::positive, true};
     if (!n.is_real()) return {Sign::undecided, false};
   }
   if (const auto z = exact_is_zero(v)) {
@@ -67,7 +71,9 @@ bool certainly_nonnegative_at(const ex& e, const ExactPoint& at) {
   return s == Sign::zero || s == Sign::positive;
 }
 
-bool certainly_positive_at(const ex& e, const ExactPoint& at) { return sign_at(e, at).sign == Sign::positive; }
+bool certainly_positive_at(const ex& e, const ExactPoint& at) {
+  return sign_at(e, at).sign == Sign::positive;
+}
 
 bool defined_at(const core::Domain& d, const ExactPoint& at) {
   for (const auto& e : d.nonzero) {

@@ -14,7 +14,7 @@ namespace dc::check {
 
 enum class Sign {
   negative,
-  zero,       // only ever exact
+  zero,  // only ever exact
   positive,
   nonzero,    // exactly nonzero, sign not settled
   undecided,  // nothing can be relied on: never a counterexample, never a satisfied condition

@@ -54,7 +54,9 @@ FormPtr renamed(const FormPtr& f, const Renaming& by) {
   if (!f) return f;
   if (f->kind == Form::Kind::name) {
     const auto it = by.find(f->name);
-    return it == by.end() ? f : Form::make_name(it->second);  // "(q2*q3)" is no name: LaTeX prints its text
+    return it == by.end()
+               ? f
+               : Form::make_name(it->second);  // "(q2*q3)" is no name: LaTeX prints its text
   }
   auto out = std::make_shared<Form>(*f);
   for (auto& a : out->args) a = renamed(a, by);
@@ -68,20 +70,25 @@ std::vector<TermPtr> leaves(const TermPtr& g) {
   if (g->op == core::Op::vector_lit) out = g->args;
   if (g->op == core::Op::pair && g->args[1]->op == core::Op::vector_lit)
     out = {g->args[0], g->args[1]->args[0], g->args[1]->args[1], g->args[1]->args[2]};
-  if (std::any_of(out.begin(), out.end(), [](const TermPtr& l) { return l->op != core::Op::symbol; })) return {};
+  if (std::any_of(out.begin(), out.end(),
+                  [](const TermPtr& l) { return l->op != core::Op::symbol; }))
+    return {};
   return out;
 }
 
 // g written as its replacement, and g's components (g0 ...) as the replacement's: q10, or (q2*q3)[0]
 void add_renaming(const core::Replacement& r, const sema::Program& program, Renaming& by) {
   const std::string text = term_text(*r.term, program);
-  const bool simple = std::all_of(text.begin(), text.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+  const bool simple = std::all_of(text.begin(), text.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
   by[term_text(*r.generic, program)] = simple ? text : "(" + text + ")";
   const auto mine = leaves(r.generic), theirs = leaves(r.term);
   for (std::size_t k = 0; mine.size() > 1 && k < mine.size(); ++k)
     by[GiNaC::ex_to<GiNaC::symbol>(mine[k]->atom).get_name()] =
         theirs.size() == mine.size() ? GiNaC::ex_to<GiNaC::symbol>(theirs[k]->atom).get_name()
-                                     : by[term_text(*r.generic, program)] + "[" + std::to_string(mine.size() == 3 ? k + 1 : k) + "]";
+                                     : by[term_text(*r.generic, program)] + "[" +
+                                           std::to_string(mine.size() == 3 ? k + 1 : k) + "]";
 }
 
 // The symbols matrix_of differentiates by, in t: they stay symbols when t is evaluated at a point.
@@ -94,11 +101,13 @@ void binder_symbols(const TermPtr& t, SymbolSet& out, std::set<const core::Term*
 }
 
 // t with the point's values for its symbols as number terms (all but matrix_of's variables)
-TermPtr at_point(const TermPtr& t, const ExactPoint& p, const SymbolSet& bound, std::map<const core::Term*, TermPtr>& memo) {
+TermPtr at_point(const TermPtr& t, const ExactPoint& p, const SymbolSet& bound,
+                 std::map<const core::Term*, TermPtr>& memo) {
   if (const auto it = memo.find(t.get()); it != memo.end()) return it->second;
   TermPtr out = t;
   if (t->op == core::Op::symbol) {
-    if (const auto v = p.find(t->atom); v != p.end() && !bound.count(t->atom)) out = core::Term::make(core::Op::number, t->type, {}, v->second);
+    if (const auto v = p.find(t->atom); v != p.end() && !bound.count(t->atom))
+      out = core::Term::make(core::Op::number, t->type, {}, v->second);
   } else if (!t->args.empty()) {
     std::vector<TermPtr> args;
     for (const auto& a : t->args) args.push_back(at_point(a, p, bound, memo));
@@ -126,7 +135,8 @@ std::optional<core::Value> value_at(const TermPtr& t, const ExactPoint& p) {
 
 // The claim's conditions, instantiated, hold at p (the step's own and its premises the
 // sampler has made hold).
-bool instance_holds_at(const core::Theorem& lemma, const std::vector<core::Replacement>& s, const ExactPoint& p) {
+bool instance_holds_at(const core::Theorem& lemma, const std::vector<core::Replacement>& s,
+                       const ExactPoint& p) {
   GiNaC::exmap values;
   for (const auto& r : s) {
     const auto v = value_at(r.term, p);
@@ -158,9 +168,11 @@ bool from_lemma(const GiNaC::ex& c, const core::Theorem& lemma, const GiNaC::exm
 // assumptions and the step's own conditions hold exactly; the claim's, instantiated, are
 // tested there), and the Eigen cross-check at admissible points, as check_step has for its
 // own proofs.
-void admissible_and_twin(StepResult& r, const core::Theorem& t, const core::Theorem& lemma, const std::vector<core::Replacement>& s,
-                         const std::vector<GiNaC::ex>& nonzero, const std::vector<GiNaC::ex>& nonnegative,
-                         const sema::Program& program, const CheckOptions& options) {
+void admissible_and_twin(StepResult& r, const core::Theorem& t, const core::Theorem& lemma,
+                         const std::vector<core::Replacement>& s,
+                         const std::vector<GiNaC::ex>& nonzero,
+                         const std::vector<GiNaC::ex>& nonnegative, const sema::Program& program,
+                         const CheckOptions& options) {
   std::vector<Condition> premises, all;
   for (const auto& p : t.statement().premises())
     for (const auto& c : premise_conditions(p)) premises.push_back(c);
@@ -169,17 +181,22 @@ void admissible_and_twin(StepResult& r, const core::Theorem& t, const core::Theo
   for (const auto& c : nonnegative) all.push_back({Condition::Kind::nonnegative, c});
   std::vector<GiNaC::symbol> symbols = core::symbols_of(*t.lhs_term());
   for (const auto& x : core::symbols_of(*t.rhs_term()))
-    if (std::none_of(symbols.begin(), symbols.end(), [&](const GiNaC::symbol& y) { return y.is_equal(x); })) symbols.push_back(x);
+    if (std::none_of(symbols.begin(), symbols.end(),
+                     [&](const GiNaC::symbol& y) { return y.is_equal(x); }))
+      symbols.push_back(x);
   std::vector<GiNaC::ex> expressions;
   for (const auto& c : all) expressions.push_back(c.e);
   const auto angles = angle_symbols(expressions);
   std::optional<ExactPoint> witness;
   ConstrainedSampler sampler(program, options.seed + 2, all);
   for (unsigned n = 0; n < 16 && !witness; ++n)
-    if (auto p = sampler.point(n, symbols, angles); p && defined_at(t.statement().domain(), *p) && instance_holds_at(lemma, s, *p))
+    if (auto p = sampler.point(n, symbols, angles);
+        p && defined_at(t.statement().domain(), *p) && instance_holds_at(lemma, s, *p))
       witness = *p;
-  if (witness) r.witness = describe_point(*witness, program);
-  else r.no_admissible_point = true;
+  if (witness)
+    r.witness = describe_point(*witness, program);
+  else
+    r.no_admissible_point = true;
   ConstrainedSampler twin_sampler(program, options.seed + 1, premises);
   unsigned next = 0;
   auto draw = [&](std::uint64_t) -> std::optional<GiNaC::exmap> {
@@ -188,11 +205,13 @@ void admissible_and_twin(StepResult& r, const core::Theorem& t, const core::Theo
     return std::nullopt;
   };
   using Draw = std::function<std::optional<GiNaC::exmap>(std::uint64_t)>;
-  r.cross_check = twin_agrees(*t.lhs_term(), *t.rhs_term(), symbols, t.statement().domain(), options.seed, options.twin_points,
-                              premises.empty() ? Draw() : Draw(draw));
+  r.cross_check =
+      twin_agrees(*t.lhs_term(), *t.rhs_term(), symbols, t.statement().domain(), options.seed,
+                  options.twin_points, premises.empty() ? Draw() : Draw(draw));
   if (r.cross_check.points == 0 && witness)
-    r.cross_check = twin_agrees(*t.lhs_term(), *t.rhs_term(), symbols, t.statement().domain(), options.seed, 1,
-                                [&](std::uint64_t) -> std::optional<GiNaC::exmap> { return *witness; });
+    r.cross_check =
+        twin_agrees(*t.lhs_term(), *t.rhs_term(), symbols, t.statement().domain(), options.seed, 1,
+                    [&](std::uint64_t) -> std::optional<GiNaC::exmap> { return *witness; });
   if (r.cross_check.points == 0) r.no_admissible_point = true;
 }
 
@@ -201,8 +220,9 @@ void admissible_and_twin(StepResult& r, const core::Theorem& t, const core::Theo
 // where all of them and the assumptions hold, and the Eigen cross-check at admissible points.
 // Nothing here prints or substitutes into the instantiated conditions' expressions, which for
 // a long product are far too large to expand.
-StepResult record_instance(const core::Theorem& t, const StepResult& lemma, const std::vector<core::Replacement>& s,
-                           const std::string& text, const sema::Program& program, const CheckOptions& options) {
+StepResult record_instance(const core::Theorem& t, const StepResult& lemma,
+                           const std::vector<core::Replacement>& s, const std::string& text,
+                           const sema::Program& program, const CheckOptions& options) {
   StepResult r = StepResult::for_step(t.lhs_term(), t.rhs_term());
   if (!r.set_proved(t)) throw std::logic_error("check_cited: a theorem about another step");
   r.instance = text;
@@ -225,7 +245,8 @@ StepResult record_instance(const core::Theorem& t, const StepResult& lemma, cons
     if (!from_lemma(c, *lemma.theorem(), values)) own_nonnegative.push_back(c);
   for (const auto& c : own_nonzero) r.nonzero.push_back(printer.print(c) + " != 0");
   for (const auto& c : own_nonnegative) r.nonnegative.push_back(printer.print(c) + " >= 0");
-  r.shown_conditions = show_conditions(own_nonzero, own_nonnegative, recogniser_for(program), printer);
+  r.shown_conditions =
+      show_conditions(own_nonzero, own_nonnegative, recogniser_for(program), printer);
   for (const auto& c : lemma.shown_conditions) {
     ShownCondition mine = c;
     mine.text = renamed(c.text, by);
@@ -235,13 +256,15 @@ StepResult record_instance(const core::Theorem& t, const StepResult& lemma, cons
   }
   std::sort(r.nonzero.begin(), r.nonzero.end());
   std::sort(r.nonnegative.begin(), r.nonnegative.end());
-  std::sort(r.shown_conditions.begin(), r.shown_conditions.end(), [](const auto& a, const auto& b) { return a.text < b.text; });
+  std::sort(r.shown_conditions.begin(), r.shown_conditions.end(),
+            [](const auto& a, const auto& b) { return a.text < b.text; });
   // a condition of the step's own that the claim's, renamed, states again is shown once
   r.nonzero.erase(std::unique(r.nonzero.begin(), r.nonzero.end()), r.nonzero.end());
   r.nonnegative.erase(std::unique(r.nonnegative.begin(), r.nonnegative.end()), r.nonnegative.end());
-  r.shown_conditions.erase(std::unique(r.shown_conditions.begin(), r.shown_conditions.end(),
-                                       [](const auto& a, const auto& b) { return a.text == b.text; }),
-                           r.shown_conditions.end());
+  r.shown_conditions.erase(
+      std::unique(r.shown_conditions.begin(), r.shown_conditions.end(),
+                  [](const auto& a, const auto& b) { return a.text == b.text; }),
+      r.shown_conditions.end());
   admissible_and_twin(r, t, *lemma.theorem(), s, own_nonzero, own_nonnegative, program, options);
   return r;
 }
@@ -249,15 +272,19 @@ StepResult record_instance(const core::Theorem& t, const StepResult& lemma, cons
 // The theorem of the instance of one of the claim's proved steps, with that step's result, or
 // nullopt; `proved` says whether the claim had a proved step at all.
 using Found = std::pair<core::Theorem, const StepResult*>;
-std::optional<Found> instance_of(const sema::CheckedBlock& claim, const std::vector<core::Replacement>& s,
-                                 const sema::CheckedStep& st, const std::vector<core::PremiseTerm>& premises,
-                                 const CheckOptions& options, Lemmas& lemmas, bool& proved, std::string& why) {
+std::optional<Found> instance_of(const sema::CheckedBlock& claim,
+                                 const std::vector<core::Replacement>& s,
+                                 const sema::CheckedStep& st,
+                                 const std::vector<core::PremiseTerm>& premises,
+                                 const CheckOptions& options, Lemmas& lemmas, bool& proved,
+                                 std::string& why) {
   proved = false;
   for (const auto& cs : claim.steps) {
     const StepResult& lemma = lemmas.result(claim, cs);
     if (lemma.verdict() != check::Verdict::proved || !lemma.theorem()) continue;
     proved = true;
-    if (auto t = core::instantiate(*lemma.theorem(), claim.ast->name.text, s, st.lhs, st.rhs, premises, options.limits, why))
+    if (auto t = core::instantiate(*lemma.theorem(), claim.ast->name.text, s, st.lhs, st.rhs,
+                                   premises, options.limits, why))
       return Found{*t, &lemma};
   }
   return std::nullopt;
@@ -275,7 +302,8 @@ bool same_leaves(const TermPtr& u, const TermPtr& g) {
 
 bool equal_terms(const TermPtr& a, const TermPtr& b) {
   if (a == b) return true;
-  if (a->op != b->op || !(a->type == b->type) || a->n != b->n || !a->atom.is_equal(b->atom) || a->args.size() != b->args.size())
+  if (a->op != b->op || !(a->type == b->type) || a->n != b->n || !a->atom.is_equal(b->atom) ||
+      a->args.size() != b->args.size())
     return false;
   for (std::size_t i = 0; i < a->args.size(); ++i)
     if (!equal_terms(a->args[i], b->args[i])) return false;
@@ -283,14 +311,16 @@ bool equal_terms(const TermPtr& a, const TermPtr& b) {
 }
 
 // First-order matching: the claim's generics (whole) are the pattern's variables.
-bool match(const TermPtr& p, const TermPtr& t, const sema::CheckedBlock& claim, std::vector<TermPtr>& bound) {
+bool match(const TermPtr& p, const TermPtr& t, const sema::CheckedBlock& claim,
+           std::vector<TermPtr>& bound) {
   for (std::size_t i = 0; i < claim.generics.size(); ++i)
     if (same_leaves(p, claim.generics[i].second)) {
       if (!(t->type == p->type)) return false;
       if (!bound[i]) bound[i] = t;
       return equal_terms(bound[i], t);
     }
-  if (p->op != t->op || !(p->type == t->type) || p->n != t->n || !p->atom.is_equal(t->atom) || p->args.size() != t->args.size())
+  if (p->op != t->op || !(p->type == t->type) || p->n != t->n || !p->atom.is_equal(t->atom) ||
+      p->args.size() != t->args.size())
     return false;
   for (std::size_t i = 0; i < p->args.size(); ++i)
     if (!match(p->args[i], t->args[i], claim, bound)) return false;
@@ -305,8 +335,11 @@ void subterms(const TermPtr& t, std::vector<TermPtr>& out, std::set<const core::
 
 // The claim's sides matched against the step's subterms, each substitution found tried in the
 // core, at most a few dozen of them.
-std::optional<StepResult> matched_instance(const sema::Program& program, const sema::CheckedBlock& claim, const sema::CheckedStep& st,
-                                        const std::vector<core::PremiseTerm>& premises, const CheckOptions& options, Lemmas& lemmas) {
+std::optional<StepResult> matched_instance(const sema::Program& program,
+                                           const sema::CheckedBlock& claim,
+                                           const sema::CheckedStep& st,
+                                           const std::vector<core::PremiseTerm>& premises,
+                                           const CheckOptions& options, Lemmas& lemmas) {
   std::vector<TermPtr> targets;
   std::set<const core::Term*> seen;
   subterms(st.lhs, targets, seen), subterms(st.rhs, targets, seen);
@@ -319,9 +352,11 @@ std::optional<StepResult> matched_instance(const sema::Program& program, const s
         std::vector<core::Replacement> s;
         std::string text = claim.ast->name.text + "[";
         for (std::size_t i = 0; i < bound.size(); ++i)
-          if (bound[i] && !same_leaves(bound[i], claim.generics[i].second)) {  // x := x is no replacement
+          if (bound[i] &&
+              !same_leaves(bound[i], claim.generics[i].second)) {  // x := x is no replacement
             s.push_back({claim.generics[i].second, bound[i]});
-            text += (s.size() > 1 ? ", " : "") + claim.generics[i].first + " := " + term_text(*bound[i], program);
+            text += (s.size() > 1 ? ", " : "") + claim.generics[i].first +
+                    " := " + term_text(*bound[i], program);
           }
         if (++tries > 32) return std::nullopt;
         bool proved = false;
@@ -337,14 +372,16 @@ std::optional<StepResult> matched_instance(const sema::Program& program, const s
 // points where the assumptions hold, the sides evaluated there from their terms. Refuted at one
 // where they differ (an exact one preferred), else unknown. No residual: a cited instance's
 // sides are products too large to normalise within a step's budget.
-StepResult refuted_by_points(const sema::CheckedStep& st, const std::vector<sema::Assumption>& assumptions,
+StepResult refuted_by_points(const sema::CheckedStep& st,
+                             const std::vector<sema::Assumption>& assumptions,
                              const sema::Program& program, const CheckOptions& options) {
   StepResult r = StepResult::for_step(st.lhs, st.rhs);
   r.set_unproved(Unproved::unknown);
   r.cross_check.agrees = true;  // unknown makes no claim for the twin to contradict
   r.type = sema::type_name(st.lhs->type);
   const TermPtr zero = core::Term::make(core::Op::number, core::Type::scalar(), {}, 0);
-  const core::Statement premises = core::state(zero, zero, premise_terms(assumptions), options.limits);
+  const core::Statement premises =
+      core::state(zero, zero, premise_terms(assumptions), options.limits);
   std::vector<Condition> conditions;
   std::vector<GiNaC::ex> expressions;
   for (const auto& p : premises.premises())
@@ -354,18 +391,27 @@ StepResult refuted_by_points(const sema::CheckedStep& st, const std::vector<sema
   for (const auto& a : assumptions) terms.push_back(a.lhs.get()), terms.push_back(a.rhs.get());
   for (const auto* t : terms)
     for (const auto& x : core::symbols_of(*t))
-      if (std::none_of(symbols.begin(), symbols.end(), [&](const GiNaC::symbol& y) { return y.is_equal(x); })) symbols.push_back(x);
+      if (std::none_of(symbols.begin(), symbols.end(),
+                       [&](const GiNaC::symbol& y) { return y.is_equal(x); }))
+        symbols.push_back(x);
   ConstrainedSampler sampler(program, options.seed, conditions);
   const auto angles = angle_symbols(expressions);
   for (unsigned n = 0; n < options.samples && !(r.counterexample && r.counterexample->exact); ++n) {
     const auto p = sampler.point(n, symbols, angles);
-    const auto l = p ? value_at(st.lhs, *p) : std::nullopt, rr = l ? value_at(st.rhs, *p) : std::nullopt;
+    const auto l = p ? value_at(st.lhs, *p) : std::nullopt,
+               rr = l ? value_at(st.rhs, *p) : std::nullopt;
     if (!rr) continue;
     bool exact = true, differs = false;
-    for (std::size_t i = 0; i < l->c.size(); ++i) differs = !is_zero_at(l->c[i] - rr->c[i], {}, exact) || differs;
+    for (std::size_t i = 0; i < l->c.size(); ++i)
+      differs = !is_zero_at(l->c[i] - rr->c[i], {}, exact) || differs;
     if (!differs || (r.counterexample && !exact)) continue;
     const TextPrinter printer(program);
-    Counterexample ce{describe_point(*p, program), printer.components(*l), printer.components(*rr), {}, {}, exact};
+    Counterexample ce{describe_point(*p, program),
+                      printer.components(*l),
+                      printer.components(*rr),
+                      {},
+                      {},
+                      exact};
     ce.lhs_value = join_value(l->type, ce.lhs);
     ce.rhs_value = join_value(rr->type, ce.rhs);
     r.counterexample = ce;
@@ -375,10 +421,12 @@ StepResult refuted_by_points(const sema::CheckedStep& st, const std::vector<sema
   return r;
 }
 
-StepResult not_proved_claim(const sema::CheckedStep& st, const sema::CheckedInstance& inst, const sema::Program& program) {
+StepResult not_proved_claim(const sema::CheckedStep& st, const sema::CheckedInstance& inst,
+                            const sema::Program& program) {
   StepResult r = StepResult::for_step(st.lhs, st.rhs);
   r.set_unproved(Unproved::unknown);
-  r.message = "cites the claim '" + program.blocks[inst.block].ast->name.text + "', which is not proved: a claim can be cited only once it is";
+  r.message = "cites the claim '" + program.blocks[inst.block].ast->name.text +
+              "', which is not proved: a claim can be cited only once it is";
   return r;
 }
 
@@ -390,8 +438,9 @@ const StepResult& Lemmas::result(const sema::CheckedBlock& claim, const sema::Ch
   return it->second;
 }
 
-StepResult check_cited(const sema::Program& program, const sema::CheckedStep& st, const std::vector<sema::Assumption>& premises,
-                       const CheckOptions& options, Lemmas& lemmas, const std::function<StepResult()>& ordinary) {
+StepResult check_cited(const sema::Program& program, const sema::CheckedStep& st,
+                       const std::vector<sema::Assumption>& premises, const CheckOptions& options,
+                       Lemmas& lemmas, const std::function<StepResult()>& ordinary) {
   const auto terms = premise_terms(premises);
   std::string expected;
   try {
@@ -405,11 +454,15 @@ StepResult check_cited(const sema::Program& program, const sema::CheckedStep& st
       }
       const auto replacements = core_replacements(inst);
       if (auto found = instance_of(claim, replacements, st, terms, options, lemmas, proved, why))
-        return record_instance(found->first, *found->second, replacements, inst.text, program, options);
+        return record_instance(found->first, *found->second, replacements, inst.text, program,
+                               options);
       if (!proved) return not_proved_claim(st, inst, program);
       if (expected.empty()) {
-        expected = "by " + inst.text + ": the step is not this instance of the claim; expected one side to be the other with ";
-        for (std::size_t i = 0; i < inst.expected.size(); ++i) expected += (i ? ", or " : "") + inst.expected[i];
+        expected =
+            "by " + inst.text +
+            ": the step is not this instance of the claim; expected one side to be the other with ";
+        for (std::size_t i = 0; i < inst.expected.size(); ++i)
+          expected += (i ? ", or " : "") + inst.expected[i];
         expected += " used once (either way) inside it, the rest unchanged";
         if (why != "the step is not the instance") expected += " (" + why + ")";
       }

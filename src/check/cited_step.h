@@ -21,7 +21,9 @@ class Lemmas {
   using Check = std::function<StepResult(const sema::CheckedBlock&, const sema::CheckedStep&)>;
   explicit Lemmas(Check check) : check_(std::move(check)) {}
   const StepResult& result(const sema::CheckedBlock& claim, const sema::CheckedStep& step);
-  void store(const sema::CheckedStep& step, const StepResult& r) { results_.insert_or_assign(&step, r); }
+  void store(const sema::CheckedStep& step, const StepResult& r) {
+    results_.insert_or_assign(&step, r);
+  }
 
  private:
   Check check_;
@@ -32,7 +34,8 @@ class Lemmas {
 /// it as check_step does, for a claim cited by name that does not match. A cited instance that
 /// does not give the step is refuted by a counterexample, or unknown with `instance_error` set
 /// (E410). A cited claim that is not proved leaves the step unknown.
-StepResult check_cited(const sema::Program& program, const sema::CheckedStep& st, const std::vector<sema::Assumption>& premises,
-                       const CheckOptions& options, Lemmas& lemmas, const std::function<StepResult()>& ordinary);
+StepResult check_cited(const sema::Program& program, const sema::CheckedStep& st,
+                       const std::vector<sema::Assumption>& premises, const CheckOptions& options,
+                       Lemmas& lemmas, const std::function<StepResult()>& ordinary);
 
 }  // namespace dc::check

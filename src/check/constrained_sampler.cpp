@@ -12,9 +12,9 @@ namespace dc::check {
 
 namespace {
 
+using core::ByName;
 using GiNaC::ex;
 using GiNaC::numeric;
-using core::ByName;
 
 void symbols_in(const ex& e, SymbolSet& out) {
   if (is_a<GiNaC::symbol>(e)) out.insert(e);
@@ -51,8 +51,11 @@ bool sphere(const ex& g, std::vector<ex>& vars, numeric& radius2) {
     }
     numeric c = 1;
     ex rest = t;
-    if (is_a<GiNaC::mul>(t) && t.nops() == 2 && is_a<numeric>(t.op(1))) c = GiNaC::ex_to<numeric>(t.op(1)), rest = t.op(0);
-    if (!is_a<GiNaC::power>(rest) || !is_a<GiNaC::symbol>(rest.op(0)) || !rest.op(1).is_equal(ex(2))) return false;
+    if (is_a<GiNaC::mul>(t) && t.nops() == 2 && is_a<numeric>(t.op(1)))
+      c = GiNaC::ex_to<numeric>(t.op(1)), rest = t.op(0);
+    if (!is_a<GiNaC::power>(rest) || !is_a<GiNaC::symbol>(rest.op(0)) ||
+        !rest.op(1).is_equal(ex(2)))
+      return false;
     if (a && !(*a == c)) return false;
     a = c;
     vars.push_back(rest.op(0));
@@ -69,7 +72,9 @@ bool bilinear_dot(const ex& g, std::vector<ex>& a, std::vector<ex>& b) {
   if (!is_a<GiNaC::add>(n) || n.nops() != 3) return false;
   for (size_t i = 0; i < 3; ++i) {
     const ex t = n.op(i);
-    if (!is_a<GiNaC::mul>(t) || t.nops() != 2 || !is_a<GiNaC::symbol>(t.op(0)) || !is_a<GiNaC::symbol>(t.op(1))) return false;
+    if (!is_a<GiNaC::mul>(t) || t.nops() != 2 || !is_a<GiNaC::symbol>(t.op(0)) ||
+        !is_a<GiNaC::symbol>(t.op(1)))
+      return false;
     // x1*z1 or z1*x1: GiNaC's order of the factors is not reproducible, names are
     const bool swap = ByName()(t.op(1), t.op(0));
     a.push_back(swap ? t.op(1) : t.op(0));
@@ -77,7 +82,8 @@ bool bilinear_dot(const ex& g, std::vector<ex>& a, std::vector<ex>& b) {
   }
   // and the terms by the first triple's names, so that a[i] and b[i] stay paired
   std::vector<std::size_t> idx{0, 1, 2};
-  std::sort(idx.begin(), idx.end(), [&](std::size_t i, std::size_t j) { return ByName()(a[i], a[j]); });
+  std::sort(idx.begin(), idx.end(),
+            [&](std::size_t i, std::size_t j) { return ByName()(a[i], a[j]); });
   std::vector<ex> a2, b2;
   for (const auto i : idx) a2.push_back(a[i]), b2.push_back(b[i]);
   a = std::move(a2);
@@ -101,7 +107,8 @@ std::vector<Condition> conditions_of(const std::vector<std::pair<std::vector<ex>
   return out;
 }
 
-ConstrainedSampler::ConstrainedSampler(const sema::Program& program, std::uint64_t seed, std::vector<Condition> conditions)
+ConstrainedSampler::ConstrainedSampler(const sema::Program& program, std::uint64_t seed,
+                                       std::vector<Condition> conditions)
     : program_(program), base_(program, seed), rng_(seed ^ 0x5bd1e995u) {
   // shapes are matched on the solving form, so that |x| = 1 ranks and is solved as norm2(x) = 1
   for (auto& c : conditions) {
@@ -113,7 +120,8 @@ ConstrainedSampler::ConstrainedSampler(const sema::Program& program, std::uint64
     const ex form = solving_form(c.e);
     const auto squares = search::sum_of_squares(numerator(form), 40);
     if (!squares) conditions_.push_back({c, form});
-    for (std::size_t i = 0; squares && i < squares->size(); ++i) conditions_.push_back({c, (*squares)[i].base});
+    for (std::size_t i = 0; squares && i < squares->size(); ++i)
+      conditions_.push_back({c, (*squares)[i].base});
   }
   // spheres first, then orthogonality, then the rest: a condition solved for one symbol locks
   // the others it mentions, so the most constraining shapes must be placed before
@@ -166,9 +174,10 @@ void ConstrainedSampler::frame(ExactPoint& p, SymbolSet& locked) {
   for (auto& x : q) x = numeric(int(rng_() % 7) - 3);
   if ((q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).is_zero()) q[0] = 1;
   const numeric w = q[0], x = q[1], y = q[2], z = q[3], n2 = w * w + x * x + y * y + z * z;
-  const numeric R[3][3] = {{w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y)},
-                           {2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x)},
-                           {2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z}};
+  const numeric R[3][3] = {
+      {w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y)},
+      {2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x)},
+      {2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z}};
   for (size_t gi = 0; gi < groups.size(); ++gi) {
     // the group's components are matched to x1, x2, x3 by name order
     std::vector<ex> g = groups[gi];
@@ -176,7 +185,8 @@ void ConstrainedSampler::frame(ExactPoint& p, SymbolSet& locked) {
       return GiNaC::ex_to<GiNaC::symbol>(l).get_name() < GiNaC::ex_to<GiNaC::symbol>(r).get_name();
     });
     numeric scale = 1;
-    if (auto it = radius.find(GiNaC::ex_to<GiNaC::symbol>(groups[gi][0]).get_name()); it != radius.end()) {
+    if (auto it = radius.find(GiNaC::ex_to<GiNaC::symbol>(groups[gi][0]).get_name());
+        it != radius.end()) {
       const auto s = rational_sqrt(it->second);
       if (!s) return;
       scale = *s;
@@ -244,11 +254,13 @@ bool ConstrainedSampler::solve_sphere(const ex& g, ExactPoint& p, SymbolSet& loc
 }
 
 // cos(k a) - r or sin(k a) - r with a free angle a.
-bool ConstrainedSampler::solve_trigonometric(const ex& g, const std::vector<ex>& free, ExactPoint& p) {
+bool ConstrainedSampler::solve_trigonometric(const ex& g, const std::vector<ex>& free,
+                                             ExactPoint& p) {
   const ex n = GiNaC::expand(g);
   for (const auto& v : free) {
     GiNaC::exset found;
-    if (!n.find(GiNaC::cos(GiNaC::wild()), found) && !n.find(GiNaC::sin(GiNaC::wild()), found)) break;
+    if (!n.find(GiNaC::cos(GiNaC::wild()), found) && !n.find(GiNaC::sin(GiNaC::wild()), found))
+      break;
     for (const auto& f : found)
       if (solve_angle(n, f, v, p)) return true;
   }
@@ -287,7 +299,8 @@ bool ConstrainedSampler::solve_angle(const ex& n, const ex& f, const ex& v, Exac
 bool ConstrainedSampler::solve_polynomial(const ex& g, const std::vector<ex>& free, ExactPoint& p) {
   const ex num = numerator(g);
   for (const auto& v : free) {
-    if (!num.is_polynomial(v)) continue;  // a root of v (|x| = 1 not rewritten): degree() would throw
+    if (!num.is_polynomial(v))
+      continue;  // a root of v (|x| = 1 not rewritten): degree() would throw
     const int deg = num.degree(v);
     if (deg < 1 || deg > 2) continue;
     ExactPoint others = p;
@@ -297,7 +310,9 @@ bool ConstrainedSampler::solve_polynomial(const ex& g, const std::vector<ex>& fr
       // the solution may be irrational (cos(pi/4) in the coefficients): any exact real number
       const ex a1 = GiNaC::normal(poly.coeff(v, 1)), b1 = GiNaC::normal(poly.coeff(v, 0));
       const ex f = GiNaC::evalf(a1);
-      if (!is_a<numeric>(f) || !GiNaC::ex_to<numeric>(f).is_real() || GiNaC::ex_to<numeric>(f).is_zero()) continue;
+      if (!is_a<numeric>(f) || !GiNaC::ex_to<numeric>(f).is_real() ||
+          GiNaC::ex_to<numeric>(f).is_zero())
+        continue;
       if (!is_a<numeric>(GiNaC::evalf(b1))) continue;
       p[v] = GiNaC::normal(-b1 / a1);
       return true;
@@ -313,7 +328,8 @@ bool ConstrainedSampler::solve_polynomial(const ex& g, const std::vector<ex>& fr
   return false;
 }
 
-std::optional<ExactPoint> ConstrainedSampler::point(unsigned n, const std::vector<GiNaC::symbol>& symbols,
+std::optional<ExactPoint> ConstrainedSampler::point(unsigned n,
+                                                    const std::vector<GiNaC::symbol>& symbols,
                                                     const std::set<ex, GiNaC::ex_is_less>& angles) {
   std::vector<GiNaC::symbol> all = symbols;
   SymbolSet have(symbols.begin(), symbols.end());
@@ -337,7 +353,8 @@ std::optional<ExactPoint> ConstrainedSampler::point(unsigned n, const std::vecto
   return found;
 }
 
-std::optional<ExactPoint> ConstrainedSampler::place(ExactPoint p, const std::vector<GiNaC::symbol>& zero) {
+std::optional<ExactPoint> ConstrainedSampler::place(ExactPoint p,
+                                                    const std::vector<GiNaC::symbol>& zero) {
   SymbolSet locked;
   for (const auto& z : zero) {
     p[z] = 0;
@@ -351,7 +368,8 @@ std::optional<ExactPoint> ConstrainedSampler::place(ExactPoint p, const std::vec
 }
 
 // the components of each declared vector and quaternion among the symbols, by the group's name
-std::vector<std::vector<GiNaC::symbol>> ConstrainedSampler::groups_among(const std::vector<GiNaC::symbol>& symbols) const {
+std::vector<std::vector<GiNaC::symbol>> ConstrainedSampler::groups_among(
+    const std::vector<GiNaC::symbol>& symbols) const {
   std::map<std::string, std::vector<GiNaC::symbol>> groups;
   for (const auto& info : program_.symbols) {
     if (info.group_kind == sema::SymbolInfo::Group::none) continue;
@@ -372,9 +390,13 @@ bool ConstrainedSampler::satisfies(const ExactPoint& p) const {
     bool ok = false;
     switch (c.kind) {
       case Condition::Kind::zero: ok = s.sign == Sign::zero && s.exact; break;
-      case Condition::Kind::nonzero: ok = s.sign == Sign::negative || s.sign == Sign::positive || s.sign == Sign::nonzero; break;
+      case Condition::Kind::nonzero:
+        ok = s.sign == Sign::negative || s.sign == Sign::positive || s.sign == Sign::nonzero;
+        break;
       case Condition::Kind::positive: ok = s.sign == Sign::positive; break;
-      case Condition::Kind::nonnegative: ok = s.sign == Sign::zero || s.sign == Sign::positive; break;
+      case Condition::Kind::nonnegative:
+        ok = s.sign == Sign::zero || s.sign == Sign::positive;
+        break;
     }
     if (!ok) return false;
   }

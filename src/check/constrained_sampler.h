@@ -24,11 +24,13 @@ struct Condition {
 };
 
 /// The conditions a list of assumptions imposes, componentwise, as expressions in symbols.
-std::vector<Condition> conditions_of(const std::vector<std::pair<std::vector<GiNaC::ex>, int>>& sides);
+std::vector<Condition> conditions_of(
+    const std::vector<std::pair<std::vector<GiNaC::ex>, int>>& sides);
 
 class ConstrainedSampler {
  public:
-  ConstrainedSampler(const sema::Program& program, std::uint64_t seed, std::vector<Condition> conditions);
+  ConstrainedSampler(const sema::Program& program, std::uint64_t seed,
+                     std::vector<Condition> conditions);
 
   /// The n-th attempt; nullopt when this attempt could not satisfy every condition exactly.
   std::optional<ExactPoint> point(unsigned n, const std::vector<GiNaC::symbol>& symbols,
@@ -39,7 +41,8 @@ class ConstrainedSampler {
 
  private:
   std::optional<ExactPoint> place(ExactPoint p, const std::vector<GiNaC::symbol>& zero);
-  std::vector<std::vector<GiNaC::symbol>> groups_among(const std::vector<GiNaC::symbol>& symbols) const;
+  std::vector<std::vector<GiNaC::symbol>> groups_among(
+      const std::vector<GiNaC::symbol>& symbols) const;
   bool solve(const GiNaC::ex& g, ExactPoint& p, SymbolSet& locked);
   bool solve_shapes(const GiNaC::ex& g, ExactPoint& p, SymbolSet& locked);
   bool solve_sphere(const GiNaC::ex& g, ExactPoint& p, SymbolSet& locked);

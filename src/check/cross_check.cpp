@@ -33,7 +33,8 @@ double to_double(const GiNaC::ex& e) {
   if (!is_a<Num>(f)) return NAN;
   const auto n = GiNaC::ex_to<Num>(f);
   if (!n.is_real()) return NAN;
-  if (GiNaC::abs(n) > Num("1e300")) return n.is_negative() ? -INFINITY : INFINITY;  // CLN would signal
+  if (GiNaC::abs(n) > Num("1e300"))
+    return n.is_negative() ? -INFINITY : INFINITY;  // CLN would signal
   return n.to_double();
 }
 
@@ -60,7 +61,8 @@ Compared compare(const Bounded<T>& a, const Bounded<T>& b) {
   bool tight = true, differ = false;
   for (std::size_t i = 0; i < a.v.size(); ++i) {
     const T gap = numeric::Arith<T>::abs(a.v[i] - b.v[i]);
-    const T scale = numeric::max_of(T(1), numeric::max_of(numeric::Arith<T>::abs(a.v[i]), numeric::Arith<T>::abs(b.v[i])));
+    const T scale = numeric::max_of(
+        T(1), numeric::max_of(numeric::Arith<T>::abs(a.v[i]), numeric::Arith<T>::abs(b.v[i])));
     const double rel = to_double(GiNaC::ex(Num(gap / scale)));
     c.relative = std::max(c.relative, std::isfinite(rel) ? rel : INFINITY);
     if (gap > a.err[i] + b.err[i]) differ = true;
@@ -75,7 +77,8 @@ Compared compare(const Bounded<T>& a, const Bounded<T>& b) {
   out.finite = d.finite;
   if (!d.finite) return out;
   using A = numeric::Arith<Num>;
-  for (std::size_t i = 0; i < d.v.size(); ++i) out.v.push_back(A::from(Num(d.v[i]))), out.err.push_back(A::from(Num(d.err[i])));
+  for (std::size_t i = 0; i < d.v.size(); ++i)
+    out.v.push_back(A::from(Num(d.v[i]))), out.err.push_back(A::from(Num(d.err[i])));
   return out;
 }
 
@@ -90,7 +93,8 @@ Bounded<T> from_balls(const numeric::BallValue<T>& b, int factor) {
 numeric::Point to_point(const GiNaC::exmap& at) {
   numeric::Point p;
   for (const auto& [s, v] : at)
-    if (is_a<GiNaC::symbol>(s)) p[s] = to_double(v);  // cos(a)/sin(a) entries are for exact evaluation only
+    if (is_a<GiNaC::symbol>(s))
+      p[s] = to_double(v);  // cos(a)/sin(a) entries are for exact evaluation only
   return p;
 }
 
@@ -105,7 +109,9 @@ numeric::BallPoint<T> to_balls(const GiNaC::exmap& at) {
     } else {
       const numeric::BigBall b = numeric::ball_of(v);
       const GiNaC::ex f = GiNaC::evalf(v);  // anything ball_of does not cover: one rounding
-      p[s] = b.ok ? b : is_a<Num>(f) ? numeric::BigBall::rounded(GiNaC::ex_to<Num>(f)) : numeric::BigBall::bad();
+      p[s] = b.ok           ? b
+             : is_a<Num>(f) ? numeric::BigBall::rounded(GiNaC::ex_to<Num>(f))
+                            : numeric::BigBall::bad();
     }
   }
   return p;
@@ -116,15 +122,19 @@ numeric::BallPoint<T> to_balls(const GiNaC::exmap& at) {
 // doubles; the tape saves the walk over the terms at every point.
 class EigenSides {
  public:
-  EigenSides(const core::Term& lhs, const core::Term& rhs) : terms_{&lhs, &rhs}, tape_(numeric::Tape::compile({&lhs, &rhs})) {
+  EigenSides(const core::Term& lhs, const core::Term& rhs)
+      : terms_{&lhs, &rhs}, tape_(numeric::Tape::compile({&lhs, &rhs})) {
     if (tape_) runner_.emplace(*tape_, 1);
   }
   EigenSides(const EigenSides&) = delete;  // the runner refers to the tape
   EigenSides& operator=(const EigenSides&) = delete;
 
   std::array<std::vector<double>, 2> at(const numeric::Point& p) {
-    if (!runner_) return {numeric::evaluate(*terms_[0], p).components(), numeric::evaluate(*terms_[1], p).components()};
-    for (std::size_t i = 0; i < tape_->inputs().size(); ++i) runner_->input(i)[0] = p.at(tape_->inputs()[i]);
+    if (!runner_)
+      return {numeric::evaluate(*terms_[0], p).components(),
+              numeric::evaluate(*terms_[1], p).components()};
+    for (std::size_t i = 0; i < tape_->inputs().size(); ++i)
+      runner_->input(i)[0] = p.at(tape_->inputs()[i]);
     runner_->run(1);
     return {runner_->components(0, 0), runner_->components(1, 0)};
   }
@@ -143,7 +153,8 @@ struct DoubleTwin {
   bool consistent = true;
 };
 
-DoubleTwin double_twin(const core::Term& t, const std::vector<double>& eigen, const numeric::BallPoint<double>& bp) {
+DoubleTwin double_twin(const core::Term& t, const std::vector<double>& eigen,
+                       const numeric::BallPoint<double>& bp) {
   DoubleTwin out;
   const numeric::BallValue<double> ball = numeric::evaluate_ball(t, bp);
   out.side.v = eigen;
@@ -173,7 +184,9 @@ DoubleTwin double_twin(const core::Term& t, const std::vector<double>& eigen, co
   return out;
 }
 
-[[maybe_unused]] bool contradicts(const Bounded<Num>& a, const Bounded<Num>& b) { return compare(a, b).outcome == Outcome::differ; }
+[[maybe_unused]] bool contradicts(const Bounded<Num>& a, const Bounded<Num>& b) {
+  return compare(a, b).outcome == Outcome::differ;
+}
 
 struct PointResult {
   Outcome outcome = Outcome::inconclusive;
@@ -183,7 +196,8 @@ struct PointResult {
 
 #ifdef DERIVCHECK_SABOTAGE_NO_TWIN_BOUND
 // Sabotage (tests only): the fixed tolerance the bound replaced, and non-finite points skipped.
-PointResult compare_sides(const core::Term&, const core::Term&, EigenSides& eigen, const GiNaC::exmap& at) {
+PointResult compare_sides(const core::Term&, const core::Term&, EigenSides& eigen,
+                          const GiNaC::exmap& at) {
   const auto values = eigen.at(to_point(at));
   const double diff = numeric::max_relative_difference(values[0], values[1]);
   if (!std::isfinite(diff)) return {};
@@ -193,7 +207,8 @@ PointResult compare_sides(const core::Term&, const core::Term&, EigenSides& eige
 // (maybe_unused: the sabotage build without bounds does not call the raised-precision path.)
 // Both sides of a proved step at one point: in doubles where the bounds decide, else again at
 // raised precision (the same formulas in CLN floats), which also must not contradict Eigen.
-PointResult compare_sides(const core::Term& lhs, const core::Term& rhs, EigenSides& eigen, const GiNaC::exmap& at) {
+PointResult compare_sides(const core::Term& lhs, const core::Term& rhs, EigenSides& eigen,
+                          const GiNaC::exmap& at) {
   const auto values = eigen.at(to_point(at));
   const auto bp = to_balls<double>(at);
   const DoubleTwin l = double_twin(lhs, values[0], bp), r = double_twin(rhs, values[1], bp);
@@ -204,7 +219,8 @@ PointResult compare_sides(const core::Term& lhs, const core::Term& rhs, EigenSid
     const numeric::DigitsGuard guard(digits);
     const Bounded<Num> hl = raised_twin(lhs, at), hr = raised_twin(rhs, at);
     if (!hl.finite || !hr.finite) return {};  // outside the real domain (a root of a negative)
-    if (contradicts(widen(l.side), hl) || contradicts(widen(r.side), hr)) return {Outcome::differ, d.relative, true};
+    if (contradicts(widen(l.side), hl) || contradicts(widen(r.side), hr))
+      return {Outcome::differ, d.relative, true};
     const Compared h = compare(hl, hr);
     if (h.outcome != Outcome::inconclusive) return {h.outcome, h.relative, true};
   }
@@ -226,8 +242,9 @@ bool inside(const core::Domain& d, const GiNaC::exmap& at) {
 
 }  // namespace
 
-CrossCheck twin_agrees(const core::Term& lhs, const core::Term& rhs, const std::vector<GiNaC::symbol>& symbols,
-                       const core::Domain& domain, std::uint64_t seed, unsigned points,
+CrossCheck twin_agrees(const core::Term& lhs, const core::Term& rhs,
+                       const std::vector<GiNaC::symbol>& symbols, const core::Domain& domain,
+                       std::uint64_t seed, unsigned points,
                        const std::function<std::optional<GiNaC::exmap>(std::uint64_t)>& draw) {
   CrossCheck cc;
   EigenSides eigen(lhs, rhs);
@@ -260,8 +277,9 @@ CrossCheck twin_agrees(const core::Term& lhs, const core::Term& rhs, const std::
   return cc;
 }
 
-CrossCheck twin_confirms_difference(const core::Term& lhs, const core::Term& rhs, const ExactPoint& at,
-                                    const core::Value& exact_lhs, const core::Value& exact_rhs) {
+CrossCheck twin_confirms_difference(const core::Term& lhs, const core::Term& rhs,
+                                    const ExactPoint& at, const core::Value& exact_lhs,
+                                    const core::Value& exact_rhs) {
   CrossCheck cc;
   const auto values = EigenSides(lhs, rhs).at(to_point(at));
   const auto bp = to_balls<double>(at);
@@ -279,7 +297,8 @@ CrossCheck twin_confirms_difference(const core::Term& lhs, const core::Term& rhs
   for (const auto& c : exact_lhs.c) el.push_back(to_double(c));
   for (const auto& c : exact_rhs.c) er.push_back(to_double(c));
   cc.points = 1;
-  cc.agrees = numeric::max_relative_difference(l.side.v, el) <= 1e-8 && numeric::max_relative_difference(r.side.v, er) <= 1e-8 &&
+  cc.agrees = numeric::max_relative_difference(l.side.v, el) <= 1e-8 &&
+              numeric::max_relative_difference(r.side.v, er) <= 1e-8 &&
               (d.relative > 1e-8 || numeric::max_relative_difference(el, er) <= 1e-6);
   return cc;
 #else
@@ -289,7 +308,8 @@ CrossCheck twin_confirms_difference(const core::Term& lhs, const core::Term& rhs
     const numeric::DigitsGuard guard(digits);
     const Bounded<Num> el = exact_balls(exact_lhs), er = exact_balls(exact_rhs);
     const Bounded<Num> hl = raised_twin(lhs, at), hr = raised_twin(rhs, at);
-    if (contradicts(widen(l.side), el) || contradicts(widen(r.side), er) || contradicts(hl, el) || contradicts(hr, er)) {
+    if (contradicts(widen(l.side), el) || contradicts(widen(r.side), er) || contradicts(hl, el) ||
+        contradicts(hr, er)) {
       cc.agrees = false;
       cc.points = 1;
       return cc;

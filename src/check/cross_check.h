@@ -24,12 +24,14 @@ namespace dc::check {
 
 /// Both sides agree numerically at `points` random points inside the domain. `draw`, when
 /// given, proposes the points (e.g. ones that satisfy the assumptions); it may decline.
-CrossCheck twin_agrees(const core::Term& lhs, const core::Term& rhs, const std::vector<GiNaC::symbol>& symbols,
-                       const core::Domain& domain, std::uint64_t seed, unsigned points,
+CrossCheck twin_agrees(const core::Term& lhs, const core::Term& rhs,
+                       const std::vector<GiNaC::symbol>& symbols, const core::Domain& domain,
+                       std::uint64_t seed, unsigned points,
                        const std::function<std::optional<GiNaC::exmap>(std::uint64_t)>& draw = {});
 
 /// At the counterexample the twin's values match the exact ones and differ from each other.
-CrossCheck twin_confirms_difference(const core::Term& lhs, const core::Term& rhs, const ExactPoint& at,
-                                    const core::Value& exact_lhs, const core::Value& exact_rhs);
+CrossCheck twin_confirms_difference(const core::Term& lhs, const core::Term& rhs,
+                                    const ExactPoint& at, const core::Value& exact_lhs,
+                                    const core::Value& exact_rhs);
 
 }  // namespace dc::check

@@ -113,7 +113,6 @@ std::optional<bool> radical_sum_is_zero(const GiNaC::ex& e) {
   return true;
 }
 
-
 // A sum of terms c exp(r) with rational r and radical sums c (the values of exp(q0) at a
 // rational q0): by Lindemann-Weierstrass, exponentials of distinct rationals are linearly
 // independent over the algebraic numbers, so it vanishes exactly when each exponent's

@@ -39,7 +39,8 @@ FormPtr Form::make(Kind k, std::vector<FormPtr> args) {
 namespace {
 
 Value scalar_of(const Value& v) {
-  if (!v.type.is_scalar()) throw std::runtime_error("a form used a non-scalar where a scalar belongs");
+  if (!v.type.is_scalar())
+    throw std::runtime_error("a form used a non-scalar where a scalar belongs");
   return v;
 }
 
@@ -51,7 +52,8 @@ Value evaluate_form(const Form& f, const sema::Program& program) {
     case Form::Kind::poly: return Value::scalar(f.leaf);
     case Form::Kind::name: {
       const sema::NamedValue* nv = program.named_value(f.name);
-      if (!nv || !nv->term) throw std::runtime_error("a form names '" + f.name + "', which the file does not bind");
+      if (!nv || !nv->term)
+        throw std::runtime_error("a form names '" + f.name + "', which the file does not bind");
       core::Domain d;
       return core::evaluate(*nv->term, d);
     }
@@ -77,7 +79,8 @@ Value evaluate_form(const Form& f, const sema::Program& program) {
       return p;
     }
     case Form::Kind::quotient: return Value::scalar(scalar_of(arg(0)).s() / scalar_of(arg(1)).s());
-    case Form::Kind::vector: return Value::vector(scalar_of(arg(0)).s(), scalar_of(arg(1)).s(), scalar_of(arg(2)).s());
+    case Form::Kind::vector:
+      return Value::vector(scalar_of(arg(0)).s(), scalar_of(arg(1)).s(), scalar_of(arg(2)).s());
   }
   throw std::logic_error("evaluate_form: unknown kind");
 }
@@ -96,7 +99,8 @@ bool form_equals(const Form& f, const Value& v, const sema::Program& program) {
 }
 
 GiNaC::numeric leading_coefficient(const Form& f) {
-  if (f.kind == Form::Kind::poly && GiNaC::is_a<GiNaC::numeric>(f.leaf)) return GiNaC::ex_to<GiNaC::numeric>(f.leaf);
+  if (f.kind == Form::Kind::poly && GiNaC::is_a<GiNaC::numeric>(f.leaf))
+    return GiNaC::ex_to<GiNaC::numeric>(f.leaf);
   if (f.kind == Form::Kind::product && !f.args.empty()) return leading_coefficient(*f.args[0]);
   return 1;
 }
@@ -163,9 +167,12 @@ std::string join_signed_terms(const std::vector<std::string>& terms) {
   std::string s;
   for (std::size_t i = 0; i < terms.size(); ++i) {
     const std::string& t = terms[i];
-    if (i == 0) s = t;
-    else if (!t.empty() && t[0] == '-') s += " - " + t.substr(1);
-    else s += " + " + t;
+    if (i == 0)
+      s = t;
+    else if (!t.empty() && t[0] == '-')
+      s += " - " + t.substr(1);
+    else
+      s += " + " + t;
   }
   return s;
 }

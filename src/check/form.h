@@ -38,7 +38,8 @@ struct Form {
   };
   Kind kind = Kind::poly;
   GiNaC::ex leaf;
-  std::string leaf_text;  // the leaf as GiNaC prints it (exact, parseable): what survives serialization
+  std::string
+      leaf_text;  // the leaf as GiNaC prints it (exact, parseable): what survives serialization
   std::string name;
   std::vector<FormPtr> args;
 

@@ -37,7 +37,9 @@ std::vector<std::string> TextPrinter::components(const core::Value& v) const {
   return out;
 }
 
-std::string TextPrinter::print(const core::Value& v) const { return join_value(v.type, components(v)); }
+std::string TextPrinter::print(const core::Value& v) const {
+  return join_value(v.type, components(v));
+}
 
 int TextPrinter::rank(const GiNaC::ex& atom) const {
   if (is_a<GiNaC::symbol>(atom)) {
@@ -57,9 +59,12 @@ bool needs_parens(const std::string& s) {
   int depth = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const char c = s[i];
-    if (c == '(' || c == '[') ++depth;
-    else if (c == ')' || c == ']') --depth;
-    else if (depth == 0 && i > 0 && (c == '+' || (c == '-' && s[i - 1] == ' '))) return true;
+    if (c == '(' || c == '[')
+      ++depth;
+    else if (c == ')' || c == ']')
+      --depth;
+    else if (depth == 0 && i > 0 && (c == '+' || (c == '-' && s[i - 1] == ' ')))
+      return true;
   }
   return false;
 }
@@ -69,15 +74,20 @@ std::string wrap(const std::string& s) { return needs_parens(s) ? "(" + s + ")" 
 }  // namespace
 
 std::string TextPrinter::print_atom(const GiNaC::ex& e) const {
-  if (is_a<GiNaC::symbol>(e) || is_a<GiNaC::numeric>(e) || is_a<GiNaC::constant>(e)) return to_text(e);
+  if (is_a<GiNaC::symbol>(e) || is_a<GiNaC::numeric>(e) || is_a<GiNaC::constant>(e))
+    return to_text(e);
   if (is_a<GiNaC::power>(e)) {
     const GiNaC::ex b = e.op(0), x = e.op(1);
     if (x.is_equal(GiNaC::ex(GiNaC::numeric(1, 2)))) return "sqrt(" + print(b) + ")";
     const std::string base = print(b), ex = to_text(x);
-    const bool simple = is_a<GiNaC::symbol>(b) || is_a<GiNaC::function>(b) ||
-                        (is_a<GiNaC::numeric>(b) && GiNaC::ex_to<GiNaC::numeric>(b).is_pos_integer());
-    return (simple ? base : "(" + base + ")") + "^" + (is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_integer() &&
-                                                              GiNaC::ex_to<GiNaC::numeric>(x).is_positive() ? ex : "(" + ex + ")");
+    const bool simple =
+        is_a<GiNaC::symbol>(b) || is_a<GiNaC::function>(b) ||
+        (is_a<GiNaC::numeric>(b) && GiNaC::ex_to<GiNaC::numeric>(b).is_pos_integer());
+    return (simple ? base : "(" + base + ")") + "^" +
+           (is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_integer() &&
+                    GiNaC::ex_to<GiNaC::numeric>(x).is_positive()
+                ? ex
+                : "(" + ex + ")");
   }
   if (is_a<GiNaC::function>(e)) {
     std::string s = GiNaC::ex_to<GiNaC::function>(e).get_name() + "(";
@@ -112,7 +122,8 @@ TextPrinter::TermText TextPrinter::term_text(const GiNaC::ex& t) const {
     }
     const int r = rank(base);
     const bool symbol = is_a<GiNaC::symbol>(base);
-    fs.push_back({r, symbol ? to_text(base) + (n > 1 ? "^" + std::to_string(n) : "") : print_atom(f)});
+    fs.push_back(
+        {r, symbol ? to_text(base) + (n > 1 ? "^" + std::to_string(n) : "") : print_atom(f)});
     tt.key.push_back({r, symbol ? n : 1});
     if (symbol) tt.degree += n;
   };
@@ -153,11 +164,16 @@ std::string TextPrinter::print_polynomial(const GiNaC::ex& poly) const {
     const bool neg = t.coeff.is_negative();
     const GiNaC::numeric mag = neg ? -t.coeff : t.coeff;
     std::string body;
-    if (t.factors.empty()) body = to_text(mag);
-    else if (mag.is_equal(1)) body = t.factors;
-    else body = to_text(mag) + "*" + t.factors;
-    if (i == 0) out += (neg ? "-" : "") + body;
-    else out += (neg ? " - " : " + ") + body;
+    if (t.factors.empty())
+      body = to_text(mag);
+    else if (mag.is_equal(1))
+      body = t.factors;
+    else
+      body = to_text(mag) + "*" + t.factors;
+    if (i == 0)
+      out += (neg ? "-" : "") + body;
+    else
+      out += (neg ? " - " : " + ") + body;
   }
   return out.empty() ? "0" : out;
 }
@@ -211,15 +227,18 @@ std::string TextPrinter::print(const Form& f) const {
           s = c == -1 ? "-" : c.is_integer() ? t + "*" : "(" + t + ")*";
           continue;
         }
-        const bool wrap_it = is_sum_like(a, t) || a.kind == K::quotient || (i > 0 && !t.empty() && t[0] == '-');
-        s += (i == 0 || s.empty() || s == "-" || s.back() == '*' ? "" : "*") + (wrap_it ? "(" + t + ")" : t);
+        const bool wrap_it =
+            is_sum_like(a, t) || a.kind == K::quotient || (i > 0 && !t.empty() && t[0] == '-');
+        s += (i == 0 || s.empty() || s == "-" || s.back() == '*' ? "" : "*") +
+             (wrap_it ? "(" + t + ")" : t);
       }
       return s;
     }
     case K::quotient: {
       const std::string n = arg(0), d = arg(1);
-      const bool wrap_n = is_sum_like(*f.args[0], n), wrap_d = is_sum_like(*f.args[1], d) || f.args[1]->kind == K::product ||
-                                                                 d.find('*') != std::string::npos || d.find('/') != std::string::npos;
+      const bool wrap_n = is_sum_like(*f.args[0], n),
+                 wrap_d = is_sum_like(*f.args[1], d) || f.args[1]->kind == K::product ||
+                          d.find('*') != std::string::npos || d.find('/') != std::string::npos;
       return (wrap_n ? "(" + n + ")" : n) + "/" + (wrap_d ? "(" + d + ")" : d);
     }
   }
@@ -233,7 +252,9 @@ std::vector<Assignment> describe_point(const ExactPoint& p, const sema::Program&
   // a sum such as Pi - acos(38/51) in the TextPrinter's reproducible order of terms (GiNaC's
   // changes from run to run); numbers, roots and products GiNaC prints the same every time
   const TextPrinter printer(program);
-  auto value_text = [&](const GiNaC::ex& v) { return is_a<GiNaC::add>(v) ? printer.print(v) : to_text(v); };
+  auto value_text = [&](const GiNaC::ex& v) {
+    return is_a<GiNaC::add>(v) ? printer.print(v) : to_text(v);
+  };
   for (const auto& info : program.symbols) {
     auto it = p.find(info.symbol);
     if (it == p.end()) continue;
@@ -259,7 +280,8 @@ std::vector<Assignment> describe_point(const ExactPoint& p, const sema::Program&
       continue;
     }
     std::string s = quat ? "(" + members[0].second + ", [" : "[";
-    for (std::size_t i = quat ? 1 : 0; i < full; ++i) s += (i > (quat ? 1u : 0u) ? ", " : "") + members[i].second;
+    for (std::size_t i = quat ? 1 : 0; i < full; ++i)
+      s += (i > (quat ? 1u : 0u) ? ", " : "") + members[i].second;
     s += quat ? "])" : "]";
     out.push_back({g, s});
   }

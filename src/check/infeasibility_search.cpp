@@ -10,8 +10,9 @@ namespace {
 using Proof = core::InfeasibilityProof;
 
 // p as a member of the ideal of gens, with its cofactors (proposed, not yet checked)
-std::optional<Proof> member(const std::vector<GiNaC::ex>& gens, const std::vector<GiNaC::symbol>& vars,
-                            const GiNaC::ex& p, const search::Budget& budget) {
+std::optional<Proof> member(const std::vector<GiNaC::ex>& gens,
+                            const std::vector<GiNaC::symbol>& vars, const GiNaC::ex& p,
+                            const search::Budget& budget) {
   const auto m = search::ideal_membership(p, gens, vars, budget);
   if (m.status != search::Membership::member) return std::nullopt;
   return Proof{p, m.cofactors, nullptr};
@@ -59,9 +60,12 @@ struct Search {
   std::optional<Proof> cofactors_of(const std::vector<GiNaC::ex>& gens, const GiNaC::ex& p) {
     for (std::size_t i = 0; i < gens.size(); ++i) {
       std::vector<GiNaC::ex> c(gens.size(), 0);
-      if (GiNaC::expand(gens[i] - p).is_zero()) c[i] = 1;
-      else if (GiNaC::expand(gens[i] + p).is_zero()) c[i] = -1;
-      else continue;
+      if (GiNaC::expand(gens[i] - p).is_zero())
+        c[i] = 1;
+      else if (GiNaC::expand(gens[i] + p).is_zero())
+        c[i] = -1;
+      else
+        continue;
       return Proof{p, c, nullptr};
     }
     if (cheap) return std::nullopt;
@@ -71,8 +75,8 @@ struct Search {
 
 }  // namespace
 
-std::optional<core::Infeasibility> find_infeasibility(const core::RealSystem& sys, const search::Budget& budget,
-                                                      bool cheap) {
+std::optional<core::Infeasibility> find_infeasibility(const core::RealSystem& sys,
+                                                      const search::Budget& budget, bool cheap) {
   try {
     Search search{sys.variables(), sys.facts(), budget, cheap};
     if (auto proof = search.run(sys.generators(), 0)) return core::prove_infeasible(sys, *proof);

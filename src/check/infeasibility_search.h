@@ -13,7 +13,8 @@ namespace dc::check {
 /// A certificate that the system has no real point, checked by the core; nullopt if none was
 /// found within the budget (which says nothing either way).
 /// cheap: only the generators themselves (no Groebner basis).
-std::optional<core::Infeasibility> find_infeasibility(const core::RealSystem& system, const search::Budget& budget,
+std::optional<core::Infeasibility> find_infeasibility(const core::RealSystem& system,
+                                                      const search::Budget& budget,
                                                       bool cheap = false);
 
 }  // namespace dc::check

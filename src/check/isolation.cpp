@@ -47,7 +47,6 @@ const std::string& run_secret() {
   return secret;
 }
 
-
 // ---- the result as JSON: every field of StepResult, so that nothing is lost in the child ----
 
 Json result_to_json(const StepResult& r) {
@@ -102,7 +101,8 @@ StepResult step_from_json(const Json& j) {
   r.residual_shown = j.at("residual_shown").get<std::string>();
   for (const auto& c : j.at("shown_conditions"))
     r.shown_conditions.push_back({deserialize_form(c[0].get<std::string>()), c[1].get<bool>(),
-                                  GiNaC::numeric(c[2].get<std::string>().c_str()), c[3].get<std::string>()});
+                                  GiNaC::numeric(c[2].get<std::string>().c_str()),
+                                  c[3].get<std::string>()});
   r.message = j.at("message").get<std::string>();
   r.hints = j.at("hints").get<std::vector<std::string>>();
   r.instance = j.at("instance").get<std::string>();
@@ -186,7 +186,8 @@ bool send_result(int fd, const StepOutcome& o) {
 }
 
 // Runs jobs[from...] one after another, reporting each.
-[[noreturn]] void child(int fd, const std::vector<StepJob>& jobs, std::size_t from, const StepBudget& budget) {
+[[noreturn]] void child(int fd, const std::vector<StepJob>& jobs, std::size_t from,
+                        const StepBudget& budget) {
   cap_address_space(budget.memory_bytes);
   for (std::size_t k = from; k < jobs.size(); ++k) {
     send_begin(fd, std::uint32_t(k));
@@ -203,7 +204,8 @@ struct Child {
   int fd = -1;
 };
 
-std::optional<Child> spawn(const std::vector<StepJob>& jobs, std::size_t from, const StepBudget& budget) {
+std::optional<Child> spawn(const std::vector<StepJob>& jobs, std::size_t from,
+                           const StepBudget& budget) {
   run_secret();  // drawn before the fork: parent and child share it
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) return std::nullopt;
@@ -223,8 +225,10 @@ std::optional<Child> spawn(const std::vector<StepJob>& jobs, std::size_t from, c
 
 std::string gib(std::size_t bytes) {
   char s[32];
-  if (bytes < (std::size_t(1) << 30)) std::snprintf(s, sizeof s, "%.4g MiB", double(bytes) / double(1 << 20));
-  else std::snprintf(s, sizeof s, "%.4g GiB", double(bytes) / double(std::size_t(1) << 30));
+  if (bytes < (std::size_t(1) << 30))
+    std::snprintf(s, sizeof s, "%.4g MiB", double(bytes) / double(1 << 20));
+  else
+    std::snprintf(s, sizeof s, "%.4g GiB", double(bytes) / double(std::size_t(1) << 30));
   return s;
 }
 
@@ -291,12 +295,14 @@ class Watch {
     try {
       return deserialize(json);
     } catch (const std::exception& e) {
-      return verdict_only(Unproved::error, std::string("internal error: unreadable step result: ") + e.what());
+      return verdict_only(Unproved::error,
+                          std::string("internal error: unreadable step result: ") + e.what());
     }
   }
 
   bool over_budget() {
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     timed_out_ = s > budget_.seconds;
     const std::size_t rss = resident_bytes(child_.pid);
     over_memory_ = rss > baseline_ && rss - baseline_ > budget_.memory_bytes;
@@ -316,17 +322,19 @@ class Watch {
 // What became of the job a child was on when it stopped without finishing it.
 StepOutcome unfinished(const Watch& w, int status, const rusage& usage, const StepBudget& budget) {
   if (w.timed_out())
-    return verdict_only(Unproved::limit, "the step ran past its time budget of " + seconds_text(budget.seconds) +
-                                                  " (--step-timeout)");
+    return verdict_only(Unproved::limit, "the step ran past its time budget of " +
+                                             seconds_text(budget.seconds) + " (--step-timeout)");
   const std::size_t peak = std::size_t(usage.ru_maxrss) * 1024;
   if (w.over_memory() || (WIFSIGNALED(status) && peak >= budget.memory_bytes * 9 / 10))
-    return verdict_only(Unproved::limit, "the step ran past its memory budget of " + gib(budget.memory_bytes) +
-                                                  " (--step-memory)");
+    return verdict_only(Unproved::limit, "the step ran past its memory budget of " +
+                                             gib(budget.memory_bytes) + " (--step-memory)");
   if (WIFSIGNALED(status))
-    return verdict_only(Unproved::error, "internal error: the check of this step died with signal " +
-                                                  std::string(strsignal(WTERMSIG(status))));
-  return verdict_only(Unproved::error, "internal error: the check of this step stopped with exit status " +
-                                                std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1));
+    return verdict_only(Unproved::error,
+                        "internal error: the check of this step died with signal " +
+                            std::string(strsignal(WTERMSIG(status))));
+  return verdict_only(Unproved::error,
+                      "internal error: the check of this step stopped with exit status " +
+                          std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1));
 }
 
 }  // namespace
@@ -366,9 +374,11 @@ StepOutcome run_guarded(const std::function<StepResult()>& check) {
   } catch (const std::bad_alloc&) {
     return verdict_only(Unproved::limit, "the step ran out of memory");
   } catch (const std::exception& e) {
-    return verdict_only(Unproved::error, std::string("internal error while checking the step: ") + e.what());
+    return verdict_only(Unproved::error,
+                        std::string("internal error while checking the step: ") + e.what());
   } catch (...) {
-    return verdict_only(Unproved::error, "internal error while checking the step (unknown exception)");
+    return verdict_only(Unproved::error,
+                        "internal error while checking the step (unknown exception)");
   }
 }
 

@@ -19,7 +19,7 @@
 namespace dc::check {
 
 struct StepBudget {
-  double seconds = 10;                          // wall clock per step (--step-timeout)
+  double seconds = 10;                              // wall clock per step (--step-timeout)
   std::size_t memory_bytes = std::size_t(2) << 30;  // resident memory per step (--step-memory)
   bool isolate = true;  // false: run in-process, without budgets (the fuzzer; debugging)
 };

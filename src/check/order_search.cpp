@@ -19,13 +19,15 @@ std::optional<OrderCertificate> with_squares(const GiNaC::ex& p, OrderCertificat
 
 // e = r + sum h_i g_i with r the normal form of e modulo the premises' ideal; nullopt without
 // premises, or when the search ran out of budget
-std::optional<std::pair<GiNaC::ex, std::vector<GiNaC::ex>>> reduce(const GiNaC::ex& e, const core::Setting& s,
-                                                                      const search::Budget& budget) {
+std::optional<std::pair<GiNaC::ex, std::vector<GiNaC::ex>>> reduce(const GiNaC::ex& e,
+                                                                   const core::Setting& s,
+                                                                   const search::Budget& budget) {
   if (s.generators().empty()) return std::nullopt;
   const auto nf = search::ideal_membership(e, s.generators(), s.variables(), budget);
   if (nf.status == search::Membership::member) return std::make_pair(GiNaC::ex(0), nf.cofactors);
   if (nf.status != search::Membership::not_member) return std::nullopt;
-  const auto part = search::ideal_membership(GiNaC::expand(e - nf.remainder), s.generators(), s.variables(), budget);
+  const auto part = search::ideal_membership(GiNaC::expand(e - nf.remainder), s.generators(),
+                                             s.variables(), budget);
   if (part.status != search::Membership::member) return std::nullopt;
   return std::make_pair(nf.remainder, part.cofactors);
 }
@@ -41,7 +43,8 @@ bool divides(const GiNaC::ex& p, const GiNaC::ex& f, GiNaC::ex& quotient) {
 
 }  // namespace
 
-std::vector<OrderCertificate> order_certificates(const core::Setting& s, const search::Budget& budget) {
+std::vector<OrderCertificate> order_certificates(const core::Setting& s,
+                                                 const search::Budget& budget) {
   std::vector<OrderCertificate> out;
   const GiNaC::ex e = core::order_target(s);
   OrderCertificate none;
@@ -60,8 +63,9 @@ std::vector<OrderCertificate> order_certificates(const core::Setting& s, const s
   for (const auto& [p, base] : starts) {
     if (auto c = with_squares(p, base)) out.push_back(*c);
     for (std::size_t k = 0; k < factors; ++k) {  // p - f_k: one premise or root taken away
-      const GiNaC::ex f = k < s.nonnegative().size() ? s.nonnegative()[k]
-                                                     : GiNaC::ex(s.nonnegative_variables()[k - s.nonnegative().size()]);
+      const GiNaC::ex f = k < s.nonnegative().size()
+                              ? s.nonnegative()[k]
+                              : GiNaC::ex(s.nonnegative_variables()[k - s.nonnegative().size()]);
       OrderCertificate more = base;
       more.terms.push_back({1, 1, int(k)});
       if (auto c = with_squares(p - f, more)) out.push_back(*c);

@@ -11,6 +11,7 @@
 
 namespace dc::check {
 
-std::vector<core::OrderCertificate> order_certificates(const core::Setting& setting, const search::Budget& budget = {});
+std::vector<core::OrderCertificate> order_certificates(const core::Setting& setting,
+                                                       const search::Budget& budget = {});
 
 }  // namespace dc::check

@@ -16,7 +16,8 @@ std::string factor_label(const core::Setting& s, int k, const TextPrinter& print
   return printer.print(s.nonnegative_variables()[i - n]);
 }
 
-std::vector<std::string> certificate_text(const core::Setting& s, const core::OrderCertificate& c, const TextPrinter& printer) {
+std::vector<std::string> certificate_text(const core::Setting& s, const core::OrderCertificate& c,
+                                          const TextPrinter& printer) {
   std::vector<std::string> row;
   for (const auto& t : c.terms) {
     std::string text = printer.print(t.weight);
@@ -49,7 +50,8 @@ std::vector<std::string> certificate_text(const core::Setting& s, const core::Or
 
 }  // namespace
 
-std::optional<core::Theorem> prove_order_step(const core::Statement& statement, const TextPrinter& printer,
+std::optional<core::Theorem> prove_order_step(const core::Statement& statement,
+                                              const TextPrinter& printer,
                                               std::vector<std::string>& certificate) {
   std::vector<std::size_t> all(statement.premises().size());
   std::iota(all.begin(), all.end(), std::size_t(0));
@@ -62,14 +64,15 @@ std::optional<core::Theorem> prove_order_step(const core::Statement& statement, 
   return std::nullopt;
 }
 
-bool order_fails_at(core::Premise::Relation relation, const GiNaC::ex& difference, const ExactPoint& point, bool& exact) {
+bool order_fails_at(core::Premise::Relation relation, const GiNaC::ex& difference,
+                    const ExactPoint& point, bool& exact) {
   using R = core::Premise::Relation;
   const SignAnswer s = sign_at(difference, point);
   if (s.sign != Sign::negative && s.sign != Sign::zero && s.sign != Sign::positive) return false;
   exact = exact && s.exact;
   switch (relation) {
-    case R::le: return s.sign == Sign::positive;   // lhs - rhs > 0
-    case R::lt: return s.sign != Sign::negative;   // lhs - rhs >= 0
+    case R::le: return s.sign == Sign::positive;  // lhs - rhs > 0
+    case R::lt: return s.sign != Sign::negative;  // lhs - rhs >= 0
     case R::ge: return s.sign == Sign::negative;
     case R::gt: return s.sign != Sign::positive;
     case R::eq:

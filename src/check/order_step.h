@@ -14,11 +14,13 @@ namespace dc::check {
 /// A Theorem lhs REL rhs under the statement's premises, or nullopt. When proved, `certificate`
 /// gets the accepted certificate's terms as printed ("1*(x - y)^2", "(1)*(1)^2 * pos",
 /// "(h) * unit" for an equation's multiple).
-std::optional<core::Theorem> prove_order_step(const core::Statement& statement, const TextPrinter& printer,
+std::optional<core::Theorem> prove_order_step(const core::Statement& statement,
+                                              const TextPrinter& printer,
                                               std::vector<std::string>& certificate);
 
 /// The relation fails at the point for these values of lhs - rhs: exactly (`exact` stays true)
 /// or by certified balls (`exact` cleared). An undecided sign is no failure.
-bool order_fails_at(core::Premise::Relation relation, const GiNaC::ex& difference, const ExactPoint& point, bool& exact);
+bool order_fails_at(core::Premise::Relation relation, const GiNaC::ex& difference,
+                    const ExactPoint& point, bool& exact);
 
 }  // namespace dc::check

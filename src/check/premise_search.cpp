@@ -77,7 +77,8 @@ struct Searcher {
     return lemmas.size() > before;
   }
 
-  void add_square_lemmas(const std::vector<search::WeightedSquare>& found, std::size_t k, int sign) {
+  void add_square_lemmas(const std::vector<search::WeightedSquare>& found, std::size_t k,
+                         int sign) {
     ZeroProof total;  // the sum is sign * generator k
     total.cofactors.assign(s.generators().size(), 0);
     total.cofactors[k] = sign;
@@ -163,7 +164,8 @@ ProofSearch search_zero_proofs(const core::Setting& setting, const search::Budge
   try {
     // premises that contradict each other prove anything: say so instead
     if (!setting.generators().empty()) {
-      const auto one = search::ideal_membership(1, setting.generators(), setting.variables(), budget);
+      const auto one =
+          search::ideal_membership(1, setting.generators(), setting.variables(), budget);
       if (one.status == search::Membership::member) {
         out.inconsistent = true;
         return out;

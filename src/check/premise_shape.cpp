@@ -9,9 +9,13 @@ namespace {
 using GiNaC::ex;
 using GiNaC::numeric;
 
-bool is_root(const ex& e) { return is_a<GiNaC::power>(e) && e.op(1).is_equal(GiNaC::numeric(1, 2)); }
+bool is_root(const ex& e) {
+  return is_a<GiNaC::power>(e) && e.op(1).is_equal(GiNaC::numeric(1, 2));
+}
 
-bool is_abs(const ex& e) { return is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "abs"; }
+bool is_abs(const ex& e) {
+  return is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "abs";
+}
 
 // t = a * atom with a rational: the atom and a
 std::optional<std::pair<ex, numeric>> split_term(const ex& t) {

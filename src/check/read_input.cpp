@@ -31,13 +31,15 @@ class Descriptor {
 };
 
 std::string too_large(const std::string& size, std::uint64_t max_bytes) {
-  return "too large (" + size + " bytes; the limit is " + std::to_string(max_bytes) + ", --max-input-bytes)";
+  return "too large (" + size + " bytes; the limit is " + std::to_string(max_bytes) +
+         ", --max-input-bytes)";
 }
 
 /// Why a file of this type is not read, or "" for a regular file.
 std::string refusal(const struct stat& st) {
   if (S_ISDIR(st.st_mode)) return "is a directory";
-  if (!S_ISREG(st.st_mode)) return "not a regular file";  // FIFO, device, socket: could block or never end
+  if (!S_ISREG(st.st_mode))
+    return "not a regular file";  // FIFO, device, socket: could block or never end
   return "";
 }
 
@@ -66,7 +68,8 @@ std::string utf8_problem(const std::string& path, const std::string& text) {
   const std::size_t bad = diag::first_invalid_utf8(text);
   if (bad == std::string::npos) return "";
   const diag::Location at = diag::SourceFile(path, text).location(static_cast<std::uint32_t>(bad));
-  return "not UTF-8 (line " + std::to_string(at.line) + ", column " + std::to_string(at.column) + ")";
+  return "not UTF-8 (line " + std::to_string(at.line) + ", column " + std::to_string(at.column) +
+         ")";
 }
 
 }  // namespace
@@ -92,7 +95,8 @@ InputText read_input(const std::string& path, std::uint64_t max_bytes) {
   }
   in.text = read_bounded(fd.get(), max_bytes, in.error);
   if (!in.ok()) return in;
-  if (std::string_view(in.text).substr(0, kByteOrderMark.size()) == kByteOrderMark) in.text.erase(0, kByteOrderMark.size());
+  if (std::string_view(in.text).substr(0, kByteOrderMark.size()) == kByteOrderMark)
+    in.text.erase(0, kByteOrderMark.size());
   if (in.error = utf8_problem(path, in.text); !in.ok()) in.text.clear();
   return in;
 }

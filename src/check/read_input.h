@@ -8,8 +8,9 @@
 namespace dc::check {
 
 struct InputText {
-  std::string text;   // the file's contents, without a leading UTF-8 byte order mark
-  std::string error;  // why it could not be read ("Permission denied", "not a regular file", ...); "" if read
+  std::string text;  // the file's contents, without a leading UTF-8 byte order mark
+  std::string
+      error;  // why it could not be read ("Permission denied", "not a regular file", ...); "" if read
   bool ok() const { return error.empty(); }
 };
 

@@ -29,8 +29,10 @@ TermMap term_map(const ex& expanded) {
       c = GiNaC::ex_to<numeric>(t);
     } else if (is_a<GiNaC::mul>(t)) {
       for (std::size_t i = 0; i < t.nops(); ++i) {
-        if (is_a<numeric>(t.op(i))) c *= GiNaC::ex_to<numeric>(t.op(i));
-        else mono *= t.op(i);
+        if (is_a<numeric>(t.op(i)))
+          c *= GiNaC::ex_to<numeric>(t.op(i));
+        else
+          mono *= t.op(i);
       }
     } else {
       mono = t;
@@ -59,19 +61,25 @@ bool is_number(const Form& f) { return f.kind == K::poly && is_a<numeric>(f.leaf
 FormPtr times(const FormPtr& s, const FormPtr& b) {
   if (is_number(*s) && GiNaC::ex_to<numeric>(s->leaf) == 1) return b;
   std::vector<FormPtr> args;
-  if (s->kind == K::product) args = s->args;
-  else args.push_back(s);
-  if (b->kind == K::product) args.insert(args.end(), b->args.begin(), b->args.end());
-  else args.push_back(b);
+  if (s->kind == K::product)
+    args = s->args;
+  else
+    args.push_back(s);
+  if (b->kind == K::product)
+    args.insert(args.end(), b->args.begin(), b->args.end());
+  else
+    args.push_back(b);
   return Form::make(K::product, args);
 }
 
 bool all_zero(const core::Value& v) {
-  return std::all_of(v.c.begin(), v.c.end(), [](const ex& c) { return GiNaC::normal(c).is_zero(); });
+  return std::all_of(v.c.begin(), v.c.end(),
+                     [](const ex& c) { return GiNaC::normal(c).is_zero(); });
 }
 
 bool constant_value(const core::Value& v) {
-  return std::all_of(v.c.begin(), v.c.end(), [](const ex& c) { return is_a<numeric>(GiNaC::expand(c)); });
+  return std::all_of(v.c.begin(), v.c.end(),
+                     [](const ex& c) { return is_a<numeric>(GiNaC::expand(c)); });
 }
 
 }  // namespace
@@ -100,7 +108,8 @@ Recogniser::Recogniser(const sema::Program& program) : program_(program) {
       candidates.push_back(Form::make(K::norm2, {Form::make(K::cross, {a, b})}));
     }
   for (std::size_t i = 0; i < norms.size(); ++i)
-    for (std::size_t j = i; j < norms.size(); ++j) candidates.push_back(Form::make(K::product, {norms[i], norms[j]}));
+    for (std::size_t j = i; j < norms.size(); ++j)
+      candidates.push_back(Form::make(K::product, {norms[i], norms[j]}));
   for (const auto& c : candidates) {
     ex e;
     try {
@@ -110,17 +119,21 @@ Recogniser::Recogniser(const sema::Program& program) : program_(program) {
     }
     if (is_a<numeric>(e)) continue;
     // two names with the same value (q and its vector part's norm when q0 is absent): the first
-    if (std::any_of(invariants_.begin(), invariants_.end(), [&](const Invariant& k) { return (k.expanded - e).is_zero(); }))
+    if (std::any_of(invariants_.begin(), invariants_.end(),
+                    [&](const Invariant& k) { return (k.expanded - e).is_zero(); }))
       continue;
     const TermMap m = term_map(e);
     invariants_.push_back({c, e, m.size(), {m.begin(), m.end()}});
   }
-  std::stable_sort(invariants_.begin(), invariants_.end(), [](const Invariant& a, const Invariant& b) { return a.terms > b.terms; });
+  std::stable_sort(invariants_.begin(), invariants_.end(),
+                   [](const Invariant& a, const Invariant& b) { return a.terms > b.terms; });
 }
 
 bool Recogniser::uses_vocabulary(const Form& f) {
-  if (f.kind != K::poly && f.kind != K::sum && f.kind != K::product && f.kind != K::quotient) return true;
-  return std::any_of(f.args.begin(), f.args.end(), [](const FormPtr& a) { return uses_vocabulary(*a); });
+  if (f.kind != K::poly && f.kind != K::sum && f.kind != K::product && f.kind != K::quotient)
+    return true;
+  return std::any_of(f.args.begin(), f.args.end(),
+                     [](const FormPtr& a) { return uses_vocabulary(*a); });
 }
 
 // Greedy: the invariant with the most terms whose every term occurs in the rest with one common
@@ -154,13 +167,16 @@ FormPtr Recogniser::polynomial(const ex& expanded) const {
   if (auto it = rest.find(ex(1)); it != rest.end()) constant = it->second, rest.erase(it);
   // positive terms first, then the negative ones, the constant last in each: 1 - |n|^2, |q|^2 - 1
   std::vector<FormPtr> positive, negative;
-  for (const auto& [c, f] : taken) (c.is_negative() ? negative : positive).push_back(times(Form::make_poly(c), f));
+  for (const auto& [c, f] : taken)
+    (c.is_negative() ? negative : positive).push_back(times(Form::make_poly(c), f));
   if (!rest.empty()) {
     const ex r = rebuild(rest);
-    const bool all_negative = std::all_of(rest.begin(), rest.end(), [](const auto& t) { return t.second.is_negative(); });
+    const bool all_negative =
+        std::all_of(rest.begin(), rest.end(), [](const auto& t) { return t.second.is_negative(); });
     (all_negative ? negative : positive).push_back(Form::make_poly(r));
   }
-  if (!constant.is_zero()) (constant.is_negative() ? negative : positive).push_back(Form::make_poly(constant));
+  if (!constant.is_zero())
+    (constant.is_negative() ? negative : positive).push_back(Form::make_poly(constant));
   std::vector<FormPtr> terms = positive;
   terms.insert(terms.end(), negative.begin(), negative.end());
   return terms.size() == 1 ? terms[0] : Form::make(K::sum, terms);
@@ -182,7 +198,8 @@ FormPtr Recogniser::scalar(const ex& e) const {
   } catch (const std::exception&) {
     return Form::make_poly(e);
   }
-  if (!uses_vocabulary(*f) || !form_equals(*f, core::Value::scalar(e), program_)) return Form::make_poly(e);
+  if (!uses_vocabulary(*f) || !form_equals(*f, core::Value::scalar(e), program_))
+    return Form::make_poly(e);
   return f;
 }
 
@@ -220,7 +237,8 @@ FormPtr Recogniser::unverified_value(const core::Value& v) const {
   const std::vector<FormPtr> vs = names(vectors_);
   std::vector<FormPtr> crosses;
   for (std::size_t i = 0; i < vs.size(); ++i)
-    for (std::size_t j = i + 1; j < vs.size(); ++j) crosses.push_back(Form::make(K::cross, {vs[i], vs[j]}));
+    for (std::size_t j = i + 1; j < vs.size(); ++j)
+      crosses.push_back(Form::make(K::cross, {vs[i], vs[j]}));
   if (v.type.is_square() && v.type.rows == 3) {
     bases.push_back(Form::make(K::identity, {}));
     for (const auto& x : vs) bases.push_back(Form::make(K::skew, {x}));

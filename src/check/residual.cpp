@@ -18,7 +18,8 @@ core::Value normal_difference(const core::Value& lhs, const core::Value& rhs) {
   return out;
 }
 
-void show_residual(StepResult& r, const core::Value& difference, const sema::Program& program, const TextPrinter& printer) {
+void show_residual(StepResult& r, const core::Value& difference, const sema::Program& program,
+                   const TextPrinter& printer) {
   // reading back divides and normalises every component once per candidate: on a residual of
   // thousands of terms (double_angle_twin) that costs more than the step's budget
   if (r.residual_value.size() > 3000) return;

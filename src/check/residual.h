@@ -14,6 +14,7 @@ namespace dc::check {
 core::Value normal_difference(const core::Value& lhs, const core::Value& rhs);
 
 /// Sets r.residual_form and r.residual_shown when the recogniser reads the difference back.
-void show_residual(StepResult& r, const core::Value& difference, const sema::Program& program, const TextPrinter& printer);
+void show_residual(StepResult& r, const core::Value& difference, const sema::Program& program,
+                   const TextPrinter& printer);
 
 }  // namespace dc::check

@@ -25,18 +25,22 @@ struct Assignment {
 struct Counterexample {
   std::vector<Assignment> point;
   std::vector<std::string> lhs, rhs;  // the two sides' components there, exact
-  std::string lhs_value, rhs_value;   // the same, written as values: [1, 0, 2], (w, [x, y, z]), [[...]]
-  bool exact = true;                  // false: the sides differ numerically only (irrational point)
+  std::string lhs_value,
+      rhs_value;      // the same, written as values: [1, 0, 2], (w, [x, y, z]), [[...]]
+  bool exact = true;  // false: the sides differ numerically only (irrational point)
 };
 
 struct CrossCheck {
-  unsigned points = 0;       // points at which the twin was compared and decided (finite values, tight bounds)
-  double max_difference = 0; // largest relative difference seen
-  bool agrees = true;        // the twin's evidence is consistent with the verdict
+  unsigned points =
+      0;  // points at which the twin was compared and decided (finite values, tight bounds)
+  double max_difference = 0;  // largest relative difference seen
+  bool agrees = true;         // the twin's evidence is consistent with the verdict
   // (new fields after these three: CrossCheck{points, difference, agrees} stays valid)
-  unsigned raised = 0;       // of `points`, decided only at raised precision (doubles cancelled or overflowed)
-  unsigned undecided = 0;    // points not compared: not finite, or bounds never tight; not agreement
-  std::string note{};        // set when the evidence is empty: no point compared, or a difference not resolved
+  unsigned raised =
+      0;  // of `points`, decided only at raised precision (doubles cancelled or overflowed)
+  unsigned undecided = 0;  // points not compared: not finite, or bounds never tight; not agreement
+  std::string
+      note{};  // set when the evidence is empty: no point compared, or a difference not resolved
 };
 
 /// The verdicts a step can be given without a Theorem: every one but `proved`.
@@ -66,7 +70,8 @@ constexpr std::optional<Unproved> unproved_of(check::Verdict v) {
   return std::nullopt;
 }
 
-class ChildVerdict;  // isolation.cpp: a proved verdict sent by the checking child (src/core/README.md)
+class
+    ChildVerdict;  // isolation.cpp: a proved verdict sent by the checking child (src/core/README.md)
 
 struct StepResult {
   /// A result for the step lhs = rhs: only a core::Theorem about exactly these terms makes it
@@ -83,8 +88,9 @@ struct StepResult {
   /// proved exactly when a Theorem about this step's terms is recorded (or, in the parent of an
   /// isolated check, when the child that checked the step said so: isolation.cpp).
   check::Verdict verdict() const {
-    if (proved_in_child_ || (theorem_ && lhs_term_ && theorem_->lhs_term() == lhs_term_ && theorem_->rhs_term() == rhs_term_ &&
-                             theorem_->statement().relation() == relation_))
+    if (proved_in_child_ ||
+        (theorem_ && lhs_term_ && theorem_->lhs_term() == lhs_term_ &&
+         theorem_->rhs_term() == rhs_term_ && theorem_->statement().relation() == relation_))
       return check::Verdict::proved;
     return verdict_of(unproved_);
   }
@@ -92,7 +98,8 @@ struct StepResult {
   /// Records the proof. Refused (false, nothing changes) unless the theorem's lhs and rhs are
   /// this step's terms, the very ones it was made for.
   bool set_proved(const core::Theorem& t) {
-    if (!lhs_term_ || t.lhs_term() != lhs_term_ || t.rhs_term() != rhs_term_ || t.statement().relation() != relation_)
+    if (!lhs_term_ || t.lhs_term() != lhs_term_ || t.rhs_term() != rhs_term_ ||
+        t.statement().relation() != relation_)
       return false;
     theorem_ = t;
     return true;
@@ -104,26 +111,27 @@ struct StepResult {
     unproved_ = v;
   }
 
-  unsigned index = 0;           // 1-based step of the block
+  unsigned index = 0;  // 1-based step of the block
   unsigned line = 0, column = 0;
-  std::string lhs_text, rhs_text;  // the source text of the two sides
+  std::string lhs_text, rhs_text;        // the source text of the two sides
   std::vector<std::string> nonzero;      // "q0^2+q1^2+q2^2+q3^2 != 0" conditions of a proof
   std::vector<std::string> nonnegative;  // arguments of sqrt assumed >= 0
   // the same as reports print them: factored, each factor once, without those the assumptions
   // imply or that never fail, in the file's vocabulary (check/shown_conditions.h)
   std::vector<ShownCondition> shown_conditions;
-  std::vector<std::string> used;         // assumptions/claims the proof needed
-  std::vector<std::string> cited;        // what the author cited with `by`
-  std::vector<std::string> uncited;      // used but not cited (warning W401; --strict: a failure)
+  std::vector<std::string> used;     // assumptions/claims the proof needed
+  std::vector<std::string> cited;    // what the author cited with `by`
+  std::vector<std::string> uncited;  // used but not cited (warning W401; --strict: a failure)
   std::vector<std::vector<std::string>> certificate;  // cofactors per component (when used)
   std::optional<Counterexample> counterexample;
-  std::string type;                      // shape of both sides: "scalar", "vector", "3x3 matrix", "quaternion"
-  std::vector<std::string> residual;     // lhs - rhs per component, when not proved
-  std::string residual_value;            // the same, written as a value
-  FormPtr residual_form;                 // the same as a scalar times I3, S(x), x ... (check/recognise.h); may be null
-  std::string residual_shown;            // residual_form printed in the file language; empty without one
-  std::string message;                   // for limit/unknown: why; for a hint: what would fix it
-  std::vector<std::string> hints;        // e.g. "holds if |q| = 1"
+  std::string type;  // shape of both sides: "scalar", "vector", "3x3 matrix", "quaternion"
+  std::vector<std::string> residual;  // lhs - rhs per component, when not proved
+  std::string residual_value;         // the same, written as a value
+  FormPtr
+      residual_form;  // the same as a scalar times I3, S(x), x ... (check/recognise.h); may be null
+  std::string residual_shown;      // residual_form printed in the file language; empty without one
+  std::string message;             // for limit/unknown: why; for a hint: what would fix it
+  std::vector<std::string> hints;  // e.g. "holds if |q| = 1"
   // a claim cited as an instance (issue 15): the one that proved the step, with its
   // substitution ("compose[g := q1, h := q2*q3]"); or, when the cited instance does not give
   // the step, what it would have had to be (error E410)
@@ -133,8 +141,8 @@ struct StepResult {
   // none found and no proof that they never hold (warning W403; --strict fails the step)
   std::vector<Assignment> witness;
   bool no_admissible_point = false;
-  std::vector<std::string> discharged;   // conditions the assumptions imply: "x >= 0 (by pos)"
-  std::string contradiction;             // the assumptions in force contradict each other: why (E404)
+  std::vector<std::string> discharged;  // conditions the assumptions imply: "x >= 0 (by pos)"
+  std::string contradiction;  // the assumptions in force contradict each other: why (E404)
   CrossCheck cross_check;
   double seconds = 0;
 
@@ -184,9 +192,9 @@ struct FileResult {
   std::vector<EmitResult> emits;  // in file order, one per well-typed emit
   std::vector<diag::Diagnostic> diagnostics;
   std::vector<std::string> rendered_diagnostics;  // text with source line and caret
-  std::size_t diagnostics_dropped = 0;  // beyond diag::Sink::max_kept: counted, not kept
-  bool bad_input = false;      // parse/type errors (exit 65)
-  std::vector<std::string> internal_errors;  // exact and numeric paths disagree (exit 70)
+  std::size_t diagnostics_dropped = 0;            // beyond diag::Sink::max_kept: counted, not kept
+  bool bad_input = false;                         // parse/type errors (exit 65)
+  std::vector<std::string> internal_errors;       // exact and numeric paths disagree (exit 70)
   double seconds = 0;
   // A file read from LaTeX (tex/): the displays, and where an offset of the checked text (the
   // transcription, parsed->source) stands in the .tex file. Empty for a .deriv file.

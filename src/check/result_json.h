@@ -27,9 +27,9 @@ void from_json(const Json& j, Assignment& a) {
 
 template <class Json>
 void to_json(Json& j, const Counterexample& c) {
-  j = Json{{"point", c.point},         {"lhs", c.lhs},
-           {"rhs", c.rhs},             {"lhs_value", c.lhs_value},
-           {"rhs_value", c.rhs_value}, {"exact", c.exact}};
+  j = Json{
+      {"point", c.point},         {"lhs", c.lhs},    {"rhs", c.rhs}, {"lhs_value", c.lhs_value},
+      {"rhs_value", c.rhs_value}, {"exact", c.exact}};
 }
 
 template <class Json>
@@ -59,7 +59,8 @@ template <class Json>
 void from_json(const Json& j, CrossCheck& x) {
   const Json& d = j.at("max_difference");
   x.points = j.at("points").template get<unsigned>();
-  x.max_difference = d.is_null() ? std::numeric_limits<double>::quiet_NaN() : d.template get<double>();
+  x.max_difference =
+      d.is_null() ? std::numeric_limits<double>::quiet_NaN() : d.template get<double>();
   x.agrees = j.at("agrees").template get<bool>();
   x.raised = j.at("raised").template get<unsigned>();
   x.undecided = j.at("undecided").template get<unsigned>();

@@ -9,8 +9,10 @@ namespace dc::check {
 namespace {
 
 // Triples and quadruples with square sums: |x| and |q| stay rational at these points.
-constexpr std::array<std::array<int, 3>, 6> kTriples = {{{1, 2, 2}, {2, 3, 6}, {1, 4, 8}, {4, 4, 7}, {2, 6, 9}, {6, 6, 7}}};
-constexpr std::array<std::array<int, 4>, 5> kQuadruples = {{{1, 1, 1, 1}, {1, 2, 2, 4}, {2, 4, 5, 6}, {1, 1, 3, 5}, {2, 2, 4, 5}}};
+constexpr std::array<std::array<int, 3>, 6> kTriples = {
+    {{1, 2, 2}, {2, 3, 6}, {1, 4, 8}, {4, 4, 7}, {2, 6, 9}, {6, 6, 7}}};
+constexpr std::array<std::array<int, 4>, 5> kQuadruples = {
+    {{1, 1, 1, 1}, {1, 2, 2, 4}, {2, 4, 5, 6}, {1, 1, 3, 5}, {2, 2, 4, 5}}};
 
 void collect_angles(const GiNaC::ex& e, bool inside, std::set<GiNaC::ex, GiNaC::ex_is_less>& out) {
   if (is_a<GiNaC::symbol>(e)) {
@@ -50,7 +52,8 @@ GiNaC::numeric Sampler::small_rational() {
 // The components of a vector inside an angle (cos|v|, from exp(pure(v))): a Pythagorean triple
 // scaled to |v| = pi/k, so that the sines and cosines of |v| are exact too. Nothing for a plain
 // real or the scalar part of a quaternion.
-std::optional<GiNaC::ex> Sampler::angle_vector_component(const GiNaC::symbol& s, AngleVectors& drawn) {
+std::optional<GiNaC::ex> Sampler::angle_vector_component(const GiNaC::symbol& s,
+                                                         AngleVectors& drawn) {
   const sema::SymbolInfo* info = program_.symbol_info(s);
   if (!info || info->group_kind == sema::SymbolInfo::Group::none) return std::nullopt;
   const bool quat = info->group_kind == sema::SymbolInfo::Group::quaternion;
@@ -61,9 +64,11 @@ std::optional<GiNaC::ex> Sampler::angle_vector_component(const GiNaC::symbol& s,
     auto t = kTriples[below(kTriples.size())];
     for (unsigned i = 3; i > 1; --i) std::swap(t[i - 1], t[below(i)]);
     static constexpr std::array<int, 4> kFractions = {1, 2, 3, 6};
-    const int norm = int(GiNaC::sqrt(GiNaC::numeric(t[0] * t[0] + t[1] * t[1] + t[2] * t[2])).to_int());
+    const int norm =
+        int(GiNaC::sqrt(GiNaC::numeric(t[0] * t[0] + t[1] * t[1] + t[2] * t[2])).to_int());
     const GiNaC::numeric scale(1, norm * kFractions[below(kFractions.size())]);
-    for (unsigned i = 0; i < 3; ++i) it->second[i] = GiNaC::numeric(below(2) ? t[i] : -t[i]) * scale;
+    for (unsigned i = 0; i < 3; ++i)
+      it->second[i] = GiNaC::numeric(below(2) ? t[i] : -t[i]) * scale;
   }
   return it->second[idx - 1] * GiNaC::Pi;
 }
@@ -80,7 +85,8 @@ GiNaC::ex Sampler::exact_angle(unsigned n) {
 // Which tuple a symbol takes its value from, and where: vector and quaternion components by
 // index; plain reals four at a time in declaration order (q0..q3 of a quaternion written
 // (q0, [q1, q2, q3]) then get a rational norm too).
-Sampler::TuplePlace Sampler::tuple_place(const GiNaC::symbol& s, const sema::SymbolInfo& info) const {
+Sampler::TuplePlace Sampler::tuple_place(const GiNaC::symbol& s,
+                                         const sema::SymbolInfo& info) const {
   if (info.group_kind != sema::SymbolInfo::Group::none) {
     const bool quat = info.group_kind == sema::SymbolInfo::Group::quaternion;
     const unsigned pos = unsigned(std::stoul(info.name.substr(info.group.size())));
@@ -96,7 +102,8 @@ Sampler::TuplePlace Sampler::tuple_place(const GiNaC::symbol& s, const sema::Sym
 
 // The value of a symbol at a point with rational norms: its place in a permuted, signed, scaled
 // tuple whose squares sum to a square, drawn once per group.
-GiNaC::numeric Sampler::pythagorean_value(const GiNaC::symbol& s, const sema::SymbolInfo& info, GroupValues& drawn) {
+GiNaC::numeric Sampler::pythagorean_value(const GiNaC::symbol& s, const sema::SymbolInfo& info,
+                                          GroupValues& drawn) {
   const TuplePlace place = tuple_place(s, info);
   auto [it, fresh] = drawn.try_emplace(place.key);
   auto& vals = it->second;
@@ -130,9 +137,12 @@ ExactPoint Sampler::point(unsigned n, const std::vector<GiNaC::symbol>& symbols,
         continue;
       }
     const sema::SymbolInfo* info = program_.symbol_info(s);
-    if (angle) p[s] = exact_angle(n);
-    else if (pythagorean && info) p[s] = pythagorean_value(s, *info, group_values);
-    else p[s] = n == 0 ? GiNaC::numeric(int(below(5)) - 2) : small_rational();
+    if (angle)
+      p[s] = exact_angle(n);
+    else if (pythagorean && info)
+      p[s] = pythagorean_value(s, *info, group_values);
+    else
+      p[s] = n == 0 ? GiNaC::numeric(int(below(5)) - 2) : small_rational();
   }
   return p;
 }

@@ -38,22 +38,24 @@ class Sampler {
 
   /// The n-th sample point for the given symbols (those not listed are left alone). `angles`
   /// are the symbols that occur inside trigonometric functions.
-  ExactPoint point(unsigned n, const std::vector<GiNaC::symbol>& symbols, const std::set<GiNaC::ex, GiNaC::ex_is_less>& angles);
+  ExactPoint point(unsigned n, const std::vector<GiNaC::symbol>& symbols,
+                   const std::set<GiNaC::ex, GiNaC::ex_is_less>& angles);
 
  private:
-  using GroupValues = std::map<std::string, std::array<GiNaC::numeric, 4>>;  // per tuple key
-  using AngleVectors = std::map<std::string, std::array<GiNaC::numeric, 3>>; // per vector
+  using GroupValues = std::map<std::string, std::array<GiNaC::numeric, 4>>;   // per tuple key
+  using AngleVectors = std::map<std::string, std::array<GiNaC::numeric, 3>>;  // per vector
   struct TuplePlace {
-    std::string key;      // the group, or "#k" for the k-th four plain reals
-    unsigned position;    // index into the tuple
-    bool quaternion;      // a tuple of four (else three)
+    std::string key;    // the group, or "#k" for the k-th four plain reals
+    unsigned position;  // index into the tuple
+    bool quaternion;    // a tuple of four (else three)
   };
 
   GiNaC::numeric small_rational();
   std::optional<GiNaC::ex> angle_vector_component(const GiNaC::symbol& s, AngleVectors& drawn);
   GiNaC::ex exact_angle(unsigned n);
   TuplePlace tuple_place(const GiNaC::symbol& s, const sema::SymbolInfo& info) const;
-  GiNaC::numeric pythagorean_value(const GiNaC::symbol& s, const sema::SymbolInfo& info, GroupValues& drawn);
+  GiNaC::numeric pythagorean_value(const GiNaC::symbol& s, const sema::SymbolInfo& info,
+                                   GroupValues& drawn);
   std::uint64_t below(std::uint64_t n) { return rng_() % n; }
 
   const sema::Program& program_;

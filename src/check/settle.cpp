@@ -37,8 +37,8 @@ std::string join(const std::vector<std::string>& v) {
 
 // the certificate's p in the original atoms (sqrt(x) + 1, not %t1 + 1), and what its fresh
 // variables stand for (%w1 + %w2 = 0, where %w1 = 1/x >= 0, %w2 = -1/x >= 0)
-std::string printed_certificate(const core::Infeasibility& why, const core::RealSystem& sys, const core::Setting& s,
-                                const TextPrinter& printer) {
+std::string printed_certificate(const core::Infeasibility& why, const core::RealSystem& sys,
+                                const core::Setting& s, const TextPrinter& printer) {
   GiNaC::exmap back;
   for (const auto& v : s.abstraction().variables()) back[v.var] = v.atom;
   std::string text = printer.print(why.certificate().subs(back));
@@ -46,7 +46,8 @@ std::string printed_certificate(const core::Infeasibility& why, const core::Real
   for (const auto& [v, meaning] : sys.fresh())
     if (why.certificate().has(v)) {
       const bool signed_slack = v.get_name()[1] == 'w';
-      meanings.push_back(v.get_name() + " = " + printer.print(meaning.subs(back)) + (signed_slack ? " >= 0" : ""));
+      meanings.push_back(v.get_name() + " = " + printer.print(meaning.subs(back)) +
+                         (signed_slack ? " >= 0" : ""));
     }
   text += " = 0";
   if (!meanings.empty()) text += ", where " + join(meanings);
@@ -92,7 +93,8 @@ struct Discharger {
     if (auto t = core::discharge(theorem, *why)) {
       theorem = *t;
       // a sum of squares and the like is not worth a note: it was never printed
-      if (!why->premises().empty()) notes.push_back(in.printer.print(d) + " >= 0 (" + reason(*why) + ")");
+      if (!why->premises().empty())
+        notes.push_back(in.printer.print(d) + " >= 0 (" + reason(*why) + ")");
     }
   }
 };
@@ -118,7 +120,8 @@ bool factor_implied(Discharger& d, const GiNaC::ex& f) {
   return true;
 }
 
-std::vector<Condition> sampler_conditions(const core::Theorem& t, const std::vector<Condition>& premises) {
+std::vector<Condition> sampler_conditions(const core::Theorem& t,
+                                          const std::vector<Condition>& premises) {
   std::vector<Condition> all = premises;
   for (const auto& c : t.nonzero()) all.push_back({Condition::Kind::nonzero, c});
   for (const auto& d : t.nonnegative()) all.push_back({Condition::Kind::nonnegative, d});
@@ -127,7 +130,8 @@ std::vector<Condition> sampler_conditions(const core::Theorem& t, const std::vec
 
 // every symbol the same small integer: the points on the boundary the random ones miss
 // (x = 0 for x <= 0 and x >= 0)
-std::optional<ExactPoint> constant_point(const ConstrainedSampler& sampler, const core::Theorem& t, const SettleInput& in) {
+std::optional<ExactPoint> constant_point(const ConstrainedSampler& sampler, const core::Theorem& t,
+                                         const SettleInput& in) {
   for (const int c : {0, 1, -1, 2}) {
     ExactPoint p;
     for (const auto& s : in.symbols) p[s] = c;
@@ -154,17 +158,22 @@ std::vector<Constraint> remaining_conditions(const core::Theorem& t) {
   return out;
 }
 
-std::string vacuity_message(const core::Infeasibility& why, const core::RealSystem& sys, const core::Setting& s,
-                            const TextPrinter& printer) {
+std::string vacuity_message(const core::Infeasibility& why, const core::RealSystem& sys,
+                            const core::Setting& s, const TextPrinter& printer) {
   std::vector<std::string> conditions;
   const auto& cs = why.constraints();
   for (std::size_t k : why.used_constraints())
-    conditions.push_back(printer.print(cs[k].e) + (cs[k].kind == Constraint::Kind::nonzero ? " != 0" : " >= 0"));
-  const std::string where = why.premises().empty() ? "" : " where " + join(why.premises()) + " hold";
+    conditions.push_back(printer.print(cs[k].e) +
+                         (cs[k].kind == Constraint::Kind::nonzero ? " != 0" : " >= 0"));
+  const std::string where =
+      why.premises().empty() ? "" : " where " + join(why.premises()) + " hold";
   if (conditions.size() == 1 && cs[why.used_constraints()[0]].kind == Constraint::Kind::nonzero)
-    return "undefined wherever the assumptions hold: " + printer.print(cs[why.used_constraints()[0]].e) + " = 0" +
+    return "undefined wherever the assumptions hold: " +
+           printer.print(cs[why.used_constraints()[0]].e) + " = 0" +
            (why.premises().empty() ? " everywhere" : " follows from " + join(why.premises())) +
-           (why.certificate().is_equal(1) ? "" : " (with it, " + printed_certificate(why, sys, s, printer) + ")");
+           (why.certificate().is_equal(1)
+                ? ""
+                : " (with it, " + printed_certificate(why, sys, s, printer) + ")");
   return "the conditions " + join(conditions) + " never hold" + where + " (they imply " +
          printed_certificate(why, sys, s, printer) + ", which has no real solution)";
 }
@@ -177,7 +186,8 @@ std::vector<GiNaC::ex> condition_expressions(const core::Theorem& t) {
 
 }  // namespace
 
-std::optional<std::string> contradiction(const core::Statement& statement, const TextPrinter& printer) {
+std::optional<std::string> contradiction(const core::Statement& statement,
+                                         const TextPrinter& printer) {
   if (statement.premises().empty()) return std::nullopt;
   const core::Setting s = core::make_premise_setting(statement, {});
   const core::RealSystem sys = core::make_real_system(s, {});
@@ -195,14 +205,16 @@ Settled settle(const core::Theorem& theorem, const SettleInput& in) {
 #endif
   const bool no_premises = theorem.statement().premises().empty();
   if (theorem.nonzero().empty() && theorem.nonnegative().empty() && no_premises) return out;
-  const core::Setting setting = core::make_premise_setting(theorem.statement(), condition_expressions(theorem));
+  const core::Setting setting =
+      core::make_premise_setting(theorem.statement(), condition_expressions(theorem));
   Discharger d{in, setting, theorem, {}, {}};
   for (const auto& c : theorem.nonzero()) d.nonzero(c);
   for (const auto& e : theorem.nonnegative()) d.nonnegative(e);
   if (!d.theorem.nonzero().empty() || !d.theorem.nonnegative().empty()) {
     const Recogniser recogniser(in.program);
-    out.shown = show_conditions(d.theorem.nonzero(), d.theorem.nonnegative(), recogniser, in.printer,
-                                [&](const GiNaC::ex& f) { return factor_implied(d, f); });
+    out.shown =
+        show_conditions(d.theorem.nonzero(), d.theorem.nonnegative(), recogniser, in.printer,
+                        [&](const GiNaC::ex& f) { return factor_implied(d, f); });
   }
   out.theorem = d.theorem;
   out.discharged = d.notes;

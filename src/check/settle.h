@@ -22,7 +22,8 @@ namespace dc::check {
 // The premises and the domain are the theorem's statement's.
 struct SettleInput {
   const sema::Program& program;
-  const std::vector<Condition>& premise_conditions;  // the statement's premises, as the sampler takes them
+  const std::vector<Condition>&
+      premise_conditions;  // the statement's premises, as the sampler takes them
   const std::vector<GiNaC::symbol>& symbols;
   const std::set<GiNaC::ex, GiNaC::ex_is_less>& angles;
   std::uint64_t seed;
@@ -34,7 +35,7 @@ struct Settled {
   std::optional<core::Theorem> theorem;  // with the discharged conditions removed
   std::vector<std::string> discharged;   // "x >= 0 (by pos)", "a^2 + 1 != 0 (never 0)"
   std::optional<ExactPoint> witness;
-  std::string message;                   // why vacuous, or which assumptions contradict each other
+  std::string message;  // why vacuous, or which assumptions contradict each other
   // the remaining conditions as reports print them: factored, each factor once, without the
   // factors the assumptions imply (by a discharged condition, or a core-checked certificate
   // that uses only assumptions the proof already names) or that never vanish
@@ -45,6 +46,7 @@ Settled settle(const core::Theorem& theorem, const SettleInput& in);
 
 /// The statement's premises contradict each other: a core-checked reason, printed; nullopt if
 /// none found.
-std::optional<std::string> contradiction(const core::Statement& statement, const TextPrinter& printer);
+std::optional<std::string> contradiction(const core::Statement& statement,
+                                         const TextPrinter& printer);
 
 }  // namespace dc::check

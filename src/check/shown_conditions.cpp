@@ -25,12 +25,14 @@ class Atoms {
   ex replace(const ex& e) {
     if (is_a<GiNaC::power>(e) && is_a<numeric>(e.op(1))) {
       const numeric n = GiNaC::ex_to<numeric>(e.op(1));
-      if (!n.is_integer() && n.denom() == 2) return GiNaC::pow(variable(GiNaC::sqrt(e.op(0)), e.op(0)), n.numer());
+      if (!n.is_integer() && n.denom() == 2)
+        return GiNaC::pow(variable(GiNaC::sqrt(e.op(0)), e.op(0)), n.numer());
       if (n.is_integer()) return GiNaC::pow(replace(e.op(0)), e.op(1));
     }
     if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) {
       ex out = is_a<GiNaC::add>(e) ? ex(0) : ex(1);
-      for (std::size_t i = 0; i < e.nops(); ++i) out = is_a<GiNaC::add>(e) ? out + replace(e.op(i)) : out * replace(e.op(i));
+      for (std::size_t i = 0; i < e.nops(); ++i)
+        out = is_a<GiNaC::add>(e) ? out + replace(e.op(i)) : out * replace(e.op(i));
       return out;
     }
     if (is_a<GiNaC::symbol>(e) || is_a<numeric>(e)) return e;
@@ -97,8 +99,10 @@ std::vector<ex> condition_factors(const std::vector<ex>& nonzero) {
     Atoms atoms;
     std::vector<ex> polys, whole;
     for (const auto& n : unsplit) {
-      if (term_count(n) > kFactorTerms) whole.push_back(n);
-      else polys.push_back(atoms.replace(n));
+      if (term_count(n) > kFactorTerms)
+        whole.push_back(n);
+      else
+        polys.push_back(atoms.replace(n));
     }
     for (const auto& w : whole) add_once(out, w);
     const auto factors = search::numerator_factors(polys);
@@ -109,8 +113,10 @@ std::vector<ex> condition_factors(const std::vector<ex>& nonzero) {
         continue;
       }
       for (const auto& f : *factors[i]) {
-        if (auto r = atoms.radicand(f)) next.push_back(GiNaC::expand(*r));
-        else add_once(out, atoms.back(f));
+        if (auto r = atoms.radicand(f))
+          next.push_back(GiNaC::expand(*r));
+        else
+          add_once(out, atoms.back(f));
       }
     }
     unsplit = next;
@@ -119,7 +125,8 @@ std::vector<ex> condition_factors(const std::vector<ex>& nonzero) {
   return out;
 }
 
-ShownCondition show_condition(const ex& lhs_in, bool nonzero, const Recogniser& recogniser, const TextPrinter& printer) {
+ShownCondition show_condition(const ex& lhs_in, bool nonzero, const Recogniser& recogniser,
+                              const TextPrinter& printer) {
   ex lhs = lhs_in;
   // a factor's sign is FLINT's choice; for != 0 the one that prints without a leading minus
   if (nonzero && printer.print(lhs).rfind('-', 0) == 0) lhs = GiNaC::expand(-lhs);
@@ -138,13 +145,16 @@ ShownCondition show_condition(const ex& lhs_in, bool nonzero, const Recogniser& 
   return c;
 }
 
-std::vector<ShownCondition> show_conditions(const std::vector<ex>& nonzero, const std::vector<ex>& nonnegative,
-                                            const Recogniser& recogniser, const TextPrinter& printer,
+std::vector<ShownCondition> show_conditions(const std::vector<ex>& nonzero,
+                                            const std::vector<ex>& nonnegative,
+                                            const Recogniser& recogniser,
+                                            const TextPrinter& printer,
                                             const std::function<bool(const ex&)>& implied) {
   std::vector<ShownCondition> out;
   const core::SignFacts none;
   for (const auto& f : condition_factors(nonzero)) {
-    if (core::termwise_positive(f, none) || core::termwise_positive(GiNaC::expand(-f), none)) continue;  // never 0
+    if (core::termwise_positive(f, none) || core::termwise_positive(GiNaC::expand(-f), none))
+      continue;  // never 0
     if (implied && implied(f)) continue;
     out.push_back(show_condition(f, true, recogniser, printer));
   }
@@ -152,8 +162,11 @@ std::vector<ShownCondition> show_conditions(const std::vector<ex>& nonzero, cons
     if (core::termwise_nonnegative(GiNaC::expand(e), none)) continue;
     out.push_back(show_condition(e, false, recogniser, printer));
   }
-  std::sort(out.begin(), out.end(), [](const ShownCondition& a, const ShownCondition& b) { return a.text < b.text; });
-  out.erase(std::unique(out.begin(), out.end(), [](const ShownCondition& a, const ShownCondition& b) { return a.text == b.text; }),
+  std::sort(out.begin(), out.end(),
+            [](const ShownCondition& a, const ShownCondition& b) { return a.text < b.text; });
+  out.erase(std::unique(
+                out.begin(), out.end(),
+                [](const ShownCondition& a, const ShownCondition& b) { return a.text == b.text; }),
             out.end());
   return out;
 }

@@ -29,12 +29,14 @@ bool proportional(const GiNaC::ex& a, const GiNaC::ex& b);
 /// The conditions to print: the factors of the `!= 0` ones that `implied` does not discharge
 /// and that are not positive or negative everywhere (core/positivity.h), then the `>= 0` ones
 /// that are not non-negative term by term, each read back by the recogniser, sorted as printed.
-std::vector<ShownCondition> show_conditions(const std::vector<GiNaC::ex>& nonzero, const std::vector<GiNaC::ex>& nonnegative,
-                                            const Recogniser& recogniser, const TextPrinter& printer,
-                                            const std::function<bool(const GiNaC::ex&)>& implied = {});
+std::vector<ShownCondition> show_conditions(
+    const std::vector<GiNaC::ex>& nonzero, const std::vector<GiNaC::ex>& nonnegative,
+    const Recogniser& recogniser, const TextPrinter& printer,
+    const std::function<bool(const GiNaC::ex&)>& implied = {});
 
 /// One condition, lhs != 0 or lhs >= 0, read back: a constant term moves to the right
 /// (dot(m, n) != -1).
-ShownCondition show_condition(const GiNaC::ex& lhs, bool nonzero, const Recogniser& recogniser, const TextPrinter& printer);
+ShownCondition show_condition(const GiNaC::ex& lhs, bool nonzero, const Recogniser& recogniser,
+                              const TextPrinter& printer);
 
 }  // namespace dc::check

@@ -36,7 +36,8 @@ struct Trace {
   void phase(const char* what) {
     if (!on) return;
     const auto now = std::chrono::steady_clock::now();
-    std::fprintf(stderr, "  %-24s %8.3f s\n", what, std::chrono::duration<double>(now - last).count());
+    std::fprintf(stderr, "  %-24s %8.3f s\n", what,
+                 std::chrono::duration<double>(now - last).count());
     last = now;
   }
 };
@@ -49,11 +50,13 @@ std::vector<GiNaC::symbol> all_symbols(const std::vector<const core::Term*>& ter
 }
 
 core::Value at_point(const core::Value& v, const ExactPoint& p) {
-  return core::map_components(v, [&](const GiNaC::ex& e) { return GiNaC::normal(GiNaC::expand(substitute(e, p))); });
+  return core::map_components(
+      v, [&](const GiNaC::ex& e) { return GiNaC::normal(GiNaC::expand(substitute(e, p))); });
 }
 
-core::PremiseTerm premise_term(const sema::Assumption& a) { return {a.name, relation_of(a.relation), a.lhs, a.rhs}; }
-
+core::PremiseTerm premise_term(const sema::Assumption& a) {
+  return {a.name, relation_of(a.relation), a.lhs, a.rhs};
+}
 
 // An evaluated premise as the sampler takes it: one condition per component.
 std::vector<Condition> sampler_conditions(const core::Premise& p) {
@@ -83,15 +86,21 @@ struct Step {
   std::set<GiNaC::ex, GiNaC::ex_is_less> angles;
 };
 
-Step make_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, const std::vector<sema::Assumption>& assumptions,
-               const CheckOptions& options, core::Premise::Relation relation) {
-  Step s{relation == core::Premise::Relation::eq
-             ? core::state(lhs_t, rhs_t, premise_terms(assumptions), options.limits)
-             : core::state_order(lhs_t, relation, rhs_t, premise_terms(assumptions), options.limits),
-         {}, {}, {}, {}};
+Step make_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t,
+               const std::vector<sema::Assumption>& assumptions, const CheckOptions& options,
+               core::Premise::Relation relation) {
+  Step s{
+      relation == core::Premise::Relation::eq
+          ? core::state(lhs_t, rhs_t, premise_terms(assumptions), options.limits)
+          : core::state_order(lhs_t, relation, rhs_t, premise_terms(assumptions), options.limits),
+      {},
+      {},
+      {},
+      {}};
   for (const auto& p : s.statement.premises()) {
     s.premise_conditions.push_back(sampler_conditions(p));
-    s.conditions.insert(s.conditions.end(), s.premise_conditions.back().begin(), s.premise_conditions.back().end());
+    s.conditions.insert(s.conditions.end(), s.premise_conditions.back().begin(),
+                        s.premise_conditions.back().end());
   }
   std::vector<const core::Term*> terms{lhs_t.get(), rhs_t.get()};
   for (const auto& a : assumptions) terms.push_back(a.lhs.get()), terms.push_back(a.rhs.get());
@@ -151,7 +160,8 @@ class PointSearch {
       bool exact = true, differs = false;
       const auto relation = step_.statement.relation();
       for (const auto& d : diffs_)
-        if (relation == core::Premise::Relation::eq ? !is_zero_at(d, *p, exact) : order_fails_at(relation, d, *p, exact))
+        if (relation == core::Premise::Relation::eq ? !is_zero_at(d, *p, exact)
+                                                    : order_fails_at(relation, d, *p, exact))
           differs = true;
       if (!differs) continue;
       if (!witness || exact) witness = *p, exact_ = exact;
@@ -170,8 +180,8 @@ class PointSearch {
 
 // Is there, among a few sample points satisfying the conditions, one where the sides differ?
 // A cheap screen before an expensive proof attempt that would then fail anyway.
-bool differs_somewhere(const core::Statement& s, const Step& step, const sema::Program& program, std::uint64_t seed,
-                       const std::vector<Condition>& conditions) {
+bool differs_somewhere(const core::Statement& s, const Step& step, const sema::Program& program,
+                       std::uint64_t seed, const std::vector<Condition>& conditions) {
   ConstrainedSampler sampler(program, seed, conditions);
   for (unsigned n = 0; n < 8; ++n) {
     const auto p = sampler.point(n, step.symbols, step.angles);
@@ -194,8 +204,8 @@ struct UnderPremises {
 
 // The labels only when asked for: printing calls GiNaC's normal(), whose temporary symbols shift
 // the hash order of every later expression in the process (and so the reports' bytes).
-UnderPremises prove_under(const core::Statement& s, const std::vector<std::size_t>& premises, const TextPrinter& printer,
-                          bool with_labels = true) {
+UnderPremises prove_under(const core::Statement& s, const std::vector<std::size_t>& premises,
+                          const TextPrinter& printer, bool with_labels = true) {
   UnderPremises out;
   const core::Setting setting = core::make_setting(s, premises);
   const ProofSearch found = search_zero_proofs(setting);
@@ -208,14 +218,15 @@ UnderPremises prove_under(const core::Statement& s, const std::vector<std::size_
   out.proofs = *found.proofs;
   for (std::size_t i = 0; with_labels && i < setting.generators().size(); ++i) {
     const int k = setting.generator_premise()[i];
-    out.labels.push_back(k >= 0 ? setting.premises()[std::size_t(k)].name : "(" + printer.print(setting.generators()[i]) + ")");
+    out.labels.push_back(k >= 0 ? setting.premises()[std::size_t(k)].name
+                                : "(" + printer.print(setting.generators()[i]) + ")");
   }
   return out;
 }
 
 // ... and minimise the premises: drop each one the proof does not need.
-UnderPremises minimise(UnderPremises proved, const Step& step, const sema::Program& program, std::uint64_t seed,
-                       const TextPrinter& printer) {
+UnderPremises minimise(UnderPremises proved, const Step& step, const sema::Program& program,
+                       std::uint64_t seed, const TextPrinter& printer) {
   const auto& premises = step.statement.premises();
   const auto& used = proved.theorem->hypotheses();
   std::vector<std::size_t> needed;
@@ -228,7 +239,8 @@ UnderPremises minimise(UnderPremises proved, const Step& step, const sema::Progr
     for (std::size_t k = 0; k < premises.size(); ++k)
       for (std::size_t f : fewer)
         if (premises[k].name == premises[f].name)
-          fewer_conditions.insert(fewer_conditions.end(), step.premise_conditions[k].begin(), step.premise_conditions[k].end());
+          fewer_conditions.insert(fewer_conditions.end(), step.premise_conditions[k].begin(),
+                                  step.premise_conditions[k].end());
     // a counterexample without it shows the premise is needed: no proof attempt then
     if (differs_somewhere(step.statement, step, program, seed, fewer_conditions)) {
       ++i;
@@ -258,13 +270,15 @@ bool obviously_nonnegative(const GiNaC::ex& e) {
         const GiNaC::ex f = t.op(i);
         if (is_a<GiNaC::numeric>(f)) {
           if (GiNaC::ex_to<GiNaC::numeric>(f).is_negative()) return false;
-        } else if (!(is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) && GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_even())) {
+        } else if (!(is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) &&
+                     GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_even())) {
           return false;
         }
       }
       return true;
     }
-    return is_a<GiNaC::power>(rest) && is_a<GiNaC::numeric>(rest.op(1)) && GiNaC::ex_to<GiNaC::numeric>(rest.op(1)).is_even();
+    return is_a<GiNaC::power>(rest) && is_a<GiNaC::numeric>(rest.op(1)) &&
+           GiNaC::ex_to<GiNaC::numeric>(rest.op(1)).is_even();
   };
   if (is_a<GiNaC::add>(x)) {
     for (size_t i = 0; i < x.nops(); ++i)
@@ -287,7 +301,8 @@ void record_theorem(StepResult& r, const core::Theorem& t, const TextPrinter& pr
 }
 
 // A settled proof: proved with its witness (or the W403 flag), or not proved at all.
-void record_settled(StepResult& r, const Settled& s, const sema::Program& program, const TextPrinter& pr) {
+void record_settled(StepResult& r, const Settled& s, const sema::Program& program,
+                    const TextPrinter& pr) {
   using S = Settled::Status;
   if (s.status == S::vacuous || s.status == S::contradiction) {
     r.set_unproved(Unproved::vacuous);
@@ -314,14 +329,17 @@ void renumber_abstraction_variables(std::vector<std::vector<std::string>>& rows)
       std::string out;
       for (std::size_t i = 0; i < text.size();) {
         std::size_t j = i + 1;
-        if (text[i] == '%' && j < text.size() && std::isalpha(static_cast<unsigned char>(text[j]))) {
+        if (text[i] == '%' && j < text.size() &&
+            std::isalpha(static_cast<unsigned char>(text[j]))) {
           const char kind = text[j];
           std::size_t k = j + 1;
           while (k < text.size() && std::isdigit(static_cast<unsigned char>(text[k]))) ++k;
           if (k > j + 1) {
             const std::string name = text.substr(i, k - i);
             auto it = renamed.find(name);
-            if (it == renamed.end()) it = renamed.emplace(name, std::string("%") + kind + std::to_string(++used[kind])).first;
+            if (it == renamed.end())
+              it = renamed.emplace(name, std::string("%") + kind + std::to_string(++used[kind]))
+                       .first;
             out += it->second;
             i = k;
             continue;
@@ -334,20 +352,23 @@ void renumber_abstraction_variables(std::vector<std::vector<std::string>>& rows)
 }
 
 // printed with the TextPrinter: its term order is reproducible, GiNaC's is not
-void certificate_texts(StepResult& r, const std::vector<core::ZeroProof>& proofs, const std::vector<std::string>& labels,
-                       const TextPrinter& printer) {
+void certificate_texts(StepResult& r, const std::vector<core::ZeroProof>& proofs,
+                       const std::vector<std::string>& labels, const TextPrinter& printer) {
   for (const auto& p : proofs) {
     std::vector<std::string> row;
     if (p.kind == core::ZeroProof::Kind::ideal) {
       // lhs - rhs = sum of cofactor * generator: the non-zero terms, each with its generator
       for (std::size_t i = 0; i < p.cofactors.size(); ++i) {
         if (p.cofactors[i].is_zero()) continue;
-        const std::string label = i < labels.size() ? labels[i] : "lemma " + printer.print(p.lemmas[i - labels.size()].first);
+        const std::string label = i < labels.size()
+                                      ? labels[i]
+                                      : "lemma " + printer.print(p.lemmas[i - labels.size()].first);
         row.push_back("(" + printer.print(p.cofactors[i]) + ") * " + label);
       }
       if (row.empty()) row.push_back("0");
     } else if (p.kind == core::ZeroProof::Kind::factor) {
-      row.push_back("factor " + printer.print(p.factor) + " (cofactor " + printer.print(p.cofactor) + ")");
+      row.push_back("factor " + printer.print(p.factor) + " (cofactor " +
+                    printer.print(p.cofactor) + ")");
     } else if (p.kind == core::ZeroProof::Kind::squares) {
       std::string text = "square: ";  // one of the squares of a vanishing sum of squares
       text += printer.print(p.squares.at(p.which).second);
@@ -373,7 +394,8 @@ struct Context {
 // Phase 3: a Theorem for the step, exact or under a minimal set of premises (with its
 // certificate in r), or nullopt with whether the search ran out of budget or met inconsistent
 // premises.
-std::optional<core::Theorem> prove_step(StepResult& r, Context& cx, bool& hit_limit, bool& inconsistent) {
+std::optional<core::Theorem> prove_step(StepResult& r, Context& cx, bool& hit_limit,
+                                        bool& inconsistent) {
   if (cx.step.statement.relation() != core::Premise::Relation::eq) {
     std::vector<std::string> certificate;
     auto proved = prove_order_step(cx.step.statement, cx.printer, certificate);
@@ -390,14 +412,15 @@ std::optional<core::Theorem> prove_step(StepResult& r, Context& cx, bool& hit_li
   if (!found.theorem) return std::nullopt;
   found = minimise(std::move(found), cx.step, cx.program, cx.options.seed, cx.printer);
   cx.trace.phase("minimize");
-  if (!found.theorem->hypotheses().empty()) certificate_texts(r, found.proofs, found.labels, cx.printer);
+  if (!found.theorem->hypotheses().empty())
+    certificate_texts(r, found.proofs, found.labels, cx.printer);
   return found.theorem;
 }
 
 // Phase 4, explain a failure: the residual, a counterexample or why there is none, and a hint
 // at a condition under which the step would hold.
-void explain_failure(StepResult& r, Context& cx, PointSearch& search, unsigned screened, bool hit_limit,
-                     bool inconsistent) {
+void explain_failure(StepResult& r, Context& cx, PointSearch& search, unsigned screened,
+                     bool hit_limit, bool inconsistent) {
   const core::Statement& s = cx.step.statement;
   const core::Value difference = normal_difference(s.lhs(), s.rhs());
   for (const auto& d : difference.c) r.residual.push_back(cx.printer.print(d));
@@ -421,16 +444,18 @@ void explain_failure(StepResult& r, Context& cx, PointSearch& search, unsigned s
     if (s.relation() == core::Premise::Relation::eq)
       r.cross_check = twin_confirms_difference(*s.lhs_term(), *s.rhs_term(), p, lp, rp);
     else
-      r.cross_check.note = "the twin compares equations only: an inequality's counterexample is exact";
+      r.cross_check.note =
+          "the twin compares equations only: an inequality's counterexample is exact";
   } else {
     // no point satisfies the assumptions here: do they contradict each other?
     if (const auto c = contradiction(s, cx.printer))  // nullopt without premises
       r.contradiction = *c;
     r.set_unproved(hit_limit ? Unproved::limit : Unproved::unknown);
     r.message = !r.contradiction.empty() ? r.contradiction
-                : inconsistent ? "the assumptions in force contradict each other"
-                : hit_limit ? "the proof search ran out of its budget"
-                            : "not proved, and no counterexample found at " + std::to_string(cx.options.samples) + " points";
+                : inconsistent           ? "the assumptions in force contradict each other"
+                : hit_limit              ? "the proof search ran out of its budget"
+                                         : "not proved, and no counterexample found at " +
+                                  std::to_string(cx.options.samples) + " points";
     r.cross_check.agrees = true;  // unknown makes no claim for the twin to contradict
   }
   // would it hold under a condition the author did not state? (equations only)
@@ -448,7 +473,8 @@ void explain_failure(StepResult& r, Context& cx, PointSearch& search, unsigned s
     if (differs_somewhere(*more, cx.step, cx.program, cx.options.seed, more_conditions)) continue;
     const UnderPremises attempt = prove_under(*more, all_premises(*more), cx.printer, false);
     if (attempt.theorem && !attempt.inconsistent) {
-      r.hints.push_back(std::string(r.verdict() == Verdict::refuted ? "refuted in general; " : "") + "holds if " + c.label);
+      r.hints.push_back(std::string(r.verdict() == Verdict::refuted ? "refuted in general; " : "") +
+                        "holds if " + c.label);
       break;  // the first that works: the file's own assumptions come first
     }
   }
@@ -460,7 +486,8 @@ void cross_check_proved(StepResult& r, Context& cx, const std::optional<ExactPoi
   const Step& step = cx.step;
   const core::Statement& s = step.statement;
   if (s.relation() != core::Premise::Relation::eq) {
-    r.cross_check.note = "the twin compares equations only: an inequality rests on the core's certificate alone";
+    r.cross_check.note =
+        "the twin compares equations only: an inequality rests on the core's certificate alone";
     if (!admissible && !step.conditions.empty()) r.no_admissible_point = true;
     return;
   }
@@ -471,12 +498,15 @@ void cross_check_proved(StepResult& r, Context& cx, const std::optional<ExactPoi
       if (auto p = twin_sampler.point(next++, step.symbols, step.angles)) return *p;
     return std::nullopt;
   };
-  r.cross_check = twin_agrees(*s.lhs_term(), *s.rhs_term(), step.symbols, s.domain(), cx.options.seed, cx.options.twin_points,
-                              step.conditions.empty() ? std::function<std::optional<GiNaC::exmap>(std::uint64_t)>() : draw);
+  r.cross_check = twin_agrees(
+      *s.lhs_term(), *s.rhs_term(), step.symbols, s.domain(), cx.options.seed,
+      cx.options.twin_points,
+      step.conditions.empty() ? std::function<std::optional<GiNaC::exmap>(std::uint64_t)>() : draw);
   // agreement on no point is no evidence: compare at the witness, or say that none was found
   if (r.cross_check.points == 0 && admissible)
-    r.cross_check = twin_agrees(*s.lhs_term(), *s.rhs_term(), step.symbols, s.domain(), cx.options.seed, 1,
-                                [&](std::uint64_t) -> std::optional<GiNaC::exmap> { return *admissible; });
+    r.cross_check =
+        twin_agrees(*s.lhs_term(), *s.rhs_term(), step.symbols, s.domain(), cx.options.seed, 1,
+                    [&](std::uint64_t) -> std::optional<GiNaC::exmap> { return *admissible; });
   if (r.cross_check.points == 0) r.no_admissible_point = true;
 }
 
@@ -517,9 +547,11 @@ diag::Code eval_error_code(core::EvalError::Kind k) {
   return diag::Code::undefined_value;
 }
 
-StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, const sema::Program& program,
-                      const std::vector<sema::Assumption>& assumptions, const std::vector<Candidate>& candidates,
-                      const CheckOptions& options, core::Premise::Relation relation) {
+StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t,
+                      const sema::Program& program,
+                      const std::vector<sema::Assumption>& assumptions,
+                      const std::vector<Candidate>& candidates, const CheckOptions& options,
+                      core::Premise::Relation relation) {
   const auto start = std::chrono::steady_clock::now();
   StepResult r = StepResult::for_step(lhs_t, rhs_t, relation);
   std::optional<Step> step;
@@ -545,7 +577,8 @@ StepResult check_step(const core::TermPtr& lhs_t, const core::TermPtr& rhs_t, co
   if (!search.found_exact()) proof = prove_step(r, cx, hit_limit, inconsistent);
   std::optional<ExactPoint> admissible;  // where the proved step's assumptions and conditions hold
   if (proof) {
-    const Settled settled = settle(*proof, {program, step->conditions, step->symbols, step->angles, options.seed, cx.printer});
+    const Settled settled = settle(
+        *proof, {program, step->conditions, step->symbols, step->angles, options.seed, cx.printer});
     cx.trace.phase("settle");
     record_settled(r, settled, program, cx.printer);
     admissible = settled.witness;

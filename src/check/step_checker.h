@@ -34,9 +34,10 @@ struct Candidate {
 /// result.cross_check.agrees == false means the exact and numeric paths disagree: a bug.
 /// With another relation (le, lt, ge, gt: scalar sides) it checks that inequality instead
 /// (check/order_step.h): no candidates, and no twin (the note says so).
-StepResult check_step(const core::TermPtr& lhs, const core::TermPtr& rhs, const sema::Program& program,
-                      const std::vector<sema::Assumption>& premises, const std::vector<Candidate>& candidates,
-                      const CheckOptions& options, core::Premise::Relation relation = core::Premise::Relation::eq);
+StepResult check_step(const core::TermPtr& lhs, const core::TermPtr& rhs,
+                      const sema::Program& program, const std::vector<sema::Assumption>& premises,
+                      const std::vector<Candidate>& candidates, const CheckOptions& options,
+                      core::Premise::Relation relation = core::Premise::Relation::eq);
 
 /// The premises the core evaluates with a step: the assumptions in force.
 std::vector<core::PremiseTerm> premise_terms(const std::vector<sema::Assumption>& assumptions);

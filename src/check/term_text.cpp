@@ -12,7 +12,8 @@ using core::Op;
 
 bool same_value(const core::Term& a, const core::Term& b) {
   if (&a == &b) return true;
-  if (a.op != b.op || a.args.size() != b.args.size() || !a.atom.is_equal(b.atom) || a.n != b.n) return false;
+  if (a.op != b.op || a.args.size() != b.args.size() || !a.atom.is_equal(b.atom) || a.n != b.n)
+    return false;
   for (std::size_t i = 0; i < a.args.size(); ++i)
     if (!same_value(*a.args[i], *b.args[i])) return false;
   return true;
@@ -21,9 +22,16 @@ bool same_value(const core::Term& a, const core::Term& b) {
 // the precedence of what t prints as: sums 1, products 2, powers and postfix 3, atoms 4
 int level(const core::Term& t) {
   switch (t.op) {
-    case Op::add: case Op::sub: case Op::neg: return 1;
-    case Op::scale: case Op::matmul: case Op::hamilton: case Op::div: return 2;
-    case Op::power: case Op::transpose: case Op::entry: return 3;
+    case Op::add:
+    case Op::sub:
+    case Op::neg: return 1;
+    case Op::scale:
+    case Op::matmul:
+    case Op::hamilton:
+    case Op::div: return 2;
+    case Op::power:
+    case Op::transpose:
+    case Op::entry: return 3;
     default: return 4;
   }
 }
@@ -48,11 +56,17 @@ class Writer {
       case Op::add: return text(*a[0]) + " + " + text(*a[1]);
       case Op::sub: return text(*a[0]) + " - " + operand(*a[1], 2);
       case Op::neg: return "-" + operand(*a[0], 2);
-      case Op::scale: case Op::matmul: case Op::hamilton: return operand(*a[0], 2) + "*" + operand(*a[1], 3);
+      case Op::scale:
+      case Op::matmul:
+      case Op::hamilton: return operand(*a[0], 2) + "*" + operand(*a[1], 3);
       case Op::div: return operand(*a[0], 2) + "/" + operand(*a[1], 3);
-      case Op::power: return operand(*a[0], 4) + "^" + (t.n < 0 ? "(" + std::to_string(t.n) + ")" : std::to_string(t.n));
+      case Op::power:
+        return operand(*a[0], 4) + "^" +
+               (t.n < 0 ? "(" + std::to_string(t.n) + ")" : std::to_string(t.n));
       case Op::transpose: return operand(*a[0], 4) + "^T";
-      case Op::entry: return operand(*a[0], 4) + "[" + std::to_string(a[0]->type.is_vector() ? t.n + 1 : t.n) + "]";
+      case Op::entry:
+        return operand(*a[0], 4) + "[" + std::to_string(a[0]->type.is_vector() ? t.n + 1 : t.n) +
+               "]";
       case Op::vector_lit: return "[" + list(a) + "]";
       case Op::pair: return "(" + list(a) + ")";
       case Op::promote: return text(*a[0]);
@@ -62,14 +76,17 @@ class Writer {
       default: break;
     }
     for (const auto& b : sema::builtins())
-      if (b.op == t.op && b.arity == int(a.size())) return std::string(b.name) + "(" + list(a) + ")";
+      if (b.op == t.op && b.arity == int(a.size()))
+        return std::string(b.name) + "(" + list(a) + ")";
     return "(" + list(a) + ")";  // a matrix literal's entries, row-major
   }
 
  private:
   const sema::Program& program_;
 
-  std::string operand(const core::Term& t, int at_least) { return level(t) < at_least ? "(" + text(t) + ")" : text(t); }
+  std::string operand(const core::Term& t, int at_least) {
+    return level(t) < at_least ? "(" + text(t) + ")" : text(t);
+  }
   std::string list(const std::vector<core::TermPtr>& a) {
     std::string s;
     for (std::size_t i = 0; i < a.size(); ++i) s += (i ? ", " : "") + text(*a[i]);
@@ -79,6 +96,8 @@ class Writer {
 
 }  // namespace
 
-std::string term_text(const core::Term& t, const sema::Program& program) { return Writer(program).text(t); }
+std::string term_text(const core::Term& t, const sema::Program& program) {
+  return Writer(program).text(t);
+}
 
 }  // namespace dc::check

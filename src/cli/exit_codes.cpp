@@ -9,19 +9,22 @@ namespace {
 using check::Verdict;
 
 bool has_verdict(const check::BlockResult& b, Verdict v) {
-  return std::any_of(b.steps.begin(), b.steps.end(), [&](const check::StepResult& s) { return s.verdict() == v; });
+  return std::any_of(b.steps.begin(), b.steps.end(),
+                     [&](const check::StepResult& s) { return s.verdict() == v; });
 }
 
 /// A block that did not meet its expectation only because some of its steps hit a limit: with
 /// a larger budget those steps could still be decided either way, so nothing is known wrong.
 bool unmet_only_by_limit(const check::BlockResult& b, bool strict) {
   if (!b.well_typed || b.steps.empty() || !has_verdict(b, Verdict::limit)) return false;
-  if (strict && std::any_of(b.steps.begin(), b.steps.end(), [](const auto& s) { return !s.uncited.empty(); }))
+  if (strict &&
+      std::any_of(b.steps.begin(), b.steps.end(), [](const auto& s) { return !s.uncited.empty(); }))
     return false;
   // expect refuted: no step was refuted (else it would be met); a limit step may hide one
   if (b.expect == syntax::Expectation::refuted) return true;
-  return std::all_of(b.steps.begin(), b.steps.end(),
-                     [](const auto& s) { return s.verdict() == Verdict::proved || s.verdict() == Verdict::limit; });
+  return std::all_of(b.steps.begin(), b.steps.end(), [](const auto& s) {
+    return s.verdict() == Verdict::proved || s.verdict() == Verdict::limit;
+  });
 }
 
 /// The order of precedence: 70 > 65 > 1 > 3 > 0 (2, usage, never comes from a run).
@@ -47,8 +50,10 @@ ExitCode file_code(const check::FileResult& f, bool strict) {
   if (f.bad_input) escalate(code, bad_input);
   // a LaTeX display found but not understood: listed always, a failure with --strict
   if (strict && f.displays && f.displays->not_understood > 0) escalate(code, not_met);
-  if (strict && std::any_of(f.diagnostics.begin(), f.diagnostics.end(),
-                            [](const diag::Diagnostic& d) { return d.code == diag::Code::tex_stray_directive; }))
+  if (strict &&
+      std::any_of(f.diagnostics.begin(), f.diagnostics.end(), [](const diag::Diagnostic& d) {
+        return d.code == diag::Code::tex_stray_directive;
+      }))
     escalate(code, not_met);  // a `% derivcheck: by` that cites nothing
   for (const auto& b : f.blocks) {
     if (has_verdict(b, Verdict::error)) escalate(code, internal_error);

@@ -25,7 +25,8 @@ int run_with_stack(std::size_t bytes, const std::function<int()>& work) {
   Job job{&work};
   pthread_t thread;
   // the stack is reserved address space; only the pages a deep input touches are used
-  const bool started = pthread_attr_setstacksize(&attr, bytes) == 0 && pthread_create(&thread, &attr, run_job, &job) == 0;
+  const bool started = pthread_attr_setstacksize(&attr, bytes) == 0 &&
+                       pthread_create(&thread, &attr, run_job, &job) == 0;
   pthread_attr_destroy(&attr);
   if (!started) return work();
   pthread_join(thread, nullptr);

@@ -9,7 +9,8 @@ namespace fs = std::filesystem;
 
 bool is_generated_fragment(const fs::directory_entry& entry) {
   std::error_code ec;
-  if (!entry.is_regular_file(ec) || entry.is_symlink(ec) || entry.path().extension() != ".tex") return false;
+  if (!entry.is_regular_file(ec) || entry.is_symlink(ec) || entry.path().extension() != ".tex")
+    return false;
   std::ifstream in(entry.path());
   std::string first, second;
   if (!std::getline(in, first) || !std::getline(in, second)) return false;

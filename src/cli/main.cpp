@@ -61,14 +61,15 @@ constexpr const char* kReports =
 
 /// Writes every requested report; false if any could not be written (each failure is printed,
 /// and the others are still written).
-bool write_reports(const dc::check::RunResult& run, const std::vector<dc::cli::ReportRequest>& reports) {
+bool write_reports(const dc::check::RunResult& run,
+                   const std::vector<dc::cli::ReportRequest>& reports) {
   bool ok = true;
   for (const auto& r : reports) {
     try {
       dc::report::write_output(r.file, dc::cli::render_report(r.kind, run));
     } catch (const dc::report::WriteError& e) {
-      std::cerr << "derivcheck: error: " << e.what() << " [" << dc::diag::code_name(dc::diag::Code::cannot_write)
-                << "]\n";
+      std::cerr << "derivcheck: error: " << e.what() << " ["
+                << dc::diag::code_name(dc::diag::Code::cannot_write) << "]\n";
       ok = false;
     }
   }
@@ -80,38 +81,46 @@ dc::check::FileResult wrong_kind_of_file(const std::string& path, const std::str
   dc::check::FileResult fr;
   fr.path = path;
   fr.bad_input = true;
-  fr.diagnostics.push_back({dc::diag::Severity::error, dc::diag::Code::not_a_derivation, why, {}, {}});
-  fr.rendered_diagnostics.push_back(path + ": error: " + why + " [" +
-                                    std::string(dc::diag::code_name(dc::diag::Code::not_a_derivation)) + "]\n");
+  fr.diagnostics.push_back(
+      {dc::diag::Severity::error, dc::diag::Code::not_a_derivation, why, {}, {}});
+  fr.rendered_diagnostics.push_back(
+      path + ": error: " + why + " [" +
+      std::string(dc::diag::code_name(dc::diag::Code::not_a_derivation)) + "]\n");
   return fr;
 }
 
-dc::check::RunResult check_all(const std::vector<std::string>& paths, const dc::check::CheckOptions& options) {
+dc::check::RunResult check_all(const std::vector<std::string>& paths,
+                               const dc::check::CheckOptions& options) {
   using namespace dc;
   check::RunResult run;
   run.seed = options.seed;
   run.version = kVersion;
   const auto start = std::chrono::steady_clock::now();
   for (const auto& in : cli::collect_inputs(paths)) {
-    if (!in.unlisted.empty()) run.files.push_back(check::unreadable_file(in.path, "directory", in.unlisted));
+    if (!in.unlisted.empty())
+      run.files.push_back(check::unreadable_file(in.path, "directory", in.unlisted));
     else if (const std::string why = cli::not_a_derivation(in.path); !why.empty())
       run.files.push_back(wrong_kind_of_file(in.path, why));
-    else run.files.push_back(check::check_file(in.path, options));
+    else
+      run.files.push_back(check::check_file(in.path, options));
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }
 
 // derivcheck tex: each LaTeX file's displays, checked in place (tex/check_tex.h).
-dc::check::RunResult check_all_tex(const std::vector<std::string>& paths, const dc::check::CheckOptions& options) {
+dc::check::RunResult check_all_tex(const std::vector<std::string>& paths,
+                                   const dc::check::CheckOptions& options) {
   dc::check::RunResult run;
   run.seed = options.seed;
   run.version = kVersion;
   const auto start = std::chrono::steady_clock::now();
   for (const auto& p : paths) {
     if (std::filesystem::path(p).extension() == ".deriv")
-      run.files.push_back(wrong_kind_of_file(p, "not a LaTeX file: this is a derivation file; derivcheck check reads it"));
-    else run.files.push_back(dc::tex::check_tex_file(p, options));
+      run.files.push_back(wrong_kind_of_file(
+          p, "not a LaTeX file: this is a derivation file; derivcheck check reads it"));
+    else
+      run.files.push_back(dc::tex::check_tex_file(p, options));
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
@@ -135,8 +144,10 @@ std::ostream& console_stream(const std::vector<dc::cli::ReportRequest>& reports)
 int report_run(const dc::check::RunResult& run, const dc::check::CheckOptions& options,
                const dc::report::ConsoleOptions& console, const std::string& format,
                const std::vector<dc::cli::ReportRequest>& reports) {
-  if (format == "gcc") dc::report::print_gcc(console_stream(reports), run);
-  else dc::report::print_console(console_stream(reports), run, console);
+  if (format == "gcc")
+    dc::report::print_gcc(console_stream(reports), run);
+  else
+    dc::report::print_console(console_stream(reports), run, console);
   const bool written = write_reports(run, reports);
   const int code = exit_code(run, options);
   if (!written && code != dc::cli::internal_error) return dc::cli::bad_input;
@@ -155,7 +166,8 @@ int run_tex(const std::vector<std::string>& paths, const dc::check::CheckOptions
             const dc::report::ConsoleOptions& console, const std::string& format,
             const std::vector<dc::cli::ReportRequest>& reports, const std::string& annotated) {
   if (!annotated.empty() && paths.size() != 1) {
-    std::cerr << "derivcheck: error: --annotate writes the copy of one .tex file; " << paths.size() << " given\n";
+    std::cerr << "derivcheck: error: --annotate writes the copy of one .tex file; " << paths.size()
+              << " given\n";
     return dc::cli::usage;
   }
   const auto run = check_all_tex(paths, options);
@@ -182,22 +194,29 @@ void add_max_input_bytes(CLI::App& cmd, dc::check::CheckOptions& options) {
 // What is typeset and how it is laid out: the options `latex` shares with nothing else.
 void add_layout_options(CLI::App& cmd, dc::report::latex::Layout& layout) {
   using dc::report::latex::ParenStyle;
-  static const std::map<std::string, ParenStyle> styles{{"author", ParenStyle::author}, {"minimal", ParenStyle::minimal}};
+  static const std::map<std::string, ParenStyle> styles{{"author", ParenStyle::author},
+                                                        {"minimal", ParenStyle::minimal}};
   cmd.add_option("--parens", layout.parens,
-                 "author (default): every pair of parentheses the source has; minimal: only those precedence needs")
+                 "author (default): every pair of parentheses the source has; minimal: only those "
+                 "precedence needs")
       ->transform(CLI::CheckedTransformer(styles, CLI::ignore_case));
-  cmd.add_flag("--beamer", layout.beamer,
-               "with --standalone: a Beamer document, one frame per block; fragments: sized for a frame");
+  cmd.add_flag(
+      "--beamer", layout.beamer,
+      "with --standalone: a Beamer document, one frame per block; fragments: sized for a frame");
   cmd.add_option_function<std::string>(
-         "--width",
-         [&layout](const std::string& text) {
-           const auto points = dc::report::latex::parse_tex_length(text);
-           if (!points) throw CLI::ValidationError("--width", "'" + text + "' is not a length such as 300pt, 11cm or 30em");
-           layout.width_pt = *points;
-         },
-         "break steps wider than this at top-level + and - (300pt, 11cm, 30em; default: the text width of the "
-         "standalone document or Beamer frame; fragments: only where the author wrote \\\\)");
-  cmd.add_option("--blocks", layout.blocks, "typeset only these blocks, emits and tables (comma-separated names)")
+      "--width",
+      [&layout](const std::string& text) {
+        const auto points = dc::report::latex::parse_tex_length(text);
+        if (!points)
+          throw CLI::ValidationError("--width",
+                                     "'" + text + "' is not a length such as 300pt, 11cm or 30em");
+        layout.width_pt = *points;
+      },
+      "break steps wider than this at top-level + and - (300pt, 11cm, 30em; default: the text "
+      "width of the "
+      "standalone document or Beamer frame; fragments: only where the author wrote \\\\)");
+  cmd.add_option("--blocks", layout.blocks,
+                 "typeset only these blocks, emits and tables (comma-separated names)")
       ->delimiter(',');
   cmd.add_flag("--exclude-expected-refuted", layout.exclude_expected_refuted,
                "leave out the blocks marked `expect refuted` (the deliberately wrong twins)");
@@ -207,7 +226,8 @@ void add_layout_options(CLI::App& cmd, dc::report::latex::Layout& layout) {
 // when a file is checked, so `check` refuses what `latex` would refuse.
 void add_unsafe_tex(CLI::App& cmd, dc::check::CheckOptions& options) {
   cmd.add_flag("--unsafe-tex", options.unsafe_tex,
-               "trust the raw TeX of notation strings and emit titles (and --mark): accept any TeX whose braces "
+               "trust the raw TeX of notation strings and emit titles (and --mark): accept any TeX "
+               "whose braces "
                "balance, not only the allowlisted math (E213; only for sources you trust)");
 }
 
@@ -216,7 +236,8 @@ struct LatexArgs {
   bool standalone = false;
   std::string env = "align*";
   std::string mark = "\\overset{*}{=}";
-  dc::report::latex::Layout layout;  // --parens, --beamer, --width, --blocks, --exclude-expected-refuted
+  dc::report::latex::Layout
+      layout;  // --parens, --beamer, --width, --blocks, --exclude-expected-refuted
 };
 
 // --mark's TeX, validated like a notation string: the problem with a caret under it.
@@ -225,8 +246,8 @@ bool mark_is_valid(const std::string& mark, dc::sema::TexTrust trust) {
   if (!p) return true;
   std::cerr << "derivcheck: error: invalid --mark: " << p->message << " [E213]\n"
             << "  --mark " << mark << "\n"
-            << "         " << std::string(p->offset, ' ') << '^' << std::string(p->length > 1 ? p->length - 1 : 0, '~')
-            << "\n";
+            << "         " << std::string(p->offset, ' ') << '^'
+            << std::string(p->length > 1 ? p->length - 1 : 0, '~') << "\n";
   for (const auto& n : p->notes) std::cerr << "note: " << n << "\n";
   return false;
 }
@@ -237,19 +258,23 @@ bool output_is_usable(const LatexArgs& args) {
   if (dc::report::is_standard_output_name(args.out)) return true;
   std::error_code ec;
   if (args.standalone && fs::is_directory(args.out, ec)) {
-    std::cerr << "derivcheck: error: -o " << args.out << " is a directory; --standalone writes one .tex file\n";
+    std::cerr << "derivcheck: error: -o " << args.out
+              << " is a directory; --standalone writes one .tex file\n";
     return false;
   }
   if (args.standalone) return true;
   if (fs::exists(args.out, ec) && !fs::is_directory(args.out, ec)) {
     std::cerr << "derivcheck: error: -o " << args.out
-              << " is a file; without --standalone derivcheck writes one fragment per block into a directory\n";
+              << " is a file; without --standalone derivcheck writes one fragment per block into a "
+                 "directory\n";
     return false;
   }
-  if (const auto foreign = dc::report::foreign_entries(args.out, dc::cli::is_generated_fragment); !foreign.empty()) {
+  if (const auto foreign = dc::report::foreign_entries(args.out, dc::cli::is_generated_fragment);
+      !foreign.empty()) {
     std::cerr << "derivcheck: error: -o " << args.out << " holds files derivcheck did not write ("
               << foreign.front().filename().string() << (foreign.size() > 1 ? " and others" : "")
-              << "); the fragment directory is replaced as a whole, so give the fragments a directory of their own\n";
+              << "); the fragment directory is replaced as a whole, so give the fragments a "
+                 "directory of their own\n";
     return false;
   }
   return true;
@@ -257,8 +282,8 @@ bool output_is_usable(const LatexArgs& args) {
 
 // Writes the LaTeX of the typesettable files: cli::ok, or (after printing why) the exit code of
 // the failure: usage for two inputs of the same name, bad_input for an output not written.
-int write_latex(const dc::check::RunResult& typeset, const LatexArgs& args, const dc::report::latex::LatexOptions& opt,
-                 std::ostream& messages) {
+int write_latex(const dc::check::RunResult& typeset, const LatexArgs& args,
+                const dc::report::latex::LatexOptions& opt, std::ostream& messages) {
   using namespace dc;
   const bool to_stdout = report::is_standard_output_name(args.out);
   try {
@@ -275,7 +300,8 @@ int write_latex(const dc::check::RunResult& typeset, const LatexArgs& args, cons
     }
     if (to_stdout) {
       report::write_output(args.out, cli::concatenated_fragments(files));
-      messages << "wrote " << files.size() << (files.size() == 1 ? " fragment" : " fragments") << " to standard output\n";
+      messages << "wrote " << files.size() << (files.size() == 1 ? " fragment" : " fragments")
+               << " to standard output\n";
       return cli::ok;
     }
     std::vector<report::NamedContents> named;
@@ -285,13 +311,15 @@ int write_latex(const dc::check::RunResult& typeset, const LatexArgs& args, cons
     if (dir.filename().empty()) dir = dir.parent_path();  // tex/ is tex
     std::filesystem::create_directories(dir.parent_path());
     report::replace_directory_atomically(args.out, named, cli::is_generated_fragment);
-    messages << "wrote " << files.size() << (files.size() == 1 ? " fragment" : " fragments") << " to " << args.out << "\n";
+    messages << "wrote " << files.size() << (files.size() == 1 ? " fragment" : " fragments")
+             << " to " << args.out << "\n";
     return cli::ok;
   } catch (const report::WriteError& e) {
     std::cerr << "derivcheck: error: " << e.what() << " [E502]\n";
     return cli::bad_input;
   } catch (const std::filesystem::filesystem_error& e) {
-    std::cerr << "derivcheck: error: cannot write " << args.out << ": " << e.code().message() << " [E502]\n";
+    std::cerr << "derivcheck: error: cannot write " << args.out << ": " << e.code().message()
+              << " [E502]\n";
     return cli::bad_input;
   }
 }
@@ -300,15 +328,17 @@ int write_latex(const dc::check::RunResult& typeset, const LatexArgs& args, cons
 // out (the others are typeset, and the exit code is 65); an internal error anywhere writes
 // nothing. Each output is written all or nothing: the document atomically, the fragments as a
 // directory replaced whole (report/atomic_directory.h).
-int run_latex(const std::vector<std::string>& paths, const dc::check::CheckOptions& options, const LatexArgs& args,
-              dc::report::ConsoleOptions console) {
+int run_latex(const std::vector<std::string>& paths, const dc::check::CheckOptions& options,
+              const LatexArgs& args, dc::report::ConsoleOptions console) {
   using namespace dc;
-  if (!mark_is_valid(args.mark, options.unsafe_tex ? sema::TexTrust::trusted : sema::TexTrust::untrusted))
+  if (!mark_is_valid(args.mark,
+                     options.unsafe_tex ? sema::TexTrust::trusted : sema::TexTrust::untrusted))
     return cli::usage;
   if (!output_is_usable(args)) return cli::usage;
   const auto run = check_all(paths, options);
   if (auto unknown = report::latex::unknown_block_names(run, args.layout); !unknown.empty()) {
-    std::cerr << "derivcheck: error: --blocks: no block, emit or table named " << unknown << " in the inputs\n";
+    std::cerr << "derivcheck: error: --blocks: no block, emit or table named " << unknown
+              << " in the inputs\n";
     return cli::usage;
   }
   console.quiet = true;
@@ -322,7 +352,8 @@ int run_latex(const std::vector<std::string>& paths, const dc::check::CheckOptio
     return code;
   }
   for (const auto& f : run.files)
-    if (f.bad_input || !f.parsed) std::cerr << "derivcheck: " << f.path << " has errors; its blocks are not typeset\n";
+    if (f.bad_input || !f.parsed)
+      std::cerr << "derivcheck: " << f.path << " has errors; its blocks are not typeset\n";
   report::latex::LatexOptions opt;
   opt.standalone = args.standalone;
   opt.env = args.env;
@@ -341,13 +372,17 @@ struct ExpandArgs {
 /// expand's diagnostics: errors, and what concerns the generated block (appended after the
 /// file's text); the file's own warnings and notes only with --verbose, since `derivcheck
 /// check` shows them and every expand run would repeat them. Returns how many it left out.
-std::size_t print_expand_diagnostics(const dc::check::FileResult& checked, std::size_t file_size, bool verbose) {
+std::size_t print_expand_diagnostics(const dc::check::FileResult& checked, std::size_t file_size,
+                                     bool verbose) {
   std::size_t left_out = 0;
   const auto& ds = checked.diagnostics;
   for (std::size_t i = 0; i < checked.rendered_diagnostics.size(); ++i) {
-    const bool of_the_file = i < ds.size() && ds[i].severity != dc::diag::Severity::error && ds[i].span.begin < file_size;
-    if (of_the_file && !verbose) ++left_out;
-    else std::cerr << checked.rendered_diagnostics[i];
+    const bool of_the_file = i < ds.size() && ds[i].severity != dc::diag::Severity::error &&
+                             ds[i].span.begin < file_size;
+    if (of_the_file && !verbose)
+      ++left_out;
+    else
+      std::cerr << checked.rendered_diagnostics[i];
   }
   return left_out;
 }
@@ -358,19 +393,24 @@ int run_expand(const ExpandArgs& args, const dc::check::CheckOptions& options) {
   using namespace dc;
   const check::InputText in = check::read_input(args.file, options.max_input_bytes);
   if (!in.ok()) {
-    for (const auto& d : check::unreadable_file(args.file, "file", in.error).rendered_diagnostics) std::cerr << d;
+    for (const auto& d : check::unreadable_file(args.file, "file", in.error).rendered_diagnostics)
+      std::cerr << d;
     return cli::bad_input;
   }
   std::string target = args.target;
-  if (target.rfind("matrix-of ", 0) == 0) target = target.substr(10);
-  else if (target.rfind("matrix_of ", 0) == 0) target = target.substr(10);
+  if (target.rfind("matrix-of ", 0) == 0)
+    target = target.substr(10);
+  else if (target.rfind("matrix_of ", 0) == 0)
+    target = target.substr(10);
   else if (!target.empty()) {
-    std::cerr << "derivcheck: error: --target expects 'matrix-of NAME', found '" << args.target << "'\n";
+    std::cerr << "derivcheck: error: --target expects 'matrix-of NAME', found '" << args.target
+              << "'\n";
     return cli::usage;
   }
   expand::Outcome out;
   try {
-    out = expand::expand_in_file(args.file, in.text, {args.expr, target, args.name, args.title, kVersion}, options);
+    out = expand::expand_in_file(args.file, in.text,
+                                 {args.expr, target, args.name, args.title, kVersion}, options);
   } catch (const expand::ExpandError& e) {
     std::cerr << "derivcheck: expand: error: " << e.what() << "\n";
     return cli::bad_input;
@@ -380,16 +420,21 @@ int run_expand(const ExpandArgs& args, const dc::check::CheckOptions& options) {
   for (const auto& st : r.steps) {
     limited += st.verdict() == check::Verdict::limit;
     failed += st.verdict() == check::Verdict::error;
-    if (st.verdict() == check::Verdict::proved) ++proved;
+    if (st.verdict() == check::Verdict::proved)
+      ++proved;
     else
-      std::cerr << "derivcheck: expand: step " << st.index << " (line " << st.line << " after appending): "
-                << check::verdict_name(st.verdict()) << (st.message.empty() ? "" : ": " + st.message) << "\n";
+      std::cerr << "derivcheck: expand: step " << st.index << " (line " << st.line
+                << " after appending): " << check::verdict_name(st.verdict())
+                << (st.message.empty() ? "" : ": " + st.message) << "\n";
   }
   if (const std::size_t n = print_expand_diagnostics(out.checked, in.text.size(), args.verbose))
-    std::cerr << "derivcheck: expand: " << n << (n == 1 ? " warning" : " warnings")
-              << " about the file itself not shown (derivcheck check shows them, expand --verbose too)\n";
-  std::cerr << "derivcheck: expand: derivcheck check " << (out.proved ? "accepted" : "did NOT accept") << " the generated derivation '"
-            << out.name << "': " << proved << " of " << r.steps.size() << " steps proved (seed " << options.seed << ")\n";
+    std::cerr
+        << "derivcheck: expand: " << n << (n == 1 ? " warning" : " warnings")
+        << " about the file itself not shown (derivcheck check shows them, expand --verbose too)\n";
+  std::cerr << "derivcheck: expand: derivcheck check "
+            << (out.proved ? "accepted" : "did NOT accept") << " the generated derivation '"
+            << out.name << "': " << proved << " of " << r.steps.size() << " steps proved (seed "
+            << options.seed << ")\n";
   const std::string text = args.emit == "latex" ? out.latex : out.block;
   try {
     report::write_output(args.out.empty() ? "-" : args.out, text);
@@ -409,29 +454,36 @@ namespace {
 
 // Per-step budgets: --step-timeout SECONDS, --step-memory MiB.
 void add_budget_options(CLI::App* cmd, dc::check::CheckOptions& options, double& memory_mib) {
-  cmd->add_option("--step-timeout", options.budget.seconds, "wall-clock budget of one step, in seconds (default 10); past it the step is 'limit'")
+  cmd->add_option(
+         "--step-timeout", options.budget.seconds,
+         "wall-clock budget of one step, in seconds (default 10); past it the step is 'limit'")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--step-memory", memory_mib, "memory budget of one step, in MiB (default 2048); past it the step is 'limit'")
+  cmd->add_option("--step-memory", memory_mib,
+                  "memory budget of one step, in MiB (default 2048); past it the step is 'limit'")
       ->check(CLI::PositiveNumber);
   cmd->add_flag_function(
       "--in-process", [&options](std::int64_t) { options.budget.isolate = false; },
       "check every step in this process, without the budgets (for a debugger)");
 }
 
-
 // The options of `check` and `tex`, which run the same checker on different inputs.
-void add_check_options(CLI::App* cmd, dc::check::CheckOptions& options, dc::report::ConsoleOptions& console,
-                       std::string& color, std::string& format, std::vector<std::string>& report_specs,
-                       double& memory_mib) {
-  cmd->add_option("--seed", options.seed, "seed of every randomized search (printed in every report)");
-  cmd->add_flag("--quiet,-q", console.quiet, "print only blocks that did not meet their expectation, and the summary");
-  cmd->add_option("--color", color, "auto, always or never")->check(CLI::IsMember({"auto", "always", "never"}));
+void add_check_options(CLI::App* cmd, dc::check::CheckOptions& options,
+                       dc::report::ConsoleOptions& console, std::string& color, std::string& format,
+                       std::vector<std::string>& report_specs, double& memory_mib) {
+  cmd->add_option("--seed", options.seed,
+                  "seed of every randomized search (printed in every report)");
+  cmd->add_flag("--quiet,-q", console.quiet,
+                "print only blocks that did not meet their expectation, and the summary");
+  cmd->add_option("--color", color, "auto, always or never")
+      ->check(CLI::IsMember({"auto", "always", "never"}));
   cmd->add_option("--format", format,
-                    "console (default), or gcc: only diagnostics and failing steps, one per line, as "
-                    "file:line:col: error: ... (for editors and CI annotations, docs/ci.md)")
+                  "console (default), or gcc: only diagnostics and failing steps, one per line, as "
+                  "file:line:col: error: ... (for editors and CI annotations, docs/ci.md)")
       ->check(CLI::IsMember({"console", "gcc"}));
-  cmd->add_flag("--certificate", console.certificates, "print the cofactors of proofs that used assumptions");
-  cmd->add_flag("--strict", options.strict, "a step that needs an assumption it does not cite fails");
+  cmd->add_flag("--certificate", console.certificates,
+                "print the cofactors of proofs that used assumptions");
+  cmd->add_flag("--strict", options.strict,
+                "a step that needs an assumption it does not cite fails");
   add_max_input_bytes(*cmd, options);
   add_unsafe_tex(*cmd, options);
   // A validator, so that a bad KIND is a usage error with CLI11's usual message and exit code.
@@ -441,8 +493,9 @@ void add_check_options(CLI::App* cmd, dc::check::CheckOptions& options, dc::repo
         return std::holds_alternative<std::string>(r) ? std::get<std::string>(r) : std::string();
       },
       "");
-  cmd->add_option("--report", report_specs,
-                    "also write a report: json=FILE or junit=FILE, FILE - for standard output (repeatable)")
+  cmd->add_option(
+         "--report", report_specs,
+         "also write a report: json=FILE or junit=FILE, FILE - for standard output (repeatable)")
       ->type_name("KIND=FILE")
       ->allow_extra_args(false)  // one KIND=FILE per --report, so it cannot swallow the paths
       ->check(report_spec);
@@ -467,64 +520,88 @@ struct Subcommands {
 
 // check and tex: the same checker, on .deriv files and on the displays of LaTeX sources.
 void add_check_and_tex(CLI::App& app, Args& a, Subcommands& s) {
-  s.check = app.add_subcommand("check", "check every step of the given .deriv files (directories: recursively)");
+  s.check = app.add_subcommand(
+      "check", "check every step of the given .deriv files (directories: recursively)");
   s.check->add_option("paths", a.paths, "files or directories")->required();
-  s.tex = app.add_subcommand("tex", "check the equations of LaTeX (Beamer) sources where they stand (docs/tex.md)");
+  s.tex = app.add_subcommand(
+      "tex", "check the equations of LaTeX (Beamer) sources where they stand (docs/tex.md)");
   s.tex->add_option("paths", a.paths, ".tex files")->required();
   s.tex->add_option("--annotate", a.annotated,
-                    "also write a copy of the (one) input with a mark on each checked row (proved, refuted, ?) and "
+                    "also write a copy of the (one) input with a mark on each checked row (proved, "
+                    "refuted, ?) and "
                     "a footnote for each step not proved; it compiles as the original does");
   for (CLI::App* cmd : {s.check, s.tex})
     add_check_options(cmd, a.options, a.console, a.color, a.format, a.report_specs, a.memory_mib);
   s.check->footer(std::string(kReports) + kExitCodes);
-  s.tex->footer(std::string(kReports) + kExitCodes +
-                "A display that is found but not understood is warning W601; --strict makes it a failure.\n");
+  s.tex->footer(
+      std::string(kReports) + kExitCodes +
+      "A display that is found but not understood is warning W601; --strict makes it a failure.\n");
 }
 
 void add_latex(CLI::App& app, Args& a, Subcommands& s) {
-  CLI::App* latex = s.latex = app.add_subcommand("latex", "check the given .deriv files and typeset them in LaTeX, in their notation");
+  CLI::App* latex = s.latex = app.add_subcommand(
+      "latex", "check the given .deriv files and typeset them in LaTeX, in their notation");
   latex->add_option("paths", a.latex_paths, "files or directories")->required();
-  latex->add_option("-o,--output", a.latex.out,
-                    "with --standalone: the .tex file; otherwise the directory for one fragment per block, "
-                    "replaced as a whole; - for standard output (the fragments one after the other)")
+  latex
+      ->add_option(
+          "-o,--output", a.latex.out,
+          "with --standalone: the .tex file; otherwise the directory for one fragment per block, "
+          "replaced as a whole; - for standard output (the fragments one after the other)")
       ->required();
   latex->add_flag("--standalone", a.latex.standalone, "write one document that compiles as is");
-  latex->add_option("--env", a.latex.env, "the math environment of each block: align* (default) or aligned")
+  latex
+      ->add_option("--env", a.latex.env,
+                   "the math environment of each block: align* (default) or aligned")
       ->check(CLI::IsMember({"align*", "aligned"}));
-  latex->add_option("--mark", a.latex.mark,
-                    "the TeX for a step that needed an assumption (default \\overset{*}{=}; the note repeats the "
-                    "symbol above the relation of \\overset or \\stackrel)");
+  latex->add_option(
+      "--mark", a.latex.mark,
+      "the TeX for a step that needed an assumption (default \\overset{*}{=}; the note repeats the "
+      "symbol above the relation of \\overset or \\stackrel)");
   add_layout_options(*latex, a.latex.layout);
   latex->add_option("--seed", a.options.seed, "seed of every randomized search");
   add_budget_options(latex, a.options, a.memory_mib);
   add_max_input_bytes(*latex, a.options);
   add_unsafe_tex(*latex, a.options);
-  latex->footer(std::string(kExitCodes) +
-                "A file with bad input (65) is left out and reported; the others are typeset. Nothing is\n"
-                "written on exit 70, or when no file could be typeset. Outputs are written all or nothing:\n"
-                "the document atomically; the fragment directory is replaced whole, and only if it holds\n"
-                "nothing but fragments derivcheck wrote. -o - is standard output (messages go to stderr).\n");
+  latex->footer(
+      std::string(kExitCodes) +
+      "A file with bad input (65) is left out and reported; the others are typeset. Nothing is\n"
+      "written on exit 70, or when no file could be typeset. Outputs are written all or nothing:\n"
+      "the document atomically; the fragment directory is replaced whole, and only if it holds\n"
+      "nothing but fragments derivcheck wrote. -o - is standard output (messages go to stderr).\n");
 }
 
 void add_expand(CLI::App& app, Args& a, Subcommands& s) {
   CLI::App* expand = s.expand = app.add_subcommand(
-      "expand", "rewrite a quaternion product in small named steps, print it as a derivation, and check it");
-  expand->add_option("file", a.expand.file, "the .deriv file whose declarations, claims and assumptions are used")->required();
-  expand->add_option("--expr", a.expand.expr, "the expression, e.g. 'q*pure(p)*conj(q)'")->required();
-  expand->add_option("--target", a.expand.target, "'matrix-of p': bring the vector part to the form (M) p");
-  expand->add_option("--emit", a.expand.emit, "deriv (default): the block in the file language; latex: its LaTeX")
+      "expand",
+      "rewrite a quaternion product in small named steps, print it as a derivation, and check it");
+  expand
+      ->add_option("file", a.expand.file,
+                   "the .deriv file whose declarations, claims and assumptions are used")
+      ->required();
+  expand->add_option("--expr", a.expand.expr, "the expression, e.g. 'q*pure(p)*conj(q)'")
+      ->required();
+  expand->add_option("--target", a.expand.target,
+                     "'matrix-of p': bring the vector part to the form (M) p");
+  expand
+      ->add_option("--emit", a.expand.emit,
+                   "deriv (default): the block in the file language; latex: its LaTeX")
       ->check(CLI::IsMember({"deriv", "latex"}));
-  expand->add_option("-o,--output", a.expand.out, "write to this file (atomically; - is stdout) instead of stdout");
+  expand->add_option("-o,--output", a.expand.out,
+                     "write to this file (atomically; - is stdout) instead of stdout");
   expand->add_option("--name", a.expand.name, "the generated block's name (default: expansion)");
   expand->add_option("--title", a.expand.title, "the generated block's title");
   expand->add_option("--seed", a.options.seed, "seed of the checker's randomized search");
-  expand->add_flag("--verbose,-v", a.expand.verbose, "also print the file's own warnings (derivcheck check shows them)");
+  expand->add_flag("--verbose,-v", a.expand.verbose,
+                   "also print the file's own warnings (derivcheck check shows them)");
   add_max_input_bytes(*expand, a.options);
   add_unsafe_tex(*expand, a.options);
-  expand->footer("Exit codes:\n  0   every generated step was proved\n  1   some step was not\n  2   usage error\n"
-                 "  3   the steps not proved all hit a size or time limit (verdict limit)\n"
-                 "  65  bad input: the file has errors or cannot be read, or the expression cannot be expanded\n"
-                 "  70  internal error\n");
+  expand->footer(
+      "Exit codes:\n  0   every generated step was proved\n  1   some step was not\n  2   usage "
+      "error\n"
+      "  3   the steps not proved all hit a size or time limit (verdict limit)\n"
+      "  65  bad input: the file has errors or cannot be read, or the expression cannot be "
+      "expanded\n"
+      "  70  internal error\n");
 }
 
 // The chosen subcommand, once what CLI11 cannot check is settled: distinct report files, the
@@ -556,10 +633,11 @@ int run_main(int argc, char** argv) {
   CLI::App app{"derivcheck: proves or refutes every line of the derivations on your slides"};
   app.set_version_flag("--version", std::string("derivcheck ") + kVersion);
   app.require_subcommand(1);
-  app.footer("Exit codes and options: derivcheck check --help.\n"
-             "In CI: `cmake --install` installs a CMake package; with find_package(derivcheck) a\n"
-             "CMakeLists.txt calls derivcheck_add_tests(DIRECTORY <dir>) for one CTest test per\n"
-             ".deriv file (docs/ci.md).");
+  app.footer(
+      "Exit codes and options: derivcheck check --help.\n"
+      "In CI: `cmake --install` installs a CMake package; with find_package(derivcheck) a\n"
+      "CMakeLists.txt calls derivcheck_add_tests(DIRECTORY <dir>) for one CTest test per\n"
+      ".deriv file (docs/ci.md).");
   Args a;
   Subcommands s;
   add_check_and_tex(app, a, s);

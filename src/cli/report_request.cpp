@@ -16,7 +16,8 @@ std::variant<ReportRequest, std::string> parse_report_request(std::string_view s
   } else if (kind == "junit") {
     r.kind = ReportKind::junit;
   } else {
-    return "unknown report kind '" + std::string(kind) + "' in '" + std::string(spec) + "'; expected json or junit";
+    return "unknown report kind '" + std::string(kind) + "' in '" + std::string(spec) +
+           "'; expected json or junit";
   }
   if (file.empty()) return "no file name after '" + std::string(kind) + "='";
   return r;

@@ -44,7 +44,6 @@ struct BlockSpot {
   std::vector<StepSpot> steps;
 };
 
-
 // The step's seed: the run's seed and the step's place in the file, so that a step gets the
 // same points with or without --block.
 std::uint64_t step_seed(std::uint64_t seed, std::size_t block, unsigned step) {
@@ -68,11 +67,12 @@ numeric::SpotCondition condition_of(const sema::Assumption& a) {
   return {R::eq, a.lhs, a.rhs, a.name};
 }
 
-StepSpot spot(const sema::Program& prog, const diag::SourceFile& src, const sema::CheckedBlock& cb, std::size_t block,
-              const sema::CheckedStep& st, const SpotArgs& args) {
+StepSpot spot(const sema::Program& prog, const diag::SourceFile& src, const sema::CheckedBlock& cb,
+              std::size_t block, const sema::CheckedStep& st, const SpotArgs& args) {
   StepSpot s;
   s.index = st.index;
-  const auto loc = src.location((st.to->equals.end > st.to->equals.begin ? st.to->equals : st.to->span).begin);
+  const auto loc =
+      src.location((st.to->equals.end > st.to->equals.begin ? st.to->equals : st.to->span).begin);
   s.line = loc.line;
   s.column = loc.column;
   s.lhs = check::step_text(src, cb, *st.from);
@@ -95,8 +95,9 @@ StepSpot spot(const sema::Program& prog, const diag::SourceFile& src, const sema
   };
   std::vector<std::size_t> order(s.result.symbols.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return declared(s.result.symbols[a]) < declared(s.result.symbols[b]); });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return declared(s.result.symbols[a]) < declared(s.result.symbols[b]);
+  });
   std::vector<double> worst;
   for (const std::size_t i : order) {
     const sema::SymbolInfo* info = prog.symbol_info(s.result.symbols[i]);
@@ -140,7 +141,8 @@ std::string counts(const numeric::SpotResult& r) {
 }
 
 // A line like check's verdict lines (report/console.cpp): "step N, " for derivations and chains.
-void print_step(std::ostream& out, const std::string& path, const BlockSpot& b, const StepSpot& s, double tolerance) {
+void print_step(std::ostream& out, const std::string& path, const BlockSpot& b, const StepSpot& s,
+                double tolerance) {
   const auto& r = s.result;
   const bool ok = r.within(tolerance);
   out << "      " << (ok ? "✓" : "✗") << " ";
@@ -153,15 +155,17 @@ void print_step(std::ostream& out, const std::string& path, const BlockSpot& b, 
   if (r.points == 0) {
     out << "no admissible point in " << r.drawn << " draws\n";
   } else {
-    out << (ok ? "within tolerance" : "DIFFERS") << ", max abs " << number(r.max_abs, 3) << ", max rel " << number(r.max_rel, 3)
-        << " at " << counts(r) << "\n";
+    out << (ok ? "within tolerance" : "DIFFERS") << ", max abs " << number(r.max_abs, 3)
+        << ", max rel " << number(r.max_rel, 3) << " at " << counts(r) << "\n";
     out << "          worst at " << worst_point(s) << "\n";
   }
   if (r.out_of_time) out << "          the step's time budget ended the sampling\n";
-  if (!r.tape) out << "          evaluated by the tree walk: a term the compiled twin does not know\n";
+  if (!r.tape)
+    out << "          evaluated by the tree walk: a term the compiled twin does not know\n";
   if (!s.assumptions.empty()) {
     out << "          assuming";
-    for (std::size_t i = 0; i < s.assumptions.size(); ++i) out << (i ? ", " : " ") << s.assumptions[i];
+    for (std::size_t i = 0; i < s.assumptions.size(); ++i)
+      out << (i ? ", " : " ") << s.assumptions[i];
     out << "\n";
   }
 }
@@ -169,7 +173,8 @@ void print_step(std::ostream& out, const std::string& path, const BlockSpot& b, 
 Json step_json(const StepSpot& s, double tolerance) {
   const auto& r = s.result;
   Json point = Json::array();
-  for (std::size_t i = 0; i < s.names.size() && i < r.worst.size(); ++i) point.push_back(Json{{"name", s.names[i]}, {"value", r.worst[i]}});
+  for (std::size_t i = 0; i < s.names.size() && i < r.worst.size(); ++i)
+    point.push_back(Json{{"name", s.names[i]}, {"value", r.worst[i]}});
   auto finite = [](double d) { return std::isfinite(d) ? Json(d) : Json(nullptr); };
   return Json{{"index", s.index},
               {"line", s.line},
@@ -191,13 +196,15 @@ Json step_json(const StepSpot& s, double tolerance) {
               {"evaluator", r.tape ? "tape" : "tree walk"}};
 }
 
-std::string report_json(const std::string& path, const std::vector<BlockSpot>& blocks, const SpotArgs& args,
-                        const std::string& version, unsigned within, unsigned total) {
+std::string report_json(const std::string& path, const std::vector<BlockSpot>& blocks,
+                        const SpotArgs& args, const std::string& version, unsigned within,
+                        unsigned total) {
   Json j;
   j["format"] = "derivcheck-spot";
   j["version"] = version;
   j["kind"] = "numeric";
-  j["note"] = std::string(kEvidence) + ": agreement at random points is never a proof, and spot says nothing about `proved`";
+  j["note"] = std::string(kEvidence) +
+              ": agreement at random points is never a proof, and spot says nothing about `proved`";
   j["file"] = path;
   j["seed"] = args.seed;
   j["points"] = args.points;
@@ -206,7 +213,10 @@ std::string report_json(const std::string& path, const std::vector<BlockSpot>& b
   for (const auto& b : blocks) {
     Json steps = Json::array();
     for (const auto& s : b.steps) steps.push_back(step_json(s, args.tolerance));
-    bs.push_back(Json{{"name", b.name}, {"kind", b.kind}, {"expect", b.expect_refuted ? "refuted" : "proved"}, {"steps", steps}});
+    bs.push_back(Json{{"name", b.name},
+                      {"kind", b.kind},
+                      {"expect", b.expect_refuted ? "refuted" : "proved"},
+                      {"steps", steps}});
   }
   j["blocks"] = bs;
   j["summary"] = Json{{"steps", total}, {"within_tolerance", within}, {"not", total - within}};
@@ -222,30 +232,44 @@ int bad_input_exit(const std::vector<std::string>& rendered) {
 }  // namespace
 
 CLI::App* add_spot_command(CLI::App& app, SpotArgs& args) {
-  CLI::App* spot = app.add_subcommand(
-      "spot", "numeric evidence, not a proof: every step evaluated by the Eigen twin at N random points where its assumptions hold");
+  CLI::App* spot = app.add_subcommand("spot",
+                                      "numeric evidence, not a proof: every step evaluated by the "
+                                      "Eigen twin at N random points where its assumptions hold");
   spot->add_option("file", args.file, "the .deriv file")->required();
-  spot->add_option("--points", args.points, "admissible points per step (default 1000)")->check(CLI::PositiveNumber);
+  spot->add_option("--points", args.points, "admissible points per step (default 1000)")
+      ->check(CLI::PositiveNumber);
   spot->add_option("--seed", args.seed, "seed of the points (the same seed gives the same output)");
   spot->add_option("--block", args.blocks, "only this block (repeatable)");
-  spot->add_option("--tolerance", args.tolerance, "largest relative difference |a - b| / max(1, |a|, |b|) accepted (default 1e-9)")
+  spot->add_option("--tolerance", args.tolerance,
+                   "largest relative difference |a - b| / max(1, |a|, |b|) accepted (default 1e-9)")
       ->check(CLI::NonNegativeNumber);
-  spot->add_option("--step-timeout", args.step_seconds, "time budget of one step's points, in seconds (default 10)")
+  spot->add_option("--step-timeout", args.step_seconds,
+                   "time budget of one step's points, in seconds (default 10)")
       ->check(CLI::PositiveNumber);
-  spot->add_option("--report", args.reports, "also write a report: json=FILE, FILE - for standard output")
+  spot->add_option("--report", args.reports,
+                   "also write a report: json=FILE, FILE - for standard output")
       ->type_name("json=FILE")
       ->allow_extra_args(false)
       ->check(CLI::Validator(
-          [](std::string& spec) { return spec.rfind("json=", 0) == 0 && spec.size() > 5 ? std::string() : "expected json=FILE"; }, ""));
-  spot->add_option("--max-input-bytes", args.max_input_bytes, "refuse input files larger than this (E501; default 4 MiB)")
+          [](std::string& spec) {
+            return spec.rfind("json=", 0) == 0 && spec.size() > 5 ? std::string()
+                                                                  : "expected json=FILE";
+          },
+          ""));
+  spot->add_option("--max-input-bytes", args.max_input_bytes,
+                   "refuse input files larger than this (E501; default 4 MiB)")
       ->check(CLI::PositiveNumber);
   spot->footer(
-      "Prints per step the largest absolute and relative difference of the two sides and the worst\n"
-      "point, at file:line:col of the step's '='. Points satisfy the assumptions in force (the block's,\n"
+      "Prints per step the largest absolute and relative difference of the two sides and the "
+      "worst\n"
+      "point, at file:line:col of the step's '='. Points satisfy the assumptions in force (the "
+      "block's,\n"
       "and the file-level ones the step cites), as check's samplers do. Evidence, never a proof.\n"
       "Exit codes:\n  0   every step within the tolerance\n"
-      "  1   some step is not, or had no admissible point, or could not be evaluated\n  2   usage error\n"
-      "  65  bad input (parse or type errors, an unreadable file), or a report that could not be written\n"
+      "  1   some step is not, or had no admissible point, or could not be evaluated\n  2   usage "
+      "error\n"
+      "  65  bad input (parse or type errors, an unreadable file), or a report that could not be "
+      "written\n"
       "  70  internal error\n");
   return spot;
 }
@@ -263,14 +287,21 @@ std::string unknown_block(const sema::Program& prog, const SpotArgs& args) {
 }
 
 // Every selected block, its steps printed as they are checked.
-std::vector<BlockSpot> spot_blocks(const sema::Program& prog, const diag::SourceFile& src, const SpotArgs& args, std::ostream& out) {
+std::vector<BlockSpot> spot_blocks(const sema::Program& prog, const diag::SourceFile& src,
+                                   const SpotArgs& args, std::ostream& out) {
   std::vector<BlockSpot> blocks;
   for (std::size_t b = 0; b < prog.blocks.size(); ++b) {
     const auto& cb = prog.blocks[b];
-    if (!args.blocks.empty() && std::find(args.blocks.begin(), args.blocks.end(), cb.ast->name.text) == args.blocks.end()) continue;
-    BlockSpot bs{cb.ast->name.text, cb.ast->kind == syntax::Block::Kind::claim ? "claim" : "derivation",
-                 cb.ast->expect == syntax::Expectation::refuted, cb.steps.size(), {}};
-    out << "  " << bs.kind << " " << bs.name << (bs.expect_refuted ? " (expect refuted: a difference is what the block claims)" : "")
+    if (!args.blocks.empty() &&
+        std::find(args.blocks.begin(), args.blocks.end(), cb.ast->name.text) == args.blocks.end())
+      continue;
+    BlockSpot bs{cb.ast->name.text,
+                 cb.ast->kind == syntax::Block::Kind::claim ? "claim" : "derivation",
+                 cb.ast->expect == syntax::Expectation::refuted,
+                 cb.steps.size(),
+                 {}};
+    out << "  " << bs.kind << " " << bs.name
+        << (bs.expect_refuted ? " (expect refuted: a difference is what the block claims)" : "")
         << "\n";
     for (const auto& st : cb.steps) {
       bs.steps.push_back(spot(prog, src, cb, b, st, args));
@@ -288,7 +319,8 @@ bool write_reports(const SpotArgs& args, const std::string& json) {
     try {
       report::write_output(r.substr(5), json);
     } catch (const report::WriteError& e) {
-      std::cerr << "derivcheck: error: " << e.what() << " [" << diag::code_name(diag::Code::cannot_write) << "]\n";
+      std::cerr << "derivcheck: error: " << e.what() << " ["
+                << diag::code_name(diag::Code::cannot_write) << "]\n";
       written = false;
     }
   }
@@ -305,7 +337,8 @@ int run_spot(const SpotArgs& args, const std::string& version) {
   const diag::SourceFile src(args.file, in.text);
   diag::Sink sink;
   const syntax::File ast = syntax::parse(src, sink);
-  const sema::Program prog = sema::elaborate(ast, src, sink, sema::TexTrust::untrusted, &expand::block_expander());
+  const sema::Program prog =
+      sema::elaborate(ast, src, sink, sema::TexTrust::untrusted, &expand::block_expander());
   if (sink.has_errors()) {
     std::vector<std::string> rendered;
     for (const auto& d : sink.all())
@@ -313,21 +346,26 @@ int run_spot(const SpotArgs& args, const std::string& version) {
     return bad_input_exit(rendered);
   }
   if (const std::string name = unknown_block(prog, args); !name.empty()) {
-    std::cerr << "derivcheck: error: --block: no block named " << name << " in " << args.file << "\n";
+    std::cerr << "derivcheck: error: --block: no block named " << name << " in " << args.file
+              << "\n";
     return usage;
   }
   bool to_stdout = false;
-  for (const auto& r : args.reports) to_stdout = to_stdout || report::goes_to_standard_output(r.substr(5));
+  for (const auto& r : args.reports)
+    to_stdout = to_stdout || report::goes_to_standard_output(r.substr(5));
   std::ostream& out = to_stdout ? std::cerr : std::cout;
-  out << args.file << ": numeric spot check (" << kEvidence << "): " << args.points << " points per step, seed " << args.seed
-      << ", tolerance " << number(args.tolerance, 3) << "\n";
+  out << args.file << ": numeric spot check (" << kEvidence << "): " << args.points
+      << " points per step, seed " << args.seed << ", tolerance " << number(args.tolerance, 3)
+      << "\n";
   const std::vector<BlockSpot> blocks = spot_blocks(prog, src, args, out);
   unsigned within = 0, total = 0;
   for (const auto& b : blocks)
     for (const auto& st : b.steps) ++total, within += st.result.within(args.tolerance);
-  out << "summary: " << total << (total == 1 ? " step: " : " steps: ") << within << " within tolerance, " << total - within
-      << " not (" << kEvidence << "; seed " << args.seed << ")\n";
-  if (!write_reports(args, report_json(args.file, blocks, args, version, within, total))) return bad_input;
+  out << "summary: " << total << (total == 1 ? " step: " : " steps: ") << within
+      << " within tolerance, " << total - within << " not (" << kEvidence << "; seed " << args.seed
+      << ")\n";
+  if (!write_reports(args, report_json(args.file, blocks, args, version, within, total)))
+    return bad_input;
   return within == total && total > 0 ? ok : not_met;
 }
 

@@ -17,10 +17,10 @@ struct SpotArgs {
   std::string file;
   unsigned points = 1000;
   std::uint64_t seed = 1;
-  std::vector<std::string> blocks;  // --block NAME (repeatable); empty: every block
-  double tolerance = 1e-9;          // relative: |a - b| / max(1, |a|, |b|)
-  double step_seconds = 10;         // time budget of one step's points
-  std::vector<std::string> reports; // json=FILE
+  std::vector<std::string> blocks;   // --block NAME (repeatable); empty: every block
+  double tolerance = 1e-9;           // relative: |a - b| / max(1, |a|, |b|)
+  double step_seconds = 10;          // time budget of one step's points
+  std::vector<std::string> reports;  // json=FILE
   std::uint64_t max_input_bytes = 4u << 20;
 };
 

@@ -11,11 +11,14 @@ using GiNaC::ex;
 using GiNaC::numeric;
 
 // sin, cos, abs, ...: the name of a function, "" for anything else
-std::string function_name(const ex& e) { return is_a<GiNaC::function>(e) ? GiNaC::ex_to<GiNaC::function>(e).get_name() : ""; }
+std::string function_name(const ex& e) {
+  return is_a<GiNaC::function>(e) ? GiNaC::ex_to<GiNaC::function>(e).get_name() : "";
+}
 
 bool is_function_named(const ex& e, std::initializer_list<const char*> names) {
   const std::string n = function_name(e);
-  return !n.empty() && std::any_of(names.begin(), names.end(), [&](const char* m) { return n == m; });
+  return !n.empty() &&
+         std::any_of(names.begin(), names.end(), [&](const char* m) { return n == m; });
 }
 
 bool is_trig(const ex& e) { return is_function_named(e, {"sin", "cos", "tan"}); }
@@ -42,7 +45,8 @@ bool linear_form(const ex& arg, std::vector<std::pair<ex, numeric>>& terms, ex& 
     if (is_a<GiNaC::mul>(t) && t.nops() == 2) {
       for (int i = 0; i < 2; ++i) {
         const ex k = t.op(i), atom = t.op(1 - i);
-        if (is_a<GiNaC::numeric>(k) && GiNaC::ex_to<numeric>(k).is_rational() && is_angle_atom(atom)) {
+        if (is_a<GiNaC::numeric>(k) && GiNaC::ex_to<numeric>(k).is_rational() &&
+            is_angle_atom(atom)) {
           terms.push_back({atom, GiNaC::ex_to<numeric>(k)});
           return true;
         }
@@ -103,8 +107,10 @@ void collect_angles(const ex& e, GiNaC::exmap& base) {
     if (linear_form(e.op(0), terms, rest)) {
       for (const auto& [sym, k] : terms) {
         auto it = base.find(sym);
-        if (it == base.end()) base[sym] = GiNaC::abs(k);
-        else it->second = rational_gcd(GiNaC::ex_to<numeric>(it->second), k);
+        if (it == base.end())
+          base[sym] = GiNaC::abs(k);
+        else
+          it->second = rational_gcd(GiNaC::ex_to<numeric>(it->second), k);
         // the angle of an inverse function is a multiple of itself: cos(2 acos x) expands
         // through cos(acos x) = x
         if (is_function_named(sym, {"acos", "asin", "atan"}))
@@ -125,7 +131,8 @@ ex Abstraction::variable_for(const ex& atom, AbstractVariable::Kind kind, const 
   for (const auto& v : vars_)
     if (v.atom.is_equal(atom)) return v.var;
   // %t3: a root or an absolute value, %c1 and %s2 cos and sin, %a acos, %e exp, %u the rest
-  constexpr const char* prefix[] = {"t", "t", "c", "s", "u", "u", "a", "e"};  // in the order of Kind
+  constexpr const char* prefix[] = {"t", "t", "c", "s",
+                                    "u", "u", "a", "e"};  // in the order of Kind
   GiNaC::symbol v(std::string("%") + prefix[int(kind)] + std::to_string(vars_.size() + 1));
   vars_.push_back({v, atom, kind, argument});
   return v;
@@ -185,7 +192,8 @@ ex Abstraction::translate_trig(bool sine, const ex& arg) {
     numeric base = it == angle_base_.end() ? GiNaC::abs(k) : GiNaC::ex_to<numeric>(it->second);
     // a multiple past the limit (sin((2^64 + 1) t) beside sin(t)) is not expanded, and never
     // truncated: k t is then a base angle of its own, exact but unrelated to t
-    if (!(k / base).is_integer() || GiNaC::abs(k / base) > numeric(kMaxAngleMultiple)) base = GiNaC::abs(k);
+    if (!(k / base).is_integer() || GiNaC::abs(k / base) > numeric(kMaxAngleMultiple))
+      base = GiNaC::abs(k);
     const auto [c, s] = cos_sin_of_base(base * atom);
     const auto [Cn, Sn] = multiple_angle(k / base, c, s);
     const ex C2 = C * Cn - S * Sn, S2 = S * Cn + C * Sn;
@@ -203,7 +211,8 @@ ex Abstraction::translate(const ex& e) {
     const ex arg = without_conjugate(e.op(0));  // cos(conjugate(c)), from |cos c|^2
     if (name == "sin") return translate_trig(true, arg);
     if (name == "cos") return translate_trig(false, arg);
-    return translate_trig(true, arg) / translate_trig(false, arg);  // tan = sin/cos; cos != 0 is in the domain
+    return translate_trig(true, arg) /
+           translate_trig(false, arg);  // tan = sin/cos; cos != 0 is in the domain
   }
   // every symbol derivcheck makes stands for a real number, and so does every expression in
   // them where it is defined: GiNaC's conjugate (from abs(x)^2 = x conjugate(x)) is the identity
@@ -216,13 +225,15 @@ ex Abstraction::translate(const ex& e) {
   if (is_a<GiNaC::power>(e)) {
     const ex base = translate(e.op(0));
     const ex x = e.op(1);
-    if (is_a<GiNaC::numeric>(x) && GiNaC::ex_to<numeric>(x).is_integer()) return GiNaC::pow(base, x);
+    if (is_a<GiNaC::numeric>(x) && GiNaC::ex_to<numeric>(x).is_integer())
+      return GiNaC::pow(base, x);
     if (is_a<GiNaC::numeric>(x) && (GiNaC::ex_to<numeric>(x) * 2).is_integer()) {
       // base^(k/2) = sqrt(base)^k
       const ex arg = GiNaC::normal(base);
       const numeric k = GiNaC::ex_to<numeric>(x) * 2;
       const ex root = GiNaC::sqrt(arg);
-      if (is_a<GiNaC::numeric>(root) && GiNaC::ex_to<numeric>(root).is_rational()) return GiNaC::pow(root, k);
+      if (is_a<GiNaC::numeric>(root) && GiNaC::ex_to<numeric>(root).is_rational())
+        return GiNaC::pow(root, k);
       return GiNaC::pow(variable_for(root, AbstractVariable::Kind::root, arg), k);
     }
     return variable_for(GiNaC::pow(base, x), AbstractVariable::Kind::opaque, 0);
@@ -240,7 +251,9 @@ ex Abstraction::translate(const ex& e) {
     // pi (and GiNaC's other constants, all positive): a variable known to be > 0
     const GiNaC::ex v = GiNaC::evalf(e);
     const bool positive = is_a<numeric>(v) && GiNaC::ex_to<numeric>(v).is_positive();
-    return variable_for(e, positive ? AbstractVariable::Kind::positive_constant : AbstractVariable::Kind::opaque, 0);
+    return variable_for(
+        e, positive ? AbstractVariable::Kind::positive_constant : AbstractVariable::Kind::opaque,
+        0);
   }
   return variable_for(e, AbstractVariable::Kind::opaque, 0);
 }
@@ -264,8 +277,8 @@ std::vector<ex> Abstraction::relations() const {
           if (w.kind == AbstractVariable::Kind::sine && w.argument.is_equal(v.argument))
             out.push_back(v.var * v.var + w.var * w.var - 1);
           // cos is even: cos(k |u|) = cos(k u) for real u
-          if (w.kind == AbstractVariable::Kind::cosine && without_abs(v.argument).is_equal(w.argument) &&
-              !v.argument.is_equal(w.argument))
+          if (w.kind == AbstractVariable::Kind::cosine &&
+              without_abs(v.argument).is_equal(w.argument) && !v.argument.is_equal(w.argument))
             out.push_back(v.var - w.var);
         }
         break;
@@ -276,7 +289,8 @@ std::vector<ex> Abstraction::relations() const {
   return out;
 }
 
-std::vector<GiNaC::symbol> Abstraction::of_kinds(std::initializer_list<AbstractVariable::Kind> kinds) const {
+std::vector<GiNaC::symbol> Abstraction::of_kinds(
+    std::initializer_list<AbstractVariable::Kind> kinds) const {
   std::vector<GiNaC::symbol> out;
   for (const auto& v : vars_)
     if (std::find(kinds.begin(), kinds.end(), v.kind) != kinds.end()) out.push_back(v.var);

@@ -26,7 +26,16 @@ namespace dc::core {
 struct AbstractVariable {
   GiNaC::symbol var;
   GiNaC::ex atom;  // what it stands for: sqrt(e), abs(e), cos(theta/2), sin(theta/2), ...
-  enum class Kind { root, absolute, cosine, sine, positive_constant, opaque, arccos, exponential } kind;
+  enum class Kind {
+    root,
+    absolute,
+    cosine,
+    sine,
+    positive_constant,
+    opaque,
+    arccos,
+    exponential
+  } kind;
   GiNaC::ex argument;  // e of sqrt/abs; the base angle of cosine/sine
 };
 
@@ -55,8 +64,10 @@ class Abstraction {
 
  private:
   GiNaC::ex translate_trig(bool sine, const GiNaC::ex& arg);
-  std::pair<GiNaC::ex, GiNaC::ex> multiple_angle(const GiNaC::numeric& n, const GiNaC::ex& c, const GiNaC::ex& s);
-  GiNaC::ex variable_for(const GiNaC::ex& atom, AbstractVariable::Kind kind, const GiNaC::ex& argument);
+  std::pair<GiNaC::ex, GiNaC::ex> multiple_angle(const GiNaC::numeric& n, const GiNaC::ex& c,
+                                                 const GiNaC::ex& s);
+  GiNaC::ex variable_for(const GiNaC::ex& atom, AbstractVariable::Kind kind,
+                         const GiNaC::ex& argument);
   std::pair<GiNaC::ex, GiNaC::ex> cos_sin_of_base(const GiNaC::ex& base);  // (c, s) variables
   std::vector<GiNaC::symbol> of_kinds(std::initializer_list<AbstractVariable::Kind> kinds) const;
 

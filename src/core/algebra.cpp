@@ -53,7 +53,9 @@ Value add(const Value& a, const Value& b) {
   return r;
 }
 
-Value sub(const Value& a, const Value& b) { return add(a, neg(b)); }  // a - b is a + (-1) b in GiNaC too
+Value sub(const Value& a, const Value& b) {
+  return add(a, neg(b));
+}  // a - b is a + (-1) b in GiNaC too
 
 Value neg(const Value& a) { return scale(-1, a); }
 
@@ -83,9 +85,10 @@ Value outer(const Value& a, const Value& b) { return matmul(a, transpose(b)); }
 Value skew(const Value& a) {
   require(a.type.is_vector(), "skew");
   const ex &x = a.c[0], &y = a.c[1], &z = a.c[2];
-  return Value::matrix(3, 3, {0, -z, y,  //
-                              z, 0, -x,  //
-                              -y, x, 0});
+  return Value::matrix(3, 3,
+                       {0, -z, y,  //
+                        z, 0, -x,  //
+                        -y, x, 0});
 }
 
 Value transpose(const Value& a) {
@@ -205,7 +208,8 @@ Value matrix_of(const Value& e, const Value& p) {
       m.at(i, j) = cij.subs(at_zero);  // independent of p, so p = 0 changes nothing but the form
       rest -= m.at(i, j) * pj;
     }
-    if (!identically_zero(rest)) throw NotLinear("the expression has a part that does not depend on the variable");
+    if (!identically_zero(rest))
+      throw NotLinear("the expression has a part that does not depend on the variable");
   }
   return m;
 }

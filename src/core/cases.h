@@ -14,6 +14,7 @@
 
 namespace dc::core {
 
-std::optional<Theorem> prove_by_cases(const Statement& statement, const Theorem& first, const Theorem& second);
+std::optional<Theorem> prove_by_cases(const Statement& statement, const Theorem& first,
+                                      const Theorem& second);
 
 }  // namespace dc::core

@@ -15,7 +15,8 @@ bool contains(const std::vector<GiNaC::ex>& v, const GiNaC::ex& e) {
 // c once, up to sign; a non-zero number is no condition (the number 0 is kept: it never holds)
 void add_condition(std::vector<GiNaC::ex>& conditions, const GiNaC::ex& c) {
   if (is_a<GiNaC::numeric>(c) && !c.is_zero()) return;
-  if ((is_a<GiNaC::mul>(c) || is_a<GiNaC::add>(c)) && contains(conditions, GiNaC::expand(-c))) return;
+  if ((is_a<GiNaC::mul>(c) || is_a<GiNaC::add>(c)) && contains(conditions, GiNaC::expand(-c)))
+    return;
   if (!contains(conditions, c)) conditions.push_back(c);
 }
 
@@ -39,7 +40,8 @@ bool multiplies_back(const GiNaC::ex& c, const Factoring& factors) {
 }  // namespace
 
 void Domain::require_nonzero(const GiNaC::ex& e) {
-  if (is_a<GiNaC::numeric>(e)) return;  // a non-zero constant needs no condition; zero is caught by the evaluator
+  if (is_a<GiNaC::numeric>(e))
+    return;  // a non-zero constant needs no condition; zero is caught by the evaluator
   if (!contains(nonzero, e)) nonzero.push_back(e);
 }
 

@@ -27,7 +27,8 @@ class Evaluator {
     // FLINT decides rational functions without GiNaC's expand (slow on the squared norm of a
     // product of quaternions)
     const auto zero = equal_rational_functions(s, 0);
-    if (zero ? *zero : GiNaC::expand(s).is_zero()) throw EvalError(EvalError::Kind::division_by_zero, what);
+    if (zero ? *zero : GiNaC::expand(s).is_zero())
+      throw EvalError(EvalError::Kind::division_by_zero, what);
     return s;
   }
 
@@ -47,7 +48,8 @@ class Evaluator {
     } catch (const LimitError&) {
       throw;
     } catch (const GiNaC::pole_error& e) {
-      throw EvalError(EvalError::Kind::undefined, std::string("undefined value (a pole): ") + e.what());
+      throw EvalError(EvalError::Kind::undefined,
+                      std::string("undefined value (a pole): ") + e.what());
     } catch (const std::domain_error& e) {
       throw EvalError(EvalError::Kind::undefined, std::string("undefined value: ") + e.what());
     } catch (const std::range_error& e) {
@@ -120,7 +122,8 @@ class Evaluator {
       case Op::entry: return Value::scalar(eval(*a[0]).c.at(static_cast<std::size_t>(t.n)));
       case Op::matinv: {
         Value m = eval(*a[0]);
-        nonzero_divisor(A::det(m), "inv: the matrix is singular (its determinant is identically 0)");
+        nonzero_divisor(A::det(m),
+                        "inv: the matrix is singular (its determinant is identically 0)");
         return A::matrix_inverse(m, domain_);
       }
       case Op::exp: return Value::scalar(GiNaC::exp(scalar(a[0])));
@@ -140,8 +143,10 @@ class Evaluator {
       }
       case Op::atan2: {
         const GiNaC::ex y = scalar(a[0]), x = scalar(a[1]);
-        if (is_a<GiNaC::numeric>(y) && y.is_zero() && is_a<GiNaC::numeric>(x) && !GiNaC::ex_to<GiNaC::numeric>(x).is_positive())
-          throw EvalError(EvalError::Kind::undefined, "atan2(0, x) for x <= 0 is outside the branch used (docs/language.md)");
+        if (is_a<GiNaC::numeric>(y) && y.is_zero() && is_a<GiNaC::numeric>(x) &&
+            !GiNaC::ex_to<GiNaC::numeric>(x).is_positive())
+          throw EvalError(EvalError::Kind::undefined,
+                          "atan2(0, x) for x <= 0 is outside the branch used (docs/language.md)");
         return Value::scalar(A::arctan2(y, x, domain_));
       }
       case Op::qexp: return A::quaternion_exp(eval(*a[0]), domain_);
@@ -161,9 +166,11 @@ class Evaluator {
       throw LimitError("exponent " + std::to_string(n) + " exceeds the limit of " +
                        std::to_string(limits_.max_exponent));
     Value base = eval(*t.args[0]);
-    const bool atomic = base.type.is_scalar() && (is_a<GiNaC::symbol>(base.s()) || is_a<GiNaC::numeric>(base.s()));
+    const bool atomic =
+        base.type.is_scalar() && (is_a<GiNaC::symbol>(base.s()) || is_a<GiNaC::numeric>(base.s()));
     if (!atomic && mag > limits_.max_symbolic_exponent)
-      throw LimitError("exponent " + std::to_string(n) + " of a compound expression exceeds the limit of " +
+      throw LimitError("exponent " + std::to_string(n) +
+                       " of a compound expression exceeds the limit of " +
                        std::to_string(limits_.max_symbolic_exponent));
     if (n < 0) {
       if (base.type.is_scalar()) nonzero_divisor(base.s());

@@ -74,7 +74,8 @@ void set_fmpq(fmpq* out, const numeric& n) {
   }
   std::ostringstream os;
   os << num << '/' << den;  // GiNaC prints exact integers in plain decimal
-  if (fmpq_set_str(out, os.str().c_str(), 10) != 0) throw std::logic_error("fraction: FLINT cannot read " + os.str());
+  if (fmpq_set_str(out, os.str().c_str(), 10) != 0)
+    throw std::logic_error("fraction: FLINT cannot read " + os.str());
 }
 
 numeric to_numeric(const fmpz* z) {
@@ -87,8 +88,7 @@ numeric to_numeric(const fmpz* z) {
 
 // The symbols of e, appended to out; false if e is not a rational function with rational
 // coefficients in symbols. Each distinct node once: the expressions are DAGs with much sharing.
-bool rational_symbols(const ex& e, std::vector<GiNaC::symbol>& out,
-                      std::unordered_set<ex>& seen) {
+bool rational_symbols(const ex& e, std::vector<GiNaC::symbol>& out, std::unordered_set<ex>& seen) {
   if (!seen.insert(e).second) return true;
   if (is_a<GiNaC::symbol>(e)) {
     add_symbol(e, out);
@@ -96,7 +96,8 @@ bool rational_symbols(const ex& e, std::vector<GiNaC::symbol>& out,
   }
   if (is_a<numeric>(e)) return GiNaC::ex_to<numeric>(e).is_rational();
   if (is_a<GiNaC::power>(e))
-    return is_a<numeric>(e.op(1)) && GiNaC::ex_to<numeric>(e.op(1)).is_integer() && rational_symbols(e.op(0), out, seen);
+    return is_a<numeric>(e.op(1)) && GiNaC::ex_to<numeric>(e.op(1)).is_integer() &&
+           rational_symbols(e.op(0), out, seen);
   if (!is_a<GiNaC::add>(e) && !is_a<GiNaC::mul>(e)) return false;  // functions, pi, ...
   for (std::size_t i = 0; i < e.nops(); ++i)
     if (!rational_symbols(e.op(i), out, seen)) return false;
@@ -139,7 +140,8 @@ class Converter {
     }
     if (is_a<GiNaC::symbol>(e)) {
       const auto& v = ring_.vars;
-      const auto i = std::find_if(v.begin(), v.end(), [&](const GiNaC::symbol& s) { return e.is_equal(s); });
+      const auto i =
+          std::find_if(v.begin(), v.end(), [&](const GiNaC::symbol& s) { return e.is_equal(s); });
       if (i != v.end()) fmpq_mpoly_gen(out.num.p, i - v.begin(), ctx);
       return i != v.end();
     }
@@ -148,18 +150,23 @@ class Converter {
     const Fraction* b = convert(e.op(0));
     const numeric& k = GiNaC::ex_to<numeric>(e.op(1));
     if (!b || !k.is_integer() || !(GiNaC::abs(k) <= numeric(kMaxFlintExponent))) return false;
-    if (k.is_negative() && fmpq_mpoly_is_zero(b->num.p, ctx)) return false;  // division by the zero polynomial
+    if (k.is_negative() && fmpq_mpoly_is_zero(b->num.p, ctx))
+      return false;  // division by the zero polynomial
     const auto n = static_cast<ulong>(GiNaC::abs(k).to_long());
-    const Poly &top = k.is_negative() ? b->den : b->num, &bottom = k.is_negative() ? b->num : b->den;
-    return fmpq_mpoly_pow_ui(out.num.p, top.p, n, ctx) && fmpq_mpoly_pow_ui(out.den.p, bottom.p, n, ctx);
+    const Poly &top = k.is_negative() ? b->den : b->num,
+               &bottom = k.is_negative() ? b->num : b->den;
+    return fmpq_mpoly_pow_ui(out.num.p, top.p, n, ctx) &&
+           fmpq_mpoly_pow_ui(out.den.p, bottom.p, n, ctx);
   }
 
   // sums and products, operand by operand
   bool combine(const ex& e, Fraction& out) {
     const auto* ctx = ring_.ctx;
     const bool sum = is_a<GiNaC::add>(e);
-    if (sum) fmpq_mpoly_zero(out.num.p, ctx);
-    else fmpq_mpoly_one(out.num.p, ctx);
+    if (sum)
+      fmpq_mpoly_zero(out.num.p, ctx);
+    else
+      fmpq_mpoly_one(out.num.p, ctx);
     Poly t(ring_);
     for (std::size_t i = 0; i < e.nops(); ++i) {
       const Fraction* f = convert(e.op(i));
@@ -211,7 +218,8 @@ std::optional<std::pair<ex, ex>> reduced(const ex& e) {
   if (fmpq_mpoly_is_zero(f->num.p, ctx)) return std::make_pair(ex(0), ex(1));
   Poly g(*ring), num(*ring), den(*ring);
   // exact divisions by the gcd; a failure here would be FLINT's, and GiNaC takes over then
-  if (!fmpq_mpoly_gcd(g.p, f->num.p, f->den.p, ctx) || !fmpq_mpoly_divides(num.p, f->num.p, g.p, ctx) ||
+  if (!fmpq_mpoly_gcd(g.p, f->num.p, f->den.p, ctx) ||
+      !fmpq_mpoly_divides(num.p, f->num.p, g.p, ctx) ||
       !fmpq_mpoly_divides(den.p, f->den.p, g.p, ctx))
     return std::nullopt;
   Rational lc;  // the denominator monic
@@ -232,7 +240,8 @@ std::optional<bool> equal_rational_functions(const ex& a, const ex& b) {
   const Fraction *fa = c.convert(a), *fb = c.convert(b);
   if (!fa || !fb) return std::nullopt;
   const auto* ctx = ring->ctx;
-  if (fmpq_mpoly_equal(fa->den.p, fb->den.p, ctx)) return fmpq_mpoly_equal(fa->num.p, fb->num.p, ctx) != 0;
+  if (fmpq_mpoly_equal(fa->den.p, fb->den.p, ctx))
+    return fmpq_mpoly_equal(fa->num.p, fb->num.p, ctx) != 0;
   Poly l(*ring), r(*ring);
   fmpq_mpoly_mul(l.p, fa->num.p, fb->den.p, ctx);
   fmpq_mpoly_mul(r.p, fb->num.p, fa->den.p, ctx);

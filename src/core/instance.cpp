@@ -12,8 +12,9 @@ using GiNaC::ex;
 // The rule's one way to make its Statement and Theorem (friend of both): the sides are the
 // step's terms, not evaluated; the domain holds what the rule evaluated and the conditions.
 struct InstanceRule {
-  static Theorem make(const TermPtr& lhs, const TermPtr& rhs, const Domain& domain, std::vector<Premise> premises,
-                      const std::vector<ex>& nonzero, const std::vector<ex>& nonnegative, std::vector<std::string> hyps) {
+  static Theorem make(const TermPtr& lhs, const TermPtr& rhs, const Domain& domain,
+                      std::vector<Premise> premises, const std::vector<ex>& nonzero,
+                      const std::vector<ex>& nonnegative, std::vector<std::string> hyps) {
     auto d = std::make_shared<Statement::Data>();
     d->lhs_term = lhs, d->rhs_term = rhs;
     d->lhs.type = lhs->type, d->rhs.type = rhs->type;
@@ -33,16 +34,40 @@ bool product(Op op) { return op == Op::matmul || op == Op::hamilton; }
 // in the domain: equal arguments, equal values, wherever the other arguments are defined.
 bool total(const Term& t) {
   switch (t.op) {
-    case Op::vector_lit: case Op::matrix_lit: case Op::pair: case Op::add: case Op::sub: case Op::neg:
-    case Op::scale: case Op::matmul: case Op::hamilton: case Op::transpose: case Op::dot: case Op::cross:
-    case Op::skew: case Op::pure: case Op::promote: case Op::conj: case Op::re: case Op::vec: case Op::norm2:
-    case Op::det: case Op::trace: case Op::sin: case Op::cos: case Op::abs: case Op::exp: case Op::entry: return true;
+    case Op::vector_lit:
+    case Op::matrix_lit:
+    case Op::pair:
+    case Op::add:
+    case Op::sub:
+    case Op::neg:
+    case Op::scale:
+    case Op::matmul:
+    case Op::hamilton:
+    case Op::transpose:
+    case Op::dot:
+    case Op::cross:
+    case Op::skew:
+    case Op::pure:
+    case Op::promote:
+    case Op::conj:
+    case Op::re:
+    case Op::vec:
+    case Op::norm2:
+    case Op::det:
+    case Op::trace:
+    case Op::sin:
+    case Op::cos:
+    case Op::abs:
+    case Op::exp:
+    case Op::entry: return true;
     case Op::power: return t.n >= 0;
     default: return false;
   }
 }
 
-bool node_like(const Term& a, const Term& b) { return a.op == b.op && a.type == b.type && a.n == b.n && a.atom.is_equal(b.atom); }
+bool node_like(const Term& a, const Term& b) {
+  return a.op == b.op && a.type == b.type && a.n == b.n && a.atom.is_equal(b.atom);
+}
 
 // Structural equality with flattened products, and the replacement check. Every visit spends
 // from a budget, so that a term DAG shared many times over cannot take exponential time: once
@@ -97,20 +122,22 @@ class Matcher {
  private:
   long budget_ = 4'000'000;
 
-  bool runs(const std::vector<TermPtr>& a, std::size_t i, const std::vector<TermPtr>& b, std::size_t j, std::size_t n) {
+  bool runs(const std::vector<TermPtr>& a, std::size_t i, const std::vector<TermPtr>& b,
+            std::size_t j, std::size_t n) {
     for (std::size_t k = 0; k < n; ++k)
       if (!same(a[i + k], b[j + k])) return false;
     return true;
   }
   // a run of factors of a product: x's factors [i, i + |from|) are from's, y has to's there
-  bool run_replaced(const std::vector<TermPtr>& fx, const std::vector<TermPtr>& fy, Op op, const TermPtr& from, const TermPtr& to) {
+  bool run_replaced(const std::vector<TermPtr>& fx, const std::vector<TermPtr>& fy, Op op,
+                    const TermPtr& from, const TermPtr& to) {
     const auto ff = from->op == op ? parts(from) : std::vector<TermPtr>{from};
     const auto ft = to->op == op ? parts(to) : std::vector<TermPtr>{to};
     if (fx.size() < ff.size() || fx.size() - ff.size() + ft.size() != fy.size()) return false;
     for (std::size_t i = 0; i + ff.size() <= fx.size(); ++i) {
       const std::size_t after = fx.size() - i - ff.size();
-      if (!runs(fx, 0, fy, 0, i) || !runs(fx, i, ff, 0, ff.size()) || !runs(fy, i, ft, 0, ft.size()) ||
-          !runs(fx, i + ff.size(), fy, i + ft.size(), after))
+      if (!runs(fx, 0, fy, 0, i) || !runs(fx, i, ff, 0, ff.size()) ||
+          !runs(fy, i, ft, 0, ft.size()) || !runs(fx, i + ff.size(), fy, i + ft.size(), after))
         continue;
       for (std::size_t k = 0; k < fx.size(); ++k)
         if (k < i || k >= i + ff.size()) siblings.push_back(fx[k]);
@@ -126,8 +153,10 @@ std::vector<TermPtr> leaves(const TermPtr& g) {
   std::vector<TermPtr> out;
   if (g->op == Op::symbol) out = {g};
   if (g->op == Op::vector_lit) out = g->args;
-  if (g->op == Op::pair && g->args[1]->op == Op::vector_lit) out = {g->args[0], g->args[1]->args[0], g->args[1]->args[1], g->args[1]->args[2]};
-  if (std::any_of(out.begin(), out.end(), [](const TermPtr& l) { return l->op != Op::symbol; })) return {};
+  if (g->op == Op::pair && g->args[1]->op == Op::vector_lit)
+    out = {g->args[0], g->args[1]->args[0], g->args[1]->args[1], g->args[1]->args[2]};
+  if (std::any_of(out.begin(), out.end(), [](const TermPtr& l) { return l->op != Op::symbol; }))
+    return {};
   return out;
 }
 
@@ -150,11 +179,13 @@ void binders(const Term& t, std::set<ex, GiNaC::ex_is_less>& out, std::set<const
 
 // The step's premise that states p instantiated: the same relation and, by expansion, the same
 // difference of the sides (for = and != also its negative).
-const Premise* stated_by(const Premise& p, const GiNaC::exmap& m, const std::vector<Premise>& step) {
+const Premise* stated_by(const Premise& p, const GiNaC::exmap& m,
+                         const std::vector<Premise>& step) {
   for (const auto& q : step) {
     bool same = q.relation == p.relation && q.lhs.c.size() == p.lhs.c.size(), negated = same;
     for (std::size_t i = 0; i < p.lhs.c.size() && (same || negated); ++i) {
-      const ex d = (p.lhs.c[i] - p.rhs.c[i]).subs(m, GiNaC::subs_options::no_pattern), dq = q.lhs.c[i] - q.rhs.c[i];
+      const ex d = (p.lhs.c[i] - p.rhs.c[i]).subs(m, GiNaC::subs_options::no_pattern),
+               dq = q.lhs.c[i] - q.rhs.c[i];
       same = same && GiNaC::expand(d - dq).is_zero();
       negated = negated && GiNaC::expand(d + dq).is_zero();
     }
@@ -181,12 +212,14 @@ TermPtr substitute(const TermPtr& t, const std::vector<Replacement>& s) {
       if (same_leaves(u, r.generic)) out = r.term;
       for (std::size_t k = 0; u->op == Op::symbol && out == u && k < ls.size(); ++k)
         if (u->atom.is_equal(ls[k]->atom))
-          out = ls.size() == 1 ? r.term : Term::make(Op::entry, Type::scalar(), {r.term}, 0, long(k));
+          out =
+              ls.size() == 1 ? r.term : Term::make(Op::entry, Type::scalar(), {r.term}, 0, long(k));
     }
     if (out == u && !u->args.empty()) {
       std::vector<TermPtr> args;
       for (const auto& a : u->args) args.push_back(go(a));
-      if (!std::equal(args.begin(), args.end(), u->args.begin())) out = Term::make(u->op, u->type, args, u->atom, u->n);
+      if (!std::equal(args.begin(), args.end(), u->args.begin()))
+        out = Term::make(u->op, u->type, args, u->atom, u->n);
     }
     return memo[u.get()] = out;
   };
@@ -196,8 +229,8 @@ TermPtr substitute(const TermPtr& t, const std::vector<Replacement>& s) {
 // The values of the generics' symbols under the substitution (recording the replacements'
 // domains), or a reason why it is not one: a generic of distinct symbols, a replacement of its
 // shape that mentions no variable a matrix_of of the claim differentiates by.
-std::optional<GiNaC::exmap> generic_values(const Theorem& lemma, const std::vector<Replacement>& s, Domain& domain,
-                                           const Limits& limits, std::string& why) {
+std::optional<GiNaC::exmap> generic_values(const Theorem& lemma, const std::vector<Replacement>& s,
+                                           Domain& domain, const Limits& limits, std::string& why) {
   std::set<ex, GiNaC::ex_is_less> bound, replaced;
   std::set<const Term*> seen;
   binders(*lemma.lhs_term(), bound, seen), binders(*lemma.rhs_term(), bound, seen);
@@ -222,7 +255,8 @@ std::optional<GiNaC::exmap> generic_values(const Theorem& lemma, const std::vect
 
 // The lemma's conditions instantiated, after the step's own: a constant that is not zero is
 // no condition, zero stays (the settling then finds the instance vacuous).
-void add_instantiated(const std::vector<ex>& lemma, const GiNaC::exmap& values, std::vector<ex>& out) {
+void add_instantiated(const std::vector<ex>& lemma, const GiNaC::exmap& values,
+                      std::vector<ex>& out) {
   for (const auto& c : lemma) {
     const ex e = c.subs(values, GiNaC::subs_options::no_pattern);
     if ((is_a<GiNaC::numeric>(e) && !e.is_zero()) ||
@@ -232,8 +266,9 @@ void add_instantiated(const std::vector<ex>& lemma, const GiNaC::exmap& values, 
   }
 }
 
-std::optional<Theorem> instantiate(const Theorem& lemma, const std::string& claim, const std::vector<Replacement>& s,
-                                   const TermPtr& lhs, const TermPtr& rhs, const std::vector<PremiseTerm>& premises,
+std::optional<Theorem> instantiate(const Theorem& lemma, const std::string& claim,
+                                   const std::vector<Replacement>& s, const TermPtr& lhs,
+                                   const TermPtr& rhs, const std::vector<PremiseTerm>& premises,
                                    const Limits& limits, std::string& why) {
   // replacing a subterm by another is sound only for a claim that states an equality
   if (lemma.statement().relation() != Premise::Relation::eq)
@@ -251,15 +286,19 @@ std::optional<Theorem> instantiate(const Theorem& lemma, const std::string& clai
   for (const auto& t : m->siblings) evaluate(*t, domain, limits);
   std::vector<Premise> evaluated;
   for (const auto& p : premises)
-    evaluated.push_back({p.name, p.relation, evaluate(*p.lhs, domain, limits), evaluate(*p.rhs, domain, limits)});
+    evaluated.push_back(
+        {p.name, p.relation, evaluate(*p.lhs, domain, limits), evaluate(*p.rhs, domain, limits)});
   // the premises the claim's proof used, instantiated, must be premises of the step
   std::vector<std::string> hyps;
   const auto& ps = lemma.statement().premises();
   for (const auto& h : lemma.hypotheses()) {
-    const auto p = std::find_if(ps.begin(), ps.end(), [&](const Premise& q) { return q.name == h; });
+    const auto p =
+        std::find_if(ps.begin(), ps.end(), [&](const Premise& q) { return q.name == h; });
     if (p == ps.end()) continue;  // a claim the lemma cited in turn: proved, not a premise
     const Premise* mine = stated_by(*p, *values, evaluated);
-    if (!mine) return refuse(why, "the claim's assumption '" + h + "', instantiated, is not an assumption of the step");
+    if (!mine)
+      return refuse(why, "the claim's assumption '" + h +
+                             "', instantiated, is not an assumption of the step");
     if (std::find(hyps.begin(), hyps.end(), mine->name) == hyps.end()) hyps.push_back(mine->name);
   }
   std::sort(hyps.begin(), hyps.end());
@@ -267,7 +306,8 @@ std::optional<Theorem> instantiate(const Theorem& lemma, const std::string& clai
   std::vector<ex> nonzero = nonzero_conditions(domain), nonnegative = domain.nonnegative;
   add_instantiated(lemma.nonzero(), *values, nonzero);
   add_instantiated(lemma.nonnegative(), *values, nonnegative);
-  return InstanceRule::make(lhs, rhs, domain, std::move(evaluated), nonzero, nonnegative, std::move(hyps));
+  return InstanceRule::make(lhs, rhs, domain, std::move(evaluated), nonzero, nonnegative,
+                            std::move(hyps));
 }
 
 }  // namespace dc::core

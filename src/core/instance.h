@@ -37,8 +37,9 @@ TermPtr substitute(const TermPtr& t, const std::vector<Replacement>& s);
 /// then the claim's conditions instantiated (not expanded, not factored); its hypotheses the
 /// step's premises that state the premises the claim's proof used, instantiated, and `claim`.
 /// nullopt, with `why` set, when the step is not such an instance. Throws what evaluate throws.
-std::optional<Theorem> instantiate(const Theorem& lemma, const std::string& claim, const std::vector<Replacement>& s,
-                                   const TermPtr& lhs, const TermPtr& rhs, const std::vector<PremiseTerm>& premises,
+std::optional<Theorem> instantiate(const Theorem& lemma, const std::string& claim,
+                                   const std::vector<Replacement>& s, const TermPtr& lhs,
+                                   const TermPtr& rhs, const std::vector<PremiseTerm>& premises,
                                    const Limits& limits, std::string& why);
 
 }  // namespace dc::core

@@ -7,7 +7,8 @@ namespace dc::core {
 namespace {
 
 bool listed(const GiNaC::ex& v, const std::vector<GiNaC::symbol>& vars) {
-  return std::any_of(vars.begin(), vars.end(), [&](const GiNaC::symbol& s) { return v.is_equal(s); });
+  return std::any_of(vars.begin(), vars.end(),
+                     [&](const GiNaC::symbol& s) { return v.is_equal(s); });
 }
 
 struct TermSign {
@@ -29,7 +30,8 @@ TermSign term_sign(const GiNaC::ex& t, const SignFacts& f) {
     GiNaC::ex base = x;
     GiNaC::numeric k = 1;
     if (is_a<GiNaC::power>(x)) {
-      if (!is_a<GiNaC::numeric>(x.op(1)) || !GiNaC::ex_to<GiNaC::numeric>(x.op(1)).is_pos_integer()) return false;
+      if (!is_a<GiNaC::numeric>(x.op(1)) || !GiNaC::ex_to<GiNaC::numeric>(x.op(1)).is_pos_integer())
+        return false;
       base = x.op(0), k = GiNaC::ex_to<GiNaC::numeric>(x.op(1));
     }
     if (!is_a<GiNaC::symbol>(base)) return false;

@@ -10,10 +10,14 @@ namespace dc::core {
 namespace {
 
 // A fresh variable of the system; "%" keeps it apart from every name a file can declare.
-GiNaC::symbol fresh(const char* prefix, std::size_t n) { return GiNaC::symbol("%" + std::string(prefix) + std::to_string(n)); }
+GiNaC::symbol fresh(const char* prefix, std::size_t n) {
+  return GiNaC::symbol("%" + std::string(prefix) + std::to_string(n));
+}
 
 // 1/e for printing what a fresh variable stands for; e may be the zero a condition reduced to
-GiNaC::ex reciprocal(const GiNaC::ex& e) { return e.is_zero() ? GiNaC::ex(GiNaC::symbol("undefined")) : 1 / e; }
+GiNaC::ex reciprocal(const GiNaC::ex& e) {
+  return e.is_zero() ? GiNaC::ex(GiNaC::symbol("undefined")) : 1 / e;
+}
 
 struct Builder {
   RealSystem& sys;
@@ -78,7 +82,8 @@ Constraint::Kind premise_kind(Premise::Relation r) {
 void add_premise(Builder& b, const Setting& s, const Premise& p, int index) {
   using R = Premise::Relation;
   std::vector<GiNaC::ex> d;
-  for (std::size_t i = 0; i < p.lhs.c.size(); ++i) d.push_back(s.translate(p.lhs.c[i] - p.rhs.c[i]));
+  for (std::size_t i = 0; i < p.lhs.c.size(); ++i)
+    d.push_back(s.translate(p.lhs.c[i] - p.rhs.c[i]));
   const Constraint::Kind kind = premise_kind(p.relation);
   if (kind == Constraint::Kind::nonzero && d.size() > 1) {
     GiNaC::ex squares = 0;
@@ -107,7 +112,8 @@ RealSystem make_real_system(const Setting& setting, const std::vector<Constraint
     add_premise(b, setting, setting.premises()[i], int(i));
     sys.premise_names_.push_back(setting.premises()[i].name);
   }
-  for (std::size_t k = 0; k < extra.size(); ++k) b.add(extra[k].kind, setting.translate(extra[k].e), -2 - int(k));
+  for (std::size_t k = 0; k < extra.size(); ++k)
+    b.add(extra[k].kind, setting.translate(extra[k].e), -2 - int(k));
   // the relations last: translating the extra constraints may have met new atoms
   for (const auto& r : setting.abstraction().relations()) b.push(r, -1);
   sys.extra_ = extra;
@@ -152,8 +158,8 @@ namespace {
 
 // p = sum c_i g_i, and p > 0 (or p >= 0 with every monomial of p then vanishing, checked one
 // level down with them as generators). Collects the generators with non-zero cofactors.
-bool verify_infeasible(const std::vector<GiNaC::ex>& gens, const SignFacts& facts, const InfeasibilityProof& proof,
-                       std::vector<std::size_t>& used, int depth) {
+bool verify_infeasible(const std::vector<GiNaC::ex>& gens, const SignFacts& facts,
+                       const InfeasibilityProof& proof, std::vector<std::size_t>& used, int depth) {
   if (depth > 4 || proof.cofactors.size() != gens.size()) return false;
   const bool positive = termwise_positive(proof.p, facts);
   if (!positive && !(proof.then && termwise_nonnegative(proof.p, facts))) return false;
@@ -175,7 +181,8 @@ bool verify_infeasible(const std::vector<GiNaC::ex>& gens, const SignFacts& fact
 
 }  // namespace
 
-std::optional<Infeasibility> prove_infeasible(const RealSystem& system, const InfeasibilityProof& proof) {
+std::optional<Infeasibility> prove_infeasible(const RealSystem& system,
+                                              const InfeasibilityProof& proof) {
   std::vector<std::size_t> used;
   if (!verify_infeasible(system.generators_, system.facts_, proof, used, 0)) return std::nullopt;
   Infeasibility why(system.statement_);
@@ -194,11 +201,13 @@ std::optional<Infeasibility> prove_infeasible(const RealSystem& system, const In
 }
 
 std::optional<Theorem> discharge(const Theorem& theorem, const Infeasibility& why) {
-  if (why.constraints().size() != 1 || !why.statement().same(theorem.statement())) return std::nullopt;
+  if (why.constraints().size() != 1 || !why.statement().same(theorem.statement()))
+    return std::nullopt;
   const Constraint& c = why.constraints()[0];
   Theorem t = theorem;
   auto drop = [](std::vector<GiNaC::ex>& v, const GiNaC::ex& e) {
-    const auto it = std::find_if(v.begin(), v.end(), [&](const GiNaC::ex& x) { return GiNaC::expand(x - e).is_zero(); });
+    const auto it = std::find_if(
+        v.begin(), v.end(), [&](const GiNaC::ex& x) { return GiNaC::expand(x - e).is_zero(); });
     if (it == v.end()) return false;
     v.erase(it);
     return true;
@@ -208,9 +217,11 @@ std::optional<Theorem> discharge(const Theorem& theorem, const Infeasibility& wh
                        : c.kind == Constraint::Kind::positive ? drop(t.nonnegative_, -c.e)
                                                               : false;
   if (!dropped) return std::nullopt;
-  t.discharges_.push_back({c.kind == Constraint::Kind::zero, c.kind == Constraint::Kind::zero ? c.e : -c.e, why.premises()});
+  t.discharges_.push_back({c.kind == Constraint::Kind::zero,
+                           c.kind == Constraint::Kind::zero ? c.e : -c.e, why.premises()});
   for (const auto& p : why.premises())
-    if (std::find(t.hypotheses_.begin(), t.hypotheses_.end(), p) == t.hypotheses_.end()) t.hypotheses_.push_back(p);
+    if (std::find(t.hypotheses_.begin(), t.hypotheses_.end(), p) == t.hypotheses_.end())
+      t.hypotheses_.push_back(p);
   return t;
 }
 

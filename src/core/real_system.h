@@ -56,7 +56,8 @@ class RealSystem {
   std::vector<Constraint> extra_;
   std::vector<std::string> premise_names_;
   friend RealSystem make_real_system(const Setting&, const std::vector<Constraint>&);
-  friend std::optional<Infeasibility> prove_infeasible(const RealSystem&, const InfeasibilityProof&);
+  friend std::optional<Infeasibility> prove_infeasible(const RealSystem&,
+                                                       const InfeasibilityProof&);
 };
 
 /// The system of the setting's premises (all of them) and the extra constraints.
@@ -75,8 +76,12 @@ struct InfeasibilityProof {
 /// No real point satisfies the premises it names together with the extra constraints it names.
 class Infeasibility {
  public:
-  const std::vector<std::string>& premises() const { return premises_; }  // whose generators it used
-  const std::vector<Constraint>& constraints() const { return constraints_; }  // the system's extra ones
+  const std::vector<std::string>& premises() const {
+    return premises_;
+  }  // whose generators it used
+  const std::vector<Constraint>& constraints() const {
+    return constraints_;
+  }  // the system's extra ones
   const std::vector<std::size_t>& used_constraints() const { return used_; }
   /// The certificate's p: an expression in the system's variables that the system forces to 0
   /// and that is positive term by term.
@@ -91,7 +96,8 @@ class Infeasibility {
   std::vector<std::string> premises_;
   std::vector<Constraint> constraints_;
   std::vector<std::size_t> used_;
-  friend std::optional<Infeasibility> prove_infeasible(const RealSystem&, const InfeasibilityProof&);
+  friend std::optional<Infeasibility> prove_infeasible(const RealSystem&,
+                                                       const InfeasibilityProof&);
 };
 
 /// Checks the certificate: p = sum c_i g_i by expansion, and p > 0 term by term (or p >= 0
@@ -100,7 +106,8 @@ class Infeasibility {
 /// The monomials of an expanded polynomial, without their coefficients, in its term order.
 std::vector<GiNaC::ex> monomials_of(const GiNaC::ex& p);
 
-std::optional<Infeasibility> prove_infeasible(const RealSystem& system, const InfeasibilityProof& proof);
+std::optional<Infeasibility> prove_infeasible(const RealSystem& system,
+                                              const InfeasibilityProof& proof);
 
 /// The theorem without one of its conditions, which the premises imply: `why` must show that
 /// the premises of the theorem's own statement and the condition's negation, its one extra

@@ -13,7 +13,8 @@ Premise evaluate_premise(const PremiseTerm& p, Domain& domain, const Limits& lim
 
 }  // namespace
 
-Statement state(const TermPtr& lhs, const TermPtr& rhs, const std::vector<PremiseTerm>& premises, const Limits& limits) {
+Statement state(const TermPtr& lhs, const TermPtr& rhs, const std::vector<PremiseTerm>& premises,
+                const Limits& limits) {
   if (!lhs || !rhs) throw std::logic_error("state: a claim without a side");
   auto d = std::make_shared<Statement::Data>();
   d->lhs_term = lhs;
@@ -27,7 +28,8 @@ Statement state(const TermPtr& lhs, const TermPtr& rhs, const std::vector<Premis
 Statement state_order(const TermPtr& lhs, Premise::Relation relation, const TermPtr& rhs,
                       const std::vector<PremiseTerm>& premises, const Limits& limits) {
   if (relation == Premise::Relation::ne) throw std::logic_error("state_order: != is not an order");
-  if (!lhs || !rhs || !lhs->type.is_scalar() || !rhs->type.is_scalar()) throw std::logic_error("state_order: scalar sides");
+  if (!lhs || !rhs || !lhs->type.is_scalar() || !rhs->type.is_scalar())
+    throw std::logic_error("state_order: scalar sides");
   const Statement s = state(lhs, rhs, premises, limits);
   auto d = std::make_shared<Statement::Data>(*s.d_);
   d->relation = relation;

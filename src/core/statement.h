@@ -53,16 +53,18 @@ class Statement {
   };
   explicit Statement(std::shared_ptr<const Data> d) : d_(std::move(d)) {}
   std::shared_ptr<const Data> d_;
-  friend Statement state(const TermPtr&, const TermPtr&, const std::vector<PremiseTerm>&, const Limits&);
+  friend Statement state(const TermPtr&, const TermPtr&, const std::vector<PremiseTerm>&,
+                         const Limits&);
   friend Statement with_premise(const Statement&, const PremiseTerm&, const Limits&);
-  friend Statement state_order(const TermPtr&, Premise::Relation, const TermPtr&, const std::vector<PremiseTerm>&,
-                               const Limits&);
+  friend Statement state_order(const TermPtr&, Premise::Relation, const TermPtr&,
+                               const std::vector<PremiseTerm>&, const Limits&);
   friend struct InstanceRule;  // instance.cpp: a step's statement, its sides not evaluated
 };
 
 /// Evaluates lhs, rhs and the premises, in that order, into one domain. Throws what evaluate
 /// throws (EvalError, LimitError).
-Statement state(const TermPtr& lhs, const TermPtr& rhs, const std::vector<PremiseTerm>& premises, const Limits& limits);
+Statement state(const TermPtr& lhs, const TermPtr& rhs, const std::vector<PremiseTerm>& premises,
+                const Limits& limits);
 
 /// The same for lhs REL rhs with REL one of le, lt, ge, gt (scalar sides); eq as `state`.
 /// Throws std::logic_error for ne or sides that are not scalars.

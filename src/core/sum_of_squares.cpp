@@ -11,12 +11,15 @@ bool positive_rational(const GiNaC::ex& c) {
 }
 
 // a polynomial with rational coefficients in symbols: real wherever its symbols are
-bool real_polynomial(const GiNaC::ex& a) { return GiNaC::expand(a).info(GiNaC::info_flags::rational_polynomial); }
+bool real_polynomial(const GiNaC::ex& a) {
+  return GiNaC::expand(a).info(GiNaC::info_flags::rational_polynomial);
+}
 
 }  // namespace
 
 std::optional<GiNaC::ex> square_sum_for(const GiNaC::ex& p, const ZeroProof& proof) {
-  if (proof.kind != ZeroProof::Kind::squares || proof.which >= proof.squares.size()) return std::nullopt;
+  if (proof.kind != ZeroProof::Kind::squares || proof.which >= proof.squares.size())
+    return std::nullopt;
   GiNaC::ex sum = 0;
   for (const auto& [c, a] : proof.squares) {
     if (!positive_rational(c) || !real_polynomial(a)) return std::nullopt;

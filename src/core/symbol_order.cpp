@@ -15,7 +15,9 @@ bool ByName::operator()(const GiNaC::ex& a, const GiNaC::ex& b) const {
   return a.compare(b) < 0;
 }
 
-void sort_by_name(std::vector<GiNaC::symbol>& vars) { std::sort(vars.begin(), vars.end(), ByName()); }
+void sort_by_name(std::vector<GiNaC::symbol>& vars) {
+  std::sort(vars.begin(), vars.end(), ByName());
+}
 
 void add_symbol(const GiNaC::ex& s, std::vector<GiNaC::symbol>& out) {
   if (std::none_of(out.begin(), out.end(), [&](const GiNaC::symbol& o) { return s.is_equal(o); }))

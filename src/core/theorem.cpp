@@ -17,7 +17,8 @@ std::optional<Theorem> prove_equal(const Statement& statement) {
   for (size_t i = 0; i < lhs.c.size(); ++i) {
     // the fast path for rational functions (FLINT); GiNaC's normal() for everything else
     const auto same = equal_rational_functions(lhs.c[i], rhs.c[i]);
-    if (same ? !*same : !GiNaC::normal(GiNaC::expand(lhs.c[i] - rhs.c[i])).is_zero()) return std::nullopt;
+    if (same ? !*same : !GiNaC::normal(GiNaC::expand(lhs.c[i] - rhs.c[i])).is_zero())
+      return std::nullopt;
   }
   Theorem t(statement);
   t.nonzero_ = nonzero_conditions(statement.domain());
@@ -41,7 +42,9 @@ std::vector<GiNaC::ex> component_differences(const Value& lhs, const Value& rhs)
 // absolute value, a premise's expression, an even power, or a sum or product of such terms.
 bool provably_nonnegative(const GiNaC::ex& u, const Setting& s, std::vector<int>& used) {
   const GiNaC::ex e = GiNaC::expand(u);
-  if (is_a<GiNaC::numeric>(e)) return GiNaC::ex_to<GiNaC::numeric>(e).is_real() && !GiNaC::ex_to<GiNaC::numeric>(e).is_negative();
+  if (is_a<GiNaC::numeric>(e))
+    return GiNaC::ex_to<GiNaC::numeric>(e).is_real() &&
+           !GiNaC::ex_to<GiNaC::numeric>(e).is_negative();
   for (const auto& v : s.nonnegative_variables())
     if (e.is_equal(v)) return true;
   for (size_t i = 0; i < s.nonnegative().size(); ++i)
@@ -49,9 +52,11 @@ bool provably_nonnegative(const GiNaC::ex& u, const Setting& s, std::vector<int>
       used.push_back(s.nonnegative_premise()[i]);
       return true;
     }
-  if (is_a<GiNaC::power>(e) && is_a<GiNaC::numeric>(e.op(1)) && GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_even())
+  if (is_a<GiNaC::power>(e) && is_a<GiNaC::numeric>(e.op(1)) &&
+      GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_even())
     return true;
-  if (is_a<GiNaC::power>(e) && is_a<GiNaC::numeric>(e.op(1)) && GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_pos_integer())
+  if (is_a<GiNaC::power>(e) && is_a<GiNaC::numeric>(e.op(1)) &&
+      GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_pos_integer())
     return provably_nonnegative(e.op(0), s, used);
   if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) {
     std::vector<int> local;
@@ -65,7 +70,8 @@ bool provably_nonnegative(const GiNaC::ex& u, const Setting& s, std::vector<int>
 
 // Checks that p vanishes on the premises' real solutions, per the proof. Records the
 // premises it relied on.
-bool verify_zero(const GiNaC::ex& p, const ZeroProof& proof, const Setting& s, std::vector<int>& used, int depth = 0) {
+bool verify_zero(const GiNaC::ex& p, const ZeroProof& proof, const Setting& s,
+                 std::vector<int>& used, int depth = 0) {
   if (depth > 8) return false;
   switch (proof.kind) {
     case ZeroProof::Kind::ideal: {
@@ -75,10 +81,12 @@ bool verify_zero(const GiNaC::ex& p, const ZeroProof& proof, const Setting& s, s
         if (!lp || !verify_zero(l, *lp, s, used, depth + 1)) return false;
       GiNaC::ex rest = GiNaC::expand(p);
       for (size_t i = 0; i < g.size(); ++i) rest -= proof.cofactors[i] * g[i];
-      for (size_t j = 0; j < proof.lemmas.size(); ++j) rest -= proof.cofactors[g.size() + j] * proof.lemmas[j].first;
+      for (size_t j = 0; j < proof.lemmas.size(); ++j)
+        rest -= proof.cofactors[g.size() + j] * proof.lemmas[j].first;
       if (!GiNaC::expand(rest).is_zero()) return false;
       for (size_t i = 0; i < g.size(); ++i)
-        if (!proof.cofactors[i].is_zero() && s.generator_premise()[i] >= 0) used.push_back(s.generator_premise()[i]);
+        if (!proof.cofactors[i].is_zero() && s.generator_premise()[i] >= 0)
+          used.push_back(s.generator_premise()[i]);
       return true;
     }
     case ZeroProof::Kind::factor: {
@@ -88,13 +96,18 @@ bool verify_zero(const GiNaC::ex& p, const ZeroProof& proof, const Setting& s, s
     }
     case ZeroProof::Kind::sign: {
       const auto& nonneg = s.nonnegative_variables();
-      const bool t_nonneg = std::any_of(nonneg.begin(), nonneg.end(), [&](const GiNaC::symbol& v) { return proof.t.is_equal(v); });
-      if (!proof.sub || !is_a<GiNaC::symbol>(proof.t) || !t_nonneg || proof.u.has(proof.t)) return false;
+      const bool t_nonneg = std::any_of(nonneg.begin(), nonneg.end(), [&](const GiNaC::symbol& v) {
+        return proof.t.is_equal(v);
+      });
+      if (!proof.sub || !is_a<GiNaC::symbol>(proof.t) || !t_nonneg || proof.u.has(proof.t))
+        return false;
       const GiNaC::ex diff = proof.t - proof.u;
       if (!GiNaC::expand(p - diff).is_zero() && !GiNaC::expand(p + diff).is_zero()) return false;
       std::vector<int> local;
       if (!provably_nonnegative(proof.u, s, local)) return false;
-      if (!verify_zero(GiNaC::expand(proof.t * proof.t - proof.u * proof.u), *proof.sub, s, local, depth + 1)) return false;
+      if (!verify_zero(GiNaC::expand(proof.t * proof.t - proof.u * proof.u), *proof.sub, s, local,
+                       depth + 1))
+        return false;
       used.insert(used.end(), local.begin(), local.end());
       return true;
     }
@@ -120,13 +133,14 @@ Setting make_premise_setting(const Statement& statement, const std::vector<GiNaC
   return Setting::build(statement, false, all, also);
 }
 
-Setting Setting::build(const Statement& statement, bool claim, const std::vector<std::size_t>& chosen,
-                       const std::vector<GiNaC::ex>& also) {
+Setting Setting::build(const Statement& statement, bool claim,
+                       const std::vector<std::size_t>& chosen, const std::vector<GiNaC::ex>& also) {
   using R = Premise::Relation;
   std::vector<Premise> premises;
   for (std::size_t i : chosen) premises.push_back(statement.premises().at(i));
   const Value &lhs = statement.lhs(), &rhs = statement.rhs();
-  if (claim && !(lhs.type == rhs.type)) throw std::logic_error("make_setting: the sides' shapes differ");
+  if (claim && !(lhs.type == rhs.type))
+    throw std::logic_error("make_setting: the sides' shapes differ");
   std::vector<GiNaC::ex> all = also;
   if (claim) all = component_differences(lhs, rhs), all.insert(all.end(), also.begin(), also.end());
   for (const auto& p : premises)
@@ -175,8 +189,11 @@ Setting Setting::build(const Statement& statement, bool claim, const std::vector
   return s;
 }
 
-std::optional<Theorem> prove_under_premises(const Setting& setting, const std::vector<ZeroProof>& proofs) {
-  if (setting.statement().relation() != Premise::Relation::eq || proofs.size() != setting.targets().size()) return std::nullopt;
+std::optional<Theorem> prove_under_premises(const Setting& setting,
+                                            const std::vector<ZeroProof>& proofs) {
+  if (setting.statement().relation() != Premise::Relation::eq ||
+      proofs.size() != setting.targets().size())
+    return std::nullopt;
   std::vector<int> used;
   for (size_t k = 0; k < proofs.size(); ++k)
     if (!verify_zero(setting.targets()[k], proofs[k], setting, used)) return std::nullopt;
@@ -195,7 +212,8 @@ std::optional<Theorem> prove_under_premises(const Setting& setting, const std::v
   return t;
 }
 
-Theorem factor_conditions(const Theorem& theorem, const std::vector<std::optional<Factoring>>& proposals) {
+Theorem factor_conditions(const Theorem& theorem,
+                          const std::vector<std::optional<Factoring>>& proposals) {
   Theorem t = theorem;
   t.nonzero_ = split_conditions(theorem.nonzero_, proposals);
   return t;

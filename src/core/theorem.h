@@ -48,7 +48,8 @@ class Setting {
   GiNaC::ex translate(const GiNaC::ex& e) const;
 
  private:
-  Setting(Statement s, const std::vector<GiNaC::ex>& all) : statement_(std::move(s)), abstraction_(all) {}
+  Setting(Statement s, const std::vector<GiNaC::ex>& all)
+      : statement_(std::move(s)), abstraction_(all) {}
   Statement statement_;
   mutable Abstraction abstraction_;  // translate() may add variables for atoms seen later
   std::vector<GiNaC::ex> generators_, targets_, denominators_, nonnegative_;
@@ -103,8 +104,10 @@ class Theorem {
   friend std::optional<Theorem> prove_equal(const Statement&);
   friend std::optional<Theorem> prove_under_premises(const Setting&, const std::vector<ZeroProof>&);
   friend std::optional<Theorem> discharge(const Theorem&, const Infeasibility&);
-  friend std::optional<Theorem> prove_order(const Setting&, const OrderCertificate&);  // core/inequality.h
-  friend std::optional<Theorem> prove_by_cases(const Statement&, const Theorem&, const Theorem&);  // core/cases.h
+  friend std::optional<Theorem> prove_order(const Setting&,
+                                            const OrderCertificate&);  // core/inequality.h
+  friend std::optional<Theorem> prove_by_cases(const Statement&, const Theorem&,
+                                               const Theorem&);  // core/cases.h
   friend struct InstanceRule;  // instance.cpp: a claim cited as an instance
   friend Theorem factor_conditions(const Theorem&, const std::vector<std::optional<Factoring>>&);
 };
@@ -114,15 +117,18 @@ class Theorem {
 std::optional<Theorem> prove_equal(const Statement& statement);
 
 /// The same for two terms without premises, evaluated here.
-std::optional<Theorem> prove_equal(const TermPtr& lhs, const TermPtr& rhs, const Limits& limits = {});
+std::optional<Theorem> prove_equal(const TermPtr& lhs, const TermPtr& rhs,
+                                   const Limits& limits = {});
 
 /// lhs = rhs wherever the setting's premises hold: one ZeroProof per component of lhs - rhs,
 /// each checked against the setting. The theorem names the premises the proofs used; its
 /// conditions are the statement's domain and the denominators the numerators were cleared of.
-std::optional<Theorem> prove_under_premises(const Setting& setting, const std::vector<ZeroProof>& proofs);
+std::optional<Theorem> prove_under_premises(const Setting& setting,
+                                            const std::vector<ZeroProof>& proofs);
 
 /// The same theorem with each condition c != 0 (in the order of nonzero()) split into the
 /// factors its proposal names, where they multiply back to c (domain.h, split_conditions).
-Theorem factor_conditions(const Theorem& theorem, const std::vector<std::optional<Factoring>>& proposals);
+Theorem factor_conditions(const Theorem& theorem,
+                          const std::vector<std::optional<Factoring>>& proposals);
 
 }  // namespace dc::core

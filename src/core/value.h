@@ -21,7 +21,8 @@ struct Value {
     return {Type::vector(), {x, y, z}};
   }
   static Value matrix(unsigned rows, unsigned cols, std::vector<GiNaC::ex> entries) {
-    if (entries.size() != rows * cols) throw std::logic_error("Value::matrix: wrong number of entries");
+    if (entries.size() != rows * cols)
+      throw std::logic_error("Value::matrix: wrong number of entries");
     return {Type::matrix(rows, cols), std::move(entries)};
   }
   static Value quaternion(const GiNaC::ex& w, const GiNaC::ex& x, const GiNaC::ex& y,
@@ -29,8 +30,10 @@ struct Value {
     return {Type::quaternion(), {w, x, y, z}};
   }
 
-  const GiNaC::ex& s() const { return c.at(0); }                           // scalar
-  const GiNaC::ex& at(unsigned r, unsigned col) const { return c.at(r * type.cols + col); }  // matrix
+  const GiNaC::ex& s() const { return c.at(0); }  // scalar
+  const GiNaC::ex& at(unsigned r, unsigned col) const {
+    return c.at(r * type.cols + col);
+  }  // matrix
   GiNaC::ex& at(unsigned r, unsigned col) { return c.at(r * type.cols + col); }
 };
 

@@ -11,14 +11,15 @@ using Entry = std::pair<std::string_view, std::string_view>;
 // Greek letters, lower and upper case: names are ASCII (docs/language.md), and the LaTeX
 // output shows any name as the letter with `notation theta "\theta"`.
 constexpr Entry kGreek[] = {
-    {"\u03B1", "alpha"},  {"\u03B2", "beta"},   {"\u03B3", "gamma"},  {"\u03B4", "delta"},   {"\u03B5", "epsilon"},
-    {"\u03F5", "epsilon"}, {"\u03B6", "zeta"},  {"\u03B7", "eta"},    {"\u03B8", "theta"},   {"\u03D1", "theta"},
-    {"\u03B9", "iota"},   {"\u03BA", "kappa"},  {"\u03BB", "lambda"}, {"\u03BC", "mu"},      {"\u03BD", "nu"},
-    {"\u03BE", "xi"},     {"\u03C0", "pi"},     {"\u03C1", "rho"},    {"\u03C3", "sigma"},   {"\u03C4", "tau"},
-    {"\u03C5", "upsilon"}, {"\u03C6", "phi"},   {"\u03D5", "phi"},    {"\u03C7", "chi"},     {"\u03C8", "psi"},
-    {"\u03C9", "omega"},  {"\u0393", "Gamma"},  {"\u0394", "Delta"},  {"\u0398", "Theta"},   {"\u039B", "Lambda"},
-    {"\u039E", "Xi"},     {"\u03A0", "Pi"},     {"\u03A3", "Sigma"},  {"\u03A6", "Phi"},     {"\u03A8", "Psi"},
-    {"\u03A9", "Omega"},
+    {"\u03B1", "alpha"},   {"\u03B2", "beta"},    {"\u03B3", "gamma"}, {"\u03B4", "delta"},
+    {"\u03B5", "epsilon"}, {"\u03F5", "epsilon"}, {"\u03B6", "zeta"},  {"\u03B7", "eta"},
+    {"\u03B8", "theta"},   {"\u03D1", "theta"},   {"\u03B9", "iota"},  {"\u03BA", "kappa"},
+    {"\u03BB", "lambda"},  {"\u03BC", "mu"},      {"\u03BD", "nu"},    {"\u03BE", "xi"},
+    {"\u03C0", "pi"},      {"\u03C1", "rho"},     {"\u03C3", "sigma"}, {"\u03C4", "tau"},
+    {"\u03C5", "upsilon"}, {"\u03C6", "phi"},     {"\u03D5", "phi"},   {"\u03C7", "chi"},
+    {"\u03C8", "psi"},     {"\u03C9", "omega"},   {"\u0393", "Gamma"}, {"\u0394", "Delta"},
+    {"\u0398", "Theta"},   {"\u039B", "Lambda"},  {"\u039E", "Xi"},    {"\u03A0", "Pi"},
+    {"\u03A3", "Sigma"},   {"\u03A6", "Phi"},     {"\u03A8", "Psi"},   {"\u03A9", "Omega"},
 };
 
 constexpr Entry kSigns[] = {
@@ -67,7 +68,8 @@ constexpr Entry kNames[] = {
     {"hat", "the skew matrix of x is S(x), with S(x)*y = cross(x, y)"},
     {"conjugate", "the conjugate is conj(q)"},
     {"bar", "the conjugate is conj(q)"},
-    {"inverse", "the inverse is inv(q) for a quaternion, inv(M) or M^-1 for a matrix (or 1/q for a scalar)"},
+    {"inverse",
+     "the inverse is inv(q) for a quaternion, inv(M) or M^-1 for a matrix (or 1/q for a scalar)"},
     {"Re", "the scalar part of a quaternion is re(q)"},
     {"Im", "the vector part of a quaternion is vec(q)"},
     {"im", "the vector part of a quaternion is vec(q)"},
@@ -84,16 +86,21 @@ constexpr Entry kNames[] = {
     {"mat", "the matrix of a linear map is matrix_of(e, p)"},
 };
 
-bool starts_expression(std::string_view kind) { return kind == "name" || kind == "number" || kind == "("; }
-bool ends_expression(std::string_view kind) { return kind == "name" || kind == "number" || kind == ")" || kind == "]"; }
+bool starts_expression(std::string_view kind) {
+  return kind == "name" || kind == "number" || kind == "(";
+}
+bool ends_expression(std::string_view kind) {
+  return kind == "name" || kind == "number" || kind == ")" || kind == "]";
+}
 
 }  // namespace
 
 std::string character_hint(std::string_view c) {
   for (const auto& [letter, name] : kGreek)
     if (c.substr(0, letter.size()) == letter)
-      return "write " + std::string(name) + " for " + std::string(letter) + ": names are ASCII; `notation " +
-             std::string(name) + " \"\\" + std::string(name) + "\"` shows it as the letter in LaTeX";
+      return "write " + std::string(name) + " for " + std::string(letter) +
+             ": names are ASCII; `notation " + std::string(name) + " \"\\" + std::string(name) +
+             "\"` shows it as the letter in LaTeX";
   for (const auto& [sign, hint] : kSigns)
     if (c.substr(0, sign.size()) == sign) return std::string(hint);
   return "";
@@ -105,9 +112,11 @@ std::string unknown_name_hint(std::string_view name) {
   return "";
 }
 
-std::vector<std::string> syntax_hints(std::string_view expected, TokenView before2, TokenView before, TokenView found) {
+std::vector<std::string> syntax_hints(std::string_view expected, TokenView before2,
+                                      TokenView before, TokenView found) {
   // x**2
-  if (found.text == "*" && before.text == "*") return {"write x^2 for a power ('**' is not an operator)"};
+  if (found.text == "*" && before.text == "*")
+    return {"write x^2 for a power ('**' is not an operator)"};
   // a == b, a := b
   if (found.text == "=" && before.text == "=") return {"a step is written with a single '='"};
   if (found.text == "=" && before.text == ":") return {"a step is written with '=' (not ':=')"};
@@ -117,7 +126,8 @@ std::vector<std::string> syntax_hints(std::string_view expected, TokenView befor
       return {"for the scalar product write dot(x, y) (or x^T*y): a product needs '*'"};
     std::string hint = "a product needs '*' before '" + std::string(found.text) + "' (S(n)*x, 2*x)";
     if (before.kind == "name" && found.kind == "name")
-      hint += "; a function call needs parentheses: " + std::string(before.text) + "(" + std::string(found.text) + ")";
+      hint += "; a function call needs parentheses: " + std::string(before.text) + "(" +
+              std::string(found.text) + ")";
     return {hint};
   }
   return {};

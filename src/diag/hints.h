@@ -24,7 +24,7 @@ std::string unknown_name_hint(std::string_view name);
 struct TokenView {
   std::string_view kind, text;
 };
-std::vector<std::string> syntax_hints(std::string_view expected, TokenView before2, TokenView before,
-                                      TokenView found);
+std::vector<std::string> syntax_hints(std::string_view expected, TokenView before2,
+                                      TokenView before, TokenView found);
 
 }  // namespace dc::diag

@@ -31,13 +31,16 @@ class BlockExpander final : public sema::Expander {
     const syntax::Expand& block = request.block;
     try {
       if (!request.term.type.is_quaternion())
-        throw ExpandError("'" + print_expr(*block.expr) + "' is a " + sema::type_name(request.term.type) + ", not a quaternion");
+        throw ExpandError("'" + print_expr(*block.expr) + "' is a " +
+                          sema::type_name(request.term.type) + ", not a quaternion");
       for (const Step& s : expand_steps(request.program, *block.expr, {block.target.text}))
         out.steps.push_back(written(s, block.expr->span));
     } catch (const ExpandError& e) {
       out.steps.clear();
       out.error = std::string("cannot expand: ") + e.what();
-      out.notes = {"expand takes a product of quaternions: named quaternions declared as pairs, pure(x), conj(...)"};
+      out.notes = {
+          "expand takes a product of quaternions: named quaternions declared as pairs, pure(x), "
+          "conj(...)"};
     }
     return out;
   }

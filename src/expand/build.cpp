@@ -17,7 +17,8 @@ std::string number_text(const GiNaC::numeric& n) {
 
 // -(a*b) as (-a)*b, which prints as -a*b
 ExprPtr negate_leftmost(const ExprPtr& x) {
-  if (x->kind == K::mul || x->kind == K::div) return mk(x->kind, {negate_leftmost(x->args[0]), x->args[1]});
+  if (x->kind == K::mul || x->kind == K::div)
+    return mk(x->kind, {negate_leftmost(x->args[0]), x->args[1]});
   return mk(K::neg, {x});
 }
 
@@ -37,14 +38,19 @@ ExprPtr mk(K k, std::vector<ExprPtr> args, std::string text) {
   return Expr::make(k, {}, std::move(args), std::move(text));
 }
 ExprPtr name_e(const std::string& n) { return mk(K::name, {}, n); }
-ExprPtr call_e(const std::string& f, std::vector<ExprPtr> args) { return mk(K::call, std::move(args), f); }
+ExprPtr call_e(const std::string& f, std::vector<ExprPtr> args) {
+  return mk(K::call, std::move(args), f);
+}
 ExprPtr mul_e(ExprPtr a, ExprPtr b) { return mk(K::mul, {std::move(a), std::move(b)}); }
 ExprPtr pair_e(ExprPtr s, ExprPtr v) { return mk(K::pair, {std::move(s), std::move(v)}); }
-ExprPtr pow_e(ExprPtr a, int n) { return mk(K::power, {std::move(a), mk(K::number, {}, std::to_string(n))}); }
+ExprPtr pow_e(ExprPtr a, int n) {
+  return mk(K::power, {std::move(a), mk(K::number, {}, std::to_string(n))});
+}
 
 ExprPtr number_e(const GiNaC::numeric& n) {
   if (n.is_integer()) return mk(K::number, {}, number_text(n));
-  return mk(K::div, {mk(K::number, {}, number_text(n.numer())), mk(K::number, {}, number_text(n.denom()))});
+  return mk(K::div,
+            {mk(K::number, {}, number_text(n.numer())), mk(K::number, {}, number_text(n.denom()))});
 }
 
 bool is_zero(const Expr& e) { return e.kind == K::number && sema::parse_number(e.text).is_zero(); }
@@ -53,12 +59,14 @@ ExprPtr strip(const ExprPtr& e) { return e->kind == K::group ? strip(e->args[0])
 ExprPtr negate(const ExprPtr& v) {
   if (is_zero(*v)) return v;
   if (v->kind == K::neg) return v->args[0];
-  const bool loose = v->kind == K::add || v->kind == K::sub || v->kind == K::mul || v->kind == K::div;
+  const bool loose =
+      v->kind == K::add || v->kind == K::sub || v->kind == K::mul || v->kind == K::div;
   return mk(K::neg, {loose ? mk(K::group, {v}) : v});
 }
 
 ExprPtr sum_of(std::vector<Signed> terms) {
-  const auto first_positive = std::find_if(terms.begin(), terms.end(), [](const Signed& t) { return !t.negative; });
+  const auto first_positive =
+      std::find_if(terms.begin(), terms.end(), [](const Signed& t) { return !t.negative; });
   if (first_positive != terms.end()) std::rotate(terms.begin(), first_positive, first_positive + 1);
   ExprPtr out;
   for (const auto& t : terms) {

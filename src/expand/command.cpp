@@ -21,12 +21,14 @@ struct FileProgram {
   sema::Program program;
 };
 
-std::unique_ptr<FileProgram> read_program(const std::string& path, const std::string& text, const check::CheckOptions& options) {
+std::unique_ptr<FileProgram> read_program(const std::string& path, const std::string& text,
+                                          const check::CheckOptions& options) {
   auto f = std::make_unique<FileProgram>(FileProgram{diag::SourceFile(path, text), {}, {}});
   diag::Sink sink;
   f->ast = syntax::parse(f->source, sink);
-  f->program = sema::elaborate(f->ast, f->source, sink, options.unsafe_tex ? sema::TexTrust::trusted : sema::TexTrust::untrusted,
-                               &block_expander());
+  f->program = sema::elaborate(
+      f->ast, f->source, sink,
+      options.unsafe_tex ? sema::TexTrust::trusted : sema::TexTrust::untrusted, &block_expander());
   if (!sink.has_errors()) return f;
   std::string msg = path + " has errors; fix them before expanding in it";
   for (const auto& d : sink.all())
@@ -37,7 +39,8 @@ std::unique_ptr<FileProgram> read_program(const std::string& path, const std::st
 // "expansion", or "expansion2", ... if the name is taken
 std::string free_name(const sema::Program& program) {
   auto taken = [&](const std::string& n) {
-    return std::any_of(program.blocks.begin(), program.blocks.end(), [&](const sema::CheckedBlock& b) { return b.ast->name.text == n; }) ||
+    return std::any_of(program.blocks.begin(), program.blocks.end(),
+                       [&](const sema::CheckedBlock& b) { return b.ast->name.text == n; }) ||
            program.named_value(n) || program.assumption(n, nullptr);
   };
   std::string name = "expansion";
@@ -60,8 +63,9 @@ std::string latex_of(const Outcome& out, const std::string& path, const std::str
 bool all_proved(const Outcome& out, std::size_t generated_steps) {
   const check::BlockResult& r = out.result();
   return !out.checked.bad_input && r.well_typed && r.steps.size() + 1 == generated_steps &&
-         std::all_of(r.steps.begin(), r.steps.end(),
-                     [](const check::StepResult& s) { return s.verdict() == check::Verdict::proved && s.uncited.empty(); });
+         std::all_of(r.steps.begin(), r.steps.end(), [](const check::StepResult& s) {
+           return s.verdict() == check::Verdict::proved && s.uncited.empty();
+         });
 }
 
 }  // namespace

@@ -13,18 +13,18 @@ namespace dc::expand {
 struct Request {
   std::string expr;    // the expression to expand
   std::string target;  // "" or the vector of matrix_of
-  std::string name;    // the block's name; "" picks one that is free ("expansion", "expansion2", ...)
+  std::string name;  // the block's name; "" picks one that is free ("expansion", "expansion2", ...)
   std::string title;
   std::string version;  // derivcheck's, for the LaTeX header comment
 };
 
 struct Outcome {
-  std::string name;        // the block's name
-  std::string block;       // its text, to paste after the file's declarations
-  check::FileResult checked;  // the file with the block appended, checked
+  std::string name;             // the block's name
+  std::string block;            // its text, to paste after the file's declarations
+  check::FileResult checked;    // the file with the block appended, checked
   std::size_t block_index = 0;  // the generated block's verdicts: checked.blocks[block_index]
-  bool proved = false;     // every generated step was proved
-  std::string latex;       // the block's LaTeX fragment, in the file's notation
+  bool proved = false;          // every generated step was proved
+  std::string latex;            // the block's LaTeX fragment, in the file's notation
 
   const check::BlockResult& result() const { return checked.blocks.at(block_index); }
 };

@@ -21,7 +21,8 @@ class Driver {
   Driver(const sema::Program& program, const ExpandOptions& options)
       : types_(program), facts_(program), algebra_(types_, options.target), matrices_(algebra_) {
     const std::string& p = options.target;
-    if (!p.empty() && !types_.vector(*name_e(p))) throw ExpandError("the target '" + p + "' is not a declared vector");
+    if (!p.empty() && !types_.vector(*name_e(p)))
+      throw ExpandError("the target '" + p + "' is not a declared vector");
   }
 
   std::string normal(const Expr& e) {
@@ -37,8 +38,10 @@ class Driver {
     while (pairs.size() > 1) multiply_right_pair(pairs);
     const ScalarSum s = algebra_.scalar(*pairs[0].first);
     const VectorSum v = algebra_.vector(*pairs[0].second);
-    if (algebra_.target().empty()) finish_vector(s, v);
-    else finish_matrix(s, v);
+    if (algebra_.target().empty())
+      finish_vector(s, v);
+    else
+      finish_matrix(s, v);
     return std::move(steps_);
   }
 
@@ -46,8 +49,11 @@ class Driver {
   // the unfold step: every factor as a pair
   std::vector<Pair> unfolded(const ExprPtr& e) {
     const std::vector<ExprPtr> factors = quaternion_factors(e, types_);
-    if (factors.size() < 2) throw ExpandError("expand takes a product of two or more quaternions, such as q*pure(p)*conj(q)");
-    if (!types_.of(*e)) throw ExpandError("'" + print_expr(*e) + "' has errors; derivcheck check says which");
+    if (factors.size() < 2)
+      throw ExpandError(
+          "expand takes a product of two or more quaternions, such as q*pure(p)*conj(q)");
+    if (!types_.of(*e))
+      throw ExpandError("'" + print_expr(*e) + "' has errors; derivcheck check says which");
     std::vector<Pair> pairs;
     std::vector<std::string> said;
     for (const auto& f : factors) pairs.push_back(unfold(f, facts_, said));
@@ -69,7 +75,8 @@ class Driver {
     record(chain(pairs), what);
     if (!more) return;
     auto& [s, v] = pairs.back();
-    ExprPtr s2 = algebra_.print(combine(algebra_.scalar(*s))), v2 = algebra_.print(combine(algebra_.vector(*v)));
+    ExprPtr s2 = algebra_.print(combine(algebra_.scalar(*s))),
+            v2 = algebra_.print(combine(algebra_.vector(*v)));
     if (print_expr(*s2) == print_expr(*s) && print_expr(*v2) == print_expr(*v)) return;
     s = s2, v = v2;
     record(chain(pairs), rule::vector_algebra);
@@ -85,7 +92,8 @@ class Driver {
     VectorSum v2 = cv;
     for (auto& t : v2) t.scalar = facts_.unit_vectors(t.scalar, by);
     v2 = combine(v2);
-    if (!by.empty()) push(pair_e(algebra_.print(s2), algebra_.print(v2)), facts_.unit_rules(by), by);
+    if (!by.empty())
+      push(pair_e(algebra_.print(s2), algebra_.print(v2)), facts_.unit_rules(by), by);
   }
 
   void finish_matrix(const ScalarSum& s, const VectorSum& v) {
@@ -104,22 +112,27 @@ class Driver {
     out = MatrixForm::collect(out);
     std::vector<std::string> cites = assumed;
     for (const auto& b : by) cites.push_back(b);
-    if (!rules.empty()) push(pair_e(algebra_.print(cs), matrices_.print(out)), join(rules, "; "), cites);
+    if (!rules.empty())
+      push(pair_e(algebra_.print(cs), matrices_.print(out)), join(rules, "; "), cites);
   }
 
   // x x^T as S_x^2 + |x|^2 I3, citing the file's claim of it if there is one
-  MatrixSum outer_rewritten(const MatrixSum& ms, std::vector<std::string>& by, std::vector<std::string>& rules) {
+  MatrixSum outer_rewritten(const MatrixSum& ms, std::vector<std::string>& by,
+                            std::vector<std::string>& rules) {
     MatrixSum out;
     const std::string& claim = facts_.outer_claim();
     for (const auto& t : ms) {
       const MatrixMonomial& m = t.matrix;
-      if (m.kind != MatrixMonomial::Kind::outer || !m.row->is_atom() || !m.col->is_atom() || m.row->atom != m.col->atom) {
+      if (m.kind != MatrixMonomial::Kind::outer || !m.row->is_atom() || !m.col->is_atom() ||
+          m.row->atom != m.col->atom) {
         out.push_back(t);
         continue;
       }
       if (!claim.empty()) add_once(by, claim);
-      if (rules.empty()) rules.push_back(std::string(rule::outer) + (claim.empty() ? "" : " (" + claim + ")"));
-      out.push_back({t.coefficient, {MatrixMonomial::Kind::skew2, m.col->atom, m.col->atom, nullptr, nullptr}});
+      if (rules.empty())
+        rules.push_back(std::string(rule::outer) + (claim.empty() ? "" : " (" + claim + ")"));
+      out.push_back({t.coefficient,
+                     {MatrixMonomial::Kind::skew2, m.col->atom, m.col->atom, nullptr, nullptr}});
       ScalarSum norm_part = t.coefficient;
       for (auto& x : norm_part) x = times(x, algebra_.dot(m.row, m.row)[0]);
       out.push_back({norm_part, {MatrixMonomial::Kind::identity, "", "", nullptr, nullptr}});
@@ -151,21 +164,25 @@ class Driver {
 
 }  // namespace
 
-std::vector<Step> expand_steps(const sema::Program& program, const syntax::Expr& e, const ExpandOptions& options) {
+std::vector<Step> expand_steps(const sema::Program& program, const syntax::Expr& e,
+                               const ExpandOptions& options) {
   return Driver(program, options).run(e);
 }
 
-std::string normal_form(const sema::Program& program, const syntax::Expr& e, const ExpandOptions& options) {
+std::string normal_form(const sema::Program& program, const syntax::Expr& e,
+                        const ExpandOptions& options) {
   return Driver(program, options).normal(e);
 }
 
-std::string format_block(const std::vector<Step>& steps, const std::string& name, const std::string& title) {
+std::string format_block(const std::vector<Step>& steps, const std::string& name,
+                         const std::string& title) {
   std::string out = "derivation " + name;
   if (!title.empty()) out += " \"" + title + "\"";
   out += ":\n";
   for (std::size_t i = 0; i < steps.size(); ++i) {
     std::string line = (i == 0 ? "    " : "  = ") + print_expr(*steps[i].expr);
-    for (std::size_t j = 0; j < steps[i].by.size(); ++j) line += (j ? ", " : " by ") + steps[i].by[j];
+    for (std::size_t j = 0; j < steps[i].by.size(); ++j)
+      line += (j ? ", " : " by ") + steps[i].by[j];
     if (!steps[i].rule.empty()) line += "  # " + steps[i].rule;
     out += line + "\n";
   }
@@ -178,7 +195,8 @@ syntax::ExprPtr parse_expression(const std::string& text) {
   const diag::SourceFile src("<expr>", "derivation expand_input:\n" + text + "\n= 0\nend\n");
   diag::Sink sink;
   syntax::File f = syntax::parse(src, sink);
-  if (sink.has_errors() || f.items.size() != 1 || !std::holds_alternative<syntax::Block>(f.items[0])) {
+  if (sink.has_errors() || f.items.size() != 1 ||
+      !std::holds_alternative<syntax::Block>(f.items[0])) {
     std::string msg = "cannot parse the expression '" + text + "'";
     for (const auto& d : sink.all()) msg += "\n" + diag::render(d, src);
     throw ExpandError(msg);

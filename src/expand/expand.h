@@ -20,20 +20,24 @@ struct Step {
 };
 
 struct ExpandOptions {
-  std::string target;  // "" or the vector p of `towards matrix_of p`: bring the vector part to (M) p
+  std::string
+      target;  // "" or the vector p of `towards matrix_of p`: bring the vector part to (M) p
 };
 
 /// The steps from e (steps[0], rule empty) to its expanded form, among the program's names,
 /// declarations, claims and assumptions.
-std::vector<Step> expand_steps(const sema::Program& program, const syntax::Expr& e, const ExpandOptions& options);
+std::vector<Step> expand_steps(const sema::Program& program, const syntax::Expr& e,
+                               const ExpandOptions& options);
 
 /// The vector-algebra normal form of a scalar or vector expression on abstract vectors, like
 /// terms combined, printed (for the rule tests): cross(a, a) -> 0, cross(a, cross(b, c)) ->
 /// dot(a, c)*b - dot(a, b)*c (kept as a x (b x p) towards a target p).
-std::string normal_form(const sema::Program& program, const syntax::Expr& e, const ExpandOptions& options);
+std::string normal_form(const sema::Program& program, const syntax::Expr& e,
+                        const ExpandOptions& options);
 
 /// `derivation NAME "title":` … `end`, one step per line with `# rule` comments.
-std::string format_block(const std::vector<Step>& steps, const std::string& name, const std::string& title);
+std::string format_block(const std::vector<Step>& steps, const std::string& name,
+                         const std::string& title);
 
 /// Parses one expression of the file language (errors: ExpandError with the rendered diagnostics).
 syntax::ExprPtr parse_expression(const std::string& text);

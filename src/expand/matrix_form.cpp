@@ -27,7 +27,8 @@ struct MatrixLess {
 };
 
 bool names_target(const Factor& f, const std::string& p) {
-  return f.kind != Factor::Kind::opaque && std::find(f.names.begin(), f.names.end(), p) != f.names.end();
+  return f.kind != Factor::Kind::opaque &&
+         std::find(f.names.begin(), f.names.end(), p) != f.names.end();
 }
 
 // the factor of s that is a dot or triple product with p, if any
@@ -88,7 +89,8 @@ MatrixTerm MatrixForm::skew_form(const VectorTerm& t) const {
     if (m.l->atom == p) return {negated(ScalarSum{t.scalar}), skew(m.r->atom)};
     fail(t);
   }
-  if (m.l->is_atom() && !m.r->is_atom() && m.r->l->is_atom() && m.r->r->is_atom() && m.r->r->atom == p)
+  if (m.l->is_atom() && !m.r->is_atom() && m.r->l->is_atom() && m.r->r->is_atom() &&
+      m.r->r->atom == p)
     return {{t.scalar}, skew(m.l->atom, m.r->l->atom)};
   fail(t);
 }
@@ -98,11 +100,15 @@ MatrixSum MatrixForm::collect(const MatrixSum& in) {
   std::map<MatrixMonomial, std::size_t, MatrixLess> at;
   for (const auto& t : in) {
     auto [it, fresh] = at.emplace(t.matrix, out.size());
-    if (fresh) out.push_back(t);
-    else out[it->second].coefficient = concat(out[it->second].coefficient, t.coefficient);
+    if (fresh)
+      out.push_back(t);
+    else
+      out[it->second].coefficient = concat(out[it->second].coefficient, t.coefficient);
   }
   for (auto& t : out) t.coefficient = combine(t.coefficient);
-  out.erase(std::remove_if(out.begin(), out.end(), [](const MatrixTerm& t) { return t.coefficient.empty(); }), out.end());
+  out.erase(std::remove_if(out.begin(), out.end(),
+                           [](const MatrixTerm& t) { return t.coefficient.empty(); }),
+            out.end());
   return out;
 }
 
@@ -121,8 +127,10 @@ ExprPtr matrix_e(const MatrixMonomial& m) {
 ExprPtr MatrixForm::print(const MatrixSum& ms) const {
   std::vector<Signed> terms;
   for (const auto& t : ms) {
-    if (t.coefficient.size() == 1) terms.push_back(algebra_.signed_term(t.coefficient[0], {matrix_e(t.matrix)}));
-    else terms.push_back({false, {mk(K::group, {algebra_.print(t.coefficient)}), matrix_e(t.matrix)}});
+    if (t.coefficient.size() == 1)
+      terms.push_back(algebra_.signed_term(t.coefficient[0], {matrix_e(t.matrix)}));
+    else
+      terms.push_back({false, {mk(K::group, {algebra_.print(t.coefficient)}), matrix_e(t.matrix)}});
   }
   if (terms.empty()) return mk(K::number, {}, "0");
   return mul_e(sum_of(terms), name_e(algebra_.target()));

@@ -13,8 +13,8 @@ namespace dc::expand {
 struct MatrixMonomial {
   enum class Kind { identity, skew, skew2, outer };
   Kind kind = Kind::identity;
-  std::string a, b;       // skew: S(a); skew2: S(a) S(b)
-  MonomialPtr col, row;   // outer: col row^T
+  std::string a, b;      // skew: S(a); skew2: S(a) S(b)
+  MonomialPtr col, row;  // outer: col row^T
 };
 
 /// A scalar sum times a matrix monomial (one scalar term until like terms are collected).

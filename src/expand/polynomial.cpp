@@ -7,7 +7,8 @@
 namespace dc::expand {
 
 void check_size(std::size_t terms) {
-  if (terms > kMaxTerms) throw ExpandError("the expansion grows beyond " + std::to_string(kMaxTerms) + " terms");
+  if (terms > kMaxTerms)
+    throw ExpandError("the expansion grows beyond " + std::to_string(kMaxTerms) + " terms");
 }
 
 ScalarTerm times(const ScalarTerm& a, const ScalarTerm& b) {
@@ -30,10 +31,13 @@ ScalarSum combine(const ScalarSum& in) {
   std::map<std::map<Factor, int>, std::size_t> at;
   for (const auto& t : in) {
     auto [it, fresh] = at.emplace(t.powers, out.size());
-    if (fresh) out.push_back(t);
-    else out[it->second].coefficient += t.coefficient;
+    if (fresh)
+      out.push_back(t);
+    else
+      out[it->second].coefficient += t.coefficient;
   }
-  out.erase(std::remove_if(out.begin(), out.end(), [](const ScalarTerm& t) { return t.coefficient.is_zero(); }),
+  out.erase(std::remove_if(out.begin(), out.end(),
+                           [](const ScalarTerm& t) { return t.coefficient.is_zero(); }),
             out.end());
   return out;
 }

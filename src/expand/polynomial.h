@@ -26,7 +26,8 @@ void check_size(std::size_t terms);
 struct Factor {
   enum class Kind { opaque, dot, triple };
   Kind kind = Kind::opaque;
-  std::vector<std::string> names;  // opaque: {the scalar as printed}; dot: {a, b}; triple: {a, b, c}
+  std::vector<std::string>
+      names;  // opaque: {the scalar as printed}; dot: {a, b}; triple: {a, b, c}
 
   friend auto operator<=>(const Factor&, const Factor&) = default;
   friend bool operator==(const Factor&, const Factor&) = default;

@@ -42,7 +42,9 @@ std::string print_expr(const syntax::Expr& e) {
     case K::add: return at_least(*e.args[0], 1) + " + " + at_least(*e.args[1], 2);
     case K::sub: return at_least(*e.args[0], 1) + " - " + at_least(*e.args[1], 2);
     // the parser reads `a*-b` as a*(-b), but a product of a negation reads better bracketed
-    case K::mul: return at_least(*e.args[0], 2) + "*" + at_least(*e.args[1], e.args[1]->kind == K::neg ? 4 : 3);
+    case K::mul:
+      return at_least(*e.args[0], 2) + "*" +
+             at_least(*e.args[1], e.args[1]->kind == K::neg ? 4 : 3);
     case K::div: return at_least(*e.args[0], 2) + "/" + at_least(*e.args[1], 4);
     case K::power: {
       const syntax::Expr& x = *e.args[1];

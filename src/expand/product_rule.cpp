@@ -36,8 +36,9 @@ Pair unfold(const ExprPtr& f, const Facts& facts, std::vector<std::string>& said
   if (f->kind == K::name) {
     const ExprPtr pair = facts.quaternion_pair(f->text);
     if (!pair)
-      throw ExpandError("cannot unfold the quaternion '" + f->text + "': declare it as a pair, e.g. quaternion " + f->text +
-                        " = (" + f->text + "0, w)");
+      throw ExpandError("cannot unfold the quaternion '" + f->text +
+                        "': declare it as a pair, e.g. quaternion " + f->text + " = (" + f->text +
+                        "0, w)");
     add_once(said, f->text + " = " + print_expr(*pair));
     return {pair->args[0], pair->args[1]};
   }
@@ -50,7 +51,8 @@ Pair unfold(const ExprPtr& f, const Facts& facts, std::vector<std::string>& said
     add_once(said, "conj((s, w)) = (s, -w)");
     return {s, negate(v)};
   }
-  throw ExpandError("cannot unfold '" + print_expr(*f) + "': expand knows named quaternions, pure(x), conj(...) and pairs");
+  throw ExpandError("cannot unfold '" + print_expr(*f) +
+                    "': expand knows named quaternions, pure(x), conj(...) and pairs");
 }
 
 Pair product(const Pair& x, const Pair& y) {

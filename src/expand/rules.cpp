@@ -25,7 +25,9 @@ bool is_outer_rhs(const ExprPtr& e, const std::string& x) {
   const ExprPtr skew2 = strip(r->args[0]), norm_term = strip(r->args[1]);
   if (skew2->kind != K::power || !is_number(skew2->args[1], 2)) return false;
   const ExprPtr skew = strip(skew2->args[0]);
-  if (skew->kind != K::call || skew->text != "S" || skew->args.size() != 1 || !is_name(skew->args[0], x)) return false;
+  if (skew->kind != K::call || skew->text != "S" || skew->args.size() != 1 ||
+      !is_name(skew->args[0], x))
+    return false;
   if (norm_term->kind != K::mul || !is_name(norm_term->args[1], "I3")) return false;
   const ExprPtr norm2 = strip(norm_term->args[0]);
   if (norm2->kind != K::power || !is_number(norm2->args[1], 2)) return false;
@@ -35,7 +37,9 @@ bool is_outer_rhs(const ExprPtr& e, const std::string& x) {
 
 // x*x^T = S(x)^2 + |x|^2*I3 for a name x: that name, or ""
 std::string outer_claim_vector(const syntax::Block& b) {
-  if (b.kind != syntax::Block::Kind::claim || b.steps.size() != 2 || b.expect == syntax::Expectation::refuted) return {};
+  if (b.kind != syntax::Block::Kind::claim || b.steps.size() != 2 ||
+      b.expect == syntax::Expectation::refuted)
+    return {};
   const ExprPtr l = strip(b.steps[0].expr);
   if (l->kind != K::mul || strip(l->args[0])->kind != K::name) return {};
   const std::string x = strip(l->args[0])->text;
@@ -48,7 +52,8 @@ std::string outer_claim_vector(const syntax::Block& b) {
 ExprPtr unit_of(const syntax::Relation& r) {
   if (r.kind != syntax::Relation::Kind::eq || !is_number(r.rhs, 1)) return nullptr;
   const ExprPtr l = strip(r.lhs);
-  if (l->kind == K::call && (l->text == "norm2" || l->text == "norm") && l->args.size() == 1) return strip(l->args[0]);
+  if (l->kind == K::call && (l->text == "norm2" || l->text == "norm") && l->args.size() == 1)
+    return strip(l->args[0]);
   if (l->kind == K::bars) return strip(l->args[0]);
   if (l->kind == K::power && strip(l->args[0])->kind == K::bars && is_number(l->args[1], 2))
     return strip(strip(l->args[0])->args[0]);
@@ -74,13 +79,16 @@ Facts::Facts(const sema::Program& program) {
   if (program.ast)
     for (const auto& item : program.ast->items)
       if (const auto* d = std::get_if<syntax::Declaration>(&item))
-        if (d->kind == syntax::Declaration::Kind::quaternion && d->init && strip(d->init)->kind == K::pair)
+        if (d->kind == syntax::Declaration::Kind::quaternion && d->init &&
+            strip(d->init)->kind == K::pair)
           quaternions_[d->names[0].text] = strip(d->init);
   for (const auto& cb : program.blocks)
-    if (cb.ast && outer_claim_.empty() && !outer_claim_vector(*cb.ast).empty()) outer_claim_ = cb.ast->name.text;
+    if (cb.ast && outer_claim_.empty() && !outer_claim_vector(*cb.ast).empty())
+      outer_claim_ = cb.ast->name.text;
   for (const auto& a : program.assumptions)
     if (a.ast)
-      if (const ExprPtr x = unit_of(a.ast->relation); x && x->kind == K::name) units_.push_back({x->text, a.name});
+      if (const ExprPtr x = unit_of(a.ast->relation); x && x->kind == K::name)
+        units_.push_back({x->text, a.name});
 }
 
 ExprPtr Facts::quaternion_pair(const std::string& name) const {

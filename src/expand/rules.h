@@ -19,7 +19,8 @@ inline constexpr const char* on_the_right_pair = " on the right pair";
 inline constexpr const char* vector_algebra =
     "vector algebra: linearity, a x a = 0, a.(a x b) = 0, a x (b x c) = b(a.c) - c(a.b)";
 inline constexpr const char* matrix_form =
-    "vector algebra; matrix form: a x p = S_a p, (a.p)b = b a^T p, c p = c I3 p, a x (b x p) = S_a S_b p; collect (...)p";
+    "vector algebra; matrix form: a x p = S_a p, (a.p)b = b a^T p, c p = c I3 p, a x (b x p) = S_a "
+    "S_b p; collect (...)p";
 inline constexpr const char* combine = "combine like terms";
 inline constexpr const char* outer = "x x^T = S_x^2 + |x|^2 I3";
 

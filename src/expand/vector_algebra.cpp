@@ -33,13 +33,16 @@ VectorSum one(const MonomialPtr& m) { return {{ScalarTerm{}, m}}; }
 
 }  // namespace
 
-MonomialPtr atom_m(const std::string& name) { return std::make_shared<const Monomial>(Monomial{name, nullptr, nullptr}); }
+MonomialPtr atom_m(const std::string& name) {
+  return std::make_shared<const Monomial>(Monomial{name, nullptr, nullptr});
+}
 MonomialPtr cross_m(MonomialPtr a, MonomialPtr b) {
   return std::make_shared<const Monomial>(Monomial{"", std::move(a), std::move(b)});
 }
 
 std::strong_ordering compare(const Monomial& a, const Monomial& b) {
-  if (a.is_atom() != b.is_atom()) return a.is_atom() ? std::strong_ordering::less : std::strong_ordering::greater;
+  if (a.is_atom() != b.is_atom())
+    return a.is_atom() ? std::strong_ordering::less : std::strong_ordering::greater;
   if (a.is_atom()) return a.atom <=> b.atom;
   if (const auto c = compare(*a.l, *b.l); c != 0) return c;
   return compare(*a.r, *b.r);
@@ -67,10 +70,13 @@ VectorSum combine(const VectorSum& in) {
   for (const auto& t : in) {
     auto [m, sign] = canonical(t.monomial);
     auto [it, fresh] = at.emplace(LikeTerm{t.scalar.powers, m}, std::pair{out.size(), sign});
-    if (fresh) out.push_back(t);
-    else out[it->second.first].scalar.coefficient += t.scalar.coefficient * sign * it->second.second;
+    if (fresh)
+      out.push_back(t);
+    else
+      out[it->second.first].scalar.coefficient += t.scalar.coefficient * sign * it->second.second;
   }
-  out.erase(std::remove_if(out.begin(), out.end(), [](const VectorTerm& t) { return t.scalar.coefficient.is_zero(); }),
+  out.erase(std::remove_if(out.begin(), out.end(),
+                           [](const VectorTerm& t) { return t.scalar.coefficient.is_zero(); }),
             out.end());
   return out;
 }
@@ -78,7 +84,8 @@ VectorSum combine(const VectorSum& in) {
 // ---------------- the rules ----------------
 
 ScalarTerm VectorAlgebra::factor(const Factor& f, const ExprPtr& shown) {
-  shown_.emplace(f, shown);  // the first orientation seen is the one printed (dot(p, n) or dot(n, p))
+  shown_.emplace(f,
+                 shown);  // the first orientation seen is the one printed (dot(p, n) or dot(n, p))
   ScalarTerm t;
   t.powers[f] = 1;
   return t;
@@ -90,15 +97,20 @@ ScalarTerm VectorAlgebra::opaque(const Expr& e) {
 
 ScalarSum VectorAlgebra::dot(const MonomialPtr& a, const MonomialPtr& b) {
   if (a->is_atom() && b->is_atom()) {
-    if (a->atom == b->atom) return {factor({Factor::Kind::dot, {a->atom, a->atom}}, pow_e(mk(K::bars, {name_e(a->atom)}), 2))};
+    if (a->atom == b->atom)
+      return {factor({Factor::Kind::dot, {a->atom, a->atom}},
+                     pow_e(mk(K::bars, {name_e(a->atom)}), 2))};
     const auto [lo, hi] = std::minmax(a->atom, b->atom);
-    return {factor({Factor::Kind::dot, {lo, hi}}, call_e("dot", {name_e(a->atom), name_e(b->atom)}))};
+    return {
+        factor({Factor::Kind::dot, {lo, hi}}, call_e("dot", {name_e(a->atom), name_e(b->atom)}))};
   }
   if (!a->is_atom() && b->is_atom()) return dot(b, a);
-  if (a->is_atom() && b->l->is_atom() && b->r->is_atom()) return triple(a->atom, b->l->atom, b->r->atom);
+  if (a->is_atom() && b->l->is_atom() && b->r->is_atom())
+    return triple(a->atom, b->l->atom, b->r->atom);
   if (!a->is_atom() && a->l->is_atom() && a->r->is_atom() && b->l->is_atom() && b->r->is_atom())
     // (a x b).(c x d) = (a.c)(b.d) - (a.d)(b.c)
-    return concat(times(dot(a->l, b->l), dot(a->r, b->r)), negated(times(dot(a->l, b->r), dot(a->r, b->l))));
+    return concat(times(dot(a->l, b->l), dot(a->r, b->r)),
+                  negated(times(dot(a->l, b->r), dot(a->r, b->l))));
   // nested cross products: expand them first
   ScalarSum out;
   for (const auto& x : without_nested_cross(a))
@@ -115,7 +127,9 @@ ScalarSum VectorAlgebra::triple(const std::string& a, const std::string& b, cons
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j + 1 < 3 - i; ++j)
       if (v[j] > v[j + 1]) std::swap(v[j], v[j + 1]), sign = -sign;
-  ScalarTerm t = factor({Factor::Kind::triple, v}, call_e("dot", {name_e(v[0]), call_e("cross", {name_e(v[1]), name_e(v[2])})}));
+  ScalarTerm t =
+      factor({Factor::Kind::triple, v},
+             call_e("dot", {name_e(v[0]), call_e("cross", {name_e(v[1]), name_e(v[2])})}));
   t.coefficient = sign;
   return {t};
 }
@@ -126,7 +140,8 @@ VectorSum VectorAlgebra::without_nested_cross(const MonomialPtr& m) {
   VectorSum out;
   for (const auto& x : without_nested_cross(m->l))
     for (const auto& y : without_nested_cross(m->r))
-      out = concat(out, times(ScalarSum{times(x.scalar, y.scalar)}, cross(x.monomial, y.monomial, false)));
+      out = concat(
+          out, times(ScalarSum{times(x.scalar, y.scalar)}, cross(x.monomial, y.monomial, false)));
   return out;
 }
 
@@ -139,10 +154,12 @@ VectorSum VectorAlgebra::cross(const MonomialPtr& a, const MonomialPtr& b, bool 
 }
 
 // a x (b x c) = b(a.c) - c(a.b); towards p, a x (b x p) is kept for the matrix form S_a S_b p
-VectorSum VectorAlgebra::cross_of_cross(const MonomialPtr& a, const MonomialPtr& b, bool keep_target) {
+VectorSum VectorAlgebra::cross_of_cross(const MonomialPtr& a, const MonomialPtr& b,
+                                        bool keep_target) {
   const bool towards = keep_target && !target_.empty() && b->l->is_atom() && b->r->is_atom();
   if (towards && b->r->atom == target_ && b->l->atom != target_) return one(cross_m(a, b));
-  if (towards && b->l->atom == target_) return {{ScalarTerm{-1, {}}, cross_m(a, cross_m(b->r, b->l))}};
+  if (towards && b->l->atom == target_)
+    return {{ScalarTerm{-1, {}}, cross_m(a, cross_m(b->r, b->l))}};
   return concat(times(dot(a, b->r), one(b->l)), negated(times(dot(a, b->l), one(b->r))));
 }
 
@@ -181,7 +198,8 @@ ScalarSum VectorAlgebra::scalar_power(const Expr& e) {
   const long n = sema::parse_number(x->text).to_long();
   if (n < 0 || n > 8) return {opaque(e)};
   const bool squared_norm = base->kind == K::bars && types_.vector(*base->args[0]) && n % 2 == 0;
-  const ScalarSum b = squared_norm ? scalar(*call_e("dot", {base->args[0], base->args[0]})) : scalar(*base);
+  const ScalarSum b =
+      squared_norm ? scalar(*call_e("dot", {base->args[0], base->args[0]})) : scalar(*base);
   ScalarSum r{ScalarTerm{}};
   for (long i = 0; i < (squared_norm ? n / 2 : n); ++i) r = times(r, b);
   return r;
@@ -230,7 +248,8 @@ VectorSum VectorAlgebra::vector(const Expr& e) {
         VectorSum out;
         for (const auto& x : vector(*e.args[0]))
           for (const auto& y : vector(*e.args[1]))
-            out = concat(out, times(ScalarSum{times(x.scalar, y.scalar)}, cross(x.monomial, y.monomial)));
+            out = concat(
+                out, times(ScalarSum{times(x.scalar, y.scalar)}, cross(x.monomial, y.monomial)));
         return out;
       }
     default: break;
@@ -244,7 +263,8 @@ VectorSum VectorAlgebra::vector(const Expr& e) {
 ExprPtr VectorAlgebra::shown_power(const Factor& f, int n) const {
   const ExprPtr& shown = shown_.at(f);
   if (n == 1) return shown;
-  if (f.kind == Factor::Kind::dot && f.names[0] == f.names[1]) return pow_e(mk(K::bars, {name_e(f.names[0])}), 2 * n);
+  if (f.kind == Factor::Kind::dot && f.names[0] == f.names[1])
+    return pow_e(mk(K::bars, {name_e(f.names[0])}), 2 * n);
   if (n < 0) return mk(K::power, {shown, mk(K::neg, {mk(K::number, {}, std::to_string(-n))})});
   return pow_e(shown, n);
 }

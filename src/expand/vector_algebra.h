@@ -48,7 +48,8 @@ VectorSum combine(const VectorSum& in);
 /// written, to print it that way.
 class VectorAlgebra {
  public:
-  VectorAlgebra(const Types& types, std::string target) : types_(types), target_(std::move(target)) {}
+  VectorAlgebra(const Types& types, std::string target)
+      : types_(types), target_(std::move(target)) {}
 
   ScalarSum scalar(const Expr& e);
   VectorSum vector(const Expr& e);

@@ -60,11 +60,14 @@ struct Arith<GiNaC::numeric> {
 template <class T>
 struct Ball {
   T mid{}, rad{};
-  bool ok = true;  // false: no real value here (root of a negative, division by a ball around 0, overflow)
+  bool ok =
+      true;  // false: no real value here (root of a negative, division by a ball around 0, overflow)
 
   static Ball bad() { return Ball{T(0), T(0), false}; }
   /// A number known to the precision of T: rounded once on the way in.
-  static Ball rounded(const T& v) { return Ball{v, Arith<T>::abs(v) * Arith<T>::unit() + Arith<T>::tiny(), Arith<T>::finite(v)}; }
+  static Ball rounded(const T& v) {
+    return Ball{v, Arith<T>::abs(v) * Arith<T>::unit() + Arith<T>::tiny(), Arith<T>::finite(v)};
+  }
   /// A number that T holds exactly (0, 1, small integers).
   static Ball exact(const T& v) { return Ball{v, T(0), true}; }
   bool finite() const { return ok && Arith<T>::finite(mid) && Arith<T>::finite(rad); }
@@ -98,7 +101,8 @@ Ball<T> operator*(const Ball<T>& a, const Ball<T>& b) {
   using A = Arith<T>;
   if (!a.ok || !b.ok) return Ball<T>::bad();
   const T m = a.mid * b.mid;
-  const T r = A::abs(a.mid) * b.rad + A::abs(b.mid) * a.rad + a.rad * b.rad + A::unit() * A::abs(m) + A::tiny();
+  const T r = A::abs(a.mid) * b.rad + A::abs(b.mid) * a.rad + a.rad * b.rad +
+              A::unit() * A::abs(m) + A::tiny();
   return {m, r, true};
 }
 

@@ -12,8 +12,8 @@ using A = Arith<numeric>;
 
 // f monotone on [lo_dom, hi_dom] (the ball clipped to it: the exact value lies in the domain,
 // or GiNaC would not have produced a real number): the image of the ball's ends bounds f.
-BigBall monotone(const BigBall& a, const std::function<numeric(const numeric&)>& f, const numeric* lo_dom,
-                 const numeric* hi_dom) {
+BigBall monotone(const BigBall& a, const std::function<numeric(const numeric&)>& f,
+                 const numeric* lo_dom, const numeric* hi_dom) {
   if (!a.ok) return BigBall::bad();
   numeric lo = a.mid - a.rad, hi = a.mid + a.rad, m = a.mid;
   if (lo_dom) {
@@ -36,8 +36,9 @@ BigBall power(const BigBall& base, const numeric& e) {
     const numeric n = GiNaC::abs(e);
     if (!n.is_pos_integer() && !n.is_zero()) return BigBall::bad();
     if (n > numeric(1 << 20)) return BigBall::bad();  // not a value a sample point produces
-    return power_by_squaring(b, static_cast<unsigned long>(n.to_long()), [](const BigBall& x, const BigBall& y) { return x * y; },
-                             [] { return BigBall::exact(1); });
+    return power_by_squaring(
+        b, static_cast<unsigned long>(n.to_long()),
+        [](const BigBall& x, const BigBall& y) { return x * y; }, [] { return BigBall::exact(1); });
   }
   if ((e * 2).is_integer()) return power(sqrt(base), e * 2);  // x^(k/2) = sqrt(x)^k
   return BigBall::bad();
@@ -50,16 +51,24 @@ BigBall function(const GiNaC::function& f, const BigBall& a) {
   if (name == "cos") return cos(a);
   if (name == "tan") return tan(a);
   if (name == "abs") return abs(a);
-  if (name == "exp") return monotone(a, [](const numeric& x) { return GiNaC::exp(x); }, nullptr, nullptr);
-  if (name == "atan") return monotone(a, [](const numeric& x) { return GiNaC::atan(x); }, nullptr, nullptr);
+  if (name == "exp")
+    return monotone(
+        a, [](const numeric& x) { return GiNaC::exp(x); }, nullptr, nullptr);
+  if (name == "atan")
+    return monotone(
+        a, [](const numeric& x) { return GiNaC::atan(x); }, nullptr, nullptr);
   if (name == "log") {
     if (!(a.mid - a.rad > zero)) return BigBall::bad();  // no bound near the pole
-    return monotone(a, [](const numeric& x) { return GiNaC::log(x); }, nullptr, nullptr);
+    return monotone(
+        a, [](const numeric& x) { return GiNaC::log(x); }, nullptr, nullptr);
   }
-  if (name == "asin") return monotone(a, [](const numeric& x) { return GiNaC::asin(x); }, &minus_one, &one);
+  if (name == "asin")
+    return monotone(
+        a, [](const numeric& x) { return GiNaC::asin(x); }, &minus_one, &one);
   if (name == "acos") {
     // decreasing: negate to use the increasing form
-    const BigBall r = monotone(a, [](const numeric& x) { return -GiNaC::acos(x); }, &minus_one, &one);
+    const BigBall r = monotone(
+        a, [](const numeric& x) { return -GiNaC::acos(x); }, &minus_one, &one);
     return -r;
   }
   return BigBall::bad();
@@ -93,7 +102,8 @@ BigBall ball_of(const ex& e) {
     if (!is_a<numeric>(e.op(1))) return BigBall::bad();
     return power(ball_of(e.op(0)), GiNaC::ex_to<numeric>(e.op(1)));
   }
-  if (is_a<GiNaC::function>(e) && e.nops() == 1) return function(GiNaC::ex_to<GiNaC::function>(e), ball_of(e.op(0)));
+  if (is_a<GiNaC::function>(e) && e.nops() == 1)
+    return function(GiNaC::ex_to<GiNaC::function>(e), ball_of(e.op(0)));
   return BigBall::bad();
 }
 

@@ -89,7 +89,8 @@ class BallEvaluator {
   static V cross(const V& x, const V& y) {
     const auto& a = x.c;
     const auto& b = y.c;
-    return matrix(3, 1, {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]});
+    return matrix(
+        3, 1, {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]});
   }
   static V skew(const V& x) {
     const auto& a = x.c;
@@ -107,7 +108,8 @@ class BallEvaluator {
     if (m.rows == 1) return a[0];
     if (m.rows == 2) return a[0] * a[3] - a[1] * a[2];
     if (m.rows != 3) return B::bad();
-    return a[0] * (a[4] * a[8] - a[5] * a[7]) - a[1] * (a[3] * a[8] - a[5] * a[6]) + a[2] * (a[3] * a[7] - a[4] * a[6]);
+    return a[0] * (a[4] * a[8] - a[5] * a[7]) - a[1] * (a[3] * a[8] - a[5] * a[6]) +
+           a[2] * (a[3] * a[7] - a[4] * a[6]);
   }
   static V transpose(const V& m) {
     std::vector<B> c;
@@ -120,20 +122,26 @@ class BallEvaluator {
     const unsigned long k = static_cast<unsigned long>(n < 0 ? -n : n);
     if (base.quaternion) {
       const V b = n < 0 ? scaled(inverse(sum_of_squares(base)), conj(base)) : base;
-      return power_by_squaring(b, k, hamilton, [] { return quaternion({B::exact(1), B::exact(0), B::exact(0), B::exact(0)}); });
+      return power_by_squaring(b, k, hamilton, [] {
+        return quaternion({B::exact(1), B::exact(0), B::exact(0), B::exact(0)});
+      });
     }
     if (base.rows == 1 && base.cols == 1) {
       const B b = n < 0 ? inverse(base.c[0]) : base.c[0];
-      return scalar(power_by_squaring(b, k, [](const B& x, const B& y) { return x * y; }, [] { return B::exact(1); }));
+      return scalar(power_by_squaring(
+          b, k, [](const B& x, const B& y) { return x * y; }, [] { return B::exact(1); }));
     }
-    if (n < 0) return matrix(base.rows, base.cols, std::vector<B>(base.c.size(), B::bad()));  // not in the language
+    if (n < 0)
+      return matrix(base.rows, base.cols,
+                    std::vector<B>(base.c.size(), B::bad()));  // not in the language
     return power_by_squaring(base, k, matmul, [&] { return identity(base.rows); });
   }
 
   V compute(const core::Term& t) {
     const auto& a = t.args;
     switch (t.op) {
-      case Op::number: return scalar(B::rounded(Arith<T>::from(GiNaC::ex_to<GiNaC::numeric>(t.atom))));
+      case Op::number:
+        return scalar(B::rounded(Arith<T>::from(GiNaC::ex_to<GiNaC::numeric>(t.atom))));
       case Op::pi: return scalar(B::rounded(Arith<T>::pi()));
       case Op::symbol: return scalar(point_.at(t.atom));
       case Op::vector_lit: return matrix(3, 1, {sc(a[0]), sc(a[1]), sc(a[2])});
@@ -270,7 +278,8 @@ class BallEvaluator {
   static V quaternion_exp(const V& q) {
     const B ew = monotone(q.c[0], Fn::exp);
     bool zero = true;
-    for (int i = 1; i < 4; ++i) zero = zero && q.c[i].ok && q.c[i].mid == T(0) && q.c[i].rad == T(0);
+    for (int i = 1; i < 4; ++i)
+      zero = zero && q.c[i].ok && q.c[i].mid == T(0) && q.c[i].rad == T(0);
     if (zero) return quaternion({ew, B::exact(T(0)), B::exact(T(0)), B::exact(T(0))});
     const B r = sqrt(q.c[1] * q.c[1] + q.c[2] * q.c[2] + q.c[3] * q.c[3]);
     const B k = ew * sin(r) * inverse(r);
@@ -278,7 +287,8 @@ class BallEvaluator {
   }
   static V quaternion_log(const V& q) {
     const B nq = sqrt(sum_of_squares(q));
-    const B k = monotone(q.c[0] * inverse(nq), Fn::acos) * inverse(sqrt(q.c[1] * q.c[1] + q.c[2] * q.c[2] + q.c[3] * q.c[3]));
+    const B k = monotone(q.c[0] * inverse(nq), Fn::acos) *
+                inverse(sqrt(q.c[1] * q.c[1] + q.c[2] * q.c[2] + q.c[3] * q.c[3]));
     return quaternion({monotone(nq, Fn::log), k * q.c[1], k * q.c[2], k * q.c[3]});
   }
 
@@ -308,6 +318,7 @@ BallValue<T> evaluate_ball(const core::Term& t, const BallPoint<T>& at) {
 }
 
 template BallValue<double> evaluate_ball(const core::Term&, const BallPoint<double>&);
-template BallValue<GiNaC::numeric> evaluate_ball(const core::Term&, const BallPoint<GiNaC::numeric>&);
+template BallValue<GiNaC::numeric> evaluate_ball(const core::Term&,
+                                                 const BallPoint<GiNaC::numeric>&);
 
 }  // namespace dc::numeric

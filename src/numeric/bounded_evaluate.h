@@ -38,6 +38,7 @@ template <class T>
 BallValue<T> evaluate_ball(const core::Term& t, const BallPoint<T>& at);
 
 extern template BallValue<double> evaluate_ball(const core::Term&, const BallPoint<double>&);
-extern template BallValue<GiNaC::numeric> evaluate_ball(const core::Term&, const BallPoint<GiNaC::numeric>&);
+extern template BallValue<GiNaC::numeric> evaluate_ball(const core::Term&,
+                                                        const BallPoint<GiNaC::numeric>&);
 
 }  // namespace dc::numeric

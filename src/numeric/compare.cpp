@@ -11,7 +11,8 @@ std::vector<double> evalf_at(const core::Value& v, const Point& at) {
   std::vector<double> out;
   for (const auto& e : v.c) {
     const GiNaC::ex f = GiNaC::evalf(e.subs(subs));
-    if (!is_a<GiNaC::numeric>(f)) throw std::runtime_error("evalf_at: not a number after substitution");
+    if (!is_a<GiNaC::numeric>(f))
+      throw std::runtime_error("evalf_at: not a number after substitution");
     const GiNaC::numeric n = GiNaC::ex_to<GiNaC::numeric>(f);
     if (!n.is_real()) return std::vector<double>(v.c.size(), NAN);
     out.push_back(n.to_double());

@@ -15,6 +15,7 @@ std::vector<double> evalf_at(const core::Value& v, const Point& at);
 double max_relative_difference(const std::vector<double>& a, const std::vector<double>& b);
 
 /// The exact value at the point agrees with the twin's value to the tolerance.
-bool agrees(const core::Value& exact, const NumValue& twin, const Point& at, double tolerance = 1e-9);
+bool agrees(const core::Value& exact, const NumValue& twin, const Point& at,
+            double tolerance = 1e-9);
 
 }  // namespace dc::numeric

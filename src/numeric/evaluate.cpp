@@ -11,7 +11,9 @@ namespace {
 
 using core::Op;
 
-Eigen::Vector3d as_vector(const NumValue& v) { return Eigen::Vector3d(v.m(0, 0), v.m(1, 0), v.m(2, 0)); }
+Eigen::Vector3d as_vector(const NumValue& v) {
+  return Eigen::Vector3d(v.m(0, 0), v.m(1, 0), v.m(2, 0));
+}
 
 NumValue from_vector(const Eigen::Vector3d& x) { return NumValue::matrix(Mat(x)); }
 
@@ -21,7 +23,9 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& x) {
   return s;
 }
 
-Eigen::Quaterniond quat(double w, const Eigen::Vector3d& v) { return to_eigen({w, v.x(), v.y(), v.z()}); }
+Eigen::Quaterniond quat(double w, const Eigen::Vector3d& v) {
+  return to_eigen({w, v.x(), v.y(), v.z()});
+}
 
 NumValue scaled(double s, const NumValue& v) {
   if (v.type.is_quaternion()) return NumValue::quaternion(Eigen::Quaterniond(v.q.coeffs() * s));
@@ -29,7 +33,8 @@ NumValue scaled(double s, const NumValue& v) {
 }
 
 NumValue combine(const NumValue& a, const NumValue& b, double sign) {
-  if (a.type.is_quaternion()) return NumValue::quaternion(Eigen::Quaterniond(a.q.coeffs() + sign * b.q.coeffs()));
+  if (a.type.is_quaternion())
+    return NumValue::quaternion(Eigen::Quaterniond(a.q.coeffs() + sign * b.q.coeffs()));
   return NumValue::matrix(a.m + sign * b.m);
 }
 
@@ -72,7 +77,8 @@ class Evaluator {
       case Op::scale: return scaled(sc(a[0]), eval(*a[1]));
       case Op::div: return scaled(1 / sc(a[1]), eval(*a[0]));
       case Op::matmul: return NumValue::matrix(eval(*a[0]).m * eval(*a[1]).m);
-      case Op::hamilton: return NumValue::quaternion(eval(*a[0]).q * eval(*a[1]).q);  // Eigen's Hamilton product
+      case Op::hamilton:
+        return NumValue::quaternion(eval(*a[0]).q * eval(*a[1]).q);  // Eigen's Hamilton product
       case Op::power: return power(eval(*a[0]), t.n);
       case Op::transpose: return NumValue::matrix(eval(*a[0]).m.transpose());
       case Op::dot: return NumValue::scalar(as_vector(eval(*a[0])).dot(as_vector(eval(*a[1]))));
@@ -136,7 +142,8 @@ class Evaluator {
 
   // component n in the exact path's order: w, x, y, z of a quaternion; row-major entries
   static NumValue entry(const NumValue& x, long n) {
-    if (x.type.is_quaternion()) return NumValue::scalar(from_eigen(x.q)[static_cast<std::size_t>(n)]);
+    if (x.type.is_quaternion())
+      return NumValue::scalar(from_eigen(x.q)[static_cast<std::size_t>(n)]);
     const long cols = x.m.cols();
     return NumValue::scalar(x.m(n / cols, n % cols));
   }
@@ -144,7 +151,8 @@ class Evaluator {
   // exp and log of a quaternion from their series' closed forms, in doubles (Eigen has neither)
   static Eigen::Quaterniond quaternion_exp(const Eigen::Quaterniond& q) {
     const double r = q.vec().norm(), ew = std::exp(q.w());
-    const Eigen::Vector3d v = r == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(q.vec() * (std::sin(r) / r));
+    const Eigen::Vector3d v =
+        r == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(q.vec() * (std::sin(r) / r));
     return quat(ew * std::cos(r), ew * v);
   }
   static Eigen::Quaterniond quaternion_log(const Eigen::Quaterniond& q) {

@@ -22,7 +22,8 @@ struct NumValue {
   }
   static NumValue matrix(const Mat& m) {
     if (m.rows() == 1 && m.cols() == 1) return scalar(m(0, 0));
-    return {core::Type::matrix(unsigned(m.rows()), unsigned(m.cols())), m, Eigen::Quaterniond::Identity()};
+    return {core::Type::matrix(unsigned(m.rows()), unsigned(m.cols())), m,
+            Eigen::Quaterniond::Identity()};
   }
   static NumValue quaternion(const Eigen::Quaterniond& q) {
     return {core::Type::quaternion(), Mat(0, 0), q};

@@ -27,7 +27,8 @@ std::vector<GiNaC::symbol> symbols_of_step(const core::Term& lhs, const core::Te
 // Both sides at one admissible point, compared (component c of each side by a(c), b(c)):
 // folds the point into the result. No allocation: this runs a million times.
 template <class A, class B>
-void record(SpotResult& r, std::size_t components, const A& a, const B& b, const std::vector<double>& point) {
+void record(SpotResult& r, std::size_t components, const A& a, const B& b,
+            const std::vector<double>& point) {
   double abs_diff = 0;
   bool worse = r.points == 0;
   for (std::size_t c = 0; c < components; ++c) {
@@ -53,13 +54,15 @@ void record(SpotResult& r, std::size_t components, const A& a, const B& b, const
 }
 
 // The lanes' values by the tree walk, for steps the tape does not compile.
-void tree_walk(SpotResult& r, const core::Term& lhs, const core::Term& rhs, const std::vector<std::vector<double>>& lanes) {
+void tree_walk(SpotResult& r, const core::Term& lhs, const core::Term& rhs,
+               const std::vector<std::vector<double>>& lanes) {
   for (const auto& x : lanes) {
     Point p;
     for (std::size_t i = 0; i < r.symbols.size(); ++i) p[r.symbols[i]] = x[i];
     const std::vector<double> a = evaluate(lhs, p).components(), b = evaluate(rhs, p).components();
     if (a.size() != b.size()) throw std::logic_error("spot: the sides of a step differ in shape");
-    record(r, a.size(), [&](std::size_t c) { return a[c]; }, [&](std::size_t c) { return b[c]; }, x);
+    record(
+        r, a.size(), [&](std::size_t c) { return a[c]; }, [&](std::size_t c) { return b[c]; }, x);
   }
 }
 
@@ -95,14 +98,16 @@ void compare_batch(SpotResult& r, TapeRunner& runner, unsigned n, std::size_t co
     }
     // the largest differences do not depend on the order of the components: storage order
     const double *a = runner.raw(0, i), *b = runner.raw(1, i);
-    record(r, components, [&](std::size_t c) { return a[c]; }, [&](std::size_t c) { return b[c]; }, lanes[i]);
+    record(
+        r, components, [&](std::size_t c) { return a[c]; }, [&](std::size_t c) { return b[c]; },
+        lanes[i]);
   }
 }
 
 }  // namespace
 
-SpotResult spot_step(const core::Term& lhs, const core::Term& rhs, const std::vector<SpotCondition>& conditions,
-                     const SpotOptions& options) {
+SpotResult spot_step(const core::Term& lhs, const core::Term& rhs,
+                     const std::vector<SpotCondition>& conditions, const SpotOptions& options) {
   SpotResult r;
   // the tape's inputs are the symbols to draw even for the tree walk: the same points either way
   const auto compiled = Tape::compile({&lhs, &rhs});
@@ -110,7 +115,8 @@ SpotResult spot_step(const core::Term& lhs, const core::Term& rhs, const std::ve
   r.tape = tape != nullptr;
   std::optional<SpotSampler> sampler;
   try {
-    sampler.emplace(compiled ? compiled->inputs() : symbols_of_step(lhs, rhs), conditions, options.seed);
+    sampler.emplace(compiled ? compiled->inputs() : symbols_of_step(lhs, rhs), conditions,
+                    options.seed);
   } catch (const std::invalid_argument& e) {
     r.error = e.what();
     return r;
@@ -135,7 +141,8 @@ SpotResult spot_step(const core::Term& lhs, const core::Term& rhs, const std::ve
   const auto start = std::chrono::steady_clock::now();
   const auto past_budget = [&] {
     return options.seconds > 0 &&
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.seconds;
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+               options.seconds;
   };
   while (r.points < options.points && r.drawn < max_draws) {
     if (past_budget()) {
@@ -143,9 +150,12 @@ SpotResult spot_step(const core::Term& lhs, const core::Term& rhs, const std::ve
       break;
     }
     const unsigned want = std::min(batch, options.points - r.points);
-    const unsigned n = draw_batch(r, *sampler, want, max_draws, lanes, runner ? &*runner : nullptr, column);
-    if (runner) compare_batch(r, *runner, n, components, lanes);
-    else tree_walk(r, lhs, rhs, {lanes.begin(), lanes.begin() + n});
+    const unsigned n =
+        draw_batch(r, *sampler, want, max_draws, lanes, runner ? &*runner : nullptr, column);
+    if (runner)
+      compare_batch(r, *runner, n, components, lanes);
+    else
+      tree_walk(r, lhs, rhs, {lanes.begin(), lanes.begin() + n});
   }
   return r;
 }

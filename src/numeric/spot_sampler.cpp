@@ -25,7 +25,8 @@ int index_of(const std::vector<GiNaC::symbol>& v, const GiNaC::ex& s) {
 }
 
 // The components of x when x is a vector (or quaternion) of distinct plain symbols.
-std::optional<std::vector<int>> symbol_components(const core::Term& x, const std::vector<GiNaC::symbol>& symbols) {
+std::optional<std::vector<int>> symbol_components(const core::Term& x,
+                                                  const std::vector<GiNaC::symbol>& symbols) {
   std::vector<const core::Term*> parts;
   if (x.op == Op::vector_lit) {
     for (const auto& a : x.args) parts.push_back(a.get());
@@ -65,12 +66,14 @@ bool disjoint(const std::vector<int>& a, const std::vector<int>& b) {
 
 }  // namespace
 
-SpotSampler::SpotSampler(std::vector<GiNaC::symbol> symbols, const std::vector<SpotCondition>& conditions, std::uint64_t seed)
+SpotSampler::SpotSampler(std::vector<GiNaC::symbol> symbols,
+                         const std::vector<SpotCondition>& conditions, std::uint64_t seed)
     : symbols_(std::move(symbols)), rng_(seed) {
   std::vector<const core::Term*> sides;
   for (const auto& c : conditions) {
     for (const core::Term* t : {c.lhs.get(), c.rhs.get()}) {
-      if (!Tape::compile({t})) throw std::invalid_argument("assumption '" + c.name + "' cannot be evaluated numerically");
+      if (!Tape::compile({t}))
+        throw std::invalid_argument("assumption '" + c.name + "' cannot be evaluated numerically");
       for (const auto& s : core::symbols_of(*t))
         if (index_of(symbols_, s) < 0) symbols_.push_back(s);
       sides.push_back(t);
@@ -82,9 +85,11 @@ SpotSampler::SpotSampler(std::vector<GiNaC::symbol> symbols, const std::vector<S
   for (const auto& s : tape_->inputs()) tape_input_.push_back(index_of(symbols_, s));
   std::vector<int> locked;
   for (std::size_t i = 0; i < conditions.size(); ++i)
-    if (conditions[i].rel == SpotCondition::Rel::eq && !construct(conditions[i], locked)) solved_.push_back(int(i));
+    if (conditions[i].rel == SpotCondition::Rel::eq && !construct(conditions[i], locked))
+      solved_.push_back(int(i));
   for (const int i : solved_)
-    for (const core::Term* t : {conditions[std::size_t(i)].lhs.get(), conditions[std::size_t(i)].rhs.get()})
+    for (const core::Term* t :
+         {conditions[std::size_t(i)].lhs.get(), conditions[std::size_t(i)].rhs.get()})
       for (const auto& s : core::symbols_of(*t)) {
         const int k = index_of(symbols_, s);
         bool skip = false;
@@ -99,11 +104,13 @@ SpotSampler::SpotSampler(std::vector<GiNaC::symbol> symbols, const std::vector<S
 // An equation of a shape with a direct construction: a sphere, or orthogonality. The symbols
 // it places are locked: a later construction may not move them.
 bool SpotSampler::construct(const SpotCondition& c, std::vector<int>& locked) {
-  for (const auto& [f, k] : {std::pair{c.lhs.get(), c.rhs.get()}, std::pair{c.rhs.get(), c.lhs.get()}}) {
+  for (const auto& [f, k] :
+       {std::pair{c.lhs.get(), c.rhs.get()}, std::pair{c.rhs.get(), c.lhs.get()}}) {
     const auto value = constant_value(*k);
     if (!value) continue;
     // |x|^2 = r, dot(x, x) = r, |x| = r: a sphere
-    const bool square = f->op == Op::norm2 || (f->op == Op::dot && f->args[0].get() == f->args[1].get());
+    const bool square =
+        f->op == Op::norm2 || (f->op == Op::dot && f->args[0].get() == f->args[1].get());
     if ((square || f->op == Op::norm) && *value > 0 && std::isfinite(*value)) {
       const auto vars = symbol_components(*f->args[0], symbols_);
       if (vars && disjoint(*vars, locked)) {
@@ -114,7 +121,8 @@ bool SpotSampler::construct(const SpotCondition& c, std::vector<int>& locked) {
     }
     // dot(x, y) = 0 for vectors of distinct symbols: y orthogonal to x
     if (f->op == Op::dot && *value == 0) {
-      const auto a = symbol_components(*f->args[0], symbols_), b = symbol_components(*f->args[1], symbols_);
+      const auto a = symbol_components(*f->args[0], symbols_),
+                 b = symbol_components(*f->args[1], symbols_);
       if (a && b && disjoint(*a, *b)) {
         orthogonal_.push_back({*a, *b});
         locked.insert(locked.end(), a->begin(), a->end());
@@ -171,13 +179,17 @@ void SpotSampler::place_sphere(const Sphere& s, std::vector<double>& x) {
 
 // y -= (x.y / x.x) x, keeping |y| where y is on a sphere.
 bool SpotSampler::orthogonalise(const Orthogonal& o, std::vector<double>& x) {
-  auto at = [&](const std::vector<int>& v, std::size_t i) -> double& { return x[std::size_t(v[i])]; };
+  auto at = [&](const std::vector<int>& v, std::size_t i) -> double& {
+    return x[std::size_t(v[i])];
+  };
   double ab = 0, aa = 0, bb = 0;
-  for (std::size_t i = 0; i < o.a.size(); ++i) ab += at(o.a, i) * at(o.b, i), aa += at(o.a, i) * at(o.a, i), bb += at(o.b, i) * at(o.b, i);
+  for (std::size_t i = 0; i < o.a.size(); ++i)
+    ab += at(o.a, i) * at(o.b, i), aa += at(o.a, i) * at(o.a, i), bb += at(o.b, i) * at(o.b, i);
   if (aa < 1e-6) return false;
   const double radius = std::sqrt(bb);
   double nb = 0;
-  for (std::size_t i = 0; i < o.a.size(); ++i) at(o.b, i) -= ab / aa * at(o.a, i), nb += at(o.b, i) * at(o.b, i);
+  for (std::size_t i = 0; i < o.a.size(); ++i)
+    at(o.b, i) -= ab / aa * at(o.a, i), nb += at(o.b, i) * at(o.b, i);
   if (nb < 1e-6) return false;
   for (const auto& s : spheres_)
     if (s.vars == o.b)
@@ -186,7 +198,8 @@ bool SpotSampler::orthogonalise(const Orthogonal& o, std::vector<double>& x) {
 }
 
 void SpotSampler::load(TapeRunner& r, const std::vector<double>& x, unsigned lane) {
-  for (std::size_t k = 0; k < tape_input_.size(); ++k) r.input(k)[lane] = x[std::size_t(tape_input_[k])];
+  for (std::size_t k = 0; k < tape_input_.size(); ++k)
+    r.input(k)[lane] = x[std::size_t(tape_input_[k])];
 }
 
 // Gauss-Newton on the remaining equations over their free symbols, with central differences:
@@ -202,7 +215,8 @@ bool SpotSampler::newton(std::vector<double>& x) {
       const auto k = std::size_t(newton_vars_[j]);
       h[j] = 1e-7 * std::max(1.0, std::fabs(x[k]));
       for (std::size_t t = 0; t < tape_input_.size(); ++t)
-        if (std::size_t(tape_input_[t]) == k) r.input(t)[2 * j + 1] += h[j], r.input(t)[2 * j + 2] -= h[j];
+        if (std::size_t(tape_input_[t]) == k)
+          r.input(t)[2 * j + 1] += h[j], r.input(t)[2 * j + 2] -= h[j];
     }
     r.run(unsigned(2 * n + 1));
     std::vector<double> g, rows;
@@ -210,12 +224,14 @@ bool SpotSampler::newton(std::vector<double>& x) {
     for (const int i : solved_) {
       const unsigned comps = Tape::components(tape_->outputs()[std::size_t(2 * i)].shape);
       for (unsigned c = 0; c < comps; ++c) {
-        const double l = r.component(std::size_t(2 * i), c, 0), rr = r.component(std::size_t(2 * i + 1), c, 0);
+        const double l = r.component(std::size_t(2 * i), c, 0),
+                     rr = r.component(std::size_t(2 * i + 1), c, 0);
         g.push_back(l - rr);
         worst = std::max(worst, std::fabs(l - rr) / std::max({1.0, std::fabs(l), std::fabs(rr)}));
         for (std::size_t j = 0; j < n; ++j) {
           const auto d = [&](unsigned lane) {
-            return r.component(std::size_t(2 * i), c, lane) - r.component(std::size_t(2 * i + 1), c, lane);
+            return r.component(std::size_t(2 * i), c, lane) -
+                   r.component(std::size_t(2 * i + 1), c, lane);
           };
           rows.push_back((d(unsigned(2 * j + 1)) - d(unsigned(2 * j + 2))) / (2 * h[j]));
         }
@@ -223,8 +239,10 @@ bool SpotSampler::newton(std::vector<double>& x) {
     }
     if (!std::isfinite(worst)) return false;
     if (worst <= kConverged) return true;
-    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(rows.data(), Eigen::Index(g.size()), Eigen::Index(n));
-    const Eigen::VectorXd dx = J.completeOrthogonalDecomposition().solve(-Eigen::Map<const Eigen::VectorXd>(g.data(), Eigen::Index(g.size())));
+    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>
+        J(rows.data(), Eigen::Index(g.size()), Eigen::Index(n));
+    const Eigen::VectorXd dx = J.completeOrthogonalDecomposition().solve(
+        -Eigen::Map<const Eigen::VectorXd>(g.data(), Eigen::Index(g.size())));
     if (!dx.allFinite()) return false;
     for (std::size_t j = 0; j < n; ++j) x[std::size_t(newton_vars_[j])] += dx[Eigen::Index(j)];
   }

@@ -29,7 +29,8 @@ class SpotSampler {
  public:
   /// Points for these symbols (the step's and the conditions'). Throws std::invalid_argument
   /// when a condition is not something the tape can evaluate (the message names it).
-  SpotSampler(std::vector<GiNaC::symbol> symbols, const std::vector<SpotCondition>& conditions, std::uint64_t seed);
+  SpotSampler(std::vector<GiNaC::symbol> symbols, const std::vector<SpotCondition>& conditions,
+              std::uint64_t seed);
 
   const std::vector<GiNaC::symbol>& symbols() const { return symbols_; }
   /// Fills `values` (one per symbol) with the next candidate; false if it is not admissible.
@@ -53,12 +54,12 @@ class SpotSampler {
 
   std::vector<GiNaC::symbol> symbols_;
   std::vector<SpotCondition::Rel> rels_;
-  std::optional<Tape> tape_;  // both sides of every condition, in order
+  std::optional<Tape> tape_;     // both sides of every condition, in order
   std::vector<int> tape_input_;  // tape input -> index into symbols_
   std::vector<Sphere> spheres_;
   std::vector<Orthogonal> orthogonal_;
-  std::vector<int> solved_;      // conditions left to Gauss-Newton
-  std::vector<int> newton_vars_; // their free symbols
+  std::vector<int> solved_;       // conditions left to Gauss-Newton
+  std::vector<int> newton_vars_;  // their free symbols
   std::optional<TapeRunner> check_, jacobian_;
   Xoshiro256 rng_;
 };

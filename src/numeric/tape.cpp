@@ -24,7 +24,9 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& x) {
   return s;
 }
 
-Eigen::Quaterniond quat(double w, const Eigen::Vector3d& v) { return to_eigen({w, v.x(), v.y(), v.z()}); }
+Eigen::Quaterniond quat(double w, const Eigen::Vector3d& v) {
+  return to_eigen({w, v.x(), v.y(), v.z()});
+}
 
 // The tree walk's value of a 3x3 matrix, aligned as it is inside a NumValue.
 NumValue dynamic(const Eigen::Matrix3d& m) { return NumValue::matrix(Mat(m)); }
@@ -116,16 +118,33 @@ void TapeRunner::execute(const Instr& in, unsigned lanes) {
     case Code::s_sub: LANES S(o)[i] = S(in.a)[i] - S(in.b)[i]; break;
     case Code::s_neg: LANES S(o)[i] = S(in.a)[i] * -1.0; break;
     case Code::s_mul: LANES S(o)[i] = S(in.a)[i] * S(in.b)[i]; break;
-    case Code::s_div: LANES { flag(i, std::fabs(S(in.b)[i]) < kNonzero); S(o)[i] = S(in.a)[i] * (1 / S(in.b)[i]); } break;
+    case Code::s_div:
+      LANES {
+        flag(i, std::fabs(S(in.b)[i]) < kNonzero);
+        S(o)[i] = S(in.a)[i] * (1 / S(in.b)[i]);
+      }
+      break;
     case Code::s_pow:
       LANES {
         if (in.n < 0) flag(i, std::fabs(S(in.a)[i]) < kNonzero);
         S(o)[i] = std::pow(S(in.a)[i], double(in.n));
       }
       break;
-    case Code::s_sincos: LANES ::sincos(S(in.a)[i], &S(o)[i], &S(in.b)[i]); break;  // glibc's sin and cos, in one call
-    case Code::s_tan: LANES { flag(i, std::fabs(std::cos(S(in.a)[i])) < kNonzero); S(o)[i] = std::tan(S(in.a)[i]); } break;
-    case Code::s_sqrt: LANES { flag(i, S(in.a)[i] < kNonnegative); S(o)[i] = std::sqrt(S(in.a)[i]); } break;
+    case Code::s_sincos:
+      LANES ::sincos(S(in.a)[i], &S(o)[i], &S(in.b)[i]);
+      break;  // glibc's sin and cos, in one call
+    case Code::s_tan:
+      LANES {
+        flag(i, std::fabs(std::cos(S(in.a)[i])) < kNonzero);
+        S(o)[i] = std::tan(S(in.a)[i]);
+      }
+      break;
+    case Code::s_sqrt:
+      LANES {
+        flag(i, S(in.a)[i] < kNonnegative);
+        S(o)[i] = std::sqrt(S(in.a)[i]);
+      }
+      break;
     case Code::s_abs: LANES S(o)[i] = std::fabs(S(in.a)[i]); break;
     case Code::s_normalize:
       LANES {
@@ -143,34 +162,60 @@ void TapeRunner::execute(const Instr& in, unsigned lanes) {
     case Code::q_norm: LANES S(o)[i] = Q(in.a)[i].norm(); break;
     case Code::q_norm2: LANES S(o)[i] = Q(in.a)[i].squaredNorm(); break;
     case Code::det: LANES S(o)[i] = dynamic(M(in.a)[i]).m.determinant(); break;
-    case Code::trace: LANES S(o)[i] = dynamic(M(in.a)[i]).m.trace(); break;  // summed as the tree walk sums
+    case Code::trace:
+      LANES S(o)[i] = dynamic(M(in.a)[i]).m.trace();
+      break;  // summed as the tree walk sums
     case Code::q_re: LANES S(o)[i] = Q(in.a)[i].w(); break;
-    case Code::v_lit: LANES V(o)[i] = Eigen::Vector3d(S(lit[0])[i], S(lit[1])[i], S(lit[2])[i]); break;
+    case Code::v_lit:
+      LANES V(o)[i] = Eigen::Vector3d(S(lit[0])[i], S(lit[1])[i], S(lit[2])[i]);
+      break;
     case Code::v_add: LANES V(o)[i] = V(in.a)[i] + V(in.b)[i]; break;
     case Code::v_sub: LANES V(o)[i] = V(in.a)[i] - V(in.b)[i]; break;
     case Code::v_neg: LANES V(o)[i] = V(in.a)[i] * -1.0; break;
     case Code::v_scale: LANES V(o)[i] = V(in.b)[i] * S(in.a)[i]; break;
-    case Code::v_div: LANES { flag(i, std::fabs(S(in.b)[i]) < kNonzero); V(o)[i] = V(in.a)[i] * (1 / S(in.b)[i]); } break;
+    case Code::v_div:
+      LANES {
+        flag(i, std::fabs(S(in.b)[i]) < kNonzero);
+        V(o)[i] = V(in.a)[i] * (1 / S(in.b)[i]);
+      }
+      break;
 #ifdef DERIVCHECK_SABOTAGE_TWIN
     // sabotage, built only in tests/unit/twin: the twin's cross product with its sign flipped
     case Code::v_cross: LANES V(o)[i] = V(in.b)[i].cross(V(in.a)[i]); break;
 #else
     case Code::v_cross: LANES V(o)[i] = V(in.a)[i].cross(V(in.b)[i]); break;
 #endif
-    case Code::v_normalize: LANES { flag(i, V(in.a)[i].squaredNorm() < kNonzero); V(o)[i] = V(in.a)[i].normalized(); } break;
+    case Code::v_normalize:
+      LANES {
+        flag(i, V(in.a)[i].squaredNorm() < kNonzero);
+        V(o)[i] = V(in.a)[i].normalized();
+      }
+      break;
     case Code::v_copy: LANES V(o)[i] = V(in.a)[i]; break;
     case Code::mv_mul: LANES V(o)[i] = mul(M(in.a)[i], V(in.b)[i]); break;
     case Code::rm_mul: LANES V(o)[i] = row_mul(V(in.a)[i], M(in.b)[i]); break;
     case Code::q_vec: LANES V(o)[i] = Q(in.a)[i].vec(); break;
     case Code::m_lit:
-      LANES for (unsigned r = 0; r < 3; ++r) for (unsigned c = 0; c < 3; ++c) M(o)[i](r, c) = S(lit[r * 3 + c])[i];
+      LANES for (unsigned r = 0; r < 3; ++r) for (unsigned c = 0; c < 3; ++c) M(o)[i](r, c) =
+          S(lit[r * 3 + c])[i];
       break;
-    case Code::m_cols: LANES { M(o)[i].col(0) = V(in.a)[i]; M(o)[i].col(1) = V(in.b)[i]; M(o)[i].col(2) = V(in.c)[i]; } break;
+    case Code::m_cols:
+      LANES {
+        M(o)[i].col(0) = V(in.a)[i];
+        M(o)[i].col(1) = V(in.b)[i];
+        M(o)[i].col(2) = V(in.c)[i];
+      }
+      break;
     case Code::m_add: LANES M(o)[i] = M(in.a)[i] + M(in.b)[i]; break;
     case Code::m_sub: LANES M(o)[i] = M(in.a)[i] - M(in.b)[i]; break;
     case Code::m_neg: LANES M(o)[i] = M(in.a)[i] * -1.0; break;
     case Code::m_scale: LANES M(o)[i] = M(in.b)[i] * S(in.a)[i]; break;
-    case Code::m_div: LANES { flag(i, std::fabs(S(in.b)[i]) < kNonzero); M(o)[i] = M(in.a)[i] * (1 / S(in.b)[i]); } break;
+    case Code::m_div:
+      LANES {
+        flag(i, std::fabs(S(in.b)[i]) < kNonzero);
+        M(o)[i] = M(in.a)[i] * (1 / S(in.b)[i]);
+      }
+      break;
     case Code::m_mul: LANES M(o)[i] = mul(M(in.a)[i], M(in.b)[i]); break;
     case Code::m_transpose: LANES M(o)[i] = M(in.a)[i].transpose(); break;
     case Code::m_skew: LANES M(o)[i] = skew(V(in.a)[i]); break;
@@ -190,12 +235,19 @@ void TapeRunner::execute(const Instr& in, unsigned lanes) {
       }
       break;
     case Code::q_pair: LANES Q(o)[i] = quat(S(in.a)[i], V(in.b)[i]); break;
-    case Code::q_add: LANES Q(o)[i] = Eigen::Quaterniond(Q(in.a)[i].coeffs() + Q(in.b)[i].coeffs()); break;
-    case Code::q_sub: LANES Q(o)[i] = Eigen::Quaterniond(Q(in.a)[i].coeffs() - Q(in.b)[i].coeffs()); break;
+    case Code::q_add:
+      LANES Q(o)[i] = Eigen::Quaterniond(Q(in.a)[i].coeffs() + Q(in.b)[i].coeffs());
+      break;
+    case Code::q_sub:
+      LANES Q(o)[i] = Eigen::Quaterniond(Q(in.a)[i].coeffs() - Q(in.b)[i].coeffs());
+      break;
     case Code::q_neg: LANES Q(o)[i] = Eigen::Quaterniond(Q(in.a)[i].coeffs() * -1.0); break;
     case Code::q_scale: LANES Q(o)[i] = Eigen::Quaterniond(Q(in.b)[i].coeffs() * S(in.a)[i]); break;
     case Code::q_div:
-      LANES { flag(i, std::fabs(S(in.b)[i]) < kNonzero); Q(o)[i] = Eigen::Quaterniond(Q(in.a)[i].coeffs() * (1 / S(in.b)[i])); }
+      LANES {
+        flag(i, std::fabs(S(in.b)[i]) < kNonzero);
+        Q(o)[i] = Eigen::Quaterniond(Q(in.a)[i].coeffs() * (1 / S(in.b)[i]));
+      }
       break;
     case Code::q_mul: LANES Q(o)[i] = Q(in.a)[i] * Q(in.b)[i]; break;  // Eigen's Hamilton product
     case Code::q_pow:
@@ -207,11 +259,21 @@ void TapeRunner::execute(const Instr& in, unsigned lanes) {
         Q(o)[i] = r;
       }
       break;
-    case Code::q_normalize: LANES { flag(i, Q(in.a)[i].squaredNorm() < kNonzero); Q(o)[i] = Q(in.a)[i].normalized(); } break;
+    case Code::q_normalize:
+      LANES {
+        flag(i, Q(in.a)[i].squaredNorm() < kNonzero);
+        Q(o)[i] = Q(in.a)[i].normalized();
+      }
+      break;
     case Code::q_pure: LANES Q(o)[i] = quat(0, V(in.a)[i]); break;
     case Code::q_promote: LANES Q(o)[i] = quat(S(in.a)[i], Eigen::Vector3d::Zero()); break;
     case Code::q_conj: LANES Q(o)[i] = Q(in.a)[i].conjugate(); break;
-    case Code::q_inv: LANES { flag(i, Q(in.a)[i].squaredNorm() < kNonzero); Q(o)[i] = Q(in.a)[i].inverse(); } break;
+    case Code::q_inv:
+      LANES {
+        flag(i, Q(in.a)[i].squaredNorm() < kNonzero);
+        Q(o)[i] = Q(in.a)[i].inverse();
+      }
+      break;
 #undef LANES
   }
 }

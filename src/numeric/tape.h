@@ -35,8 +35,8 @@ struct Instr {
   Code code;
   Reg out;
   std::uint32_t a = 0, b = 0, c = 0;  // operand registers (their files follow from the code)
-  std::uint32_t lit = 0;              // literals: index of the first component in Tape::literal_args_
-  long n = 0;                         // exponent of a power
+  std::uint32_t lit = 0;  // literals: index of the first component in Tape::literal_args_
+  long n = 0;             // exponent of a power
 };
 
 class Tape {
@@ -58,8 +58,8 @@ class Tape {
   friend class TapeCompiler;
   friend class TapeRunner;
   std::vector<GiNaC::symbol> inputs_;
-  std::vector<std::uint32_t> input_regs_;  // their scalar registers
-  std::vector<Instr> program_;         // run for every batch, in order
+  std::vector<std::uint32_t> input_regs_;                    // their scalar registers
+  std::vector<Instr> program_;                               // run for every batch, in order
   std::vector<std::pair<std::uint32_t, double>> constants_;  // scalar registers set once
   std::vector<std::uint32_t> identities_;                    // matrix registers set to I3 once
   std::vector<std::uint32_t> literal_args_;                  // scalar registers of literals

@@ -52,7 +52,8 @@ class TapeCompiler {
   Reg term(const core::Term& t, const Env& env, Memo& memo) {
     if (auto it = memo.find(&t); it != memo.end()) return it->second;
     const Reg r = compute(t, env, memo);
-    if (shape_of(t.type) != r.shape && !(t.type.is_scalar() && r.shape == Shape::scalar)) throw Unsupported{};
+    if (shape_of(t.type) != r.shape && !(t.type.is_scalar() && r.shape == Shape::scalar))
+      throw Unsupported{};
     memo.emplace(&t, r);
     return r;
   }
@@ -60,8 +61,8 @@ class TapeCompiler {
  private:
   Reg fresh(Shape s) { return {s, tape_.count_[file_of(s)]++}; }
 
-  Reg emit(Code code, Shape out, std::uint32_t a = 0, std::uint32_t b = 0, std::uint32_t c = 0, long n = 0,
-           const std::vector<std::uint32_t>& lit = {}) {
+  Reg emit(Code code, Shape out, std::uint32_t a = 0, std::uint32_t b = 0, std::uint32_t c = 0,
+           long n = 0, const std::vector<std::uint32_t>& lit = {}) {
     std::vector<std::int64_t> key{std::int64_t(code), std::int64_t(out), a, b, c, n};
     key.insert(key.end(), lit.begin(), lit.end());
     if (auto it = cse_.find(key); it != cse_.end()) return it->second;
@@ -93,7 +94,8 @@ class TapeCompiler {
   Reg symbol(const GiNaC::ex& s, const Env& env) {
     if (auto it = env.find(s); it != env.end()) return it->second;
     const GiNaC::symbol& sym = GiNaC::ex_to<GiNaC::symbol>(s);
-    if (const int i = tape_.input_index(sym); i >= 0) return {Shape::scalar, tape_.input_regs_[std::size_t(i)]};
+    if (const int i = tape_.input_index(sym); i >= 0)
+      return {Shape::scalar, tape_.input_regs_[std::size_t(i)]};
     const Reg r = fresh(Shape::scalar);
     tape_.inputs_.push_back(sym);
     tape_.input_regs_.push_back(r.index);
@@ -136,24 +138,32 @@ class TapeCompiler {
         throw Unsupported{};
       }
       case Op::pair: return emit(Code::q_pair, out, arg(0).index, vector_arg(arg(1)).index);
-      case Op::add: return binary({Code::s_add, Code::v_add, Code::m_add, Code::q_add}, arg(0), arg(1), out);
-      case Op::sub: return binary({Code::s_sub, Code::v_sub, Code::m_sub, Code::q_sub}, arg(0), arg(1), out);
-      case Op::neg: return emit(pick({Code::s_neg, Code::v_neg, Code::m_neg, Code::q_neg}, arg(0).shape), out, arg(0).index);
+      case Op::add:
+        return binary({Code::s_add, Code::v_add, Code::m_add, Code::q_add}, arg(0), arg(1), out);
+      case Op::sub:
+        return binary({Code::s_sub, Code::v_sub, Code::m_sub, Code::q_sub}, arg(0), arg(1), out);
+      case Op::neg:
+        return emit(pick({Code::s_neg, Code::v_neg, Code::m_neg, Code::q_neg}, arg(0).shape), out,
+                    arg(0).index);
       case Op::scale: {
         const Reg s = scalar_arg(arg(0)), x = arg(1);
         if (x.shape == Shape::scalar) return emit(Code::s_mul, out, x.index, s.index);
-        return emit(pick({Code::s_mul, Code::v_scale, Code::m_scale, Code::q_scale}, x.shape), out, s.index, x.index);
+        return emit(pick({Code::s_mul, Code::v_scale, Code::m_scale, Code::q_scale}, x.shape), out,
+                    s.index, x.index);
       }
       case Op::div: {
         const Reg x = arg(0), s = scalar_arg(arg(1));
-        return emit(pick({Code::s_div, Code::v_div, Code::m_div, Code::q_div}, x.shape), out, x.index, s.index);
+        return emit(pick({Code::s_div, Code::v_div, Code::m_div, Code::q_div}, x.shape), out,
+                    x.index, s.index);
       }
       case Op::matmul: return matmul(arg(0), arg(1), out);
-      case Op::hamilton: return emit(Code::q_mul, out, quaternion_arg(arg(0)).index, quaternion_arg(arg(1)).index);
+      case Op::hamilton:
+        return emit(Code::q_mul, out, quaternion_arg(arg(0)).index, quaternion_arg(arg(1)).index);
       case Op::power: {
         const Reg b = arg(0);
         if (b.shape == Shape::row || b.shape == Shape::vector) throw Unsupported{};
-        return emit(pick({Code::s_pow, Code::s_pow, Code::m_pow, Code::q_pow}, b.shape), out, b.index, 0, 0, t.n);
+        return emit(pick({Code::s_pow, Code::s_pow, Code::m_pow, Code::q_pow}, b.shape), out,
+                    b.index, 0, 0, t.n);
       }
       case Op::transpose: {
         const Reg x = arg(0);
@@ -163,19 +173,27 @@ class TapeCompiler {
         throw Unsupported{};
       }
       case Op::dot: return emit(Code::dot, out, vector_arg(arg(0)).index, vector_arg(arg(1)).index);
-      case Op::cross: return emit(Code::v_cross, out, vector_arg(arg(0)).index, vector_arg(arg(1)).index);
+      case Op::cross:
+        return emit(Code::v_cross, out, vector_arg(arg(0)).index, vector_arg(arg(1)).index);
       case Op::skew: return emit(Code::m_skew, out, vector_arg(arg(0)).index);
       case Op::normalize:
-        return emit(pick({Code::s_normalize, Code::v_normalize, Code::m_normalize, Code::q_normalize}, arg(0).shape), out, arg(0).index);
+        return emit(
+            pick({Code::s_normalize, Code::v_normalize, Code::m_normalize, Code::q_normalize},
+                 arg(0).shape),
+            out, arg(0).index);
       case Op::pure: return emit(Code::q_pure, out, vector_arg(arg(0)).index);
       case Op::promote: return emit(Code::q_promote, out, scalar_arg(arg(0)).index);
       case Op::conj: return emit(Code::q_conj, out, quaternion_arg(arg(0)).index);
       case Op::inv: return emit(Code::q_inv, out, quaternion_arg(arg(0)).index);
       case Op::re: return emit(Code::q_re, out, quaternion_arg(arg(0)).index);
       case Op::vec: return emit(Code::q_vec, out, quaternion_arg(arg(0)).index);
-      case Op::norm: return emit(pick({Code::s_abs, Code::v_norm, Code::m_norm, Code::q_norm}, arg(0).shape), out, arg(0).index);
+      case Op::norm:
+        return emit(pick({Code::s_abs, Code::v_norm, Code::m_norm, Code::q_norm}, arg(0).shape),
+                    out, arg(0).index);
       case Op::norm2:
-        return emit(pick({Code::s_norm2, Code::v_norm2, Code::m_norm2, Code::q_norm2}, arg(0).shape), out, arg(0).index);
+        return emit(
+            pick({Code::s_norm2, Code::v_norm2, Code::m_norm2, Code::q_norm2}, arg(0).shape), out,
+            arg(0).index);
       case Op::det: return emit(Code::det, out, matrix_arg(arg(0)).index);
       case Op::trace: return emit(Code::trace, out, matrix_arg(arg(0)).index);
       case Op::identity:
@@ -216,11 +234,16 @@ class TapeCompiler {
 
   // The matrix products the shapes allow: 3x3 3x3, 3x3 3x1, 1x3 3x3, 1x3 3x1, 3x1 1x3.
   Reg matmul(Reg x, Reg y, Shape out) {
-    if (x.shape == Shape::matrix && y.shape == Shape::matrix) return emit(Code::m_mul, out, x.index, y.index);
-    if (x.shape == Shape::matrix && y.shape == Shape::vector) return emit(Code::mv_mul, out, x.index, y.index);
-    if (x.shape == Shape::row && y.shape == Shape::matrix) return emit(Code::rm_mul, out, x.index, y.index);
-    if (x.shape == Shape::row && y.shape == Shape::vector) return emit(Code::dot, out, x.index, y.index);
-    if (x.shape == Shape::vector && y.shape == Shape::row) return emit(Code::m_outer, out, x.index, y.index);
+    if (x.shape == Shape::matrix && y.shape == Shape::matrix)
+      return emit(Code::m_mul, out, x.index, y.index);
+    if (x.shape == Shape::matrix && y.shape == Shape::vector)
+      return emit(Code::mv_mul, out, x.index, y.index);
+    if (x.shape == Shape::row && y.shape == Shape::matrix)
+      return emit(Code::rm_mul, out, x.index, y.index);
+    if (x.shape == Shape::row && y.shape == Shape::vector)
+      return emit(Code::dot, out, x.index, y.index);
+    if (x.shape == Shape::vector && y.shape == Shape::row)
+      return emit(Code::m_outer, out, x.index, y.index);
     throw Unsupported{};
   }
 

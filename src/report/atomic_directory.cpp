@@ -58,7 +58,8 @@ void check_names(const std::vector<NamedContents>& files, const fs::path& report
   for (const auto& f : files) {
     if (f.name.empty() || f.name == "." || f.name == ".." || f.name.find('/') != std::string::npos)
       throw WriteError(reported_as / f.name, "not a plain file name");
-    if (!seen.insert(f.name).second) throw WriteError(reported_as / f.name, "two files of the same name");
+    if (!seen.insert(f.name).second)
+      throw WriteError(reported_as / f.name, "two files of the same name");
   }
 }
 
@@ -73,9 +74,11 @@ std::string foreign_message(const std::vector<fs::path>& foreign) {
 /// then missing for a moment, but never mixed.
 void exchange(const fs::path& fresh, const fs::path& target, const fs::path& reported_as) {
   if (::renameat2(AT_FDCWD, fresh.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) return;
-  if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP) throw WriteError(reported_as, errno_text(errno));
+  if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP)
+    throw WriteError(reported_as, errno_text(errno));
   ScratchDirectory aside(target, ".old-XXXXXX", reported_as);
-  if (::rename(target.c_str(), aside.path().c_str()) != 0) throw WriteError(reported_as, errno_text(errno));
+  if (::rename(target.c_str(), aside.path().c_str()) != 0)
+    throw WriteError(reported_as, errno_text(errno));
   if (::rename(fresh.c_str(), target.c_str()) != 0) {
     const int err = errno;
     if (::rename(aside.path().c_str(), target.c_str()) == 0) aside.release();
@@ -114,7 +117,8 @@ void replace_directory_atomically(const fs::path& dir, const std::vector<NamedCo
   if (::chmod(fresh.path().c_str(), mode) != 0) throw WriteError(dir, errno_text(errno));
 
   if (!exists) {
-    if (::rename(fresh.path().c_str(), target.c_str()) != 0) throw WriteError(dir, errno_text(errno));
+    if (::rename(fresh.path().c_str(), target.c_str()) != 0)
+      throw WriteError(dir, errno_text(errno));
     fresh.release();
   } else {
     // what was added since the first look would be deleted with the old directory

@@ -28,7 +28,8 @@ using Replaceable = std::function<bool(const std::filesystem::directory_entry&)>
 
 /// The entries of the existing directory `dir` that `replaceable` refuses, sorted; empty if
 /// `dir` does not exist, is empty, or holds only replaceable entries.
-std::vector<std::filesystem::path> foreign_entries(const std::filesystem::path& dir, const Replaceable& replaceable);
+std::vector<std::filesystem::path> foreign_entries(const std::filesystem::path& dir,
+                                                   const Replaceable& replaceable);
 
 /// Makes `dir` a directory holding exactly `files`, or throws WriteError and leaves `dir` (and
 /// its parent) as they were. An existing `dir` is replaced only if every entry in it is
@@ -36,7 +37,8 @@ std::vector<std::filesystem::path> foreign_entries(const std::filesystem::path& 
 /// nothing is written. A new `dir` gets the permissions of a new directory (0777 minus the
 /// umask), a replaced one keeps its permissions. A symbolic link to a directory is followed:
 /// the directory it names is replaced, the link stays. The parent directory must be writable.
-void replace_directory_atomically(const std::filesystem::path& dir, const std::vector<NamedContents>& files,
+void replace_directory_atomically(const std::filesystem::path& dir,
+                                  const std::vector<NamedContents>& files,
                                   const Replaceable& replaceable);
 
 }  // namespace dc::report

@@ -81,7 +81,8 @@ void sync_directory(const std::filesystem::path& dir) {
 
 void write_new_file(const std::filesystem::path& path, std::string_view contents,
                     const std::filesystem::path& reported_as) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, default_mode());
+  const int fd =
+      ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, default_mode());
   if (fd < 0) throw WriteError(reported_as, errno_text(errno));
   int err = write_fully(fd, contents);
   if (!err && ::fsync(fd) != 0) err = errno;
@@ -103,7 +104,8 @@ void write_atomically(const std::filesystem::path& path, std::string_view conten
   if (exists && S_ISDIR(existing.st_mode)) fail(EISDIR);
 
   TempFile tmp(path);
-  const mode_t mode = exists && S_ISREG(existing.st_mode) ? (existing.st_mode & 07777) : default_mode();
+  const mode_t mode =
+      exists && S_ISREG(existing.st_mode) ? (existing.st_mode & 07777) : default_mode();
   if (::fchmod(tmp.fd(), mode) != 0) fail(errno);
 
   if (const int err = write_fully(tmp.fd(), contents)) fail(err);

@@ -52,8 +52,9 @@ std::string elide_condition(const std::string& text) {
          " characters; whole in the JSON report)";
 }
 
-void print_step(std::ostream& out, const check::StepResult& s, const check::BlockResult& b, const std::string& path,
-                const Style& st, const ConsoleOptions& opt, bool read_from_tex) {
+void print_step(std::ostream& out, const check::StepResult& s, const check::BlockResult& b,
+                const std::string& path, const Style& st, const ConsoleOptions& opt,
+                bool read_from_tex) {
   out << "      " << mark(s.verdict(), st) << " ";
   if (b.kind == "derivation" || b.steps.size() > 1) out << "step " << s.index << ", ";
   out << step_location(path, s) << ": " << check::verdict_name(s.verdict());
@@ -76,7 +77,8 @@ void print_step(std::ostream& out, const check::StepResult& s, const check::Bloc
     if (reading.size() > kResidualWidth) reading.replace(kResidualWidth, std::string::npos, " ...");
     out << st.dim() << "          read as: " << reading << st.reset() << "\n";
   }
-  if (!s.message.empty() && s.verdict() != Verdict::proved) out << "          " << s.message << "\n";
+  if (!s.message.empty() && s.verdict() != Verdict::proved)
+    out << "          " << s.message << "\n";
   for (const auto& h : s.hints) out << "          " << h << "\n";
   if (opt.certificates && !s.certificate.empty()) {
     for (std::size_t k = 0; k < s.certificate.size(); ++k)
@@ -91,7 +93,9 @@ void print_step(std::ostream& out, const check::StepResult& s, const check::Bloc
     out << "          right side: " << s.rhs_text << " = " << ce.rhs_value << "\n";
   }
   if (s.verdict() != Verdict::proved && !s.residual.empty()) {
-    std::string r = s.residual_shown.empty() || s.residual_shown.size() > kResidualWidth ? s.residual_value : s.residual_shown;
+    std::string r = s.residual_shown.empty() || s.residual_shown.size() > kResidualWidth
+                        ? s.residual_value
+                        : s.residual_shown;
     // resize, not substr + " ...": GCC 12 warns (-Warray-bounds, falsely) about the temporary
     if (r.size() > kResidualWidth) {
       r.resize(kResidualWidth);
@@ -114,41 +118,49 @@ std::string value_text(const std::vector<std::string>& c) {
 }
 
 std::string display_count_line(const check::DisplayCount& n) {
-  return "displays: " + std::to_string(n.found) + " found, " + std::to_string(n.checked) + " checked, " +
-         std::to_string(n.not_understood) + " not understood, " + std::to_string(n.skipped) + " skipped by the author";
+  return "displays: " + std::to_string(n.found) + " found, " + std::to_string(n.checked) +
+         " checked, " + std::to_string(n.not_understood) + " not understood, " +
+         std::to_string(n.skipped) + " skipped by the author";
 }
 
 std::string summary_line(const check::RunResult& run) {
   const Summary n = summarize(run);
-  std::string s = std::to_string(n.files) + (n.files == 1 ? " file, " : " files, ") + std::to_string(n.blocks) +
-                  (n.blocks == 1 ? " block: " : " blocks: ") + std::to_string(n.blocks_met) + " as expected, " +
-                  std::to_string(n.blocks - n.blocks_met) + " not; steps: " + std::to_string(n.proved) +
-                  " proved, " + std::to_string(n.refuted) + " refuted, " + std::to_string(n.unknown) +
-                  " unknown, " + std::to_string(n.limit) + " limit";
+  std::string s =
+      std::to_string(n.files) + (n.files == 1 ? " file, " : " files, ") + std::to_string(n.blocks) +
+      (n.blocks == 1 ? " block: " : " blocks: ") + std::to_string(n.blocks_met) + " as expected, " +
+      std::to_string(n.blocks - n.blocks_met) + " not; steps: " + std::to_string(n.proved) +
+      " proved, " + std::to_string(n.refuted) + " refuted, " + std::to_string(n.unknown) +
+      " unknown, " + std::to_string(n.limit) + " limit";
   // the rarer verdicts only when they occur, so that the usual line stays short
   if (n.vacuous) s += ", " + std::to_string(n.vacuous) + " vacuous";
   if (n.error) s += ", " + std::to_string(n.error) + " error";
   if (n.files_with_errors)
-    s += "; " + std::to_string(n.files_with_errors) + (n.files_with_errors == 1 ? " file" : " files") +
-         " with errors";
+    s += "; " + std::to_string(n.files_with_errors) +
+         (n.files_with_errors == 1 ? " file" : " files") + " with errors";
   return s + " (seed " + std::to_string(run.seed) + ")";
 }
 
-void print_block(std::ostream& out, const check::BlockResult& b, const std::string& path, const ConsoleOptions& opt,
-                 bool read_from_tex) {
+void print_block(std::ostream& out, const check::BlockResult& b, const std::string& path,
+                 const ConsoleOptions& opt, bool read_from_tex) {
   const Style st{opt.color};
-  out << "  " << (b.met ? st.green() + "\u2713" : st.red() + "\u2717") << st.reset() << " " << b.kind << " "
-      << st.bold() << b.name << st.reset();
+  out << "  " << (b.met ? st.green() + "\u2713" : st.red() + "\u2717") << st.reset() << " "
+      << b.kind << " " << st.bold() << b.name << st.reset();
   if (!b.title.empty()) out << " \"" << b.title << "\"";
-  if (b.expect == syntax::Expectation::refuted) out << st.dim() << " (expect refuted)" << st.reset();
-  if (!b.well_typed) out << ": not checked (errors above)";
+  if (b.expect == syntax::Expectation::refuted)
+    out << st.dim() << " (expect refuted)" << st.reset();
+  if (!b.well_typed)
+    out << ": not checked (errors above)";
   else if (!b.met) {
-    const bool all_proved = !b.steps.empty() && std::all_of(b.steps.begin(), b.steps.end(), [](const auto& s) {
-      return s.verdict() == check::Verdict::proved;
-    });
-    if (b.expect == syntax::Expectation::refuted) out << ": NOT REFUTED";
-    else if (all_proved) out << ": NOT MET (--strict: a step needs an assumption it does not cite)";
-    else out << ": NOT PROVED";
+    const bool all_proved =
+        !b.steps.empty() && std::all_of(b.steps.begin(), b.steps.end(), [](const auto& s) {
+          return s.verdict() == check::Verdict::proved;
+        });
+    if (b.expect == syntax::Expectation::refuted)
+      out << ": NOT REFUTED";
+    else if (all_proved)
+      out << ": NOT MET (--strict: a step needs an assumption it does not cite)";
+    else
+      out << ": NOT PROVED";
   }
   out << "\n";
   for (const auto& s : b.steps) print_step(out, s, b, path, st, opt, read_from_tex);
@@ -158,7 +170,8 @@ void print_console(std::ostream& out, const check::RunResult& run, const Console
   const Style st{opt.color};
   for (const auto& f : run.files) {
     for (const auto& d : f.rendered_diagnostics) out << d;
-    const bool all_met = !f.bad_input && std::all_of(f.blocks.begin(), f.blocks.end(), [](const auto& b) { return b.met; });
+    const bool all_met = !f.bad_input && std::all_of(f.blocks.begin(), f.blocks.end(),
+                                                     [](const auto& b) { return b.met; });
     if (opt.quiet && all_met && f.internal_errors.empty()) continue;
     out << st.bold() << f.path << st.reset();
     if (!f.title.empty()) out << ": " << f.title;
@@ -167,7 +180,8 @@ void print_console(std::ostream& out, const check::RunResult& run, const Console
       if (opt.quiet && b.met) continue;
       print_block(out, b, f.path, opt, f.displays.has_value());
     }
-    for (const auto& e : f.internal_errors) out << st.red() << "internal error: " << st.reset() << e << "\n";
+    for (const auto& e : f.internal_errors)
+      out << st.red() << "internal error: " << st.reset() << e << "\n";
     if (f.displays) out << "  " << display_count_line(*f.displays) << "\n";
   }
   out << "summary: " << summary_line(run) << "\n";

@@ -11,8 +11,8 @@ namespace dc::report {
 
 struct ConsoleOptions {
   bool color = false;
-  bool quiet = false;        // only blocks that did not meet their expectation, and the summary
-  bool certificates = false; // print the cofactors of proofs under assumptions
+  bool quiet = false;         // only blocks that did not meet their expectation, and the summary
+  bool certificates = false;  // print the cofactors of proofs under assumptions
 };
 
 void print_console(std::ostream& out, const check::RunResult& run, const ConsoleOptions& options);

@@ -29,7 +29,8 @@ std::string one_line(std::string s) {
 /// ": warning: " or ": note: ".
 std::size_t location_length(std::string_view first_line) {
   std::size_t best = std::string_view::npos;
-  for (std::string_view sev : {": error: ", ": warning: ", ": note: "}) best = std::min(best, first_line.find(sev));
+  for (std::string_view sev : {": error: ", ": warning: ", ": note: "})
+    best = std::min(best, first_line.find(sev));
   return best == std::string_view::npos ? 0 : best;
 }
 
@@ -50,16 +51,20 @@ void print_internal_error(std::ostream& out, const std::string& path, const std:
   // the position ends at the first ": " after path:digits:digits
   std::size_t at = std::string::npos;
   if (e.rfind(path + ":", 0) == 0) at = e.find(": ", path.size());
-  if (at == std::string::npos) out << path << ": error: internal error: " << one_line(e) << "\n";
-  else out << e.substr(0, at) << ": error: internal error: " << one_line(e.substr(at + 2)) << "\n";
+  if (at == std::string::npos)
+    out << path << ": error: internal error: " << one_line(e) << "\n";
+  else
+    out << e.substr(0, at) << ": error: internal error: " << one_line(e.substr(at + 2)) << "\n";
 }
 
 std::string what_failed(const check::StepResult& s) {
   std::string t(check::verdict_name(s.verdict()));
   if (s.counterexample) {
     std::string at;
-    for (const auto& a : s.counterexample->point) at += (at.empty() ? "" : ", ") + a.name + " = " + a.value;
-    t += (s.counterexample->exact ? "" : " (numerically)") + std::string(" at ") + (at.empty() ? "any point" : at);
+    for (const auto& a : s.counterexample->point)
+      at += (at.empty() ? "" : ", ") + a.name + " = " + a.value;
+    t += (s.counterexample->exact ? "" : " (numerically)") + std::string(" at ") +
+         (at.empty() ? "any point" : at);
   } else if (!s.message.empty()) {
     t += ": " + s.message;
   }
@@ -69,14 +74,16 @@ std::string what_failed(const check::StepResult& s) {
 void print_failing_block(std::ostream& out, const std::string& path, const check::BlockResult& b) {
   const std::string block = b.kind + " " + b.name;
   if (b.expect == syntax::Expectation::refuted) {
-    out << path << ":" << b.line << ":1: error: " << block << ": expected a refutation, but no step was refuted\n";
+    out << path << ":" << b.line << ":1: error: " << block
+        << ": expected a refutation, but no step was refuted\n";
     return;
   }
   bool any = false;
   for (const auto& s : b.steps) {
     if (s.verdict() == Verdict::proved) continue;
     any = true;
-    out << step_location(path, s) << ": error: " << block << ", step " << s.index << ": " << what_failed(s) << "\n";
+    out << step_location(path, s) << ": error: " << block << ", step " << s.index << ": "
+        << what_failed(s) << "\n";
   }
   if (any) return;
   // every step proved, not met: --strict and an uncited assumption (W401 says which)

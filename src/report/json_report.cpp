@@ -76,7 +76,8 @@ Json step(const check::StepResult& s) {
   j["residual_shown"] = s.residual_shown;
   j["message"] = s.message;
   j["hints"] = s.hints;
-  if (!s.instance.empty()) j["instance"] = s.instance;  // only for a cited instance: older reports stay as they were
+  if (!s.instance.empty())
+    j["instance"] = s.instance;  // only for a cited instance: older reports stay as they were
   j["witness"] = s.witness;
   j["no_admissible_point"] = s.no_admissible_point;
   j["discharged"] = s.discharged;
@@ -126,13 +127,14 @@ Json file(const check::FileResult& f) {
       const check::TextPrinter printer(f.parsed->program);
       comps = printer.components(e.value);
     }
-    emits.push_back(Json{{"name", e.name},
-                         {"line", e.line},
-                         {"type", sema::type_name(e.value.type)},
-                         {"value", comps.empty() ? std::string() : check::join_value(e.value.type, comps)},
-                         {"components", comps},
-                         {"nonzero", e.nonzero},
-                         {"conditions", shown(e.shown_conditions)}});
+    emits.push_back(
+        Json{{"name", e.name},
+             {"line", e.line},
+             {"type", sema::type_name(e.value.type)},
+             {"value", comps.empty() ? std::string() : check::join_value(e.value.type, comps)},
+             {"components", comps},
+             {"nonzero", e.nonzero},
+             {"conditions", shown(e.shown_conditions)}});
   }
   j["emits"] = std::move(emits);
   j["internal_errors"] = f.internal_errors;
@@ -154,8 +156,12 @@ std::string json_report(const check::RunResult& run) {
                       {"blocks", n.blocks},
                       {"blocks_met", n.blocks_met},
                       {"blocks_not_met", n.blocks - n.blocks_met},
-                      {"steps", Json{{"proved", n.proved}, {"refuted", n.refuted}, {"vacuous", n.vacuous},
-                                     {"unknown", n.unknown}, {"limit", n.limit}, {"error", n.error}}},
+                      {"steps", Json{{"proved", n.proved},
+                                     {"refuted", n.refuted},
+                                     {"vacuous", n.vacuous},
+                                     {"unknown", n.unknown},
+                                     {"limit", n.limit},
+                                     {"error", n.error}}},
                       {"internal_errors", n.internal_errors}};
   Json files = Json::array();
   for (const auto& f : run.files) files.push_back(file(f));

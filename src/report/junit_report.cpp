@@ -41,8 +41,8 @@ void put_utf8(std::string& out, char32_t c) {
 }
 
 bool xml_char(char32_t c) {
-  return c == 0x9 || c == 0xA || c == 0xD || (c >= 0x20 && c <= 0xD7FF) || (c >= 0xE000 && c <= 0xFFFD) ||
-         (c >= 0x10000 && c <= 0x10FFFF);
+  return c == 0x9 || c == 0xA || c == 0xD || (c >= 0x20 && c <= 0xD7FF) ||
+         (c >= 0xE000 && c <= 0xFFFD) || (c >= 0x10000 && c <= 0x10FFFF);
 }
 
 /// The text with every byte sequence that is not a UTF-8 encoded XML 1.0 Char replaced by
@@ -204,8 +204,9 @@ struct Counts {
   std::size_t tests = 0, failures = 0, errors = 0;
 };
 
-pugi::xml_node add_testcase(pugi::xml_node suite, const check::FileResult& f, const std::string& classname,
-                            std::string_view name, unsigned line, double seconds) {
+pugi::xml_node add_testcase(pugi::xml_node suite, const check::FileResult& f,
+                            const std::string& classname, std::string_view name, unsigned line,
+                            double seconds) {
   auto tc = suite.append_child("testcase");
   set(tc, "classname", classname);
   set(tc, "name", name);
@@ -230,8 +231,8 @@ void add_properties(pugi::xml_node suite, const check::RunResult& run, const che
 }
 
 /// The testcase of a file with bad input: one <error> naming the first error and its code.
-void add_input_errors(pugi::xml_node suite, const check::FileResult& f, const std::string& classname,
-                      Counts& n) {
+void add_input_errors(pugi::xml_node suite, const check::FileResult& f,
+                      const std::string& classname, Counts& n) {
   std::size_t n_errors = 0;
   const diag::Diagnostic* first = nullptr;
   for (const auto& d : f.diagnostics) {
@@ -240,11 +241,13 @@ void add_input_errors(pugi::xml_node suite, const check::FileResult& f, const st
     if (!first) first = &d;
   }
   unsigned line = 0;
-  std::string message = std::to_string(n_errors) + (n_errors == 1 ? " error" : " errors") + " in the input";
+  std::string message =
+      std::to_string(n_errors) + (n_errors == 1 ? " error" : " errors") + " in the input";
   std::string type = "bad_input";
   if (first) {
     if (f.parsed) line = f.location(first->span.begin).line;
-    message += "; first: " + (line ? "line " + std::to_string(line) + ": " : std::string()) + first->message;
+    message += "; first: " + (line ? "line " + std::to_string(line) + ": " : std::string()) +
+               first->message;
     type = std::string(diag::code_name(first->code));
     message += " [" + type + "]";
   }
@@ -258,8 +261,8 @@ void add_input_errors(pugi::xml_node suite, const check::FileResult& f, const st
 
 /// One testcase per block: an <error> if it was not checked, a <failure> if it missed its
 /// expectation, and the console's text of the block as <system-out>.
-void add_block(pugi::xml_node suite, const check::FileResult& f, std::size_t i, const std::string& classname,
-               Counts& n) {
+void add_block(pugi::xml_node suite, const check::FileResult& f, std::size_t i,
+               const std::string& classname, Counts& n) {
   const auto& b = f.blocks[i];
   double seconds = 0;
   for (const auto& s : b.steps) seconds += s.seconds;
@@ -285,11 +288,12 @@ void add_block(pugi::xml_node suite, const check::FileResult& f, std::size_t i, 
 }
 
 /// The testcase for the exact verdict and the Eigen cross-check disagreeing.
-void add_internal_errors(pugi::xml_node suite, const check::FileResult& f, const std::string& classname,
-                         Counts& n) {
+void add_internal_errors(pugi::xml_node suite, const check::FileResult& f,
+                         const std::string& classname, Counts& n) {
   auto tc = add_testcase(suite, f, classname, kInternalCase, 0, 0);
   auto error = tc.append_child("error");
-  set(error, "message", "the exact verdict and the Eigen cross-check disagree: a bug in derivcheck");
+  set(error, "message",
+      "the exact verdict and the Eigen cross-check disagree: a bug in derivcheck");
   set(error, "type", "internal_error");
   text(error, join(f.internal_errors, "\n") + "\n");
   ++n.tests, ++n.errors;
@@ -312,7 +316,8 @@ Counts add_suite(pugi::xml_node root, const check::RunResult& run, const check::
   for (std::size_t i = 0; i < f.blocks.size(); ++i) add_block(suite, f, i, classname, n);
   if (!f.internal_errors.empty()) add_internal_errors(suite, f, classname, n);
   // Diagnostics, warnings included, as the console printed them.
-  if (!f.rendered_diagnostics.empty()) text(suite.append_child("system-err"), join(f.rendered_diagnostics, ""));
+  if (!f.rendered_diagnostics.empty())
+    text(suite.append_child("system-err"), join(f.rendered_diagnostics, ""));
 
   tests.set_value(std::to_string(n.tests).c_str());
   failures.set_value(std::to_string(n.failures).c_str());
@@ -325,7 +330,8 @@ Counts add_suite(pugi::xml_node root, const check::RunResult& run, const check::
 std::string junit_classname(const std::string& path) {
   std::string p = path;
   constexpr std::string_view ext = ".deriv";
-  if (p.size() > ext.size() && p.compare(p.size() - ext.size(), ext.size(), ext) == 0) p.resize(p.size() - ext.size());
+  if (p.size() > ext.size() && p.compare(p.size() - ext.size(), ext.size(), ext) == 0)
+    p.resize(p.size() - ext.size());
   std::string out, part;
   std::istringstream parts(p);
   while (std::getline(parts, part, '/')) {

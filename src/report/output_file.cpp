@@ -81,9 +81,10 @@ bool is_standard_output_name(const fs::path& path) { return path == "-"; }
 
 bool goes_to_standard_output(const fs::path& path) {
   if (is_standard_output_name(path)) return true;
-  struct stat target {}, out {};
-  return ::stat(path.c_str(), &target) == 0 && ::fstat(STDOUT_FILENO, &out) == 0 && target.st_dev == out.st_dev &&
-         target.st_ino == out.st_ino;
+  struct stat target {
+  }, out{};
+  return ::stat(path.c_str(), &target) == 0 && ::fstat(STDOUT_FILENO, &out) == 0 &&
+         target.st_dev == out.st_dev && target.st_ino == out.st_ino;
 }
 
 void write_output(const fs::path& path, std::string_view contents) {

@@ -10,7 +10,8 @@ namespace dc::report {
 struct Summary {
   std::size_t files = 0, files_with_errors = 0;
   std::size_t blocks = 0, blocks_met = 0;
-  std::size_t proved = 0, refuted = 0, vacuous = 0, unknown = 0, limit = 0, error = 0;  // steps by verdict
+  std::size_t proved = 0, refuted = 0, vacuous = 0, unknown = 0, limit = 0,
+              error = 0;  // steps by verdict
   std::size_t internal_errors = 0;
 };
 

@@ -28,7 +28,9 @@ bool same_up_to_sign(const Poly& a, const Poly& b) {
 }
 
 // q = a / b if b divides a exactly
-bool divides(const Poly& a, const Poly& b, Poly& q) { return fmpq_mpoly_divides(q.get(), a.get(), b.get(), a.ctx()) != 0; }
+bool divides(const Poly& a, const Poly& b, Poly& q) {
+  return fmpq_mpoly_divides(q.get(), a.get(), b.get(), a.ctx()) != 0;
+}
 
 struct Part {
   Poly base;
@@ -39,7 +41,8 @@ struct Part {
 // or if p's degree is past what factoring can do in a step's budget (x^(2^36) - 1)
 bool flint_factor(const Poly& p, std::vector<Part>& out) {
   constexpr slong kFactorDegree = 400;
-  if (!fmpq_mpoly_total_degree_fits_si(p.get(), p.ctx()) || fmpq_mpoly_total_degree_si(p.get(), p.ctx()) > kFactorDegree)
+  if (!fmpq_mpoly_total_degree_fits_si(p.get(), p.ctx()) ||
+      fmpq_mpoly_total_degree_si(p.get(), p.ctx()) > kFactorDegree)
     return false;
   fmpq_mpoly_factor_t f;
   fmpq_mpoly_factor_init(f, p.ctx());
@@ -59,7 +62,8 @@ std::optional<Poly> cofactor(const Poly& num, const std::vector<Part>& parts) {
   for (const auto& part : parts)
     for (long k = 0; k < part.exp; ++k) prod = prod * part.base;
   Poly q(num.ring());
-  if (num.is_zero() || !divides(num, prod, q) || !is_constant(q) || q.is_zero()) return std::nullopt;
+  if (num.is_zero() || !divides(num, prod, q) || !is_constant(q) || q.is_zero())
+    return std::nullopt;
   return q;
 }
 
@@ -67,7 +71,8 @@ std::optional<Poly> cofactor(const Poly& num, const std::vector<Part>& parts) {
 bool is_polynomial(const GiNaC::ex& e) {
   if (is_a<GiNaC::symbol>(e)) return true;
   if (is_a<GiNaC::numeric>(e)) return GiNaC::ex_to<GiNaC::numeric>(e).is_rational();
-  if (is_a<GiNaC::power>(e)) return e.op(1).info(GiNaC::info_flags::nonnegint) && is_polynomial(e.op(0));
+  if (is_a<GiNaC::power>(e))
+    return e.op(1).info(GiNaC::info_flags::nonnegint) && is_polynomial(e.op(0));
   if (!is_a<GiNaC::add>(e) && !is_a<GiNaC::mul>(e)) return false;
   for (std::size_t i = 0; i < e.nops(); ++i)
     if (!is_polynomial(e.op(i))) return false;
@@ -93,7 +98,8 @@ std::vector<Part> parts_of(const Poly& num, const std::vector<Poly>& known) {
 }
 
 bool has_conjugate(const GiNaC::ex& e) {
-  if (is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "conjugate") return true;
+  if (is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "conjugate")
+    return true;
   for (std::size_t i = 0; i < e.nops(); ++i)
     if (has_conjugate(e.op(i))) return true;
   return false;
@@ -151,7 +157,8 @@ std::vector<std::optional<core::Factoring>> factor_polynomials(const std::vector
     core::Factoring out{{to_ex(*c), GiNaC::numeric(1)}};
     for (const auto& part : parts) {
       out.push_back({to_ex(part.base), GiNaC::numeric(part.exp)});
-      if (std::none_of(known.begin(), known.end(), [&](const Poly& k) { return same_up_to_sign(k, part.base); }))
+      if (std::none_of(known.begin(), known.end(),
+                       [&](const Poly& k) { return same_up_to_sign(k, part.base); }))
         known.push_back(part.base);
     }
     result[i] = std::move(out);
@@ -159,7 +166,8 @@ std::vector<std::optional<core::Factoring>> factor_polynomials(const std::vector
   return result;
 }
 
-std::vector<std::optional<std::vector<GiNaC::ex>>> numerator_factors(const std::vector<GiNaC::ex>& es) {
+std::vector<std::optional<std::vector<GiNaC::ex>>> numerator_factors(
+    const std::vector<GiNaC::ex>& es) {
   std::vector<std::optional<std::vector<GiNaC::ex>>> result;
   for (const auto& f : factor_polynomials(es)) {
     result.emplace_back();
@@ -171,10 +179,12 @@ std::vector<std::optional<std::vector<GiNaC::ex>>> numerator_factors(const std::
   return result;
 }
 
-std::vector<std::optional<core::Factoring>> propose_factorings(const std::vector<GiNaC::ex>& conditions) {
+std::vector<std::optional<core::Factoring>> propose_factorings(
+    const std::vector<GiNaC::ex>& conditions) {
   auto result = factor_polynomials(conditions);
   for (std::size_t i = 0; i < conditions.size(); ++i)
-    if (!result[i] && !is_a<GiNaC::numeric>(conditions[i])) result[i] = ginac_factoring(conditions[i]);
+    if (!result[i] && !is_a<GiNaC::numeric>(conditions[i]))
+      result[i] = ginac_factoring(conditions[i]);
   return result;
 }
 

@@ -23,12 +23,14 @@ std::vector<std::optional<core::Factoring>> factor_polynomials(const std::vector
 
 /// The distinct non-constant factors of each polynomial (factor_polynomials without the
 /// multiplicities and the constant).
-std::vector<std::optional<std::vector<GiNaC::ex>>> numerator_factors(const std::vector<GiNaC::ex>& es);
+std::vector<std::optional<std::vector<GiNaC::ex>>> numerator_factors(
+    const std::vector<GiNaC::ex>& es);
 
 /// A factorisation of each condition: factor_polynomials for polynomials, GiNaC's factor() for
 /// what holds roots or functions (sqrt(e) as (e, 1/2): sqrt(e) != 0 iff e != 0), kept whole
 /// when it is too large for factor() or holds conjugate(), on which GiNaC 1.8's factor() crashes.
-std::vector<std::optional<core::Factoring>> propose_factorings(const std::vector<GiNaC::ex>& conditions);
+std::vector<std::optional<core::Factoring>> propose_factorings(
+    const std::vector<GiNaC::ex>& conditions);
 
 /// The theorem with its conditions split by propose_factorings, as the core checks them.
 core::Theorem factor_conditions(const core::Theorem& theorem);

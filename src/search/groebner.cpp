@@ -21,7 +21,8 @@ class Deadline {
  public:
   explicit Deadline(double seconds) : start_(Clock::now()), seconds_(seconds) {}
   void check() const {
-    if (std::chrono::duration<double>(Clock::now() - start_).count() > seconds_) throw OutOfBudget{};
+    if (std::chrono::duration<double>(Clock::now() - start_).count() > seconds_)
+      throw OutOfBudget{};
   }
 
  private:
@@ -89,7 +90,8 @@ Poly divrem(const Poly& p, const std::vector<const Poly*>& divisors, std::vector
     ds.push_back(const_cast<fmpq_mpoly_struct*>(divisors[j]->get()));
   }
   Poly r(ring);
-  fmpq_mpoly_divrem_ideal(qs.data(), r.get(), p.get(), ds.data(), static_cast<slong>(ds.size()), ring.ctx());
+  fmpq_mpoly_divrem_ideal(qs.data(), r.get(), p.get(), ds.data(), static_cast<slong>(ds.size()),
+                          ring.ctx());
   return r;
 }
 
@@ -101,7 +103,7 @@ std::size_t total_terms(const std::vector<Poly>& v) {
 
 // How a basis element was made: element = sum mult * (generator or earlier element).
 struct Source {
-  bool generator;     // index into the generators, else into the elements
+  bool generator;  // index into the generators, else into the elements
   std::size_t index;
   Poly mult;
 };
@@ -156,15 +158,17 @@ class Engine {
     while (!pairs_.empty()) {
       deadline_.check();
       if (reduced++ >= budget_.max_pairs) throw OutOfBudget{};
-      const auto best = std::min_element(pairs_.begin(), pairs_.end(), [](const Pair& x, const Pair& y) {
-        if (x.sugar != y.sugar) return x.sugar < y.sugar;
-        return x.degree != y.degree ? x.degree < y.degree : x.seq < y.seq;
-      });
+      const auto best =
+          std::min_element(pairs_.begin(), pairs_.end(), [](const Pair& x, const Pair& y) {
+            if (x.sugar != y.sugar) return x.sugar < y.sugar;
+            return x.degree != y.degree ? x.degree < y.degree : x.seq < y.seq;
+          });
       const Pair pair = *best;
       pairs_.erase(best);
       const Element& a = elements_[pair.a];
       const Element& b = elements_[pair.b];
-      Poly ma = monomial_quotient(ring_, pair.lcm, a.lm), mb = monomial_quotient(ring_, pair.lcm, b.lm);
+      Poly ma = monomial_quotient(ring_, pair.lcm, a.lm),
+           mb = monomial_quotient(ring_, pair.lcm, b.lm);
       Poly s = ma * a.p - mb * b.p;
       std::vector<Source> sources;
       sources.push_back({false, pair.a, std::move(ma)});
@@ -230,7 +234,8 @@ class Engine {
 
   // Divides p by the basis, optionally leaving one basis element out; the quotients become
   // sources (negated), so the remainder stays expressed in earlier elements.
-  Poly reduce(const Poly& p, std::vector<Source>& sources, std::size_t skip = static_cast<std::size_t>(-1)) {
+  Poly reduce(const Poly& p, std::vector<Source>& sources,
+              std::size_t skip = static_cast<std::size_t>(-1)) {
     std::vector<std::size_t> by;
     std::vector<const Poly*> divisors;
     for (const std::size_t i : active_)
@@ -301,7 +306,8 @@ class Engine {
     for (const std::size_t g : active_) {
       Exp m = lcm(elements_[g].lm, lh);
       const ulong d = degree(m);
-      const ulong sugar = std::max(elements_[g].sugar + (d - degree(elements_[g].lm)), elements_[h].sugar + (d - hdeg));
+      const ulong sugar = std::max(elements_[g].sugar + (d - degree(elements_[g].lm)),
+                                   elements_[h].sugar + (d - hdeg));
       fresh.push_back({g, h, std::move(m), d, sugar, 0});
     }
     // Chain criterion among the new pairs: (h, g) is redundant if another new pair's lcm
@@ -313,7 +319,8 @@ class Engine {
       bool keep = coprime(elements_[p.a].lm, lh);
       if (!keep) {
         const auto divides_p = [&](const Pair& o) { return divides(o.lcm, p.lcm); };
-        keep = std::none_of(fresh.begin() + static_cast<std::ptrdiff_t>(i) + 1, fresh.end(), divides_p) &&
+        keep = std::none_of(fresh.begin() + static_cast<std::ptrdiff_t>(i) + 1, fresh.end(),
+                            divides_p) &&
                std::none_of(kept.begin(), kept.end(), divides_p);
       }
       if (keep) kept.push_back(p);
@@ -321,7 +328,8 @@ class Engine {
     // Old pairs (a, b) are redundant if LM(h) divides lcm(a, b) and neither (a, h) nor (b, h)
     // has that same lcm (chain criterion through h).
     std::erase_if(pairs_, [&](const Pair& p) {
-      return divides(lh, p.lcm) && lcm(elements_[p.a].lm, lh) != p.lcm && lcm(elements_[p.b].lm, lh) != p.lcm;
+      return divides(lh, p.lcm) && lcm(elements_[p.a].lm, lh) != p.lcm &&
+             lcm(elements_[p.b].lm, lh) != p.lcm;
     });
     // Buchberger's first criterion: coprime leading monomials give an S-polynomial reducing to 0.
     for (auto& p : kept) {
@@ -381,7 +389,8 @@ std::vector<Poly> require_polys(const std::vector<GiNaC::ex>& gens, const PolyRi
 // each c_i the part divisible by the later generators onto them, using the trivial syzygies
 // g_j e_i - g_i e_j (c_i g_i = r g_i + sum_j (a_j g_i) g_j). It often undoes the bloat the
 // S-polynomial bookkeeping leaves behind; the caller keeps whichever version is smaller.
-std::vector<Poly> koszul_normalise(std::vector<Poly> c, const std::vector<Poly>& gens, const Deadline& deadline) {
+std::vector<Poly> koszul_normalise(std::vector<Poly> c, const std::vector<Poly>& gens,
+                                   const Deadline& deadline) {
   std::vector<std::size_t> nonzero;
   for (std::size_t i = 0; i < gens.size(); ++i)
     if (!gens[i].is_zero()) nonzero.push_back(i);
@@ -407,7 +416,8 @@ MembershipResult member(std::vector<Poly> c, const Poly& f, const std::vector<Po
   Poly sum(f.ring());
   for (std::size_t i = 0; i < gens.size(); ++i)
     if (!c[i].is_zero()) sum += c[i] * gens[i];
-  if (!(sum == f)) throw std::logic_error("ideal_membership: internal error, the cofactors do not add up");
+  if (!(sum == f))
+    throw std::logic_error("ideal_membership: internal error, the cofactors do not add up");
   MembershipResult out{Membership::member, {}, 0};
   for (const auto& p : c) out.cofactors.push_back(to_ex(p));
   return out;

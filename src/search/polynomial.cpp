@@ -32,7 +32,9 @@ struct Exponents {
   std::vector<fmpz*> ptrs;
 };
 
-bool fits_long(const GiNaC::numeric& n) { return n >= GiNaC::numeric(LONG_MIN) && n <= GiNaC::numeric(LONG_MAX); }
+bool fits_long(const GiNaC::numeric& n) {
+  return n >= GiNaC::numeric(LONG_MIN) && n <= GiNaC::numeric(LONG_MAX);
+}
 
 // n must be rational.
 void set_fmpq(fmpq* out, const GiNaC::numeric& n) {
@@ -72,13 +74,17 @@ bool build(const GiNaC::ex& e, const PolyRing& ring, Poly& out) {
   }
   if (GiNaC::is_exactly_a<GiNaC::add>(e) || GiNaC::is_exactly_a<GiNaC::mul>(e)) {
     const bool sum = GiNaC::is_exactly_a<GiNaC::add>(e);
-    if (sum) fmpq_mpoly_zero(out.get(), ctx);
-    else fmpq_mpoly_one(out.get(), ctx);
+    if (sum)
+      fmpq_mpoly_zero(out.get(), ctx);
+    else
+      fmpq_mpoly_one(out.get(), ctx);
     Poly operand(ring);
     for (std::size_t i = 0; i < e.nops(); ++i) {
       if (!build(e.op(i), ring, operand)) return false;
-      if (sum) fmpq_mpoly_add(out.get(), out.get(), operand.get(), ctx);
-      else fmpq_mpoly_mul(out.get(), out.get(), operand.get(), ctx);
+      if (sum)
+        fmpq_mpoly_add(out.get(), out.get(), operand.get(), ctx);
+      else
+        fmpq_mpoly_mul(out.get(), out.get(), operand.get(), ctx);
     }
     return true;
   }

@@ -15,7 +15,8 @@ constexpr std::size_t kMaxBasis = 40;
 
 // The terms of expanded p by exponents over vars; nullopt for a non-polynomial or a coefficient
 // that is not rational.
-std::optional<std::map<Exponents, GiNaC::numeric>> terms_of(const GiNaC::ex& x, const std::vector<GiNaC::symbol>& vars) {
+std::optional<std::map<Exponents, GiNaC::numeric>> terms_of(
+    const GiNaC::ex& x, const std::vector<GiNaC::symbol>& vars) {
   std::map<Exponents, GiNaC::numeric> out;
   const std::size_t n = is_a<GiNaC::add>(x) ? x.nops() : 1;
   for (std::size_t k = 0; k < n; ++k) {
@@ -26,7 +27,8 @@ std::optional<std::map<Exponents, GiNaC::numeric>> terms_of(const GiNaC::ex& x, 
       e.push_back(t.degree(v));
       c = c.coeff(v, e.back());
     }
-    if (!is_a<GiNaC::numeric>(c) || !GiNaC::ex_to<GiNaC::numeric>(c).is_rational()) return std::nullopt;
+    if (!is_a<GiNaC::numeric>(c) || !GiNaC::ex_to<GiNaC::numeric>(c).is_rational())
+      return std::nullopt;
     out[e] += GiNaC::ex_to<GiNaC::numeric>(c);
   }
   return out;
@@ -46,7 +48,8 @@ Exponents sum(const Exponents& a, const Exponents& b) {
 
 // The Gram matrix over the basis: diagonal terms from the squares, every other term split over
 // the pairs of basis monomials whose product it is. nullopt when a term has no such pair.
-std::optional<Matrix> gram(const std::map<Exponents, GiNaC::numeric>& terms, const std::vector<Exponents>& basis) {
+std::optional<Matrix> gram(const std::map<Exponents, GiNaC::numeric>& terms,
+                           const std::vector<Exponents>& basis) {
   const std::size_t n = basis.size();
   Matrix g(n, std::vector<GiNaC::numeric>(n, 0));
   std::map<Exponents, std::size_t> square_of;
@@ -71,7 +74,8 @@ std::optional<Matrix> gram(const std::map<Exponents, GiNaC::numeric>& terms, con
 
 // LDL^T: g = sum_k d_k l_k l_k^T with every d_k > 0, or nullopt when a pivot is negative or a
 // zero pivot has a nonzero row (the matrix is then not positive semidefinite).
-std::optional<std::vector<WeightedSquare>> factor_gram(Matrix g, const std::vector<GiNaC::ex>& monomials) {
+std::optional<std::vector<WeightedSquare>> factor_gram(Matrix g,
+                                                       const std::vector<GiNaC::ex>& monomials) {
   std::vector<WeightedSquare> out;
   const std::size_t n = g.size();
   for (std::size_t k = 0; k < n; ++k) {
@@ -93,7 +97,8 @@ std::optional<std::vector<WeightedSquare>> factor_gram(Matrix g, const std::vect
 
 }  // namespace
 
-std::optional<std::vector<WeightedSquare>> sum_of_squares(const GiNaC::ex& p, std::size_t max_terms) {
+std::optional<std::vector<WeightedSquare>> sum_of_squares(const GiNaC::ex& p,
+                                                          std::size_t max_terms) {
   const GiNaC::ex x = GiNaC::expand(p);
   if (x.is_zero() || !x.info(GiNaC::info_flags::rational_polynomial)) return std::nullopt;
   if (is_a<GiNaC::add>(x) && x.nops() > max_terms) return std::nullopt;

@@ -23,6 +23,7 @@ struct WeightedSquare {
 /// nullopt. Deterministic: the monomials are ordered by exponents over the symbols by name.
 /// Polynomials beyond max_terms terms, or not polynomials with rational coefficients, give
 /// nullopt.
-std::optional<std::vector<WeightedSquare>> sum_of_squares(const GiNaC::ex& p, std::size_t max_terms = 120);
+std::optional<std::vector<WeightedSquare>> sum_of_squares(const GiNaC::ex& p,
+                                                          std::size_t max_terms = 120);
 
 }  // namespace dc::search

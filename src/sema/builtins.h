@@ -10,7 +10,7 @@ namespace dc::sema {
 
 struct Builtin {
   std::string_view name;
-  int arity;          // -1: a constant (I3, pi), used without parentheses
+  int arity;  // -1: a constant (I3, pi), used without parentheses
   core::Op op;
   std::string_view signature;  // for diagnostics and docs
 };

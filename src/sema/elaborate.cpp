@@ -43,11 +43,11 @@ struct TypeError {};  // unwinds to the statement; the diagnostic is in the sink
 
 struct Binding {
   enum class Kind { value, def } kind = Kind::value;
-  TermPtr term;                       // value
-  const syntax::Def* def = nullptr;   // def
+  TermPtr term;                      // value
+  const syntax::Def* def = nullptr;  // def
   syntax::Span declared;
-  bool generic_vector = false;        // a `vector p` of fresh symbols (usable as matrix_of's variable)
-  std::string component_of{};         // "vector p": this is one of p's components p1, p2, p3
+  bool generic_vector = false;  // a `vector p` of fresh symbols (usable as matrix_of's variable)
+  std::string component_of{};   // "vector p": this is one of p's components p1, p2, p3
 };
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -67,7 +67,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 class Elaborator {
  public:
-  Elaborator(const syntax::SourceFile& src, diag::Sink& sink, TexTrust tex_trust, const Expander* expander = nullptr)
+  Elaborator(const syntax::SourceFile& src, diag::Sink& sink, TexTrust tex_trust,
+             const Expander* expander = nullptr)
       : src_(src), sink_(sink), tex_trust_(tex_trust), expander_(expander) {}
 
   Program run(const syntax::File& file) {
@@ -84,11 +85,14 @@ class Elaborator {
   // The term of e among a program's names and definitions, or null (type_in in sema/expansion.h).
   TermPtr typed_among(const Program& p, const Expr& e) {
     for (const auto& s : p.symbols)
-      env_[s.name] = Binding{Binding::Kind::value, Term::make(Op::symbol, Type::scalar(), {}, s.symbol), nullptr, {}};
+      env_[s.name] = Binding{
+          Binding::Kind::value, Term::make(Op::symbol, Type::scalar(), {}, s.symbol), nullptr, {}};
     if (p.ast)
       for (const auto& item : p.ast->items)
-        if (const auto* d = std::get_if<syntax::Def>(&item)) env_[d->name.text] = Binding{Binding::Kind::def, nullptr, d, {}};
-    for (const auto& nv : p.names) env_[nv.name] = Binding{Binding::Kind::value, nv.term, nullptr, {}};
+        if (const auto* d = std::get_if<syntax::Def>(&item))
+          env_[d->name.text] = Binding{Binding::Kind::def, nullptr, d, {}};
+    for (const auto& nv : p.names)
+      env_[nv.name] = Binding{Binding::Kind::value, nv.term, nullptr, {}};
     try {
       return elab(e);
     } catch (const TypeError&) {
@@ -110,7 +114,8 @@ class Elaborator {
       if (d.kind == DK::quaternion && t->type.is_scalar()) t = promote(t);
       if (!(t->type == want))
         error(Code::shape_mismatch, d.init->span,
-              "'" + n.text + "' is declared a " + type_name(want) + " but its value is a " + type_name(t->type));
+              "'" + n.text + "' is declared a " + type_name(want) + " but its value is a " +
+                  type_name(t->type));
       bind(n, Binding{Binding::Kind::value, t, nullptr, n.span}, true);
       return;
     }
@@ -122,19 +127,33 @@ class Elaborator {
             if (is_component_name(n.text))
               error(Code::duplicate_name, n.span,
                     "'" + n.text + "' is already a component of a declared vector or quaternion");
-            bind(n, {Binding::Kind::value, new_symbol(n, n.text, "", SymbolInfo::Group::none), nullptr, n.span}, true); break;
+            bind(n,
+                 {Binding::Kind::value, new_symbol(n, n.text, "", SymbolInfo::Group::none), nullptr,
+                  n.span},
+                 true);
+            break;
           case DK::vector: {
             std::vector<TermPtr> c;
-            for (int i = 1; i <= 3; ++i) c.push_back(new_symbol(n, n.text + std::to_string(i), n.text, SymbolInfo::Group::vector));
-            bind(n, {Binding::Kind::value, Term::make(Op::vector_lit, Type::vector(), c), nullptr, n.span, true}, true);
+            for (int i = 1; i <= 3; ++i)
+              c.push_back(
+                  new_symbol(n, n.text + std::to_string(i), n.text, SymbolInfo::Group::vector));
+            bind(n,
+                 {Binding::Kind::value, Term::make(Op::vector_lit, Type::vector(), c), nullptr,
+                  n.span, true},
+                 true);
             bind_components(n, "vector", 1, c);
             break;
           }
           case DK::quaternion: {
             std::vector<TermPtr> c;
-            for (int i = 0; i <= 3; ++i) c.push_back(new_symbol(n, n.text + std::to_string(i), n.text, SymbolInfo::Group::quaternion));
+            for (int i = 0; i <= 3; ++i)
+              c.push_back(
+                  new_symbol(n, n.text + std::to_string(i), n.text, SymbolInfo::Group::quaternion));
             TermPtr v = Term::make(Op::vector_lit, Type::vector(), {c[1], c[2], c[3]});
-            bind(n, {Binding::Kind::value, Term::make(Op::pair, Type::quaternion(), {c[0], v}), nullptr, n.span}, true);
+            bind(n,
+                 {Binding::Kind::value, Term::make(Op::pair, Type::quaternion(), {c[0], v}),
+                  nullptr, n.span},
+                 true);
             bind_components(n, "quaternion", 0, c);
             break;
           }
@@ -154,9 +173,11 @@ class Elaborator {
     check_new_name(d.name);
     std::set<std::string> seen;
     for (const auto& p : d.params) {
-      if (!seen.insert(p.text).second) error(Code::duplicate_name, p.span, "parameter '" + p.text + "' appears twice");
+      if (!seen.insert(p.text).second)
+        error(Code::duplicate_name, p.span, "parameter '" + p.text + "' appears twice");
       if (find_builtin(p.text))
-        error(Code::reserved_name, p.span, "'" + p.text + "' is a built-in function and cannot be a parameter");
+        error(Code::reserved_name, p.span,
+              "'" + p.text + "' is a built-in function and cannot be a parameter");
     }
     bind(d.name, {Binding::Kind::def, nullptr, &d, d.name.span});
   }
@@ -174,7 +195,8 @@ class Elaborator {
     const Builtin* b = find_builtin(n.function.text);
     if (!b || b->arity != 1)
       error(Code::invalid_notation, n.function.span,
-            "a notation can be given to a one-argument built-in applied to a name, not to '" + n.function.text + "'",
+            "a notation can be given to a one-argument built-in applied to a name, not to '" +
+                n.function.text + "'",
             {"for example: notation pure(p) \"\\mathbf{p}\""});
     if (!env_.count(n.name.text) || env_.at(n.name.text).kind != Binding::Kind::value)
       error(Code::unknown_name, n.name.span, "notation for unknown name '" + n.name.text + "'",
@@ -184,13 +206,15 @@ class Elaborator {
 
   // Raw TeX is pasted into generated documents: only the allowlisted math, unless trusted (E213).
   void check_raw_tex_string(const std::string& value, syntax::Span token, const char* what) {
-    if (!validate_raw_tex(value, {src_, token}, std::string(what) + " string", tex_trust_, sink_)) throw TypeError{};
+    if (!validate_raw_tex(value, {src_, token}, std::string(what) + " string", tex_trust_, sink_))
+      throw TypeError{};
   }
 
   void check_new_output(const syntax::Name& n) {
     check_new_fact(n);
     if (auto it = outputs_.find(n.text); it != outputs_.end())
-      error(Code::duplicate_name, n.span, "a block, emit or table named '" + n.text + "' already exists",
+      error(Code::duplicate_name, n.span,
+            "a block, emit or table named '" + n.text + "' already exists",
             {"first defined at " + diag::position(src_, it->second)});
     outputs_.emplace(n.text, n.span);
   }
@@ -226,17 +250,20 @@ class Elaborator {
         continue;
       }
       std::vector<std::string> notes;
-      if (facts_.count(r.text)) notes.push_back("'" + r.text + "' is an assumption; a table lists claims and derivations");
-      else notes = suggest_block(r.text);
-      sink_.error(Code::unknown_citation, r.span, "'" + r.text + "' is not a claim or derivation defined before the table",
-                  notes);
+      if (facts_.count(r.text))
+        notes.push_back("'" + r.text + "' is an assumption; a table lists claims and derivations");
+      else
+        notes = suggest_block(r.text);
+      sink_.error(Code::unknown_citation, r.span,
+                  "'" + r.text + "' is not a claim or derivation defined before the table", notes);
     }
     prog_.tables.push_back(std::move(ct));
   }
 
   std::vector<std::string> suggest_block(const std::string& name) {
     for (const auto& b : prog_.blocks)
-      if (edit_distance(b.ast->name.text, name) <= 2) return {"did you mean '" + b.ast->name.text + "'?"};
+      if (edit_distance(b.ast->name.text, name) <= 2)
+        return {"did you mean '" + b.ast->name.text + "'?"};
     return {"a table lists claims and derivations defined above it"};
   }
 
@@ -264,7 +291,8 @@ class Elaborator {
     for (const auto& a : b.assumes) {
       try {
         if (local.count(a.name.text) || facts_.count(a.name.text))
-          error(Code::duplicate_name, a.name.span, "assumption '" + a.name.text + "' is already defined");
+          error(Code::duplicate_name, a.name.span,
+                "assumption '" + a.name.text + "' is already defined");
         cb.assumptions.push_back(assumption(a));
         local.emplace(a.name.text, cb.assumptions.back());
       } catch (const TypeError&) {
@@ -275,7 +303,8 @@ class Elaborator {
 
   // The typed term of the i-th expression of a chain and the claims it cites, its citations
   // checked; null after a type error (reported).
-  TermPtr chain_term(const syntax::Block& b, std::size_t i, const std::map<std::string, Assumption>& local,
+  TermPtr chain_term(const syntax::Block& b, std::size_t i,
+                     const std::map<std::string, Assumption>& local,
                      std::vector<CheckedInstance>& instances) {
     const syntax::Step& s = b.steps[i];
     try {
@@ -283,7 +312,8 @@ class Elaborator {
       instances = cited_instances(s, b);
       for (const auto& c : s.by)
         if (!facts_.count(c.text) && !local.count(c.text))
-          error(Code::unknown_citation, c.span, "'" + c.text + "' is not an assumption or claim", suggest_fact(c.text));
+          error(Code::unknown_citation, c.span, "'" + c.text + "' is not an assumption or claim",
+                suggest_fact(c.text));
       return t;
     } catch (const TypeError&) {
       return nullptr;
@@ -300,7 +330,8 @@ class Elaborator {
     const std::map<std::string, Assumption> local = block_assumptions(b, cb);
     std::vector<TermPtr> terms;
     std::vector<std::vector<CheckedInstance>> instances(b.steps.size());
-    for (std::size_t i = 0; i < b.steps.size(); ++i) terms.push_back(chain_term(b, i, local, instances[i]));
+    for (std::size_t i = 0; i < b.steps.size(); ++i)
+      terms.push_back(chain_term(b, i, local, instances[i]));
     std::size_t chain_starts = 0;  // the first expressions of the later equations of a conjunction
     for (std::size_t i = 1; i < b.steps.size(); ++i) {
       if (b.steps[i].starts_chain) {
@@ -311,16 +342,24 @@ class Elaborator {
       auto [l, r] = unify_sides(terms[i - 1], terms[i]);
       if (!(l->type == r->type)) {
         sink_.error(Code::shape_mismatch, b.steps[i].span,
-                    "the two sides have different shapes: " + type_name(terms[i - 1]->type) + " and " + type_name(terms[i]->type),
+                    "the two sides have different shapes: " + type_name(terms[i - 1]->type) +
+                        " and " + type_name(terms[i]->type),
                     {"the side before '=' is at " + diag::position(src_, b.steps[i - 1].span)});
         continue;
       }
       if (b.steps[i].relation != syntax::Relation::Kind::eq && !l->type.is_scalar()) {
-        sink_.error(Code::shape_mismatch, b.steps[i].equals, "an inequality compares scalars, not a " + type_name(l->type),
+        sink_.error(Code::shape_mismatch, b.steps[i].equals,
+                    "an inequality compares scalars, not a " + type_name(l->type),
                     {"compare norms or components: norm(x) <= 1, x[1] >= 0"});
         continue;
       }
-      cb.steps.push_back({l, r, &b.steps[i - 1], &b.steps[i], syntax::step_number(b, i), b.steps[i].relation, {},
+      cb.steps.push_back({l,
+                          r,
+                          &b.steps[i - 1],
+                          &b.steps[i],
+                          syntax::step_number(b, i),
+                          b.steps[i].relation,
+                          {},
                           std::move(instances[i])});
       try {
         cb.steps.back().cases = case_split(b.steps[i]);
@@ -340,21 +379,30 @@ class Elaborator {
   // fresh symbols, so a claim about it holds for every value and may be instantiated.
   TermPtr generic_term(const std::string& name) const {
     const auto it = env_.find(name);
-    if (it == env_.end() || it->second.kind != Binding::Kind::value || !it->second.component_of.empty()) return nullptr;
+    if (it == env_.end() || it->second.kind != Binding::Kind::value ||
+        !it->second.component_of.empty())
+      return nullptr;
     const TermPtr& t = it->second.term;
     std::vector<TermPtr> leaves;
-    if (t->op == Op::symbol) leaves = {t};
-    else if (t->op == Op::vector_lit) leaves = t->args;
-    else if (t->op == Op::pair && t->args[1]->op == Op::vector_lit) leaves = {t->args[0], t->args[1]->args[0], t->args[1]->args[1], t->args[1]->args[2]};
+    if (t->op == Op::symbol)
+      leaves = {t};
+    else if (t->op == Op::vector_lit)
+      leaves = t->args;
+    else if (t->op == Op::pair && t->args[1]->op == Op::vector_lit)
+      leaves = {t->args[0], t->args[1]->args[0], t->args[1]->args[1], t->args[1]->args[2]};
     for (const auto& l : leaves) {
-      const SymbolInfo* info = l->op == Op::symbol ? prog_.symbol_info(GiNaC::ex_to<GiNaC::symbol>(l->atom)) : nullptr;
-      if (!info || (t->op == Op::symbol ? info->name != name || !info->group.empty() : info->group != name)) return nullptr;
+      const SymbolInfo* info =
+          l->op == Op::symbol ? prog_.symbol_info(GiNaC::ex_to<GiNaC::symbol>(l->atom)) : nullptr;
+      if (!info ||
+          (t->op == Op::symbol ? info->name != name || !info->group.empty() : info->group != name))
+        return nullptr;
     }
     return leaves.empty() ? nullptr : t;
   }
 
   // The generic names the claim's steps use, in the order the file declared them.
-  std::vector<std::pair<std::string, TermPtr>> generics_of(const std::vector<TermPtr>& terms) const {
+  std::vector<std::pair<std::string, TermPtr>> generics_of(
+      const std::vector<TermPtr>& terms) const {
     std::vector<GiNaC::symbol> used;
     for (const auto& t : terms)
       if (t)
@@ -362,10 +410,13 @@ class Elaborator {
     std::vector<std::pair<std::string, TermPtr>> out;
     for (const auto& nv : prog_.names) {
       const TermPtr g = nv.declared ? generic_term(nv.name) : nullptr;
-      if (!g || std::any_of(out.begin(), out.end(), [&](const auto& o) { return o.first == nv.name; })) continue;
+      if (!g ||
+          std::any_of(out.begin(), out.end(), [&](const auto& o) { return o.first == nv.name; }))
+        continue;
       const auto mine = core::symbols_of(*g);
       if (std::any_of(mine.begin(), mine.end(), [&](const GiNaC::symbol& x) {
-            return std::any_of(used.begin(), used.end(), [&](const GiNaC::symbol& u) { return u.is_equal(x); });
+            return std::any_of(used.begin(), used.end(),
+                               [&](const GiNaC::symbol& u) { return u.is_equal(x); });
           }))
         out.emplace_back(nv.name, g);
     }
@@ -381,13 +432,16 @@ class Elaborator {
       for (const auto& i : s.instances)
         if (i.citation == k) inst = &i;
       if (inst && c.text == self.name.text)
-        error(Code::bad_instance, c.span, "'" + c.text + "' cites itself: a claim can only cite claims proved before it",
+        error(Code::bad_instance, c.span,
+              "'" + c.text + "' cites itself: a claim can only cite claims proved before it",
               {"cycles are not allowed; cite a claim defined above this one"});
       std::size_t block = 0;
       while (block < prog_.blocks.size() && prog_.blocks[block].ast->name.text != c.text) ++block;
-      if (block == prog_.blocks.size() || prog_.blocks[block].ast->kind != syntax::Block::Kind::claim) {
+      if (block == prog_.blocks.size() ||
+          prog_.blocks[block].ast->kind != syntax::Block::Kind::claim) {
         if (inst)
-          error(Code::bad_instance, c.span, "'" + c.text + "' is not a claim defined before this step",
+          error(Code::bad_instance, c.span,
+                "'" + c.text + "' is not a claim defined before this step",
                 {"only a claim can be cited as an instance NAME[x := EXPR, ...]"});
         continue;
       }
@@ -404,7 +458,8 @@ class Elaborator {
 
   // The claim's equations as written, with each replaced name written over by its replacement
   // (in parentheses unless it is a name): the instance a message shows.
-  std::vector<std::string> expected_equations(const syntax::Instance& inst, const CheckedBlock& claim) const {
+  std::vector<std::string> expected_equations(const syntax::Instance& inst,
+                                              const CheckedBlock& claim) const {
     std::map<std::string, std::string> by;
     for (const auto& r : inst.replacements) {
       const std::string text = one_line(src_.slice(r.expr->span));
@@ -412,7 +467,8 @@ class Elaborator {
     }
     std::vector<std::string> out;
     for (const auto& st : claim.steps)
-      out.push_back(rename(one_line(src_.slice(st.from->expr->span)), by) + " = " + rename(one_line(src_.slice(st.to->expr->span)), by));
+      out.push_back(rename(one_line(src_.slice(st.from->expr->span)), by) + " = " +
+                    rename(one_line(src_.slice(st.to->expr->span)), by));
     return out;
   }
 
@@ -431,7 +487,10 @@ class Elaborator {
   // every whole identifier of `text` that `by` maps, replaced
   static std::string rename(const std::string& text, const std::map<std::string, std::string>& by) {
     std::string out;
-    auto ident = [](char c, bool first) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || (!first && std::isdigit(static_cast<unsigned char>(c))); };
+    auto ident = [](char c, bool first) {
+      return std::isalpha(static_cast<unsigned char>(c)) || c == '_' ||
+             (!first && std::isdigit(static_cast<unsigned char>(c)));
+    };
     for (std::size_t i = 0; i < text.size();) {
       if (!ident(text[i], true) || (i > 0 && ident(text[i - 1], false))) {
         out += text[i++];
@@ -446,25 +505,31 @@ class Elaborator {
     return out;
   }
 
-  std::vector<CheckedInstance::Replacement> replacements(const syntax::Instance& inst, const CheckedBlock& claim) {
+  std::vector<CheckedInstance::Replacement> replacements(const syntax::Instance& inst,
+                                                         const CheckedBlock& claim) {
     std::vector<CheckedInstance::Replacement> out;
     const std::string of = "claim '" + claim.ast->name.text + "'";
     for (const auto& r : inst.replacements) {
-      const auto g = std::find_if(claim.generics.begin(), claim.generics.end(), [&](const auto& x) { return x.first == r.symbol.text; });
+      const auto g = std::find_if(claim.generics.begin(), claim.generics.end(),
+                                  [&](const auto& x) { return x.first == r.symbol.text; });
       if (g == claim.generics.end()) {
         std::string names;
         for (const auto& x : claim.generics) names += (names.empty() ? "" : ", ") + x.first;
-        error(Code::bad_instance, r.symbol.span, "'" + r.symbol.text + "' is not a generic symbol of " + of,
-              {names.empty() ? of + " has no generic symbols (declared real, vector or quaternion without a value)"
+        error(Code::bad_instance, r.symbol.span,
+              "'" + r.symbol.text + "' is not a generic symbol of " + of,
+              {names.empty() ? of + " has no generic symbols (declared real, vector or quaternion "
+                                    "without a value)"
                              : "its generic symbols: " + names});
       }
-      if (std::any_of(out.begin(), out.end(), [&](const auto& o) { return o.name == r.symbol.text; }))
+      if (std::any_of(out.begin(), out.end(),
+                      [&](const auto& o) { return o.name == r.symbol.text; }))
         error(Code::bad_instance, r.symbol.span, "'" + r.symbol.text + "' is replaced twice");
       TermPtr t = elab(*r.expr);
       if (g->second->type.is_quaternion() && t->type.is_scalar()) t = promote(t);
       if (!(t->type == g->second->type))
         error(Code::bad_instance, r.expr->span,
-              "'" + r.symbol.text + "' is a " + type_name(g->second->type) + " but its replacement is a " + type_name(t->type));
+              "'" + r.symbol.text + "' is a " + type_name(g->second->type) +
+                  " but its replacement is a " + type_name(t->type));
       out.push_back({r.symbol.text, g->second, t});
     }
     return out;
@@ -479,7 +544,8 @@ class Elaborator {
     generated->title = x.title;
     generated->title_parts = x.title_parts;
     generated->span = x.span;
-    if (auto steps = x.has_errors || !x.expr ? std::nullopt : expansion(x)) generated->steps = std::move(*steps);
+    if (auto steps = x.has_errors || !x.expr ? std::nullopt : expansion(x))
+      generated->steps = std::move(*steps);
     generated->has_errors = generated->steps.empty();
     item_(*generated);  // throws before adding the block if its name is taken
     prog_.blocks.back().expansion = &x;
@@ -495,7 +561,8 @@ class Elaborator {
       return std::nullopt;
     }
     if (!expander_) {
-      sink_.error(Code::cannot_expand, x.name.span, "expand blocks are written by derivcheck check and latex, not here");
+      sink_.error(Code::cannot_expand, x.name.span,
+                  "expand blocks are written by derivcheck check and latex, not here");
       return std::nullopt;
     }
     Expansion got = expander_->expand({x, *term, prog_});
@@ -512,9 +579,11 @@ class Elaborator {
     std::tie(l, r) = unify_sides(l, r);
     if (!(l->type == r->type))
       error(Code::shape_mismatch, a.relation.span,
-            "the two sides have different shapes: " + type_name(l->type) + " and " + type_name(r->type));
+            "the two sides have different shapes: " + type_name(l->type) + " and " +
+                type_name(r->type));
     if (a.relation.kind != RK::eq && a.relation.kind != RK::ne && !l->type.is_scalar())
-      error(Code::shape_mismatch, a.relation.span, "an inequality compares scalars, not a " + type_name(l->type));
+      error(Code::shape_mismatch, a.relation.span,
+            "an inequality compares scalars, not a " + type_name(l->type));
     return {a.name.text, a.relation.kind, l, r, &a};
   }
 
@@ -525,7 +594,9 @@ class Elaborator {
     TermPtr l = elab(*s.cases->lhs), r = elab(*s.cases->rhs);
     std::tie(l, r) = unify_sides(l, r);
     if (!l->type.is_scalar() || !r->type.is_scalar()) {
-      error(Code::shape_mismatch, s.cases->span, "a case split compares scalars, not a " + type_name((l->type.is_scalar() ? r : l)->type));
+      error(
+          Code::shape_mismatch, s.cases->span,
+          "a case split compares scalars, not a " + type_name((l->type.is_scalar() ? r : l)->type));
       return std::nullopt;
     }
     return Assumption{"case 1", s.cases->kind, l, r, nullptr};
@@ -550,10 +621,11 @@ class Elaborator {
       error(Code::reserved_name, n.span, "'" + n.text + "' is a built-in and cannot be redefined");
     if (auto it = env_.find(n.text); it != env_.end()) {
       if (!it->second.component_of.empty())
-        error(Code::duplicate_name, n.span,
-              "'" + n.text + "' already exists: it is a component of the " + it->second.component_of,
-              {"declared at " + diag::position(src_, it->second.declared) + "; use '" + n.text +
-               "' as it is, or choose another name"});
+        error(
+            Code::duplicate_name, n.span,
+            "'" + n.text + "' already exists: it is a component of the " + it->second.component_of,
+            {"declared at " + diag::position(src_, it->second.declared) + "; use '" + n.text +
+             "' as it is, or choose another name"});
       error(Code::duplicate_name, n.span, "'" + n.text + "' is already declared",
             {"first declared at " + diag::position(src_, it->second.declared)});
     }
@@ -561,12 +633,14 @@ class Elaborator {
 
   void check_new_fact(const syntax::Name& n) {
     if (auto it = facts_.find(n.text); it != facts_.end())
-      error(Code::duplicate_name, n.span, "a block or assumption named '" + n.text + "' already exists",
+      error(Code::duplicate_name, n.span,
+            "a block or assumption named '" + n.text + "' already exists",
             {"first defined at " + diag::position(src_, it->second)});
   }
 
   bool is_component_name(const std::string& s) const {
-    return std::any_of(prog_.symbols.begin(), prog_.symbols.end(), [&](const SymbolInfo& i) { return i.name == s; });
+    return std::any_of(prog_.symbols.begin(), prog_.symbols.end(),
+                       [&](const SymbolInfo& i) { return i.name == s; });
   }
 
   void bind(const syntax::Name& n, Binding b, bool declared = false) {
@@ -577,7 +651,8 @@ class Elaborator {
   // `vector p` makes p1, p2, p3 and `quaternion g` g0 ... g3 names of their components, as
   // docs/language.md says: usable in expressions, and taken (declaring one again is E202). Not
   // in prog_.names, which lists what the file declared (LaTeX prints components as symbols).
-  void bind_components(const syntax::Name& n, const std::string& kind, int first, const std::vector<TermPtr>& c) {
+  void bind_components(const syntax::Name& n, const std::string& kind, int first,
+                       const std::vector<TermPtr>& c) {
     for (std::size_t i = 0; i < c.size(); ++i) {
       const std::string name = n.text + std::to_string(first + int(i));
       if (env_.count(name)) continue;  // new_symbol has reported the clash
@@ -587,9 +662,11 @@ class Elaborator {
     }
   }
 
-  TermPtr new_symbol(const syntax::Name& at, const std::string& name, const std::string& group, SymbolInfo::Group kind) {
+  TermPtr new_symbol(const syntax::Name& at, const std::string& name, const std::string& group,
+                     SymbolInfo::Group kind) {
     if (is_component_name(name))
-      error(Code::duplicate_name, at.span, "'" + at.text + "' would create the symbol '" + name + "', which is already declared");
+      error(Code::duplicate_name, at.span,
+            "'" + at.text + "' would create the symbol '" + name + "', which is already declared");
     // TeX: q1 -> q_{1}; lam -> \lambda is left to `notation`
     std::string tex = name;
     if (!group.empty()) tex = group + "_{" + name.substr(group.size()) + "}";
@@ -606,7 +683,8 @@ class Elaborator {
     std::size_t best_d = 3;
     auto consider = [&](std::string_view cand) {
       const std::size_t d = edit_distance(name, cand);
-      if (d < best_d && d < std::max<std::size_t>(2, name.size() / 2 + 1)) best_d = d, best = std::string(cand);
+      if (d < best_d && d < std::max<std::size_t>(2, name.size() / 2 + 1))
+        best_d = d, best = std::string(cand);
     };
     for (const auto& [n, b] : env_) consider(n);
     for (const auto& b : builtins()) consider(b.name);
@@ -621,21 +699,28 @@ class Elaborator {
   }
 
   // ---------------- expressions ----------------
-  [[noreturn]] void error(Code c, syntax::Span s, std::string msg, std::vector<std::string> notes = {}) {
+  [[noreturn]] void error(Code c, syntax::Span s, std::string msg,
+                          std::vector<std::string> notes = {}) {
     sink_.error(c, s, std::move(msg), std::move(notes));
     throw TypeError{};
   }
 
-  static TermPtr number(const GiNaC::numeric& n) { return Term::make(Op::number, Type::scalar(), {}, n); }
-  static TermPtr promote(const TermPtr& s) { return Term::make(Op::promote, Type::quaternion(), {s}); }
+  static TermPtr number(const GiNaC::numeric& n) {
+    return Term::make(Op::number, Type::scalar(), {}, n);
+  }
+  static TermPtr promote(const TermPtr& s) {
+    return Term::make(Op::promote, Type::quaternion(), {s});
+  }
 
   // a / b: a divided by a scalar (a constant divisor is folded; 0 is an error)
   TermPtr quotient(const Expr& e) {
     TermPtr a = elab(*e.args[0]), b = elab(*e.args[1]);
     if (!b->type.is_scalar())
-      error(Code::division_by_non_scalar, e.args[1]->span, "cannot divide by a " + type_name(b->type),
-            {"'/' divides by scalars only; for a quaternion use *inv(q), for a matrix its inverse"});
-    if (b->op == Op::number && b->atom.is_zero()) error(Code::division_by_zero, e.args[1]->span, "division by zero");
+      error(
+          Code::division_by_non_scalar, e.args[1]->span, "cannot divide by a " + type_name(b->type),
+          {"'/' divides by scalars only; for a quaternion use *inv(q), for a matrix its inverse"});
+    if (b->op == Op::number && b->atom.is_zero())
+      error(Code::division_by_zero, e.args[1]->span, "division by zero");
     if (a->op == Op::number && b->op == Op::number)
       return number(GiNaC::ex_to<GiNaC::numeric>(a->atom) / GiNaC::ex_to<GiNaC::numeric>(b->atom));
     return Term::make(Op::div, a->type, {a, b});
@@ -663,7 +748,8 @@ class Elaborator {
   // [[...], [...], [...]]: three rows of three scalar entries
   TermPtr matrix_literal(const Expr& e) {
     if (e.args.size() != 3)
-      error(Code::shape_mismatch, e.span, "a matrix here has 3 rows, found " + std::to_string(e.args.size()));
+      error(Code::shape_mismatch, e.span,
+            "a matrix here has 3 rows, found " + std::to_string(e.args.size()));
     std::vector<TermPtr> c;
     for (const auto& row : e.args) {
       if (row->kind != K::vector || row->args.size() != 3)
@@ -677,10 +763,13 @@ class Elaborator {
   TermPtr pair(const Expr& e) {
     TermPtr s = elab(*e.args[0]), v = elab(*e.args[1]);
     if (!s->type.is_scalar())
-      error(Code::shape_mismatch, e.args[0]->span, "the first part of a quaternion (s, v) is a scalar, found a " + type_name(s->type));
-    if (is_zero_literal(*v)) v = Term::make(Op::vector_lit, Type::vector(), {number(0), number(0), number(0)});
+      error(Code::shape_mismatch, e.args[0]->span,
+            "the first part of a quaternion (s, v) is a scalar, found a " + type_name(s->type));
+    if (is_zero_literal(*v))
+      v = Term::make(Op::vector_lit, Type::vector(), {number(0), number(0), number(0)});
     if (!v->type.is_vector())
-      error(Code::shape_mismatch, e.args[1]->span, "the second part of a quaternion (s, v) is a vector, found a " + type_name(v->type));
+      error(Code::shape_mismatch, e.args[1]->span,
+            "the second part of a quaternion (s, v) is a vector, found a " + type_name(v->type));
     return Term::make(Op::pair, Type::quaternion(), {s, v});
   }
 
@@ -689,7 +778,8 @@ class Elaborator {
     TermPtr a = elab(*e.args[0]);
     if (a->type.is_matrix() && !a->type.is_vector())
       error(Code::shape_mismatch, e.span, "|...| of a " + type_name(a->type) + " is not defined",
-            {"|x| is the norm of a vector or quaternion, or the absolute value of a scalar; use det() for a determinant"});
+            {"|x| is the norm of a vector or quaternion, or the absolute value of a scalar; use "
+             "det() for a determinant"});
     return Term::make(Op::norm, Type::scalar(), {a});
   }
 
@@ -721,15 +811,19 @@ class Elaborator {
 
   TermPtr scalar_arg(const Expr& e, std::string_view what) {
     TermPtr t = elab(e);
-    if (!t->type.is_scalar()) error(Code::shape_mismatch, e.span, std::string(what) + " must be a scalar, found a " + type_name(t->type));
+    if (!t->type.is_scalar())
+      error(Code::shape_mismatch, e.span,
+            std::string(what) + " must be a scalar, found a " + type_name(t->type));
     return t;
   }
 
   TermPtr name(const Expr& e) {
-    if (auto it = params_.find(e.text); it != params_.end() && !params_stack_.empty()) return it->second;
+    if (auto it = params_.find(e.text); it != params_.end() && !params_stack_.empty())
+      return it->second;
     if (const Builtin* b = find_builtin(e.text)) {
       if (b->arity >= 0)
-        error(Code::wrong_arity, e.span, "'" + e.text + "' is a function", {"call it: " + std::string(b->signature)});
+        error(Code::wrong_arity, e.span, "'" + e.text + "' is a function",
+              {"call it: " + std::string(b->signature)});
       if (b->op == Op::identity) return Term::make(Op::identity, Type::matrix(3, 3));
       return Term::make(Op::pi, Type::scalar());
     }
@@ -738,7 +832,8 @@ class Elaborator {
       error(Code::unknown_name, e.span, "unknown name '" + e.text + "'", suggest(e.text));
     }
     if (it->second.kind == Binding::Kind::def)
-      error(Code::not_a_function, e.span, "'" + e.text + "' is a definition and needs its arguments",
+      error(Code::not_a_function, e.span,
+            "'" + e.text + "' is a definition and needs its arguments",
             {"call it: " + e.text + "(...)"});
     return it->second.term;
   }
@@ -750,9 +845,11 @@ class Elaborator {
     const bool sub = e.kind == K::sub;
     if (!(a->type == b->type))
       error(Code::shape_mismatch, e.span,
-            std::string("cannot ") + (sub ? "subtract a " : "add a ") + type_name(b->type) + (sub ? " from a " : " to a ") + type_name(a->type));
+            std::string("cannot ") + (sub ? "subtract a " : "add a ") + type_name(b->type) +
+                (sub ? " from a " : " to a ") + type_name(a->type));
     if (a->op == Op::number && b->op == Op::number) {
-      const auto x = GiNaC::ex_to<GiNaC::numeric>(a->atom), y = GiNaC::ex_to<GiNaC::numeric>(b->atom);
+      const auto x = GiNaC::ex_to<GiNaC::numeric>(a->atom),
+                 y = GiNaC::ex_to<GiNaC::numeric>(b->atom);
       return number(sub ? x - y : x + y);
     }
     return Term::make(sub ? Op::sub : Op::add, a->type, {a, b});
@@ -765,26 +862,33 @@ class Elaborator {
       return number(GiNaC::ex_to<GiNaC::numeric>(a->atom) * GiNaC::ex_to<GiNaC::numeric>(b->atom));
     if (ta.is_scalar()) return Term::make(Op::scale, tb, {a, b});
     if (tb.is_scalar()) return Term::make(Op::scale, ta, {b, a});
-    if (ta.is_quaternion() && tb.is_quaternion()) return Term::make(Op::hamilton, Type::quaternion(), {a, b});
+    if (ta.is_quaternion() && tb.is_quaternion())
+      return Term::make(Op::hamilton, Type::quaternion(), {a, b});
     if (ta.is_matrix() && tb.is_matrix()) {
       if (ta.cols == tb.rows) {
-        const Type r = (ta.rows == 1 && tb.cols == 1) ? Type::scalar() : Type::matrix(ta.rows, tb.cols);
+        const Type r =
+            (ta.rows == 1 && tb.cols == 1) ? Type::scalar() : Type::matrix(ta.rows, tb.cols);
         return Term::make(Op::matmul, r, {a, b});
       }
       if (ta.is_vector() && tb.is_vector())
         error(Code::shape_mismatch, e.span, "cannot multiply a vector by a vector",
-              {"use dot(x, y) for the scalar product, cross(x, y) for the vector product, x*y^T for the outer product, "
+              {"use dot(x, y) for the scalar product, cross(x, y) for the vector product, x*y^T "
+               "for the outer product, "
                "or pure(x)*pure(y) for the quaternion product"});
-      error(Code::shape_mismatch, e.span, "cannot multiply a " + type_name(ta) + " by a " + type_name(tb),
+      error(Code::shape_mismatch, e.span,
+            "cannot multiply a " + type_name(ta) + " by a " + type_name(tb),
             {"the number of columns on the left must equal the number of rows on the right"});
     }
     if (ta.is_quaternion() || tb.is_quaternion()) {
       const bool left_vec = ta.is_vector(), right_vec = tb.is_vector();
-      error(Code::shape_mismatch, e.span, "cannot multiply a " + type_name(ta) + " by a " + type_name(tb),
-            {(left_vec || right_vec) ? "a vector takes part in a quaternion product as pure(x) = (0, x)"
-                                     : "quaternions multiply with quaternions and scalars"});
+      error(Code::shape_mismatch, e.span,
+            "cannot multiply a " + type_name(ta) + " by a " + type_name(tb),
+            {(left_vec || right_vec)
+                 ? "a vector takes part in a quaternion product as pure(x) = (0, x)"
+                 : "quaternions multiply with quaternions and scalars"});
     }
-    error(Code::shape_mismatch, e.span, "cannot multiply a " + type_name(ta) + " by a " + type_name(tb));
+    error(Code::shape_mismatch, e.span,
+          "cannot multiply a " + type_name(ta) + " by a " + type_name(tb));
   }
 
   std::optional<long> integer_constant(const Expr& e) {
@@ -811,10 +915,12 @@ class Elaborator {
     if (t.is_matrix() && !t.is_square()) {
       if (t.is_vector())
         error(Code::shape_mismatch, e.span, "cannot raise a vector to a power",
-              {"use dot(x, x) or |x|^2 for the squared norm, or pure(x)^" + std::to_string(*n) + " for the quaternion power"});
+              {"use dot(x, x) or |x|^2 for the squared norm, or pure(x)^" + std::to_string(*n) +
+               " for the quaternion power"});
       error(Code::shape_mismatch, e.span, "only square matrices have powers");
     }
-    if (base->op == Op::number && base->atom.is_zero() && *n < 0) error(Code::division_by_zero, e.span, "division by zero");
+    if (base->op == Op::number && base->atom.is_zero() && *n < 0)
+      error(Code::division_by_zero, e.span, "division by zero");
     // M^-n = (M^-1)^n: the inverse once, its condition det M != 0 with it
     if (t.is_matrix() && *n < 0) {
       TermPtr inverse = Term::make(Op::matinv, t, {base});
@@ -840,22 +946,29 @@ class Elaborator {
       if (at[which] < lo || at[which] > hi)
         error(Code::index_out_of_range, e.args[which + 1]->span,
               "index " + std::to_string(at[which]) + " is out of range for " + what,
-              {"the indices of " + what + " run from " + std::to_string(lo) + " to " + std::to_string(hi)});
+              {"the indices of " + what + " run from " + std::to_string(lo) + " to " +
+               std::to_string(hi)});
     };
     if (t.is_scalar())
-      error(Code::shape_mismatch, e.span, "cannot index a scalar", {"x[i] takes a component of a vector, q[i] of a quaternion"});
+      error(Code::shape_mismatch, e.span, "cannot index a scalar",
+            {"x[i] takes a component of a vector, q[i] of a quaternion"});
     long n = 0;
     if (t.is_quaternion() || (t.is_matrix() && (t.rows == 1 || t.cols == 1))) {
       if (at.size() != 1)
-        error(Code::shape_mismatch, e.span, "a " + type_name(t) + " takes one index, found " + std::to_string(at.size()),
-              {t.is_quaternion() ? "q[0] is the scalar part, q[1], q[2], q[3] the vector's components"
-                                 : "x[1], x[2], x[3] are the components of a vector"});
-      if (t.is_quaternion()) check(0, 0, 3, "a quaternion (0 is the scalar part)");
-      else check(0, 1, long(t.size()), "a " + type_name(t));
+        error(
+            Code::shape_mismatch, e.span,
+            "a " + type_name(t) + " takes one index, found " + std::to_string(at.size()),
+            {t.is_quaternion() ? "q[0] is the scalar part, q[1], q[2], q[3] the vector's components"
+                               : "x[1], x[2], x[3] are the components of a vector"});
+      if (t.is_quaternion())
+        check(0, 0, 3, "a quaternion (0 is the scalar part)");
+      else
+        check(0, 1, long(t.size()), "a " + type_name(t));
       n = t.is_quaternion() ? at[0] : at[0] - 1;
     } else {
       if (at.size() != 2)
-        error(Code::shape_mismatch, e.span, "a " + type_name(t) + " takes two indices, found " + std::to_string(at.size()),
+        error(Code::shape_mismatch, e.span,
+              "a " + type_name(t) + " takes two indices, found " + std::to_string(at.size()),
               {"M[i, j] is the entry in row i, column j"});
       check(0, 1, long(t.rows), "the rows of a " + type_name(t));
       check(1, 1, long(t.cols), "the columns of a " + type_name(t));
@@ -867,15 +980,18 @@ class Elaborator {
   TermPtr call(const Expr& e) {
     if (const Builtin* b = find_builtin(e.text)) return builtin_call(e, *b);
     auto it = env_.find(e.text);
-    if (it == env_.end()) error(Code::unknown_name, e.span.to(e.span), "unknown function '" + e.text + "'", suggest(e.text));
+    if (it == env_.end())
+      error(Code::unknown_name, e.span.to(e.span), "unknown function '" + e.text + "'",
+            suggest(e.text));
     if (it->second.kind != Binding::Kind::def)
-      error(Code::not_a_function, e.span, "'" + e.text + "' is a " + type_name(it->second.term->type) + ", not a function",
+      error(Code::not_a_function, e.span,
+            "'" + e.text + "' is a " + type_name(it->second.term->type) + ", not a function",
             {"write a product with '*': " + e.text + "*(...)"});
     const syntax::Def& d = *it->second.def;
     if (d.params.size() != e.args.size())
       error(Code::wrong_arity, e.span,
-            "'" + e.text + "' takes " + std::to_string(d.params.size()) + " argument" + (d.params.size() == 1 ? "" : "s") +
-                ", found " + std::to_string(e.args.size()),
+            "'" + e.text + "' takes " + std::to_string(d.params.size()) + " argument" +
+                (d.params.size() == 1 ? "" : "s") + ", found " + std::to_string(e.args.size()),
             {"defined at " + diag::position(src_, d.span)});
     if (std::find(params_stack_.begin(), params_stack_.end(), &d) != params_stack_.end())
       error(Code::recursive_definition, e.span, "definition '" + e.text + "' refers to itself",
@@ -894,26 +1010,31 @@ class Elaborator {
         el.params_stack_.pop_back();
       }
     } restore{*this, std::move(saved)};
-    if (params_stack_.size() > 64) error(Code::recursive_definition, e.span, "definitions nested too deeply");
+    if (params_stack_.size() > 64)
+      error(Code::recursive_definition, e.span, "definitions nested too deeply");
     return elab(*d.body);
   }
 
   TermPtr builtin_call(const Expr& e, const Builtin& b) {
     if (b.arity < 0) {
-      if (!e.args.empty()) error(Code::wrong_arity, e.span, "'" + std::string(b.name) + "' takes no arguments");
-      return b.op == Op::identity ? Term::make(Op::identity, Type::matrix(3, 3)) : Term::make(Op::pi, Type::scalar());
+      if (!e.args.empty())
+        error(Code::wrong_arity, e.span, "'" + std::string(b.name) + "' takes no arguments");
+      return b.op == Op::identity ? Term::make(Op::identity, Type::matrix(3, 3))
+                                  : Term::make(Op::pi, Type::scalar());
     }
     if (int(e.args.size()) != b.arity)
       error(Code::wrong_arity, e.span,
-            "'" + std::string(b.name) + "' takes " + std::to_string(b.arity) + " argument" + (b.arity == 1 ? "" : "s") +
-                ", found " + std::to_string(e.args.size()),
+            "'" + std::string(b.name) + "' takes " + std::to_string(b.arity) + " argument" +
+                (b.arity == 1 ? "" : "s") + ", found " + std::to_string(e.args.size()),
             {std::string(b.signature)});
     std::vector<TermPtr> a;
     for (const auto& x : e.args) a.push_back(elab(*x));
     auto need = [&](std::size_t i, bool ok, const char* what) {
       if (!ok)
-        error(Code::shape_mismatch, e.args[i]->span,
-              "'" + std::string(b.name) + "' expects " + what + ", found a " + type_name(a[i]->type), {std::string(b.signature)});
+        error(
+            Code::shape_mismatch, e.args[i]->span,
+            "'" + std::string(b.name) + "' expects " + what + ", found a " + type_name(a[i]->type),
+            {std::string(b.signature)});
     };
     auto make = [&](Type t) { return Term::make(b.op, t, a); };
     switch (b.op) {
@@ -941,7 +1062,9 @@ class Elaborator {
       case Op::vec: {
         if (a[0]->type.is_scalar()) a[0] = promote(a[0]);
         need(0, a[0]->type.is_quaternion(), "a quaternion");
-        const Type t = b.op == Op::re ? Type::scalar() : b.op == Op::vec ? Type::vector() : Type::quaternion();
+        const Type t = b.op == Op::re    ? Type::scalar()
+                       : b.op == Op::vec ? Type::vector()
+                                         : Type::quaternion();
         return make(t);
       }
       case Op::norm:
@@ -950,7 +1073,9 @@ class Elaborator {
              "a vector, quaternion or scalar");
         return make(Type::scalar());
       case Op::det:
-      case Op::trace: need(0, a[0]->type.is_square(), "a square matrix"); return make(Type::scalar());
+      case Op::trace:
+        need(0, a[0]->type.is_square(), "a square matrix");
+        return make(Type::scalar());
       case Op::sin:
       case Op::cos:
       case Op::tan:
@@ -964,7 +1089,8 @@ class Elaborator {
       case Op::exp:
       case Op::log:
         need(0, a[0]->type.is_scalar() || a[0]->type.is_quaternion(), "a scalar or a quaternion");
-        if (a[0]->type.is_quaternion()) return Term::make(b.op == Op::exp ? Op::qexp : Op::qlog, Type::quaternion(), a);
+        if (a[0]->type.is_quaternion())
+          return Term::make(b.op == Op::exp ? Op::qexp : Op::qlog, Type::quaternion(), a);
         return make(Type::scalar());
       case Op::acos: need(0, a[0]->type.is_scalar(), "a scalar"); return make(Type::scalar());
       case Op::atan2:
@@ -976,7 +1102,8 @@ class Elaborator {
         const Expr& p = *e.args[1];
         auto it = env_.find(p.text);
         if (p.kind != K::name || it == env_.end() || !it->second.generic_vector)
-          error(Code::shape_mismatch, p.span, "the second argument of matrix_of must be a declared vector such as 'vector p'",
+          error(Code::shape_mismatch, p.span,
+                "the second argument of matrix_of must be a declared vector such as 'vector p'",
                 {"matrix_of(e, p) is the matrix M with e = M p"});
         return make(Type::matrix(3, 3));
       }
@@ -991,7 +1118,7 @@ class Elaborator {
   const Expander* expander_ = nullptr;
   Program prog_;
   std::map<std::string, Binding> env_;
-  std::map<std::string, syntax::Span> facts_;  // blocks and assumptions, for citations
+  std::map<std::string, syntax::Span> facts_;    // blocks and assumptions, for citations
   std::map<std::string, syntax::Span> outputs_;  // blocks, emits and tables: one fragment file each
   std::map<std::string, TermPtr> params_;
   std::vector<const syntax::Def*> params_stack_;

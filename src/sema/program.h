@@ -33,10 +33,10 @@ struct Assumption {
 /// or by its name alone, which the checker first tries to match (issue 15).
 struct CheckedInstance {
   struct Replacement {
-    std::string name;              // "g"
-    core::TermPtr generic, term;   // g's term (its fresh symbols) and what replaces it
+    std::string name;             // "g"
+    core::TermPtr generic, term;  // g's term (its fresh symbols) and what replaces it
   };
-  std::size_t block = 0;                  // the claim, an index into Program::blocks (an earlier block)
+  std::size_t block = 0;  // the claim, an index into Program::blocks (an earlier block)
   std::vector<Replacement> replacements;  // empty: cited by its name alone
   // for reports: the citation as written ("compose[g := q1, h := q2*q3]"), and each equation of
   // the claim with the replacements written in ("R(q1*(q2*q3)) = R(q1)*R(q2*q3)")
@@ -51,8 +51,9 @@ struct CheckedStep {
   const syntax::Step* from = nullptr;  // the expression before the '='
   const syntax::Step* to = nullptr;    // the expression after it; its citations are the step's
   unsigned index = 0;                  // 1-based step number in the block
-  syntax::Relation::Kind relation = syntax::Relation::Kind::eq;  // =, or an inequality's <=, <, >=, >
-  std::optional<Assumption> cases{};  // `by cases e >= 0`: the first case (check/cases_step.h)
+  syntax::Relation::Kind relation =
+      syntax::Relation::Kind::eq;          // =, or an inequality's <=, <, >=, >
+  std::optional<Assumption> cases{};       // `by cases e >= 0`: the first case (check/cases_step.h)
   std::vector<CheckedInstance> instances;  // the claims among its citations
 };
 
@@ -70,7 +71,7 @@ struct CheckedBlock {
   bool well_typed = true;
   std::vector<Assumption> assumptions;  // in force for every step
   std::vector<CheckedStep> steps;
-  NotationTable notation;               // in force at the block
+  NotationTable notation;  // in force at the block
   // a claim's generic names (declared without a value) that its steps use, with their terms:
   // what a citation of it may replace
   std::vector<std::pair<std::string, core::TermPtr>> generics;
@@ -80,7 +81,8 @@ struct CheckedBlock {
 struct NamedValue {
   std::string name;
   core::TermPtr term;
-  bool declared = false;  // `real`/`vector`/`quaternion` (fresh symbols or an initial value), not `let`
+  bool declared =
+      false;  // `real`/`vector`/`quaternion` (fresh symbols or an initial value), not `let`
 };
 
 /// emit NAME "tex" = expr
@@ -100,18 +102,19 @@ struct CheckedTable {
 struct Program {
   const syntax::File* ast = nullptr;
   std::string title, source;
-  std::vector<SymbolInfo> symbols;            // in declaration order
-  NotationTable notation;                      // name -> raw TeX, as at the end of the file
-  std::vector<Assumption> assumptions;        // file level, cited with `by`
+  std::vector<SymbolInfo> symbols;      // in declaration order
+  NotationTable notation;               // name -> raw TeX, as at the end of the file
+  std::vector<Assumption> assumptions;  // file level, cited with `by`
   std::vector<CheckedBlock> blocks;
-  std::vector<NamedValue> names;              // in binding order
+  std::vector<NamedValue> names;  // in binding order
   std::vector<CheckedEmit> emits;
   std::vector<CheckedTable> tables;
 
   /// What a later layer derives from the program once and reuses for every step (the checker's
   /// vocabulary, check/recognise.h): kept here so that it lives and dies with the program.
   mutable std::shared_ptr<const void> derived;
-  mutable const Program* derived_for = nullptr;  // the program `derived` was made for (not a copy of it)
+  mutable const Program* derived_for =
+      nullptr;  // the program `derived` was made for (not a copy of it)
 
   const SymbolInfo* symbol_info(const GiNaC::symbol& s) const;
   const NamedValue* named_value(std::string_view name) const;

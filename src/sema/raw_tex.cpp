@@ -9,9 +9,11 @@ namespace dc::sema {
 namespace {
 
 constexpr std::string_view kWhy =
-    "notation strings and emit titles are pasted into the generated LaTeX, so they may use only letters, digits, "
+    "notation strings and emit titles are pasted into the generated LaTeX, so they may use only "
+    "letters, digits, "
     "operators, spaces, braces, ^ _ ' and the math commands listed in docs/latex.md (\"Raw TeX\")";
-constexpr std::string_view kTrustedHint = "for TeX from a trusted source, --unsafe-tex lifts this restriction";
+constexpr std::string_view kTrustedHint =
+    "for TeX from a trusted source, --unsafe-tex lifts this restriction";
 
 bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
@@ -20,13 +22,15 @@ bool is_ascii(char c) { return static_cast<unsigned char>(c) < 0x80; }
 
 /// Characters that are ordinary math: they print as themselves in every context.
 bool is_math_char(char c) {
-  return is_letter(c) || is_digit(c) || std::string_view("+-*/=<>()[]|,.;:!?").find(c) != std::string_view::npos;
+  return is_letter(c) || is_digit(c) ||
+         std::string_view("+-*/=<>()[]|,.;:!?").find(c) != std::string_view::npos;
 }
 
 /// What \text{...} may hold: characters that print as themselves in text (no '<', '>', '|',
 /// which OT1 fonts print as other glyphs, and nothing TeX treats specially).
 bool is_text_char(char c) {
-  return is_letter(c) || is_digit(c) || std::string_view(" .,;:!?()[]/-+=*'").find(c) != std::string_view::npos;
+  return is_letter(c) || is_digit(c) ||
+         std::string_view(" .,;:!?()[]/-+=*'").find(c) != std::string_view::npos;
 }
 
 std::size_t utf8_length(std::string_view s, std::size_t i) {
@@ -39,9 +43,12 @@ std::size_t utf8_length(std::string_view s, std::size_t i) {
 std::optional<RawTexProblem> unreadable_byte(std::string_view s, std::size_t i) {
   const char c = s[i];
   if (!is_ascii(c))
-    return RawTexProblem{i, utf8_length(s, i), "non-ASCII character in TeX",
-                         {"write it as a TeX command (\\alpha for the Greek letter, \\prime or ' for a prime), so "
-                          "the document compiles with pdflatex"}};
+    return RawTexProblem{
+        i,
+        utf8_length(s, i),
+        "non-ASCII character in TeX",
+        {"write it as a TeX command (\\alpha for the Greek letter, \\prime or ' for a prime), so "
+         "the document compiles with pdflatex"}};
   if (is_control(c)) return RawTexProblem{i, 1, "control character in TeX", {}};
   return std::nullopt;
 }
@@ -59,10 +66,13 @@ RawTexProblem refused_character(std::string_view s, std::size_t i) {
   const char c = s[i];
   const std::string quoted = std::string("'") + c + "'";
   switch (c) {
-    case '#': return {i, 1, "'#' (TeX's macro parameter character) is not allowed", {std::string(kWhy)}};
+    case '#':
+      return {i, 1, "'#' (TeX's macro parameter character) is not allowed", {std::string(kWhy)}};
     case '$': return {i, 1, "'$' is not allowed: the string is already set in math mode", {}};
     case '&': return {i, 1, "'&' would break the alignment of the derivation", {}};
-    case '~': return {i, 1, "'~' (an active character) is not allowed", {"write '\\ ' or '\\,' for a space"}};
+    case '~':
+      return {
+          i, 1, "'~' (an active character) is not allowed", {"write '\\ ' or '\\,' for a space"}};
     default: return {i, 1, quoted + " is not allowed in raw TeX", {std::string(kWhy)}};
   }
 }
@@ -109,7 +119,9 @@ class AllowlistParser {
                                   std::vector<std::string> notes = {}) {
     throw Refusal{{at, length, std::move(message), std::move(notes)}};
   }
-  [[noreturn]] void refuse_character(std::size_t at) const { throw Refusal{refused_character(s_, at)}; }
+  [[noreturn]] void refuse_character(std::size_t at) const {
+    throw Refusal{refused_character(s_, at)};
+  }
 
   bool at_end() const { return i_ >= s_.size(); }
   char peek() const { return s_[i_]; }
@@ -159,7 +171,8 @@ class AllowlistParser {
       if (c == '\\') {
         const Control cmd = control();
         if (cmd.name == "right") {
-          if (stop != Stop::right) refuse(cmd.at, cmd.length, "'\\right' without a '\\left' before it in its group");
+          if (stop != Stop::right)
+            refuse(cmd.at, cmd.length, "'\\right' without a '\\left' before it in its group");
           delimiter(cmd, in_optional);
           return;
         }
@@ -186,21 +199,26 @@ class AllowlistParser {
     }
     if (c == ']' && (stop == Stop::bracket || in_optional)) {
       if (stop == Stop::bracket) return ++i_, true;
-      refuse(i_, 1, "this ']' would end the optional argument of \\sqrt here", {"put it in braces: {]}"});
+      refuse(i_, 1, "this ']' would end the optional argument of \\sqrt here",
+             {"put it in braces: {]}"});
     }
     return false;
   }
 
   // A script or prime at the start of the notation would attach to the math printed before it.
   [[noreturn]] void refuse_script_without_base(char c) const {
-    refuse(i_, 1, std::string(c == '\'' ? "a prime" : c == '^' ? "a superscript" : "a subscript") +
-                      " at the start has no base: it would attach to the math before the notation",
+    refuse(i_, 1,
+           std::string(c == '\''  ? "a prime"
+                       : c == '^' ? "a superscript"
+                                  : "a subscript") +
+               " at the start has no base: it would attach to the math before the notation",
            {"write {}" + std::string(1, c) + "... for one on nothing"});
   }
 
   // The string ended inside a group, an optional argument or a \left.
   [[noreturn]] static void refuse_unclosed(Stop stop, std::size_t opened_at) {
-    if (stop == Stop::bracket) refuse(opened_at, 1, "the '[' of \\sqrt's optional argument is never closed with ']'");
+    if (stop == Stop::bracket)
+      refuse(opened_at, 1, "the '[' of \\sqrt's optional argument is never closed with ']'");
     if (stop == Stop::right) refuse(opened_at, 5, "'\\left' without a matching '\\right'");
     refuse(opened_at, 1, "unbalanced '{': it is never closed");
   }
@@ -250,15 +268,14 @@ class AllowlistParser {
         skip_spaces();
         if (!at_end() && peek() == '[') {
           if (in_optional)
-            refuse(i_, 1, "a \\sqrt with an index inside another \\sqrt's index", {"put the inner one in braces"});
+            refuse(i_, 1, "a \\sqrt with an index inside another \\sqrt's index",
+                   {"put the inner one in braces"});
           const std::size_t at = i_++;
           list(Stop::bracket, true, at);
         }
         return argument(c, Unbraced::math_char);
       case TexArgs::text: return text_argument(c);
-      case TexArgs::left:
-        delimiter(c, in_optional);
-        return list(Stop::right, in_optional, c.at);
+      case TexArgs::left: delimiter(c, in_optional); return list(Stop::right, in_optional, c.at);
       case TexArgs::delimiter: return delimiter(c, in_optional);
       case TexArgs::right: break;  // handled by list()
     }
@@ -272,9 +289,12 @@ class AllowlistParser {
 
   void argument(const Control& of, Unbraced unbraced) {
     skip_spaces();
-    if (at_end()) refuse(of.at, of.length, of.text() + " needs an argument here", {"write it in braces after it"});
+    if (at_end())
+      refuse(of.at, of.length, of.text() + " needs an argument here",
+             {"write it in braces after it"});
     const auto accepts = [&](const TexCommand& cmd) {
-      return cmd.args == TexArgs::math_char || (unbraced == Unbraced::any_symbol && cmd.args == TexArgs::none);
+      return cmd.args == TexArgs::math_char ||
+             (unbraced == Unbraced::any_symbol && cmd.args == TexArgs::none);
     };
     const auto refuse_unbraced = [&](const Control& a) {
       refuse(a.at, a.length, "the argument " + a.text() + " of " + of.text() + " must be in braces",
@@ -311,8 +331,10 @@ class AllowlistParser {
     const char c = s_[i_++];
     bool& seen = c == '^' ? base.sup : base.sub;
     if (seen)
-      refuse(at, 1, std::string(c == '^' ? "a second superscript" : "a second subscript") +
-                        " on the same base (TeX stops with \"Double " + (c == '^' ? "superscript" : "subscript") + "\")",
+      refuse(at, 1,
+             std::string(c == '^' ? "a second superscript" : "a second subscript") +
+                 " on the same base (TeX stops with \"Double " +
+                 (c == '^' ? "superscript" : "subscript") + "\")",
              {c == '^' ? "group it: {x^a}^b, or x^{ab}" : "group it: {x_a}_b, or x_{ab}"});
     seen = true;
     script_argument(at, c);
@@ -321,7 +343,9 @@ class AllowlistParser {
   void script_argument(std::size_t script_at, char script) {
     skip_spaces();
     const std::string what = std::string("'") + script + "'";
-    if (at_end()) refuse(script_at, 1, what + " needs an argument", {"write x" + std::string(1, script) + "{...}"});
+    if (at_end())
+      refuse(script_at, 1, what + " needs an argument",
+             {"write x" + std::string(1, script) + "{...}"});
     const auto accepts = [](const TexCommand& cmd) { return cmd.args == TexArgs::math_char; };
     const auto refuse_unbraced = [&](const Control& a) {
       refuse(a.at, a.length, a.text() + " after " + what + " must be in braces",
@@ -334,7 +358,9 @@ class AllowlistParser {
   void primes(Base& base) {
     const std::size_t at = i_;
     if (base.sup)
-      refuse(at, 1, "a prime after a superscript is a second superscript (TeX stops with \"Double superscript\")",
+      refuse(at, 1,
+             "a prime after a superscript is a second superscript (TeX stops with \"Double "
+             "superscript\")",
              {"write x'^2, or {x^2}'"});
     while (!at_end() && peek() == '\'') ++i_;
     base.sup = true;
@@ -354,7 +380,9 @@ class AllowlistParser {
       const char c = peek();
       if (is_text_char(c)) continue;
       if (auto p = character_problem(s_, i_)) throw Refusal{*p};
-      refuse(i_, c == '\\' ? control_length(i_) : 1, "\\text{...} may hold only plain text: letters, digits, spaces and . , ; : ! ? ( ) [ ] / - + = * '",
+      refuse(i_, c == '\\' ? control_length(i_) : 1,
+             "\\text{...} may hold only plain text: letters, digits, spaces and . , ; : ! ? ( ) [ "
+             "] / - + = * '",
              {"end the text before it: \\text{if } x > 0", std::string(kTrustedHint)});
     }
     if (at_end()) refuse(open, 1, "unbalanced '{': it is never closed");
@@ -364,18 +392,22 @@ class AllowlistParser {
   // A delimiter after \left, \right or \bigl: one character or one delimiter command.
   void delimiter(const Control& of, bool in_optional) {
     skip_spaces();
-    if (at_end()) refuse(of.at, of.length, of.text() + " needs a delimiter after it", {"for example \\left( ... \\right)"});
+    if (at_end())
+      refuse(of.at, of.length, of.text() + " needs a delimiter after it",
+             {"for example \\left( ... \\right)"});
     const char c = peek();
     if (c == '\\') {
       const Control d = control();
       if (!is_delimiter_command(d.name))
         refuse(d.at, d.length, d.text() + " is not a delimiter " + of.text() + " accepts",
-               {"delimiters: ( ) [ ] | / . \\{ \\} \\| \\langle \\rangle \\lvert \\rvert \\lVert \\rVert \\lfloor "
+               {"delimiters: ( ) [ ] | / . \\{ \\} \\| \\langle \\rangle \\lvert \\rvert \\lVert "
+                "\\rVert \\lfloor "
                 "\\rfloor \\lceil \\rceil \\vert \\Vert"});
       return;
     }
     if (c == ']' && in_optional)
-      refuse(i_, 1, "this ']' would end the optional argument of \\sqrt here", {"put the \\left ... \\right in braces"});
+      refuse(i_, 1, "this ']' would end the optional argument of \\sqrt here",
+             {"put the \\left ... \\right in braces"});
     if (!is_delimiter_char(c)) {
       if (!is_math_char(c)) refuse_character(i_);
       refuse(i_, 1, "'" + std::string(1, c) + "' is not a delimiter " + of.text() + " accepts",
@@ -392,7 +424,8 @@ std::optional<RawTexProblem> check_trusted(std::string_view tex) {
     if (auto p = character_problem(tex, i)) return p;
     switch (tex[i]) {
       case '\\':
-        if (i + 1 == tex.size()) return RawTexProblem{i, 1, "the TeX ends with a lone backslash", {}};
+        if (i + 1 == tex.size())
+          return RawTexProblem{i, 1, "the TeX ends with a lone backslash", {}};
         if (auto p = unreadable_byte(tex, i + 1)) return p;
         ++i;  // \{ \} \% are not braces or comments
         break;
@@ -412,13 +445,18 @@ std::optional<RawTexProblem> check_trusted(std::string_view tex) {
 
 std::optional<RawTexProblem> check_raw_tex(std::string_view tex, TexTrust trust) {
   if (tex.find_first_not_of(' ') == std::string_view::npos)
-    return RawTexProblem{0, tex.empty() ? 0 : tex.size(), "empty TeX string",
+    return RawTexProblem{0,
+                         tex.empty() ? 0 : tex.size(),
+                         "empty TeX string",
                          {"write the TeX for the name, e.g. \"\\mathbf{q}\""}};
   if (trust == TexTrust::trusted) return check_trusted(tex);
   // ^^ first: it can spell any character, so no other reading of the string means anything
   if (const auto at = tex.find("^^"); at != std::string_view::npos)
-    return RawTexProblem{at, 2, "'^^' spells a character by its code (^^5c is a backslash) and is not allowed",
-                         {std::string(kTrustedHint)}};
+    return RawTexProblem{
+        at,
+        2,
+        "'^^' spells a character by its code (^^5c is a backslash) and is not allowed",
+        {std::string(kTrustedHint)}};
   try {
     AllowlistParser(tex).parse();
   } catch (const Refusal& r) {
@@ -428,18 +466,22 @@ std::optional<RawTexProblem> check_raw_tex(std::string_view tex, TexTrust trust)
   // one, since TeX merges a prime only with a ^ right after it
   const std::size_t last = tex.find_last_not_of(' ');
   if (tex[last] == '\'' && last + 1 < tex.size())
-    return RawTexProblem{last + 1, tex.size() - last - 1, "a space after the final prime",
-                         {"remove it: a superscript printed after the notation would be a second one"}};
+    return RawTexProblem{
+        last + 1,
+        tex.size() - last - 1,
+        "a space after the final prime",
+        {"remove it: a superscript printed after the notation would be a second one"}};
   return std::nullopt;
 }
 
-bool validate_raw_tex(std::string_view tex, const TexOrigin& origin, std::string_view what, TexTrust trust,
-                      diag::Sink& sink) {
+bool validate_raw_tex(std::string_view tex, const TexOrigin& origin, std::string_view what,
+                      TexTrust trust, diag::Sink& sink) {
   const auto p = check_raw_tex(tex, trust);
   if (!p) return true;
   const diag::Span at = span_in_string(origin.source.slice(origin.token), origin.token,
                                        origin.offset_in_value + p->offset, p->length);
-  sink.error(diag::Code::invalid_notation, at, "invalid " + std::string(what) + ": " + p->message, p->notes);
+  sink.error(diag::Code::invalid_notation, at, "invalid " + std::string(what) + ": " + p->message,
+             p->notes);
   return false;
 }
 
@@ -451,7 +493,8 @@ diag::Span span_in_string(std::string_view token_text, diag::Span token_span, st
   bool have_begin = false;
   for (std::size_t i = 1; i < close; ++i) {
     const std::size_t at = i;
-    if (token_text[i] == '\\' && i + 2 < token_text.size() && (token_text[i + 1] == '"' || token_text[i + 1] == '\\'))
+    if (token_text[i] == '\\' && i + 2 < token_text.size() &&
+        (token_text[i + 1] == '"' || token_text[i + 1] == '\\'))
       ++i;
     if (value_pos == offset) begin = at, have_begin = true, end = i + 1;
     ++value_pos;
@@ -462,7 +505,8 @@ diag::Span span_in_string(std::string_view token_text, diag::Span token_span, st
   }
   if (end > token_text.size()) end = token_text.size();
   if (begin >= end) begin = end ? end - 1 : 0;
-  return {token_span.begin + static_cast<std::uint32_t>(begin), token_span.begin + static_cast<std::uint32_t>(end)};
+  return {token_span.begin + static_cast<std::uint32_t>(begin),
+          token_span.begin + static_cast<std::uint32_t>(end)};
 }
 
 }  // namespace dc::sema

@@ -33,7 +33,8 @@ struct RawTexProblem {
 };
 
 /// The first problem of a raw TeX string, if any.
-std::optional<RawTexProblem> check_raw_tex(std::string_view tex, TexTrust trust = TexTrust::untrusted);
+std::optional<RawTexProblem> check_raw_tex(std::string_view tex,
+                                           TexTrust trust = TexTrust::untrusted);
 
 /// Where a raw TeX string is in a source file: inside the value of the string token at
 /// `token`, from byte `offset_in_value` of the value on (non-zero when the TeX is part of a
@@ -47,8 +48,8 @@ struct TexOrigin {
 /// Validates `tex` and reports its first problem into `sink` as E213
 /// "invalid WHAT: MESSAGE", with the span of the culprit's bytes inside the string token (so
 /// that file:line:col and the caret point at them). True if `tex` is accepted.
-bool validate_raw_tex(std::string_view tex, const TexOrigin& origin, std::string_view what, TexTrust trust,
-                      diag::Sink& sink);
+bool validate_raw_tex(std::string_view tex, const TexOrigin& origin, std::string_view what,
+                      TexTrust trust, diag::Sink& sink);
 
 /// The source span of bytes [offset, offset + length) of a string token's value, undoing the
 /// \" and \\ escapes, so a caret can point inside the string. An offset at the end of the

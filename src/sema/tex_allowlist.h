@@ -11,17 +11,17 @@
 namespace dc::sema {
 
 enum class TexArgs {
-  math_char,    // a math character: \alpha, \cdot, \prime (TeX's \mathchardef or \delimiter): it may
-                // follow ^ or _ without braces
-  none,         // any other command without arguments, a macro: \sin, \quad, \dots, \, (after ^ or
-                // _ it must be in braces: TeX would stop with "Missing { inserted")
-  math,         // one math argument: \mathbf{q}, \bar x
-  math2,        // two: \frac{a}{b}, \overset{*}{=}
-  root,         // \sqrt[n]{x}: an optional index in brackets, then one math argument
-  text,         // \text{...}: plain text only (letters, digits, spaces, punctuation), in braces
-  left,         // \left DELIM ... \right DELIM, balanced within its group
-  right,        // the \right that closes a \left
-  delimiter,    // \bigl DELIM: one delimiter
+  math_char,  // a math character: \alpha, \cdot, \prime (TeX's \mathchardef or \delimiter): it may
+              // follow ^ or _ without braces
+  none,       // any other command without arguments, a macro: \sin, \quad, \dots, \, (after ^ or
+              // _ it must be in braces: TeX would stop with "Missing { inserted")
+  math,       // one math argument: \mathbf{q}, \bar x
+  math2,      // two: \frac{a}{b}, \overset{*}{=}
+  root,       // \sqrt[n]{x}: an optional index in brackets, then one math argument
+  text,       // \text{...}: plain text only (letters, digits, spaces, punctuation), in braces
+  left,       // \left DELIM ... \right DELIM, balanced within its group
+  right,      // the \right that closes a \left
+  delimiter,  // \bigl DELIM: one delimiter
 };
 
 struct TexCommand {

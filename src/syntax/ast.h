@@ -12,19 +12,22 @@
 
 namespace dc::syntax {
 
-using diag::Span;
 using diag::SourceFile;
+using diag::Span;
 
 struct Expr;
 using ExprPtr = std::shared_ptr<Expr>;
 
 struct Expr {
   enum class Kind {
-    number,     // text: the literal ("1", "0.5")
-    name,       // text: the name
-    call,       // text: the function; args: the arguments
-    neg,        // args[0]
-    add, sub, mul, div,  // args[0] op args[1]
+    number,  // text: the literal ("1", "0.5")
+    name,    // text: the name
+    call,    // text: the function; args: the arguments
+    neg,     // args[0]
+    add,
+    sub,
+    mul,
+    div,        // args[0] op args[1]
     power,      // args[0] ^ args[1]
     transpose,  // args[0]^T
     vector,     // [a, b, c]
@@ -32,13 +35,14 @@ struct Expr {
     pair,       // (s, v)
     group,      // ( e )
     bars,       // | e |
-    index,      // args[0][args[1]] or args[0][args[1], args[2]]: a component or entry (x[1], M[2, 3], q[0])
+    index,  // args[0][args[1]] or args[0][args[1], args[2]]: a component or entry (x[1], M[2, 3], q[0])
   };
   Kind kind;
   Span span;
   std::string text;
   std::vector<ExprPtr> args;
-  unsigned height = 1;  // of the tree below; the parser bounds it so no later pass recurses too deep
+  unsigned height =
+      1;  // of the tree below; the parser bounds it so no later pass recurses too deep
 
   static ExprPtr make(Kind k, Span s, std::vector<ExprPtr> args = {}, std::string text = {}) {
     unsigned h = 0;
@@ -100,9 +104,9 @@ struct Relation {
 /// A piece of a block's or table's title: text, or math written between $ signs in the
 /// language's expression syntax (`$R_Q(q) = 1/|q|^2 (...)$`): expressions joined by relations.
 struct TitlePart {
-  std::string text;                         // plain text (when math is empty)
-  std::vector<ExprPtr> math;                // e0 op0 e1 op1 e2 ...
-  std::vector<Relation::Kind> relations;    // op0, op1, ...
+  std::string text;                       // plain text (when math is empty)
+  std::vector<ExprPtr> math;              // e0 op0 e1 op1 e2 ...
+  std::vector<Relation::Kind> relations;  // op0, op1, ...
 };
 using Title = std::vector<TitlePart>;
 
@@ -122,7 +126,7 @@ struct Replacement {
 struct Instance {
   std::size_t citation = 0;  // index into Step::by: the claim's name
   std::vector<Replacement> replacements;
-  Span span;                 // from '[' to ']'
+  Span span;  // from '[' to ']'
 };
 
 /// One expression of a chain, with the facts cited for the step that ends in it.
@@ -158,7 +162,8 @@ struct Block {
   Span expect_span;
   bool latex_hide = false;  // `latex: hide`: checked as usual, left out of `derivcheck latex`
   std::vector<Assume> assumes;
-  std::vector<Step> steps;  // steps[0] is the start; each later one is checked against the one before
+  std::vector<Step>
+      steps;  // steps[0] is the start; each later one is checked against the one before
   Span span;
   bool has_errors = false;  // the parser reported an error inside the block: it is not checked
 };
@@ -167,7 +172,8 @@ struct Block {
 /// counting the equations of a conjunction on (`a = b and c = d`: steps 1 and 2).
 inline unsigned step_number(const Block& b, std::size_t i) {
   unsigned starts = 0;
-  for (std::size_t k = 1; k <= i && k < b.steps.size(); ++k) starts += b.steps[k].starts_chain ? 1 : 0;
+  for (std::size_t k = 1; k <= i && k < b.steps.size(); ++k)
+    starts += b.steps[k].starts_chain ? 1 : 0;
   return unsigned(i) - starts;
 }
 
@@ -196,13 +202,14 @@ struct Expand {
   Name name;
   std::string title;
   Title title_parts;
-  ExprPtr expr;      // null when the block is malformed
-  Name target;       // the P of `towards matrix_of P`; empty text without a target
+  ExprPtr expr;  // null when the block is malformed
+  Name target;   // the P of `towards matrix_of P`; empty text without a target
   Span span;
   bool has_errors = false;  // the parser reported an error inside the block: it is not expanded
 };
 
-using Item = std::variant<Meta, Declaration, Let, Def, Notation, Assume, Block, Emit, Table, Expand>;
+using Item =
+    std::variant<Meta, Declaration, Let, Def, Notation, Assume, Block, Emit, Table, Expand>;
 
 struct File {
   std::vector<Item> items;

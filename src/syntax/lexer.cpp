@@ -50,7 +50,9 @@ bool next_line_ends_step(std::string_view s, std::size_t i) {
 
 }  // namespace
 
-std::vector<Token> lex(const SourceFile& file, diag::Sink& sink) { return lex_range(file, 0, file.text().size(), sink); }
+std::vector<Token> lex(const SourceFile& file, diag::Sink& sink) {
+  return lex_range(file, 0, file.text().size(), sink);
+}
 
 namespace {
 
@@ -101,9 +103,10 @@ class Lexer {
     }
     if (i_ < s_.size() && ident_start(s_[i_])) {
       while (i_ < s_.size() && ident_char(s_[i_])) ++i_;
-      sink_.error(diag::Code::invalid_number, {std::uint32_t(b), std::uint32_t(i_)},
-                  "invalid number '" + std::string(s_.substr(b, i_ - b)) + "'",
-                  {"write a product with '*' (2*x); numbers are exact decimals or fractions (1/1000)"});
+      sink_.error(
+          diag::Code::invalid_number, {std::uint32_t(b), std::uint32_t(i_)},
+          "invalid number '" + std::string(s_.substr(b, i_ - b)) + "'",
+          {"write a product with '*' (2*x); numbers are exact decimals or fractions (1/1000)"});
       push(Tok::invalid, b, i_);
     } else {
       push(Tok::number, b, i_);
@@ -142,8 +145,8 @@ class Lexer {
       ++i_;
     }
     if (closed) return push(Tok::string, b, i_);
-    sink_.error(diag::Code::unterminated_string, {std::uint32_t(b), std::uint32_t(i_)}, "unterminated string",
-                {"strings end with '\"' on the same line"});
+    sink_.error(diag::Code::unterminated_string, {std::uint32_t(b), std::uint32_t(i_)},
+                "unterminated string", {"strings end with '\"' on the same line"});
     push(Tok::invalid, b, i_);
   }
 
@@ -167,12 +170,15 @@ class Lexer {
       case '*': k = Tok::star; break;
       case '/': k = Tok::slash; break;
       case '^': k = Tok::caret; break;
-      case '!': if (eq_next) k = Tok::not_equals, len = 2; break;
+      case '!':
+        if (eq_next) k = Tok::not_equals, len = 2;
+        break;
       case '>': k = eq_next ? Tok::greater_equal : Tok::greater, len = eq_next ? 2 : 1; break;
       case '<': k = eq_next ? Tok::less_equal : Tok::less, len = eq_next ? 2 : 1; break;
       default: break;
     }
-    if (k == Tok::invalid && s_.substr(i_, 3) == "\xE2\x88\x92") k = Tok::minus, len = 3;  // U+2212 minus sign
+    if (k == Tok::invalid && s_.substr(i_, 3) == "\xE2\x88\x92")
+      k = Tok::minus, len = 3;  // U+2212 minus sign
     if (k == Tok::invalid) len = invalid_run();
     i_ += len;
     push(k, b, i_);
@@ -184,13 +190,15 @@ class Lexer {
     std::size_t len = diag::utf8_char_length(s_, i_);
     auto is_junk = [&](std::size_t at) {
       const char d = s_[at];
-      return !(d == ' ' || d == '\t' || d == '\n' || d == '\r' || d == '#' || d == '"' || ident_char(d) ||
+      return !(d == ' ' || d == '\t' || d == '\n' || d == '\r' || d == '#' || d == '"' ||
+               ident_char(d) ||
                std::string_view("()[],:|=+-*/^!<>.").find(d) != std::string_view::npos);
     };
     while (i_ + len < s_.size() && is_junk(i_ + len)) len += diag::utf8_char_length(s_, i_ + len);
     const bool one = len == diag::utf8_char_length(s_, i_);
     sink_.error(diag::Code::invalid_character, {std::uint32_t(i_), std::uint32_t(i_ + len)},
-                one ? "invalid character in input" : "invalid characters in input", character_notes(len, one));
+                one ? "invalid character in input" : "invalid characters in input",
+                character_notes(len, one));
     return len;
   }
 
@@ -211,7 +219,8 @@ class Lexer {
     if (notes.empty())
       if (std::string h = diag::character_hint(ch); !h.empty()) notes.push_back(std::move(h));
     if (notes.empty() && static_cast<unsigned char>(s_[i_]) >= 0x80 && one)
-      notes.push_back("the language is written in ASCII; the LaTeX output uses the notation you declare");
+      notes.push_back(
+          "the language is written in ASCII; the LaTeX output uses the notation you declare");
     return notes;
   }
 
@@ -223,7 +232,8 @@ class Lexer {
 
 }  // namespace
 
-std::vector<Token> lex_range(const SourceFile& file, std::size_t begin, std::size_t end, diag::Sink& sink) {
+std::vector<Token> lex_range(const SourceFile& file, std::size_t begin, std::size_t end,
+                             diag::Sink& sink) {
   // nothing after end is looked at
   return Lexer(std::string_view(file.text()).substr(0, end), begin, sink).run();
 }

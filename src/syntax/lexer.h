@@ -13,7 +13,8 @@ std::vector<Token> lex(const SourceFile& file, diag::Sink& sink);
 
 /// The tokens of file's text in [begin, end), with spans in the whole file, ending in eof at
 /// end: the math written inside a title string ("... $R_Q(q)$ ...").
-std::vector<Token> lex_range(const SourceFile& file, std::size_t begin, std::size_t end, diag::Sink& sink);
+std::vector<Token> lex_range(const SourceFile& file, std::size_t begin, std::size_t end,
+                             diag::Sink& sink);
 
 /// The contents of a string token with its escapes (\" and \\) resolved.
 std::string string_value(std::string_view token_text);

@@ -14,9 +14,9 @@ namespace {
 using diag::Code;
 using K = Expr::Kind;
 
-constexpr std::array kStatementKeywords = {"title", "source", "real",   "vector",     "quaternion",
-                                           "let",   "def",    "notation", "assume",     "claim",
-                                           "derivation", "emit", "table", "expand"};
+constexpr std::array kStatementKeywords = {
+    "title",    "source", "real",  "vector",     "quaternion", "let",   "def",
+    "notation", "assume", "claim", "derivation", "emit",       "table", "expand"};
 constexpr std::array kOtherKeywords = {"end", "by", "expect", "and"};
 
 bool is_statement_keyword(std::string_view w) {
@@ -37,7 +37,8 @@ class Parser {
  public:
   Parser(const SourceFile& f, diag::Sink& sink, const ParseLimits& limits)
       : file_(f), sink_(sink), limits_(limits), toks_(lex(f, sink)) {}
-  Parser(const SourceFile& f, diag::Sink& sink, const ParseLimits& limits, std::vector<Token> tokens)
+  Parser(const SourceFile& f, diag::Sink& sink, const ParseLimits& limits,
+         std::vector<Token> tokens)
       : file_(f), sink_(sink), limits_(limits), toks_(std::move(tokens)) {}
 
   File parse_file() {
@@ -60,9 +61,11 @@ class Parser {
         if (t.kind == Tok::ident && t.text == "end")
           sink_.error(Code::unexpected_token, t.span, "'end' without a block to close");
         else if (t.kind != Tok::invalid)
-          sink_.error(Code::unknown_statement, t.span, "expected a declaration or a block, found " + found(t),
-                      {"statements start with title, source, real, vector, quaternion, let, def, notation, "
-                       "assume, claim, derivation, emit or table"});
+          sink_.error(
+              Code::unknown_statement, t.span,
+              "expected a declaration or a block, found " + found(t),
+              {"statements start with title, source, real, vector, quaternion, let, def, notation, "
+               "assume, claim, derivation, emit or table"});
         reported_junk = true;
       }
       skip_line();
@@ -124,7 +127,9 @@ class Parser {
   Name name(std::string_view what = "a name") {
     const Token& t = peek();
     if (t.kind != Tok::ident) expected(what);
-    if (is_keyword(t.text)) fail(Code::reserved_name, t.span, "'" + std::string(t.text) + "' is a keyword and cannot name anything");
+    if (is_keyword(t.text))
+      fail(Code::reserved_name, t.span,
+           "'" + std::string(t.text) + "' is a keyword and cannot name anything");
     next();
     return {std::string(t.text), t.span};
   }
@@ -137,7 +142,8 @@ class Parser {
     while (toks_[pos_].kind != Tok::newline && toks_[pos_].kind != Tok::eof) ++pos_;
   }
   void end_of_line() {
-    if (!pending_breaks_.empty() && !at(Tok::newline)) {  // "real a \\" joined the next line to this one
+    if (!pending_breaks_.empty() &&
+        !at(Tok::newline)) {  // "real a \\" joined the next line to this one
       report_stray_breaks();
       throw SyntaxError{};
     }
@@ -189,7 +195,9 @@ class Parser {
   Declaration declaration(const Token& kw) {
     const std::string_view w = kw.text;
     Declaration d;
-    d.kind = w == "real" ? Declaration::Kind::real : w == "vector" ? Declaration::Kind::vector : Declaration::Kind::quaternion;
+    d.kind = w == "real"     ? Declaration::Kind::real
+             : w == "vector" ? Declaration::Kind::vector
+                             : Declaration::Kind::quaternion;
     d.names.push_back(name());
     while (accept(Tok::comma)) d.names.push_back(name());
     if (accept(Tok::equals)) {
@@ -303,11 +311,13 @@ class Parser {
   void expand_body(Expand& x, Span begin) {
     expect(Tok::colon, "':' after the expand block's name and title");
     if (!at(Tok::newline) && !at(Tok::eof))
-      fail(Code::unexpected_token, peek().span, "the expression of an expand block goes on a line of its own",
+      fail(Code::unexpected_token, peek().span,
+           "the expression of an expand block goes on a line of its own",
            {"write: expand " + x.name.text + ":, the expression on the next line, then end"});
     skip_newlines();
     if (at(Tok::eof) || at_word("end") || (at(Tok::ident) && is_statement_keyword(peek().text)))
-      fail(Code::unexpected_token, peek().span, "expected the expression to expand, found " + found(peek()));
+      fail(Code::unexpected_token, peek().span,
+           "expected the expression to expand, found " + found(peek()));
     x.expr = expression();
     if (at_word("towards")) {
       next();
@@ -318,7 +328,8 @@ class Parser {
     end_of_line();
     skip_newlines();
     if (at(Tok::eof) || (at(Tok::ident) && is_statement_keyword(peek().text))) {
-      sink_.error(Code::unclosed_block, x.name.span, "expand block '" + x.name.text + "' is not closed",
+      sink_.error(Code::unclosed_block, x.name.span,
+                  "expand block '" + x.name.text + "' is not closed",
                   {"an expand block holds one expression: add 'end' on the line after it"});
       x.has_errors = true;
       return;
@@ -378,13 +389,16 @@ class Parser {
     const std::size_t errors_before = sink_.error_count(), thrown_before = syntax_errors_thrown;
     header_colon(blk);
     blk.span = from(kw.span);
-    auto block_failed = [&] { return sink_.error_count() != errors_before || syntax_errors_thrown != thrown_before; };
+    auto block_failed = [&] {
+      return sink_.error_count() != errors_before || syntax_errors_thrown != thrown_before;
+    };
     bool in_chain = false;
     while (true) {
       skip_newlines();
       const Token& t = peek();
       if (t.kind == Tok::eof) {
-        sink_.error(Code::unclosed_block, blk.name.span, "block '" + blk.name.text + "' is not closed",
+        sink_.error(Code::unclosed_block, blk.name.span,
+                    "block '" + blk.name.text + "' is not closed",
                     {"add 'end' on a line of its own"});
         break;
       }
@@ -399,7 +413,8 @@ class Parser {
         break;
       }
       if (t.kind == Tok::ident && is_statement_keyword(t.text) && t.text != "assume") {
-        sink_.error(Code::unclosed_block, blk.name.span, "block '" + blk.name.text + "' is not closed",
+        sink_.error(Code::unclosed_block, blk.name.span,
+                    "block '" + blk.name.text + "' is not closed",
                     {"add 'end' before the next block or declaration"});
         break;  // recover: the keyword starts the next statement
       }
@@ -413,10 +428,12 @@ class Parser {
     if (blk.has_errors) return blk;
     if (blk.steps.size() == 1)
       sink_.error(Code::unexpected_token, blk.steps[0].span,
-                  std::string(blk.kind == Block::Kind::claim ? "a claim" : "a derivation") + " needs at least one '='",
+                  std::string(blk.kind == Block::Kind::claim ? "a claim" : "a derivation") +
+                      " needs at least one '='",
                   {"write 'lhs = rhs'"});
     if (blk.steps.empty())
-      sink_.error(Code::unexpected_token, blk.name.span, "block '" + blk.name.text + "' has no equation");
+      sink_.error(Code::unexpected_token, blk.name.span,
+                  "block '" + blk.name.text + "' has no equation");
     blk.has_errors = block_failed();
     return blk;
   }
@@ -435,9 +452,11 @@ class Parser {
     }
     const Token& t = peek();
     if (t.kind != Tok::invalid)
-      sink_.error(Code::unexpected_token, t.span, "expected ':' after the block's name and title, found " + found(t),
-                  {"write: " + std::string(blk.kind == Block::Kind::claim ? "claim " : "derivation ") + blk.name.text +
-                   (blk.title.empty() ? "" : " \"" + blk.title + "\"") + ":"});
+      sink_.error(
+          Code::unexpected_token, t.span,
+          "expected ':' after the block's name and title, found " + found(t),
+          {"write: " + std::string(blk.kind == Block::Kind::claim ? "claim " : "derivation ") +
+           blk.name.text + (blk.title.empty() ? "" : " \"" + blk.title + "\"") + ":"});
     skip_line();
   }
 
@@ -451,7 +470,8 @@ class Parser {
         blk.expect = v.text == "refuted" ? Expectation::refuted : Expectation::proved;
         blk.expect_span = from(b);
       } else {
-        fail(Code::invalid_expectation, v.span, "expected 'proved' or 'refuted' after 'expect', found " + found(v));
+        fail(Code::invalid_expectation, v.span,
+             "expected 'proved' or 'refuted' after 'expect', found " + found(v));
       }
       end_of_line();
       return;
@@ -475,17 +495,22 @@ class Parser {
       return;
     }
     if (t.kind == Tok::ident && t.text == "and") {
-      if (!in_chain) fail(Code::unexpected_token, t.span, "'and' joins two equations, but there is none before it");
+      if (!in_chain)
+        fail(Code::unexpected_token, t.span,
+             "'and' joins two equations, but there is none before it");
       conjunction(blk);
       end_of_line();
       return;
     }
     if (at_step_relation()) {
-      if (!in_chain) fail(Code::unexpected_token, t.span, "a step starts with '=' but there is nothing before it");
+      if (!in_chain)
+        fail(Code::unexpected_token, t.span,
+             "a step starts with '=' but there is nothing before it");
       next_step(blk);
     } else {
       if (in_chain)
-        fail(Code::unexpected_token, t.span, "expected '=' to start the next step, found " + found(t),
+        fail(Code::unexpected_token, t.span,
+             "expected '=' to start the next step, found " + found(t),
              {"each step of a derivation starts a line with '='"});
       blk.steps.push_back(step());
       in_chain = true;
@@ -500,11 +525,13 @@ class Parser {
   void conjunction(Block& blk) {
     const Span and_span = next().span;
     if (blk.kind != Block::Kind::claim)
-      fail(Code::unexpected_token, and_span, "'and' joins the equations of a claim, not the steps of a derivation",
+      fail(Code::unexpected_token, and_span,
+           "'and' joins the equations of a claim, not the steps of a derivation",
            {"state the conjunction as a claim: claim NAME: a = b and c = d end"});
     Step start = step();
     if (!start.by.empty())
-      fail(Code::unexpected_token, start.by.front().span, "'by' goes after the right side of an equation, not its left",
+      fail(Code::unexpected_token, start.by.front().span,
+           "'by' goes after the right side of an equation, not its left",
            {"write: and lhs = rhs by NAME"});
     start.starts_chain = true;
     start.conjunction = and_span;
@@ -559,7 +586,8 @@ class Parser {
   // by NAME, or by NAME[x := EXPR, ...]: a claim cited as an instance of its generic symbols
   void citation(Step& s) {
     s.by.push_back(name("the name of an assumption or claim"));
-    if (!at(Tok::lbracket) || toks_[pos_].kind != Tok::lbracket) return;  // '[' right after the name
+    if (!at(Tok::lbracket) || toks_[pos_].kind != Tok::lbracket)
+      return;  // '[' right after the name
     Instance inst;
     inst.citation = s.by.size() - 1;
     const Nest n(*this, peek().span);
@@ -593,7 +621,8 @@ class Parser {
     const std::string_view raw = tok.text;  // with its quotes
     auto text = [&](std::size_t b, std::size_t e) {
       std::string t = string_value("\"" + std::string(raw.substr(b, e - b)) + "\"");
-      for (std::size_t at = t.find("\\$"); at != std::string::npos; at = t.find("\\$", at)) t.erase(at, 1);
+      for (std::size_t at = t.find("\\$"); at != std::string::npos; at = t.find("\\$", at))
+        t.erase(at, 1);
       if (!t.empty()) out.push_back({t, {}, {}});
     };
     std::size_t i = 1, text_begin = 1;
@@ -616,7 +645,8 @@ class Parser {
       }
       text(text_begin, i);
       TitlePart math;
-      if (title_math(at + 1, tok.span.begin + std::uint32_t(close), math)) out.push_back(std::move(math));
+      if (title_math(at + 1, tok.span.begin + std::uint32_t(close), math))
+        out.push_back(std::move(math));
       i = text_begin = close + 1;
     }
     text(text_begin, raw.size() - 1);
@@ -626,8 +656,10 @@ class Parser {
   // $e0 op e1 op e2$ in [begin, end) of the file; false (reported) if it does not parse
   bool title_math(std::uint32_t begin, std::uint32_t end, TitlePart& part) {
     Parser sub(file_, sink_, limits_, lex_range(file_, begin, end, sink_));
-    sub.end_name_ = "the closing '$'";    try {
-      if (sub.at(Tok::eof)) sub.fail(Code::unexpected_token, {begin - 1, end + 1}, "empty math in a title");
+    sub.end_name_ = "the closing '$'";
+    try {
+      if (sub.at(Tok::eof))
+        sub.fail(Code::unexpected_token, {begin - 1, end + 1}, "empty math in a title");
       part.math.push_back(sub.expression());
       while (auto k = relation_kind(sub.peek().kind)) {
         sub.next();
@@ -659,16 +691,20 @@ class Parser {
   void take_breaks(Step& s) {
     std::vector<PendingBreak> rest;
     for (const auto& b : pending_breaks_) {
-      if (b.before > s.span.begin && b.before < s.span.end) s.breaks.push_back(b.before);
-      else rest.push_back(b);
+      if (b.before > s.span.begin && b.before < s.span.end)
+        s.breaks.push_back(b.before);
+      else
+        rest.push_back(b);
     }
     pending_breaks_ = std::move(rest);
     report_stray_breaks();
   }
   void report_stray_breaks() {
     for (const auto& b : pending_breaks_)
-      sink_.error(Code::unexpected_token, b.span, "a line break '\\\\' goes inside a step, between two terms",
-                  {"write it before a '+', '-' or factor of a step's expression: = a + b \\\\ + c"});
+      sink_.error(
+          Code::unexpected_token, b.span,
+          "a line break '\\\\' goes inside a step, between two terms",
+          {"write it before a '+', '-' or factor of a step's expression: = a + b \\\\ + c"});
     pending_breaks_.clear();
   }
 
@@ -699,7 +735,8 @@ class Parser {
   ExprPtr bounded(ExprPtr e) {
     if (e->height > limits_.max_height)
       fail(Code::nesting_too_deep, e->span,
-           "expression too long: more than " + std::to_string(limits_.max_height) + " operations in a row",
+           "expression too long: more than " + std::to_string(limits_.max_height) +
+               " operations in a row",
            {"split it with 'let' abbreviations"});
     return e;
   }
@@ -773,7 +810,8 @@ class Parser {
     while (accept(Tok::comma)) parts.push_back(expression());
     close(Tok::rbracket, b);
     if (parts.size() > 3)
-      fail(Code::unexpected_token, base->span.to(last_), "an index is one number (x[1], q[0]) or two (M[2, 3])",
+      fail(Code::unexpected_token, base->span.to(last_),
+           "an index is one number (x[1], q[0]) or two (M[2, 3])",
            {"found " + std::to_string(parts.size() - 1) + " indices"});
     return Expr::make(K::index, from(base->span), std::move(parts));
   }
@@ -797,7 +835,8 @@ class Parser {
       }
       case Tok::rparen:
       case Tok::rbracket:
-        fail(Code::unbalanced_bracket, t.span, "unexpected " + std::string(describe(t.kind)) + " without a matching opening bracket");
+        fail(Code::unbalanced_bracket, t.span,
+             "unexpected " + std::string(describe(t.kind)) + " without a matching opening bracket");
       case Tok::invalid: throw SyntaxError{};  // already reported by the lexer
       default: expected("an expression");
     }
@@ -805,11 +844,14 @@ class Parser {
 
   // NAME | NAME "(" [ expr { "," expr } ] ")": a call when '(' follows the name directly
   ExprPtr name_or_call() {
-    const Token& t = peek();  // a keyword is refused before it is consumed: `end` still ends the block
+    const Token& t =
+        peek();  // a keyword is refused before it is consumed: `end` still ends the block
     if (is_keyword(t.text) && t.text != "vector")
-      fail(Code::unexpected_token, t.span, "expected an expression, found the keyword '" + std::string(t.text) + "'");
+      fail(Code::unexpected_token, t.span,
+           "expected an expression, found the keyword '" + std::string(t.text) + "'");
     const Token id = next();
-    if (!(at(Tok::lparen) && toks_[pos_].kind == Tok::lparen)) return Expr::make(K::name, id.span, {}, std::string(id.text));
+    if (!(at(Tok::lparen) && toks_[pos_].kind == Tok::lparen))
+      return Expr::make(K::name, id.span, {}, std::string(id.text));
     const Nest n(*this, peek().span);
     next();
     ++depth_;
@@ -848,7 +890,8 @@ class Parser {
       while (accept(Tok::comma)) elems.push_back(expression());
     }
     close(Tok::rbracket, b);
-    const bool rows = !elems.empty() && elems[0]->kind == K::vector && file_.slice(elems[0]->span).substr(0, 1) == "[";
+    const bool rows = !elems.empty() && elems[0]->kind == K::vector &&
+                      file_.slice(elems[0]->span).substr(0, 1) == "[";
     return Expr::make(rows ? K::matrix : K::vector, from(b), std::move(elems));
   }
 
@@ -873,8 +916,8 @@ class Parser {
   unsigned nesting_ = 0;
   Span last_;
   struct PendingBreak {
-    Span span;            // of the \\ token
-    std::uint32_t before; // where the token after it begins
+    Span span;             // of the \\ token
+    std::uint32_t before;  // where the token after it begins
   };
   std::vector<PendingBreak> pending_breaks_;
   std::string_view end_name_;  // what the end of the tokens is called: empty for the file's end

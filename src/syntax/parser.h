@@ -8,9 +8,9 @@
 namespace dc::syntax {
 
 struct ParseLimits {
-  unsigned max_nesting = 200;   // levels of ( ), [ ], | | and calls inside one expression
-  unsigned max_height = 3000;   // operations on the longest path of one expression: long sums,
-                                // chains of signs, powers (x^2^2) and transposes (A^T^T)
+  unsigned max_nesting = 200;  // levels of ( ), [ ], | | and calls inside one expression
+  unsigned max_height = 3000;  // operations on the longest path of one expression: long sums,
+                               // chains of signs, powers (x^2^2) and transposes (A^T^T)
 };
 
 File parse(const SourceFile& file, diag::Sink& sink, const ParseLimits& limits = {});

@@ -5,14 +5,33 @@
 
 namespace dc::syntax {
 
-using diag::Span;
 using diag::SourceFile;
+using diag::Span;
 
 enum class Tok {
-  eof, newline, ident, number, string,
-  lparen, rparen, lbracket, rbracket, comma, colon, bar,
-  equals, not_equals, greater, greater_equal, less, less_equal,
-  plus, minus, star, slash, caret,
+  eof,
+  newline,
+  ident,
+  number,
+  string,
+  lparen,
+  rparen,
+  lbracket,
+  rbracket,
+  comma,
+  colon,
+  bar,
+  equals,
+  not_equals,
+  greater,
+  greater_equal,
+  less,
+  less_equal,
+  plus,
+  minus,
+  star,
+  slash,
+  caret,
   line_break,  // \\ inside a step: the author's line break for LaTeX (it continues the step)
   invalid,
 };

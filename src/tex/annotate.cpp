@@ -34,7 +34,13 @@ std::string escaped(const std::string& s) {
   for (char c : s) {
     switch (c) {
       case '\\': out += "\\textbackslash{}"; break;
-      case '{': case '}': case '$': case '&': case '#': case '%': case '_': out += std::string("\\") + c; break;
+      case '{':
+      case '}':
+      case '$':
+      case '&':
+      case '#':
+      case '%':
+      case '_': out += std::string("\\") + c; break;
       case '^': out += "\\^{}"; break;
       case '~': out += "\\~{}"; break;
       default: out += c;
@@ -44,12 +50,15 @@ std::string escaped(const std::string& s) {
 }
 
 std::string why_not_proved(const check::StepResult& s) {
-  std::string why = "derivcheck: line " + std::to_string(s.line) + ": " + std::string(check::verdict_name(s.verdict()));
+  std::string why = "derivcheck: line " + std::to_string(s.line) + ": " +
+                    std::string(check::verdict_name(s.verdict()));
   if (s.counterexample) {
     std::string at;
-    for (const auto& a : s.counterexample->point) at += (at.empty() ? "" : ", ") + a.name + " = " + a.value;
+    for (const auto& a : s.counterexample->point)
+      at += (at.empty() ? "" : ", ") + a.name + " = " + a.value;
     why += " at " + (at.empty() ? std::string("any point") : at);
-    why += ", where the left side is " + s.counterexample->lhs_value + " and the right side " + s.counterexample->rhs_value;
+    why += ", where the left side is " + s.counterexample->lhs_value + " and the right side " +
+           s.counterexample->rhs_value;
   } else if (!s.message.empty()) {
     why += ": " + s.message;
   }
@@ -68,7 +77,8 @@ void annotate_display(const Display& d, const check::BlockResult& b, std::vector
     std::string& m = marks[r.row_end];
     m += (m.empty() ? "" : "\\,") + mark(b.steps[k].verdict());
     tagged[r.row_end] = r.row_tagged;
-    if (b.steps[k].verdict() != Verdict::proved) notes += "\\footnote{" + why_not_proved(b.steps[k]) + "}";
+    if (b.steps[k].verdict() != Verdict::proved)
+      notes += "\\footnote{" + why_not_proved(b.steps[k]) + "}";
   }
   for (const auto& [end, m] : marks) {
     if (tagged[end]) continue;  // the author's own \tag stays; the footnote still says it
@@ -92,10 +102,12 @@ std::string annotate(const std::string& text, const check::FileResult& checked) 
   for (const auto& d : doc.displays) {
     if (next >= checked.blocks.size()) break;
     const std::uint32_t at = d.part == 0 ? d.begin : d.chain_begin;
-    if (d.skipped || !d.not_understood.empty() || line_of(at) != checked.blocks[next].line) continue;
+    if (d.skipped || !d.not_understood.empty() || line_of(at) != checked.blocks[next].line)
+      continue;
     annotate_display(d, checked.blocks[next++], edits);
   }
-  std::stable_sort(edits.begin(), edits.end(), [](const Insertion& a, const Insertion& b) { return a.offset > b.offset; });
+  std::stable_sort(edits.begin(), edits.end(),
+                   [](const Insertion& a, const Insertion& b) { return a.offset > b.offset; });
   std::string out = text;
   for (const auto& e : edits) out.insert(e.offset, e.text);
   return out;

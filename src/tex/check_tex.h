@@ -17,7 +17,8 @@ struct Sidecar {
   std::string path, text;
 };
 
-check::FileResult check_tex_source(const std::string& path, const std::string& text, const check::CheckOptions& options,
+check::FileResult check_tex_source(const std::string& path, const std::string& text,
+                                   const check::CheckOptions& options,
                                    const Sidecar* sidecar = nullptr);
 
 /// Reads the file (E501 if it cannot be read) and checks it; slides.deriv next to slides.tex is

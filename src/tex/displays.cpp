@@ -104,28 +104,34 @@ std::string group_at(const std::string& code, std::size_t at, std::size_t& after
 }
 
 constexpr std::array<std::string_view, 14> kDisplayEnvironments{
-    "align",    "align*",  "equation", "equation*", "gather",    "gather*",    "multline",
-    "multline*", "flalign", "flalign*", "eqnarray",  "eqnarray*", "alignat",    "alignat*"};
+    "align",     "align*",  "equation", "equation*", "gather",    "gather*", "multline",
+    "multline*", "flalign", "flalign*", "eqnarray",  "eqnarray*", "alignat", "alignat*"};
 
 bool is_display_environment(std::string_view env) {
-  return std::find(kDisplayEnvironments.begin(), kDisplayEnvironments.end(), env) != kDisplayEnvironments.end();
+  return std::find(kDisplayEnvironments.begin(), kDisplayEnvironments.end(), env) !=
+         kDisplayEnvironments.end();
 }
 
 // ---- a display's body as a chain ----
 
 bool is_relation_other_than_equals(const MathToken& t) {
   static constexpr std::array<std::string_view, 22> others{
-      "\\neq", "\\ne",   "\\le",      "\\leq",    "\\ge",     "\\geq",  "\\approx", "\\equiv",
-      "\\Rightarrow",   "\\Leftrightarrow", "\\implies", "\\iff", "\\to", "\\mapsto", "\\coloneqq", "\\eqqcolon",
-      "\\sim", "\\simeq", "\\cong", "\\propto", "\\leqslant", "\\geqslant"};
-  if (t.kind == Kind::symbol) return t.text == "<" || t.text == ">" || t.text == "\u2260" || t.text == "\u2264";
+      "\\neq",      "\\ne",      "\\le",    "\\leq",        "\\ge",
+      "\\geq",      "\\approx",  "\\equiv", "\\Rightarrow", "\\Leftrightarrow",
+      "\\implies",  "\\iff",     "\\to",    "\\mapsto",     "\\coloneqq",
+      "\\eqqcolon", "\\sim",     "\\simeq", "\\cong",       "\\propto",
+      "\\leqslant", "\\geqslant"};
+  if (t.kind == Kind::symbol)
+    return t.text == "<" || t.text == ">" || t.text == "\u2260" || t.text == "\u2264";
   return t.kind == Kind::command && std::find(others.begin(), others.end(), t.text) != others.end();
 }
 
 bool is_ignorable(const MathToken& t) {
-  static constexpr std::array<std::string_view, 11> ignorable{"\\,", "\\;", "\\:", "\\!", "\\ ", "\\quad",
-                                                              "\\qquad", "\\vdots", "\\dots", "\\cdots", "\\ldots"};
-  return t.kind == Kind::command && std::find(ignorable.begin(), ignorable.end(), t.text) != ignorable.end();
+  static constexpr std::array<std::string_view, 11> ignorable{
+      "\\,",     "\\;",     "\\:",    "\\!",     "\\ ",    "\\quad",
+      "\\qquad", "\\vdots", "\\dots", "\\cdots", "\\ldots"};
+  return t.kind == Kind::command &&
+         std::find(ignorable.begin(), ignorable.end(), t.text) != ignorable.end();
 }
 
 // The index after a {group} (or a single token) that starts at in[k].
@@ -140,7 +146,8 @@ std::size_t skip_group(const Tokens& in, std::size_t k) {
 }
 
 bool is_inner_alignment(const Tokens& in, std::size_t i) {
-  if (!(in[i].is("\\begin") || in[i].is("\\end")) || i + 1 >= in.size() || !in[i + 1].is("{")) return false;
+  if (!(in[i].is("\\begin") || in[i].is("\\end")) || i + 1 >= in.size() || !in[i + 1].is("{"))
+    return false;
   std::string name;
   for (std::size_t k = i + 2; k < in.size() && !in[k].is("}"); ++k) name += in[k].text;
   return name == "split" || name == "aligned" || name == "gathered" || name == "alignedat";
@@ -164,7 +171,8 @@ Tokens without_inner_alignments(const Tokens& in, bool alignat) {
       while (k < in.size() && !in[k].is("]")) ++k;
       ++k;
     }
-    if (begin && k < in.size() && in[k].is("{") && in[i + 2].text == "alignedat") k = skip_group(in, k);
+    if (begin && k < in.size() && in[k].is("{") && in[i + 2].text == "alignedat")
+      k = skip_group(in, k);
     i = k - 1;
   }
   return out;
@@ -202,7 +210,7 @@ Tokens without_numbering(const Tokens& in) {
 }
 
 struct Row {
-  Tokens tokens;         // without & and trailing punctuation, no end token
+  Tokens tokens;          // without & and trailing punctuation, no end token
   std::uint32_t end = 0;  // offset of the \\ that ends it, or of the end of the body
   bool tagged = false;    // it has a \tag
 };
@@ -256,17 +264,20 @@ std::size_t relation_at(const Tokens& ts, std::size_t i, bool& starred) {
   if (k < ts.size() && ts[k].is("{")) {
     int level = 0;
     for (; k < ts.size(); ++k) {
-      if (ts[k].is("{")) ++level;
-      else if (ts[k].is("}") && --level == 0) break;
-      else mark += ts[k].text;
+      if (ts[k].is("{"))
+        ++level;
+      else if (ts[k].is("}") && --level == 0)
+        break;
+      else
+        mark += ts[k].text;
     }
     ++k;
   } else if (k < ts.size()) {
     mark = ts[k++].text;
   }
   std::size_t end = 0;
-  if (k + 2 < ts.size() + 1 && k < ts.size() && ts[k].is("{") && k + 2 < ts.size() && ts[k + 1].is("=") &&
-      ts[k + 2].is("}"))
+  if (k + 2 < ts.size() + 1 && k < ts.size() && ts[k].is("{") && k + 2 < ts.size() &&
+      ts[k + 1].is("=") && ts[k + 2].is("}"))
     end = k + 3;
   else if (k < ts.size() && ts[k].is("="))
     end = k + 1;
@@ -276,7 +287,8 @@ std::size_t relation_at(const Tokens& ts, std::size_t i, bool& starred) {
 }
 
 unsigned line_of(const std::vector<std::uint32_t>& line_starts, std::uint32_t offset) {
-  return unsigned(std::upper_bound(line_starts.begin(), line_starts.end(), offset) - line_starts.begin());
+  return unsigned(std::upper_bound(line_starts.begin(), line_starts.end(), offset) -
+                  line_starts.begin());
 }
 
 // Cuts a display's rows into chains: each `=` is a step of the current chain; a row without one
@@ -300,8 +312,11 @@ struct ChainBuilder {
   void finish(std::uint32_t at) {
     auto& ts = current.tokens;
     // (spaces too; but never dots: `= b \cdots` is not the claim `= b`)
-    auto is_space = [](const MathToken& t) { return is_ignorable(t) && t.text.find("dots") == std::string::npos; };
-    while (!ts.empty() && (ts.back().is(",") || ts.back().is(".") || ts.back().is(";") || is_space(ts.back())))
+    auto is_space = [](const MathToken& t) {
+      return is_ignorable(t) && t.text.find("dots") == std::string::npos;
+    };
+    while (!ts.empty() &&
+           (ts.back().is(",") || ts.back().is(".") || ts.back().is(";") || is_space(ts.back())))
       ts.pop_back();
     if (current.tokens.empty()) fail(at, "an expression is missing next to '='");
     current.tokens.push_back({Kind::end, "", at});
@@ -365,7 +380,8 @@ struct ChainBuilder {
         continue;
       }
       if (braces == 0 && is_relation_other_than_equals(ts[i]))
-        fail(ts[i].offset, "the relation '" + ts[i].text + "' is not checked (only chains of '=' are)");
+        fail(ts[i].offset,
+             "the relation '" + ts[i].text + "' is not checked (only chains of '=' are)");
       add(ts[i]);
     }
   }
@@ -373,15 +389,19 @@ struct ChainBuilder {
 
 // The display's chains: one Display per equation it holds (usually one). A display that is not
 // understood is one Display that says why.
-std::vector<Display> build_chains(Display d, const std::string& code, std::uint32_t body_begin, std::uint32_t body_end) {
+std::vector<Display> build_chains(Display d, const std::string& code, std::uint32_t body_begin,
+                                  std::uint32_t body_end) {
   Tokens tokens = lex_math(std::string_view(code).substr(body_begin, body_end - body_begin));
   for (auto& t : tokens) t.offset += body_begin;
   d.chain_begin = body_begin;
   ChainBuilder chain{{std::move(d)}, {}};
-  const Tokens inner = without_inner_alignments(tokens, chain.parts.front().environment.rfind("alignat", 0) == 0);
+  const Tokens inner =
+      without_inner_alignments(tokens, chain.parts.front().environment.rfind("alignat", 0) == 0);
   for (const auto& r : rows_of(without_numbering(inner), inner)) chain.row(r);
-  if (chain.d().relations.empty()) chain.fail(body_begin, "no '=' in this display: nothing to check");
-  else chain.finish(body_end);
+  if (chain.d().relations.empty())
+    chain.fail(body_begin, "no '=' in this display: nothing to check");
+  else
+    chain.finish(body_end);
   if (!chain.parts.front().not_understood.empty()) chain.parts.resize(1);
   return chain.parts;
 }
@@ -389,12 +409,14 @@ std::vector<Display> build_chains(Display d, const std::string& code, std::uint3
 // The step a `by` at `offset` belongs to: in the display that holds it (or that ends on its line,
 // as in `\[ a = b \] % derivcheck: by x`), the last `=` before it, or the first one if the
 // comment stands before every `=` (on the display's first row).
-Relation* relation_for(TexDocument& doc, std::uint32_t offset, const std::vector<std::uint32_t>& line_starts) {
+Relation* relation_for(TexDocument& doc, std::uint32_t offset,
+                       const std::vector<std::uint32_t>& line_starts) {
   Relation* first = nullptr;
   Relation* found = nullptr;
   for (auto& d : doc.displays) {
     const bool inside = d.begin <= offset && offset < d.end;
-    const bool same_line = d.end <= offset && line_of(line_starts, d.end) == line_of(line_starts, offset);
+    const bool same_line =
+        d.end <= offset && line_of(line_starts, d.end) == line_of(line_starts, offset);
     if ((!inside && !same_line) || d.relations.empty()) continue;
     if (!first) first = &d.relations.front();
     for (auto& r : d.relations)
@@ -420,29 +442,36 @@ void apply_directives(TexDocument& doc, const std::vector<Directive>& ds, const 
         for (std::size_t at = 0; at <= names.size();) {
           std::size_t comma = names.find(',', at);
           if (comma == std::string::npos) comma = names.size();
-          if (const std::string n = trim(names.substr(at, comma - at)); !n.empty()) r->cited.push_back(n);
+          if (const std::string n = trim(names.substr(at, comma - at)); !n.empty())
+            r->cited.push_back(n);
           at = comma + 1;
         }
       } else {
-        doc.stray.push_back({dir.offset, "'% derivcheck: " + t + "' is not inside or on the last line of a display with a step"});
+        doc.stray.push_back(
+            {dir.offset, "'% derivcheck: " + t +
+                             "' is not inside or on the last line of a display with a step"});
       }
       continue;
     }
     // skip / expect: the first display after the directive
-    const auto next = std::find_if(doc.displays.begin(), doc.displays.end(), [&](const Display& d) { return d.begin > dir.offset; });
+    const auto next = std::find_if(doc.displays.begin(), doc.displays.end(),
+                                   [&](const Display& d) { return d.begin > dir.offset; });
     if (next == doc.displays.end()) {
       doc.stray.push_back({dir.offset, "'% derivcheck: " + t + "' is not followed by a display"});
       continue;
     }
-    for (auto part = next; part != doc.displays.end() && part->begin == next->begin; ++part) {  // every equation of it
+    for (auto part = next; part != doc.displays.end() && part->begin == next->begin;
+         ++part) {  // every equation of it
       if (t == "skip") part->skipped = true;
       if (t == "expect refuted") part->expect_refuted = true;
-      if (t.rfind("name ", 0) == 0) part->name = trim(t.substr(5)) + (part->part ? "_" + std::to_string(part->part + 1) : "");
+      if (t.rfind("name ", 0) == 0)
+        part->name = trim(t.substr(5)) + (part->part ? "_" + std::to_string(part->part + 1) : "");
     }
   }
 }
 
-Display display_at(std::size_t begin, std::size_t end, std::string environment, std::string frame_title) {
+Display display_at(std::size_t begin, std::size_t end, std::string environment,
+                   std::string frame_title) {
   Display d;
   d.begin = std::uint32_t(begin);
   d.end = std::uint32_t(end);
@@ -454,7 +483,8 @@ Display display_at(std::size_t begin, std::size_t end, std::string environment, 
 // \newcommand{\vq}[1]{\boldsymbol{#1}} (also \renewcommand, \providecommand, starred),
 // \DeclareMathOperator{\tr}{tr} and \def\vq{...} without parameters: recorded at `at`, and
 // the offset after the definition returned (or `at` if it is none of these).
-std::size_t read_definition(const std::string& code, std::size_t at, std::map<std::string, TexMacro>& macros) {
+std::size_t read_definition(const std::string& code, std::size_t at,
+                            std::map<std::string, TexMacro>& macros) {
   const std::string_view rest = std::string_view(code).substr(at);
   auto command_name = [&](std::size_t& k) {
     while (k < code.size() && (code[k] == ' ' || code[k] == '*')) ++k;
@@ -468,8 +498,10 @@ std::size_t read_definition(const std::string& code, std::size_t at, std::map<st
     if (braced && k < code.size() && code[k] == '}') ++k;
     return name.size() > 1 ? name : std::string();
   };
-  for (std::string_view cmd : {"\\newcommand", "\\renewcommand", "\\providecommand", "\\DeclareMathOperator", "\\def"}) {
-    if (rest.rfind(cmd, 0) != 0 || (rest.size() > cmd.size() && std::isalpha(static_cast<unsigned char>(rest[cmd.size()]))))
+  for (std::string_view cmd :
+       {"\\newcommand", "\\renewcommand", "\\providecommand", "\\DeclareMathOperator", "\\def"}) {
+    if (rest.rfind(cmd, 0) != 0 ||
+        (rest.size() > cmd.size() && std::isalpha(static_cast<unsigned char>(rest[cmd.size()]))))
       continue;
     std::size_t k = at + cmd.size();
     const std::string name = command_name(k);
@@ -495,13 +527,13 @@ std::size_t read_definition(const std::string& code, std::size_t at, std::map<st
 
 // A display between two-character delimiters ($$ $$, \[ \]) at `at`, up to its closing one (or
 // the end of the file): its chains join the document. The offset after it.
-std::size_t add_delimited(TexDocument& doc, const std::string& code, std::size_t at, std::string_view open,
-                          std::string_view close, std::string frame_title) {
+std::size_t add_delimited(TexDocument& doc, const std::string& code, std::size_t at,
+                          std::string_view open, std::string_view close, std::string frame_title) {
   const std::size_t found = code.find(close, at + open.size());
   const std::size_t body_end = found == std::string::npos ? code.size() : found;
   const std::size_t end = std::min(code.size(), body_end + close.size());
-  for (auto& part : build_chains(display_at(at, end, std::string(open), std::move(frame_title)), code,
-                                 std::uint32_t(at + open.size()), std::uint32_t(body_end)))
+  for (auto& part : build_chains(display_at(at, end, std::string(open), std::move(frame_title)),
+                                 code, std::uint32_t(at + open.size()), std::uint32_t(body_end)))
     doc.displays.push_back(std::move(part));
   return end;
 }
@@ -516,14 +548,16 @@ struct Frame {
 // The \begin{...} at `at`: a frame opens (its title read from {…} after any [options]), a
 // display environment becomes displays of the document; any other environment is stepped into.
 // The offset after what was read.
-std::size_t add_environment(TexDocument& doc, const std::string& code, std::size_t at, Frame& frame) {
+std::size_t add_environment(TexDocument& doc, const std::string& code, std::size_t at,
+                            Frame& frame) {
   std::size_t after = 0;
   const std::string env = group_at(code, at + 6, after);
   if (env == "frame") {
     frame.open = true;
     frame.title.clear();
     std::size_t k = after;
-    if (k < code.size() && code[k] == '[') k = std::min(code.size(), code.find(']', k) + 1);  // [options]
+    if (k < code.size() && code[k] == '[')
+      k = std::min(code.size(), code.find(']', k) + 1);  // [options]
     if (k < code.size() && code[k] == '{') frame.title = group_at(code, k, k);
     return after;
   }
@@ -532,8 +566,8 @@ std::size_t add_environment(TexDocument& doc, const std::string& code, std::size
   const std::size_t close = code.find(end_tag, after);
   const std::size_t body_end = close == std::string::npos ? code.size() : close;
   const std::size_t end = std::min(code.size(), body_end + end_tag.size());
-  for (auto& part : build_chains(display_at(at, end, env, frame.display_title()), code, std::uint32_t(after),
-                                 std::uint32_t(body_end)))
+  for (auto& part : build_chains(display_at(at, end, env, frame.display_title()), code,
+                                 std::uint32_t(after), std::uint32_t(body_end)))
     doc.displays.push_back(std::move(part));
   return end;
 }

@@ -29,11 +29,11 @@ struct Expression {
 
 /// `lhs = rhs` between two expressions of a chain.
 struct Relation {
-  std::uint32_t offset = 0;           // of the `=` (or of \stackrel)
-  bool starred = false;               // \stackrel{*}{=}, \overset{*}{=}: cites the assumptions
-  std::vector<std::string> cited;     // `% derivcheck: by a, b` on its line
-  std::uint32_t row_end = 0;          // where its row ends: its `\\`, or the end of the body
-  bool row_tagged = false;            // the row has a \tag of its own
+  std::uint32_t offset = 0;        // of the `=` (or of \stackrel)
+  bool starred = false;            // \stackrel{*}{=}, \overset{*}{=}: cites the assumptions
+  std::vector<std::string> cited;  // `% derivcheck: by a, b` on its line
+  std::uint32_t row_end = 0;       // where its row ends: its `\\`, or the end of the body
+  bool row_tagged = false;         // the row has a \tag of its own
 };
 
 struct Display {

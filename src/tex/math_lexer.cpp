@@ -15,8 +15,9 @@ bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0;
 // \left( and \bigl( mean (: the size is presentation. \left. is an invisible delimiter.
 bool is_sizing(std::string_view command) {
   static constexpr std::array<std::string_view, 18> sizing{
-      "\\left", "\\right", "\\middle", "\\big",  "\\Big",   "\\bigg",  "\\Bigg",  "\\bigl",  "\\bigr",
-      "\\Bigl", "\\Bigr",  "\\biggl",  "\\biggr", "\\Biggl", "\\Biggr", "\\bigm", "\\Bigm", "\\biggm"};
+      "\\left",  "\\right", "\\middle", "\\big",  "\\Big",  "\\bigg",
+      "\\Bigg",  "\\bigl",  "\\bigr",   "\\Bigl", "\\Bigr", "\\biggl",
+      "\\biggr", "\\Biggl", "\\Biggr",  "\\bigm", "\\Bigm", "\\biggm"};
   for (auto s : sizing)
     if (s == command) return true;
   return false;
@@ -42,7 +43,8 @@ std::vector<MathToken> lex_math(std::string_view s) {
       else if (j < s.size())
         j += diag::utf8_char_length(s, j);
       std::string command(s.substr(i, j - i));
-      if (command.size() == 2 && (command[1] == '\n' || command[1] == '\t' || command[1] == '\r')) command = "\\ ";
+      if (command.size() == 2 && (command[1] == '\n' || command[1] == '\t' || command[1] == '\r'))
+        command = "\\ ";
       i = j;
       if (is_sizing(command)) {
         after_sizing = true;

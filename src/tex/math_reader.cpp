@@ -44,47 +44,69 @@ bool one_of(std::string_view s, std::initializer_list<std::string_view> list) {
 // Commands that style a letter: the styled letter is a different symbol on a slide (bold q is
 // the quaternion, bold italic q its vector part), so each is its own atom.
 bool is_font(std::string_view c) {
-  return one_of(c, {"\\mathbf", "\\boldsymbol", "\\bm", "\\mathrm", "\\mathsf", "\\mathit", "\\mathcal",
-                    "\\mathbb", "\\mathfrak", "\\vec", "\\hat", "\\tilde", "\\check", "\\dot", "\\ddot",
-                    "\\breve", "\\mathring", "\\operatorname", "\\symbf", "\\mathbfit", "\\text", "\\textrm"});
+  return one_of(
+      c, {"\\mathbf",  "\\boldsymbol", "\\bm",       "\\mathrm", "\\mathsf",   "\\mathit",
+          "\\mathcal", "\\mathbb",     "\\mathfrak", "\\vec",    "\\hat",      "\\tilde",
+          "\\check",   "\\dot",        "\\ddot",     "\\breve",  "\\mathring", "\\operatorname",
+          "\\symbf",   "\\mathbfit",   "\\text",     "\\textrm"});
 }
 
 bool is_spacing(std::string_view c) {
-  return one_of(c, {"\\,", "\\;", "\\:", "\\!", "\\ ", "\\quad", "\\qquad", "\\thinspace", "\\medspace",
-                    "\\thickspace", "\\enspace", "\\displaystyle", "\\textstyle", "\\nolimits"});
+  return one_of(
+      c, {"\\,", "\\;", "\\:", "\\!", "\\ ", "\\quad", "\\qquad", "\\thinspace", "\\medspace",
+          "\\thickspace", "\\enspace", "\\displaystyle", "\\textstyle", "\\nolimits"});
 }
 
 // \sin x, \cos(x): TeX's function names, and the language's function each is read as.
 const std::map<std::string, std::string>& tex_functions() {
-  static const std::map<std::string, std::string> m{
-      {"\\sin", "sin"},  {"\\cos", "cos"},     {"\\tan", "tan"},       {"\\exp", "exp"},     {"\\ln", "log"},
-      {"\\log", "log"},  {"\\det", "det"},     {"\\arccos", "acos"},   {"\\arcsin", "asin"}, {"\\arctan", "atan"},
-      {"\\operatorname{tr}", "trace"},         {"\\mathrm{tr}", "trace"}, {"\\operatorname{trace}", "trace"},
-      {"\\mathrm{trace}", "trace"},            {"\\operatorname{atan2}", "atan2"}, {"\\mathrm{atan2}", "atan2"},
-      {"\\operatorname{det}", "det"},          {"\\mathrm{det}", "det"},
-      {"\\operatorname{Re}", "re"},            {"\\mathrm{Re}", "re"},    {"\\Re", "re"},
-      {"\\operatorname{vec}", "vec"},          {"\\mathrm{vec}", "vec"}};
+  static const std::map<std::string, std::string> m{{"\\sin", "sin"},
+                                                    {"\\cos", "cos"},
+                                                    {"\\tan", "tan"},
+                                                    {"\\exp", "exp"},
+                                                    {"\\ln", "log"},
+                                                    {"\\log", "log"},
+                                                    {"\\det", "det"},
+                                                    {"\\arccos", "acos"},
+                                                    {"\\arcsin", "asin"},
+                                                    {"\\arctan", "atan"},
+                                                    {"\\operatorname{tr}", "trace"},
+                                                    {"\\mathrm{tr}", "trace"},
+                                                    {"\\operatorname{trace}", "trace"},
+                                                    {"\\mathrm{trace}", "trace"},
+                                                    {"\\operatorname{atan2}", "atan2"},
+                                                    {"\\mathrm{atan2}", "atan2"},
+                                                    {"\\operatorname{det}", "det"},
+                                                    {"\\mathrm{det}", "det"},
+                                                    {"\\operatorname{Re}", "re"},
+                                                    {"\\mathrm{Re}", "re"},
+                                                    {"\\Re", "re"},
+                                                    {"\\operatorname{vec}", "vec"},
+                                                    {"\\mathrm{vec}", "vec"}};
   return m;
 }
 
 bool is_greek(std::string_view c) {
-  return one_of(c, {"\\alpha", "\\beta", "\\gamma", "\\delta", "\\epsilon", "\\varepsilon", "\\zeta", "\\eta",
-                    "\\theta", "\\vartheta", "\\iota", "\\kappa", "\\lambda", "\\mu", "\\nu", "\\xi", "\\rho",
-                    "\\sigma", "\\tau", "\\upsilon", "\\phi", "\\varphi", "\\chi", "\\psi", "\\omega", "\\Gamma",
-                    "\\Delta", "\\Theta", "\\Lambda", "\\Xi", "\\Pi", "\\Sigma", "\\Phi", "\\Psi", "\\Omega", "\\pi"});
+  return one_of(c, {"\\alpha",  "\\beta",    "\\gamma", "\\delta",    "\\epsilon", "\\varepsilon",
+                    "\\zeta",   "\\eta",     "\\theta", "\\vartheta", "\\iota",    "\\kappa",
+                    "\\lambda", "\\mu",      "\\nu",    "\\xi",       "\\rho",     "\\sigma",
+                    "\\tau",    "\\upsilon", "\\phi",   "\\varphi",   "\\chi",     "\\psi",
+                    "\\omega",  "\\Gamma",   "\\Delta", "\\Theta",    "\\Lambda",  "\\Xi",
+                    "\\Pi",     "\\Sigma",   "\\Phi",   "\\Psi",      "\\Omega",   "\\pi"});
 }
 
 bool is_transpose(std::string_view key) {
-  return one_of(key, {"T", "\\top", "\\intercal", "\\mathsf{T}", "\\mathrm{T}", "\\mathbf{T}", "\\mathit{T}",
-                      "\\text{T}", "\\textrm{T}", "\\scriptscriptstyle{T}"});
+  return one_of(key, {"T", "\\top", "\\intercal", "\\mathsf{T}", "\\mathrm{T}", "\\mathbf{T}",
+                      "\\mathit{T}", "\\text{T}", "\\textrm{T}", "\\scriptscriptstyle{T}"});
 }
 
 bool is_skew(std::string_view key) {
-  return one_of(key, {"S", "\\mathsf{S}", "\\mathrm{S}", "\\mathbf{S}", "\\boldsymbol{S}", "\\mathit{S}"});
+  return one_of(
+      key, {"S", "\\mathsf{S}", "\\mathrm{S}", "\\mathbf{S}", "\\boldsymbol{S}", "\\mathit{S}"});
 }
 
 bool is_identity(std::string_view key) {
-  return one_of(key, {"I", "\\mathbf{I}", "\\mathrm{I}", "\\mathsf{I}", "\\mathbb{I}", "\\boldsymbol{I}", "E"});
+  return one_of(key, {"I", "\\mathbf{I}", "\\mathrm{I}", "\\mathsf{I}", "\\mathbb{I}",
+                      "\\boldsymbol{I}", "E"});
 }
 
 // The canonical text of tokens: a font command or script without braces gets them, so that
@@ -94,7 +116,8 @@ std::string canonical(Tokens::const_iterator b, Tokens::const_iterator e) {
   for (auto it = b; it != e; ++it) {
     if (it->kind == Kind::end) break;
     out += it->text;
-    const bool takes_argument = (it->kind == Kind::command && is_font(it->text)) || it->text == "_" || it->text == "^";
+    const bool takes_argument =
+        (it->kind == Kind::command && is_font(it->text)) || it->text == "_" || it->text == "^";
     if (takes_argument && it + 1 != e && !(it + 1)->is("{") && (it + 1)->kind != Kind::end) {
       ++it;
       out += "{" + it->text + "}";
@@ -125,11 +148,15 @@ class Reader {
   // in the language, take precedence). Bounded: a macro that uses itself is an error.
   Tokens expanded(const Tokens& in, unsigned depth) const {
     if (v_.tex_macros.empty()) return in;
-    if (depth > 20) throw ReadError(in.empty() ? 0 : in.front().offset, "macros nested more than 20 deep (one that uses itself?)");
+    if (depth > 20)
+      throw ReadError(in.empty() ? 0 : in.front().offset,
+                      "macros nested more than 20 deep (one that uses itself?)");
     Tokens out;
     for (std::size_t i = 0; i < in.size(); ++i) {
       const MathToken& t = in[i];
-      const auto m = t.kind == Kind::command && !v_.macros.count(t.text) ? v_.tex_macros.find(t.text) : v_.tex_macros.end();
+      const auto m = t.kind == Kind::command && !v_.macros.count(t.text)
+                         ? v_.tex_macros.find(t.text)
+                         : v_.tex_macros.end();
       if (m == v_.tex_macros.end()) {
         out.push_back(t);
         continue;
@@ -139,7 +166,8 @@ class Reader {
       for (unsigned a = 0; a < m->second.arity; ++a) {
         const std::size_t e = group_end(in, k);
         const bool braced = k < in.size() && in[k].is("{");
-        args.emplace_back(in.begin() + long(braced ? k + 1 : k), in.begin() + long(braced && e > k ? e - 1 : e));
+        args.emplace_back(in.begin() + long(braced ? k + 1 : k),
+                          in.begin() + long(braced && e > k ? e - 1 : e));
         k = e;
       }
       Tokens body;
@@ -149,7 +177,8 @@ class Reader {
         if (!body.empty() && body.back().is("#") && b.kind == Kind::number) {
           body.pop_back();
           const std::size_t p = std::size_t(b.text[0] - '0');
-          if (p >= 1 && p <= args.size()) body.insert(body.end(), args[p - 1].begin(), args[p - 1].end());
+          if (p >= 1 && p <= args.size())
+            body.insert(body.end(), args[p - 1].begin(), args[p - 1].end());
           if (b.text.size() > 1) body.push_back({Kind::number, b.text.substr(1), t.offset});
           continue;
         }
@@ -159,7 +188,8 @@ class Reader {
       body.push_back({Kind::symbol, "}", t.offset});
       const Tokens inner = expanded(body, depth + 1);
       out.insert(out.end(), inner.begin(), inner.end());
-      if (out.size() > 200000) throw ReadError(t.offset, "macros expand to more than 200000 tokens");
+      if (out.size() > 200000)
+        throw ReadError(t.offset, "macros expand to more than 200000 tokens");
       i = k - 1;
     }
     return out;
@@ -173,10 +203,12 @@ class Reader {
     Tokens out;
     for (std::size_t i = 0; i < in.size(); ++i) {
       const MathToken& t = in[i];
-      const bool wrapper = t.kind == Kind::command &&
-                           one_of(t.text, {"\\only", "\\uncover", "\\visible", "\\onslide", "\\alert", "\\boxed",
-                                           "\\textcolor", "\\color", "\\underbrace", "\\overbrace", "\\phantom",
-                                           "\\hphantom", "\\vphantom", "\\pause", "\\mathstrut", "\\strut", "\\invisible"});
+      const bool wrapper =
+          t.kind == Kind::command &&
+          one_of(t.text,
+                 {"\\only", "\\uncover", "\\visible", "\\onslide", "\\alert", "\\boxed",
+                  "\\textcolor", "\\color", "\\underbrace", "\\overbrace", "\\phantom",
+                  "\\hphantom", "\\vphantom", "\\pause", "\\mathstrut", "\\strut", "\\invisible"});
       if (!wrapper) {
         out.push_back(t);
         continue;
@@ -185,7 +217,8 @@ class Reader {
       if (k < in.size() && in[k].is("<"))  // an overlay specification <2->
         while (k < in.size() && !in[k].is(">")) ++k;
       if (k < in.size() && in[k].is(">")) ++k;
-      if (t.is("\\pause") || t.is("\\mathstrut") || t.is("\\strut") || (t.is("\\onslide") && !(k < in.size() && in[k].is("{")))) {
+      if (t.is("\\pause") || t.is("\\mathstrut") || t.is("\\strut") ||
+          (t.is("\\onslide") && !(k < in.size() && in[k].is("{")))) {
         i = k - 1;
         continue;
       }
@@ -239,11 +272,14 @@ class Reader {
   }
   bool at(std::string_view s) const { return peek().is(s); }
   bool at_end() const { return peek().kind == Kind::end; }
-  [[noreturn]] void fail(const MathToken& t, const std::string& what, std::vector<std::string> notes = {}) const {
+  [[noreturn]] void fail(const MathToken& t, const std::string& what,
+                         std::vector<std::string> notes = {}) const {
     throw ReadError(t.offset, what, std::move(notes));
   }
   void expect(std::string_view s, const std::string& what) {
-    if (!at(s)) fail(peek(), "expected " + what + (at_end() ? " before the end" : ", found '" + peek().text + "'"));
+    if (!at(s))
+      fail(peek(),
+           "expected " + what + (at_end() ? " before the end" : ", found '" + peek().text + "'"));
     take();
   }
 
@@ -261,7 +297,8 @@ class Reader {
     if (!at("{")) {
       const MathToken t = take();
       if (t.kind == Kind::number && t.text.size() > 1)
-        fail(t, "TeX takes only the digit " + t.text.substr(0, 1) + " here; write {" + t.text + "}");
+        fail(t,
+             "TeX takes only the digit " + t.text.substr(0, 1) + " here; write {" + t.text + "}");
       if (t.kind == Kind::command && is_font(t.text) && at("{")) {  // x^\mathsf{T}, as LaTeX allows
         Tokens styled{t};
         Tokens inner = argument(t.text);
@@ -298,7 +335,8 @@ class Reader {
     Deeper guard(*this);
     std::string out;
     bool single = true;
-    if (at("+")) take();
+    if (at("+"))
+      take();
     else if (at("-") || at("\u2212")) {
       take();
       out = "-";
@@ -324,10 +362,12 @@ class Reader {
         return t.text == "(" || t.text == "[" || t.text == "{";
       case Kind::command:
         if (t.text == "\\|" || t.text == "\\Vert") return double_bars_ == 0;
-        return !one_of(t.text, {"\\cdot", "\\times", "\\\\", "\\end", "\\rvert", "\\rVert", "\\neq", "\\ne", "\\le",
-                                "\\leq", "\\ge", "\\geq", "\\approx", "\\equiv", "\\Rightarrow", "\\implies",
-                                "\\iff", "\\to", "\\mapsto", "\\pm", "\\mp", "\\ldots", "\\cdots", "\\dots",
-                                "\\vdots", "\\label", "\\tag", "\\nonumber", "\\notag", "&"});
+        return !one_of(t.text,
+                       {"\\cdot",   "\\times", "\\\\",         "\\end",      "\\rvert", "\\rVert",
+                        "\\neq",    "\\ne",    "\\le",         "\\leq",      "\\ge",    "\\geq",
+                        "\\approx", "\\equiv", "\\Rightarrow", "\\implies",  "\\iff",   "\\to",
+                        "\\mapsto", "\\pm",    "\\mp",         "\\ldots",    "\\cdots", "\\dots",
+                        "\\vdots",  "\\label", "\\tag",        "\\nonumber", "\\notag", "&"});
     }
     return false;
   }
@@ -337,15 +377,19 @@ class Reader {
     bool crossed = false;  // acc ends in a \times b, unbracketed
     while (true) {
       if (crossed && at("\\times"))
-        fail(peek(), "a \\times b \\times c could be (a \\times b) \\times c or a \\times (b \\times c), which differ; "
-                     "write the parentheses");
+        fail(peek(),
+             "a \\times b \\times c could be (a \\times b) \\times c or a \\times (b \\times c), "
+             "which differ; "
+             "write the parentheses");
       crossed = at("\\times");
       if (at("\\cdot") || at("*") || at("\\ast")) {
         take();
         const Piece b = factor();
         // p \cdot q of two vectors is their dot product, as slides write it
-        if (acc.shape == Shape::vector && b.shape == Shape::vector) acc = {"dot(" + acc.text + ", " + b.text + ")", true, Shape::scalar};
-        else acc = {acc.text + "*" + wrap(b), false, product_shape(acc.shape, b.shape)};
+        if (acc.shape == Shape::vector && b.shape == Shape::vector)
+          acc = {"dot(" + acc.text + ", " + b.text + ")", true, Shape::scalar};
+        else
+          acc = {acc.text + "*" + wrap(b), false, product_shape(acc.shape, b.shape)};
       } else if (at("\\times")) {
         take();
         acc = {"cross(" + acc.text + ", " + factor().text + ")", true, Shape::vector};
@@ -354,7 +398,8 @@ class Reader {
         const Piece b = factor();
         acc = {acc.text + "/" + wrap(b), false, acc.shape};
         if (starts_factor(peek()))
-          fail(peek(), "a/b c could be (a/b) c or a/(b c), which differ; write the parentheses or \\frac");
+          fail(peek(),
+               "a/b c could be (a/b) c or a/(b c), which differ; write the parentheses or \\frac");
       } else if (starts_factor(peek())) {
         const Piece b = factor();
         acc = {acc.text + "*" + wrap(b), false, product_shape(acc.shape, b.shape)};
@@ -375,7 +420,8 @@ class Reader {
       const MathToken& hat = take();
       p = superscript(p, hat, argument("'^'"));
     }
-    if (at("'")) fail(peek(), "primes are not understood: give the primed symbol a name and a notation");
+    if (at("'"))
+      fail(peek(), "primes are not understood: give the primed symbol a name and a notation");
     if (at("_")) fail(peek(), "a subscript here is not understood (only names take subscripts)");
     return p;
   }
@@ -383,13 +429,18 @@ class Reader {
   Piece superscript(const Piece& base, const MathToken& hat, const Tokens& s) const {
     const std::string key = canonical(s.begin(), s.end());
     if (is_transpose(key)) {
-      const Shape t = base.shape == Shape::vector ? Shape::row : base.shape == Shape::row ? Shape::vector : base.shape;
+      const Shape t = base.shape == Shape::vector ? Shape::row
+                      : base.shape == Shape::row  ? Shape::vector
+                                                  : base.shape;
       return {wrap(base) + "^T", true, t};
     }
-    if (key == "*" || key == "\\ast" || key == "\\star") return {"conj(" + base.text + ")", true, base.shape};
+    if (key == "*" || key == "\\ast" || key == "\\star")
+      return {"conj(" + base.text + ")", true, base.shape};
     if (key.empty()) fail(hat, "an empty superscript");
     const std::string e = read_tokens(s);
-    const bool number = std::all_of(e.begin() + (e[0] == '-' ? 1 : 0), e.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+    const bool number = std::all_of(e.begin() + (e[0] == '-' ? 1 : 0), e.end(), [](char c) {
+      return std::isdigit(static_cast<unsigned char>(c));
+    });
     return {wrap(base) + "^" + (number ? e : "(" + e + ")"), true, base.shape};
   }
 
@@ -400,8 +451,10 @@ class Reader {
     if (t.is("(")) return parenthesised();
     if (t.is("[")) return bracketed("]");
     if (t.is("{")) return bracketed("}");
-    if (t.is("|") || t.is("\\vert") || t.is("\\lvert")) return norm(bars_, {"|", "\\vert", "\\rvert"});
-    if (t.is("\\|") || t.is("\\Vert") || t.is("\\lVert")) return norm(double_bars_, {"\\|", "\\Vert", "\\rVert"});
+    if (t.is("|") || t.is("\\vert") || t.is("\\lvert"))
+      return norm(bars_, {"|", "\\vert", "\\rvert"});
+    if (t.is("\\|") || t.is("\\Vert") || t.is("\\lVert"))
+      return norm(double_bars_, {"\\|", "\\Vert", "\\rVert"});
     if (t.kind == Kind::number) return {take().text, true, Shape::scalar};
     if (t.is("\\frac") || t.is("\\dfrac") || t.is("\\tfrac")) return fraction();
     if (t.is("\\sqrt")) return root();
@@ -409,11 +462,13 @@ class Reader {
     if (t.is("\\begin")) return matrix();
     if (const auto f = function_name(); !f.empty()) return function_call(f);
     if (t.kind == Kind::command && v_.macros.count(t.text)) return macro();
-    if (t.kind == Kind::letter || (t.kind == Kind::command && (is_font(t.text) || is_greek(t.text) || v_.atoms.count(t.text))))
+    if (t.kind == Kind::letter || (t.kind == Kind::command &&
+                                   (is_font(t.text) || is_greek(t.text) || v_.atoms.count(t.text))))
       return atom();
     if (t.kind == Kind::end) fail(t, "an expression is missing here");
     fail(t, "'" + t.text + "' is not understood here",
-         {"derivcheck reads the math of derivations (docs/tex.md); a macro can be given a meaning with "
+         {"derivcheck reads the math of derivations (docs/tex.md); a macro can be given a meaning "
+          "with "
           "% derivcheck: macro \\NAME{1} = EXPR"});
   }
 
@@ -475,19 +530,23 @@ class Reader {
     const MathToken& b = take();
     const std::string env = environment_name();
     if (!one_of(env, {"bmatrix", "pmatrix", "matrix", "Bmatrix"}))
-      fail(b, "the environment '" + env + "' is not understood inside math (bmatrix, pmatrix and matrix are)");
+      fail(b, "the environment '" + env +
+                  "' is not understood inside math (bmatrix, pmatrix and matrix are)");
     std::vector<std::vector<std::string>> rows(1);
     while (true) {
       rows.back().push_back(sum().text);
-      if (at("&")) take();
+      if (at("&"))
+        take();
       else if (at("\\\\")) {
         take();
         if (at("\\end")) break;
         rows.emplace_back();
-      } else break;
+      } else
+        break;
     }
     expect("\\end", "'\\end{" + env + "}'");
-    if (environment_name() != env) fail(b, "this \\begin{" + env + "} is closed by another environment");
+    if (environment_name() != env)
+      fail(b, "this \\begin{" + env + "} is closed by another environment");
     const bool column = rows.front().size() == 1, row = rows.size() == 1;
     return {matrix_text(rows, b), true, column ? Shape::vector : row ? Shape::row : Shape::matrix};
   }
@@ -500,9 +559,11 @@ class Reader {
     return name;
   }
 
-  std::string matrix_text(const std::vector<std::vector<std::string>>& rows, const MathToken& at_begin) const {
+  std::string matrix_text(const std::vector<std::vector<std::string>>& rows,
+                          const MathToken& at_begin) const {
     for (const auto& r : rows)
-      if (r.size() != rows.front().size()) fail(at_begin, "the rows of this matrix have different lengths");
+      if (r.size() != rows.front().size())
+        fail(at_begin, "the rows of this matrix have different lengths");
     auto join = [](const std::vector<std::string>& xs) {
       std::string out = "[";
       for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + xs[i];
@@ -527,7 +588,8 @@ class Reader {
     if (auto it = fs.find(t.text); it != fs.end()) return it->second;
     if ((t.is("\\operatorname") || t.is("\\mathrm")) && peek(1).is("{")) {
       std::string word;
-      for (std::size_t k = 2; peek(k).kind == Kind::letter || peek(k).kind == Kind::number; ++k) word += peek(k).text;
+      for (std::size_t k = 2; peek(k).kind == Kind::letter || peek(k).kind == Kind::number; ++k)
+        word += peek(k).text;
       if (auto it = fs.find(t.text + "{" + word + "}"); it != fs.end()) return it->second;
     }
     return "";
@@ -560,14 +622,16 @@ class Reader {
         const std::size_t save = i_;
         const Piece next = factor();
         i_ = save;
-        fail(f, "'" + f.text + "' without parentheses could be read two ways: " + call.text + "*" + wrap(next) +
-                    " or " + name + "(" + arg.text + "*" + wrap(next) + ")",
+        fail(f,
+             "'" + f.text + "' without parentheses could be read two ways: " + call.text + "*" +
+                 wrap(next) + " or " + name + "(" + arg.text + "*" + wrap(next) + ")",
              {"write " + f.text + "(...) around its argument"});
       }
     }
     if (hat) {
       if (canonical(power.begin(), power.end()) == "-1")
-        fail(*hat, f.text + "^{-1} could be the inverse function or 1/" + f.text + "; write the one you mean");
+        fail(*hat, f.text + "^{-1} could be the inverse function or 1/" + f.text +
+                       "; write the one you mean");
       const std::string e = read_tokens(power);
       call = {call.text + "^" + e, true, Shape::scalar};
     }
@@ -579,11 +643,13 @@ class Reader {
     const MathToken& m = take();
     const Macro& def = v_.macros.at(m.text);
     std::vector<std::string> readings;
-    for (unsigned k = 0; k < def.arity; ++k) readings.push_back("(" + read_tokens(argument(m.text)) + ")");
+    for (unsigned k = 0; k < def.arity; ++k)
+      readings.push_back("(" + read_tokens(argument(m.text)) + ")");
     std::string body = def.body;
     for (unsigned k = def.arity; k >= 1; --k) {  // #10 before #1
       const std::string mark = "#" + std::to_string(k);
-      for (std::size_t at = body.find(mark); at != std::string::npos; at = body.find(mark, at + readings[k - 1].size()))
+      for (std::size_t at = body.find(mark); at != std::string::npos;
+           at = body.find(mark, at + readings[k - 1].size()))
         body.replace(at, mark.size(), readings[k - 1]);
     }
     return {"(" + body + ")", true};
@@ -594,7 +660,8 @@ class Reader {
     if (auto it = v_.shared.find(key); it != v_.shared.end())
       fail(where, "'" + key + "' is the notation of " + it->second + ", so it cannot be read back",
            {"give each name its own notation in the header"});
-    if (auto it = v_.atoms.find(key); it != v_.atoms.end()) return Piece{it->second, true, shape_of_text(it->second)};
+    if (auto it = v_.atoms.find(key); it != v_.atoms.end())
+      return Piece{it->second, true, shape_of_text(it->second)};
     return std::nullopt;
   }
 
@@ -651,8 +718,10 @@ class Reader {
     for (std::size_t j = 0; j < best && letters_are_names; ++j)
       letters_are_names = v_.atoms.count(peek(j).text) || v_.plain_name(peek(j).text);
     if (letters_are_names)
-      fail(start, "'" + best_word + "' could be the name " + best_word + " or the product of its letters",
-           {"write \\mathrm{" + best_word + "} for the name, or put \\, between the letters for the product"});
+      fail(start,
+           "'" + best_word + "' could be the name " + best_word + " or the product of its letters",
+           {"write \\mathrm{" + best_word +
+            "} for the name, or put \\, between the letters for the product"});
     for (std::size_t j = 0; j < best; ++j) take();
     return best_word;
   }
@@ -665,32 +734,42 @@ class Reader {
       if (is_identity(key) && with_sub == key + "_{3}") return {"I3", true, Shape::matrix};
       const std::string digits = canonical(sub->begin(), sub->end());
       // q_1: the component q1 (by the letter's spelling first: with `notation q0 "q"`, q_1 is q1)
-      if (std::all_of(digits.begin(), digits.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); })) {
-        if (const auto it = v_.shapes.find(plain(key) + digits); it != v_.shapes.end()) return {it->first, true, it->second};
+      if (std::all_of(digits.begin(), digits.end(),
+                      [](char c) { return std::isdigit(static_cast<unsigned char>(c)); })) {
+        if (const auto it = v_.shapes.find(plain(key) + digits); it != v_.shapes.end())
+          return {it->first, true, it->second};
         if (const auto base = known_atom(key, where); base && v_.shapes.count(base->text + digits))
           return {base->text + digits, true, v_.shapes.at(base->text + digits)};
         // \boldsymbol{q}_1, M_{32}, \mathbf{q}_0: the language's indexing, v[1], M[3, 2], q[0]
         const auto base = known_atom(key, where);
         const std::string* plain_base = base ? nullptr : v_.plain_name(plain(key));
         const std::string name = base ? base->text : plain_base ? *plain_base : std::string();
-        const Shape shape = base ? base->shape : plain_base ? v_.shapes.at(*plain_base) : Shape::other;
-        if (!name.empty() && (shape == Shape::vector || shape == Shape::row || shape == Shape::quaternion) && digits.size() == 1)
+        const Shape shape = base         ? base->shape
+                            : plain_base ? v_.shapes.at(*plain_base)
+                                         : Shape::other;
+        if (!name.empty() &&
+            (shape == Shape::vector || shape == Shape::row || shape == Shape::quaternion) &&
+            digits.size() == 1)
           return {name + "[" + digits + "]", true, Shape::scalar};
         if (!name.empty() && shape == Shape::matrix && digits.size() == 2)
-          return {name + "[" + digits.substr(0, 1) + ", " + digits.substr(1) + "]", true, Shape::scalar};
+          return {name + "[" + digits.substr(0, 1) + ", " + digits.substr(1) + "]", true,
+                  Shape::scalar};
       }
       fail(where, "'" + with_sub + "' is not a name of this file", not_a_name_notes());
     }
     if (const auto p = known_atom(key, where)) return *p;
     if (is_identity(key)) return {"I3", true, Shape::matrix};
     if (key == "\\pi") return {"pi", true, Shape::scalar};
-    if (const std::string* name = v_.plain_name(plain(key))) return {*name, true, v_.shapes.at(*name)};
+    if (const std::string* name = v_.plain_name(plain(key)))
+      return {*name, true, v_.shapes.at(*name)};
     if (is_skew(key)) fail(where, "S needs its vector as a subscript: S_{x}");
     if (key.rfind("\\text", 0) == 0)
       fail(where, "text inside a display (" + key + ") is not read",
            {"move the words out of the math, or put '% derivcheck: skip' before the display"});
     if (v_.shapes.count(plain(key)) && v_.noted.count(plain(key)))
-      fail(where, "'" + key + "' is not a name of this file: the name " + plain(key) + " is written as its notation",
+      fail(where,
+           "'" + key + "' is not a name of this file: the name " + plain(key) +
+               " is written as its notation",
            {"write the TeX the header's notation gives it"});
     fail(where, "'" + key + "' is not a name of this file", not_a_name_notes());
   }
@@ -698,13 +777,16 @@ class Reader {
   // The spelling a plain symbol has as a name: \theta is theta, \mathrm{lam} is lam.
   static std::string plain(const std::string& key) {
     for (std::string_view font : {"\\mathrm{", "\\mathit{", "\\operatorname{", "\\text{"})
-      if (key.rfind(font, 0) == 0 && key.back() == '}') return key.substr(font.size(), key.size() - font.size() - 1);
+      if (key.rfind(font, 0) == 0 && key.back() == '}')
+        return key.substr(font.size(), key.size() - font.size() - 1);
     return key[0] == '\\' ? key.substr(1) : key;
   }
 
   static std::vector<std::string> not_a_name_notes() {
-    return {"declare it in the header (% derivcheck: real x) and, if its TeX is not its name, give it a "
-            "notation (% derivcheck: notation x \"\\mathbf{x}\")"};
+    return {
+        "declare it in the header (% derivcheck: real x) and, if its TeX is not its name, give it "
+        "a "
+        "notation (% derivcheck: notation x \"\\mathbf{x}\")"};
   }
 
   // N(x), the language's own function, where the file has no name N.
@@ -727,14 +809,17 @@ class Reader {
     }
     expect(")", "')' closing the arguments of " + name);
     if (n != v_.functions.at(name))
-      fail(where, name + " takes " + std::to_string(v_.functions.at(name)) + " arguments, found " + std::to_string(n));
+      fail(where, name + " takes " + std::to_string(v_.functions.at(name)) + " arguments, found " +
+                      std::to_string(n));
     return {name + "(" + args + ")", true};
   }
 };
 
 }  // namespace
 
-std::string atom_key(const std::vector<MathToken>& tokens) { return canonical(tokens.begin(), tokens.end()); }
+std::string atom_key(const std::vector<MathToken>& tokens) {
+  return canonical(tokens.begin(), tokens.end());
+}
 
 std::string read_math(const std::string& math, const Vocabulary& vocabulary) {
   return Reader(lex_math(math), vocabulary).whole();

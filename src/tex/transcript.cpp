@@ -11,14 +11,16 @@ namespace dc::tex {
 namespace {
 
 unsigned line_at(const std::string& text, std::uint32_t offset) {
-  return unsigned(1 + std::count(text.begin(), text.begin() + std::min<std::size_t>(offset, text.size()), '\n'));
+  return unsigned(1 + std::count(text.begin(),
+                                 text.begin() + std::min<std::size_t>(offset, text.size()), '\n'));
 }
 
 // `macro \RQ{1} = R(#1)` or `macro \half = 1/2`: added to the vocabulary, or why not.
 std::string add_macro(const std::string& statement, Vocabulary& v) {
   std::string s = statement.substr(6);
   const auto eq = s.find('=');
-  if (s.empty() || s[0] != '\\' || eq == std::string::npos) return "expected: macro \\NAME{N} = EXPRESSION";
+  if (s.empty() || s[0] != '\\' || eq == std::string::npos)
+    return "expected: macro \\NAME{N} = EXPRESSION";
   std::string head = s.substr(0, eq);
   head.erase(head.find_last_not_of(" \t") + 1);
   Macro m;
@@ -67,8 +69,8 @@ std::string quoted(const std::string& title) {
 class Writer {
  public:
   explicit Writer(Transcript& t) : t_(t) {}
-  void line(const std::string& text, std::uint32_t origin, bool verbatim = false, std::vector<std::string> implied = {},
-            bool sidecar = false) {
+  void line(const std::string& text, std::uint32_t origin, bool verbatim = false,
+            std::vector<std::string> implied = {}, bool sidecar = false) {
     t_.text += text + "\n";
     t_.lines.push_back({origin, verbatim, std::move(implied), sidecar});
   }
@@ -86,7 +88,8 @@ std::vector<std::string> readings(const Display& d, const Vocabulary& v) {
 }
 
 // The names a star cites beyond those cited by name: every assumption of the header.
-std::vector<std::string> implied_by_star(const Relation& r, const std::vector<std::string>& assumptions) {
+std::vector<std::string> implied_by_star(const Relation& r,
+                                         const std::vector<std::string>& assumptions) {
   std::vector<std::string> implied;
   if (r.starred)
     for (const auto& a : assumptions)
@@ -108,25 +111,27 @@ void write_display(Writer& w, const Display& d, const std::vector<std::string>& 
   // the first equation of a display stands at the display; a later one at its own first line
   const std::uint32_t at = d.part == 0 ? d.begin : d.chain_begin;
   const unsigned line = line_at(text, at);
-  const std::string title = d.frame_title.empty() ? "display at line " + std::to_string(line) : d.frame_title;
+  const std::string title =
+      d.frame_title.empty() ? "display at line " + std::to_string(line) : d.frame_title;
   const std::string name = d.name.empty() ? "display_L" + std::to_string(line) : d.name;
   const bool claim = d.relations.size() == 1;
   w.line(std::string(claim ? "claim " : "derivation ") + name + " " + quoted(title) + ":", at);
   if (d.expect_refuted) w.line("  expect refuted", at);
   if (claim) {
-    w.line("  " + reading[0] + " = " + reading[1] + citations(d.relations[0], assumptions), d.relations[0].offset,
-           false, implied_by_star(d.relations[0], assumptions));
+    w.line("  " + reading[0] + " = " + reading[1] + citations(d.relations[0], assumptions),
+           d.relations[0].offset, false, implied_by_star(d.relations[0], assumptions));
   } else {
     w.line("    " + reading[0], d.expressions[0].offset);
     for (std::size_t k = 0; k < d.relations.size(); ++k)
-      w.line("  = " + reading[k + 1] + citations(d.relations[k], assumptions), d.relations[k].offset, false,
-             implied_by_star(d.relations[k], assumptions));
+      w.line("  = " + reading[k + 1] + citations(d.relations[k], assumptions),
+             d.relations[k].offset, false, implied_by_star(d.relations[k], assumptions));
   }
   w.line("end", d.end);
 }
 
-void transcribe_display(Writer& w, Transcript& t, const std::vector<Display>& parts, const Vocabulary& names,
-                        const std::vector<std::string>& assumptions, const std::string& text) {
+void transcribe_display(Writer& w, Transcript& t, const std::vector<Display>& parts,
+                        const Vocabulary& names, const std::vector<std::string>& assumptions,
+                        const std::string& text) {
   const Display& d = parts.front();
   ++t.count.found;
   if (d.skipped) {
@@ -146,11 +151,13 @@ void transcribe_display(Writer& w, Transcript& t, const std::vector<Display>& pa
     ++t.count.not_understood;
     t.unread_lines.push_back(w.next_line());
     t.unread.push_back(problem);
-    w.line("# display at line " + std::to_string(line_at(text, d.begin)) + ": not understood", problem.offset);
+    w.line("# display at line " + std::to_string(line_at(text, d.begin)) + ": not understood",
+           problem.offset);
     return;
   }
   ++t.count.checked;
-  for (std::size_t k = 0; k < parts.size(); ++k) write_display(w, parts[k], read[k], assumptions, text);
+  for (std::size_t k = 0; k < parts.size(); ++k)
+    write_display(w, parts[k], read[k], assumptions, text);
 }
 
 }  // namespace
@@ -187,7 +194,8 @@ Transcript transcribe(const TexDocument& doc, const std::string& text) {
   for (std::size_t first = 0; first < doc.displays.size();) {
     std::size_t end = first + 1;
     while (end < doc.displays.size() && doc.displays[end].begin == doc.displays[first].begin) ++end;
-    transcribe_display(w, t, {doc.displays.begin() + long(first), doc.displays.begin() + long(end)}, names, assumptions, text);
+    transcribe_display(w, t, {doc.displays.begin() + long(first), doc.displays.begin() + long(end)},
+                       names, assumptions, text);
     first = end;
   }
   return t;

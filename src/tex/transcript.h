@@ -13,10 +13,10 @@ namespace dc::tex {
 
 /// Where a line of the transcription comes from in the .tex file.
 struct LineOrigin {
-  std::uint32_t offset = 0;  // of its text (a header statement) or of its '=' (a step)
-  bool verbatim = false;     // a header statement: its columns are the .tex file's columns
+  std::uint32_t offset = 0;          // of its text (a header statement) or of its '=' (a step)
+  bool verbatim = false;             // a header statement: its columns are the .tex file's columns
   std::vector<std::string> implied;  // assumptions cited by a \stackrel{*}{=}, not by name
-  bool sidecar = false;      // a statement of the sidecar .deriv file: offset is into that file
+  bool sidecar = false;  // a statement of the sidecar .deriv file: offset is into that file
 };
 
 /// A display that was found but not checked, and why: a W601 warning at `offset`; or a
@@ -30,8 +30,8 @@ struct Unread {
 
 struct Transcript {
   std::string text;
-  std::vector<LineOrigin> lines;  // lines[k]: line k + 1 of text
-  std::vector<Unread> unread;     // in the order of their comment lines in text
+  std::vector<LineOrigin> lines;            // lines[k]: line k + 1 of text
+  std::vector<Unread> unread;               // in the order of their comment lines in text
   std::vector<std::uint32_t> unread_lines;  // the 1-based line of each one's comment
   check::DisplayCount count;
 };

@@ -49,7 +49,8 @@ Vocabulary vocabulary_of(const sema::Program& header, const syntax::File& ast) {
   for (const auto& s : header.symbols) v.shapes[s.name] = Shape::scalar;
   for (const auto& nv : header.names) v.shapes[nv.name] = shape_of(nv.term->type);
   for (const auto& item : ast.items)
-    if (const auto* d = std::get_if<syntax::Def>(&item)) v.functions[d->name.text] = unsigned(d->params.size());
+    if (const auto* d = std::get_if<syntax::Def>(&item))
+      v.functions[d->name.text] = unsigned(d->params.size());
   for (const auto& [key, tex] : header.notation) {
     add_atom(v, canonical_atom(tex), key);
     if (key.find('(') == std::string::npos) v.noted.insert(key);

@@ -27,13 +27,13 @@ struct TexMacro {
 };
 
 struct Vocabulary {
-  std::map<std::string, std::string> atoms;   // canonical TeX of an atom -> the language's text
-  std::map<std::string, std::string> shared;  // TeX two notations give: -> "q or p", refused
-  std::map<std::string, Shape> shapes;        // every declared or let name -> its shape
-  std::set<std::string> noted;                // names with a notation: read only by their TeX
-  std::map<std::string, unsigned> functions;  // def name -> number of parameters
-  std::map<std::string, Macro> macros;        // "\RQ" -> its arity and body
-  std::map<std::string, TexMacro> tex_macros; // the document's own \newcommand definitions
+  std::map<std::string, std::string> atoms;    // canonical TeX of an atom -> the language's text
+  std::map<std::string, std::string> shared;   // TeX two notations give: -> "q or p", refused
+  std::map<std::string, Shape> shapes;         // every declared or let name -> its shape
+  std::set<std::string> noted;                 // names with a notation: read only by their TeX
+  std::map<std::string, unsigned> functions;   // def name -> number of parameters
+  std::map<std::string, Macro> macros;         // "\RQ" -> its arity and body
+  std::map<std::string, TexMacro> tex_macros;  // the document's own \newcommand definitions
 
   /// The text a name is read as when TeX writes it plainly (`x`, `\theta`), if any.
   const std::string* plain_name(const std::string& spelling) const;
@@ -45,7 +45,8 @@ Vocabulary vocabulary_of(const sema::Program& header, const syntax::File& ast);
 /// The same from the header's text in the derivation language (its errors are left to the
 /// check of the whole transcription, which reports them at their lines); `assumptions`
 /// receives the names of its `assume` statements.
-Vocabulary header_vocabulary(const std::string& header, std::vector<std::string>* assumptions = nullptr);
+Vocabulary header_vocabulary(const std::string& header,
+                             std::vector<std::string>* assumptions = nullptr);
 
 /// The canonical form of one atom's TeX (`\mathbf q` and `\mathbf{q}` are both `\mathbf{q}`,
 /// `R_Q` is `R_{Q}`), or "" if the TeX is not one atom (such a notation cannot be read back).

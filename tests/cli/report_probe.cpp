@@ -45,15 +45,18 @@ int probe_junit(const std::string& file) {
   unsigned tests = 0, failures = 0, errors = 0;
   for (auto suite : root.children("testsuite")) {
     unsigned t = 0, f = 0, e = 0;
-    for (auto tc : suite.children("testcase")) ++t, f += !!tc.child("failure"), e += !!tc.child("error");
+    for (auto tc : suite.children("testcase"))
+      ++t, f += !!tc.child("failure"), e += !!tc.child("error");
     if (suite.attribute("tests").as_uint() != t || suite.attribute("failures").as_uint() != f ||
         suite.attribute("errors").as_uint() != e) {
-      std::cerr << file << ": the counts of testsuite " << suite.attribute("name").value() << " are wrong\n";
+      std::cerr << file << ": the counts of testsuite " << suite.attribute("name").value()
+                << " are wrong\n";
       return 1;
     }
     tests += t, failures += f, errors += e;
   }
-  if (root.attribute("tests").as_uint() != tests || root.attribute("failures").as_uint() != failures ||
+  if (root.attribute("tests").as_uint() != tests ||
+      root.attribute("failures").as_uint() != failures ||
       root.attribute("errors").as_uint() != errors) {
     std::cerr << file << ": the counts of testsuites are wrong\n";
     return 1;

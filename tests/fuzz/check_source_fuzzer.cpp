@@ -17,9 +17,9 @@ namespace {
 
 dc::check::CheckOptions fuzz_options() {
   dc::check::CheckOptions options;
-  options.seed = 1;          // deterministic: a crash reproduces from the input alone
-  options.samples = 4;       // counterexample search: a few exact points
-  options.twin_points = 2;   // Eigen cross-check of a proof: a few points
+  options.seed = 1;         // deterministic: a crash reproduces from the input alone
+  options.samples = 4;      // counterexample search: a few exact points
+  options.twin_points = 2;  // Eigen cross-check of a proof: a few points
   options.strict = false;
   options.limits.max_symbolic_exponent = 20;  // q^200, S(x)^200 would be slow, not wrong
   options.limits.max_exponent = 200;
@@ -42,7 +42,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   (void)blocks;
   // An internal error (exact verdict and Eigen twin disagree) is a finding too: exit 70.
   if (!result.internal_errors.empty()) {
-    for (const auto& e : result.internal_errors) std::fprintf(stderr, "derivcheck internal error: %s\n", e.c_str());
+    for (const auto& e : result.internal_errors)
+      std::fprintf(stderr, "derivcheck internal error: %s\n", e.c_str());
     std::abort();
   }
   return 0;

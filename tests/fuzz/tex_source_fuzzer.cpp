@@ -32,7 +32,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // every location a report prints must be inside the file
   for (const auto& d : result.diagnostics) {
     const auto at = result.location(d.span.begin);
-    if (at.line == 0 || at.line > 1 + std::size_t(std::count(text.begin(), text.end(), '\n'))) __builtin_trap();
+    if (at.line == 0 || at.line > 1 + std::size_t(std::count(text.begin(), text.end(), '\n')))
+      __builtin_trap();
   }
   volatile std::size_t n = result.blocks.size() + result.rendered_diagnostics.size();
   (void)n;

@@ -21,19 +21,39 @@ P mk(Op op, Ty ty, std::vector<P> kids = {}, long k = 0, std::string name = {}) 
 }
 P var(Ty ty, const std::string& n) { return mk(Op::Var, ty, {}, 0, n); }
 P cst(long k) { return mk(Op::Const, Ty::S, {}, k); }
-P add(P a, P b) { Ty t = a->ty; return mk(Op::Add, t, {std::move(a), std::move(b)}); }
-P sub(P a, P b) { Ty t = a->ty; return mk(Op::Sub, t, {std::move(a), std::move(b)}); }
-P neg(P a) { Ty t = a->ty; return mk(Op::Neg, t, {std::move(a)}); }
-P smul(P s, P x) { Ty t = x->ty; return mk(Op::SMul, t, {std::move(s), std::move(x)}); }
-P dvd(P x, P s) { Ty t = x->ty; return mk(Op::Div, t, {std::move(x), std::move(s)}); }
+P add(P a, P b) {
+  Ty t = a->ty;
+  return mk(Op::Add, t, {std::move(a), std::move(b)});
+}
+P sub(P a, P b) {
+  Ty t = a->ty;
+  return mk(Op::Sub, t, {std::move(a), std::move(b)});
+}
+P neg(P a) {
+  Ty t = a->ty;
+  return mk(Op::Neg, t, {std::move(a)});
+}
+P smul(P s, P x) {
+  Ty t = x->ty;
+  return mk(Op::SMul, t, {std::move(s), std::move(x)});
+}
+P dvd(P x, P s) {
+  Ty t = x->ty;
+  return mk(Op::Div, t, {std::move(x), std::move(s)});
+}
 P matvec(P m, P v) { return mk(Op::MatVec, Ty::V, {std::move(m), std::move(v)}); }
 P matmat(P a, P b) { return mk(Op::MatMat, Ty::M, {std::move(a), std::move(b)}); }
 P qmul(P a, P b) { return mk(Op::QMul, Ty::Q, {std::move(a), std::move(b)}); }
 P outer(P a, P b) { return mk(Op::Outer, Ty::M, {std::move(a), std::move(b)}); }
 P inner(P a, P b) { return mk(Op::Inner, Ty::S, {std::move(a), std::move(b)}); }
-P pw(P a, long n) { Ty t = a->ty; return mk(Op::Pow, t, {std::move(a)}, n); }
+P pw(P a, long n) {
+  Ty t = a->ty;
+  return mk(Op::Pow, t, {std::move(a)}, n);
+}
 P tr(P a) { return mk(Op::Transpose, Ty::M, {std::move(a)}); }
-P veclit(P a, P b, P c) { return mk(Op::VecLit, Ty::V, {std::move(a), std::move(b), std::move(c)}); }
+P veclit(P a, P b, P c) {
+  return mk(Op::VecLit, Ty::V, {std::move(a), std::move(b), std::move(c)});
+}
 P quat(P s, P v) { return mk(Op::QuatLit, Ty::Q, {std::move(s), std::move(v)}); }
 P fn(Op op, Ty ty, P a) { return mk(op, ty, {std::move(a)}); }
 P fn2(Op op, Ty ty, P a, P b) { return mk(op, ty, {std::move(a), std::move(b)}); }
@@ -59,7 +79,10 @@ P abs_(P a) { return fn(Op::Abs, Ty::S, std::move(a)); }
 P rmat(P a) { return fn(Op::RMat, Ty::M, std::move(a)); }
 P pi() { return mk(Op::Pi, Ty::S); }
 P half() { return mk(Op::Half, Ty::S); }
-P nrm(P a) { Ty t = a->ty; return fn(Op::Normalize, t, std::move(a)); }
+P nrm(P a) {
+  Ty t = a->ty;
+  return fn(Op::Normalize, t, std::move(a));
+}
 // matrix_of(e, v): e must be linear in the declared vector v
 P matof(P e, const std::string& v) { return mk(Op::MatrixOf, Ty::M, {std::move(e)}, 0, v); }
 P zero(Ty t) {
@@ -74,10 +97,11 @@ P zero(Ty t) {
 
 // ---------------------------------------------------------------- printing
 
-
 std::string pr(const P& e);
 std::string call(const char* f, const P& e) { return std::string(f) + "(" + pr(e) + ")"; }
-std::string call2(const char* f, const P& a, const P& b) { return std::string(f) + "(" + pr(a) + ", " + pr(b) + ")"; }
+std::string call2(const char* f, const P& a, const P& b) {
+  return std::string(f) + "(" + pr(a) + ", " + pr(b) + ")";
+}
 std::string wrap(const P& e) {
   // a postfix operand: atomic, a call, a bracket, or parenthesised (everything else prints its parens)
   return pr(e);
@@ -92,8 +116,10 @@ std::string pr(const P& e) {
     case Op::Add: return "(" + pr(k[0]) + " + " + pr(k[1]) + ")";
     case Op::Sub: return "(" + pr(k[0]) + " - " + pr(k[1]) + ")";
     case Op::Neg: return "(-" + pr(k[0]) + ")";
-    case Op::SMul: case Op::MatVec: case Op::MatMat: case Op::QMul:
-      return "(" + pr(k[0]) + "*" + pr(k[1]) + ")";
+    case Op::SMul:
+    case Op::MatVec:
+    case Op::MatMat:
+    case Op::QMul: return "(" + pr(k[0]) + "*" + pr(k[1]) + ")";
     case Op::Div: return "(" + pr(k[0]) + "/" + pr(k[1]) + ")";
     case Op::Outer: return "(" + wrap(k[0]) + "*" + wrap(k[1]) + "^T)";
     case Op::Inner: return "(" + wrap(k[0]) + "^T*" + wrap(k[1]) + ")";
@@ -139,19 +165,30 @@ std::string strip_outer(std::string s) {
     if (s[i] == '(') ++depth;
     if (s[i] == ')') --depth;
     if (depth == 0 && i + 1 < s.size()) return s;
-    if (depth == 1 && s[i] == ',' ) return s;  // a quaternion pair keeps its parens
+    if (depth == 1 && s[i] == ',') return s;  // a quaternion pair keeps its parens
   }
   return s.substr(1, s.size() - 2);
 }
 
 // ---------------------------------------------------------------- numeric evaluation
 
-Val sv(double x) { Val v; v.ty = Ty::S; v.d[0] = x; return v; }
-Val bad(Ty t) { Val v; v.ty = t; v.ok = false; return v; }
+Val sv(double x) {
+  Val v;
+  v.ty = Ty::S;
+  v.d[0] = x;
+  return v;
+}
+Val bad(Ty t) {
+  Val v;
+  v.ty = t;
+  v.ok = false;
+  return v;
+}
 int dim(Ty t) { return t == Ty::S ? 1 : t == Ty::V ? 3 : t == Ty::Q ? 4 : 9; }
 
 Val qm(const Val& a, const Val& b) {
-  Val r; r.ty = Ty::Q;
+  Val r;
+  r.ty = Ty::Q;
   const double aw = a.d[0], ax = a.d[1], ay = a.d[2], az = a.d[3];
   const double bw = b.d[0], bx = b.d[1], by = b.d[2], bz = b.d[3];
   r.d[0] = aw * bw - ax * bx - ay * by - az * bz;
@@ -161,7 +198,8 @@ Val qm(const Val& a, const Val& b) {
   return r;
 }
 Val mm(const Val& a, const Val& b) {
-  Val r; r.ty = Ty::M;
+  Val r;
+  r.ty = Ty::M;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
       double s = 0;
@@ -171,20 +209,34 @@ Val mm(const Val& a, const Val& b) {
   return r;
 }
 Val skewv(const Val& x) {
-  Val r; r.ty = Ty::M;
+  Val r;
+  r.ty = Ty::M;
   r.d = {0, -x.d[2], x.d[1], x.d[2], 0, -x.d[0], -x.d[1], x.d[0], 0};
   return r;
 }
-Val eye() { Val r; r.ty = Ty::M; r.d = {1, 0, 0, 0, 1, 0, 0, 0, 1}; return r; }
-double sq_sum(const Val& v) { double s = 0; for (int i = 0; i < dim(v.ty); ++i) s += v.d[i] * v.d[i]; return s; }
+Val eye() {
+  Val r;
+  r.ty = Ty::M;
+  r.d = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  return r;
+}
+double sq_sum(const Val& v) {
+  double s = 0;
+  for (int i = 0; i < dim(v.ty); ++i) s += v.d[i] * v.d[i];
+  return s;
+}
 
 Val ev(const P& e, const std::vector<std::pair<std::string, Val>>& env) {
   if (e->op == Op::MatrixOf) {  // column j: e at v = e_j (e is linear in v)
-    Val r; r.ty = Ty::M;
+    Val r;
+    r.ty = Ty::M;
     for (int j = 0; j < 3; ++j) {
       auto env2 = env;
       for (auto& [name, v] : env2)
-        if (name == e->name) { v.d = {}; v.d[j] = 1; }
+        if (name == e->name) {
+          v.d = {};
+          v.d[j] = 1;
+        }
       const Val c = ev(e->kids[0], env2);
       if (!c.ok) return bad(Ty::M);
       for (int i = 0; i < 3; ++i) r.d[3 * i + j] = c.d[i];
@@ -196,29 +248,45 @@ Val ev(const P& e, const std::vector<std::pair<std::string, Val>>& env) {
     a.push_back(ev(k, env));
     if (!a.back().ok) return bad(e->ty);
   }
-  Val r; r.ty = e->ty;
+  Val r;
+  r.ty = e->ty;
   const int n = dim(e->ty);
   switch (e->op) {
     case Op::Var:
-      for (const auto& [name, v] : env) if (name == e->name) return v;
+      for (const auto& [name, v] : env)
+        if (name == e->name) return v;
       throw std::logic_error("unbound " + e->name);
     case Op::Const: return sv(double(e->k));
     case Op::Half: return sv(0.5);
-    case Op::Add: for (int i = 0; i < n; ++i) r.d[i] = a[0].d[i] + a[1].d[i]; return r;
-    case Op::Sub: for (int i = 0; i < n; ++i) r.d[i] = a[0].d[i] - a[1].d[i]; return r;
-    case Op::Neg: for (int i = 0; i < n; ++i) r.d[i] = -a[0].d[i]; return r;
-    case Op::SMul: for (int i = 0; i < n; ++i) r.d[i] = a[0].d[0] * a[1].d[i]; return r;
+    case Op::Add:
+      for (int i = 0; i < n; ++i) r.d[i] = a[0].d[i] + a[1].d[i];
+      return r;
+    case Op::Sub:
+      for (int i = 0; i < n; ++i) r.d[i] = a[0].d[i] - a[1].d[i];
+      return r;
+    case Op::Neg:
+      for (int i = 0; i < n; ++i) r.d[i] = -a[0].d[i];
+      return r;
+    case Op::SMul:
+      for (int i = 0; i < n; ++i) r.d[i] = a[0].d[0] * a[1].d[i];
+      return r;
     case Op::Div:
       if (std::fabs(a[1].d[0]) < 1e-6) return bad(e->ty);
       for (int i = 0; i < n; ++i) r.d[i] = a[0].d[i] / a[1].d[0];
       return r;
     case Op::MatVec:
-      for (int i = 0; i < 3; ++i) r.d[i] = a[0].d[3 * i] * a[1].d[0] + a[0].d[3 * i + 1] * a[1].d[1] + a[0].d[3 * i + 2] * a[1].d[2];
+      for (int i = 0; i < 3; ++i)
+        r.d[i] = a[0].d[3 * i] * a[1].d[0] + a[0].d[3 * i + 1] * a[1].d[1] +
+                 a[0].d[3 * i + 2] * a[1].d[2];
       return r;
     case Op::MatMat: return mm(a[0], a[1]);
     case Op::QMul: return qm(a[0], a[1]);
-    case Op::Outer: for (int i = 0; i < 3; ++i) for (int j = 0; j < 3; ++j) r.d[3 * i + j] = a[0].d[i] * a[1].d[j]; return r;
-    case Op::Inner: case Op::Dot: return sv(a[0].d[0] * a[1].d[0] + a[0].d[1] * a[1].d[1] + a[0].d[2] * a[1].d[2]);
+    case Op::Outer:
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) r.d[3 * i + j] = a[0].d[i] * a[1].d[j];
+      return r;
+    case Op::Inner:
+    case Op::Dot: return sv(a[0].d[0] * a[1].d[0] + a[0].d[1] * a[1].d[1] + a[0].d[2] * a[1].d[2]);
     case Op::Pow: {
       long p = e->k;
       if (e->ty == Ty::S) {
@@ -226,7 +294,10 @@ Val ev(const P& e, const std::vector<std::pair<std::string, Val>>& env) {
         return sv(std::pow(a[0].d[0], double(p)));
       }
       Val acc = e->ty == Ty::M ? eye() : Val{};
-      if (e->ty == Ty::Q) { acc.ty = Ty::Q; acc.d[0] = 1; }
+      if (e->ty == Ty::Q) {
+        acc.ty = Ty::Q;
+        acc.d[0] = 1;
+      }
       Val base = a[0];
       if (p < 0) {  // quaternion inverse
         const double n2 = sq_sum(base);
@@ -238,9 +309,21 @@ Val ev(const P& e, const std::vector<std::pair<std::string, Val>>& env) {
       for (long i = 0; i < p; ++i) acc = e->ty == Ty::M ? mm(acc, base) : qm(acc, base);
       return acc;
     }
-    case Op::Transpose: for (int i = 0; i < 3; ++i) for (int j = 0; j < 3; ++j) r.d[3 * i + j] = a[0].d[3 * j + i]; return r;
-    case Op::VecLit: r.d[0] = a[0].d[0]; r.d[1] = a[1].d[0]; r.d[2] = a[2].d[0]; return r;
-    case Op::QuatLit: r.d[0] = a[0].d[0]; r.d[1] = a[1].d[0]; r.d[2] = a[1].d[1]; r.d[3] = a[1].d[2]; return r;
+    case Op::Transpose:
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) r.d[3 * i + j] = a[0].d[3 * j + i];
+      return r;
+    case Op::VecLit:
+      r.d[0] = a[0].d[0];
+      r.d[1] = a[1].d[0];
+      r.d[2] = a[2].d[0];
+      return r;
+    case Op::QuatLit:
+      r.d[0] = a[0].d[0];
+      r.d[1] = a[1].d[0];
+      r.d[2] = a[1].d[1];
+      r.d[3] = a[1].d[2];
+      return r;
     case Op::Cross:
       r.d[0] = a[0].d[1] * a[1].d[2] - a[0].d[2] * a[1].d[1];
       r.d[1] = a[0].d[2] * a[1].d[0] - a[0].d[0] * a[1].d[2];
@@ -257,12 +340,13 @@ Val ev(const P& e, const std::vector<std::pair<std::string, Val>>& env) {
     }
     case Op::Re: return sv(a[0].d[0]);
     case Op::VecPart: r.d = {a[0].d[1], a[0].d[2], a[0].d[3]}; return r;
-    case Op::Norm: case Op::Bars:
-      return a[0].ty == Ty::S ? sv(std::fabs(a[0].d[0])) : sv(std::sqrt(sq_sum(a[0])));
+    case Op::Norm:
+    case Op::Bars: return a[0].ty == Ty::S ? sv(std::fabs(a[0].d[0])) : sv(std::sqrt(sq_sum(a[0])));
     case Op::Norm2: return sv(sq_sum(a[0]));
     case Op::Det: {
       const auto& m = a[0].d;
-      return sv(m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) + m[2] * (m[3] * m[7] - m[4] * m[6]));
+      return sv(m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) +
+                m[2] * (m[3] * m[7] - m[4] * m[6]));
     }
     case Op::Trace: return sv(a[0].d[0] + a[0].d[4] + a[0].d[8]);
     case Op::I3: return eye();
@@ -286,7 +370,9 @@ Val ev(const P& e, const std::vector<std::pair<std::string, Val>>& env) {
     case Op::RMat: {
       // the unnormalised rotation matrix of p -> q p conj(q): (w^2 - |v|^2) I + 2 v v^T + 2 w S(v)
       const double w = a[0].d[0];
-      Val v; v.ty = Ty::V; v.d = {a[0].d[1], a[0].d[2], a[0].d[3]};
+      Val v;
+      v.ty = Ty::V;
+      v.d = {a[0].d[1], a[0].d[2], a[0].d[3]};
       const double vv = sq_sum(v);
       const Val s = skewv(v);
       for (int i = 0; i < 3; ++i)
@@ -308,9 +394,18 @@ struct Gen {
   bool chance(double p) { return std::uniform_real_distribution<double>(0, 1)(rng) < p; }
   long between(long lo, long hi) { return std::uniform_int_distribution<long>(lo, hi)(rng); }
 
-  P svar() { static const char* n[] = {"a", "b", "c", "t"}; return var(Ty::S, n[pick(4)]); }
-  P vvar() { static const char* n[] = {"x", "y", "z"}; return var(Ty::V, n[pick(3)]); }
-  P qvar() { static const char* n[] = {"q", "r", "g"}; return var(Ty::Q, n[pick(3)]); }
+  P svar() {
+    static const char* n[] = {"a", "b", "c", "t"};
+    return var(Ty::S, n[pick(4)]);
+  }
+  P vvar() {
+    static const char* n[] = {"x", "y", "z"};
+    return var(Ty::V, n[pick(3)]);
+  }
+  P qvar() {
+    static const char* n[] = {"q", "r", "g"};
+    return var(Ty::Q, n[pick(3)]);
+  }
 
   P any(Ty t, int d) {
     switch (t) {
@@ -329,7 +424,10 @@ struct Gen {
       case 0: return pw(scalar(d), 2);
       case 1: return add(pw(scalar(d), 2), cst(between(1, 3)));
       case 2: return norm2(qua(d));
-      case 3: { auto v = vec(d); return dot(v, v); }
+      case 3: {
+        auto v = vec(d);
+        return dot(v, v);
+      }
       case 4: return abs_(scalar(d));
       default: return bars(vec(d));
     }
@@ -347,9 +445,9 @@ struct Gen {
   // an angle: a symbol mostly, sometimes a root, a norm or an absolute value (theta = |v|)
   P angle(int d) {
     switch (pick(11)) {
-      case 8: return sin_(svar());                 // trig of trig
-      case 9: return add(svar(), sqrt_(cst(2)));   // an irrational shift
-      case 10: return dvd(svar(), cst(2));         // a half angle
+      case 8: return sin_(svar());                // trig of trig
+      case 9: return add(svar(), sqrt_(cst(2)));  // an irrational shift
+      case 10: return dvd(svar(), cst(2));        // a half angle
       case 0: return sqrt_(nonneg(d));
       case 1: return bars(vvar());
       case 2: return abs_(svar());
@@ -362,9 +460,11 @@ struct Gen {
   P scalar(int d) {
     if (d <= 0) return chance(0.8) ? svar() : cst(between(1, 3));
     switch (pick(20)) {
-      case 0: case 1: return add(scalar(d - 1), scalar(d - 1));
+      case 0:
+      case 1: return add(scalar(d - 1), scalar(d - 1));
       case 2: return sub(scalar(d - 1), scalar(d - 1));
-      case 3: case 4: return smul(scalar(d - 1), scalar(d - 1));
+      case 3:
+      case 4: return smul(scalar(d - 1), scalar(d - 1));
       case 5: return neg(scalar(d - 1));
       case 6: return pw(svar(), between(2, 3));
       case 7: return dvd(scalar(d - 1), denom(d - 1));
@@ -387,8 +487,10 @@ struct Gen {
     switch (pick(10)) {
       case 0: return add(vec(d - 1), vec(d - 1));
       case 1: return sub(vec(d - 1), vec(d - 1));
-      case 2: case 3: return smul(scalar(d - 1), vec(d - 1));
-      case 4: case 5: return cross(vec(d - 1), vec(d - 1));
+      case 2:
+      case 3: return smul(scalar(d - 1), vec(d - 1));
+      case 4:
+      case 5: return cross(vec(d - 1), vec(d - 1));
       case 6: return matvec(mat(d - 1), vec(d - 1));
       case 7: return vecp(qua(d - 1));
       case 8: return neg(vec(d - 1));
@@ -418,7 +520,8 @@ struct Gen {
   P qua(int d) {
     if (d <= 0) return qvar();
     switch (pick(10)) {
-      case 0: case 1: return qmul(qua(d - 1), qua(d - 1));
+      case 0:
+      case 1: return qmul(qua(d - 1), qua(d - 1));
       case 2: return add(qua(d - 1), qua(d - 1));
       case 3: return conj(qua(d - 1));
       case 4: return smul(scalar(d - 1), qua(d - 1));
@@ -456,67 +559,239 @@ struct Gen {
     const int n = 75;
     const int which = pick(n);
     switch (which) {
-      case 0: { auto a = S_(), b = S_(), c = S_(); return {"distributive", smul(a, add(b, c)), add(smul(a, b), smul(a, c))}; }
-      case 1: { auto a = S_(), b = S_(); return {"binomial", pw(add(a, b), 2), add(add(pw(a, 2), smul(cst(2), smul(a, b))), pw(b, 2))}; }
-      case 2: { auto a = S_(), b = S_(); return {"difference_of_squares", smul(sub(a, b), add(a, b)), sub(pw(a, 2), pw(b, 2))}; }
-      case 3: { auto t = angle(1); return {"sin_double", sin_(smul(cst(2), t)), smul(cst(2), smul(sin_(t), cos_(t)))}; }
-      case 4: { auto t = angle(1); return {"cos_double", cos_(smul(cst(2), t)), sub(pw(cos_(t), 2), pw(sin_(t), 2))}; }
-      case 5: { auto t = angle(1); return {"pythagoras", add(pw(sin_(t), 2), pw(cos_(t), 2)), cst(1)}; }
-      case 6: { auto t = chance(0.7) ? svar() : angle(0); return {"tan_quotient", tan_(t), dvd(sin_(t), cos_(t))}; }
-      case 7: { auto u = angle(0), v = angle(0); return {"sin_sum", sin_(add(u, v)), add(smul(sin_(u), cos_(v)), smul(cos_(u), sin_(v)))}; }
-      case 8: { auto u = angle(0), v = angle(0); return {"cos_sum", cos_(add(u, v)), sub(smul(cos_(u), cos_(v)), smul(sin_(u), sin_(v)))}; }
-      case 9: { auto t = angle(1); return {"sin_odd", sin_(neg(t)), neg(sin_(t))}; }
-      case 10: { auto t = angle(1); return {"cos_even", cos_(neg(t)), cos_(t)}; }
-      case 11: { auto a = S_(); return {"sqrt_square_abs", sqrt_(pw(a, 2)), chance(0.5) ? abs_(a) : bars(a)}; }
+      case 0: {
+        auto a = S_(), b = S_(), c = S_();
+        return {"distributive", smul(a, add(b, c)), add(smul(a, b), smul(a, c))};
+      }
+      case 1: {
+        auto a = S_(), b = S_();
+        return {"binomial", pw(add(a, b), 2),
+                add(add(pw(a, 2), smul(cst(2), smul(a, b))), pw(b, 2))};
+      }
+      case 2: {
+        auto a = S_(), b = S_();
+        return {"difference_of_squares", smul(sub(a, b), add(a, b)), sub(pw(a, 2), pw(b, 2))};
+      }
+      case 3: {
+        auto t = angle(1);
+        return {"sin_double", sin_(smul(cst(2), t)), smul(cst(2), smul(sin_(t), cos_(t)))};
+      }
+      case 4: {
+        auto t = angle(1);
+        return {"cos_double", cos_(smul(cst(2), t)), sub(pw(cos_(t), 2), pw(sin_(t), 2))};
+      }
+      case 5: {
+        auto t = angle(1);
+        return {"pythagoras", add(pw(sin_(t), 2), pw(cos_(t), 2)), cst(1)};
+      }
+      case 6: {
+        auto t = chance(0.7) ? svar() : angle(0);
+        return {"tan_quotient", tan_(t), dvd(sin_(t), cos_(t))};
+      }
+      case 7: {
+        auto u = angle(0), v = angle(0);
+        return {"sin_sum", sin_(add(u, v)), add(smul(sin_(u), cos_(v)), smul(cos_(u), sin_(v)))};
+      }
+      case 8: {
+        auto u = angle(0), v = angle(0);
+        return {"cos_sum", cos_(add(u, v)), sub(smul(cos_(u), cos_(v)), smul(sin_(u), sin_(v)))};
+      }
+      case 9: {
+        auto t = angle(1);
+        return {"sin_odd", sin_(neg(t)), neg(sin_(t))};
+      }
+      case 10: {
+        auto t = angle(1);
+        return {"cos_even", cos_(neg(t)), cos_(t)};
+      }
+      case 11: {
+        auto a = S_();
+        return {"sqrt_square_abs", sqrt_(pw(a, 2)), chance(0.5) ? abs_(a) : bars(a)};
+      }
       case 12: {
         auto v = svar();
         Ident id{"sqrt_square_nonneg", sqrt_(pw(v, 2)), v};
         id.assumptions.push_back({Assumption::NonNeg, v->name, v->name + " >= 0"});
         return id;
       }
-      case 13: { auto a = S_(), b = S_(); return {"abs_product", abs_(smul(a, b)), smul(abs_(a), abs_(b))}; }
-      case 14: { auto a = S_(); return {"abs_squared", pw(chance(0.5) ? abs_(a) : bars(a), 2), pw(a, 2)}; }
-      case 15: { auto a = svar(); long m = between(1, 3), k = between(1, 3); return {"power_sum", smul(pw(a, m), pw(a, k)), pw(a, m + k)}; }
-      case 16: { auto a = S_(); long m = between(2, 3), k = between(2, 3); return {"power_power", pw(pw(a, m), k), pw(a, m * k)}; }
-      case 17: { auto a = S_(), d = denom(0); return {"divide_multiply", smul(dvd(a, d), d), a}; }
-      case 18: { auto x = V_(), y = V_(); return {"dot_symmetric", dot(x, y), dot(y, x)}; }
-      case 19: { auto x = V_(), y = V_(), z = V_(); return {"dot_linear", dot(x, add(y, z)), add(dot(x, y), dot(x, z))}; }
-      case 20: { auto x = V_(), y = V_(); return {"dot_cross_zero", dot(cross(x, y), x), cst(0)}; }
-      case 21: { auto x = V_(), y = V_(), z = V_(); return {"triple_product", dot(cross(x, y), z), dot(x, cross(y, z))}; }
-      case 22: { auto x = V_(); return {"norm_squared_dot", chance(0.5) ? pw(bars(x), 2) : norm2(x), dot(x, x)}; }
-      case 23: { auto x = V_(); return {"norm_sqrt_dot", chance(0.5) ? bars(x) : norm(x), sqrt_(dot(x, x))}; }
-      case 24: { auto x = V_(); return {"det_skew", chance(0.5) ? det(skew(x)) : trace(skew(x)), cst(0)}; }
-      case 25: { auto x = V_(), y = V_(); return {"trace_outer", trace(outer(x, y)), dot(x, y)}; }
-      case 26: { auto x = V_(), y = V_(); return {"inner_dot", inner(x, y), dot(x, y)}; }
-      case 27: { auto q = Q_(), r = Q_(); return {"norm2_multiplicative", norm2(qmul(q, r)), smul(norm2(q), norm2(r))}; }
-      case 28: { auto q = Q_(), r = Q_(); return {"norm_multiplicative", bars(qmul(q, r)), smul(bars(q), bars(r))}; }
-      case 29: { auto q = Q_(); return {"re_q_conj_q", re(qmul(q, conj(q))), norm2(q)}; }
-      case 30: { auto q = Q_(); return {"abs_q_squared", pw(bars(q), 2), norm2(q)}; }
-      case 31: { auto a = S_(); return {"det_scaled_identity", det(smul(a, i3())), pw(a, 3)}; }
-      case 32: { auto q = qvar(); return {"det_R", det(rmat(q)), pw(norm2(q), 3)}; }
-      case 33: { auto x = V_(), y = V_(); return {"cross_antisymmetric", cross(x, y), neg(cross(y, x))}; }
-      case 34: { auto x = V_(), y = V_(), z = V_(); return {"cross_linear", cross(x, add(y, z)), add(cross(x, y), cross(x, z))}; }
-      case 35: { auto x = V_(), y = V_(), z = V_(); return {"bac_cab", cross(x, cross(y, z)), sub(smul(dot(x, z), y), smul(dot(x, y), z))}; }
-      case 36: { auto x = V_(), y = V_(); return {"skew_is_cross", matvec(skew(x), y), cross(x, y)}; }
-      case 37: { auto x = V_(), y = V_(), z = V_(); return {"outer_apply", matvec(outer(x, y), z), smul(dot(y, z), x)}; }
-      case 38: { auto a = S_(), x = V_(), y = V_(); return {"scalar_distributive", smul(a, add(x, y)), add(smul(a, x), smul(a, y))}; }
-      case 39: { auto q = Q_(), r = Q_(); return {"vec_of_product", vecp(qmul(q, r)), add(add(smul(re(q), vecp(r)), smul(re(r), vecp(q))), cross(vecp(q), vecp(r)))}; }
-      case 40: { auto x = V_(); return {"identity_apply", chance(0.5) ? vecp(pure(x)) : matvec(i3(), x), x}; }
-      case 41: { auto q = qvar(), x = V_(); return {"R_apply", matvec(rmat(q), x), vecp(qmul(qmul(q, pure(x)), conj(q)))}; }
-      case 42: { auto x = V_(); return {"skew_squared", chance(0.5) ? pw(skew(x), 2) : matmat(skew(x), skew(x)), sub(outer(x, x), smul(dot(x, x), i3()))}; }
-      case 43: { auto m = M_(), k = M_(); return {"transpose_product", tr(matmat(m, k)), matmat(tr(k), tr(m))}; }
-      case 44: { auto m = M_(), k = M_(); return {"transpose_sum", tr(add(m, k)), add(tr(m), tr(k))}; }
-      case 45: { auto x = V_(); return {"skew_transpose", tr(skew(x)), neg(skew(x))}; }
-      case 46: { auto x = V_(), y = V_(); return {"outer_transpose", tr(outer(x, y)), outer(y, x)}; }
-      case 47: { auto q = qvar(), r = qvar(); return {"R_homomorphism", matmat(rmat(q), rmat(r)), rmat(qmul(q, r))}; }
-      case 48: { auto q = qvar(); return {"R_orthogonal", matmat(tr(rmat(q)), rmat(q)), smul(pw(norm2(q), 2), i3())}; }
-      case 49: { auto x = V_(), y = V_(); return {"skew_commutator", sub(matmat(skew(x), skew(y)), matmat(skew(y), skew(x))), skew(cross(x, y))}; }
-      case 50: { auto q = Q_(), r = Q_(), g = Q_(); return {"associative", qmul(qmul(q, r), g), qmul(q, qmul(r, g))}; }
-      case 51: { auto q = Q_(), r = Q_(); return {"conj_of_product", conj(qmul(q, r)), qmul(conj(r), conj(q))}; }
-      case 52: { auto q = Q_(); return {"q_conj_q", qmul(q, conj(q)), quat(norm2(q), zero(Ty::V))}; }
-      case 53: { auto x = V_(), y = V_(); return {"pure_product", qmul(pure(x), pure(y)), quat(neg(dot(x, y)), cross(x, y))}; }
-      case 54: { auto q = qvar(); return {"inverse", inv(q), dvd(conj(q), norm2(q))}; }
-      case 55: { auto a = S_(), x = V_(), b = S_(), y = V_(); return {"pair_product", qmul(quat(a, x), quat(b, y)), quat(sub(smul(a, b), dot(x, y)), add(add(smul(a, y), smul(b, x)), cross(x, y)))}; }
+      case 13: {
+        auto a = S_(), b = S_();
+        return {"abs_product", abs_(smul(a, b)), smul(abs_(a), abs_(b))};
+      }
+      case 14: {
+        auto a = S_();
+        return {"abs_squared", pw(chance(0.5) ? abs_(a) : bars(a), 2), pw(a, 2)};
+      }
+      case 15: {
+        auto a = svar();
+        long m = between(1, 3), k = between(1, 3);
+        return {"power_sum", smul(pw(a, m), pw(a, k)), pw(a, m + k)};
+      }
+      case 16: {
+        auto a = S_();
+        long m = between(2, 3), k = between(2, 3);
+        return {"power_power", pw(pw(a, m), k), pw(a, m * k)};
+      }
+      case 17: {
+        auto a = S_(), d = denom(0);
+        return {"divide_multiply", smul(dvd(a, d), d), a};
+      }
+      case 18: {
+        auto x = V_(), y = V_();
+        return {"dot_symmetric", dot(x, y), dot(y, x)};
+      }
+      case 19: {
+        auto x = V_(), y = V_(), z = V_();
+        return {"dot_linear", dot(x, add(y, z)), add(dot(x, y), dot(x, z))};
+      }
+      case 20: {
+        auto x = V_(), y = V_();
+        return {"dot_cross_zero", dot(cross(x, y), x), cst(0)};
+      }
+      case 21: {
+        auto x = V_(), y = V_(), z = V_();
+        return {"triple_product", dot(cross(x, y), z), dot(x, cross(y, z))};
+      }
+      case 22: {
+        auto x = V_();
+        return {"norm_squared_dot", chance(0.5) ? pw(bars(x), 2) : norm2(x), dot(x, x)};
+      }
+      case 23: {
+        auto x = V_();
+        return {"norm_sqrt_dot", chance(0.5) ? bars(x) : norm(x), sqrt_(dot(x, x))};
+      }
+      case 24: {
+        auto x = V_();
+        return {"det_skew", chance(0.5) ? det(skew(x)) : trace(skew(x)), cst(0)};
+      }
+      case 25: {
+        auto x = V_(), y = V_();
+        return {"trace_outer", trace(outer(x, y)), dot(x, y)};
+      }
+      case 26: {
+        auto x = V_(), y = V_();
+        return {"inner_dot", inner(x, y), dot(x, y)};
+      }
+      case 27: {
+        auto q = Q_(), r = Q_();
+        return {"norm2_multiplicative", norm2(qmul(q, r)), smul(norm2(q), norm2(r))};
+      }
+      case 28: {
+        auto q = Q_(), r = Q_();
+        return {"norm_multiplicative", bars(qmul(q, r)), smul(bars(q), bars(r))};
+      }
+      case 29: {
+        auto q = Q_();
+        return {"re_q_conj_q", re(qmul(q, conj(q))), norm2(q)};
+      }
+      case 30: {
+        auto q = Q_();
+        return {"abs_q_squared", pw(bars(q), 2), norm2(q)};
+      }
+      case 31: {
+        auto a = S_();
+        return {"det_scaled_identity", det(smul(a, i3())), pw(a, 3)};
+      }
+      case 32: {
+        auto q = qvar();
+        return {"det_R", det(rmat(q)), pw(norm2(q), 3)};
+      }
+      case 33: {
+        auto x = V_(), y = V_();
+        return {"cross_antisymmetric", cross(x, y), neg(cross(y, x))};
+      }
+      case 34: {
+        auto x = V_(), y = V_(), z = V_();
+        return {"cross_linear", cross(x, add(y, z)), add(cross(x, y), cross(x, z))};
+      }
+      case 35: {
+        auto x = V_(), y = V_(), z = V_();
+        return {"bac_cab", cross(x, cross(y, z)), sub(smul(dot(x, z), y), smul(dot(x, y), z))};
+      }
+      case 36: {
+        auto x = V_(), y = V_();
+        return {"skew_is_cross", matvec(skew(x), y), cross(x, y)};
+      }
+      case 37: {
+        auto x = V_(), y = V_(), z = V_();
+        return {"outer_apply", matvec(outer(x, y), z), smul(dot(y, z), x)};
+      }
+      case 38: {
+        auto a = S_(), x = V_(), y = V_();
+        return {"scalar_distributive", smul(a, add(x, y)), add(smul(a, x), smul(a, y))};
+      }
+      case 39: {
+        auto q = Q_(), r = Q_();
+        return {"vec_of_product", vecp(qmul(q, r)),
+                add(add(smul(re(q), vecp(r)), smul(re(r), vecp(q))), cross(vecp(q), vecp(r)))};
+      }
+      case 40: {
+        auto x = V_();
+        return {"identity_apply", chance(0.5) ? vecp(pure(x)) : matvec(i3(), x), x};
+      }
+      case 41: {
+        auto q = qvar(), x = V_();
+        return {"R_apply", matvec(rmat(q), x), vecp(qmul(qmul(q, pure(x)), conj(q)))};
+      }
+      case 42: {
+        auto x = V_();
+        return {"skew_squared", chance(0.5) ? pw(skew(x), 2) : matmat(skew(x), skew(x)),
+                sub(outer(x, x), smul(dot(x, x), i3()))};
+      }
+      case 43: {
+        auto m = M_(), k = M_();
+        return {"transpose_product", tr(matmat(m, k)), matmat(tr(k), tr(m))};
+      }
+      case 44: {
+        auto m = M_(), k = M_();
+        return {"transpose_sum", tr(add(m, k)), add(tr(m), tr(k))};
+      }
+      case 45: {
+        auto x = V_();
+        return {"skew_transpose", tr(skew(x)), neg(skew(x))};
+      }
+      case 46: {
+        auto x = V_(), y = V_();
+        return {"outer_transpose", tr(outer(x, y)), outer(y, x)};
+      }
+      case 47: {
+        auto q = qvar(), r = qvar();
+        return {"R_homomorphism", matmat(rmat(q), rmat(r)), rmat(qmul(q, r))};
+      }
+      case 48: {
+        auto q = qvar();
+        return {"R_orthogonal", matmat(tr(rmat(q)), rmat(q)), smul(pw(norm2(q), 2), i3())};
+      }
+      case 49: {
+        auto x = V_(), y = V_();
+        return {"skew_commutator", sub(matmat(skew(x), skew(y)), matmat(skew(y), skew(x))),
+                skew(cross(x, y))};
+      }
+      case 50: {
+        auto q = Q_(), r = Q_(), g = Q_();
+        return {"associative", qmul(qmul(q, r), g), qmul(q, qmul(r, g))};
+      }
+      case 51: {
+        auto q = Q_(), r = Q_();
+        return {"conj_of_product", conj(qmul(q, r)), qmul(conj(r), conj(q))};
+      }
+      case 52: {
+        auto q = Q_();
+        return {"q_conj_q", qmul(q, conj(q)), quat(norm2(q), zero(Ty::V))};
+      }
+      case 53: {
+        auto x = V_(), y = V_();
+        return {"pure_product", qmul(pure(x), pure(y)), quat(neg(dot(x, y)), cross(x, y))};
+      }
+      case 54: {
+        auto q = qvar();
+        return {"inverse", inv(q), dvd(conj(q), norm2(q))};
+      }
+      case 55: {
+        auto a = S_(), x = V_(), b = S_(), y = V_();
+        return {"pair_product", qmul(quat(a, x), quat(b, y)),
+                quat(sub(smul(a, b), dot(x, y)), add(add(smul(a, y), smul(b, x)), cross(x, y)))};
+      }
       case 56: {
         auto q = qvar();
         Ident id;
@@ -524,39 +799,104 @@ struct Gen {
           case 0: id = {"unit_inverse", inv(q), conj(q)}; break;
           case 1: id = {"unit_R_orthogonal", matmat(tr(rmat(q)), rmat(q)), i3()}; break;
           case 2: id = {"unit_det_R", det(rmat(q)), cst(1)}; break;
-          default: { auto x = V_(); id = {"unit_R_norm", bars(matvec(rmat(q), x)), bars(x)}; break; }
+          default: {
+            auto x = V_();
+            id = {"unit_R_norm", bars(matvec(rmat(q), x)), bars(x)};
+            break;
+          }
         }
         id.assumptions.push_back(unit(q->name));
         return id;
       }
-      case 58: { auto t = angle(0); return {"sin_pi_minus", sin_(sub(pi(), t)), sin_(t)}; }
-      case 59: { auto t = angle(0); return {"cos_pi_minus", cos_(sub(pi(), t)), neg(cos_(t))}; }
-      case 60: { auto t = angle(0); return {"sin_quarter_turn", sin_(add(t, dvd(pi(), cst(2)))), cos_(t)}; }
-      case 61: { auto t = angle(0); return {"cos_full_turn", cos_(add(t, smul(cst(2), pi()))), cos_(t)}; }
-      case 62: { auto t = angle(0); return {"cos_square_half", pw(cos_(t), 2), smul(half(), add(cst(1), cos_(smul(cst(2), t))))}; }
-      case 63: { auto t = svar(); return {"sin_half_square", pw(sin_(dvd(t, cst(2))), 2), dvd(sub(cst(1), cos_(t)), cst(2))}; }
-      case 64: { auto q = qvar(); long m = between(1, 6), k = between(1, 6); return {"quaternion_power_sum", qmul(pw(q, m), pw(q, k)), pw(q, m + k)}; }
-      case 65: { auto x = V_(); return {"skew_cubed", pw(skew(x), 3), neg(smul(dot(x, x), skew(x)))}; }
-      case 66: { auto x = vvar(); return {"normalize", nrm(x), dvd(x, bars(x))}; }
-      case 67: { auto x = vvar(); return {"normalize_unit", bars(nrm(x)), cst(1)}; }
-      case 68: { auto y = chance(0.5) ? var(Ty::V, "y") : smul(svar(), var(Ty::V, "z")); return {"matrix_of_cross", matof(cross(y, var(Ty::V, "x")), "x"), skew(y)}; }
-      case 69: { auto q = qvar(); return {"matrix_of_rotation", matof(vecp(qmul(qmul(q, pure(var(Ty::V, "x"))), conj(q))), "x"), rmat(q)}; }
-      case 70: { auto a = chance(0.5) ? svar() : sin_(svar()); auto y = var(Ty::V, chance(0.5) ? "y" : "z"); return {"matrix_of_sum", matof(add(smul(a, var(Ty::V, "x")), cross(y, var(Ty::V, "x"))), "x"), add(smul(a, i3()), skew(y))}; }
-      case 71: { auto q = qvar(); return {"quaternion_inverse_power", pw(q, -1), inv(q)}; }
-      case 72: { auto a = svar(); long m = between(1, 3); return {"negative_power", pw(a, -m), dvd(cst(1), pw(a, m))}; }
+      case 58: {
+        auto t = angle(0);
+        return {"sin_pi_minus", sin_(sub(pi(), t)), sin_(t)};
+      }
+      case 59: {
+        auto t = angle(0);
+        return {"cos_pi_minus", cos_(sub(pi(), t)), neg(cos_(t))};
+      }
+      case 60: {
+        auto t = angle(0);
+        return {"sin_quarter_turn", sin_(add(t, dvd(pi(), cst(2)))), cos_(t)};
+      }
+      case 61: {
+        auto t = angle(0);
+        return {"cos_full_turn", cos_(add(t, smul(cst(2), pi()))), cos_(t)};
+      }
+      case 62: {
+        auto t = angle(0);
+        return {"cos_square_half", pw(cos_(t), 2),
+                smul(half(), add(cst(1), cos_(smul(cst(2), t))))};
+      }
+      case 63: {
+        auto t = svar();
+        return {"sin_half_square", pw(sin_(dvd(t, cst(2))), 2), dvd(sub(cst(1), cos_(t)), cst(2))};
+      }
+      case 64: {
+        auto q = qvar();
+        long m = between(1, 6), k = between(1, 6);
+        return {"quaternion_power_sum", qmul(pw(q, m), pw(q, k)), pw(q, m + k)};
+      }
+      case 65: {
+        auto x = V_();
+        return {"skew_cubed", pw(skew(x), 3), neg(smul(dot(x, x), skew(x)))};
+      }
+      case 66: {
+        auto x = vvar();
+        return {"normalize", nrm(x), dvd(x, bars(x))};
+      }
+      case 67: {
+        auto x = vvar();
+        return {"normalize_unit", bars(nrm(x)), cst(1)};
+      }
+      case 68: {
+        auto y = chance(0.5) ? var(Ty::V, "y") : smul(svar(), var(Ty::V, "z"));
+        return {"matrix_of_cross", matof(cross(y, var(Ty::V, "x")), "x"), skew(y)};
+      }
+      case 69: {
+        auto q = qvar();
+        return {"matrix_of_rotation",
+                matof(vecp(qmul(qmul(q, pure(var(Ty::V, "x"))), conj(q))), "x"), rmat(q)};
+      }
+      case 70: {
+        auto a = chance(0.5) ? svar() : sin_(svar());
+        auto y = var(Ty::V, chance(0.5) ? "y" : "z");
+        return {"matrix_of_sum",
+                matof(add(smul(a, var(Ty::V, "x")), cross(y, var(Ty::V, "x"))), "x"),
+                add(smul(a, i3()), skew(y))};
+      }
+      case 71: {
+        auto q = qvar();
+        return {"quaternion_inverse_power", pw(q, -1), inv(q)};
+      }
+      case 72: {
+        auto a = svar();
+        long m = between(1, 3);
+        return {"negative_power", pw(a, -m), dvd(cst(1), pw(a, m))};
+      }
       case 73: {
         auto x = vvar(), y = V_();
-        Ident id = chance(0.5) ? Ident{"unit_vector_double_cross", cross(x, cross(x, y)), sub(smul(dot(x, y), x), y)}
-                               : Ident{"unit_vector_skew_squared", pw(skew(x), 2), sub(outer(x, x), i3())};
+        Ident id = chance(0.5)
+                       ? Ident{"unit_vector_double_cross", cross(x, cross(x, y)),
+                               sub(smul(dot(x, y), x), y)}
+                       : Ident{"unit_vector_skew_squared", pw(skew(x), 2), sub(outer(x, x), i3())};
         static const char* forms[] = {"|%| = 1", "norm2(%) = 1", "dot(%, %) = 1", "norm(%) = 1"};
         std::string f = forms[pick(4)];
-        for (auto pos = f.find('%'); pos != std::string::npos; pos = f.find('%')) f.replace(pos, 1, x->name);
+        for (auto pos = f.find('%'); pos != std::string::npos; pos = f.find('%'))
+          f.replace(pos, 1, x->name);
         id.assumptions.push_back({Assumption::Unit, x->name, f});
         return id;
       }
-      case 74: { auto a = svar(); return {"sqrt_product", sqrt_(smul(pw(a, 2), cst(4))), smul(cst(2), abs_(a))}; }
-      default: { auto q = Q_(); return chance(0.5) ? Ident{"quaternion_square", pw(q, 2), qmul(q, q)}
-                                                   : Ident{"conj_conj", conj(conj(q)), q}; }
+      case 74: {
+        auto a = svar();
+        return {"sqrt_product", sqrt_(smul(pw(a, 2), cst(4))), smul(cst(2), abs_(a))};
+      }
+      default: {
+        auto q = Q_();
+        return chance(0.5) ? Ident{"quaternion_square", pw(q, 2), qmul(q, q)}
+                           : Ident{"conj_conj", conj(conj(q)), q};
+      }
     }
   }
 
@@ -642,13 +982,16 @@ std::optional<Mutation> mutate(Gen& g, const P& root) {
   std::vector<const Node*> nodes;
   collect(root, nodes);
   const Node* t = nodes[g.pick(int(nodes.size()))];
-  auto with = [&](std::string name, std::function<P(const P&)> f) { return Mutation{std::move(name), rebuild(root, t, f)}; };
+  auto with = [&](std::string name, std::function<P(const P&)> f) {
+    return Mutation{std::move(name), rebuild(root, t, f)};
+  };
   switch (g.pick(7)) {
     case 0:  // flip a sign
       if (t->op == Op::Neg) return with("drop a minus sign", [](const P& e) { return e->kids[0]; });
       return with("flip a sign", [](const P& e) { return neg(e); });
     case 1:  // swap the arguments of an operation that does not commute
-      if (t->op == Op::Cross || t->op == Op::Sub || t->op == Op::QMul || t->op == Op::MatMat || t->op == Op::Outer)
+      if (t->op == Op::Cross || t->op == Op::Sub || t->op == Op::QMul || t->op == Op::MatMat ||
+          t->op == Op::Outer)
         return with("swap arguments", [](const P& e) {
           auto n = std::make_shared<Node>(*e);
           std::swap(n->kids[0], n->kids[1]);
@@ -676,14 +1019,16 @@ std::optional<Mutation> mutate(Gen& g, const P& root) {
       if (t->ty == Ty::Q) return with("add a conj", [](const P& e) { return conj(e); });
       return std::nullopt;
     case 5:  // another variable of the same type
-      if (t->op == Op::Var && !(t->name == "x" && uses(root, Op::MatrixOf))) {  // keep matrix_of linear in x
+      if (t->op == Op::Var &&
+          !(t->name == "x" && uses(root, Op::MatrixOf))) {  // keep matrix_of linear in x
         P v = t->ty == Ty::S ? g.svar() : t->ty == Ty::V ? g.vvar() : g.qvar();
         if (v->name == t->name) return std::nullopt;
         return with("replace a variable", [v](const P&) { return v; });
       }
       return std::nullopt;
     default:  // transpose a matrix, or drop a transpose
-      if (t->op == Op::Transpose) return with("drop a transpose", [](const P& e) { return e->kids[0]; });
+      if (t->op == Op::Transpose)
+        return with("drop a transpose", [](const P& e) { return e->kids[0]; });
       if (t->ty == Ty::M) return with("add a transpose", [](const P& e) { return tr(e); });
       return std::nullopt;
   }
@@ -693,21 +1038,37 @@ std::optional<Mutation> mutate(Gen& g, const P& root) {
 
 bool uses(const P& e, Op op) {
   if (e->op == op) return true;
-  for (const auto& k : e->kids) if (uses(k, op)) return true;
+  for (const auto& k : e->kids)
+    if (uses(k, op)) return true;
   return false;
 }
 
-std::vector<std::pair<std::string, Val>> point(std::mt19937_64& rng, const std::vector<Assumption>& as) {
+std::vector<std::pair<std::string, Val>> point(std::mt19937_64& rng,
+                                               const std::vector<Assumption>& as) {
   std::uniform_real_distribution<double> u(-2, 2);
   std::vector<std::pair<std::string, Val>> env;
   for (const char* s : {"a", "b", "c", "t"}) env.push_back({s, sv(u(rng))});
-  for (const char* s : {"x", "y", "z"}) { Val v; v.ty = Ty::V; v.d = {u(rng), u(rng), u(rng)}; env.push_back({s, v}); }
-  for (const char* s : {"q", "r", "g"}) { Val v; v.ty = Ty::Q; v.d = {u(rng), u(rng), u(rng), u(rng)}; env.push_back({s, v}); }
+  for (const char* s : {"x", "y", "z"}) {
+    Val v;
+    v.ty = Ty::V;
+    v.d = {u(rng), u(rng), u(rng)};
+    env.push_back({s, v});
+  }
+  for (const char* s : {"q", "r", "g"}) {
+    Val v;
+    v.ty = Ty::Q;
+    v.d = {u(rng), u(rng), u(rng), u(rng)};
+    env.push_back({s, v});
+  }
   for (const auto& a : as)
     for (auto& [name, v] : env)
       if (name == a.var) {
-        if (a.kind == Assumption::NonNeg) v.d[0] = std::fabs(v.d[0]);
-        else { const double n = std::sqrt(sq_sum(v)); for (int i = 0; i < 4; ++i) v.d[i] /= n; }
+        if (a.kind == Assumption::NonNeg)
+          v.d[0] = std::fabs(v.d[0]);
+        else {
+          const double n = std::sqrt(sq_sum(v));
+          for (int i = 0; i < 4; ++i) v.d[i] /= n;
+        }
       }
   return env;
 }
@@ -752,7 +1113,8 @@ std::string file_text(const Claim& c, std::uint64_t seed, std::uint64_t index) {
   if (!c.truth) o << ", then one edit: " << c.mutation;
   o << "\n# reproduce: scripts/property --seed " << seed << " --index " << index << "\n";
   o << "real a, b, c, t\nvector x, y, z\nquaternion q, r, g\n";
-  if (c.uses_R) o << "def R(u) = (re(u)^2 - dot(vec(u), vec(u)))*I3 + 2*vec(u)*vec(u)^T + 2*re(u)*S(vec(u))\n";
+  if (c.uses_R)
+    o << "def R(u) = (re(u)^2 - dot(vec(u), vec(u)))*I3 + 2*vec(u)*vec(u)^T + 2*re(u)*S(vec(u))\n";
   o << "\nclaim prop" << index << ":\n";
   if (!c.truth) o << "  expect refuted\n";
   int n = 0;

@@ -81,8 +81,8 @@ Run run_derivcheck(const Options& o, const fs::path& file, const fs::path& dir) 
     rlimit mem{rlim_t(8) << 30, rlim_t(8) << 30};  // address space: 8 GiB
     setrlimit(RLIMIT_AS, &mem);
     const std::string report = "json=" + json.string();
-    std::vector<std::string> args = {o.derivcheck, "check", file.string(), "--quiet", "--color", "never",
-                                     "--seed", o.checker_seed, "--report", report};
+    std::vector<std::string> args = {o.derivcheck, "check",  file.string(),  "--quiet",  "--color",
+                                     "never",      "--seed", o.checker_seed, "--report", report};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -93,7 +93,8 @@ Run run_derivcheck(const Options& o, const fs::path& file, const fs::path& dir) 
   for (;;) {
     const pid_t w = waitpid(pid, &status, WNOHANG);
     if (w == pid) break;
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > o.timeout) {
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+        o.timeout) {
       kill(-pid, SIGKILL);
       kill(pid, SIGKILL);
       waitpid(pid, &status, 0);
@@ -138,10 +139,12 @@ std::string first_line_with(const std::string& text, const std::string& needle) 
 struct Tally {
   std::map<std::string, std::uint64_t> verdicts;  // "TRUE proved", "FALSE unknown", ...
   std::map<std::string, std::uint64_t> failures;  // class -> count
-  std::map<std::string, std::map<std::string, std::uint64_t>> by_identity;  // class -> identity -> count
-  std::map<std::string, std::string> example;     // class -> first reproduction command
+  std::map<std::string, std::map<std::string, std::uint64_t>>
+      by_identity;                             // class -> identity -> count
+  std::map<std::string, std::string> example;  // class -> first reproduction command
   std::uint64_t passed = 0, failed = 0;
-  std::map<std::string, std::vector<std::uint64_t>> unknown;  // "TRUE unknown" -> indices (allowed; listed)
+  std::map<std::string, std::vector<std::uint64_t>>
+      unknown;  // "TRUE unknown" -> indices (allowed; listed)
   double slowest = 0;
   std::string slowest_what;
 };
@@ -156,7 +159,10 @@ std::vector<std::string> judge(const prop::Claim& c, std::uint64_t index, const 
     std::string line = first_line_with(r.err, "internal error");
     if (line.empty() && r.report.is_object()) {
       for (const auto& f : r.report["files"])
-        for (const auto& e : f["internal_errors"]) { line = e.get<std::string>(); break; }
+        for (const auto& e : f["internal_errors"]) {
+          line = e.get<std::string>();
+          break;
+        }
     }
     fails.push_back("exit 70: " + normalise(line.empty() ? "(no message)" : line));
   }
@@ -165,10 +171,15 @@ std::vector<std::string> judge(const prop::Claim& c, std::uint64_t index, const 
     if (r.report.is_object())
       for (const auto& f : r.report["files"])
         for (const auto& d : f["diagnostics"])
-          if (d["severity"] == "error") { msg = d["code"].get<std::string>() + " " + d["message"].get<std::string>(); break; }
+          if (d["severity"] == "error") {
+            msg = d["code"].get<std::string>() + " " + d["message"].get<std::string>();
+            break;
+          }
     fails.push_back("exit 65 (bad input) on a generated well-typed file: " + normalise(msg));
   }
-  if (r.exit_code == 2 || r.exit_code == 127) fails.push_back("harness: derivcheck could not be run (exit " + std::to_string(r.exit_code) + ")");
+  if (r.exit_code == 2 || r.exit_code == 127)
+    fails.push_back("harness: derivcheck could not be run (exit " + std::to_string(r.exit_code) +
+                    ")");
   if (!r.timed_out && !r.signal && r.exit_code != 70 && !r.report.is_object())
     fails.push_back("no JSON report written");
   if (r.report.is_object()) {
@@ -181,10 +192,12 @@ std::vector<std::string> judge(const prop::Claim& c, std::uint64_t index, const 
             auto& list = t.unknown[truth + " " + v];
             if (list.empty() || list.back() != index) list.push_back(index);
           }
-          if (v == "error") fails.push_back("step verdict error: " + normalise(s.value("message", std::string())));
+          if (v == "error")
+            fails.push_back("step verdict error: " + normalise(s.value("message", std::string())));
           if (!c.truth && v == "proved") fails.push_back("FALSE claim proved");
           if (c.truth && (v == "refuted" || v == "vacuous")) {
-            const bool numeric = s["counterexample"].is_object() && !s["counterexample"].value("exact", true);
+            const bool numeric =
+                s["counterexample"].is_object() && !s["counterexample"].value("exact", true);
             fails.push_back(std::string("TRUE claim ") + v + (numeric ? " (numerically)" : ""));
           }
         }
@@ -197,8 +210,10 @@ std::vector<std::string> judge(const prop::Claim& c, std::uint64_t index, const 
 std::string slug(const std::string& s) {
   std::string o;
   for (char ch : s) {
-    if (std::isalnum(static_cast<unsigned char>(ch))) o += char(std::tolower(static_cast<unsigned char>(ch)));
-    else if (!o.empty() && o.back() != '_') o += '_';
+    if (std::isalnum(static_cast<unsigned char>(ch)))
+      o += char(std::tolower(static_cast<unsigned char>(ch)));
+    else if (!o.empty() && o.back() != '_')
+      o += '_';
     if (o.size() > 40) break;
   }
   while (!o.empty() && o.back() == '_') o.pop_back();
@@ -206,11 +221,15 @@ std::string slug(const std::string& s) {
 }
 
 void usage() {
-  std::cout << "usage: derivcheck_property --derivcheck PATH [--seed S] [--count N] [--first I] [--index I]\n"
-               "                           [--timeout SECONDS] [--checker-seed S] [--failures DIR] [--print] [-v]\n"
-               "  Generates claims I = first .. first+count-1 of seed S (even I: true, odd I: false), runs\n"
-               "  each through `derivcheck check`, and checks the oracle (tests/property/README.md).\n"
-               "  --index I      run only claim I (reproduce a failure); --print: only print its file\n";
+  std::cout
+      << "usage: derivcheck_property --derivcheck PATH [--seed S] [--count N] [--first I] [--index "
+         "I]\n"
+         "                           [--timeout SECONDS] [--checker-seed S] [--failures DIR] "
+         "[--print] [-v]\n"
+         "  Generates claims I = first .. first+count-1 of seed S (even I: true, odd I: false), "
+         "runs\n"
+         "  each through `derivcheck check`, and checks the oracle (tests/property/README.md).\n"
+         "  --index I      run only claim I (reproduce a failure); --print: only print its file\n";
 }
 
 }  // namespace
@@ -220,35 +239,62 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
-      if (i + 1 >= argc) { usage(); std::exit(2); }
+      if (i + 1 >= argc) {
+        usage();
+        std::exit(2);
+      }
       return argv[++i];
     };
-    if (a == "--derivcheck") o.derivcheck = next();
-    else if (a == "--seed") o.seed = std::stoull(next());
-    else if (a == "--count") o.count = std::stoull(next());
-    else if (a == "--first") o.first = std::stoull(next());
-    else if (a == "--index") o.index = std::stoull(next());
-    else if (a == "--timeout") o.timeout = std::stod(next());
-    else if (a == "--checker-seed") o.checker_seed = next();
-    else if (a == "--failures") o.failures = next();
-    else if (a == "--work") o.work = next();
-    else if (a == "--print") o.print_only = true;
-    else if (a == "-v" || a == "--verbose") o.verbose = true;
-    else if (a == "-h" || a == "--help") { usage(); return 0; }
-    else { std::cerr << "unknown argument " << a << "\n"; usage(); return 2; }
+    if (a == "--derivcheck")
+      o.derivcheck = next();
+    else if (a == "--seed")
+      o.seed = std::stoull(next());
+    else if (a == "--count")
+      o.count = std::stoull(next());
+    else if (a == "--first")
+      o.first = std::stoull(next());
+    else if (a == "--index")
+      o.index = std::stoull(next());
+    else if (a == "--timeout")
+      o.timeout = std::stod(next());
+    else if (a == "--checker-seed")
+      o.checker_seed = next();
+    else if (a == "--failures")
+      o.failures = next();
+    else if (a == "--work")
+      o.work = next();
+    else if (a == "--print")
+      o.print_only = true;
+    else if (a == "-v" || a == "--verbose")
+      o.verbose = true;
+    else if (a == "-h" || a == "--help") {
+      usage();
+      return 0;
+    } else {
+      std::cerr << "unknown argument " << a << "\n";
+      usage();
+      return 2;
+    }
   }
   std::uint64_t first = o.first, count = o.count;
-  if (o.index) { first = *o.index; count = 1; }
+  if (o.index) {
+    first = *o.index;
+    count = 1;
+  }
 
   if (o.print_only) {
-    for (std::uint64_t i = first; i < first + count; ++i) std::cout << prop::generate(o.seed, i).file_text << "\n";
+    for (std::uint64_t i = first; i < first + count; ++i)
+      std::cout << prop::generate(o.seed, i).file_text << "\n";
     return 0;
   }
   if (o.derivcheck.find('/') == std::string::npos || !fs::exists(o.derivcheck)) {
-    std::cerr << "derivcheck_property: --derivcheck must name the binary (got '" << o.derivcheck << "')\n";
+    std::cerr << "derivcheck_property: --derivcheck must name the binary (got '" << o.derivcheck
+              << "')\n";
     return 2;
   }
-  const fs::path work = o.work.empty() ? fs::temp_directory_path() / ("derivcheck-property-" + std::to_string(getpid())) : fs::path(o.work);
+  const fs::path work = o.work.empty() ? fs::temp_directory_path() /
+                                             ("derivcheck-property-" + std::to_string(getpid()))
+                                       : fs::path(o.work);
   fs::create_directories(work);
 
   Tally t;
@@ -258,37 +304,52 @@ int main(int argc, char** argv) {
     const fs::path file = work / ("prop" + std::to_string(i) + ".deriv");
     { std::ofstream(file) << claim.file_text; }
     const auto r = run_derivcheck(o, file, work);
-    if (r.seconds > t.slowest) { t.slowest = r.seconds; t.slowest_what = "index " + std::to_string(i); }
+    if (r.seconds > t.slowest) {
+      t.slowest = r.seconds;
+      t.slowest_what = "index " + std::to_string(i);
+    }
     const auto fails = judge(claim, i, r, t);
-    if (o.verbose) std::cout << "[" << i << "] " << (claim.truth ? "TRUE " : "FALSE") << " " << claim.identity
-                             << (claim.truth ? "" : " / " + claim.mutation) << ": exit " << r.exit_code
-                             << " in " << r.seconds << " s" << (fails.empty() ? "" : "  FAIL") << "\n";
+    if (o.verbose)
+      std::cout << "[" << i << "] " << (claim.truth ? "TRUE " : "FALSE") << " " << claim.identity
+                << (claim.truth ? "" : " / " + claim.mutation) << ": exit " << r.exit_code << " in "
+                << r.seconds << " s" << (fails.empty() ? "" : "  FAIL") << "\n";
     fs::remove(file);
-    if (fails.empty()) { ++t.passed; continue; }
+    if (fails.empty()) {
+      ++t.passed;
+      continue;
+    }
     ++t.failed;
     fs::create_directories(o.failures);
-    const std::string base = "seed" + std::to_string(o.seed) + "_" + std::to_string(i) + "_" + slug(fails.front());
+    const std::string base =
+        "seed" + std::to_string(o.seed) + "_" + std::to_string(i) + "_" + slug(fails.front());
     const fs::path saved = fs::path(o.failures) / (base + ".deriv");
     { std::ofstream(saved) << claim.file_text; }
     {
       std::ofstream log(fs::path(o.failures) / (base + ".log"));
       log << "classes:\n";
       for (const auto& f : fails) log << "  " << f << "\n";
-      log << "exit " << r.exit_code << ", signal " << r.signal << ", " << r.seconds << " s\n--- stdout ---\n"
-          << r.out << "--- stderr ---\n" << r.err;
+      log << "exit " << r.exit_code << ", signal " << r.signal << ", " << r.seconds
+          << " s\n--- stdout ---\n"
+          << r.out << "--- stderr ---\n"
+          << r.err;
     }
     for (const auto& f : fails) {
       ++t.failures[f];
       ++t.by_identity[f][claim.identity + (claim.truth ? "" : " / " + claim.mutation)];
-      if (!t.example.count(f)) t.example[f] = "scripts/property --seed " + std::to_string(o.seed) + " --index " + std::to_string(i);
+      if (!t.example.count(f))
+        t.example[f] =
+            "scripts/property --seed " + std::to_string(o.seed) + " --index " + std::to_string(i);
     }
-    std::cout << "FAIL seed " << o.seed << " index " << i << " (" << (claim.truth ? "TRUE" : "FALSE") << " claim, identity "
-              << claim.identity << (claim.truth ? "" : ", edit: " + claim.mutation) << ")\n";
+    std::cout << "FAIL seed " << o.seed << " index " << i << " ("
+              << (claim.truth ? "TRUE" : "FALSE") << " claim, identity " << claim.identity
+              << (claim.truth ? "" : ", edit: " + claim.mutation) << ")\n";
     for (const auto& f : fails) std::cout << "  class: " << f << "\n";
-    std::cout << "  exit " << r.exit_code << (r.signal ? std::string(", signal ") + strsignal(r.signal) : "")
+    std::cout << "  exit " << r.exit_code
+              << (r.signal ? std::string(", signal ") + strsignal(r.signal) : "")
               << (r.timed_out ? ", killed after the timeout" : "") << ", " << r.seconds << " s\n"
               << "  reproduce: scripts/property --seed " << o.seed << " --index " << i
-              << "   (or: derivcheck check " << saved.string() << " --seed " << o.checker_seed << ")\n"
+              << "   (or: derivcheck check " << saved.string() << " --seed " << o.checker_seed
+              << ")\n"
               << "  saved: " << saved.string() << "\n";
     std::istringstream in(claim.file_text);
     for (std::string line; std::getline(in, line);) std::cout << "  | " << line << "\n";
@@ -296,15 +357,18 @@ int main(int argc, char** argv) {
     if (!e.empty()) std::cout << "  stderr: " << e << "\n";
     std::cout.flush();
   }
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::error_code ec;
   if (o.work.empty()) fs::remove_all(work, ec);
 
-  std::cout << "\nproperty test: seed " << o.seed << ", claims " << first << ".." << (first + count - 1) << ", "
-            << total << " s (slowest " << t.slowest << " s, " << t.slowest_what << ")\n";
+  std::cout << "\nproperty test: seed " << o.seed << ", claims " << first << ".."
+            << (first + count - 1) << ", " << total << " s (slowest " << t.slowest << " s, "
+            << t.slowest_what << ")\n";
   std::cout << "verdicts:\n";
   for (const auto& [k, n] : t.verdicts) std::cout << "  " << k << ": " << n << "\n";
-  for (const auto& [k, list] : t.unknown) {  // allowed, but worth a look (seed dependence, spellings)
+  for (const auto& [k, list] :
+       t.unknown) {  // allowed, but worth a look (seed dependence, spellings)
     std::cout << "  " << k << " at indices:";
     for (std::size_t j = 0; j < list.size() && j < 30; ++j) std::cout << " " << list[j];
     std::cout << (list.size() > 30 ? " …" : "") << "\n";
@@ -313,7 +377,8 @@ int main(int argc, char** argv) {
     std::cout << "failure classes:\n";
     for (const auto& [k, n] : t.failures) {
       std::cout << "  " << n << " x " << k << "   e.g. " << t.example[k] << "\n";
-      for (const auto& [id, m] : t.by_identity[k]) std::cout << "        " << m << " x " << id << "\n";
+      for (const auto& [id, m] : t.by_identity[k])
+        std::cout << "        " << m << " x " << id << "\n";
     }
     std::cout << "failing inputs saved in " << o.failures << "/\n";
   }

@@ -1,5 +1,5 @@
 # The house rules, checked (tests/structure/README.md): layers include only downward, functions
-# stay short. Each reads only the source tree.
+# stay short, the code is formatted as .clang-format says. Each reads only the source tree.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(layering ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py)
 add_test(NAME "structure: every include is downward in the layering"
@@ -11,7 +11,16 @@ set_tests_properties("structure: the layering test reports an upward include" PR
                      PASS_REGULAR_EXPRESSION "src/low/low.cpp:1: includes high/high.h \\(derivcheck_high\\), but derivcheck_low links only nothing")
 add_test(NAME "structure: no function over 60 lines except flat switch tables"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/function_length_test.sh ${PROJECT_SOURCE_DIR} 60)
+add_test(NAME "structure: every C++ file is formatted as .clang-format says"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_test.sh ${PROJECT_SOURCE_DIR})
+# the test's own negative case: the fixture's unformatted file must be reported
+add_test(NAME "structure: the format test reports an unformatted file"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/unformatted)
+set_tests_properties("structure: the format test reports an unformatted file" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "src/unformatted.cpp: error: not formatted")
 set_tests_properties("structure: every include is downward in the layering"
                      "structure: the layering test reports an upward include"
                      "structure: no function over 60 lines except flat switch tables"
+                     "structure: every C++ file is formatted as .clang-format says"
+                     "structure: the format test reports an unformatted file"
                      PROPERTIES LABELS structure SKIP_RETURN_CODE 77)

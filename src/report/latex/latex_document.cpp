@@ -88,7 +88,8 @@ class FileRenderer {
       if (const auto* b = std::get_if<syntax::Block>(&item)) {
         if (!selected(*b)) continue;
         if (const auto* cb = checked_block(*b)) out.push_back(block(*cb));
-      } else if (const auto* x = std::get_if<syntax::Expand>(&item)) {  // the derivation written for it
+      } else if (const auto* x =
+                     std::get_if<syntax::Expand>(&item)) {  // the derivation written for it
         for (const auto& cb : prog_.blocks)
           if (cb.expansion == x && selected(*cb.ast)) out.push_back(block(cb));
       } else if (const auto* e = std::get_if<syntax::Emit>(&item)) {
@@ -114,7 +115,8 @@ class FileRenderer {
   }
   bool selected(const syntax::Block& b) const {
     if (b.latex_hide) return false;
-    if (opt_.layout.exclude_expected_refuted && b.expect == syntax::Expectation::refuted) return false;
+    if (opt_.layout.exclude_expected_refuted && b.expect == syntax::Expectation::refuted)
+      return false;
     return selected(b.name.text);
   }
 
@@ -157,9 +159,12 @@ class FileRenderer {
       if (m.rfind(head, 0) != 0) continue;
       int depth = 1;
       for (std::size_t i = head.size(); i < m.size(); ++i) {
-        if (m[i] == '\\') ++i;  // \{ and \} are not braces
-        else if (m[i] == '{') ++depth;
-        else if (m[i] == '}' && --depth == 0) return "${}^{" + m.substr(head.size(), i - head.size()) + "}$";
+        if (m[i] == '\\')
+          ++i;  // \{ and \} are not braces
+        else if (m[i] == '{')
+          ++depth;
+        else if (m[i] == '}' && --depth == 0)
+          return "${}^{" + m.substr(head.size(), i - head.size()) + "}$";
       }
     }
     return "$" + m + "$";
@@ -179,7 +184,8 @@ class FileRenderer {
 
   std::string exact_tex(const std::string& text, const Printers& pr, bool named = false) const {
     if (auto e = parse_exact(text)) {
-      if (named && !GiNaC::is_a<GiNaC::numeric>(*e)) return pr.poly.named_polynomial(GiNaC::expand(*e));
+      if (named && !GiNaC::is_a<GiNaC::numeric>(*e))
+        return pr.poly.named_polynomial(GiNaC::expand(*e));
       return pr.poly.scalar(*e);
     }
     return "\\text{" + escape_text(text) + "}";
@@ -218,7 +224,9 @@ class FileRenderer {
     if (t.size() == 1) return t[0];
     // a long note may break after a component's comma rather than run into the margin
     if (t.size() == 3) return "[" + join(t, ",\\allowbreak ") + "]^{\\mathsf{T}}";
-    if (t.size() == 4) return "(" + t[0] + ",\\allowbreak [" + t[1] + ",\\allowbreak " + t[2] + ",\\allowbreak " + t[3] + "]^{\\mathsf{T}})";
+    if (t.size() == 4)
+      return "(" + t[0] + ",\\allowbreak [" + t[1] + ",\\allowbreak " + t[2] + ",\\allowbreak " +
+             t[3] + "]^{\\mathsf{T}})";
     if (t.size() == 9) {
       std::string s = "\\left[\\begin{smallmatrix} ";
       for (std::size_t i = 0; i < 9; ++i) s += (i == 0 ? "" : i % 3 == 0 ? " \\\\ " : " & ") + t[i];
@@ -235,7 +243,8 @@ class FileRenderer {
   }
 
   // ---- statements of facts, for the notes and tables ----
-  std::string fact_tex(const std::string& name, const sema::CheckedBlock* in, const Printers& pr) const {
+  std::string fact_tex(const std::string& name, const sema::CheckedBlock* in,
+                       const Printers& pr) const {
     if (const sema::Assumption* a = prog_.assumption(name, in); a && a->ast)
       return "$" + pr.relation(a->ast->relation) + "$";
     for (const auto& cb : prog_.blocks)
@@ -256,16 +265,19 @@ class FileRenderer {
   }
 
   // the conditions as the checker presents them (check/shown_conditions.h), each once
-  std::vector<std::string> conditions_tex(const std::vector<check::ShownCondition>& shown, std::set<std::string>& seen,
-                                          const Printers& pr) const {
+  std::vector<std::string> conditions_tex(const std::vector<check::ShownCondition>& shown,
+                                          std::set<std::string>& seen, const Printers& pr) const {
     std::vector<std::string> out;
     for (const auto& c : shown)
       if (seen.insert(c.text).second)
-        out.push_back(c.text.size() > kConditionWidth ? elided_condition(c) : "$" + tex_condition(c, pr.names, pr.poly) + "$");
+        out.push_back(c.text.size() > kConditionWidth
+                          ? elided_condition(c)
+                          : "$" + tex_condition(c, pr.names, pr.poly) + "$");
     return out;
   }
 
-  std::string conditions_note(const std::vector<check::ShownCondition>& shown, const Printers& pr) const {
+  std::string conditions_note(const std::vector<check::ShownCondition>& shown,
+                              const Printers& pr) const {
     std::set<std::string> seen;
     const std::vector<std::string> conds = conditions_tex(shown, seen, pr);
     if (conds.empty()) return {};
@@ -291,10 +303,13 @@ class FileRenderer {
     const bool aligned = opt_.env == "aligned";
     if (aligned && opt_.standalone) s += "\\[\n";
     s += "\\begin{" + opt_.env + "}\n";
-    for (std::size_t i = 0; i < lines.size(); ++i) s += "  " + lines[i] + (i + 1 < lines.size() || (aligned && !notes.empty()) ? " \\\\\n" : "\n");
+    for (std::size_t i = 0; i < lines.size(); ++i)
+      s += "  " + lines[i] +
+           (i + 1 < lines.size() || (aligned && !notes.empty()) ? " \\\\\n" : "\n");
     if (aligned)
       for (std::size_t i = 0; i < notes.size(); ++i)
-        s += "  &\\text{\\footnotesize " + notes[i] + "}" + (i + 1 < notes.size() ? " \\\\\n" : "\n");
+        s += "  &\\text{\\footnotesize " + notes[i] + "}" +
+             (i + 1 < notes.size() ? " \\\\\n" : "\n");
     s += "\\end{" + opt_.env + "}\n";
     if (aligned && opt_.standalone) s += "\\]\n";
     if (!aligned)
@@ -304,7 +319,8 @@ class FileRenderer {
   }
 
   // A title: its text escaped, its $...$ math typeset in the file's notation; the name if none.
-  static std::string title_tex(const syntax::Title& title, const std::string& name, const Printers& pr) {
+  static std::string title_tex(const syntax::Title& title, const std::string& name,
+                               const Printers& pr) {
     if (title.empty()) return escape_text(name);
     std::string s;
     for (const auto& part : title) {
@@ -328,8 +344,10 @@ class FileRenderer {
     const syntax::Block& b = *cb.ast;
     const Printers pr(prog_, cb.notation, opt_.layout.parens);
     const check::BlockResult* br = block_result(b.name.text);
-    Piece p{b.name.text, b.kind == syntax::Block::Kind::claim ? "claim" : "derivation",
-            title_tex(b.title_parts, b.name.text, pr), {}};
+    Piece p{b.name.text,
+            b.kind == syntax::Block::Kind::claim ? "claim" : "derivation",
+            title_tex(b.title_parts, b.name.text, pr),
+            {}};
     std::vector<std::string> notes;
     std::vector<check::ShownCondition> shown;
     const bool single = b.steps.size() == 2;
@@ -340,20 +358,27 @@ class FileRenderer {
       const unsigned number = syntax::step_number(b, i);
       const check::StepResult* s = step_result(br, number);
       std::string lhs;
-      if (i == 1) lhs = step_tex(b.steps[0], pr);
-      else if (b.steps[i - 1].starts_chain) lhs = "\\text{and } " + step_tex(b.steps[i - 1], pr);
-      texts.push_back({lhs, with_relation(mark_for(s), b.steps[i].relation), step_tex(b.steps[i], pr)});
+      if (i == 1)
+        lhs = step_tex(b.steps[0], pr);
+      else if (b.steps[i - 1].starts_chain)
+        lhs = "\\text{and } " + step_tex(b.steps[i - 1], pr);
+      texts.push_back(
+          {lhs, with_relation(mark_for(s), b.steps[i].relation), step_tex(b.steps[i], pr)});
       if (!s) continue;
-      const std::string which = single ? std::string("This does not hold") : "Step " + std::to_string(number) + " does not hold";
+      const std::string which = single ? std::string("This does not hold")
+                                       : "Step " + std::to_string(number) + " does not hold";
       if (s->verdict() == Verdict::proved) {
         shown.insert(shown.end(), s->shown_conditions.begin(), s->shown_conditions.end());
       } else if (s->verdict() == Verdict::refuted && s->counterexample) {
         const auto& ce = *s->counterexample;
         std::vector<std::string> at;
-        for (const auto& a : ce.point) at.push_back("$" + point_name_tex(a.name, pr) + " = " + point_value_tex(a.value, pr) + "$");
+        for (const auto& a : ce.point)
+          at.push_back("$" + point_name_tex(a.name, pr) + " = " + point_value_tex(a.value, pr) +
+                       "$");
         notes.push_back("$\\times$~" + which + (ce.exact ? "" : " (numerically)") + ": at " +
-                        (at.empty() ? std::string("every point") : join(at, ", ")) + " the left side is $" +
-                        components_tex(ce.lhs, pr) + "$ and the right side $" + components_tex(ce.rhs, pr) + "$." +
+                        (at.empty() ? std::string("every point") : join(at, ", ")) +
+                        " the left side is $" + components_tex(ce.lhs, pr) +
+                        "$ and the right side $" + components_tex(ce.rhs, pr) + "$." +
                         residual_sentence(*s, pr));
       } else if (s->verdict() == Verdict::refuted) {
         notes.push_back("$\\times$~" + which + ".");
@@ -361,8 +386,10 @@ class FileRenderer {
         notes.push_back("$\\times$~" + which + ": " + escape_text(s->message) + ".");
       } else {
         std::string why = s->message.empty() ? std::string("not proved") : s->message;
-        if (why[0] >= 'a' && why[0] <= 'z' && single) why[0] = static_cast<char>(why[0] - 'a' + 'A');
-        notes.push_back("?~" + (single ? std::string() : "Step " + std::to_string(number) + ": ") + escape_text(why) + ".");
+        if (why[0] >= 'a' && why[0] <= 'z' && single)
+          why[0] = static_cast<char>(why[0] - 'a' + 'A');
+        notes.push_back("?~" + (single ? std::string() : "Step " + std::to_string(number) + ": ") +
+                        escape_text(why) + ".");
       }
     }
     std::vector<std::string> facts;
@@ -383,13 +410,15 @@ class FileRenderer {
     std::vector<std::string> notes;
     if (auto c = conditions_note(er->shown_conditions, pr); !c.empty()) notes.push_back(c);
     const double width = opt_.layout.break_width(opt_.standalone) / kPointsPerEm;
-    const ChainLayout layout = lay_out_chain({{ce.ast->title, "=", pr.poly.value(er->value)}}, width);
+    const ChainLayout layout =
+        lay_out_chain({{ce.ast->title, "=", pr.poly.value(er->value)}}, width);
     return Piece{ce.ast->name.text, "emit", {}, display(layout.rows, notes, layout.size)};
   }
 
   // A table row's formula: a claim's equations with each relation as its step's verdict gives
   // it (=, \\neq, or the unknown mark); a derivation as its first and last expressions.
-  std::string table_formula(const syntax::Block& b, const check::BlockResult* br, bool all_proved, const Printers& pr) const {
+  std::string table_formula(const syntax::Block& b, const check::BlockResult* br, bool all_proved,
+                            const Printers& pr) const {
     std::string formula;
     if (b.kind == syntax::Block::Kind::claim) {
       formula = pr.expr(*b.steps[0].expr);
@@ -399,15 +428,18 @@ class FileRenderer {
           continue;
         }
         const check::StepResult* st = step_result(br, syntax::step_number(b, i));
-        const std::string rel = !st ? kUnknownMark
-                                : st->verdict() == Verdict::proved ? "="
-                                : st->verdict() == Verdict::refuted ? "\\neq" : kUnknownMark;
+        const std::string rel = !st                                 ? kUnknownMark
+                                : st->verdict() == Verdict::proved  ? "="
+                                : st->verdict() == Verdict::refuted ? "\\neq"
+                                                                    : kUnknownMark;
         formula += " " + with_relation(rel, b.steps[i].relation) + " " + pr.expr(*b.steps[i].expr);
       }
     } else {
       const auto chain = chain_relation(b);
       formula = pr.expr(*b.steps.front().expr) + " " +
-                (all_proved && chain ? with_relation("=", *chain) : with_relation(kUnknownMark, chain.value_or(syntax::Relation::Kind::eq))) +
+                (all_proved && chain
+                     ? with_relation("=", *chain)
+                     : with_relation(kUnknownMark, chain.value_or(syntax::Relation::Kind::eq))) +
                 " " + pr.expr(*b.steps.back().expr);
     }
     return formula;
@@ -419,8 +451,10 @@ class FileRenderer {
     // every column but the verdict's wraps: inline math breaks after its relations and binary
     // operators, so a long formula stays inside a Beamer frame too (0.84 of the line, plus the
     // column gaps and the verdict, fits 307 pt)
-    std::string s = "\\begin{center}\n\\begin{tabular}{@{}p{0.22\\linewidth}p{0.34\\linewidth}p{0.28\\linewidth}l@{}}\n"
-                    "\\toprule\nRule & Formula & Assumptions & \\\\\n\\midrule\n";
+    std::string s =
+        "\\begin{center}\n\\begin{tabular}{@{}p{0.22\\linewidth}p{0.34\\linewidth}p{0."
+        "28\\linewidth}l@{}}\n"
+        "\\toprule\nRule & Formula & Assumptions & \\\\\n\\midrule\n";
     for (std::size_t row : ct.rows) {
       const sema::CheckedBlock& cb = prog_.blocks[row];
       const syntax::Block& b = *cb.ast;
@@ -437,19 +471,23 @@ class FileRenderer {
         if (a.ast) assumptions.push_back("$" + pr.relation(a.ast->relation) + "$");
       for (const auto& u : used_facts(br)) {
         const std::string f = fact_tex(u, &cb, pr);
-        if (std::find(assumptions.begin(), assumptions.end(), f) == assumptions.end()) assumptions.push_back(f);
+        if (std::find(assumptions.begin(), assumptions.end(), f) == assumptions.end())
+          assumptions.push_back(f);
       }
       // where the rule is defined: the divisors its proof needed non-zero
       std::set<std::string> seen;
       if (br)
         for (const auto& st : br->steps)
-          for (const auto& c : conditions_tex(st.shown_conditions, seen, pr)) assumptions.push_back(c);
+          for (const auto& c : conditions_tex(st.shown_conditions, seen, pr))
+            assumptions.push_back(c);
       const std::string verdict = all_proved ? "$\\checkmark$" : refuted ? "$\\times$" : "?";
       // the wrapping columns ragged right: justified, a narrow column stretches its spaces (a
       // cell is a group, and neither column ends the row, so \\ keeps its meaning)
-      auto ragged = [](const std::string& cell) { return cell.empty() ? cell : "\\raggedright " + cell; };
-      s += ragged(title_tex(b.title_parts, b.name.text, pr)) + " & " + ragged("$" + formula + "$") + " & " +
-           ragged(join(assumptions, ", ")) + " & " + verdict + " \\\\\n";
+      auto ragged = [](const std::string& cell) {
+        return cell.empty() ? cell : "\\raggedright " + cell;
+      };
+      s += ragged(title_tex(b.title_parts, b.name.text, pr)) + " & " + ragged("$" + formula + "$") +
+           " & " + ragged(join(assumptions, ", ")) + " & " + verdict + " \\\\\n";
     }
     s += "\\bottomrule\n\\end{tabular}\n\\end{center}\n";
     p.body = s;
@@ -474,7 +512,9 @@ std::vector<Piece> file_pieces(const check::FileResult& file, const LatexOptions
   return FileRenderer(file, options).pieces();
 }
 
-std::string file_heading(const check::FileResult& f) { return escape_text(f.title.empty() ? stem(f.path) : f.title); }
+std::string file_heading(const check::FileResult& f) {
+  return escape_text(f.title.empty() ? stem(f.path) : f.title);
+}
 
 double Layout::break_width(bool standalone) const {
   if (width_pt > 0) return width_pt;
@@ -484,7 +524,8 @@ double Layout::break_width(bool standalone) const {
 
 std::optional<double> parse_tex_length(std::string_view text) {
   static const std::pair<std::string_view, double> units[] = {
-      {"pt", 1.0}, {"bp", 72.27 / 72}, {"mm", 72.27 / 25.4}, {"cm", 72.27 / 2.54}, {"in", 72.27}, {"em", kPointsPerEm}};
+      {"pt", 1.0},          {"bp", 72.27 / 72}, {"mm", 72.27 / 25.4},
+      {"cm", 72.27 / 2.54}, {"in", 72.27},      {"em", kPointsPerEm}};
   for (const auto& [unit, points] : units) {
     if (text.size() <= unit.size() || text.substr(text.size() - unit.size()) != unit) continue;
     const std::string number(text.substr(0, text.size() - unit.size()));
@@ -518,7 +559,8 @@ std::string render_document(const check::RunResult& run, const LatexOptions& opt
   LatexOptions opt = options;
   opt.standalone = true;
   std::string s = generated_header(opt, "The derivations of " + std::to_string(run.files.size()) +
-                                  (run.files.size() == 1 ? " file" : " files") + ", checked and typeset.");
+                                            (run.files.size() == 1 ? " file" : " files") +
+                                            ", checked and typeset.");
   s += "\\documentclass[11pt]{article}\n"
        "\\usepackage[a4paper,margin=2cm]{geometry}\n"
        "\\usepackage{amsmath}\n"
@@ -547,7 +589,8 @@ std::vector<TexFile> render_fragments(const check::RunResult& run, const LatexOp
   for (const auto& f : run.files) {
     if (!f.parsed) continue;
     for (const auto& p : file_pieces(f, opt)) {
-      const std::string what = p.kind + " " + p.name + " of " + f.path + "; needs \\usepackage{" + kFragmentPackages + "}";
+      const std::string what = p.kind + " " + p.name + " of " + f.path + "; needs \\usepackage{" +
+                               kFragmentPackages + "}";
       out.push_back({stem(f.path) + "-" + p.name + ".tex", generated_header(opt, what) + p.body});
     }
   }

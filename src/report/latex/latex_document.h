@@ -17,9 +17,9 @@ namespace dc::report::latex {
 /// What is typeset, and how its lines are laid out.
 struct Layout {
   ParenStyle parens = ParenStyle::author;
-  bool beamer = false;          // a Beamer document (one frame per block); fragments sized for a frame
-  double width_pt = 0;          // break steps wider than this at top-level + and -; 0: the default
-  std::vector<std::string> blocks;   // typeset only these blocks, emits and tables; empty: all
+  bool beamer = false;  // a Beamer document (one frame per block); fragments sized for a frame
+  double width_pt = 0;  // break steps wider than this at top-level + and -; 0: the default
+  std::vector<std::string> blocks;  // typeset only these blocks, emits and tables; empty: all
   bool exclude_expected_refuted = false;
 
   /// The width steps are broken at, in points: width_pt, else the text width of the document
@@ -42,10 +42,10 @@ std::string unknown_block_names(const check::RunResult& run, const Layout& layou
 
 struct LatexOptions {
   bool standalone = false;
-  std::string env = "align*";               // or "aligned" (for use inside the author's own display)
-  std::string mark = "\\overset{*}{=}";     // a step that needed an assumption
+  std::string env = "align*";            // or "aligned" (for use inside the author's own display)
+  std::string mark = "\\overset{*}{=}";  // a step that needed an assumption
   Layout layout;
-  std::string version;                      // printed in the generated files' first comment
+  std::string version;  // printed in the generated files' first comment
 };
 
 /// A generated file: its name (relative to the output directory) and text.

@@ -10,10 +10,11 @@
 namespace dc::report::latex {
 
 struct Piece {
-  std::string name;     // the block's name: the fragment file is <stem>-<name>.tex
-  std::string kind;     // "derivation", "claim", "emit", "table"
-  std::string heading;  // TeX of the title for a heading or frame title (escaped text and math); empty: none
-  std::string body;     // the TeX
+  std::string name;  // the block's name: the fragment file is <stem>-<name>.tex
+  std::string kind;  // "derivation", "claim", "emit", "table"
+  std::string
+      heading;  // TeX of the title for a heading or frame title (escaped text and math); empty: none
+  std::string body;  // the TeX
 };
 
 /// The file's pieces that options.layout selects, in source order.

@@ -12,8 +12,10 @@ namespace {
 std::vector<std::string> split_at_breaks(const std::string& tex) {
   std::vector<std::string> parts(1);
   for (char c : tex) {
-    if (c == kAuthorBreak) parts.emplace_back();
-    else parts.back() += c;
+    if (c == kAuthorBreak)
+      parts.emplace_back();
+    else
+      parts.back() += c;
   }
   for (auto& p : parts) {  // the break sat next to an operator's spaces
     while (!p.empty() && p.front() == ' ') p.erase(p.begin());
@@ -78,8 +80,8 @@ std::vector<std::string> top_level_terms(const std::string& tex) {
   std::size_t begin = 0;
   for (std::size_t i : top_level_positions(tex, true)) {
     // a binary + or -: spaces on both sides (a unary minus has none after it)
-    const bool op = (tex[i] == '+' || tex[i] == '-') && i > 0 && tex[i - 1] == ' ' && i + 1 < tex.size() &&
-                    tex[i + 1] == ' ';
+    const bool op = (tex[i] == '+' || tex[i] == '-') && i > 0 && tex[i - 1] == ' ' &&
+                    i + 1 < tex.size() && tex[i + 1] == ' ';
     if (!op) continue;
     std::size_t end = i;
     while (end > begin && tex[end - 1] == ' ') --end;
@@ -101,7 +103,8 @@ std::string fitting_size(const std::vector<std::string>& rows, double width_em) 
   }
   const double natural = left + right;
   // the sizes of an 11pt document: \small 10pt, \footnotesize 9pt, \scriptsize 8pt
-  static const std::pair<const char*, double> sizes[] = {{"\\small", 10.0 / 11}, {"\\footnotesize", 9.0 / 11}};
+  static const std::pair<const char*, double> sizes[] = {{"\\small", 10.0 / 11},
+                                                         {"\\footnotesize", 9.0 / 11}};
   if (natural <= width_em) return {};
   for (const auto& [name, scale] : sizes)
     if (natural * scale <= width_em) return name;
@@ -111,11 +114,13 @@ std::string fitting_size(const std::vector<std::string>& rows, double width_em) 
 std::vector<std::string> step_lines(const StepText& step, double width_em) {
   std::vector<std::string> rows;
   const std::vector<std::string> lhs = split_at_breaks(step.lhs);
-  for (std::size_t i = 0; i + 1 < lhs.size(); ++i) rows.push_back(i == 0 ? lhs[i] : "\\quad " + lhs[i]);
+  for (std::size_t i = 0; i + 1 < lhs.size(); ++i)
+    rows.push_back(i == 0 ? lhs[i] : "\\quad " + lhs[i]);
   const std::string lead = lhs.size() > 1 ? "\\quad " + lhs.back() : lhs.back();
   const double column = tex_width_em(lead);
   // a very wide start leaves little room: still break, into lines of at least 40 % of the width
-  const double first = width_em > 0 ? std::max(width_em - column - tex_width_em(step.relation), 0.4 * width_em) : 0;
+  const double first =
+      width_em > 0 ? std::max(width_em - column - tex_width_em(step.relation), 0.4 * width_em) : 0;
   const double later = width_em > 0 ? std::max(width_em - column - 1.0, 0.4 * width_em) : 0;
   bool first_row = true;
   for (const auto& part : split_at_breaks(step.rhs)) {
@@ -147,7 +152,8 @@ std::vector<std::string> start_on_own_line(const std::vector<StepText>& steps, d
   start.erase(std::remove(start.begin(), start.end(), kAuthorBreak), start.end());
   std::vector<std::string> rows{"&" + start};
   for (const auto& step : steps)
-    for (auto& row : step_lines({"", step.relation, step.rhs}, width_em - 2.0)) rows.push_back("&\\qquad " + row.substr(1));
+    for (auto& row : step_lines({"", step.relation, step.rhs}, width_em - 2.0))
+      rows.push_back("&\\qquad " + row.substr(1));
   return rows;
 }
 
@@ -158,9 +164,11 @@ ChainLayout lay_out_chain(const std::vector<StepText>& steps, double width_em) {
   for (const auto& step : steps)
     for (auto& row : step_lines(step, width_em)) side_by_side.rows.push_back(std::move(row));
   side_by_side.size = fitting_size(side_by_side.rows, width_em);
-  if (steps.empty() || steps.front().lhs.empty() || size_rank(side_by_side.size) <= 1) return side_by_side;
+  if (steps.empty() || steps.front().lhs.empty() || size_rank(side_by_side.size) <= 1)
+    return side_by_side;
   // a conjunction's later equations have starts of their own: they stay side by side
-  if (std::any_of(steps.begin() + 1, steps.end(), [](const StepText& s) { return !s.lhs.empty(); })) return side_by_side;
+  if (std::any_of(steps.begin() + 1, steps.end(), [](const StepText& s) { return !s.lhs.empty(); }))
+    return side_by_side;
   ChainLayout stacked{start_on_own_line(steps, width_em), {}};
   stacked.size = fitting_size(stacked.rows, width_em);
   return size_rank(stacked.size) < size_rank(side_by_side.size) ? stacked : side_by_side;

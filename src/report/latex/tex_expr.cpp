@@ -19,13 +19,16 @@ struct Printed {
   std::string tex;
   int prec = atom;
   bool leading_minus = false;  // the text starts with a unary minus
-  bool open_function = false;  // \sin\theta, \det M: a juxtaposed factor after it needs a thin space
+  bool open_function =
+      false;  // \sin\theta, \det M: a juxtaposed factor after it needs a thin space
 };
 
 const Expr& strip(const Expr& e) { return e.kind == K::group ? strip(*e.args[0]) : e; }
 
 bool starts_with_digit(std::string_view s) { return !s.empty() && s[0] >= '0' && s[0] <= '9'; }
-bool ends_with_digit(std::string_view s) { return !s.empty() && s.back() >= '0' && s.back() <= '9'; }
+bool ends_with_digit(std::string_view s) {
+  return !s.empty() && s.back() >= '0' && s.back() <= '9';
+}
 
 // whether x ends in \overline{...}
 bool ends_with_overline(std::string_view x) {
@@ -72,7 +75,8 @@ class Printer {
       case K::power: {
         const Expr& base = strip(*e.args[0]);
         const std::string exponent = bare(*e.args[1]).tex;
-        if (base.kind == K::call && is_trig(base.text) && base.args.size() == 1 && !call_notation(base))
+        if (base.kind == K::call && is_trig(base.text) && base.args.size() == 1 &&
+            !call_notation(base))
           return trig(base, exponent);  // \sin^2\theta
         return {script_base(print(*e.args[0])) + "^" + braced(exponent), postfix};
       }
@@ -138,7 +142,8 @@ class Printer {
       s += print(*e.args[i]).tex;
       if (i + 1 == e.args.size()) break;
       bool broken = false;
-      for (auto b : breaks_) broken = broken || (b >= e.args[i]->span.end && b <= e.args[i + 1]->span.begin);
+      for (auto b : breaks_)
+        broken = broken || (b >= e.args[i]->span.end && b <= e.args[i + 1]->span.begin);
       s += broken ? std::string(",") + kAuthorBreak : std::string(", ");
     }
     return wrap({s});
@@ -175,12 +180,17 @@ class Printer {
     if (l.prec < product) l = wrap(l);
     if (r.prec < product || r.leading_minus) r = wrap(r);
     std::string sep;
-    if (starts_with_digit(r.tex) || (ends_with_digit(l.tex) && r.tex.rfind("\\frac", 0) == 0)) sep = " \\cdot ";
-    else if (l.open_function) sep = "\\,";
+    if (starts_with_digit(r.tex) || (ends_with_digit(l.tex) && r.tex.rfind("\\frac", 0) == 0))
+      sep = " \\cdot ";
+    else if (l.open_function)
+      sep = "\\,";
     // two overlines side by side would read as one: \overline{x}\,\overline{y}, not conj(xy)
-    else if (r.tex.rfind("\\overline", 0) == 0 && ends_with_overline(l.tex)) sep = "\\,";
-    if (!brk.empty()) return {l.tex + brk + (sep == "\\," ? "" : sep) + r.tex, product, l.leading_minus};
-    Printed p{sep.empty() ? juxtapose(l.tex, r.tex) : l.tex + sep + r.tex, product, l.leading_minus};
+    else if (r.tex.rfind("\\overline", 0) == 0 && ends_with_overline(l.tex))
+      sep = "\\,";
+    if (!brk.empty())
+      return {l.tex + brk + (sep == "\\," ? "" : sep) + r.tex, product, l.leading_minus};
+    Printed p{sep.empty() ? juxtapose(l.tex, r.tex) : l.tex + sep + r.tex, product,
+              l.leading_minus};
     p.open_function = r.open_function;
     return p;
   }
@@ -197,8 +207,10 @@ class Printer {
   Printed index(const Expr& e) {
     std::string at;
     bool short_indices = true;
-    for (std::size_t i = 1; i < e.args.size(); ++i) short_indices = short_indices && bare(*e.args[i]).tex.size() == 1;
-    for (std::size_t i = 1; i < e.args.size(); ++i) at += (i > 1 && !short_indices ? "," : "") + bare(*e.args[i]).tex;
+    for (std::size_t i = 1; i < e.args.size(); ++i)
+      short_indices = short_indices && bare(*e.args[i]).tex.size() == 1;
+    for (std::size_t i = 1; i < e.args.size(); ++i)
+      at += (i > 1 && !short_indices ? "," : "") + bare(*e.args[i]).tex;
     const Printed base = print(*e.args[0]);
     std::string b = script_base(base);
     if (base.prec == atom && has_top_level(b, '_')) b = parens(b);
@@ -212,7 +224,8 @@ class Printer {
     const Printed a = bare(*call_expr.args[0]);
     std::string head = "\\" + call_expr.text;
     if (!exponent.empty()) head += "^" + braced(exponent);
-    if (a.prec >= postfix && !a.leading_minus && (a.prec == atom || a.tex.rfind("\\frac", 0) == 0)) {
+    if (a.prec >= postfix && !a.leading_minus &&
+        (a.prec == atom || a.tex.rfind("\\frac", 0) == 0)) {
       Printed p{juxtapose(head, a.tex), product};
       p.open_function = true;
       return p;
@@ -245,7 +258,8 @@ class Printer {
       case Op::cross: return infix_op(*e.args[0], *e.args[1], "\\times");
       case Op::skew: {
         const Printed a = arg(0);
-        if (a.prec == atom && !has_top_level(a.tex, '_') && !is_tall(a.tex)) return {"S_{" + a.tex + "}"};
+        if (a.prec == atom && !has_top_level(a.tex, '_') && !is_tall(a.tex))
+          return {"S_{" + a.tex + "}"};
         return {"S" + parens(a.tex)};
       }
       case Op::normalize: return {"N" + parens(arg(0).tex)};
@@ -272,7 +286,8 @@ class Printer {
         }
         return {head + parens(a.tex)};
       }
-      case Op::pair: return {parens(list(e.args))};  // quat(w, x, y, z): (w, x, y, z)
+      case Op::pair:
+        return {parens(list(e.args))};  // quat(w, x, y, z): (w, x, y, z)
       // postfix, not atom: cos(acos(c)) prints \cos(\arccos(c)), not \cos\arccos(c)
       case Op::exp: return {"\\exp" + parens(arg(0).tex), postfix};
       case Op::log: return {"\\log" + parens(arg(0).tex), postfix};
@@ -313,7 +328,8 @@ std::string tex_relation_op(syntax::Relation::Kind k) {
 }
 
 std::string tex_relation(const syntax::Relation& r, const TexNames& names, ParenStyle parens) {
-  return tex_expr(*r.lhs, names, parens) + " " + tex_relation_op(r.kind) + " " + tex_expr(*r.rhs, names, parens);
+  return tex_expr(*r.lhs, names, parens) + " " + tex_relation_op(r.kind) + " " +
+         tex_expr(*r.rhs, names, parens);
 }
 
 }  // namespace dc::report::latex

@@ -30,11 +30,13 @@ enum class ParenStyle { author, minimal };
 /// exponent, bars, function argument or matrix cannot be honoured there and is dropped.
 inline constexpr char kAuthorBreak = '\x01';
 
-std::string tex_expr(const syntax::Expr& e, const TexNames& names, ParenStyle parens = ParenStyle::author,
+std::string tex_expr(const syntax::Expr& e, const TexNames& names,
+                     ParenStyle parens = ParenStyle::author,
                      const std::vector<std::uint32_t>& breaks = {});
 
 /// lhs = rhs, lhs \neq rhs, lhs \geq rhs ...
-std::string tex_relation(const syntax::Relation& r, const TexNames& names, ParenStyle parens = ParenStyle::author);
+std::string tex_relation(const syntax::Relation& r, const TexNames& names,
+                         ParenStyle parens = ParenStyle::author);
 
 /// The TeX of a relation operator.
 std::string tex_relation_op(syntax::Relation::Kind k);

@@ -14,7 +14,8 @@ bool is_number(const Form& f) { return f.kind == K::poly && GiNaC::is_a<GiNaC::n
 
 // a term of a sum or a factor that needs parentheses as a factor
 bool is_sum(const Form& f, const std::string& tex) {
-  return f.kind == K::sum || (f.kind == K::poly && (has_top_level(tex, '+') || tex.find(" - ") != std::string::npos));
+  return f.kind == K::sum ||
+         (f.kind == K::poly && (has_top_level(tex, '+') || tex.find(" - ") != std::string::npos));
 }
 
 bool is_zero_vector(const Form& f) {
@@ -38,7 +39,8 @@ std::string tex_product(const Form& f, const TexNames& names, const TexPoly& pol
     }
     std::string t = tex_form(a, names, poly);
     const bool first = s.empty() || s == "-";
-    const bool wrap = is_sum(a, t) || a.kind == K::dot || a.kind == K::cross || (!first && !t.empty() && t[0] == '-') ||
+    const bool wrap = is_sum(a, t) || a.kind == K::dot || a.kind == K::cross ||
+                      (!first && !t.empty() && t[0] == '-') ||
                       (s == "-" && !t.empty() && t[0] == '-');
     if (wrap) t = parens(t);
     if (!s.empty() && s != "-" && !t.empty() && t[0] >= '0' && t[0] <= '9') s += " \\cdot ";
@@ -52,7 +54,9 @@ std::string tex_product(const Form& f, const TexNames& names, const TexPoly& pol
 std::string tex_form(const Form& f, const TexNames& names, const TexPoly& poly) {
   auto arg = [&](std::size_t i) { return tex_form(*f.args.at(i), names, poly); };
   // an operand of \cdot or \times that is not a name is parenthesised
-  auto operand = [&](std::size_t i) { return f.args[i]->kind == K::name ? arg(i) : parens(arg(i)); };
+  auto operand = [&](std::size_t i) {
+    return f.args[i]->kind == K::name ? arg(i) : parens(arg(i));
+  };
   switch (f.kind) {
     case K::poly: return poly.scalar(f.leaf);
     case K::name: return names.name(f.name);
@@ -71,8 +75,10 @@ std::string tex_form(const Form& f, const TexNames& names, const TexPoly& poly) 
       return "(0, " + arg(0) + ")";
     }
     case K::pair: {
-      const std::string s = arg(0), v = is_zero_vector(*f.args[1]) ? std::string("\\boldsymbol{0}") : arg(1);
-      return is_tall(s) || is_tall(v) ? "\\left(" + s + ",\\ " + v + "\\right)" : "(" + s + ", " + v + ")";
+      const std::string s = arg(0),
+                        v = is_zero_vector(*f.args[1]) ? std::string("\\boldsymbol{0}") : arg(1);
+      return is_tall(s) || is_tall(v) ? "\\left(" + s + ",\\ " + v + "\\right)"
+                                      : "(" + s + ", " + v + ")";
     }
     case K::vector: {
       if (is_zero_vector(f)) return "\\boldsymbol{0}";
@@ -95,11 +101,12 @@ std::string tex_form(const Form& f, const TexNames& names, const TexPoly& poly) 
 }
 
 std::string elided_condition(const check::ShownCondition& c) {
-  return "a condition of " + std::to_string(c.text.size()) + " characters (" + (c.nonzero ? "$\\neq " : "$\\geq ") +
-         tex_number(c.rhs) + "$; whole in the JSON report)";
+  return "a condition of " + std::to_string(c.text.size()) + " characters (" +
+         (c.nonzero ? "$\\neq " : "$\\geq ") + tex_number(c.rhs) + "$; whole in the JSON report)";
 }
 
-std::string tex_condition(const check::ShownCondition& c, const TexNames& names, const TexPoly& poly) {
+std::string tex_condition(const check::ShownCondition& c, const TexNames& names,
+                          const TexPoly& poly) {
   if (c.text.size() > kConditionWidth) return "\\text{" + elided_condition(c) + "}";
   std::string lhs;
   try {

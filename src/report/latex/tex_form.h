@@ -25,6 +25,7 @@ std::string elided_condition(const check::ShownCondition& c);
 
 /// lhs \neq rhs or lhs \geq rhs (math); elided_condition() in \text past kConditionWidth.
 /// Leaves are parsed here.
-std::string tex_condition(const check::ShownCondition& c, const TexNames& names, const TexPoly& poly);
+std::string tex_condition(const check::ShownCondition& c, const TexNames& names,
+                          const TexPoly& poly);
 
 }  // namespace dc::report::latex

@@ -2,8 +2,6 @@
 
 #include <array>
 
-
-
 namespace dc::report::latex {
 
 namespace {
@@ -26,14 +24,17 @@ std::string part_tex(std::string_view s, bool subscript_part) {
 // The letter inside a bold notation: "\boldsymbol{q}" -> "q", "\mathbf{\omega}" -> "\omega";
 // empty when the notation is anything else.
 std::string bold_letter(std::string_view tex) {
-  static constexpr std::array wrappers = {"\\boldsymbol{", "\\bm{", "\\mathbf{", "\\vec{", "\\mathbfit{", "\\mathit{",
-                                          "\\mathrm{", "\\mathsf{", "\\underline{"};
+  static constexpr std::array wrappers = {"\\boldsymbol{", "\\bm{",       "\\mathbf{",
+                                          "\\vec{",        "\\mathbfit{", "\\mathit{",
+                                          "\\mathrm{",     "\\mathsf{",   "\\underline{"};
   for (std::string_view w : wrappers) {
     if (tex.size() <= w.size() + 1 || tex.substr(0, w.size()) != w || tex.back() != '}') continue;
     const std::string_view inner = tex.substr(w.size(), tex.size() - w.size() - 1);
-    if (inner.size() == 1 && ((inner[0] >= 'a' && inner[0] <= 'z') || (inner[0] >= 'A' && inner[0] <= 'Z')))
+    if (inner.size() == 1 &&
+        ((inner[0] >= 'a' && inner[0] <= 'z') || (inner[0] >= 'A' && inner[0] <= 'Z')))
       return std::string(inner);
-    if (inner.size() > 1 && inner[0] == '\\' && !greek(inner.substr(1)).empty()) return std::string(inner);
+    if (inner.size() > 1 && inner[0] == '\\' && !greek(inner.substr(1)).empty())
+      return std::string(inner);
   }
   return {};
 }
@@ -42,10 +43,11 @@ std::string bold_letter(std::string_view tex) {
 
 std::string greek(std::string_view n) {
   static constexpr std::array names = {
-      "alpha", "beta",  "gamma",   "delta", "epsilon", "varepsilon", "zeta",  "eta",    "theta", "vartheta",
-      "iota",  "kappa", "lambda",  "mu",    "nu",      "xi",         "pi",    "varpi",  "rho",   "varrho",
-      "sigma", "tau",   "upsilon", "phi",   "varphi",  "chi",        "psi",   "omega",  "Gamma", "Delta",
-      "Theta", "Lambda", "Xi",     "Pi",    "Sigma",   "Upsilon",    "Phi",   "Psi",    "Omega"};
+      "alpha",  "beta",     "gamma", "delta",   "epsilon", "varepsilon", "zeta",    "eta",
+      "theta",  "vartheta", "iota",  "kappa",   "lambda",  "mu",         "nu",      "xi",
+      "pi",     "varpi",    "rho",   "varrho",  "sigma",   "tau",        "upsilon", "phi",
+      "varphi", "chi",      "psi",   "omega",   "Gamma",   "Delta",      "Theta",   "Lambda",
+      "Xi",     "Pi",       "Sigma", "Upsilon", "Phi",     "Psi",        "Omega"};
   for (std::string_view g : names)
     if (g == n) return "\\" + std::string(n);
   return {};
@@ -53,12 +55,14 @@ std::string greek(std::string_view n) {
 
 std::string subscript(std::string_view base, std::string_view sub) {
   if (sub.empty()) return std::string(base);
-  return std::string(base) + "_" + (sub.size() == 1 ? std::string(sub) : "{" + std::string(sub) + "}");
+  return std::string(base) + "_" +
+         (sub.size() == 1 ? std::string(sub) : "{" + std::string(sub) + "}");
 }
 
 std::string superscript(std::string_view base, std::string_view sup) {
   if (sup.empty()) return std::string(base);
-  return std::string(base) + "^" + (sup.size() == 1 ? std::string(sup) : "{" + std::string(sup) + "}");
+  return std::string(base) + "^" +
+         (sup.size() == 1 ? std::string(sup) : "{" + std::string(sup) + "}");
 }
 
 std::string default_name_tex(std::string_view name, const core::Type& type) {
@@ -99,17 +103,21 @@ std::string TexNames::symbol(const GiNaC::symbol& s) const {
   const sema::SymbolInfo* info = program_.symbol_info(s);
   if (!info) return default_name_tex(s.get_name(), core::Type::scalar());
   if (auto it = notation_.find(info->name); it != notation_.end()) return it->second;
-  if (info->group_kind == sema::SymbolInfo::Group::none) return default_name_tex(info->name, core::Type::scalar());
+  if (info->group_kind == sema::SymbolInfo::Group::none)
+    return default_name_tex(info->name, core::Type::scalar());
   const std::string index = info->name.substr(info->group.size());
   std::string letter;
-  if (auto it = notation_.find(info->group); it != notation_.end()) letter = bold_letter(it->second);
+  if (auto it = notation_.find(info->group); it != notation_.end())
+    letter = bold_letter(it->second);
   if (letter.empty()) letter = default_name_tex(info->group, core::Type::scalar());
   if (letter.find('_') != std::string::npos) letter = "{" + letter + "}";
   return subscript(letter, index);
 }
 
 std::optional<std::string> TexNames::call(std::string_view f, std::string_view arg) const {
-  if (auto it = notation_.find(std::string(f) + "(" + std::string(arg) + ")"); it != notation_.end()) return it->second;
+  if (auto it = notation_.find(std::string(f) + "(" + std::string(arg) + ")");
+      it != notation_.end())
+    return it->second;
   return std::nullopt;
 }
 

@@ -41,7 +41,8 @@ std::string tex_number(const numeric& n) {
   if (n.is_integer()) return numeral(n);
   if (n.is_rational()) {
     const numeric a = GiNaC::abs(n);
-    return std::string(n.is_negative() ? "-" : "") + "\\frac{" + numeral(a.numer()) + "}{" + numeral(a.denom()) + "}";
+    return std::string(n.is_negative() ? "-" : "") + "\\frac{" + numeral(a.numer()) + "}{" +
+           numeral(a.denom()) + "}";
   }
   return numeral(n);
 }
@@ -50,10 +51,10 @@ struct TexPoly::Term {
   struct Factor {
     ex atom;
     long exp = 1;
-    std::size_t rank = 0;  // declared symbol order; other atoms after every symbol
-    std::string key;       // tie-break among other atoms: their TeX
-    bool scalar = true;    // a plain real, the scalar part of a quaternion, or a function
-    bool constant = false; // no symbol inside (sqrt(2), pi): printed with the coefficient
+    std::size_t rank = 0;   // declared symbol order; other atoms after every symbol
+    std::string key;        // tie-break among other atoms: their TeX
+    bool scalar = true;     // a plain real, the scalar part of a quaternion, or a function
+    bool constant = false;  // no symbol inside (sqrt(2), pi): printed with the coefficient
   };
   numeric coeff = 1;
   std::vector<Factor> factors;
@@ -85,7 +86,8 @@ void TexPoly::add_factor(Term& t, const ex& a, long n) const {
     if (const sema::SymbolInfo* info = names_.program().symbol_info(s)) {
       f.rank = static_cast<std::size_t>(info - syms.data());
       f.scalar = (info->group_kind == sema::SymbolInfo::Group::none && !is_vector_component(s)) ||
-                 (info->group_kind == sema::SymbolInfo::Group::quaternion && info->name.substr(info->group.size()) == "0");
+                 (info->group_kind == sema::SymbolInfo::Group::quaternion &&
+                  info->name.substr(info->group.size()) == "0");
     } else {
       f.rank = syms.size();
       f.key = s.get_name();
@@ -108,8 +110,8 @@ void TexPoly::collect(Term& t, const ex& e) const {
     for (std::size_t i = 0; i < e.nops(); ++i) collect(t, e.op(i));
     return;
   }
-  const bool power = is_a<GiNaC::power>(e) && is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_pos_integer() &&
-                     !is_a<numeric>(e.op(0));
+  const bool power = is_a<GiNaC::power>(e) && is_a<numeric>(e.op(1)) &&
+                     ex_to<numeric>(e.op(1)).is_pos_integer() && !is_a<numeric>(e.op(0));
   const ex a = power ? e.op(0) : e;
   const long n = power ? ex_to<numeric>(e.op(1)).to_long() : 1;
   for (auto& f : t.factors)
@@ -171,7 +173,8 @@ std::string TexPoly::atom(const ex& a, bool& open_function) const {
       const std::string arg = scalar(x);
       open_function = true;
       if (is_a<GiNaC::symbol>(x) || (is_a<numeric>(x) && !leads_with_minus(arg)) ||
-          (arg.rfind("\\frac", 0) == 0 && arg.find(" + ") == std::string::npos && arg.find(" - ") == std::string::npos))
+          (arg.rfind("\\frac", 0) == 0 && arg.find(" + ") == std::string::npos &&
+           arg.find(" - ") == std::string::npos))
         return "\\" + f + " " + arg;  // the space is trimmed by juxtaposition rules below
       open_function = false;
       return "\\" + f + parens(arg);
@@ -187,7 +190,8 @@ std::string TexPoly::atom(const ex& a, bool& open_function) const {
         if (GiNaC::expand(a.op(0) - k.value).is_zero()) return k.tex;
       return "\\sqrt{" + scalar(a.op(0)) + "}";
     }
-    std::string base = is_a<GiNaC::symbol>(a.op(0)) || (is_a<numeric>(a.op(0)) && ex_to<numeric>(a.op(0)).is_pos_integer())
+    std::string base = is_a<GiNaC::symbol>(a.op(0)) ||
+                               (is_a<numeric>(a.op(0)) && ex_to<numeric>(a.op(0)).is_pos_integer())
                            ? scalar(a.op(0))
                            : parens(scalar(a.op(0)));
     if (has_top_level(base, '^')) base = "{" + base + "}";
@@ -217,7 +221,8 @@ std::string TexPoly::term_tex(const Term& t, bool with_sign) const {
     }
     if (f_open) {  // "\sin \theta" -> "\sin\theta" when the argument starts with a backslash
       const auto sp = piece.find(' ');
-      if (sp != std::string::npos && sp + 1 < piece.size() && piece[sp + 1] == '\\') piece.erase(sp, 1);
+      if (sp != std::string::npos && sp + 1 < piece.size() && piece[sp + 1] == '\\')
+        piece.erase(sp, 1);
     }
     if (open) body += "\\,";
     body = juxtapose(body, piece);
@@ -238,8 +243,10 @@ std::string TexPoly::sum(const ex& expanded) const {
   if (ts.empty()) return "0";
   std::string s;
   for (std::size_t i = 0; i < ts.size(); ++i) {
-    if (i == 0) s += term_tex(ts[i], true);
-    else s += std::string(ts[i].coeff.is_negative() ? " - " : " + ") + term_tex(ts[i], false);
+    if (i == 0)
+      s += term_tex(ts[i], true);
+    else
+      s += std::string(ts[i].coeff.is_negative() ? " - " : " + ") + term_tex(ts[i], false);
   }
   return s;
 }
@@ -255,7 +262,8 @@ std::string TexPoly::polynomial(const ex& expanded) const {
   }
   numeric content = num_gcd / den_lcm;
   if (content == 1) return sum(expanded);
-  if (ts[0].coeff.is_negative()) content = -content;  // the first term inside is positive: -2(a + b)
+  if (ts[0].coeff.is_negative())
+    content = -content;  // the first term inside is positive: -2(a + b)
   const std::string inner = sum(GiNaC::expand(expanded / content));
   std::string c = tex_number(content);
   if (c == "-1") c = "-";
@@ -266,7 +274,8 @@ std::string TexPoly::named_polynomial(const ex& den) const {
   for (const auto& k : known_) {
     for (int p = 1; p <= 3; ++p) {
       const ex ratio = GiNaC::normal(den / GiNaC::pow(k.value, p));
-      if (!is_a<numeric>(ratio) || !ex_to<numeric>(ratio).is_rational() || ratio.is_zero()) continue;
+      if (!is_a<numeric>(ratio) || !ex_to<numeric>(ratio).is_rational() || ratio.is_zero())
+        continue;
       const std::string power = k.tex + "^" + braced(std::to_string(2 * p));
       if (ratio.is_equal(1)) return power;
       return tex_number(ex_to<numeric>(ratio)) + power;
@@ -305,7 +314,8 @@ std::string TexPoly::scalar(const ex& e) const {
     return !ts.empty() && ts[0].coeff.is_negative();
   };
   auto [num, den] = fraction(e, leading_negative);
-  if (is_a<numeric>(num) && is_a<numeric>(den)) return tex_number(ex_to<numeric>(num) / ex_to<numeric>(den));
+  if (is_a<numeric>(num) && is_a<numeric>(den))
+    return tex_number(ex_to<numeric>(num) / ex_to<numeric>(den));
   if (den.is_equal(1)) return polynomial(num);
   std::string sign;
   if (terms(num).size() == 1 && leading_negative(num)) sign = "-", num = -num;
@@ -325,13 +335,16 @@ std::string TexPoly::value(const core::Value& v) const {
   bool same = true;
   for (const auto& [num, den] : parts) {
     if (num.is_zero()) continue;
-    if (!shared) shared = &den;
-    else if (!GiNaC::expand(den - *shared).is_zero()) same = false;
+    if (!shared)
+      shared = &den;
+    else if (!GiNaC::expand(den - *shared).is_zero())
+      same = false;
   }
   const bool in_front = shared && same && !shared->is_equal(1);
   std::vector<std::string> entries;
   for (std::size_t i = 0; i < parts.size(); ++i)
-    entries.push_back(in_front ? (parts[i].first.is_zero() ? "0" : polynomial(parts[i].first)) : scalar(v.c[i]));
+    entries.push_back(in_front ? (parts[i].first.is_zero() ? "0" : polynomial(parts[i].first))
+                               : scalar(v.c[i]));
   std::string body;
   auto column = [&](std::size_t from, std::size_t n) {
     std::string s = "\\begin{bmatrix} ";

@@ -38,7 +38,8 @@ std::vector<KnownSquare> known_squares(const sema::Program& program, const TexNa
 
 class TexPoly {
  public:
-  TexPoly(const TexNames& names, std::vector<KnownSquare> known) : names_(names), known_(std::move(known)) {}
+  TexPoly(const TexNames& names, std::vector<KnownSquare> known)
+      : names_(names), known_(std::move(known)) {}
 
   /// A scalar, vector, matrix or quaternion value, with a shared denominator in front.
   std::string value(const core::Value& v) const;
@@ -51,7 +52,7 @@ class TexPoly {
   /// squares, else as polynomial(): for denominators and the conditions of a result.
   std::string named_polynomial(const GiNaC::ex& expanded) const;
 
- /// One term of an expanded polynomial, as the monomial order sees it.
+  /// One term of an expanded polynomial, as the monomial order sees it.
   struct Term;
 
  private:

@@ -39,9 +39,12 @@ bool has_top_level(std::string_view x, char c) {
       ++i;
       continue;
     }
-    if (x[i] == '{') ++depth;
-    else if (x[i] == '}') --depth;
-    else if (x[i] == c && depth == 0) return true;
+    if (x[i] == '{')
+      ++depth;
+    else if (x[i] == '}')
+      --depth;
+    else if (x[i] == c && depth == 0)
+      return true;
   }
   return false;
 }

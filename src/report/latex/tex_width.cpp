@@ -52,7 +52,8 @@ class Scanner {
     if (c >= '0' && c <= '9') return kDigit;
     if (c >= 'A' && c <= 'Z') return kCapital;
     if (is_letter(c)) return kLetter;
-    if (static_cast<unsigned char>(c) >= 0x80) return (static_cast<unsigned char>(c) & 0xC0) == 0x80 ? 0 : kCapital;
+    if (static_cast<unsigned char>(c) >= 0x80)
+      return (static_cast<unsigned char>(c) & 0xC0) == 0x80 ? 0 : kCapital;
     return kLetter;
   }
 
@@ -86,14 +87,15 @@ class Scanner {
       return std::max(over, base) + 0.56;
     }
     if (w == "begin") return environment();
-    if (w == "left" || w == "right" || w == "bigl" || w == "bigr" || w == "Bigl" || w == "Bigr" || w == "big" ||
-        w == "Big") {
+    if (w == "left" || w == "right" || w == "bigl" || w == "bigr" || w == "Bigl" || w == "Bigr" ||
+        w == "big" || w == "Big") {
       const double d = i_ < s_.size() && s_[i_] == '.' ? (++i_, 0.0) : item();
       return d + 0.1;
     }
-    if (w == "mathbf" || w == "boldsymbol" || w == "mathsf" || w == "mathrm" || w == "mathit" || w == "mathbb" ||
-        w == "mathcal" || w == "overline" || w == "bar" || w == "hat" || w == "tilde" || w == "vec" ||
-        w == "widehat" || w == "widetilde" || w == "text" || w == "textrm" || w == "mathstrut")
+    if (w == "mathbf" || w == "boldsymbol" || w == "mathsf" || w == "mathrm" || w == "mathit" ||
+        w == "mathbb" || w == "mathcal" || w == "overline" || w == "bar" || w == "hat" ||
+        w == "tilde" || w == "vec" || w == "widehat" || w == "widetilde" || w == "text" ||
+        w == "textrm" || w == "mathstrut")
       return argument() * (w == "mathbf" || w == "boldsymbol" ? 1.1 : 1.0);
     if (w == "operatorname") return argument() + 0.17;
     if (w == "quad") return 1;
@@ -104,10 +106,13 @@ class Scanner {
     if (w == "!") return -0.17;
     if (w == "\\") return 0;  // a line break inside a cell: the caller measures lines
     if (w == "cdot" || w == "times" || w == "pm" || w == "mp") return kBinary;
-    if (w == "neq" || w == "leq" || w == "geq" || w == "approx" || w == "equiv" || w == "mapsto" || w == "to")
+    if (w == "neq" || w == "leq" || w == "geq" || w == "approx" || w == "equiv" || w == "mapsto" ||
+        w == "to")
       return kRelation;
-    if (w == "sin" || w == "cos" || w == "tan" || w == "det" || w == "exp" || w == "log") return 1.3 + 0.17;
-    if (w == "top" || w == "prime" || w == "partial" || w == "ldots" || w == "cdots") return w.size() > 5 ? 1.2 : 0.7;
+    if (w == "sin" || w == "cos" || w == "tan" || w == "det" || w == "exp" || w == "log")
+      return 1.3 + 0.17;
+    if (w == "top" || w == "prime" || w == "partial" || w == "ldots" || w == "cdots")
+      return w.size() > 5 ? 1.2 : 0.7;
     if (w == "checkmark") return 0.9;
     return 0.6;  // a Greek letter or another symbol
   }
@@ -119,7 +124,8 @@ class Scanner {
     const std::string_view name = s_.substr(name_begin, i_ - name_begin);
     const std::string end = "\\end" + std::string(name);
     const std::size_t close = s_.find(end, i_);
-    const std::string_view body = s_.substr(i_, close == std::string_view::npos ? s_.size() - i_ : close - i_);
+    const std::string_view body =
+        s_.substr(i_, close == std::string_view::npos ? s_.size() - i_ : close - i_);
     i_ = close == std::string_view::npos ? s_.size() : close + end.size();
     std::vector<double> columns;
     std::size_t row_begin = 0;

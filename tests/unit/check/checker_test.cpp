@@ -67,7 +67,9 @@ TEST_CASE("norms at Pythagorean points refute exactly", "[check]") {
 TEST_CASE("what is neither proved nor refuted is unknown, and unknown is not a pass", "[check]") {
   // true (the mean is at least the geometric mean), but its certificate needs squares of roots
   // the claim does not contain; x^2 + y^2 = 0 => x = 0, the example before issue 14, is proved now
-  const auto r = run("real x, y\nclaim c:\n  assume a: x >= 0\n  assume b: y >= 0\n  sqrt(x*y) <= (x + y)/2 by a, b\nend\n");
+  const auto r =
+      run("real x, y\nclaim c:\n  assume a: x >= 0\n  assume b: y >= 0\n  sqrt(x*y) <= (x + y)/2 "
+          "by a, b\nend\n");
   CHECK(first_step(r).verdict() == Verdict::unknown);
   CHECK_FALSE(r.blocks[0].met);
 }
@@ -93,7 +95,8 @@ TEST_CASE("every step is checked, so one run reports every wrong line", "[check]
 }
 
 TEST_CASE("a scalar meets a quaternion as (s, 0); 0 is the zero of any shape", "[check][sema]") {
-  const auto r = run("vector x, z\nclaim a:\n  pure(x)^2 = -|x|^2\nend\nclaim b:\n  cross(x, x) = 0\nend\n");
+  const auto r =
+      run("vector x, z\nclaim a:\n  pure(x)^2 = -|x|^2\nend\nclaim b:\n  cross(x, x) = 0\nend\n");
   REQUIRE(r.blocks.size() == 2);
   CHECK(r.blocks[0].met);
   CHECK(r.blocks[1].met);
@@ -110,13 +113,15 @@ TEST_CASE("exact zero test for sums of square roots", "[check][exact]") {
   using GiNaC::ex;
   using GiNaC::sqrt;
   CHECK(check::exact_is_zero(sqrt(ex(8)) - 2 * sqrt(ex(2))) == true);
-  CHECK(check::exact_is_zero(sqrt(ex(GiNaC::numeric(25, 2))) - sqrt(ex(GiNaC::numeric(11, 2)))) == false);
+  CHECK(check::exact_is_zero(sqrt(ex(GiNaC::numeric(25, 2))) - sqrt(ex(GiNaC::numeric(11, 2)))) ==
+        false);
   CHECK(check::exact_is_zero(sqrt(ex(2)) + sqrt(ex(3)) - sqrt(ex(5))) == false);
   CHECK(check::exact_is_zero(sqrt(ex(6)) - sqrt(ex(2)) * sqrt(ex(3))) == true);
   CHECK_FALSE(check::exact_is_zero(GiNaC::sin(GiNaC::Pi / 5)).has_value());
 }
 
-TEST_CASE("exact zero test for polynomials in pi and sums of exponentials of rationals", "[check][exact]") {
+TEST_CASE("exact zero test for polynomials in pi and sums of exponentials of rationals",
+          "[check][exact]") {
   using GiNaC::ex;
   using GiNaC::Pi;
   using GiNaC::sqrt;
@@ -130,14 +135,49 @@ TEST_CASE("exact zero test for polynomials in pi and sums of exponentials of rat
   CHECK(check::exact_is_zero(GiNaC::exp(ex(1)) - 1) == false);
   CHECK(check::exact_is_zero(2 * GiNaC::exp(ex(1)) - GiNaC::exp(ex(1)) * sqrt(ex(4))) == true);
   CHECK(check::exact_is_zero(GiNaC::exp(ex(2)) - GiNaC::exp(ex(1)) * GiNaC::exp(ex(1))) == true);
-  CHECK_FALSE(check::exact_is_zero(GiNaC::exp(ex(1)) - Pi).has_value());  // e and pi together: not known
+  CHECK_FALSE(
+      check::exact_is_zero(GiNaC::exp(ex(1)) - Pi).has_value());  // e and pi together: not known
 }
 
 TEST_CASE("the whole pipeline survives random input", "[check][fuzz]") {
   std::uint64_t state = 88172645463325252ULL;
-  const char* pieces[] = {"real a, b\n", "vector x, y\n", "quaternion q\n", "claim c:\n", "end\n", "  ", "a", "b", "x",
-                          "y", "q", "=", "+", "-", "*", "/", "^", "2", "-1", "^T", "(", ")", "[", "]", ",", "|",
-                          "dot(", "cross(", "S(", "pure(", "conj(", "inv(", "N(", "sqrt(", "0", "1/2", "\n"};
+  const char* pieces[] = {"real a, b\n",
+                          "vector x, y\n",
+                          "quaternion q\n",
+                          "claim c:\n",
+                          "end\n",
+                          "  ",
+                          "a",
+                          "b",
+                          "x",
+                          "y",
+                          "q",
+                          "=",
+                          "+",
+                          "-",
+                          "*",
+                          "/",
+                          "^",
+                          "2",
+                          "-1",
+                          "^T",
+                          "(",
+                          ")",
+                          "[",
+                          "]",
+                          ",",
+                          "|",
+                          "dot(",
+                          "cross(",
+                          "S(",
+                          "pure(",
+                          "conj(",
+                          "inv(",
+                          "N(",
+                          "sqrt(",
+                          "0",
+                          "1/2",
+                          "\n"};
   for (int round = 0; round < 150; ++round) {
     std::string text = "real a, b\nvector x, y\nquaternion q\nclaim c:\n  ";
     for (int i = 0; i < 12; ++i) {
@@ -179,8 +219,10 @@ end
   CHECK_FALSE(steps[2].certificate.empty());
 }
 
-TEST_CASE("a step that needs an uncited assumption warns, and fails with --strict", "[check][premises]") {
-  const std::string src = "vector n\nclaim c:\n  assume unit: norm2(n) = 1\n  pure(n)*pure(n) = -1\nend\n";
+TEST_CASE("a step that needs an uncited assumption warns, and fails with --strict",
+          "[check][premises]") {
+  const std::string src =
+      "vector n\nclaim c:\n  assume unit: norm2(n) = 1\n  pure(n)*pure(n) = -1\nend\n";
   const auto r = run(src);
   REQUIRE(r.blocks.size() == 1);
   CHECK(r.blocks[0].met);
@@ -193,7 +235,8 @@ TEST_CASE("a step that needs an uncited assumption warns, and fails with --stric
   CHECK_FALSE(check::check_source("t.deriv", src, strict).blocks[0].met);
 }
 
-TEST_CASE("a twin under assumptions is refuted at a point that satisfies them", "[check][premises]") {
+TEST_CASE("a twin under assumptions is refuted at a point that satisfies them",
+          "[check][premises]") {
   // unit x, unit z, x orthogonal to z: the counterexample must be an orthonormal pair
   const auto r = run(R"(vector x, z
 claim c:
@@ -228,7 +271,8 @@ end
 }
 
 TEST_CASE("a failing step says which condition would make it hold", "[check][premises]") {
-  const auto r = run("quaternion q\nvector p\nclaim c:\n  q*pure(p)*conj(q) = q*pure(p)*inv(q)\nend\n");
+  const auto r =
+      run("quaternion q\nvector p\nclaim c:\n  q*pure(p)*conj(q) = q*pure(p)*inv(q)\nend\n");
   const auto& s = first_step(r);
   REQUIRE(s.verdict() == Verdict::refuted);
   REQUIRE(s.hints.size() == 1);
@@ -236,31 +280,40 @@ TEST_CASE("a failing step says which condition would make it hold", "[check][pre
 }
 
 TEST_CASE("trigonometric identities are decided through base angles", "[check][trig]") {
-  CHECK(first_step(run("real t\nclaim c:\n  cos(t) = 1 - 2*sin(t/2)^2\nend\n")).verdict() == Verdict::proved);
-  CHECK(first_step(run("real t\nclaim c:\n  cos(t) = 1 - 2*cos(t/2)^2\nend\n")).verdict() == Verdict::refuted);
-  CHECK(first_step(run("real t\nclaim c:\n  sin(t)^2 + cos(t)^2 = 1\nend\n")).verdict() == Verdict::proved);
-  CHECK(first_step(run("real a, b\nclaim c:\n  sin(a + b) = sin(a)*cos(b) + cos(a)*sin(b)\nend\n")).verdict() == Verdict::proved);
+  CHECK(first_step(run("real t\nclaim c:\n  cos(t) = 1 - 2*sin(t/2)^2\nend\n")).verdict() ==
+        Verdict::proved);
+  CHECK(first_step(run("real t\nclaim c:\n  cos(t) = 1 - 2*cos(t/2)^2\nend\n")).verdict() ==
+        Verdict::refuted);
+  CHECK(first_step(run("real t\nclaim c:\n  sin(t)^2 + cos(t)^2 = 1\nend\n")).verdict() ==
+        Verdict::proved);
+  CHECK(first_step(run("real a, b\nclaim c:\n  sin(a + b) = sin(a)*cos(b) + cos(a)*sin(b)\nend\n"))
+            .verdict() == Verdict::proved);
 }
 
 TEST_CASE("roots: sqrt(lam^2) = lam is refuted, and proved under lam >= 0", "[check][roots]") {
-  CHECK(first_step(run("real lam\nclaim c:\n  sqrt(lam^2) = lam\nend\n")).verdict() == Verdict::refuted);
-  CHECK(first_step(run("real lam\nclaim c:\n  assume pos: lam >= 0\n  sqrt(lam^2) = lam by pos\nend\n")).verdict() ==
-        Verdict::proved);
+  CHECK(first_step(run("real lam\nclaim c:\n  sqrt(lam^2) = lam\nend\n")).verdict() ==
+        Verdict::refuted);
+  CHECK(first_step(
+            run("real lam\nclaim c:\n  assume pos: lam >= 0\n  sqrt(lam^2) = lam by pos\nend\n"))
+            .verdict() == Verdict::proved);
   CHECK(first_step(run("vector x\nclaim c:\n  |N(x)| = 1\nend\n")).verdict() == Verdict::proved);
 }
 
-TEST_CASE("regression: an assumption written with |q| (a root) is usable and samplable", "[check][premises][regression]") {
+TEST_CASE("regression: an assumption written with |q| (a root) is usable and samplable",
+          "[check][premises][regression]") {
   // used to stop with exit 70: GiNaC's degree() threw on the root while sampling points
-  const auto r = run("real q0, q1, q2, q3\nvector v = [q1, q2, q3]\nquaternion q = (q0, v)\nassume unit: |q| = 1\n"
-                     "claim c:\n  q0^2 + dot(v, v) = 1 by unit\nend\n"
-                     "claim d:\n  expect refuted\n  q0^2 - dot(v, v) = 1 by unit\nend\n");
+  const auto r = run(
+      "real q0, q1, q2, q3\nvector v = [q1, q2, q3]\nquaternion q = (q0, v)\nassume unit: |q| = 1\n"
+      "claim c:\n  q0^2 + dot(v, v) = 1 by unit\nend\n"
+      "claim d:\n  expect refuted\n  q0^2 - dot(v, v) = 1 by unit\nend\n");
   REQUIRE(r.blocks.size() == 2);
   CHECK(r.internal_errors.empty());
   CHECK(r.blocks[0].met);
   CHECK(r.blocks[1].met);
 }
 
-TEST_CASE("the code of an evaluation error follows its kind, never the wording of its message", "[checker][diagnostics]") {
+TEST_CASE("the code of an evaluation error follows its kind, never the wording of its message",
+          "[checker][diagnostics]") {
   auto error_code = [](const std::string& source) {
     const auto r = run(source);
     for (const auto& d : r.diagnostics)
@@ -270,5 +323,6 @@ TEST_CASE("the code of an evaluation error follows its kind, never the wording o
   // a root of a negative number is E304 (it was once E301, "division by zero")
   CHECK(error_code("real a\nclaim c:\n  sqrt(a - a - 1) = a\nend\n") == diag::Code::negative_root);
   CHECK(error_code("real a\nclaim c:\n  a/(a - a) = a\nend\n") == diag::Code::division_by_zero);
-  CHECK(error_code("vector p, x\nclaim c:\n  matrix_of(p + x, p) = I3\nend\n") == diag::Code::not_linear);
+  CHECK(error_code("vector p, x\nclaim c:\n  matrix_of(p + x, p) = I3\nend\n") ==
+        diag::Code::not_linear);
 }

@@ -26,15 +26,17 @@ const check::StepResult& step(const check::FileResult& r, std::size_t block, std
 }
 
 bool has_code(const check::FileResult& r, diag::Code c) {
-  return std::any_of(r.diagnostics.begin(), r.diagnostics.end(), [&](const diag::Diagnostic& d) { return d.code == c; });
+  return std::any_of(r.diagnostics.begin(), r.diagnostics.end(),
+                     [&](const diag::Diagnostic& d) { return d.code == c; });
 }
 
 }  // namespace
 
 TEST_CASE("a chain of instances of a claim is proved and names the instance", "[check][instance]") {
-  const auto r = test::run(kCompose +
-                           "derivation three:\n    R(q1*q2*q3)\n  = R(q1)*R(q2*q3) by compose[g := q1, h := q2*q3]\n"
-                           "  = R(q1)*R(q2)*R(q3) by compose[g := q2, h := q3]\nend\n");
+  const auto r = test::run(
+      kCompose +
+      "derivation three:\n    R(q1*q2*q3)\n  = R(q1)*R(q2*q3) by compose[g := q1, h := q2*q3]\n"
+      "  = R(q1)*R(q2)*R(q3) by compose[g := q2, h := q3]\nend\n");
   CHECK(r.diagnostics.empty());
   for (std::size_t k = 0; k < 2; ++k) {
     const auto& s = step(r, 1, k);
@@ -46,9 +48,13 @@ TEST_CASE("a chain of instances of a claim is proved and names the instance", "[
   CHECK(r.blocks[1].met);
 }
 
-TEST_CASE("a true step that is not the cited instance is error E410 at the by, showing the instance", "[check][instance]") {
+TEST_CASE(
+    "a true step that is not the cited instance is error E410 at the by, showing the instance",
+    "[check][instance]") {
   // true (compose twice), but not one use of it
-  const auto r = test::run(kCompose + "derivation d:\n    R(q1*q2)*R(q3)\n  = R(q1)*R(q2*q3) by compose[g := q1, h := q2]\nend\n");
+  const auto r = test::run(
+      kCompose +
+      "derivation d:\n    R(q1*q2)*R(q3)\n  = R(q1)*R(q2*q3) by compose[g := q1, h := q2]\nend\n");
   const auto& s = step(r, 1, 0);
   CHECK(s.verdict() == Verdict::unknown);
   CHECK(has_code(r, diag::Code::instance_mismatch));
@@ -57,7 +63,9 @@ TEST_CASE("a true step that is not the cited instance is error E410 at the by, s
 }
 
 TEST_CASE("a false step citing an instance is refuted with a counterexample", "[check][instance]") {
-  const auto r = test::run(kCompose + "derivation d:\n  expect refuted\n    R(q1*q2)\n  = R(q2)*R(q1) by compose[g := q1, h := q2]\nend\n");
+  const auto r = test::run(kCompose +
+                           "derivation d:\n  expect refuted\n    R(q1*q2)\n  = R(q2)*R(q1) by "
+                           "compose[g := q1, h := q2]\nend\n");
   const auto& s = step(r, 1, 0);
   CHECK(s.verdict() == Verdict::refuted);
   REQUIRE(s.counterexample);
@@ -75,37 +83,45 @@ TEST_CASE("a cited claim that is not proved proves nothing", "[check][instance]"
   CHECK_FALSE(r.blocks[1].met);
 }
 
-TEST_CASE("the claim's assumptions, instantiated, must be assumptions of the step", "[check][instance]") {
-  const std::string claim = "quaternion g, q1, q2\nclaim inverse:\n  assume u: norm2(g) = 1\n  conj(g) = inv(g)\nend\n";
-  const auto good = test::run(claim + "derivation d:\n  assume w: norm2(q1) = 1\n    conj(q1)*q2\n  = inv(q1)*q2 by inverse[g := q1]\nend\n");
+TEST_CASE("the claim's assumptions, instantiated, must be assumptions of the step",
+          "[check][instance]") {
+  const std::string claim =
+      "quaternion g, q1, q2\nclaim inverse:\n  assume u: norm2(g) = 1\n  conj(g) = inv(g)\nend\n";
+  const auto good = test::run(claim +
+                              "derivation d:\n  assume w: norm2(q1) = 1\n    conj(q1)*q2\n  = "
+                              "inv(q1)*q2 by inverse[g := q1]\nend\n");
   const auto& s = step(good, 1, 0);
   CHECK(s.verdict() == Verdict::proved);
   CHECK(s.used == std::vector<std::string>{"w", "inverse"});
   // another assumption, or none: the instance does not apply, and the step is false there
   for (const std::string assume : {"  assume w: norm2(q1) = 2\n", ""}) {
-    const auto bad = test::run(claim + "derivation d:\n  expect refuted\n" + assume + "    conj(q1)*q2\n  = inv(q1)*q2 by inverse[g := q1]\nend\n");
+    const auto bad = test::run(claim + "derivation d:\n  expect refuted\n" + assume +
+                               "    conj(q1)*q2\n  = inv(q1)*q2 by inverse[g := q1]\nend\n");
     CHECK(step(bad, 1, 0).verdict() == Verdict::refuted);
   }
 }
 
 TEST_CASE("by NAME alone matches the claim, or is checked as before", "[check][instance]") {
-  const auto r = test::run(kCompose + "derivation d:\n    R(q1*q2*q3)\n  = R(q1)*R(q2*q3) by compose\nend\n");
+  const auto r =
+      test::run(kCompose + "derivation d:\n    R(q1*q2*q3)\n  = R(q1)*R(q2*q3) by compose\nend\n");
   const auto& s = step(r, 1, 0);
   CHECK(s.verdict() == Verdict::proved);
   CHECK(s.instance == "compose[g := q1, h := q2*q3]");
   // no instance: the ordinary check proves it, and no instance is reported
-  const auto o = test::run("vector x, v\nclaim outer:\n  x*x^T = S(x)^2 + |x|^2*I3\nend\nclaim c:\n  2*v*v^T = 2*S(v)^2 + 2*|v|^2*I3 by outer\nend\n");
+  const auto o = test::run(
+      "vector x, v\nclaim outer:\n  x*x^T = S(x)^2 + |x|^2*I3\nend\nclaim c:\n  2*v*v^T = 2*S(v)^2 "
+      "+ 2*|v|^2*I3 by outer\nend\n");
   CHECK(step(o, 1, 0).verdict() == Verdict::proved);
   CHECK(step(o, 1, 0).instance.empty());
 }
 
 TEST_CASE("malformed instances are error E220", "[check][instance]") {
   const std::vector<std::string> bad = {
-      "derivation e:\n    R(q1*q2)\n  = R(q1)*R(q2) by compose[g := q1, k := q2]\nend\n",     // not a symbol of the claim
-      "derivation e:\n    R(q1*q2)\n  = R(q1)*R(q2) by compose[g := q1, g := q2]\nend\n",     // twice
-      "derivation e:\n    R(q1*q2)\n  = R(q1)*R(q2) by compose[g := p, h := q2]\nend\n",      // a vector for a quaternion
-      "derivation e:\n    R(q1*q2)\n  = R(q1)*R(q2) by d[g := q1, h := q2]\nend\n",            // not a claim
-      "claim self:\n  R(q1*q2) = R(q1)*R(q2) by self[g := q1, h := q2]\nend\n",                 // a cycle
+      "derivation e:\n    R(q1*q2)\n  = R(q1)*R(q2) by compose[g := q1, k := q2]\nend\n",  // not a symbol of the claim
+      "derivation e:\n    R(q1*q2)\n  = R(q1)*R(q2) by compose[g := q1, g := q2]\nend\n",  // twice
+      "derivation e:\n    R(q1*q2)\n  = R(q1)*R(q2) by compose[g := p, h := q2]\nend\n",  // a vector for a quaternion
+      "derivation e:\n    R(q1*q2)\n  = R(q1)*R(q2) by d[g := q1, h := q2]\nend\n",  // not a claim
+      "claim self:\n  R(q1*q2) = R(q1)*R(q2) by self[g := q1, h := q2]\nend\n",      // a cycle
   };
   for (const auto& b : bad) {
     const auto r = test::run(kCompose + "derivation d:\n    q1\n  = q1\nend\n" + b);
@@ -116,9 +132,11 @@ TEST_CASE("malformed instances are error E220", "[check][instance]") {
 
 // The step's own divisors (here under the scale 1/|q1 q2|^2) and the claim's conditions, renamed,
 // can print the same; each condition is listed once.
-TEST_CASE("a condition that the step and the cited claim both state is listed once", "[check][instance]") {
+TEST_CASE("a condition that the step and the cited claim both state is listed once",
+          "[check][instance]") {
   const auto r = test::run(kCompose +
-                           "claim scaled:\n  1/norm2(q1*q2)*R(q1*q2) = 1/norm2(q1*q2)*(R(q1)*R(q2)) by compose[g := q1, h := q2]\nend\n");
+                           "claim scaled:\n  1/norm2(q1*q2)*R(q1*q2) = "
+                           "1/norm2(q1*q2)*(R(q1)*R(q2)) by compose[g := q1, h := q2]\nend\n");
   const auto& s = step(r, 1, 0);
   REQUIRE(s.verdict() == Verdict::proved);
   // (the scale's own divisor |q1 q2|^2 is listed whole in `nonzero`: an instance's own

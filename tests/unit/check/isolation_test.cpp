@@ -42,7 +42,8 @@ StepBudget small_budget() {
 }  // namespace
 
 TEST_CASE("a crashing step is an error, and the steps after it still run", "[isolation]") {
-  const std::vector<StepJob> jobs{proved(), [] {
+  const std::vector<StepJob> jobs{proved(),
+                                  [] {
                                     std::raise(SIGSEGV);
                                     return StepResult{};
                                   },
@@ -57,9 +58,11 @@ TEST_CASE("a crashing step is an error, and the steps after it still run", "[iso
   CHECK(out[2].result.verdict() == Verdict::proved);
 }
 
-TEST_CASE("a step past its time budget is a limit, and the steps after it still run", "[isolation]") {
+TEST_CASE("a step past its time budget is a limit, and the steps after it still run",
+          "[isolation]") {
   const std::vector<StepJob> jobs{[] {
-                                    for (;;) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+                                    for (;;)
+                                      std::this_thread::sleep_for(std::chrono::milliseconds(5));
                                     return StepResult{};
                                   },
                                   proved()};
@@ -74,7 +77,9 @@ TEST_CASE("a step past its memory budget is a limit", "[isolation]") {
   b.seconds = 20;
   const std::vector<StepJob> jobs{[] {
                                     std::vector<std::vector<char>> hog;
-                                    for (;;) hog.emplace_back(std::size_t(1) << 20, 'x');  // touched: resident
+                                    for (;;)
+                                      hog.emplace_back(std::size_t(1) << 20,
+                                                       'x');  // touched: resident
                                     return StepResult{};
                                   },
                                   proved()};
@@ -86,9 +91,11 @@ TEST_CASE("a step past its memory budget is a limit", "[isolation]") {
 
 TEST_CASE("exceptions become verdicts or input errors", "[isolation]") {
   const std::vector<StepJob> jobs{
-      [] () -> StepResult { throw std::logic_error("a bug"); },
-      [] () -> StepResult { throw dc::core::LimitError("too big"); },
-      [] () -> StepResult { throw dc::check::StepInputError(dc::diag::Code::division_by_zero, "division by zero"); },
+      []() -> StepResult { throw std::logic_error("a bug"); },
+      []() -> StepResult { throw dc::core::LimitError("too big"); },
+      []() -> StepResult {
+        throw dc::check::StepInputError(dc::diag::Code::division_by_zero, "division by zero");
+      },
   };
   for (const bool isolate : {true, false}) {
     StepBudget b = small_budget();
@@ -108,7 +115,8 @@ TEST_CASE("exceptions become verdicts or input errors", "[isolation]") {
 TEST_CASE("a step's result survives the pipe, a non-finite difference included", "[isolation]") {
   dc::check::StepOutcome sent;
   sent.result.set_unproved(dc::check::Unproved::refuted);
-  sent.result.counterexample = dc::check::Counterexample{{{"x", "1/2"}, {"y", "-3"}}, {"1"}, {"2"}, "1", "2", true};
+  sent.result.counterexample =
+      dc::check::Counterexample{{{"x", "1/2"}, {"y", "-3"}}, {"1"}, {"2"}, "1", "2", true};
   sent.result.witness = {{"t", "7"}};
   sent.result.cross_check = {3, std::numeric_limits<double>::infinity(), false};
   sent.result.cross_check.note = "the twin overflowed";

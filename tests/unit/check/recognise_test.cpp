@@ -60,7 +60,8 @@ TEST_CASE("scalars: invariants of the declared vectors and quaternions", "[check
   CHECK(read("vector x, y", "-2*dot(x, y)").text == "-2*dot(x, y)");
   // |x|^2 |y|^2 shares six of its nine terms with |x × y|^2: only the whole match counts
   CHECK(read("vector x, y", "norm2(x)*norm2(y) - 1").text == "|x|^2*|y|^2 - 1");
-  CHECK(read("real q0\nvector v\nquaternion q = (q0, v)", "q0^2 - norm2(v)").text == "q0^2 - |v|^2");
+  CHECK(read("real q0\nvector v\nquaternion q = (q0, v)", "q0^2 - norm2(v)").text ==
+        "q0^2 - |v|^2");
   CHECK(read("quaternion q", "(norm2(q) - 1)/norm2(q)").text == "(|q|^2 - 1)/|q|^2");
 }
 
@@ -73,13 +74,16 @@ TEST_CASE("scalars: a one-term change is not read as the invariant", "[check][re
   CHECK(coefficient.text.find('|') == std::string::npos);
   const Read missing = read(kQ, "q0^2 + q1^2 + q2^2 - 1");
   CHECK_FALSE(missing.vocabulary);
-  const Read dot_miss = read("real m1, m2, m3, n1, n2, n3\nvector m = [m1, m2, m3]\nvector n = [n1, n2, n3]", "m1*n1 + m2*n2 + 2*m3*n3 + 1");
+  const Read dot_miss =
+      read("real m1, m2, m3, n1, n2, n3\nvector m = [m1, m2, m3]\nvector n = [n1, n2, n3]",
+           "m1*n1 + m2*n2 + 2*m3*n3 + 1");
   CHECK(dot_miss.text.find("dot") == std::string::npos);
   // an extra term stays written out beside the invariant
   CHECK(read(kQ, "norm2(q) - 1 + q1*q2").text == "|q|^2 + q1*q2 - 1");
 }
 
-TEST_CASE("values: a scalar times I3, S(x), x x^T, a vector, a cross product, pure(x)", "[check][recognise]") {
+TEST_CASE("values: a scalar times I3, S(x), x x^T, a vector, a cross product, pure(x)",
+          "[check][recognise]") {
   CHECK(read("quaternion q", "((norm2(q) - 1)/norm2(q))*I3").text == "((|q|^2 - 1)/|q|^2)*I3");
   CHECK(read("vector x", "2*norm2(x)*I3").text == "2*|x|^2*I3");
   CHECK(read("real lam\nvector x", "lam*S(x)").text == "lam*S(x)");
@@ -92,14 +96,19 @@ TEST_CASE("values: a scalar times I3, S(x), x x^T, a vector, a cross product, pu
 TEST_CASE("values: a one-entry change falls back to the components", "[check][recognise]") {
   CHECK(read(kQ, "((norm2(q) - 1)/norm2(q))*I3 + [[q1, 0, 0], [0, 0, 0], [0, 0, 0]]").text.empty());
   CHECK(read("vector x", "S(x) + [[0, 0, 0], [0, 0, 1], [0, 0, 0]]").text.empty());
-  CHECK(read("real x1, x2, x3\nvector x = [x1, x2, x3]", "x*x^T + [[0, x1, 0], [0, 0, 0], [0, 0, 0]]").text.empty());
-  CHECK(read("real x1, x2, x3\nvector x = [x1, x2, x3]\nvector y", "2*cross(x, y) + [0, 0, x1]").text.empty());
+  CHECK(
+      read("real x1, x2, x3\nvector x = [x1, x2, x3]", "x*x^T + [[0, x1, 0], [0, 0, 0], [0, 0, 0]]")
+          .text.empty());
+  CHECK(read("real x1, x2, x3\nvector x = [x1, x2, x3]\nvector y", "2*cross(x, y) + [0, 0, x1]")
+            .text.empty());
   CHECK(read("real x1, x2, x3\nvector x = [x1, x2, x3]", "[x1, x2, x3 + 1]").text.empty());
 }
 
-TEST_CASE("conditions: factored, each factor once, never-zero factors left out", "[check][conditions]") {
+TEST_CASE("conditions: factored, each factor once, never-zero factors left out",
+          "[check][conditions]") {
   // 1/(|q|^2 |q|^2) and 1/|q|^2: one condition
-  CHECK(shown("quaternion q", "1/(norm2(q)*norm2(q)) + 1/norm2(q)") == std::vector<std::string>{"|q|^2 != 0"});
+  CHECK(shown("quaternion q", "1/(norm2(q)*norm2(q)) + 1/norm2(q)") ==
+        std::vector<std::string>{"|q|^2 != 0"});
   // the square root of |n x m|^2 and |n x m|^2 itself: one condition
   CHECK(shown("vector n, m", "1/norm(cross(n, m)) + 1/norm2(cross(n, m))") ==
         std::vector<std::string>{"|cross(n, m)|^2 != 0"});
@@ -109,10 +118,12 @@ TEST_CASE("conditions: factored, each factor once, never-zero factors left out",
   CHECK(shown("vector m, n", "1/(dot(m, n) + 1)") == std::vector<std::string>{"dot(m, n) != -1"});
 }
 
-TEST_CASE("conditions: a factor the assumptions imply is not printed, with the proof's assumptions", "[check][conditions]") {
+TEST_CASE("conditions: a factor the assumptions imply is not printed, with the proof's assumptions",
+          "[check][conditions]") {
   const FileResult fr = dc::test::run(
       "vector n, m\nassume unit_n: norm2(n) = 1\n"
-      "claim c:\n  cross(n, m)/(norm2(n)*norm2(cross(n, m))) = cross(n, m)/norm2(cross(n, m)) by unit_n\nend\n");
+      "claim c:\n  cross(n, m)/(norm2(n)*norm2(cross(n, m))) = cross(n, m)/norm2(cross(n, m)) by "
+      "unit_n\nend\n");
   REQUIRE_FALSE(fr.bad_input);
   const auto& s = dc::test::first_step(fr);
   REQUIRE(s.verdict() == dc::check::Verdict::proved);
@@ -123,7 +134,8 @@ TEST_CASE("conditions: a factor the assumptions imply is not printed, with the p
 }
 
 TEST_CASE("a residual is read back, and survives the step's child process", "[check][recognise]") {
-  const FileResult fr = dc::test::run("quaternion q\nclaim c:\n  expect refuted\n  I3/norm2(q) = I3\nend\n");
+  const FileResult fr =
+      dc::test::run("quaternion q\nclaim c:\n  expect refuted\n  I3/norm2(q) = I3\nend\n");
   REQUIRE_FALSE(fr.bad_input);
   const auto& s = dc::test::first_step(fr);
   REQUIRE(s.verdict() == dc::check::Verdict::refuted);

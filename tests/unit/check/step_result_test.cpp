@@ -12,29 +12,38 @@
 using dc::check::StepOutcome;
 using dc::check::StepResult;
 using dc::check::Unproved;
+using dc::check::Verdict;
 using dc::core::Op;
 using dc::core::Term;
 using dc::core::TermPtr;
 using dc::core::Type;
-using dc::check::Verdict;
 
 namespace {
 
-TermPtr sym(const char* name) { return Term::make(Op::symbol, Type::scalar(), {}, GiNaC::symbol(name)); }
-TermPtr sum(TermPtr a, TermPtr b) { return Term::make(Op::add, Type::scalar(), {std::move(a), std::move(b)}); }
+TermPtr sym(const char* name) {
+  return Term::make(Op::symbol, Type::scalar(), {}, GiNaC::symbol(name));
+}
+TermPtr sum(TermPtr a, TermPtr b) {
+  return Term::make(Op::add, Type::scalar(), {std::move(a), std::move(b)});
+}
 
 // `verdict` is no data member one could assign, and the only setter takes no `proved`
 template <class T>
-concept assignable_verdict = requires(T r) { r.verdict = Verdict::proved; };
+concept assignable_verdict = requires(T r) {
+  r.verdict = Verdict::proved;
+};
 template <class T>
-concept settable_to_proved = requires(T r) { r.set_unproved(Verdict::proved); };
+concept settable_to_proved = requires(T r) {
+  r.set_unproved(Verdict::proved);
+};
 static_assert(!assignable_verdict<StepResult>);
 static_assert(!settable_to_proved<StepResult>);
 static_assert(!std::is_convertible_v<Verdict, Unproved>);
 
 }  // namespace
 
-TEST_CASE("a step is proved only by a Theorem about its own lhs and rhs", "[check][step_result][soundness]") {
+TEST_CASE("a step is proved only by a Theorem about its own lhs and rhs",
+          "[check][step_result][soundness]") {
   const TermPtr x = sym("x"), y = sym("y");
   const TermPtr xy = sum(x, y), yx = sum(y, x);
   const auto t = dc::core::prove_equal(xy, yx);
@@ -54,7 +63,7 @@ TEST_CASE("a step is proved only by a Theorem about its own lhs and rhs", "[chec
     CHECK_FALSE(s.set_proved(*other));
     CHECK(s.verdict() == Verdict::unknown);
     StepResult swapped = StepResult::for_step(yx, xy);
-    CHECK_FALSE(swapped.set_proved(*t));  // sides swapped
+    CHECK_FALSE(swapped.set_proved(*t));                           // sides swapped
     StepResult copy = StepResult::for_step(sum(x, y), sum(y, x));  // the same text, other terms
     CHECK_FALSE(copy.set_proved(*t));
     StepResult none;  // belongs to no step
@@ -68,7 +77,8 @@ TEST_CASE("a step is proved only by a Theorem about its own lhs and rhs", "[chec
   }
 }
 
-TEST_CASE("over the pipe, proved needs the run's secret: a hand-written message cannot claim it", "[check][step_result][isolation][soundness]") {
+TEST_CASE("over the pipe, proved needs the run's secret: a hand-written message cannot claim it",
+          "[check][step_result][isolation][soundness]") {
   const TermPtr x = sym("x");
   StepOutcome real;
   real.result = StepResult::for_step(x, x);

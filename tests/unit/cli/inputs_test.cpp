@@ -30,7 +30,8 @@ std::vector<std::string> relative(const std::vector<dc::cli::Input>& inputs, con
 
 }  // namespace
 
-TEST_CASE("a directory expands to its *.deriv entries of every kind, recursively, sorted", "[inputs]") {
+TEST_CASE("a directory expands to its *.deriv entries of every kind, recursively, sorted",
+          "[inputs]") {
   TempDir dir;
   touch(dir / "b.deriv");
   touch(dir / "notes.txt");
@@ -41,10 +42,11 @@ TEST_CASE("a directory expands to its *.deriv entries of every kind, recursively
   REQUIRE(::mkfifo((dir / "fifo.deriv").c_str(), 0600) == 0);
   fs::create_directories(dir / "elsewhere");
   touch(dir / "elsewhere" / "x.deriv");
-  fs::create_directory_symlink(dir / "elsewhere", dir / "linked");  // not followed: x.deriv is found once
+  fs::create_directory_symlink(dir / "elsewhere",
+                               dir / "linked");  // not followed: x.deriv is found once
   CHECK(relative(dc::cli::collect_inputs({dir.path().string()}), dir) ==
-        std::vector<std::string>{"D/b.deriv", "D/dangling.deriv", "D/elsewhere/x.deriv", "D/fifo.deriv",
-                                 "D/loop.deriv", "D/sub/a.deriv"});
+        std::vector<std::string>{"D/b.deriv", "D/dangling.deriv", "D/elsewhere/x.deriv",
+                                 "D/fifo.deriv", "D/loop.deriv", "D/sub/a.deriv"});
 }
 
 TEST_CASE("a file argument is kept as given, also when it does not exist", "[inputs]") {
@@ -57,7 +59,9 @@ TEST_CASE("a file argument is kept as given, also when it does not exist", "[inp
 
 TEST_CASE("a subdirectory that cannot be listed is an input with the reason", "[inputs]") {
   if (::geteuid() == 0) {
-    WARN("skipped: root lists directories without permission (tests/cli/inputs_cli_test.sh tests it with setpriv)");
+    WARN(
+        "skipped: root lists directories without permission (tests/cli/inputs_cli_test.sh tests it "
+        "with setpriv)");
     return;
   }
   TempDir dir;

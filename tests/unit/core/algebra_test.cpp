@@ -15,7 +15,8 @@ using GiNaC::ex;
 namespace {
 const Value one = alg::promote(Value::scalar(1));
 const Value minus_one = alg::promote(Value::scalar(-1));
-const Value qi = Value::quaternion(0, 1, 0, 0), qj = Value::quaternion(0, 0, 1, 0), qk = Value::quaternion(0, 0, 0, 1);
+const Value qi = Value::quaternion(0, 1, 0, 0), qj = Value::quaternion(0, 0, 1, 0),
+            qk = Value::quaternion(0, 0, 0, 1);
 Value mul(const Value& a, const Value& b) { return alg::hamilton(a, b); }
 }  // namespace
 
@@ -31,7 +32,8 @@ TEST_CASE("Hamilton basis: i^2 = j^2 = k^2 = ijk = -1, ij = k, ji = -k", "[algeb
   CHECK_FALSE(same(mul(qj, qi), qk));
 }
 
-TEST_CASE("active rotation: +90 degrees about z maps the x axis to the y axis", "[algebra][basis]") {
+TEST_CASE("active rotation: +90 degrees about z maps the x axis to the y axis",
+          "[algebra][basis]") {
   const ex h = GiNaC::sqrt(ex(2)) / 2;  // cos 45 = sin 45
   const Value q = Value::quaternion(h, 0, 0, h);
   Domain d;
@@ -49,7 +51,8 @@ TEST_CASE("cross product, skew matrix and dot product", "[algebra]") {
   CHECK(same(alg::cross(x, y), alg::neg(alg::cross(y, x))));
   CHECK(same(Value::scalar(alg::dot(x, alg::cross(x, y))), Value::scalar(0)));
   CHECK(same(alg::transpose(alg::skew(x)), alg::neg(alg::skew(x))));
-  CHECK(same(alg::matmul(alg::transpose(x), y), Value::scalar(alg::dot(x, y))));  // x^T y is a scalar
+  CHECK(
+      same(alg::matmul(alg::transpose(x), y), Value::scalar(alg::dot(x, y))));  // x^T y is a scalar
   SECTION("false twin: a flipped cross product sign") {
     CHECK_FALSE(same(alg::cross(x, y), alg::cross(y, x)));
   }
@@ -83,8 +86,9 @@ TEST_CASE("rules for pure quaternions (seed slides, slide 9)", "[algebra][slides
     const Value pz = alg::pure(z);
     CHECK(same(alg::add(mul(px, pz), mul(pz, px)), alg::zero(Type::quaternion())));
     const Value not_orthogonal = generic_vector("z");
-    CHECK_FALSE(same(alg::add(mul(px, alg::pure(not_orthogonal)), mul(alg::pure(not_orthogonal), px)),
-                     alg::zero(Type::quaternion())));
+    CHECK_FALSE(
+        same(alg::add(mul(px, alg::pure(not_orthogonal)), mul(alg::pure(not_orthogonal), px)),
+             alg::zero(Type::quaternion())));
   }
   SECTION("unit: x^2 = -1, x^3 = -x for |x| = 1") {
     const Value u = alg::pure(unit_vector("u"));
@@ -109,7 +113,8 @@ TEST_CASE("x x^T = S_x^2 + |x|^2 I3", "[algebra][slides]") {
   const ex n = alg::norm(x, d);
   const Value rhs = alg::add(alg::power(alg::skew(x), 2, d), alg::scale(n * n, alg::identity(3)));
   CHECK(same(alg::outer(x, x), rhs));
-  CHECK_FALSE(same(alg::outer(x, x), alg::sub(alg::power(alg::skew(x), 2, d), alg::scale(n * n, alg::identity(3)))));
+  CHECK_FALSE(same(alg::outer(x, x),
+                   alg::sub(alg::power(alg::skew(x), 2, d), alg::scale(n * n, alg::identity(3)))));
 }
 
 TEST_CASE("rotation matrix facts for general quaternions", "[algebra][rotation]") {
@@ -121,18 +126,22 @@ TEST_CASE("rotation matrix facts for general quaternions", "[algebra][rotation]"
   CHECK(same(R, alg::rotation_matrix(alg::neg(q), d)));
   CHECK(same(alg::matmul(alg::transpose(R), R), alg::identity(3)));
   CHECK(same(Value::scalar(alg::det(R)), Value::scalar(1)));
-  CHECK(same(alg::rotation_matrix(mul(g, h), d), alg::matmul(alg::rotation_matrix(g, d), alg::rotation_matrix(h, d))));
+  CHECK(same(alg::rotation_matrix(mul(g, h), d),
+             alg::matmul(alg::rotation_matrix(g, d), alg::rotation_matrix(h, d))));
   // the rotation matrix records its divisor |q|^2
   REQUIRE(nonzero_conditions(d).size() >= 1);
   SECTION("the slides' general form (q^2 - q.q) I3 + 2 q q^T + 2 q S_q, over |q|^2") {
     const Value v = alg::vec(q);
     const ex s = q.c[0];
-    const Value form = alg::divide(alg::add(alg::add(alg::scale(s * s - alg::dot(v, v), alg::identity(3)),
-                                                      alg::scale(2, alg::outer(v, v))),
-                                             alg::scale(2 * s, alg::skew(v))),
-                                    alg::norm2(q), d);
+    const Value form =
+        alg::divide(alg::add(alg::add(alg::scale(s * s - alg::dot(v, v), alg::identity(3)),
+                                      alg::scale(2, alg::outer(v, v))),
+                             alg::scale(2 * s, alg::skew(v))),
+                    alg::norm2(q), d);
     CHECK(same(R, form));
-    SECTION("false twin: the transposed rotation matrix") { CHECK_FALSE(same(alg::transpose(R), form)); }
+    SECTION("false twin: the transposed rotation matrix") {
+      CHECK_FALSE(same(alg::transpose(R), form));
+    }
   }
   SECTION("false twins: p q = q p for general quaternions; R(g h) = R(h) R(g)") {
     CHECK_FALSE(same(mul(g, h), mul(h, g)));

@@ -17,26 +17,32 @@ using GiNaC::symbol;
 namespace {
 
 TermPtr sym(const symbol& s) { return Term::make(Op::symbol, Type::scalar(), {}, s); }
-TermPtr op(Op o, std::vector<TermPtr> args) { return Term::make(o, Type::scalar(), std::move(args)); }
+TermPtr op(Op o, std::vector<TermPtr> args) {
+  return Term::make(o, Type::scalar(), std::move(args));
+}
 TermPtr square(TermPtr b) { return Term::make(Op::power, Type::scalar(), {std::move(b)}, 0, 2); }
 
 bool has(const std::vector<ex>& cs, const ex& c) {
-  return std::any_of(cs.begin(), cs.end(), [&](const ex& d) { return GiNaC::expand(d - c).is_zero(); });
+  return std::any_of(cs.begin(), cs.end(),
+                     [&](const ex& d) { return GiNaC::expand(d - c).is_zero(); });
 }
 
 bool same_list(const std::vector<ex>& a, const std::vector<ex>& b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](const ex& x, const ex& y) { return x.is_equal(y); });
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(),
+                                            [](const ex& x, const ex& y) { return x.is_equal(y); });
 }
 
 }  // namespace
 
-TEST_CASE("the conditions are the divisors' numerators, each once up to sign", "[core][conditions]") {
+TEST_CASE("the conditions are the divisors' numerators, each once up to sign",
+          "[core][conditions]") {
   symbol x("x"), y("y");
   Domain d;
-  d.require_nonzero((x * x - 1) / (y + 1));  // the numerator as written; y + 1 is a divisor of its own
-  d.require_nonzero(1 - x * x);              // the same condition, negated
-  d.require_nonzero(1 / x);                  // numerator 1: no condition
-  d.require_nonzero(GiNaC::sqrt(x) * y);     // GiNaC's numerator
+  d.require_nonzero((x * x - 1) /
+                    (y + 1));             // the numerator as written; y + 1 is a divisor of its own
+  d.require_nonzero(1 - x * x);           // the same condition, negated
+  d.require_nonzero(1 / x);               // numerator 1: no condition
+  d.require_nonzero(GiNaC::sqrt(x) * y);  // GiNaC's numerator
   const auto c = nonzero_conditions(d);
   REQUIRE(c.size() == 2);
   CHECK(has(c, x * x - 1));
@@ -58,11 +64,14 @@ TEST_CASE("a proposal that multiplies back splits the condition", "[core][condit
   // GiNaC's factor() splits sqrt(1 - x^2) as I sqrt(x - 1) sqrt(x + 1), which is no identity
   // on every branch; its square is, and that is enough for the conditions
   const ex s = GiNaC::sqrt(1 - x * x);
-  const auto branches = split_conditions({s}, {Factoring{{GiNaC::I, 1}, {x - 1, numeric(1, 2)}, {x + 1, numeric(1, 2)}}});
+  const auto branches = split_conditions(
+      {s}, {Factoring{{GiNaC::I, 1}, {x - 1, numeric(1, 2)}, {x + 1, numeric(1, 2)}}});
   CHECK(branches.size() == 2);
   CHECK(has(branches, x - 1));
   CHECK(has(branches, x + 1));
-  CHECK(same_list(split_conditions({s}, {Factoring{{x - 1, numeric(1, 2)}, {x + 1, numeric(1, 2)}}}), {s}));  // -1 lost
+  CHECK(
+      same_list(split_conditions({s}, {Factoring{{x - 1, numeric(1, 2)}, {x + 1, numeric(1, 2)}}}),
+                {s}));  // -1 lost
   // no proposal, or one for another condition: kept whole
   CHECK(same_list(split_conditions({c, r}, {std::nullopt}), {c, r}));
 }
@@ -71,12 +80,12 @@ TEST_CASE("a wrong proposal leaves the condition whole", "[core][conditions]") {
   symbol x("x"), y("y");
   const ex c = GiNaC::expand(2 * GiNaC::pow(x - 1, 2) * (x + y));
   const std::vector<Factoring> wrong{
-      {{2, 1}, {x - 1, 2}},                 // a factor dropped: x + y != 0 would be lost
-      {{2, 1}, {x - 1, 1}, {x + y, 1}},     // a wrong multiplicity
-      {{2, 1}, {x - 1, 3}, {x + y, 1}},     // another
-      {{2, 1}, {x - 1, 2}, {x - y, 1}},     // a non-factor in place of a factor
-      {{1, 1}, {x - 1, 2}, {x + y, 1}},     // the wrong constant
-      {{2, 1}, {x - 1, 2}, {x + y, 1}, {y, 0}},      // an extra factor, with exponent 0
+      {{2, 1}, {x - 1, 2}},                           // a factor dropped: x + y != 0 would be lost
+      {{2, 1}, {x - 1, 1}, {x + y, 1}},               // a wrong multiplicity
+      {{2, 1}, {x - 1, 3}, {x + y, 1}},               // another
+      {{2, 1}, {x - 1, 2}, {x - y, 1}},               // a non-factor in place of a factor
+      {{1, 1}, {x - 1, 2}, {x + y, 1}},               // the wrong constant
+      {{2, 1}, {x - 1, 2}, {x + y, 1}, {y, 0}},       // an extra factor, with exponent 0
       {{2, 1}, {x - 1, 4}, {x + y, 1}, {x - 1, -2}},  // a negative exponent
       {{2, 1}, {x - 1, 2}, {x + y, numeric(1, 2)}},   // a root of a factor
       {{4, numeric(1, 2)}, {x - 1, 2}, {x + y, 1}, {y, numeric(1, 8)}},  // past square roots

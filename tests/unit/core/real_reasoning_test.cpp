@@ -21,7 +21,9 @@ using R = Premise::Relation;
 
 TermPtr sym(const symbol& s) { return Term::make(Op::symbol, Type::scalar(), {}, s); }
 TermPtr num(int n) { return Term::make(Op::number, Type::scalar(), {}, n); }
-TermPtr op(Op o, std::vector<TermPtr> args) { return Term::make(o, Type::scalar(), std::move(args)); }
+TermPtr op(Op o, std::vector<TermPtr> args) {
+  return Term::make(o, Type::scalar(), std::move(args));
+}
 TermPtr square(const symbol& s) { return Term::make(Op::power, Type::scalar(), {sym(s)}, 0, 2); }
 
 ZeroProof ideal(std::vector<ex> cofactors) {
@@ -42,7 +44,8 @@ ZeroProof squares(std::vector<std::pair<ex, ex>> terms, std::size_t which, int s
 
 }  // namespace
 
-TEST_CASE("a premise x != 0 is the generator 1 - t x of its own setting: cancellation", "[core][real]") {
+TEST_CASE("a premise x != 0 is the generator 1 - t x of its own setting: cancellation",
+          "[core][real]") {
   symbol x("x"), y("y"), z("z");
   // y = z under h: x y = x z and nz: x != 0
   const PremiseTerm h{"h", R::eq, op(Op::scale, {sym(x), sym(y)}), op(Op::scale, {sym(x), sym(z)})};
@@ -80,7 +83,8 @@ TEST_CASE("a vector premise v != 0 says its squared norm is not zero", "[core][r
   CHECK(GiNaC::expand(g - (1 - t * (a * a + b * b + c * c))).is_zero());
 }
 
-TEST_CASE("squares: x^2 + y^2 = 0 gives x = 0, and forged sums of squares are refused", "[core][real][squares]") {
+TEST_CASE("squares: x^2 + y^2 = 0 gives x = 0, and forged sums of squares are refused",
+          "[core][real][squares]") {
   symbol x("x"), y("y");
   const PremiseTerm zero{"zero", R::eq, op(Op::add, {square(x), square(y)}), num(0)};
   const Statement st = state(sym(x), num(0), {zero}, {});
@@ -89,11 +93,11 @@ TEST_CASE("squares: x^2 + y^2 = 0 gives x = 0, and forged sums of squares are re
   const auto proved = prove_under_premises(s, {squares({{1, x}, {1, y}}, 0)});
   REQUIRE(proved);
   CHECK(proved->hypotheses() == std::vector<std::string>{"zero"});
-  CHECK(prove_under_premises(s, {squares({{1, -x}, {1, y}}, 0)}));        // -x vanishes with x
-  CHECK_FALSE(prove_under_premises(s, {squares({{2, x}, {1, y}}, 0)}));   // a wrong coefficient
-  CHECK_FALSE(prove_under_premises(s, {squares({{1, x}}, 0)}));           // a missing term
-  CHECK_FALSE(prove_under_premises(s, {squares({{1, x}, {1, y}}, 1)}));   // the wrong square
-  CHECK_FALSE(prove_under_premises(s, {squares({{1, x}, {1, y}}, 2)}));   // no such square
+  CHECK(prove_under_premises(s, {squares({{1, -x}, {1, y}}, 0)}));       // -x vanishes with x
+  CHECK_FALSE(prove_under_premises(s, {squares({{2, x}, {1, y}}, 0)}));  // a wrong coefficient
+  CHECK_FALSE(prove_under_premises(s, {squares({{1, x}}, 0)}));          // a missing term
+  CHECK_FALSE(prove_under_premises(s, {squares({{1, x}, {1, y}}, 1)}));  // the wrong square
+  CHECK_FALSE(prove_under_premises(s, {squares({{1, x}, {1, y}}, 2)}));  // no such square
   ZeroProof no_sub = squares({{1, x}, {1, y}}, 0);
   no_sub.sub = nullptr;
   CHECK_FALSE(prove_under_premises(s, {no_sub}));
@@ -104,7 +108,8 @@ TEST_CASE("squares: x^2 + y^2 = 0 gives x = 0, and forged sums of squares are re
   CHECK_FALSE(prove_under_premises(bare, {unsupported}));
 }
 
-TEST_CASE("squares: a negative coefficient or a non-real square is refused", "[core][real][squares]") {
+TEST_CASE("squares: a negative coefficient or a non-real square is refused",
+          "[core][real][squares]") {
   symbol x("x"), y("y");
   // x^2 - y^2 = 0 is x^2 + (-1) y^2: true at x = y = 1, where x != 0
   const PremiseTerm diff{"diff", R::eq, op(Op::sub, {square(x), square(y)}), num(0)};
@@ -115,7 +120,8 @@ TEST_CASE("squares: a negative coefficient or a non-real square is refused", "[c
   CHECK_FALSE(prove_under_premises(s, {squares({{1, x}, {1, GiNaC::I * y}}, 0)}));
 }
 
-TEST_CASE("prove_order: 2 x y <= x^2 + y^2 by (x - y)^2, and forged certificates are refused", "[core][real][order]") {
+TEST_CASE("prove_order: 2 x y <= x^2 + y^2 by (x - y)^2, and forged certificates are refused",
+          "[core][real][order]") {
   symbol x("x"), y("y");
   const TermPtr lhs = op(Op::scale, {num(2), op(Op::scale, {sym(x), sym(y)})});
   const TermPtr rhs = op(Op::add, {square(x), square(y)});
@@ -131,18 +137,19 @@ TEST_CASE("prove_order: 2 x y <= x^2 + y^2 by (x - y)^2, and forged certificates
   REQUIRE(proved);
   CHECK(proved->statement().relation() == R::le);
   CHECK(proved->lhs_term() == lhs);
-  CHECK_FALSE(prove_order(s, certificate(2, x - y)));   // a wrong coefficient
-  CHECK_FALSE(prove_order(s, certificate(1, x)));       // a missing term
-  OrderCertificate negative = certificate(1, x - y);  // (x - y)^2 - y^2 + y^2: right, but a weight < 0
+  CHECK_FALSE(prove_order(s, certificate(2, x - y)));  // a wrong coefficient
+  CHECK_FALSE(prove_order(s, certificate(1, x)));      // a missing term
+  OrderCertificate negative =
+      certificate(1, x - y);  // (x - y)^2 - y^2 + y^2: right, but a weight < 0
   negative.terms.push_back({-1, y, -1});
   negative.terms.push_back({1, y, -1});
   CHECK_FALSE(prove_order(s, negative));
-  OrderCertificate complex = certificate(1, x - y);   // (x - y)^2 + (i y)^2 + y^2: a non-real square
+  OrderCertificate complex = certificate(1, x - y);  // (x - y)^2 + (i y)^2 + y^2: a non-real square
   complex.terms.push_back({1, GiNaC::I * y, -1});
   complex.terms.push_back({1, y, -1});
   CHECK_FALSE(prove_order(s, complex));
   OrderCertificate bad_factor = certificate(1, x - y);
-  bad_factor.terms[0].factor = 5;                       // no such non-negative factor
+  bad_factor.terms[0].factor = 5;  // no such non-negative factor
   CHECK_FALSE(prove_order(s, bad_factor));
   // the same certificate does not prove the strict relation: no positive constant
   const Statement strict = state_order(lhs, R::lt, rhs, {}, {});
@@ -152,7 +159,8 @@ TEST_CASE("prove_order: 2 x y <= x^2 + y^2 by (x - y)^2, and forged certificates
   CHECK_FALSE(prove_equal(st));
 }
 
-TEST_CASE("prove_order: a strict premise times a positive constant makes a strict inequality", "[core][real][order]") {
+TEST_CASE("prove_order: a strict premise times a positive constant makes a strict inequality",
+          "[core][real][order]") {
   symbol x("x");
   const PremiseTerm pos{"pos", R::gt, sym(x), num(0)};
   const PremiseTerm nonneg{"nonneg", R::ge, sym(x), num(0)};
@@ -176,7 +184,8 @@ TEST_CASE("prove_order: a strict premise times a positive constant makes a stric
   CHECK_FALSE(prove_order(make_setting(weak, {0}), premise_only));
 }
 
-TEST_CASE("prove_by_cases: two cases that cover every real t, of this very statement", "[core][real][cases]") {
+TEST_CASE("prove_by_cases: two cases that cover every real t, of this very statement",
+          "[core][real][cases]") {
   symbol x("x"), t("t");
   const TermPtr side = op(Op::add, {sym(x), num(1)});
   const PremiseTerm given{"given", R::ge, sym(x), num(0)};
@@ -207,7 +216,8 @@ TEST_CASE("prove_by_cases: two cases that cover every real t, of this very state
 
 // An inequality is not an equation: citing 2 x y <= x^2 + y^2 as an instance would let a step
 // replace 2 x y by x^2 + y^2 anywhere (and so "prove" 2 x y = x^2 + y^2). instantiate refuses it.
-TEST_CASE("instantiate refuses a proved inequality as the claim cited", "[core][real][order][instance]") {
+TEST_CASE("instantiate refuses a proved inequality as the claim cited",
+          "[core][real][order][instance]") {
   symbol x("x"), y("y");
   const TermPtr lhs = op(Op::scale, {num(2), op(Op::scale, {sym(x), sym(y)})});
   const TermPtr rhs = op(Op::add, {square(x), square(y)});

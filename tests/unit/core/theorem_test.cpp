@@ -14,15 +14,21 @@ namespace {
 
 TermPtr sym(const symbol& s) { return Term::make(Op::symbol, Type::scalar(), {}, s); }
 TermPtr num(int n) { return Term::make(Op::number, Type::scalar(), {}, n); }
-TermPtr op(Op o, std::vector<TermPtr> args) { return Term::make(o, Type::scalar(), std::move(args)); }
-TermPtr pow(TermPtr b, long n) { return Term::make(Op::power, Type::scalar(), {std::move(b)}, 0, n); }
+TermPtr op(Op o, std::vector<TermPtr> args) {
+  return Term::make(o, Type::scalar(), std::move(args));
+}
+TermPtr pow(TermPtr b, long n) {
+  return Term::make(Op::power, Type::scalar(), {std::move(b)}, 0, n);
+}
 
 }  // namespace
 
-TEST_CASE("prove_equal evaluates the terms itself and records the divisors as conditions", "[core][theorem]") {
+TEST_CASE("prove_equal evaluates the terms itself and records the divisors as conditions",
+          "[core][theorem]") {
   symbol x("x"), y("y");
   // (x^2 - y^2) / (x - y) = x + y where x - y != 0
-  const TermPtr lhs = op(Op::div, {op(Op::sub, {pow(sym(x), 2), pow(sym(y), 2)}), op(Op::sub, {sym(x), sym(y)})});
+  const TermPtr lhs =
+      op(Op::div, {op(Op::sub, {pow(sym(x), 2), pow(sym(y), 2)}), op(Op::sub, {sym(x), sym(y)})});
   const TermPtr rhs = op(Op::add, {sym(x), sym(y)});
   const auto t = prove_equal(lhs, rhs);
   REQUIRE(t);
@@ -30,7 +36,8 @@ TEST_CASE("prove_equal evaluates the terms itself and records the divisors as co
   CHECK(t->rhs_term() == rhs);
   CHECK((t->lhs().s() - (x * x - y * y) / (x - y)).is_zero());  // the core's own evaluation
   REQUIRE(t->nonzero().size() == 1);
-  const bool same_up_to_sign = (t->nonzero()[0] - (x - y)).expand().is_zero() || (t->nonzero()[0] + (x - y)).expand().is_zero();
+  const bool same_up_to_sign = (t->nonzero()[0] - (x - y)).expand().is_zero() ||
+                               (t->nonzero()[0] + (x - y)).expand().is_zero();
   CHECK(same_up_to_sign);
   CHECK_FALSE(prove_equal(lhs, op(Op::sub, {sym(x), sym(y)})));
 }
@@ -40,7 +47,8 @@ TEST_CASE("prove_equal refuses sides of different shapes", "[core][theorem]") {
   CHECK_FALSE(prove_equal(num(0), v));
 }
 
-TEST_CASE("a statement's evaluation errors are the evaluator's, with their kind", "[core][theorem]") {
+TEST_CASE("a statement's evaluation errors are the evaluator's, with their kind",
+          "[core][theorem]") {
   const TermPtr root = op(Op::sqrt, {num(-1)});
   try {
     (void)state(root, root, {}, {});
@@ -56,12 +64,14 @@ TEST_CASE("a statement's evaluation errors are the evaluator's, with their kind"
   }
 }
 
-TEST_CASE("prove_under_premises checks every kind of certificate and refuses forged ones", "[core][theorem][premises]") {
+TEST_CASE("prove_under_premises checks every kind of certificate and refuses forged ones",
+          "[core][theorem][premises]") {
   symbol a("a"), b("b"), c("c"), lam("lam");
   using R = Premise::Relation;
   const PremiseTerm unit{"unit", R::eq, op(Op::add, {pow(sym(a), 2), pow(sym(b), 2)}), num(1)};
   // a^2 c + b^2 c = c under a^2 + b^2 = 1
-  const TermPtr lhs = op(Op::add, {op(Op::scale, {pow(sym(a), 2), sym(c)}), op(Op::scale, {pow(sym(b), 2), sym(c)})});
+  const TermPtr lhs = op(
+      Op::add, {op(Op::scale, {pow(sym(a), 2), sym(c)}), op(Op::scale, {pow(sym(b), 2), sym(c)})});
   const Statement st = state(lhs, sym(c), {unit}, {});
   const Setting s = make_setting(st, {0});
   REQUIRE(s.generators().size() == 1);
@@ -108,11 +118,13 @@ TEST_CASE("prove_under_premises checks every kind of certificate and refuses for
     const Setting s3 = make_setting(st2, {});
     ZeroProof unsupported = sign;
     unsupported.t = s3.nonnegative_variables()[0];
-    CHECK_FALSE(prove_under_premises(s3, {unsupported}));  // without lam >= 0, u = lam is not known >= 0
+    CHECK_FALSE(
+        prove_under_premises(s3, {unsupported}));  // without lam >= 0, u = lam is not known >= 0
   }
 }
 
-TEST_CASE("discharge returns a new theorem that records the discharge, only for its own statement", "[core][theorem][discharge]") {
+TEST_CASE("discharge returns a new theorem that records the discharge, only for its own statement",
+          "[core][theorem][discharge]") {
   symbol x("x");
   using R = Premise::Relation;
   // x / x = 1 where x != 0; the premise x > 0 implies it

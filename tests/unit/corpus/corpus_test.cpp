@@ -36,7 +36,8 @@ TEST_CASE("every corpus file meets its expectations, with twins", "[corpus]") {
       if (b.expect == dc::syntax::Expectation::refuted) {
         bool exact = false;
         for (const auto& s : b.steps)
-          if (s.verdict() == Verdict::refuted && s.counterexample && s.counterexample->exact) exact = true;
+          if (s.verdict() == Verdict::refuted && s.counterexample && s.counterexample->exact)
+            exact = true;
         CHECK(exact);  // twins are refuted at exact points
         continue;
       }

@@ -49,14 +49,18 @@ const dc::syntax::Expand* the_expand(const Parsed& p) {
 
 bool has_block(const Parsed& p, const std::string& name) {
   for (const auto& item : p.file.items)
-    if (const auto* b = std::get_if<dc::syntax::Block>(&item); b && b->name.text == name) return true;
+    if (const auto* b = std::get_if<dc::syntax::Block>(&item); b && b->name.text == name)
+      return true;
   return false;
 }
 
 }  // namespace
 
-TEST_CASE("the parser reads an expand block: name, title, expression and target", "[expand][syntax]") {
-  const auto p = parse(kHead + "expand qpq \"slide $R(q)$\":\n  q*pure(p)*conj(q) towards matrix_of p  # a comment\nend\n");
+TEST_CASE("the parser reads an expand block: name, title, expression and target",
+          "[expand][syntax]") {
+  const auto p = parse(
+      kHead +
+      "expand qpq \"slide $R(q)$\":\n  q*pure(p)*conj(q) towards matrix_of p  # a comment\nend\n");
   CHECK(p->sink.all().empty());
   const auto* x = the_expand(*p);
   REQUIRE(x);
@@ -75,13 +79,14 @@ TEST_CASE("the parser reads an expand block: name, title, expression and target"
   CHECK(q->sink.all().empty());
 }
 
-TEST_CASE("a malformed expand block is reported at file:line:col, and what follows is still read", "[expand][syntax]") {
+TEST_CASE("a malformed expand block is reported at file:line:col, and what follows is still read",
+          "[expand][syntax]") {
   auto first_error = [](const std::string& body) {
     const auto p = parse(kHead + body + "claim after:\n  q0 = q0\nend\n");
     INFO(body);
     CHECK(has_block(*p, "after"));  // recovery: the next statement is read
     const auto* x = the_expand(*p);
-    CHECK((x && x->has_errors));    // the block stays, not expanded
+    CHECK((x && x->has_errors));  // the block stays, not expanded
     const auto e = errors(*p);
     REQUIRE_FALSE(e.empty());
     return e.front();
@@ -91,12 +96,17 @@ TEST_CASE("a malformed expand block is reported at file:line:col, and what follo
   CHECK(first_error("expand e: pure(v)*pure(p)\nend\n") ==
         "b.deriv:5:11: error: the expression of an expand block goes on a line of its own [E101]");
   CHECK(first_error("expand e\n  q*q\nend\n") ==
-        "b.deriv:5:9: error: expected ':' after the expand block's name and title, found end of line [E101]");
+        "b.deriv:5:9: error: expected ':' after the expand block's name and title, found end of "
+        "line [E101]");
   CHECK(first_error("expand e:\n  q*q\n  q*q\nend\n") ==
-        "b.deriv:7:3: error: expected 'end' (an expand block holds one expression), found 'q' [E101]");
-  CHECK(first_error("expand e:\nend\n") == "b.deriv:6:1: error: expected the expression to expand, found 'end' [E101]");
-  CHECK(first_error("expand e:\n  q*q\n") == "b.deriv:5:8: error: expand block 'e' is not closed [E102]");
-  CHECK(first_error("expand e:\n  q*(q\nend\n").find("b.deriv:7:1: error: expected ')' to close the bracket") == 0);
+        "b.deriv:7:3: error: expected 'end' (an expand block holds one expression), found 'q' "
+        "[E101]");
+  CHECK(first_error("expand e:\nend\n") ==
+        "b.deriv:6:1: error: expected the expression to expand, found 'end' [E101]");
+  CHECK(first_error("expand e:\n  q*q\n") ==
+        "b.deriv:5:8: error: expand block 'e' is not closed [E102]");
+  CHECK(first_error("expand e:\n  q*(q\nend\n")
+            .find("b.deriv:7:1: error: expected ')' to close the bracket") == 0);
 }
 
 TEST_CASE("expand is a keyword: it cannot name anything", "[expand][syntax]") {
@@ -105,8 +115,10 @@ TEST_CASE("expand is a keyword: it cannot name anything", "[expand][syntax]") {
   CHECK(errors(*p).front().find("[E210]") != std::string::npos);
 }
 
-TEST_CASE("an expand block is one derivation, checked once, reported at the block", "[expand][blocks]") {
-  const std::string text = kHead + "assume unit: norm2(q) = 1\n\nexpand e \"q conj(q)\":\n  q*conj(q)\nend\n";
+TEST_CASE("an expand block is one derivation, checked once, reported at the block",
+          "[expand][blocks]") {
+  const std::string text =
+      kHead + "assume unit: norm2(q) = 1\n\nexpand e \"q conj(q)\":\n  q*conj(q)\nend\n";
   const auto r = dc::check::check_source("b.deriv", text, CheckOptions{});
   for (const auto& d : r.rendered_diagnostics) INFO(d);
   REQUIRE_FALSE(r.bad_input);
@@ -121,7 +133,8 @@ TEST_CASE("an expand block is one derivation, checked once, reported at the bloc
     CHECK(s.line == 8);  // every step at the block's expression
     CHECK(s.column == 3);
   }
-  CHECK(b.steps.front().lhs_text == "q*conj(q)");  // the generated steps as printed, not the block's source
+  CHECK(b.steps.front().lhs_text ==
+        "q*conj(q)");  // the generated steps as printed, not the block's source
   CHECK(b.steps.front().rhs_text == "(q0, v)*(q0, -v)");
   CHECK(b.steps.back().rhs_text == "(1, 0)");
   CHECK(b.steps.back().cited == std::vector<std::string>{"unit"});
@@ -132,28 +145,34 @@ TEST_CASE("an expand block is one derivation, checked once, reported at the bloc
   CHECK(cb.steps.size() == b.steps.size());
 }
 
-TEST_CASE("an expression the rules do not cover is E310 at the expression; the block stays, not checked", "[expand][errors]") {
+TEST_CASE(
+    "an expression the rules do not cover is E310 at the expression; the block stays, not checked",
+    "[expand][errors]") {
   const std::string text = kHead + "\nexpand e:\n  g*pure(p)\nend\nclaim after:\n  q0 = q0\nend\n";
   const auto r = dc::check::check_source("b.deriv", text, CheckOptions{});
   CHECK(r.bad_input);
   REQUIRE(r.diagnostics.size() == 1);
   CHECK(r.diagnostics[0].code == dc::diag::Code::cannot_expand);
-  CHECK(r.rendered_diagnostics[0].find("b.deriv:7:3: error: cannot expand: cannot unfold the quaternion 'g'") == 0);
+  CHECK(r.rendered_diagnostics[0].find(
+            "b.deriv:7:3: error: cannot expand: cannot unfold the quaternion 'g'") == 0);
   CHECK(r.rendered_diagnostics[0].find("[E310]") != std::string::npos);
   REQUIRE(r.blocks.size() == 2);
   CHECK_FALSE(r.blocks[0].well_typed);
   CHECK(r.blocks[1].met);  // the rest of the file is checked
   // a type error in the expression is sema's, reported once, and not E310
-  const auto t = dc::check::check_source("b.deriv", kHead + "expand e:\n  q*pure(q0)\nend\n", CheckOptions{});
+  const auto t =
+      dc::check::check_source("b.deriv", kHead + "expand e:\n  q*pure(q0)\nend\n", CheckOptions{});
   REQUIRE(t.diagnostics.size() == 1);
   CHECK(t.diagnostics[0].code == dc::diag::Code::shape_mismatch);
   // the name is taken like a derivation's
-  const auto d = dc::check::check_source("b.deriv", kHead + "expand e:\n  q*q\nend\nclaim e:\n  q0 = q0\nend\n", CheckOptions{});
+  const auto d = dc::check::check_source(
+      "b.deriv", kHead + "expand e:\n  q*q\nend\nclaim e:\n  q0 = q0\nend\n", CheckOptions{});
   CHECK(d.bad_input);
   CHECK(d.rendered_diagnostics.at(0).find("[E202]") != std::string::npos);
 }
 
-TEST_CASE("without an expander, sema refuses an expand block (E310) rather than skipping it", "[expand][errors]") {
+TEST_CASE("without an expander, sema refuses an expand block (E310) rather than skipping it",
+          "[expand][errors]") {
   const auto p = parse(kHead + "expand e:\n  q*q\nend\n");
   dc::diag::Sink sink;
   const auto prog = dc::sema::elaborate(p->file, p->src, sink);
@@ -163,7 +182,8 @@ TEST_CASE("without an expander, sema refuses an expand block (E310) rather than 
   CHECK_FALSE(prog.blocks[0].well_typed);
   // with it, the same program has the derivation
   dc::diag::Sink sink2;
-  const auto prog2 = dc::sema::elaborate(p->file, p->src, sink2, dc::sema::TexTrust::untrusted, &dc::expand::block_expander());
+  const auto prog2 = dc::sema::elaborate(p->file, p->src, sink2, dc::sema::TexTrust::untrusted,
+                                         &dc::expand::block_expander());
   CHECK_FALSE(sink2.has_errors());
   REQUIRE(prog2.blocks.size() == 1);
   CHECK(prog2.blocks[0].well_typed);

@@ -46,7 +46,9 @@ std::string normal(const std::string& expr, const std::string& target = {}) {
 
 // The claim `lhs = rhs` in the header's declarations, as the checker sees it.
 Verdict verdict_of(const std::string& lhs, const std::string& rhs, const std::string& cite = {}) {
-  const auto r = dc::check::check_source("rule.deriv", kHeader + "claim rule:\n  " + lhs + " = " + rhs + cite + "\nend\n", CheckOptions{});
+  const auto r = dc::check::check_source(
+      "rule.deriv", kHeader + "claim rule:\n  " + lhs + " = " + rhs + cite + "\nend\n",
+      CheckOptions{});
   REQUIRE_FALSE(r.bad_input);
   REQUIRE(r.blocks.size() == 2);
   REQUIRE(r.blocks[1].steps.size() == 1);
@@ -55,7 +57,8 @@ Verdict verdict_of(const std::string& lhs, const std::string& rhs, const std::st
 
 // Every step of the block of a checked file, evaluated in components at random integer points
 // (independently of the checker's proof): both sides agree exactly.
-void agree_at_random_points(const dc::check::FileResult& r, const std::string& block, unsigned points = 5) {
+void agree_at_random_points(const dc::check::FileResult& r, const std::string& block,
+                            unsigned points = 5) {
   REQUIRE(r.parsed);
   const auto& prog = r.parsed->program;
   std::mt19937 rng(20);
@@ -87,14 +90,19 @@ void rule(const std::string& input, const std::string& expected, const std::stri
   const std::string got = normal(input, target);
   CHECK(got == expected);
   CHECK(verdict_of(input, got) == Verdict::proved);
-  agree_at_random_points(dc::check::check_source("rule.deriv", kHeader + "claim rule:\n  " + input + " = " + got + "\nend\n",
-                                                 CheckOptions{}),
-                         "rule");
+  agree_at_random_points(
+      dc::check::check_source("rule.deriv",
+                              kHeader + "claim rule:\n  " + input + " = " + got + "\nend\n",
+                              CheckOptions{}),
+      "rule");
 }
 
-std::string reprint(const std::string& text) { return dc::expand::print_expr(*dc::expand::parse_expression(text)); }
+std::string reprint(const std::string& text) {
+  return dc::expand::print_expr(*dc::expand::parse_expression(text));
+}
 
-dc::expand::Outcome expand(const std::string& file, const std::string& expr, const std::string& target) {
+dc::expand::Outcome expand(const std::string& file, const std::string& expr,
+                           const std::string& target) {
   // the path relative to the source tree, so the output does not depend on the checkout
   const std::string text = dc::test::read_text(dc::test::source_dir() / file);
   return dc::expand::expand_in_file(file, text, {expr, target, "", "", "0.1.0"}, CheckOptions{});
@@ -102,18 +110,41 @@ dc::expand::Outcome expand(const std::string& file, const std::string& expr, con
 
 }  // namespace
 
-TEST_CASE("printer: print, parse, print is a fixed point with minimal parentheses", "[expand][print]") {
-  for (const std::string s :
-       {"a + b*c", "a - (b + c)", "(a + b)*c", "-a*b", "-(a*b)", "a*(-b)", "a^2", "(-a)^2", "-a^2", "x^T", "(x*y^T)^T",
-        "S(x)^2", "a/b*c", "a/(b*c)", "1/2*a", "|x|^2", "(q0, w)*(0, p)*(q0, -w)", "(0, (q0^2*I3 + 2*q0*S(w))*p)",
-        "dot(x, cross(y, z))", "a^-1", "[a, b, 0]", "[[1, 0, 0], [0, 1, 0], [0, 0, 1]]", "a - b - c", "a - (b - c)",
-        "q*pure(p)*conj(q)", "(q0*(q0*p - cross(p, w)) + dot(p, w)*w)"}) {
+TEST_CASE("printer: print, parse, print is a fixed point with minimal parentheses",
+          "[expand][print]") {
+  for (const std::string s : {"a + b*c",
+                              "a - (b + c)",
+                              "(a + b)*c",
+                              "-a*b",
+                              "-(a*b)",
+                              "a*(-b)",
+                              "a^2",
+                              "(-a)^2",
+                              "-a^2",
+                              "x^T",
+                              "(x*y^T)^T",
+                              "S(x)^2",
+                              "a/b*c",
+                              "a/(b*c)",
+                              "1/2*a",
+                              "|x|^2",
+                              "(q0, w)*(0, p)*(q0, -w)",
+                              "(0, (q0^2*I3 + 2*q0*S(w))*p)",
+                              "dot(x, cross(y, z))",
+                              "a^-1",
+                              "[a, b, 0]",
+                              "[[1, 0, 0], [0, 1, 0], [0, 0, 1]]",
+                              "a - b - c",
+                              "a - (b - c)",
+                              "q*pure(p)*conj(q)",
+                              "(q0*(q0*p - cross(p, w)) + dot(p, w)*w)"}) {
     INFO(s);
     const std::string once = reprint(s);
     CHECK(reprint(once) == once);
     CHECK(once == s);
   }
-  CHECK(reprint("((a)) + ((b*c))") == "((a)) + ((b*c))");  // grouping parentheses are kept as written
+  CHECK(reprint("((a)) + ((b*c))") ==
+        "((a)) + ((b*c))");  // grouping parentheses are kept as written
 }
 
 TEST_CASE("rules: linearity of dot and cross", "[expand][rules]") {
@@ -147,21 +178,23 @@ TEST_CASE("rules: a x (b x c) = b(a.c) - c(a.b)", "[expand][rules]") {
   rule("cross(x, cross(p, y))", "-cross(x, cross(y, p))", "p");
 }
 
-TEST_CASE("rules: the matrix form, collect, x x^T and |q| = 1, each step checked", "[expand][rules]") {
+TEST_CASE("rules: the matrix form, collect, x x^T and |q| = 1, each step checked",
+          "[expand][rules]") {
   // small products exercising each rule; the checker must prove every generated step
   const std::string file = kHeader + "assume unit: norm2(q) = 1\nassume unit_x: norm2(x) = 1\n";
-  for (const auto& [expr, target] : std::vector<std::pair<std::string, std::string>>{
-           {"pure(x)*pure(p)", "p"},
-           {"pure(p)*pure(x)", "p"},
-           {"q*pure(p)", "p"},
-           {"pure(x)*pure(p)*pure(x)", "p"},
-           {"pure(x)*pure(p)*pure(x)", ""},
-           {"q*pure(p)*conj(q)", "p"},
-           {"q*conj(q)", ""},
-           {"(a, x)*(b, y)", ""},
-           {"pure(x)*pure(y)*pure(z)", ""}}) {
+  for (const auto& [expr, target] :
+       std::vector<std::pair<std::string, std::string>>{{"pure(x)*pure(p)", "p"},
+                                                        {"pure(p)*pure(x)", "p"},
+                                                        {"q*pure(p)", "p"},
+                                                        {"pure(x)*pure(p)*pure(x)", "p"},
+                                                        {"pure(x)*pure(p)*pure(x)", ""},
+                                                        {"q*pure(p)*conj(q)", "p"},
+                                                        {"q*conj(q)", ""},
+                                                        {"(a, x)*(b, y)", ""},
+                                                        {"pure(x)*pure(y)*pure(z)", ""}}) {
     INFO(expr << " towards '" << target << "'");
-    const auto out = dc::expand::expand_in_file("rules.deriv", file, {expr, target, "", "", ""}, CheckOptions{});
+    const auto out =
+        dc::expand::expand_in_file("rules.deriv", file, {expr, target, "", "", ""}, CheckOptions{});
     INFO(out.block);
     CHECK(out.proved);
     CHECK(out.result().steps.size() >= 2);
@@ -178,7 +211,8 @@ TEST_CASE("rules: x x^T = S_x^2 + |x|^2 I3 and |q| = 1 are cited where used", "[
 
 TEST_CASE("rules: |q| = 1 as s^2 + |w|^2 = 1 on the scalar part", "[expand][rules]") {
   const std::string file = kHeader + "assume unit: norm2(q) = 1\n";
-  const auto out = dc::expand::expand_in_file("unit.deriv", file, {"q*conj(q)", "", "", "", ""}, CheckOptions{});
+  const auto out =
+      dc::expand::expand_in_file("unit.deriv", file, {"q*conj(q)", "", "", "", ""}, CheckOptions{});
   INFO(out.block);
   CHECK(out.proved);
   CHECK(out.block.find("= (1, 0) by unit") != std::string::npos);
@@ -205,7 +239,8 @@ TEST_CASE("golden: expand the reflection n p n", "[expand][golden]") {
 }
 
 TEST_CASE("golden: expand two reflections m n p n m towards matrix_of p", "[expand][golden]") {
-  const auto out = expand("derivations/reflections.deriv", "pure(m)*pure(n)*pure(p)*pure(n)*pure(m)", "p");
+  const auto out =
+      expand("derivations/reflections.deriv", "pure(m)*pure(n)*pure(p)*pure(n)*pure(m)", "p");
   INFO(out.block);
   CHECK(out.proved);
   agree_at_random_points(out.checked, out.name, 2);
@@ -213,7 +248,8 @@ TEST_CASE("golden: expand two reflections m n p n m towards matrix_of p", "[expa
   dc::test::check_golden("tests/golden/expand/two_reflections.tex", out.latex);
 }
 
-TEST_CASE("a wrong rule a x b -> b x a injected into a generated derivation is refuted", "[expand][soundness]") {
+TEST_CASE("a wrong rule a x b -> b x a injected into a generated derivation is refuted",
+          "[expand][soundness]") {
   const std::string file = "derivations/rotation_unit.deriv";
   const std::string text = dc::test::read_text(dc::test::source_dir() / file);
   const auto out = expand(file, "q*pure(p)*conj(q)", "p");
@@ -238,33 +274,41 @@ TEST_CASE("a wrong rule a x b -> b x a injected into a generated derivation is r
   REQUIRE(at2 != std::string::npos);
   block2.replace(at2, m.size(), "(0, (q0^2*I3 - q0*S(v) + v*v^T + q0*S(v) + S(v)^2)*p)");
   const auto r2 = dc::check::check_source(file, text + "\n" + block2, CheckOptions{});
-  CHECK(std::any_of(r2.blocks.back().steps.begin(), r2.blocks.back().steps.end(),
-                    [](const dc::check::StepResult& s) { return s.verdict() == Verdict::refuted; }));
+  CHECK(
+      std::any_of(r2.blocks.back().steps.begin(), r2.blocks.back().steps.end(),
+                  [](const dc::check::StepResult& s) { return s.verdict() == Verdict::refuted; }));
 }
 
 TEST_CASE("expand refuses what its rules do not cover", "[expand][errors]") {
   const std::string file = kHeader + "quaternion g\n";
   auto refuses = [&](const std::string& expr, const std::string& target = {}) {
     INFO(expr);
-    CHECK_THROWS_AS(dc::expand::expand_in_file("e.deriv", file, {expr, target, "", "", ""}, CheckOptions{}),
-                    dc::expand::ExpandError);
+    CHECK_THROWS_AS(
+        dc::expand::expand_in_file("e.deriv", file, {expr, target, "", "", ""}, CheckOptions{}),
+        dc::expand::ExpandError);
   };
-  refuses("q");                    // not a product
-  refuses("g*pure(p)");            // a generic quaternion has no pair to unfold
-  refuses("q*pure(p)", "a");       // the target is not a vector
-  refuses("q*pure(p");             // does not parse
-  refuses("q*pure(p)*conj(q)", "x");  // not linear in x... x does not occur: the p terms have no matrix form
-  CHECK_THROWS_AS(dc::expand::expand_in_file("e.deriv", "vector x\nvector x\n", {"pure(x)*pure(x)", "", "", "", ""}, CheckOptions{}),
+  refuses("q");               // not a product
+  refuses("g*pure(p)");       // a generic quaternion has no pair to unfold
+  refuses("q*pure(p)", "a");  // the target is not a vector
+  refuses("q*pure(p");        // does not parse
+  refuses("q*pure(p)*conj(q)",
+          "x");  // not linear in x... x does not occur: the p terms have no matrix form
+  CHECK_THROWS_AS(dc::expand::expand_in_file("e.deriv", "vector x\nvector x\n",
+                                             {"pure(x)*pure(x)", "", "", "", ""}, CheckOptions{}),
                   dc::expand::ExpandError);  // the file has errors
 }
 
-TEST_CASE("expand blocks in files are read by the parser, expanded in type checking and checked", "[expand][blocks]") {
+TEST_CASE("expand blocks in files are read by the parser, expanded in type checking and checked",
+          "[expand][blocks]") {
   const std::string file = "tests/golden/expand/block.deriv";
   const std::string text = dc::test::read_text(dc::test::source_dir() / file);
   const auto r = dc::check::check_source(file, text, CheckOptions{});
   REQUIRE(r.parsed);
-  const auto& items = r.parsed->ast.items;  // the parser read the block, and sema checked what expand wrote for it
-  REQUIRE(std::count_if(items.begin(), items.end(), [](const auto& i) { return std::holds_alternative<dc::syntax::Expand>(i); }) == 1);
+  const auto& items =
+      r.parsed->ast.items;  // the parser read the block, and sema checked what expand wrote for it
+  REQUIRE(std::count_if(items.begin(), items.end(), [](const auto& i) {
+            return std::holds_alternative<dc::syntax::Expand>(i);
+          }) == 1);
   CHECK(r.parsed->program.blocks.at(1).expansion != nullptr);
   for (const auto& d : r.rendered_diagnostics) INFO(d);
   REQUIRE_FALSE(r.bad_input);
@@ -285,15 +329,18 @@ TEST_CASE("a malformed or unexpandable expand block is bad input", "[expand][blo
     const auto r = dc::check::check_source("b.deriv", head + body, CheckOptions{});
     CHECK(r.bad_input);
     bool found = false;
-    for (const auto& d : r.rendered_diagnostics) found = found || d.find("[" + code + "]") != std::string::npos;
+    for (const auto& d : r.rendered_diagnostics)
+      found = found || d.find("[" + code + "]") != std::string::npos;
     CHECK(found);
   };
-  bad("expand e:\n  g*pure(p)\nend\n", "E310");                 // a generic quaternion has no pair to unfold
-  bad("expand e:\n  pure(x)*pure(p)\n", "E102");                // not closed
-  bad("expand e: pure(x)*pure(p)\nend\n", "E101");              // the expression goes on its own line
-  bad("expand e:\n  pure(x)*pure(p) towards matrix_of a\nend\n", "E310");  // the target is not a vector
+  bad("expand e:\n  g*pure(p)\nend\n", "E310");     // a generic quaternion has no pair to unfold
+  bad("expand e:\n  pure(x)*pure(p)\n", "E102");    // not closed
+  bad("expand e: pure(x)*pure(p)\nend\n", "E101");  // the expression goes on its own line
+  bad("expand e:\n  pure(x)*pure(p) towards matrix_of a\nend\n",
+      "E310");  // the target is not a vector
   // a wrong generated step would be refuted like any other: the checker is the judge
-  const auto ok = dc::check::check_source("b.deriv", head + "expand e:\n  pure(x)*pure(p)\nend\n", CheckOptions{});
+  const auto ok = dc::check::check_source("b.deriv", head + "expand e:\n  pure(x)*pure(p)\nend\n",
+                                          CheckOptions{});
   CHECK_FALSE(ok.bad_input);
   CHECK(ok.blocks.at(0).met);
 }

@@ -33,7 +33,8 @@ TEST_CASE("matrix_of of an expression that is not linear is E302 at the emit", "
 }
 
 TEST_CASE("emit, table and block names share one namespace", "[latex][emit]") {
-  const auto fr = check("real a\nclaim c:\n  a = a\nend\nemit c \"c\" = a\ntable t: c\nemit t \"t\" = a\n");
+  const auto fr =
+      check("real a\nclaim c:\n  a = a\nend\nemit c \"c\" = a\ntable t: c\nemit t \"t\" = a\n");
   REQUIRE(fr.diagnostics.size() == 2);
   for (const auto& d : fr.diagnostics) CHECK(d.code == dc::diag::Code::duplicate_name);
 }
@@ -54,7 +55,8 @@ TEST_CASE("write_atomically replaces the file whole, or leaves it alone", "[late
   dc::report::write_atomically(target, "first");
   dc::report::write_atomically(target, "second");
   CHECK(dc::test::read_text(target) == "second");
-  CHECK_THROWS_AS(dc::report::write_atomically(dir / "missing" / "out.tex", "x"), dc::report::WriteError);
+  CHECK_THROWS_AS(dc::report::write_atomically(dir / "missing" / "out.tex", "x"),
+                  dc::report::WriteError);
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     (void)e;

@@ -24,9 +24,11 @@ TEST_CASE("text: UTF-8", "[latex][escape]") {
   CHECK(escape_text("\xFF") == "?");          // invalid UTF-8
 }
 
-TEST_CASE("a notation for a function applied to a name needs a one-argument builtin", "[latex][escape]") {
+TEST_CASE("a notation for a function applied to a name needs a one-argument builtin",
+          "[latex][escape]") {
   dc::check::CheckOptions opt;
-  const auto fr = dc::check::check_source("t.deriv", "vector p\nnotation dot(p) \"x\"\nnotation pure(nope) \"x\"\n", opt);
+  const auto fr = dc::check::check_source(
+      "t.deriv", "vector p\nnotation dot(p) \"x\"\nnotation pure(nope) \"x\"\n", opt);
   REQUIRE(fr.diagnostics.size() == 2);
   CHECK(fr.diagnostics[0].code == dc::diag::Code::invalid_notation);
   CHECK(fr.diagnostics[1].code == dc::diag::Code::unknown_name);
@@ -34,10 +36,11 @@ TEST_CASE("a notation for a function applied to a name needs a one-argument buil
 
 TEST_CASE("tables list earlier blocks; unknown rows are E212", "[latex][table]") {
   dc::check::CheckOptions opt;
-  const auto fr = dc::check::check_source("t.deriv",
-                                          "real a\nassume h: a = 1\nclaim c \"C\":\n  a = a\nend\n"
-                                          "table t \"T\": c, cc, h, later\nclaim later:\n  a = a\nend\n",
-                                          opt);
+  const auto fr =
+      dc::check::check_source("t.deriv",
+                              "real a\nassume h: a = 1\nclaim c \"C\":\n  a = a\nend\n"
+                              "table t \"T\": c, cc, h, later\nclaim later:\n  a = a\nend\n",
+                              opt);
   REQUIRE(fr.diagnostics.size() == 3);
   for (const auto& d : fr.diagnostics) CHECK(d.code == dc::diag::Code::unknown_citation);
   CHECK(fr.diagnostics[0].notes == std::vector<std::string>{"did you mean 'c'?"});

@@ -17,7 +17,8 @@ dc::check::RunResult run_of(const std::string& file) {
   run.version = "0.1.0";
   // the path as the CLI golden test passes it: relative, so the output does not depend on
   // where the tree is checked out
-  run.files.push_back(dc::test::check_text(dc::test::read_text(dc::test::source_dir() / (kDir + file)), file));
+  run.files.push_back(
+      dc::test::check_text(dc::test::read_text(dc::test::source_dir() / (kDir + file)), file));
   return run;
 }
 
@@ -30,7 +31,8 @@ LatexOptions options() {
 }  // namespace
 
 TEST_CASE("golden: the rotation example as a standalone document", "[latex][golden]") {
-  dc::test::check_golden(kDir + "rotation.tex", dc::report::latex::render_document(run_of("rotation.deriv"), options()));
+  dc::test::check_golden(kDir + "rotation.tex",
+                         dc::report::latex::render_document(run_of("rotation.deriv"), options()));
 }
 
 TEST_CASE("golden: the rotation example as fragments", "[latex][golden]") {
@@ -40,9 +42,10 @@ TEST_CASE("golden: the rotation example as fragments", "[latex][golden]") {
     names.push_back(f.name);
     dc::test::check_golden(kDir + "fragments/" + f.name, f.text);
   }
-  CHECK(names == std::vector<std::string>{"rotation-rotation.tex", "rotation-RQ.tex", "rotation-pure_product.tex",
-                                          "rotation-pure_square.tex", "rotation-pure_cube.tex",
-                                          "rotation-conjugates.tex", "rotation-reverse.tex", "rotation-rules.tex"});
+  CHECK(names == std::vector<std::string>{"rotation-rotation.tex", "rotation-RQ.tex",
+                                          "rotation-pure_product.tex", "rotation-pure_square.tex",
+                                          "rotation-pure_cube.tex", "rotation-conjugates.tex",
+                                          "rotation-reverse.tex", "rotation-rules.tex"});
 }
 
 TEST_CASE("golden: every mark, in align* and in aligned with a custom mark", "[latex][golden]") {
@@ -70,7 +73,8 @@ TEST_CASE("golden: every mark, in align* and in aligned with a custom mark", "[l
   dc::test::check_golden(kDir + "marks-aligned.tex", dc::report::latex::render_document(run, o));
 }
 
-TEST_CASE("golden: conditions factored and in the file's notation, a residual as a multiple of I3", "[latex][golden]") {
+TEST_CASE("golden: conditions factored and in the file's notation, a residual as a multiple of I3",
+          "[latex][golden]") {
   const std::string doc = dc::report::latex::render_document(run_of("conditions.deriv"), options());
   dc::test::check_golden(kDir + "conditions.tex", doc);
   // |n|^2 != 0 follows from unit_n and is not printed; |n x m|^2 != 0 is printed once
@@ -80,9 +84,11 @@ TEST_CASE("golden: conditions factored and in the file's notation, a residual as
 
 TEST_CASE("a refuted step is never printed as if it held", "[latex]") {
   const auto doc = dc::report::latex::render_document(run_of("marks.deriv"), options());
-  CHECK(doc.find("\\mathbf{x}\\mathbf{y} &\\overset{\\times}{\\neq} \\mathbf{y}\\mathbf{x}") != std::string::npos);
+  CHECK(doc.find("\\mathbf{x}\\mathbf{y} &\\overset{\\times}{\\neq} \\mathbf{y}\\mathbf{x}") !=
+        std::string::npos);
   CHECK(doc.find("\\mathbf{x}\\mathbf{y} &= \\mathbf{y}\\mathbf{x}") == std::string::npos);
-  CHECK(doc.find("$\\times$~This does not hold: at $\\boldsymbol{x} = [1, 0, -2]^{\\mathsf{T}}$") != std::string::npos);
+  CHECK(doc.find("$\\times$~This does not hold: at $\\boldsymbol{x} = [1, 0, -2]^{\\mathsf{T}}$") !=
+        std::string::npos);
 }
 
 TEST_CASE("output is deterministic", "[latex]") {
@@ -91,6 +97,8 @@ TEST_CASE("output is deterministic", "[latex]") {
   CHECK(a == b);
 }
 
-TEST_CASE("golden: issue 14's forms (indices, inverses, exp, acos, atan2, conjunctions)", "[latex][golden]") {
-  dc::test::check_golden(kDir + "issue14.tex", dc::report::latex::render_document(run_of("issue14.deriv"), options()));
+TEST_CASE("golden: issue 14's forms (indices, inverses, exp, acos, atan2, conjunctions)",
+          "[latex][golden]") {
+  dc::test::check_golden(kDir + "issue14.tex",
+                         dc::report::latex::render_document(run_of("issue14.deriv"), options()));
 }

@@ -40,16 +40,19 @@ void check_refused(const Refused& r) {
 TEST_CASE("raw TeX: the bundled notations and what lecturers write are accepted", "[latex][raw]") {
   for (const char* ok :
        {// derivations/ and the tests
-        "q", "q_0", "\\mathbf{q}", "\\boldsymbol{q}", "\\mathbf{p}", "\\alpha", "\\theta", "\\lambda", "\\beta",
-        "R_Q(\\mathbf{q})", "|\\mathbf{q}|^2", "\\mathbf{g}^{-1}", "p'", "M", "\\mathcal{R}", "\\overset{*}{=}",
+        "q", "q_0", "\\mathbf{q}", "\\boldsymbol{q}", "\\mathbf{p}", "\\alpha", "\\theta",
+        "\\lambda", "\\beta", "R_Q(\\mathbf{q})", "|\\mathbf{q}|^2", "\\mathbf{g}^{-1}", "p'", "M",
+        "\\mathcal{R}", "\\overset{*}{=}",
         // common on slides
-        "\\stackrel{*}{=}", "\\mathbb{R}^3", "\\operatorname{tr}", "\\left( x \\right)", "a\\,b", "x_{\\text{max}}",
-        "\\frac{1}{2}", "\\frac12", "\\sqrt[3]{x}", "\\hat{\\mathbf{n}}", "\\bar{q}'", "x'^2", "x''", "x'_1",
-        "\\{x\\}", "\\|x\\|", "\\lVert x \\rVert", "\\bigl( x \\bigr)", "\\vec{v}_\\perp", "\\mathbf{q}^\\top",
-        "\\mathbf{x}^{\\mathsf{T}}", "\\tilde{x}_{\\mathrm{max}}", "\\mathrm{d}t", "\\sum_{i=1}^n x_i", "\\dot x",
-        "\\sin^2\\theta", "f \\circ g", "\\nabla \\times \\mathbf{v}", "\\text{if } x > 0", "\\left. x \\right|_0",
-        "\\sqrt[{]}]{x}", "{}^2x", "\\operatorname{rot}^{-1}", "\\mathbf{x}\\cdot\\mathbf{y}", "S_{\\boldsymbol{q}}",
-        "\\overline{\\mathbf{q}}", "\\mathfrak{g}", "x \\neq y", "x \\in \\mathbb{R}", "\\langle x, y \\rangle"}) {
+        "\\stackrel{*}{=}", "\\mathbb{R}^3", "\\operatorname{tr}", "\\left( x \\right)", "a\\,b",
+        "x_{\\text{max}}", "\\frac{1}{2}", "\\frac12", "\\sqrt[3]{x}", "\\hat{\\mathbf{n}}",
+        "\\bar{q}'", "x'^2", "x''", "x'_1", "\\{x\\}", "\\|x\\|", "\\lVert x \\rVert",
+        "\\bigl( x \\bigr)", "\\vec{v}_\\perp", "\\mathbf{q}^\\top", "\\mathbf{x}^{\\mathsf{T}}",
+        "\\tilde{x}_{\\mathrm{max}}", "\\mathrm{d}t", "\\sum_{i=1}^n x_i", "\\dot x",
+        "\\sin^2\\theta", "f \\circ g", "\\nabla \\times \\mathbf{v}", "\\text{if } x > 0",
+        "\\left. x \\right|_0", "\\sqrt[{]}]{x}", "{}^2x", "\\operatorname{rot}^{-1}",
+        "\\mathbf{x}\\cdot\\mathbf{y}", "S_{\\boldsymbol{q}}", "\\overline{\\mathbf{q}}",
+        "\\mathfrak{g}", "x \\neq y", "x \\in \\mathbb{R}", "\\langle x, y \\rangle"}) {
     INFO(ok);
     const auto p = check_raw_tex(ok);
     CHECK_FALSE(p);
@@ -57,7 +60,8 @@ TEST_CASE("raw TeX: the bundled notations and what lecturers write are accepted"
   }
 }
 
-TEST_CASE("raw TeX: every allowlisted command is accepted in each of its documented uses", "[latex][raw]") {
+TEST_CASE("raw TeX: every allowlisted command is accepted in each of its documented uses",
+          "[latex][raw]") {
   std::size_t examples = 0;
   for (const auto& cmd : dc::sema::tex_allowlist())
     for (const auto& ex : dc::sema::usage_examples(cmd)) {
@@ -70,9 +74,11 @@ TEST_CASE("raw TeX: every allowlisted command is accepted in each of its documen
   CHECK(examples > 500);
 }
 
-TEST_CASE("raw TeX: ways to read files, run code or loop are refused at the command", "[latex][raw][injection]") {
+TEST_CASE("raw TeX: ways to read files, run code or loop are refused at the command",
+          "[latex][raw][injection]") {
   for (const Refused& r : std::initializer_list<Refused>{
-           {"\\newread\\r\\UseName{openin}\\r=FILE \\UseName{read}\\r to\\z", 0, 8, "'\\newread' is not one of"},
+           {"\\newread\\r\\UseName{openin}\\r=FILE \\UseName{read}\\r to\\z", 0, 8,
+            "'\\newread' is not one of"},
            {"\\UseName{input}{/etc/passwd}", 0, 8, "'\\UseName' is not one of"},
            {"\\text{\\UseName{input}{FILE}}", 6, 8, "may hold only plain text"},
            {"\\text{\\input{FILE}}", 6, 6, "may hold only plain text"},
@@ -105,7 +111,8 @@ TEST_CASE("raw TeX: ways to read files, run code or loop are refused at the comm
     check_refused(r);
 }
 
-TEST_CASE("raw TeX: catcode tricks and characters that break the document are refused", "[latex][raw][injection]") {
+TEST_CASE("raw TeX: catcode tricks and characters that break the document are refused",
+          "[latex][raw][injection]") {
   for (const Refused& r : std::initializer_list<Refused>{
            {"^^5cinput{FILE}", 0, 2, "'^^' spells a character"},
            {"x^^41", 1, 2, "'^^'"},
@@ -135,7 +142,8 @@ TEST_CASE("raw TeX: math that TeX would stop on is refused", "[latex][raw]") {
   for (const Refused& r : std::initializer_list<Refused>{
            {"x^2^3", 3, 1, "a second superscript"},
            {"^2", 0, 1, "a superscript at the start has no base"},
-           {" 'x", 1, 1, "a prime at the start has no base"},  // ' ' after a' would be a double superscript
+           {" 'x", 1, 1,
+            "a prime at the start has no base"},  // ' ' after a' would be a double superscript
            {"_1", 0, 1, "a subscript at the start"},
            {"x'  ", 2, 2, "a space after the final prime"},
            {"x_1 _2", 4, 1, "a second subscript"},
@@ -169,7 +177,8 @@ TEST_CASE("raw TeX: math that TeX would stop on is refused", "[latex][raw]") {
 }
 
 TEST_CASE("raw TeX: --unsafe-tex trusts the TeX but keeps the document intact", "[latex][raw]") {
-  for (const char* ok : {"\\input{x}", "\\includegraphics{x}", "\\text{$x$}", "a & b", "^^5c", "\\%", "\\{"})
+  for (const char* ok :
+       {"\\input{x}", "\\includegraphics{x}", "\\text{$x$}", "a & b", "^^5c", "\\%", "\\{"})
     CHECK_FALSE(check_raw_tex(ok, TexTrust::trusted));
   for (const char* bad : {"x%", "\\mathbf{q", "q}", "x\\", "", "\xCE\xB1", "a\x01"}) {
     INFO(bad);
@@ -177,14 +186,16 @@ TEST_CASE("raw TeX: --unsafe-tex trusts the TeX but keeps the document intact", 
   }
 }
 
-TEST_CASE("raw TeX: random strings over TeX's special characters end in bounded time", "[latex][raw][fuzz]") {
+TEST_CASE("raw TeX: random strings over TeX's special characters end in bounded time",
+          "[latex][raw][fuzz]") {
   // Anything accepted must keep the allowlist's promises: no command outside it, braces
   // balanced, no ^^; and validation is linear-ish (no input takes long).
-  const std::vector<std::string> atoms = {"\\",     "{",      "}",    "^",      "_",     "'",         "$",
-                                          "&",      "#",      "%",    "~",      "[",     "]",         "(",
-                                          ")",      "x",      "1",    " ",      "\\left", "\\right",  "\\frac",
-                                          "\\text", "\\sqrt", "\\input", "\\csname", "\\def", "\\mathbf", "\\alpha",
-                                          "^^",     "\\,",    "|",    "\\{",    "\\}"};
+  const std::vector<std::string> atoms = {
+      "\\",     "{",      "}",       "^",        "_",      "'",        "$",
+      "&",      "#",      "%",       "~",        "[",      "]",        "(",
+      ")",      "x",      "1",       " ",        "\\left", "\\right",  "\\frac",
+      "\\text", "\\sqrt", "\\input", "\\csname", "\\def",  "\\mathbf", "\\alpha",
+      "^^",     "\\,",    "|",       "\\{",      "\\}"};
   std::mt19937 rng(12);
   std::size_t accepted = 0;
   const auto start = std::chrono::steady_clock::now();
@@ -202,9 +213,12 @@ TEST_CASE("raw TeX: random strings over TeX's special characters end in bounded 
     CHECK(s.find_first_of("$&#%~") == std::string::npos);
     int depth = 0;
     for (std::size_t i = 0; i < s.size(); ++i) {
-      if (s[i] == '\\') ++i;
-      else if (s[i] == '{') ++depth;
-      else if (s[i] == '}') --depth;
+      if (s[i] == '\\')
+        ++i;
+      else if (s[i] == '{')
+        ++depth;
+      else if (s[i] == '}')
+        --depth;
       CHECK(depth >= 0);
     }
     CHECK(depth == 0);
@@ -230,7 +244,8 @@ TEST_CASE("raw TeX: random strings over TeX's special characters end in bounded 
   if (flat_problem) FAIL_CHECK(flat_problem->message << " at " << flat_problem->offset);
 }
 
-TEST_CASE("an injection attempt in a notation or emit title is an E213 error at the culprit", "[latex][raw]") {
+TEST_CASE("an injection attempt in a notation or emit title is an E213 error at the culprit",
+          "[latex][raw]") {
   dc::check::CheckOptions opt;
   const auto fr = dc::check::check_source("t.deriv",
                                           "real a\nnotation a \"\\\\alpha\\input{/etc/passwd}\"\n"
@@ -251,7 +266,8 @@ TEST_CASE("an injection attempt in a notation or emit title is an E213 error at 
 
 TEST_CASE("a problem at the end of a raw TeX string points at the closing quote", "[latex][raw]") {
   dc::check::CheckOptions opt;
-  const auto fr = dc::check::check_source("t.deriv", "real a\nnotation a \"x^\"\nnotation a \"\"\n", opt);
+  const auto fr =
+      dc::check::check_source("t.deriv", "real a\nnotation a \"x^\"\nnotation a \"\"\n", opt);
   REQUIRE(fr.diagnostics.size() == 2);
   const auto& src = fr.parsed->source;
   CHECK(src.slice(fr.diagnostics[0].span) == "^");
@@ -259,7 +275,8 @@ TEST_CASE("a problem at the end of a raw TeX string points at the closing quote"
   CHECK(src.location(fr.diagnostics[1].span.begin).column == 13);
 }
 
-TEST_CASE("CheckOptions::unsafe_tex reaches the type checker: a trusted notation is not E213", "[latex][raw]") {
+TEST_CASE("CheckOptions::unsafe_tex reaches the type checker: a trusted notation is not E213",
+          "[latex][raw]") {
   dc::check::CheckOptions opt;
   const std::string text = "real a\nnotation a \"\\input{x}\"\nclaim c:\n  a = a\nend\n";
   CHECK(dc::check::check_source("t.deriv", text, opt).bad_input);
@@ -272,7 +289,8 @@ TEST_CASE("validate_raw_tex reports into a sink at an offset inside the string",
   const dc::diag::SourceFile src("t.deriv", "title \"see $\\input{x}$\"\n");
   const dc::diag::Span token{6, 23};
   dc::diag::Sink sink;
-  CHECK_FALSE(dc::sema::validate_raw_tex("\\input{x}", {src, token, 5}, "title", TexTrust::untrusted, sink));
+  CHECK_FALSE(dc::sema::validate_raw_tex("\\input{x}", {src, token, 5}, "title",
+                                         TexTrust::untrusted, sink));
   REQUIRE(sink.all().size() == 1);
   CHECK(src.slice(sink.all()[0].span) == "\\input");
   CHECK(sink.all()[0].message.rfind("invalid title: ", 0) == 0);
@@ -289,8 +307,10 @@ TEST_CASE("docs/latex.md lists exactly the allowlisted commands", "[latex][raw][
   std::string line, table;
   bool inside = false;
   while (std::getline(in, line)) {
-    if (line == "| kind | commands |") inside = true;
-    else if (inside && line.rfind("|", 0) != 0) break;
+    if (line == "| kind | commands |")
+      inside = true;
+    else if (inside && line.rfind("|", 0) != 0)
+      break;
     if (inside) table += line + "\n";
   }
   REQUIRE_FALSE(table.empty());

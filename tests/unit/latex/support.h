@@ -10,7 +10,8 @@
 
 namespace dc::test {
 
-inline check::FileResult check_text(const std::string& text, const std::string& path = "test.deriv") {
+inline check::FileResult check_text(const std::string& text,
+                                    const std::string& path = "test.deriv") {
   check::CheckOptions opt;
   auto fr = check::check_source(path, text, opt);
   std::string diags;

@@ -34,12 +34,14 @@ TEST_CASE("balls of exact numbers at raised precision", "[ball]") {
   const DigitsGuard digits(50);
   using GiNaC::ex;
   // sqrt(10^30 + 1) - 10^15 = 5e-16 (approximately): far from 0 relative to its bound
-  const BigBall b = ball_of(GiNaC::sqrt(ex(GiNaC::numeric("1000000000000000000000000000001"))) - GiNaC::numeric("1000000000000000"));
+  const BigBall b = ball_of(GiNaC::sqrt(ex(GiNaC::numeric("1000000000000000000000000000001"))) -
+                            GiNaC::numeric("1000000000000000"));
   REQUIRE(b.ok);
   CHECK(bounded_away_from_zero(b));
   CHECK(b.mid.is_positive());
   // a true identity evaluated numerically: its ball contains 0 and never excludes it
-  const ex zero = GiNaC::pow(10, 80) * GiNaC::pow(GiNaC::sin(ex(1)), 2) - GiNaC::pow(10, 80) * (1 - GiNaC::cos(ex(2))) / 2;
+  const ex zero = GiNaC::pow(10, 80) * GiNaC::pow(GiNaC::sin(ex(1)), 2) -
+                  GiNaC::pow(10, 80) * (1 - GiNaC::cos(ex(2))) / 2;
   const BigBall z = ball_of(zero);
   REQUIRE(z.ok);
   CHECK_FALSE(bounded_away_from_zero(z));

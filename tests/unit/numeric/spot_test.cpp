@@ -21,7 +21,8 @@ struct Block {
   sema::Program prog;
   std::vector<numeric::SpotCondition> conditions;
 
-  explicit Block(const std::string& text) : src(std::make_unique<diag::SourceFile>("t.deriv", text)) {
+  explicit Block(const std::string& text)
+      : src(std::make_unique<diag::SourceFile>("t.deriv", text)) {
     diag::Sink sink;
     ast = syntax::parse(*src, sink);
     prog = sema::elaborate(ast, *src, sink);
@@ -29,15 +30,20 @@ struct Block {
     using R = numeric::SpotCondition::Rel;
     using K = syntax::Relation::Kind;
     for (const auto& a : prog.blocks.at(0).assumptions)
-      conditions.push_back({a.relation == K::eq ? R::eq : a.relation == K::ge ? R::ge : R::ne, a.lhs, a.rhs, a.name});
+      conditions.push_back({a.relation == K::eq   ? R::eq
+                            : a.relation == K::ge ? R::ge
+                                                  : R::ne,
+                            a.lhs, a.rhs, a.name});
   }
   const sema::CheckedStep& step() const { return prog.blocks.at(0).steps.at(0); }
-  numeric::SpotResult spot(unsigned points, std::uint64_t seed = 1, bool tree_walk = false, bool assumptions = true) const {
+  numeric::SpotResult spot(unsigned points, std::uint64_t seed = 1, bool tree_walk = false,
+                           bool assumptions = true) const {
     numeric::SpotOptions o;
     o.points = points;
     o.seed = seed;
     o.force_tree_walk = tree_walk;
-    return numeric::spot_step(*step().lhs, *step().rhs, assumptions ? conditions : std::vector<numeric::SpotCondition>{}, o);
+    return numeric::spot_step(*step().lhs, *step().rhs,
+                              assumptions ? conditions : std::vector<numeric::SpotCondition>{}, o);
   }
 };
 
@@ -63,7 +69,8 @@ end
 
 }  // namespace
 
-TEST_CASE("spot: a step true under its assumption passes with it and fails without", "[numeric][spot]") {
+TEST_CASE("spot: a step true under its assumption passes with it and fails without",
+          "[numeric][spot]") {
   const Block b(kAxisAngle);
   const auto with = b.spot(20000);
   CHECK(with.error.empty());
@@ -91,7 +98,8 @@ TEST_CASE("spot: the points satisfy spheres, solved angles and inequalities", "[
   for (int n = 0; n < 2000; ++n) {
     if (!sampler.next(v)) continue;
     ++admissible;
-    const double x1 = at(v, "x1"), x2 = at(v, "x2"), x3 = at(v, "x3"), y1 = at(v, "y1"), y2 = at(v, "y2"), y3 = at(v, "y3");
+    const double x1 = at(v, "x1"), x2 = at(v, "x2"), x3 = at(v, "x3"), y1 = at(v, "y1"),
+                 y2 = at(v, "y2"), y3 = at(v, "y3");
     CHECK(std::fabs(x1 * x1 + x2 * x2 + x3 * x3 - 1) < 1e-12);
     CHECK(std::fabs(y1 * y1 + y2 * y2 + y3 * y3 - 1) < 1e-12);
     CHECK(std::fabs(std::cos(at(v, "alpha")) - (x1 * y1 + x2 * y2 + x3 * y3)) < 1e-10);
@@ -103,10 +111,12 @@ TEST_CASE("spot: the points satisfy spheres, solved angles and inequalities", "[
   CHECK(r.not_admissible > 0);
 }
 
-TEST_CASE("spot: the tape and the tree walk give the same result at the same points", "[numeric][spot]") {
+TEST_CASE("spot: the tape and the tree walk give the same result at the same points",
+          "[numeric][spot]") {
   const Block b(kAxisAngle);
   for (const bool assumptions : {true, false}) {
-    const auto tape = b.spot(3000, 3, false, assumptions), walk = b.spot(3000, 3, true, assumptions);
+    const auto tape = b.spot(3000, 3, false, assumptions),
+               walk = b.spot(3000, 3, true, assumptions);
     CHECK(tape.tape);
     CHECK_FALSE(walk.tape);
     CHECK(tape.points == walk.points);
@@ -116,9 +126,11 @@ TEST_CASE("spot: the tape and the tree walk give the same result at the same poi
   }
 }
 
-TEST_CASE("spot: a seed fixes the points; assumptions that never hold give no point", "[numeric][spot]") {
+TEST_CASE("spot: a seed fixes the points; assumptions that never hold give no point",
+          "[numeric][spot]") {
   const Block b(kAxisAngle);
-  const auto a = b.spot(500, 11, false, false), again = b.spot(500, 11, false, false), other = b.spot(500, 12, false, false);
+  const auto a = b.spot(500, 11, false, false), again = b.spot(500, 11, false, false),
+             other = b.spot(500, 12, false, false);
   CHECK(a.worst == again.worst);
   CHECK(a.max_rel == again.max_rel);
   CHECK(a.worst != other.worst);

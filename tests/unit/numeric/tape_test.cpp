@@ -19,11 +19,11 @@
 #include "syntax/parser.h"
 
 using namespace dc;
-using dc::test::uniform;
 using core::Op;
 using core::Term;
 using core::TermPtr;
 using core::Type;
+using dc::test::uniform;
 
 namespace {
 
@@ -36,7 +36,8 @@ bool same_bits(double a, double b) {
 
 // Both sides of every step at `points` points, in batches of an odd size (a last, partial
 // batch too); returns how many values were compared.
-std::size_t compare_with_tree_walk(const std::vector<const Term*>& outputs, unsigned points, std::mt19937_64& rng) {
+std::size_t compare_with_tree_walk(const std::vector<const Term*>& outputs, unsigned points,
+                                   std::mt19937_64& rng) {
   const auto tape = numeric::Tape::compile(outputs);
   REQUIRE(tape);
   numeric::TapeRunner runner(*tape, 7);
@@ -45,7 +46,8 @@ std::size_t compare_with_tree_walk(const std::vector<const Term*>& outputs, unsi
     const unsigned lanes = std::min(runner.batch(), points - done);
     std::vector<numeric::Point> at(lanes);
     for (std::size_t k = 0; k < tape->inputs().size(); ++k)
-      for (unsigned i = 0; i < lanes; ++i) runner.input(k)[i] = at[i][tape->inputs()[k]] = uniform(rng);
+      for (unsigned i = 0; i < lanes; ++i)
+        runner.input(k)[i] = at[i][tape->inputs()[k]] = uniform(rng);
     runner.run(lanes);
     for (unsigned i = 0; i < lanes; ++i)
       for (std::size_t k = 0; k < outputs.size(); ++k) {
@@ -53,7 +55,8 @@ std::size_t compare_with_tree_walk(const std::vector<const Term*>& outputs, unsi
         const std::vector<double> taped = runner.components(k, i);
         REQUIRE(walk.size() == taped.size());
         for (std::size_t c = 0; c < walk.size(); ++c) {
-          INFO("output " << k << ", component " << c << ": tree walk " << walk[c] << ", tape " << taped[c]);
+          INFO("output " << k << ", component " << c << ": tree walk " << walk[c] << ", tape "
+                         << taped[c]);
           CHECK(same_bits(walk[c], taped[c]));
           ++compared;
         }
@@ -62,7 +65,8 @@ std::size_t compare_with_tree_walk(const std::vector<const Term*>& outputs, unsi
   return compared;
 }
 
-sema::Program elaborated(const std::string& path, syntax::File& ast, std::unique_ptr<diag::SourceFile>& source) {
+sema::Program elaborated(const std::string& path, syntax::File& ast,
+                         std::unique_ptr<diag::SourceFile>& source) {
   std::ifstream in(path);
   std::stringstream ss;
   ss << in.rdbuf();
@@ -85,7 +89,9 @@ bool has_kind_the_tape_lacks(const Term& t) {
 }
 
 TermPtr sym(const GiNaC::symbol& s) { return Term::make(Op::symbol, Type::scalar(), {}, s); }
-TermPtr mk(Op op, Type t, std::vector<TermPtr> args, long n = 0) { return Term::make(op, t, std::move(args), 0, n); }
+TermPtr mk(Op op, Type t, std::vector<TermPtr> args, long n = 0) {
+  return Term::make(op, t, std::move(args), 0, n);
+}
 
 }  // namespace
 
@@ -101,7 +107,8 @@ TEST_CASE("the tape gives the tree walk's doubles on every step of the corpus", 
       for (const auto& st : block.steps) {
         INFO("block " << block.ast->name.text << ", step " << st.index);
         if (has_kind_the_tape_lacks(*st.lhs) || has_kind_the_tape_lacks(*st.rhs)) {
-          CHECK_FALSE(numeric::Tape::compile({st.lhs.get(), st.rhs.get()}));  // refused, never guessed
+          CHECK_FALSE(
+              numeric::Tape::compile({st.lhs.get(), st.rhs.get()}));  // refused, never guessed
           ++left_to_the_tree_walk;
           continue;
         }
@@ -116,28 +123,71 @@ TEST_CASE("the tape gives the tree walk's doubles on every step of the corpus", 
 
 TEST_CASE("the tape gives the tree walk's doubles for every operation", "[numeric][tape]") {
   GiNaC::symbol a("a"), b("b"), x1("x1"), x2("x2"), x3("x3"), y1("y1"), y2("y2"), y3("y3");
-  const Type S = Type::scalar(), V = Type::vector(), R = Type::row(), M = Type::matrix(3, 3), Q = Type::quaternion();
+  const Type S = Type::scalar(), V = Type::vector(), R = Type::row(), M = Type::matrix(3, 3),
+             Q = Type::quaternion();
   const TermPtr s = sym(a), t = sym(b);
-  const TermPtr x = mk(Op::vector_lit, V, {sym(x1), sym(x2), sym(x3)}), y = mk(Op::vector_lit, V, {sym(y1), sym(y2), sym(y3)});
-  const TermPtr m = mk(Op::matrix_lit, M, {s, t, sym(x1), sym(x2), s, sym(y3), sym(y1), t, sym(x3)});
+  const TermPtr x = mk(Op::vector_lit, V, {sym(x1), sym(x2), sym(x3)}),
+                y = mk(Op::vector_lit, V, {sym(y1), sym(y2), sym(y3)});
+  const TermPtr m =
+      mk(Op::matrix_lit, M, {s, t, sym(x1), sym(x2), s, sym(y3), sym(y1), t, sym(x3)});
   const TermPtr q = mk(Op::pair, Q, {s, x}), p = mk(Op::pair, Q, {t, y});
   const TermPtr xt = mk(Op::transpose, R, {x});
   const TermPtr rl = mk(Op::matrix_lit, R, {s, t, sym(y2)});
   const std::vector<TermPtr> cases = {
-      mk(Op::add, S, {s, t}), mk(Op::sub, V, {x, y}), mk(Op::neg, Q, {q}), mk(Op::neg, M, {m}),
-      mk(Op::scale, M, {s, m}), mk(Op::scale, S, {s, t}), mk(Op::div, Q, {q, t}), mk(Op::div, V, {x, s}),
-      mk(Op::matmul, M, {m, m}), mk(Op::matmul, V, {m, x}), mk(Op::matmul, R, {xt, m}), mk(Op::matmul, S, {xt, y}),
-      mk(Op::matmul, M, {x, mk(Op::transpose, R, {y})}), mk(Op::matmul, R, {rl, m}),
-      mk(Op::hamilton, Q, {q, p}), mk(Op::power, Q, {q}, 3), mk(Op::power, Q, {q}, -2), mk(Op::power, M, {m}, 2),
-      mk(Op::power, S, {s}, -3), mk(Op::transpose, M, {m}), mk(Op::dot, S, {x, y}), mk(Op::cross, V, {x, y}),
-      mk(Op::skew, M, {x}), mk(Op::normalize, V, {x}), mk(Op::normalize, Q, {q}), mk(Op::normalize, M, {m}),
-      mk(Op::pure, Q, {x}), mk(Op::promote, Q, {s}), mk(Op::conj, Q, {q}), mk(Op::inv, Q, {q}), mk(Op::re, S, {q}),
-      mk(Op::vec, V, {q}), mk(Op::norm, S, {q}), mk(Op::norm, S, {x}), mk(Op::norm, S, {s}), mk(Op::norm, S, {m}),
-      mk(Op::norm2, S, {q}), mk(Op::norm2, S, {m}), mk(Op::norm2, S, {x}), mk(Op::norm2, S, {s}), mk(Op::det, S, {m}),
-      mk(Op::trace, S, {m}), mk(Op::identity, M, {}), mk(Op::sin, S, {s}), mk(Op::cos, S, {s}), mk(Op::tan, S, {s}),
-      mk(Op::sqrt, S, {mk(Op::norm2, S, {x})}), mk(Op::abs, S, {t}), mk(Op::pi, S, {}),
-      mk(Op::matrix_of, M, {mk(Op::vec, V, {mk(Op::hamilton, Q, {mk(Op::hamilton, Q, {q, mk(Op::pure, Q, {y})}),
-                                                               mk(Op::inv, Q, {q})})}), y})};
+      mk(Op::add, S, {s, t}),
+      mk(Op::sub, V, {x, y}),
+      mk(Op::neg, Q, {q}),
+      mk(Op::neg, M, {m}),
+      mk(Op::scale, M, {s, m}),
+      mk(Op::scale, S, {s, t}),
+      mk(Op::div, Q, {q, t}),
+      mk(Op::div, V, {x, s}),
+      mk(Op::matmul, M, {m, m}),
+      mk(Op::matmul, V, {m, x}),
+      mk(Op::matmul, R, {xt, m}),
+      mk(Op::matmul, S, {xt, y}),
+      mk(Op::matmul, M, {x, mk(Op::transpose, R, {y})}),
+      mk(Op::matmul, R, {rl, m}),
+      mk(Op::hamilton, Q, {q, p}),
+      mk(Op::power, Q, {q}, 3),
+      mk(Op::power, Q, {q}, -2),
+      mk(Op::power, M, {m}, 2),
+      mk(Op::power, S, {s}, -3),
+      mk(Op::transpose, M, {m}),
+      mk(Op::dot, S, {x, y}),
+      mk(Op::cross, V, {x, y}),
+      mk(Op::skew, M, {x}),
+      mk(Op::normalize, V, {x}),
+      mk(Op::normalize, Q, {q}),
+      mk(Op::normalize, M, {m}),
+      mk(Op::pure, Q, {x}),
+      mk(Op::promote, Q, {s}),
+      mk(Op::conj, Q, {q}),
+      mk(Op::inv, Q, {q}),
+      mk(Op::re, S, {q}),
+      mk(Op::vec, V, {q}),
+      mk(Op::norm, S, {q}),
+      mk(Op::norm, S, {x}),
+      mk(Op::norm, S, {s}),
+      mk(Op::norm, S, {m}),
+      mk(Op::norm2, S, {q}),
+      mk(Op::norm2, S, {m}),
+      mk(Op::norm2, S, {x}),
+      mk(Op::norm2, S, {s}),
+      mk(Op::det, S, {m}),
+      mk(Op::trace, S, {m}),
+      mk(Op::identity, M, {}),
+      mk(Op::sin, S, {s}),
+      mk(Op::cos, S, {s}),
+      mk(Op::tan, S, {s}),
+      mk(Op::sqrt, S, {mk(Op::norm2, S, {x})}),
+      mk(Op::abs, S, {t}),
+      mk(Op::pi, S, {}),
+      mk(Op::matrix_of, M,
+         {mk(Op::vec, V,
+             {mk(Op::hamilton, Q,
+                 {mk(Op::hamilton, Q, {q, mk(Op::pure, Q, {y})}), mk(Op::inv, Q, {q})})}),
+          y})};
   std::mt19937_64 rng(kSeed);
   for (std::size_t i = 0; i < cases.size(); ++i) {
     INFO("case " << i);
@@ -150,7 +200,8 @@ TEST_CASE("terms the tape does not know are refused, not evaluated", "[numeric][
   // a kind added to core/term.h after the tape was written
   const TermPtr unknown = mk(static_cast<Op>(200), Type::scalar(), {sym(a)});
   CHECK_FALSE(numeric::Tape::compile({unknown.get()}));
-  const TermPtr inside = mk(Op::add, Type::scalar(), {sym(a), mk(Op::sin, Type::scalar(), {unknown})});
+  const TermPtr inside =
+      mk(Op::add, Type::scalar(), {sym(a), mk(Op::sin, Type::scalar(), {unknown})});
   CHECK_FALSE(numeric::Tape::compile({inside.get()}));
   // a shape the tape holds no register for: a 2x2 matrix
   const TermPtr small = mk(Op::matrix_lit, Type::matrix(2, 2), {sym(a), sym(a), sym(a), sym(a)});

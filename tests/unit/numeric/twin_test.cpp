@@ -16,11 +16,11 @@
 #include "numeric/evaluate.h"
 
 using namespace dc;
-using dc::test::uniform;
 using core::Op;
 using core::Term;
 using core::TermPtr;
 using core::Type;
+using dc::test::uniform;
 
 namespace {
 
@@ -29,7 +29,8 @@ constexpr std::uint64_t kSeed = 20261212;
 struct Sym {
   GiNaC::symbol s;
   TermPtr t;
-  explicit Sym(const std::string& name) : s(name), t(Term::make(Op::symbol, Type::scalar(), {}, s)) {}
+  explicit Sym(const std::string& name)
+      : s(name), t(Term::make(Op::symbol, Type::scalar(), {}, s)) {}
 };
 
 TermPtr vec_of(const Sym& a, const Sym& b, const Sym& c) {
@@ -38,7 +39,8 @@ TermPtr vec_of(const Sym& a, const Sym& b, const Sym& c) {
 
 }  // namespace
 
-TEST_CASE("Eigen convention: constructor (w, x, y, z), coeffs() (x, y, z, w)", "[numeric][convention]") {
+TEST_CASE("Eigen convention: constructor (w, x, y, z), coeffs() (x, y, z, w)",
+          "[numeric][convention]") {
   const Eigen::Quaterniond q = numeric::to_eigen({1, 2, 3, 4});
   CHECK(q.w() == 1);
   CHECK(q.x() == 2);
@@ -49,7 +51,8 @@ TEST_CASE("Eigen convention: constructor (w, x, y, z), coeffs() (x, y, z, w)", "
 }
 
 TEST_CASE("basis facts through Eigen", "[numeric][basis]") {
-  const auto i = numeric::to_eigen({0, 1, 0, 0}), j = numeric::to_eigen({0, 0, 1, 0}), k = numeric::to_eigen({0, 0, 0, 1});
+  const auto i = numeric::to_eigen({0, 1, 0, 0}), j = numeric::to_eigen({0, 0, 1, 0}),
+             k = numeric::to_eigen({0, 0, 0, 1});
   CHECK(numeric::from_eigen(i * j) == std::array<double, 4>{0, 0, 0, 1});
   CHECK(numeric::from_eigen(j * i) == std::array<double, 4>{0, 0, 0, -1});
   CHECK(numeric::from_eigen(i * i) == std::array<double, 4>{-1, 0, 0, 0});
@@ -61,8 +64,9 @@ TEST_CASE("basis facts through Eigen", "[numeric][basis]") {
   CHECK((image.vec() - Eigen::Vector3d::UnitY()).norm() < 1e-15);
 }
 
-TEST_CASE("symbolic rotation matrix equals Eigen's toRotationMatrix at 1000 random unit quaternions",
-          "[numeric][rotation]") {
+TEST_CASE(
+    "symbolic rotation matrix equals Eigen's toRotationMatrix at 1000 random unit quaternions",
+    "[numeric][rotation]") {
   GiNaC::symbol w("w"), x("x"), y("y"), z("z");
   core::Domain d;
   const core::Value R = core::alg::rotation_matrix(core::Value::quaternion(w, x, y, z), d);
@@ -76,7 +80,8 @@ TEST_CASE("symbolic rotation matrix equals Eigen's toRotationMatrix at 1000 rand
     GiNaC::exmap at{{w, c[0]}, {x, c[1]}, {y, c[2]}, {z, c[3]}};
     for (unsigned i = 0; i < 3; ++i)
       for (unsigned j = 0; j < 3; ++j) {
-        const double s = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(R.at(i, j).subs(at))).to_double();
+        const double s =
+            GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(R.at(i, j).subs(at))).to_double();
         worst = std::max(worst, std::fabs(s - E(i, j)));
       }
   }
@@ -88,13 +93,17 @@ TEST_CASE("every term operation agrees with its numeric twin at random points", 
   const Sym a("a"), b("b"), x1("x1"), x2("x2"), x3("x3"), y1("y1"), y2("y2"), y3("y3");
   const TermPtr s = a.t, s2 = b.t;
   const TermPtr x = vec_of(x1, x2, x3), y = vec_of(y1, y2, y3);
-  const auto Mt = [](Op op, Type t, std::vector<TermPtr> args, long n = 0) { return Term::make(op, t, std::move(args), 0, n); };
+  const auto Mt = [](Op op, Type t, std::vector<TermPtr> args, long n = 0) {
+    return Term::make(op, t, std::move(args), 0, n);
+  };
   const TermPtr px = Mt(Op::pure, Type::quaternion(), {x});
   const TermPtr q = Mt(Op::pair, Type::quaternion(), {s, y});
   const TermPtr S = Mt(Op::skew, Type::matrix(3, 3), {x});
-  const TermPtr M = Mt(Op::matrix_lit, Type::matrix(3, 3), {a.t, b.t, x1.t, x2.t, x3.t, y1.t, y2.t, y3.t, a.t});
+  const TermPtr M =
+      Mt(Op::matrix_lit, Type::matrix(3, 3), {a.t, b.t, x1.t, x2.t, x3.t, y1.t, y2.t, y3.t, a.t});
 
-  const TermPtr qx = Mt(Op::pair, Type::quaternion(), {s2, x});  // independent of y, the matrix_of variable
+  const TermPtr qx =
+      Mt(Op::pair, Type::quaternion(), {s2, x});  // independent of y, the matrix_of variable
   const std::vector<std::pair<std::string, TermPtr>> cases = {
       {"add", Mt(Op::add, Type::vector(), {x, y})},
       {"sub", Mt(Op::sub, Type::quaternion(), {px, q})},
@@ -132,9 +141,13 @@ TEST_CASE("every term operation agrees with its numeric twin at random points", 
       {"tan", Mt(Op::tan, Type::scalar(), {s})},
       {"sqrt", Mt(Op::sqrt, Type::scalar(), {Mt(Op::norm2, Type::scalar(), {x})})},
       {"pi", Mt(Op::pi, Type::scalar(), {})},
-      {"matrix_of", Mt(Op::matrix_of, Type::matrix(3, 3), {Mt(Op::vec, Type::vector(), {
-          Mt(Op::hamilton, Type::quaternion(), {Mt(Op::hamilton, Type::quaternion(), {qx, Mt(Op::pure, Type::quaternion(), {y})}),
-                                                Mt(Op::conj, Type::quaternion(), {qx})})}), y})},
+      {"matrix_of", Mt(Op::matrix_of, Type::matrix(3, 3),
+                       {Mt(Op::vec, Type::vector(),
+                           {Mt(Op::hamilton, Type::quaternion(),
+                               {Mt(Op::hamilton, Type::quaternion(),
+                                   {qx, Mt(Op::pure, Type::quaternion(), {y})}),
+                                Mt(Op::conj, Type::quaternion(), {qx})})}),
+                        y})},
   };
   std::mt19937_64 rng(kSeed);
   for (const auto& [name, term] : cases) {

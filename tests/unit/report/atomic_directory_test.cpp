@@ -39,11 +39,13 @@ mode_t mode_of(const fs::path& p) {
   return st.st_mode & 07777;
 }
 
-const std::vector<NamedContents> kNew = {{"a.tex", "new a"}, {"b.tex", "new b"}, {"c.tex", std::string(8192, 'c')}};
+const std::vector<NamedContents> kNew = {
+    {"a.tex", "new a"}, {"b.tex", "new b"}, {"c.tex", std::string(8192, 'c')}};
 
 }  // namespace
 
-TEST_CASE("a new fragment directory holds exactly the files, with a new directory's permissions", "[atomic][dir]") {
+TEST_CASE("a new fragment directory holds exactly the files, with a new directory's permissions",
+          "[atomic][dir]") {
   TempDir tmp;
   replace_directory_atomically(tmp / "out", kNew, tex_file);
   CHECK(names_in(tmp / "out") == std::vector<std::string>{"a.tex", "b.tex", "c.tex"});
@@ -53,20 +55,23 @@ TEST_CASE("a new fragment directory holds exactly the files, with a new director
   CHECK(tmp.names() == std::vector<std::string>{"out"});  // no temporary directory left
 }
 
-TEST_CASE("an existing fragment directory is replaced whole: stale fragments go, its mode stays", "[atomic][dir]") {
+TEST_CASE("an existing fragment directory is replaced whole: stale fragments go, its mode stays",
+          "[atomic][dir]") {
   TempDir tmp;
   fs::create_directory(tmp / "out");
   write(tmp / "out" / "a.tex", "old a");
   write(tmp / "out" / "gone.tex", "a block that no longer exists");
   ::chmod((tmp / "out").c_str(), 0750);
-  replace_directory_atomically(tmp / "out/", kNew, tex_file);  // a trailing slash names the same directory
+  replace_directory_atomically(tmp / "out/", kNew,
+                               tex_file);  // a trailing slash names the same directory
   CHECK(names_in(tmp / "out") == std::vector<std::string>{"a.tex", "b.tex", "c.tex"});
   CHECK(read_file(tmp / "out" / "a.tex") == "new a");
   CHECK(mode_of(tmp / "out") == 0750);
   CHECK(tmp.names() == std::vector<std::string>{"out"});
 }
 
-TEST_CASE("a write that fails midway leaves the old fragments, all of them, and nothing else", "[atomic][dir]") {
+TEST_CASE("a write that fails midway leaves the old fragments, all of them, and nothing else",
+          "[atomic][dir]") {
   TempDir tmp;
   fs::create_directory(tmp / "out");
   write(tmp / "out" / "a.tex", "old a");
@@ -78,7 +83,8 @@ TEST_CASE("a write that fails midway leaves the old fragments, all of them, and 
       replace_directory_atomically(tmp / "out", kNew, tex_file);
       FAIL("no error");
     } catch (const WriteError& e) {
-      CHECK(e.path() == tmp / "out" / "c.tex");  // the file the user asked for, not the temporary one
+      CHECK(e.path() ==
+            tmp / "out" / "c.tex");  // the file the user asked for, not the temporary one
       CHECK(e.reason() == "File too large");
     }
   }
@@ -101,12 +107,14 @@ TEST_CASE("a directory with files that are not fragments is not replaced", "[ato
   write(tmp / "out" / "a.tex", "old a");
   write(tmp / "out" / "slides.pdf", "the user's");
   fs::create_directory(tmp / "out" / "images");
-  CHECK(foreign_entries(tmp / "out", tex_file) == std::vector<fs::path>{tmp / "out" / "images", tmp / "out" / "slides.pdf"});
+  CHECK(foreign_entries(tmp / "out", tex_file) ==
+        std::vector<fs::path>{tmp / "out" / "images", tmp / "out" / "slides.pdf"});
   try {
     replace_directory_atomically(tmp / "out", kNew, tex_file);
     FAIL("no error");
   } catch (const WriteError& e) {
-    CHECK(std::string(e.what()).find("derivcheck did not write (images and 1 more)") != std::string::npos);
+    CHECK(std::string(e.what()).find("derivcheck did not write (images and 1 more)") !=
+          std::string::npos);
   }
   CHECK(names_in(tmp / "out") == std::vector<std::string>{"a.tex", "images", "slides.pdf"});
   CHECK(read_file(tmp / "out" / "a.tex") == "old a");
@@ -114,7 +122,8 @@ TEST_CASE("a directory with files that are not fragments is not replaced", "[ato
   CHECK(foreign_entries(tmp / "missing", tex_file).empty());
 }
 
-TEST_CASE("a symbolic link to the fragment directory stays a link to the new fragments", "[atomic][dir]") {
+TEST_CASE("a symbolic link to the fragment directory stays a link to the new fragments",
+          "[atomic][dir]") {
   TempDir tmp;
   fs::create_directory(tmp / "real");
   write(tmp / "real" / "a.tex", "old a");
@@ -126,12 +135,16 @@ TEST_CASE("a symbolic link to the fragment directory stays a link to the new fra
   CHECK(tmp.names() == std::vector<std::string>{"link", "real"});
 }
 
-TEST_CASE("a file where the directory should be, or a bad name, is an error that changes nothing", "[atomic][dir]") {
+TEST_CASE("a file where the directory should be, or a bad name, is an error that changes nothing",
+          "[atomic][dir]") {
   TempDir tmp;
   write(tmp / "out", "a file");
   CHECK_THROWS_AS(replace_directory_atomically(tmp / "out", kNew, tex_file), WriteError);
   CHECK(read_file(tmp / "out") == "a file");
-  CHECK_THROWS_AS(replace_directory_atomically(tmp / "dir", {{"../escape.tex", "x"}}, tex_file), WriteError);
-  CHECK_THROWS_AS(replace_directory_atomically(tmp / "dir", {{"a.tex", "1"}, {"a.tex", "2"}}, tex_file), WriteError);
+  CHECK_THROWS_AS(replace_directory_atomically(tmp / "dir", {{"../escape.tex", "x"}}, tex_file),
+                  WriteError);
+  CHECK_THROWS_AS(
+      replace_directory_atomically(tmp / "dir", {{"a.tex", "1"}, {"a.tex", "2"}}, tex_file),
+      WriteError);
   CHECK(tmp.names() == std::vector<std::string>{"out"});
 }

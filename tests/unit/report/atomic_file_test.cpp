@@ -44,7 +44,8 @@ TEST_CASE("write_atomically creates a file with the contents and nothing else", 
   CHECK(read_file(dir / "empty.xml").empty());
 }
 
-TEST_CASE("write_atomically replaces an existing file whole and keeps its permissions", "[atomic]") {
+TEST_CASE("write_atomically replaces an existing file whole and keeps its permissions",
+          "[atomic]") {
   TempDir dir;
   const auto target = dir / "report.xml";
   write_atomically(target, std::string(100000, 'a'));
@@ -55,7 +56,8 @@ TEST_CASE("write_atomically replaces an existing file whole and keeps its permis
   CHECK(dir.names() == std::vector<std::string>{"report.xml"});
 }
 
-TEST_CASE("write_atomically into a directory that does not exist fails and creates nothing", "[atomic]") {
+TEST_CASE("write_atomically into a directory that does not exist fails and creates nothing",
+          "[atomic]") {
   TempDir dir;
   const auto target = dir / "missing" / "report.json";
   try {
@@ -64,7 +66,8 @@ TEST_CASE("write_atomically into a directory that does not exist fails and creat
   } catch (const WriteError& e) {
     CHECK(e.path() == target);
     CHECK(e.reason() == "No such file or directory");
-    CHECK(std::string(e.what()) == "cannot write " + target.string() + ": No such file or directory");
+    CHECK(std::string(e.what()) ==
+          "cannot write " + target.string() + ": No such file or directory");
   }
   CHECK_FALSE(std::filesystem::exists(dir / "missing"));
   CHECK(dir.names().empty());

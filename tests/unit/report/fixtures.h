@@ -58,7 +58,9 @@ end
 
 inline check::CheckOptions options() { return check::CheckOptions{}; }
 
-inline check::FileResult mixed_file() { return check::check_source("slides/mixed.deriv", kMixedSource, options()); }
+inline check::FileResult mixed_file() {
+  return check::check_source("slides/mixed.deriv", kMixedSource, options());
+}
 
 inline check::FileResult syntax_error_file() {
   return check::check_source("slides/syntax_error.deriv", kSyntaxErrorSource, options());
@@ -71,8 +73,9 @@ inline check::FileResult unreadable_file() {
 
 /// Bytes that are neither UTF-8 nor allowed in XML, quoted by the diagnostics.
 inline check::FileResult bytes_file() {
-  return check::check_source("bytes.deriv", std::string("title \"t\x01\xff\"\nreal a\nclaim c:\n  a \x02\xc3 = a\nend\n"),
-                             options());
+  return check::check_source(
+      "bytes.deriv", std::string("title \"t\x01\xff\"\nreal a\nclaim c:\n  a \x02\xc3 = a\nend\n"),
+      options());
 }
 
 /// Every StepResult field set, as a search-enabled checker would.
@@ -116,7 +119,8 @@ inline check::FileResult every_field_file() {
   f.title = "Every field";
   f.source = "hand-made";
   f.blocks = {b};
-  f.internal_errors = {"every/field.deriv:9:5: the exact verdict 'proved' and the Eigen cross-check disagree"};
+  f.internal_errors = {
+      "every/field.deriv:9:5: the exact verdict 'proved' and the Eigen cross-check disagree"};
   f.seconds = 0.5;
   return f;
 }
@@ -131,7 +135,9 @@ inline check::RunResult run_of(std::vector<check::FileResult> files) {
 }
 
 /// The mixed file, the file with a syntax error and the unreadable one: every shape of file.
-inline check::RunResult sample_run() { return run_of({mixed_file(), syntax_error_file(), unreadable_file()}); }
+inline check::RunResult sample_run() {
+  return run_of({mixed_file(), syntax_error_file(), unreadable_file()});
+}
 
 inline std::filesystem::path source_dir() {
   const char* dir = std::getenv("DERIVCHECK_SOURCE_DIR");

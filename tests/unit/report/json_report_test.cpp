@@ -18,7 +18,9 @@ const dc::test::SchemaValidator& schema() {
 }
 
 /// Parses strictly: nlohmann rejects invalid UTF-8, so this also checks the writer's encoding.
-json report_of(const dc::check::RunResult& run) { return json::parse(dc::report::json_report(run)); }
+json report_of(const dc::check::RunResult& run) {
+  return json::parse(dc::report::json_report(run));
+}
 
 void require_valid(const json& doc) {
   const auto errors = schema().errors(doc);
@@ -71,7 +73,9 @@ TEST_CASE("the schema validator rejects what the schema forbids", "[json]") {
 TEST_CASE("every run's JSON report is valid against docs/report.schema.json", "[json]") {
   using namespace dc::test;
   SECTION("no files") { require_valid(report_of(run_of({}))); }
-  SECTION("proved, refuted, failing, syntax error, unreadable") { require_valid(report_of(sample_run())); }
+  SECTION("proved, refuted, failing, syntax error, unreadable") {
+    require_valid(report_of(sample_run()));
+  }
   SECTION("every field set") { require_valid(report_of(run_of({every_field_file()}))); }
   SECTION("bytes that are not UTF-8") { require_valid(report_of(run_of({bytes_file()}))); }
 }
@@ -238,7 +242,7 @@ TEST_CASE("the JSON report replaces bytes that are not UTF-8 instead of failing"
   const json j = json::parse(text);
   CHECK(j["files"][0]["bad_input"] == true);
   CHECK(text.find("\xEF\xBF\xBD") != std::string::npos);  // U+FFFD
-  CHECK(text.find('\x01') == std::string::npos);           // escaped as \u0001
+  CHECK(text.find('\x01') == std::string::npos);          // escaped as \u0001
 }
 
 TEST_CASE("the JSON report is an indented document ending in a newline", "[json]") {

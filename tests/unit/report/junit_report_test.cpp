@@ -74,7 +74,7 @@ TEST_CASE("the JUnit report has a testsuite per file and consistent counts", "[j
   CHECK(attr(root, "errors") == errors);
   CHECK(tests == 5 + 3 + 1);  // the mixed file's 5 blocks; (input), oops, fine; (input)
   CHECK(failures == 2);       // broken, not_wrong
-  CHECK(errors == 3);         // (input) and oops of the syntax error; (input) of the unreadable file
+  CHECK(errors == 3);  // (input) and oops of the syntax error; (input) of the unreadable file
 }
 
 TEST_CASE("the JUnit report has a testcase per block, failing where the block did", "[junit]") {
@@ -99,7 +99,8 @@ TEST_CASE("the JUnit report has a testcase per block, failing where the block di
   const auto failure = case_named(suite, "broken").child("failure");
   REQUIRE(failure);
   // file:line:col of the failing step's '=', and the testcase at that step's line (not 16)
-  CHECK(std::string(failure.attribute("message").value()) == "step 2, slides/mixed.deriv:19:3: refuted");
+  CHECK(std::string(failure.attribute("message").value()) ==
+        "step 2, slides/mixed.deriv:19:3: refuted");
   CHECK(attr(case_named(suite, "broken"), "line") == 19);
   CHECK(attr(case_named(suite, "not_wrong"), "line") == 26);  // no failing step: the header
   CHECK(std::string(failure.attribute("type").value()) == "refuted");
@@ -114,16 +115,21 @@ TEST_CASE("the JUnit report has a testcase per block, failing where the block di
   const auto not_refuted = case_named(suite, "not_wrong").child("failure");
   REQUIRE(not_refuted);
   CHECK(std::string(not_refuted.attribute("type").value()) == "not_refuted");
-  CHECK(std::string(not_refuted.attribute("message").value()) == "expected a refutation, but no step was refuted");
+  CHECK(std::string(not_refuted.attribute("message").value()) ==
+        "expected a refutation, but no step was refuted");
   CHECK(std::string(not_refuted.child_value()).find("proved") != std::string::npos);
 
   const auto props = suite.child("properties");
-  CHECK(std::string(props.find_child_by_attribute("property", "name", "derivcheck.seed").attribute("value").value()) ==
-        "42");
-  CHECK(std::string(props.find_child_by_attribute("property", "name", "derivcheck.version").attribute("value").value()) ==
-        "0.1.0-test");
-  CHECK(std::string(props.find_child_by_attribute("property", "name", "title").attribute("value").value()) ==
-        "Report fixtures");
+  CHECK(std::string(props.find_child_by_attribute("property", "name", "derivcheck.seed")
+                        .attribute("value")
+                        .value()) == "42");
+  CHECK(std::string(props.find_child_by_attribute("property", "name", "derivcheck.version")
+                        .attribute("value")
+                        .value()) == "0.1.0-test");
+  CHECK(
+      std::string(
+          props.find_child_by_attribute("property", "name", "title").attribute("value").value()) ==
+      "Report fixtures");
 }
 
 TEST_CASE("the JUnit report turns bad input into errors carrying the diagnostics", "[junit]") {
@@ -135,8 +141,10 @@ TEST_CASE("the JUnit report turns bad input into errors carrying the diagnostics
   const auto input = case_named(bad, "(input)").child("error");
   REQUIRE(input);
   CHECK(std::string(input.attribute("type").value()) == "E101");
-  CHECK(std::string(input.attribute("message").value()).find("line 3: expected an expression") != std::string::npos);
-  CHECK(std::string(input.child_value()).find("slides/syntax_error.deriv:3:7: error:") != std::string::npos);
+  CHECK(std::string(input.attribute("message").value()).find("line 3: expected an expression") !=
+        std::string::npos);
+  CHECK(std::string(input.child_value()).find("slides/syntax_error.deriv:3:7: error:") !=
+        std::string::npos);
   CHECK(attr(case_named(bad, "(input)"), "line") == 3);
 
   const auto oops = case_named(bad, "oops").child("error");
@@ -166,7 +174,8 @@ TEST_CASE("the JUnit failure carries hints, inexactness and internal errors", "[
   CHECK(std::string(tc.attribute("time").value()) == "0.250");
   const auto failure = tc.child("failure");
   REQUIRE(failure);
-  CHECK(std::string(failure.attribute("message").value()) == "step 2, ./every/field.deriv:9:5: refuted");
+  CHECK(std::string(failure.attribute("message").value()) ==
+        "step 2, ./every/field.deriv:9:5: refuted");
   const std::string text = failure.child_value();
   INFO(text);
   CHECK(text.find("refuted (numerically)") != std::string::npos);
@@ -191,9 +200,10 @@ TEST_CASE("the JUnit report is XML 1.0 even for a file of arbitrary bytes", "[ju
   CHECK(p->text.find("\xEF\xBF\xBD") != std::string::npos);  // U+FFFD in place of the bytes
   CHECK(p->text.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>", 0) == 0);
   // The checker's own output (check marks, quotes, angle brackets) survives unchanged.
-  const auto suite = p->doc.child("testsuites").find_child_by_attribute("testsuite", "name", "slides/mixed.deriv");
-  CHECK(std::string(case_named(suite, "square").child_value("system-out")).find("\u2713 claim square") !=
-        std::string::npos);
+  const auto suite =
+      p->doc.child("testsuites").find_child_by_attribute("testsuite", "name", "slides/mixed.deriv");
+  CHECK(std::string(case_named(suite, "square").child_value("system-out"))
+            .find("\u2713 claim square") != std::string::npos);
 }
 
 TEST_CASE("the JUnit report of a run without files is an empty testsuites", "[junit]") {
@@ -217,7 +227,8 @@ TEST_CASE("JUnit classnames are paths without .deriv, with dots for slashes", "[
 
 TEST_CASE("a block whose only step the parser dropped is an error, not a failure", "[junit]") {
   // "a claim needs at least one '='": the block elaborates, but has nothing to check.
-  const auto f = dc::check::check_source("nostep.deriv", "real a\nclaim c:\n  a\nend\n", dc::test::options());
+  const auto f =
+      dc::check::check_source("nostep.deriv", "real a\nclaim c:\n  a\nend\n", dc::test::options());
   REQUIRE(f.blocks.size() == 1);
   REQUIRE(f.blocks[0].steps.empty());
   const auto p = parse(dc::test::run_of({f}));
@@ -226,7 +237,8 @@ TEST_CASE("a block whose only step the parser dropped is an error, not a failure
   CHECK_FALSE(tc.child("failure"));
   REQUIRE(tc.child("error"));
   CHECK(std::string(tc.child("error").attribute("type").value()) == "not_checked");
-  CHECK(std::string(tc.child("error").child_value()).find("needs at least one '='") != std::string::npos);
+  CHECK(std::string(tc.child("error").child_value()).find("needs at least one '='") !=
+        std::string::npos);
   CHECK(attr(suite, "errors") == 2);  // (input) and c
   CHECK(attr(suite, "failures") == 0);
 }

@@ -44,7 +44,8 @@ TEST_CASE("polynomials split into irreducible factors", "[search][factor]") {
   CHECK(has(*r[1], x + 2));
 }
 
-TEST_CASE("a factorisation multiplies back exactly, constant and multiplicities included", "[search][factor]") {
+TEST_CASE("a factorisation multiplies back exactly, constant and multiplicities included",
+          "[search][factor]") {
   symbol x("x"), y("y");
   const ex p = GiNaC::expand(6 * GiNaC::pow(x - y, 3) * (x + 2));
   const auto f = dc::search::factor_polynomials({p});
@@ -57,7 +58,8 @@ TEST_CASE("a large polynomial is divided by the factors of smaller ones", "[sear
   // three norms (found from the smaller polynomials), without a factorisation of its own
   std::vector<ex> norms, q{1, 0, 0, 0};
   for (int k = 0; k < 3; ++k) {
-    symbol a("a" + std::to_string(k)), b("b" + std::to_string(k)), c("c" + std::to_string(k)), d("d" + std::to_string(k));
+    symbol a("a" + std::to_string(k)), b("b" + std::to_string(k)), c("c" + std::to_string(k)),
+        d("d" + std::to_string(k));
     norms.push_back(a * a + b * b + c * c + d * d);
     q = {q[0] * a - q[1] * b - q[2] * c - q[3] * d, q[0] * b + q[1] * a + q[2] * d - q[3] * c,
          q[0] * c - q[1] * d + q[2] * a + q[3] * b, q[0] * d + q[1] * c - q[2] * b + q[3] * a};
@@ -71,7 +73,8 @@ TEST_CASE("a large polynomial is divided by the factors of smaller ones", "[sear
 
 TEST_CASE("what is not a polynomial is left to GiNaC's factor()", "[search][factor]") {
   symbol x("x"), y("y");
-  const auto r = numerator_factors({GiNaC::sqrt(x) + 1, GiNaC::sin(x), x * GiNaC::Pi, x, 1 / (x + 1)});
+  const auto r =
+      numerator_factors({GiNaC::sqrt(x) + 1, GiNaC::sin(x), x * GiNaC::Pi, x, 1 / (x + 1)});
   CHECK_FALSE(r[0]);
   CHECK_FALSE(r[1]);
   CHECK_FALSE(r[2]);

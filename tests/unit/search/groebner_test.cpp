@@ -40,7 +40,8 @@ bool expands_to(const ex& f, const std::vector<ex>& gens, const std::vector<ex>&
 
 /// Searches a certificate for lhs = rhs (component by component) under gens = 0 and checks it
 /// by expansion, on the numerators of the differences in lowest terms.
-bool certify(const Value& lhs, const Value& rhs, const std::vector<ex>& gens, const std::vector<symbol>& vars) {
+bool certify(const Value& lhs, const Value& rhs, const std::vector<ex>& gens,
+             const std::vector<symbol>& vars) {
   for (std::size_t i = 0; i < lhs.c.size(); ++i) {
     const ex n = GiNaC::expand(dc::core::lowest_terms(lhs.c[i] - rhs.c[i]).first);
     const MembershipResult r = ideal_membership(n, gens, vars);
@@ -81,7 +82,8 @@ Poly remainder(const Poly& p, const std::vector<Poly>& basis) {
     bs.push_back(const_cast<fmpq_mpoly_struct*>(basis[i].get()));
   }
   Poly r(p.ring());
-  fmpq_mpoly_divrem_ideal(qs.data(), r.get(), p.get(), bs.data(), static_cast<slong>(bs.size()), p.ctx());
+  fmpq_mpoly_divrem_ideal(qs.data(), r.get(), p.get(), bs.data(), static_cast<slong>(bs.size()),
+                          p.ctx());
   return r;
 }
 
@@ -89,7 +91,8 @@ Poly remainder(const Poly& p, const std::vector<Poly>& basis) {
 /// of the ideal of gens: every S-polynomial reduces to 0 (Buchberger's criterion), every
 /// generator reduces to 0, every element is a certified member, and the basis is monic with
 /// no term divisible by another element's leading monomial.
-bool is_reduced_groebner_basis(const std::vector<ex>& gb, const std::vector<ex>& gens, const std::vector<symbol>& vars) {
+bool is_reduced_groebner_basis(const std::vector<ex>& gb, const std::vector<ex>& gens,
+                               const std::vector<symbol>& vars) {
   const PolyRing ring(vars);
   std::vector<Poly> b;
   for (const auto& e : gb) b.push_back(*dc::search::to_poly(e, ring));
@@ -180,15 +183,18 @@ TEST_CASE("Lagrange: two orthonormal vectors have a unit cross product", "[searc
 
 TEST_CASE("double angle: (2cs)^2 + (c^2 - s^2)^2 = 1 on the unit circle", "[search][groebner]") {
   symbol c("c"), s("s");
-  CHECK(certify(GiNaC::pow(2 * c * s, 2) + GiNaC::pow(c * c - s * s, 2) - 1, {c * c + s * s - 1}, {c, s}));
+  CHECK(certify(GiNaC::pow(2 * c * s, 2) + GiNaC::pow(c * c - s * s, 2) - 1, {c * c + s * s - 1},
+                {c, s}));
 }
 
-TEST_CASE("rotation by a unit quaternion: q p q* = (I + 2 q0 S(v) + 2 S(v)^2) p", "[search][groebner]") {
+TEST_CASE("rotation by a unit quaternion: q p q* = (I + 2 q0 S(v) + 2 S(v)^2) p",
+          "[search][groebner]") {
   const Value q = dc::test::generic_quaternion("q"), p = dc::test::generic_vector("p");
   const Value v = alg::vec(q);
   const Value lhs = alg::vec(alg::hamilton(alg::hamilton(q, alg::pure(p)), alg::conj(q)));
   const Value s = alg::skew(v);
-  const Value m = alg::add(alg::add(alg::identity(3), alg::scale(2 * q.c[0], s)), alg::scale(2, alg::matmul(s, s)));
+  const Value m = alg::add(alg::add(alg::identity(3), alg::scale(2 * q.c[0], s)),
+                           alg::scale(2, alg::matmul(s, s)));
   const Value rhs = alg::matmul(m, p);
   CHECK(certify(lhs, rhs, {alg::norm2(q) - 1}, concat(symbols_of(q), symbols_of(p))));
   CHECK_FALSE(dc::test::same(lhs, rhs));  // it does need the hypothesis
@@ -206,7 +212,8 @@ TEST_CASE("non-members come back with their non-zero normal form", "[search][gro
   CHECK((r.remainder + q1 * q1 + q2 * q2 + q3 * q3).expand().is_zero());
 
   const Value x = dc::test::generic_vector("x"), y = dc::test::generic_vector("y");
-  const MembershipResult r2 = ideal_membership(x.c[0], {alg::dot(x, y)}, concat(symbols_of(x), symbols_of(y)));
+  const MembershipResult r2 =
+      ideal_membership(x.c[0], {alg::dot(x, y)}, concat(symbols_of(x), symbols_of(y)));
   REQUIRE(r2.status == Membership::not_member);
   CHECK(r2.remainder.is_equal(x.c[0]));
 
@@ -220,7 +227,8 @@ TEST_CASE("non-members come back with their non-zero normal form", "[search][gro
 
 TEST_CASE("an ideal containing 1 holds everything", "[search][groebner]") {
   symbol x("x"), y("y"), z("z");
-  const std::vector<ex> gens{x * y - 1, x * z};  // contains z, but not 1: (x, y, z) = (1, 1, 0) is a common zero
+  const std::vector<ex> gens{
+      x * y - 1, x * z};  // contains z, but not 1: (x, y, z) = (1, 1, 0) is a common zero
   const std::vector<ex> unit{x * y - 1, x};
   const auto gb = groebner_basis(unit, {x, y, z});
   REQUIRE(gb);
@@ -267,7 +275,8 @@ TEST_CASE("cyclic-4 and cyclic-5: the bases pass Buchberger's criterion", "[sear
   CHECK(ideal_membership(z5[0], cyclic(z5), z5).status == Membership::not_member);
 }
 
-TEST_CASE("membership needing the basis, not just division by the generators", "[search][groebner]") {
+TEST_CASE("membership needing the basis, not just division by the generators",
+          "[search][groebner]") {
   symbol x("x"), y("y");
   const std::vector<ex> gens{x * x * x - 2 * x * y, x * x * y - 2 * y * y + x};
   // x^2 is in the ideal, but no leading term of a generator divides it
@@ -331,15 +340,20 @@ TEST_CASE("an exhausted budget says limit, never a verdict", "[search][groebner]
   CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 2.0);
 }
 
-TEST_CASE("random combinations of random generators are found to be members", "[search][groebner][random]") {
+TEST_CASE("random combinations of random generators are found to be members",
+          "[search][groebner][random]") {
   std::random_device device;
   unsigned seed = device();
-  if (const char* env = std::getenv("DERIVCHECK_SEED")) seed = static_cast<unsigned>(std::stoul(env));
-  std::cout << "search random test seed: " << seed << " (DERIVCHECK_SEED=" << seed << " repeats it)\n";
+  if (const char* env = std::getenv("DERIVCHECK_SEED"))
+    seed = static_cast<unsigned>(std::stoul(env));
+  std::cout << "search random test seed: " << seed << " (DERIVCHECK_SEED=" << seed
+            << " repeats it)\n";
   INFO("seed " << seed);
   std::mt19937 rng(seed);
   const std::vector<symbol> vars{symbol("a"), symbol("b"), symbol("c"), symbol("d")};
-  const auto uniform = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  const auto uniform = [&](int lo, int hi) {
+    return std::uniform_int_distribution<int>(lo, hi)(rng);
+  };
   const auto random_poly = [&](int max_degree, int max_terms) {
     ex p = 0;
     const int terms = uniform(1, max_terms);
@@ -382,7 +396,8 @@ TEST_CASE("random combinations of random generators are found to be members", "[
       REQUIRE(back.status == Membership::member);
       CHECK(expands_to(GiNaC::expand(h - rh.remainder), gens, back.cofactors));
       // the normal form is a normal form: reducing it again changes nothing
-      CHECK((ideal_membership(rh.remainder, gens, vars).remainder - rh.remainder).expand().is_zero());
+      CHECK(
+          (ideal_membership(rh.remainder, gens, vars).remainder - rh.remainder).expand().is_zero());
     }
   }
 }

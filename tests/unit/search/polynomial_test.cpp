@@ -48,7 +48,8 @@ TEST_CASE("to_ex gives the expanded polynomial in the ring's symbols", "[search]
   CHECK(p->length() == 2);
 }
 
-TEST_CASE("an expression whose negative powers cancel on expansion is accepted", "[search][polynomial]") {
+TEST_CASE("an expression whose negative powers cancel on expansion is accepted",
+          "[search][polynomial]") {
   symbol x("x");
   const PolyRing ring({x});
   const auto p = to_poly(x * (1 / x + 1), ring);
@@ -59,18 +60,18 @@ TEST_CASE("an expression whose negative powers cancel on expansion is accepted",
 TEST_CASE("non-polynomials are refused, not crashed on", "[search][polynomial]") {
   symbol x("x"), y("y"), w("w");
   const PolyRing ring({x, y});
-  CHECK_FALSE(to_poly(x + w, ring));                         // a symbol outside the ring
-  CHECK_FALSE(to_poly(GiNaC::sqrt(x), ring));                // fractional power
-  CHECK_FALSE(to_poly(GiNaC::sqrt(ex(2)) * x, ring));        // irrational coefficient
-  CHECK_FALSE(to_poly(GiNaC::sin(x) + 1, ring));             // function
-  CHECK_FALSE(to_poly(1 / x, ring));                         // negative power
+  CHECK_FALSE(to_poly(x + w, ring));                   // a symbol outside the ring
+  CHECK_FALSE(to_poly(GiNaC::sqrt(x), ring));          // fractional power
+  CHECK_FALSE(to_poly(GiNaC::sqrt(ex(2)) * x, ring));  // irrational coefficient
+  CHECK_FALSE(to_poly(GiNaC::sin(x) + 1, ring));       // function
+  CHECK_FALSE(to_poly(1 / x, ring));                   // negative power
   CHECK_FALSE(to_poly(y / (x + 1), ring));
-  CHECK_FALSE(to_poly((x * x - 1) / (x - 1), ring));        // a rational function as written
-  CHECK_FALSE(to_poly(GiNaC::pow(x, y), ring));              // symbolic exponent
-  CHECK_FALSE(to_poly(ex(2.5) * x, ring));                   // floating point
-  CHECK_FALSE(to_poly(GiNaC::I * x, ring));                  // complex
-  CHECK_FALSE(to_poly(GiNaC::Pi * x, ring));                 // constant
-  CHECK_FALSE(to_poly(GiNaC::lst{x, y}, ring));              // not even a scalar
+  CHECK_FALSE(to_poly((x * x - 1) / (x - 1), ring));  // a rational function as written
+  CHECK_FALSE(to_poly(GiNaC::pow(x, y), ring));       // symbolic exponent
+  CHECK_FALSE(to_poly(ex(2.5) * x, ring));            // floating point
+  CHECK_FALSE(to_poly(GiNaC::I * x, ring));           // complex
+  CHECK_FALSE(to_poly(GiNaC::Pi * x, ring));          // constant
+  CHECK_FALSE(to_poly(GiNaC::lst{x, y}, ring));       // not even a scalar
 }
 
 TEST_CASE("an empty ring holds the rational constants", "[search][polynomial]") {
@@ -95,7 +96,8 @@ TEST_CASE("term 0 is the degrevlex leading term, vars[0] largest", "[search][pol
     fmpq_mpoly_get_term_monomial(m.get(), p->get(), 0, ring.ctx());
     return to_ex(m);
   };
-  CHECK(lead(x * z + y * y).is_equal(y * y));       // same degree: smaller power of the last variable wins
+  CHECK(
+      lead(x * z + y * y).is_equal(y * y));  // same degree: smaller power of the last variable wins
   CHECK(lead(x * x + y * y * y).is_equal(GiNaC::pow(y, 3)));  // degree first
   CHECK(lead(z + y + x).is_equal(x));
 }

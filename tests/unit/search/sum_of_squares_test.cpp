@@ -24,14 +24,16 @@ bool decomposes(const ex& p) {
 
 }  // namespace
 
-TEST_CASE("sum_of_squares finds norms, completed squares and Lagrange's identity", "[search][squares]") {
+TEST_CASE("sum_of_squares finds norms, completed squares and Lagrange's identity",
+          "[search][squares]") {
   symbol x("x"), y("y"), q0("q0"), q1("q1"), q2("q2"), q3("q3");
   CHECK(decomposes(x * x + y * y));
   CHECK(decomposes(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3));
   CHECK(decomposes(GiNaC::pow(x - 1, 2)));
   CHECK(decomposes(3 * GiNaC::pow(x - y, 2) + GiNaC::pow(x + 2 * y, 2)));
   symbol a1("a1"), a2("a2"), a3("a3"), b1("b1"), b2("b2"), b3("b3");
-  const ex aa = a1 * a1 + a2 * a2 + a3 * a3, bb = b1 * b1 + b2 * b2 + b3 * b3, ab = a1 * b1 + a2 * b2 + a3 * b3;
+  const ex aa = a1 * a1 + a2 * a2 + a3 * a3, bb = b1 * b1 + b2 * b2 + b3 * b3,
+           ab = a1 * b1 + a2 * b2 + a3 * b3;
   CHECK(decomposes(aa * bb - ab * ab));  // |a|^2 |b|^2 - (a.b)^2 = |a x b|^2
   const auto two = sum_of_squares(x * x + y * y);
   REQUIRE(two);

@@ -25,8 +25,10 @@ Verdict verdict(const std::string& text) { return first_step(run(text)).verdict(
 }  // namespace
 
 TEST_CASE("components and entries are the values' components", "[issue14]") {
-  CHECK(verdict("vector x, y\nclaim c:\n  cross(x, y)[3] = x[1]*y[2] - x[2]*y[1]\nend\n") == Verdict::proved);
-  CHECK(verdict("vector x, y\nclaim c:\n  cross(x, y)[3] = x[2]*y[1] - x[1]*y[2]\nend\n") == Verdict::refuted);
+  CHECK(verdict("vector x, y\nclaim c:\n  cross(x, y)[3] = x[1]*y[2] - x[2]*y[1]\nend\n") ==
+        Verdict::proved);
+  CHECK(verdict("vector x, y\nclaim c:\n  cross(x, y)[3] = x[2]*y[1] - x[1]*y[2]\nend\n") ==
+        Verdict::refuted);
   CHECK(verdict("vector x\nclaim c:\n  S(x)[1, 3] = x[2]\nend\n") == Verdict::proved);
   CHECK(verdict("vector x\nclaim c:\n  S(x)[3, 1] = x[2]\nend\n") == Verdict::refuted);
   CHECK(verdict("vector x\nclaim c:\n  (x^T)[2] = x[2]\nend\n") == Verdict::proved);
@@ -35,7 +37,8 @@ TEST_CASE("components and entries are the values' components", "[issue14]") {
 TEST_CASE("q[0] is the scalar part and quat(w, x, y, z) a quaternion literal", "[issue14]") {
   CHECK(verdict("real a, b, c, d\nclaim l:\n  quat(a, b, c, d)[0] = a\nend\n") == Verdict::proved);
   CHECK(verdict("real a, b, c, d\nclaim l:\n  quat(a, b, c, d)[1] = a\nend\n") == Verdict::refuted);
-  CHECK(verdict("real a, b, c, d\nclaim l:\n  vec(quat(a, b, c, d)) = [b, c, d]\nend\n") == Verdict::proved);
+  CHECK(verdict("real a, b, c, d\nclaim l:\n  vec(quat(a, b, c, d)) = [b, c, d]\nend\n") ==
+        Verdict::proved);
   CHECK(verdict("quaternion g\nclaim l:\n  g[3] = g3\nend\n") == Verdict::proved);
   CHECK(verdict("quaternion g\nclaim l:\n  g[3] = g2\nend\n") == Verdict::refuted);
 }
@@ -58,21 +61,25 @@ TEST_CASE("inv(M) and M^-1: proved where det M != 0", "[issue14]") {
   REQUIRE(s.discharged.size() == 1);
   CHECK(s.discharged[0] == "a1^2 + a2^2 + a3^2 + 1 != 0 (never fails)");
   CHECK(verdict("vector a\nclaim c:\n  (I3 - S(a))^-1 = inv(I3 - S(a))\nend\n") == Verdict::proved);
-  CHECK(verdict("vector a\nclaim c:\n  (I3 - S(a))^-2 = inv(I3 - S(a))*inv(I3 - S(a))\nend\n") == Verdict::proved);
+  CHECK(verdict("vector a\nclaim c:\n  (I3 - S(a))^-2 = inv(I3 - S(a))*inv(I3 - S(a))\nend\n") ==
+        Verdict::proved);
   CHECK(verdict("vector a\nclaim c:\n  (I3 - S(a))^-1 = I3 + S(a)\nend\n") == Verdict::refuted);
-  CHECK(has_code(run("vector a\nclaim c:\n  inv(a*a^T) = I3\nend\n"), "E301"));  // det is identically 0
+  CHECK(has_code(run("vector a\nclaim c:\n  inv(a*a^T) = I3\nend\n"),
+                 "E301"));  // det is identically 0
   CHECK(has_code(run("vector a\nclaim c:\n  inv(a^T) = a\nend\n"), "E204"));
 }
 
 TEST_CASE("a conjunction's equations are steps with their own verdicts", "[issue14]") {
-  const auto r = run("vector x, y\nclaim c:\n  cross(x, y) = -cross(y, x) and dot(x, y) = -dot(y, x)\nend\n");
+  const auto r =
+      run("vector x, y\nclaim c:\n  cross(x, y) = -cross(y, x) and dot(x, y) = -dot(y, x)\nend\n");
   REQUIRE(r.blocks.size() == 1);
   REQUIRE(r.blocks[0].steps.size() == 2);
   CHECK(r.blocks[0].steps[0].verdict() == Verdict::proved);
   CHECK(r.blocks[0].steps[1].verdict() == Verdict::refuted);
   CHECK(r.blocks[0].steps[1].index == 2);
   CHECK_FALSE(r.blocks[0].met);
-  const auto ok = run("vector x, y\nclaim c:\n  cross(x, y) = -cross(y, x)\n  and dot(x, y) = dot(y, x)\nend\n");
+  const auto ok = run(
+      "vector x, y\nclaim c:\n  cross(x, y) = -cross(y, x)\n  and dot(x, y) = dot(y, x)\nend\n");
   CHECK(ok.blocks[0].met);
 }
 
@@ -81,14 +88,17 @@ TEST_CASE("exp of a quaternion: the closed form, with v != 0 recorded", "[issue1
   const auto& s = first_step(r);
   CHECK(s.verdict() == Verdict::proved);
   CHECK_FALSE(s.nonzero.empty());
-  CHECK(verdict("vector u\nclaim e:\n  exp(pure(u)) = (cos(|u|), sin(|u|)*u)\nend\n") == Verdict::refuted);
+  CHECK(verdict("vector u\nclaim e:\n  exp(pure(u)) = (cos(|u|), sin(|u|)*u)\nend\n") ==
+        Verdict::refuted);
   // v identically 0: the limit, no condition
   CHECK(verdict("real w\nclaim e:\n  exp(quat(w, 0, 0, 0)) = exp(w)\nend\n") == Verdict::proved);
   CHECK(verdict("real w\nclaim e:\n  exp(quat(w, 0, 0, 0)) = w\nend\n") == Verdict::refuted);
 }
 
-TEST_CASE("acos: cos(acos(c)) = c on [-1, 1]; acos(cos(t)) = t is refuted outside [0, pi]", "[issue14]") {
-  CHECK(verdict("real c\nclaim a:\n  assume lo: -1 <= c\n  assume hi: c <= 1\n  cos(acos(c)) = c\nend\n") == Verdict::proved);
+TEST_CASE("acos: cos(acos(c)) = c on [-1, 1]; acos(cos(t)) = t is refuted outside [0, pi]",
+          "[issue14]") {
+  CHECK(verdict("real c\nclaim a:\n  assume lo: -1 <= c\n  assume hi: c <= 1\n  cos(acos(c)) = "
+                "c\nend\n") == Verdict::proved);
   const auto r = run("real t\nclaim a:\n  acos(cos(t)) = t\nend\n");
   const auto& s = first_step(r);
   REQUIRE(s.verdict() == Verdict::refuted);
@@ -97,14 +107,19 @@ TEST_CASE("acos: cos(acos(c)) = c on [-1, 1]; acos(cos(t)) = t is refuted outsid
   REQUIRE(s.counterexample->point.size() == 1);
   std::string text = s.counterexample->point[0].value;  // "4/3*Pi", "-1/3*Pi", "7/2", "-3"
   double factor = 1;
-  if (const auto pi = text.find("*Pi"); pi != std::string::npos) text.erase(pi), factor = 3.141592653589793;
+  if (const auto pi = text.find("*Pi"); pi != std::string::npos)
+    text.erase(pi), factor = 3.141592653589793;
   const auto slash = text.find('/');
-  const double t = factor * (slash == std::string::npos ? std::stod(text) : std::stod(text.substr(0, slash)) / std::stod(text.substr(slash + 1)));
+  const double t = factor * (slash == std::string::npos ? std::stod(text)
+                                                        : std::stod(text.substr(0, slash)) /
+                                                              std::stod(text.substr(slash + 1)));
   CHECK((t < 0 || t > 3.1416));
 }
 
 TEST_CASE("atan2 as the angle of (x, y)", "[issue14]") {
-  CHECK(verdict("real x, y\nclaim a:\n  tan(atan2(y, x)/2) = y/(x + sqrt(x^2 + y^2))\nend\n") == Verdict::proved);
-  CHECK(verdict("real x, y\nclaim a:\n  tan(atan2(x, y)/2) = y/(x + sqrt(x^2 + y^2))\nend\n") == Verdict::refuted);
+  CHECK(verdict("real x, y\nclaim a:\n  tan(atan2(y, x)/2) = y/(x + sqrt(x^2 + y^2))\nend\n") ==
+        Verdict::proved);
+  CHECK(verdict("real x, y\nclaim a:\n  tan(atan2(x, y)/2) = y/(x + sqrt(x^2 + y^2))\nend\n") ==
+        Verdict::refuted);
   CHECK(has_code(run("claim a:\n  atan2(0, -1) = pi\nend\n"), "E305"));  // outside the branch used
 }

@@ -12,12 +12,13 @@
 namespace dc::test {
 
 inline core::Value generic_vector(const std::string& name) {
-  return core::Value::vector(GiNaC::symbol(name + "1"), GiNaC::symbol(name + "2"), GiNaC::symbol(name + "3"));
+  return core::Value::vector(GiNaC::symbol(name + "1"), GiNaC::symbol(name + "2"),
+                             GiNaC::symbol(name + "3"));
 }
 
 inline core::Value generic_quaternion(const std::string& name) {
-  return core::Value::quaternion(GiNaC::symbol(name + "0"), GiNaC::symbol(name + "1"), GiNaC::symbol(name + "2"),
-                                 GiNaC::symbol(name + "3"));
+  return core::Value::quaternion(GiNaC::symbol(name + "0"), GiNaC::symbol(name + "1"),
+                                 GiNaC::symbol(name + "2"), GiNaC::symbol(name + "3"));
 }
 
 /// (2a, 2b, 1 - a^2 - b^2) / (1 + a^2 + b^2): a unit vector for all real a, b.

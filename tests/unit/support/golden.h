@@ -48,8 +48,9 @@ inline void check_golden(const std::string& relative, const std::string& actual)
     SUCCEED(relative);
     return;
   }
-  const auto actual_path = std::filesystem::temp_directory_path() /
-                           ("derivcheck-golden-" + std::filesystem::path(relative).filename().string());
+  const auto actual_path =
+      std::filesystem::temp_directory_path() /
+      ("derivcheck-golden-" + std::filesystem::path(relative).filename().string());
   write_text(actual_path, actual);
   std::string diff;
   if (exists) {

@@ -48,26 +48,30 @@ class SchemaValidator {
   }
 
   const nlohmann::json& resolve(const std::string& ref) const {
-    if (ref.empty() || ref[0] != '#') throw std::invalid_argument("only local $ref is supported: " + ref);
+    if (ref.empty() || ref[0] != '#')
+      throw std::invalid_argument("only local $ref is supported: " + ref);
     return root_.at(nlohmann::json::json_pointer(ref.substr(1)));
   }
 
   void check(const nlohmann::json& schema, const nlohmann::json& v, const std::string& at,
              std::vector<std::string>& out) const {
-    static const std::set<std::string> known = {"$schema", "$id",      "title",    "description",
-                                                "$defs",   "$ref",     "type",     "const",
-                                                "enum",    "required", "properties", "additionalProperties",
-                                                "items",   "anyOf"};
+    static const std::set<std::string> known = {
+        "$schema", "$id",   "title", "description", "$defs",      "$ref",
+        "type",    "const", "enum",  "required",    "properties", "additionalProperties",
+        "items",   "anyOf"};
     if (schema.is_boolean()) {
       if (!schema.get<bool>()) out.push_back(at + ": not allowed");
       return;
     }
-    if (!schema.is_object()) throw std::invalid_argument("a schema must be an object or a boolean, at " + at);
+    if (!schema.is_object())
+      throw std::invalid_argument("a schema must be an object or a boolean, at " + at);
     for (const auto& [key, _] : schema.items())
-      if (!known.count(key)) throw std::invalid_argument("schema keyword '" + key + "' is outside the validated subset");
+      if (!known.count(key))
+        throw std::invalid_argument("schema keyword '" + key + "' is outside the validated subset");
     const std::string where = at.empty() ? "/" : at;
 
-    if (auto r = schema.find("$ref"); r != schema.end()) check(resolve(r->get<std::string>()), v, at, out);
+    if (auto r = schema.find("$ref"); r != schema.end())
+      check(resolve(r->get<std::string>()), v, at, out);
     if (auto t = schema.find("type"); t != schema.end()) {
       bool ok = false;
       if (t->is_string()) {
@@ -99,7 +103,8 @@ class SchemaValidator {
     if (v.is_object()) {
       if (auto req = schema.find("required"); req != schema.end())
         for (const auto& name : *req)
-          if (!v.contains(name.get<std::string>())) out.push_back(where + ": missing '" + name.get<std::string>() + "'");
+          if (!v.contains(name.get<std::string>()))
+            out.push_back(where + ": missing '" + name.get<std::string>() + "'");
       const auto props = schema.find("properties");
       const auto extra = schema.find("additionalProperties");
       for (const auto& [key, value] : v.items()) {
@@ -113,7 +118,8 @@ class SchemaValidator {
     }
     if (v.is_array()) {
       if (auto items = schema.find("items"); items != schema.end())
-        for (std::size_t i = 0; i < v.size(); ++i) check(*items, v[i], at + "/" + std::to_string(i), out);
+        for (std::size_t i = 0; i < v.size(); ++i)
+          check(*items, v[i], at + "/" + std::to_string(i), out);
     }
   }
 };

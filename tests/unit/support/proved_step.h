@@ -9,7 +9,8 @@
 namespace dc::test {
 
 inline check::StepResult proved_step() {
-  const core::TermPtr x = core::Term::make(core::Op::symbol, core::Type::scalar(), {}, GiNaC::symbol("x"));
+  const core::TermPtr x =
+      core::Term::make(core::Op::symbol, core::Type::scalar(), {}, GiNaC::symbol("x"));
   check::StepResult r = check::StepResult::for_step(x, x);
   if (!r.set_proved(*core::prove_equal(x, x))) throw std::logic_error("proved_step: refused");
   return r;

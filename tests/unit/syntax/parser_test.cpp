@@ -52,8 +52,11 @@ TEST_CASE("precedence: unary minus binds looser than ^, products before sums", "
   CHECK(lhs.args[1]->args[1]->kind == K::transpose);
 }
 
-TEST_CASE("a derivation is a chain of lines starting with '='; brackets continue lines", "[parser]") {
-  auto p = parse("real a\nderivation d \"t\":\n    (a,\n     [a, a, a])\n  = (a, [a,\n        a, a]) by x\n  = a\nend\n");
+TEST_CASE("a derivation is a chain of lines starting with '='; brackets continue lines",
+          "[parser]") {
+  auto p = parse(
+      "real a\nderivation d \"t\":\n    (a,\n     [a, a, a])\n  = (a, [a,\n        a, a]) by x\n  "
+      "= a\nend\n");
   REQUIRE_FALSE(p->sink.has_errors());
   const auto& b = only_block(*p);
   CHECK(b.title == "t");
@@ -63,8 +66,11 @@ TEST_CASE("a derivation is a chain of lines starting with '='; brackets continue
   CHECK(b.steps[1].by[0].text == "x");
 }
 
-TEST_CASE("[[...]] is a matrix, [..] a vector, (s, v) a pair, ( e ) a group, |e| bars", "[parser]") {
-  auto p = parse("real a\nclaim c:\n  [[a,a,a],[a,a,a],[a,a,a]] = [a, a, a] + (a, [a,a,a]) + (a) + |a|\nend\n");
+TEST_CASE("[[...]] is a matrix, [..] a vector, (s, v) a pair, ( e ) a group, |e| bars",
+          "[parser]") {
+  auto p = parse(
+      "real a\nclaim c:\n  [[a,a,a],[a,a,a],[a,a,a]] = [a, a, a] + (a, [a,a,a]) + (a) + "
+      "|a|\nend\n");
   REQUIRE_FALSE(p->sink.has_errors());
   const auto& b = only_block(*p);
   CHECK(b.steps[0].expr->kind == K::matrix);
@@ -76,7 +82,8 @@ TEST_CASE("[[...]] is a matrix, [..] a vector, (s, v) a pair, ( e ) a group, |e|
 }
 
 TEST_CASE("expect and assume lines inside a block", "[parser]") {
-  auto p = parse("quaternion q\nclaim c:\n  expect refuted\n  assume unit: norm2(q) = 1\n  q = q\nend\n");
+  auto p = parse(
+      "quaternion q\nclaim c:\n  expect refuted\n  assume unit: norm2(q) = 1\n  q = q\nend\n");
   REQUIRE_FALSE(p->sink.has_errors());
   const auto& b = only_block(*p);
   REQUIRE(b.expect);
@@ -87,7 +94,9 @@ TEST_CASE("expect and assume lines inside a block", "[parser]") {
 }
 
 TEST_CASE("recovery: one run reports an error in every broken block", "[parser][recovery]") {
-  auto p = parse("real a\nclaim one:\n  a + = a\nend\nclaim two:\n  (a = a\nend\nclaim three:\n  a = a\nend\n");
+  auto p = parse(
+      "real a\nclaim one:\n  a + = a\nend\nclaim two:\n  (a = a\nend\nclaim three:\n  a = "
+      "a\nend\n");
   CHECK(p->sink.error_count() == 2);
   int blocks = 0, broken = 0;
   for (const auto& item : p->file.items)
@@ -126,11 +135,14 @@ std::string nested(unsigned n, const std::string& open, const std::string& close
   return s;
 }
 
-std::unique_ptr<Parsed> parse_claim(const std::string& lhs) { return parse("real a\nclaim c:\n  " + lhs + " = a\nend\n"); }
+std::unique_ptr<Parsed> parse_claim(const std::string& lhs) {
+  return parse("real a\nclaim c:\n  " + lhs + " = a\nend\n");
+}
 
 }  // namespace
 
-TEST_CASE("the nesting limit counts one level per parenthesis, bracket, bar and call", "[parser][limits]") {
+TEST_CASE("the nesting limit counts one level per parenthesis, bracket, bar and call",
+          "[parser][limits]") {
   // 66 was the old effective limit: each parenthesis counted three times
   for (unsigned n : {66u, 199u, 200u}) {
     INFO(n << " nested parentheses");
@@ -143,8 +155,10 @@ TEST_CASE("the nesting limit counts one level per parenthesis, bracket, bar and 
   REQUIRE(p->sink.error_count() == 1);
   const auto& d = p->sink.all()[0];
   CHECK(d.code == diag::Code::nesting_too_deep);
-  CHECK(d.message == "expression nested too deeply: more than 200 levels of parentheses, brackets and calls");
-  CHECK(p->src.location(d.span.begin).column == 3 + 200);  // at the 201st '(' (the line starts "  ")
+  CHECK(d.message ==
+        "expression nested too deeply: more than 200 levels of parentheses, brackets and calls");
+  CHECK(p->src.location(d.span.begin).column ==
+        3 + 200);  // at the 201st '(' (the line starts "  ")
   // the kinds add up: 66 * 3 = 198 levels inside the brackets
   const std::string levels198 = nested(66, "(sqrt(|", "|))");
   CHECK(parse_claim("[" + levels198 + ", a, a]")->sink.error_count() == 0);      // 199
@@ -152,7 +166,8 @@ TEST_CASE("the nesting limit counts one level per parenthesis, bracket, bar and 
   CHECK(parse_claim("[((" + levels198 + ")), a, a]")->sink.error_count() == 1);  // 201
 }
 
-TEST_CASE("chains of postfix operators and signs count toward the height limit", "[parser][limits]") {
+TEST_CASE("chains of postfix operators and signs count toward the height limit",
+          "[parser][limits]") {
   // Each builds a tree as deep as the chain is long, which later passes recurse over: 10,000 of
   // them would overflow the stack there. They are refused here, with a location.
   const auto chain = [](const std::string& op, unsigned n) {
@@ -161,7 +176,8 @@ TEST_CASE("chains of postfix operators and signs count toward the height limit",
     return s;
   };
   std::string signs(10000, '-');
-  for (const std::string& lhs : {chain("^T", 10000), chain("^1", 10000), signs + "a", chain("^-1", 10000)}) {
+  for (const std::string& lhs :
+       {chain("^T", 10000), chain("^1", 10000), signs + "a", chain("^-1", 10000)}) {
     INFO(lhs.substr(0, 12) << "...");
     auto p = parse_claim(lhs);
     REQUIRE(p->sink.error_count() == 1);
@@ -183,7 +199,8 @@ TEST_CASE("arbitrary bytes never crash the front end", "[parser][fuzz]") {
     const int n = 1 + int(state % 400);
     for (int i = 0; i < n; ++i) {
       state ^= state << 13, state ^= state >> 7, state ^= state << 17;
-      static const char alphabet[] = "claim derivation end real vector x y ( ) [ ] , : = + - * / ^ T | # \" \n 0 1 .5";
+      static const char alphabet[] =
+          "claim derivation end real vector x y ( ) [ ] , : = + - * / ^ T | # \" \n 0 1 .5";
       text += (state % 3 == 0) ? char(state >> 8) : alphabet[(state >> 16) % (sizeof alphabet - 1)];
     }
     auto p = parse(text);
@@ -196,7 +213,8 @@ TEST_CASE("arbitrary bytes never crash the front end", "[parser][fuzz]") {
 }
 
 TEST_CASE("each step records the '=' before it, where its verdict is reported", "[parser]") {
-  const auto p = parse("real a\nderivation d:\n    a + a\n  = 2*a\n  =  a*2\nend\nclaim c:\n  a*a = a^2\nend\n");
+  const auto p = parse(
+      "real a\nderivation d:\n    a + a\n  = 2*a\n  =  a*2\nend\nclaim c:\n  a*a = a^2\nend\n");
   REQUIRE_FALSE(p->sink.has_errors());
   const auto& d = only_block(*p);
   REQUIRE(d.steps.size() == 3);
@@ -210,8 +228,10 @@ TEST_CASE("each step records the '=' before it, where its verdict is reported", 
   CHECK(p->src.location(c->steps[1].equals.begin).column == 7);
 }
 
-TEST_CASE("a block header without ':' is an error there, and the block is kept, not checked", "[parser]") {
-  const auto p = parse("real a\nderivation d \"title\"\n    a\n  = a\nend\nclaim after:\n  a = a\nend\n");
+TEST_CASE("a block header without ':' is an error there, and the block is kept, not checked",
+          "[parser]") {
+  const auto p =
+      parse("real a\nderivation d \"title\"\n    a\n  = a\nend\nclaim after:\n  a = a\nend\n");
   REQUIRE(p->sink.error_count() == 1);
   const auto& e = p->sink.all().front();
   CHECK(e.message == "expected ':' after the block's name and title, found end of line");
@@ -241,7 +261,8 @@ TEST_CASE("syntax errors carry the hint for the usual slip", "[parser][hints]") 
   CHECK(note_of("\xCE\xB8 = t").find("write theta") != std::string::npos);  // θ
 }
 
-TEST_CASE("an index follows what it indexes: x[1], M[2, 3], (M*x)[2], binding tighter than ^", "[parser][issue14]") {
+TEST_CASE("an index follows what it indexes: x[1], M[2, 3], (M*x)[2], binding tighter than ^",
+          "[parser][issue14]") {
   auto p = parse("vector x\nclaim c:\n  x[1]^2 + cross(x, x)[2] = (x*x^T)[2, 3]\nend\n");
   REQUIRE_FALSE(p->sink.has_errors());
   const auto& b = only_block(*p);
@@ -282,7 +303,8 @@ TEST_CASE("a conjunction: each 'and' starts an equation of its own", "[parser][i
   CHECK(syntax::step_number(b, 6) == 4);
 }
 
-TEST_CASE("'and' is for claims, needs an equation before it and '=' after it", "[parser][issue14]") {
+TEST_CASE("'and' is for claims, needs an equation before it and '=' after it",
+          "[parser][issue14]") {
   CHECK(parse("real a\nderivation d:\n    a\n  = a and a = a\nend\n")->sink.has_errors());
   CHECK(parse("real a\nclaim c:\n  and a = a\nend\n")->sink.has_errors());
   CHECK(parse("real a\nclaim c:\n  a = a and a\nend\n")->sink.has_errors());

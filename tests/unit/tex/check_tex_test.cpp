@@ -25,7 +25,9 @@ dc::check::FileResult check(const std::string& body) {
 }  // namespace
 
 TEST_CASE("tex check: a true display is proved at its '=', its one-edit twin refuted", "[tex]") {
-  const auto ok = check("\\[\n  \\mathbf{x}\\mathbf{y} = (-\\boldsymbol{x}\\cdot\\boldsymbol{y}, \\boldsymbol{x}\\times\\boldsymbol{y})\n\\]\n");
+  const auto ok = check(
+      "\\[\n  \\mathbf{x}\\mathbf{y} = (-\\boldsymbol{x}\\cdot\\boldsymbol{y}, "
+      "\\boldsymbol{x}\\times\\boldsymbol{y})\n\\]\n");
   REQUIRE(ok.blocks.size() == 1);
   REQUIRE(ok.blocks[0].steps.size() == 1);
   CHECK(ok.blocks[0].steps[0].verdict() == Verdict::proved);
@@ -34,7 +36,9 @@ TEST_CASE("tex check: a true display is proved at its '=', its one-edit twin ref
   CHECK(ok.blocks[0].steps[0].column == 24);
   CHECK(ok.blocks[0].steps[0].lhs_text == "pure(x)*pure(y)");
   CHECK(ok.displays->checked == 1);
-  const auto twin = check("\\[\n  \\mathbf{x}\\mathbf{y} = (\\boldsymbol{x}\\cdot\\boldsymbol{y}, \\boldsymbol{x}\\times\\boldsymbol{y})\n\\]\n");
+  const auto twin = check(
+      "\\[\n  \\mathbf{x}\\mathbf{y} = (\\boldsymbol{x}\\cdot\\boldsymbol{y}, "
+      "\\boldsymbol{x}\\times\\boldsymbol{y})\n\\]\n");
   REQUIRE(twin.blocks.size() == 1);
   CHECK(twin.blocks[0].steps[0].verdict() == Verdict::refuted);
   CHECK_FALSE(twin.blocks[0].met);
@@ -63,19 +67,22 @@ TEST_CASE("tex check: a chain's steps, a skipped display, an expected refutation
   CHECK_FALSE(r.bad_input);
 }
 
-TEST_CASE("tex check: a display not understood is a W601 warning at its line, never a verdict", "[tex]") {
+TEST_CASE("tex check: a display not understood is a W601 warning at its line, never a verdict",
+          "[tex]") {
   const auto r = check("\\[ \\mathbf{x} = \\mathbf{z} \\]\n");
   CHECK(r.blocks.empty());
   CHECK(r.displays->not_understood == 1);
   REQUIRE(r.rendered_diagnostics.size() == 1);
-  CHECK_THAT(r.rendered_diagnostics[0], Catch::StartsWith("slides.tex:3:17: warning: display not understood"));
+  CHECK_THAT(r.rendered_diagnostics[0],
+             Catch::StartsWith("slides.tex:3:17: warning: display not understood"));
   CHECK_THAT(r.rendered_diagnostics[0], Catch::Contains("[W601]"));
   REQUIRE(r.diagnostics.size() == 1);
   CHECK(r.location(r.diagnostics[0].span.begin).line == 3);
 }
 
 TEST_CASE("tex check: header errors are at the comment's line and column", "[tex]") {
-  const auto r = dc::tex::check_tex_source("slides.tex", "% derivcheck: vector x;  real x\n\\[ x = x \\]\n", in_process());
+  const auto r = dc::tex::check_tex_source(
+      "slides.tex", "% derivcheck: vector x;  real x\n\\[ x = x \\]\n", in_process());
   CHECK(r.bad_input);
   REQUIRE_FALSE(r.rendered_diagnostics.empty());
   CHECK_THAT(r.rendered_diagnostics[0], Catch::StartsWith("slides.tex:1:31: error:"));
@@ -98,11 +105,16 @@ TEST_CASE("tex check: a stray directive is a W602 warning at its line", "[tex]")
   CHECK(r.blocks[0].met);
 }
 
-TEST_CASE("tex check: a sidecar .deriv is the header of a .tex without one, errors at its own lines", "[tex]") {
-  const std::string tex = "\\[ \\mathbf{x}\\mathbf{y} = (-\\boldsymbol{x}\\cdot\\boldsymbol{y}, \\boldsymbol{x}\\times\\boldsymbol{y}) \\]\n";
-  const dc::tex::Sidecar good{"slides.deriv",
-                              "# the symbols\nvector x, y\nnotation x \"\\boldsymbol{x}\"\nnotation y \"\\boldsymbol{y}\"\n"
-                              "notation pure(x) \"\\mathbf{x}\"\nnotation pure(y) \"\\mathbf{y}\"\n"};
+TEST_CASE(
+    "tex check: a sidecar .deriv is the header of a .tex without one, errors at its own lines",
+    "[tex]") {
+  const std::string tex =
+      "\\[ \\mathbf{x}\\mathbf{y} = (-\\boldsymbol{x}\\cdot\\boldsymbol{y}, "
+      "\\boldsymbol{x}\\times\\boldsymbol{y}) \\]\n";
+  const dc::tex::Sidecar good{
+      "slides.deriv",
+      "# the symbols\nvector x, y\nnotation x \"\\boldsymbol{x}\"\nnotation y \"\\boldsymbol{y}\"\n"
+      "notation pure(x) \"\\mathbf{x}\"\nnotation pure(y) \"\\mathbf{y}\"\n"};
   const auto ok = dc::tex::check_tex_source("slides.tex", tex, in_process(), &good);
   REQUIRE(ok.blocks.size() == 1);
   CHECK(ok.blocks[0].steps[0].verdict() == Verdict::proved);

@@ -19,7 +19,8 @@ std::string text_of(const dc::tex::Expression& e) {
 
 TEST_CASE("tex displays: the environments and delimiters that are displays", "[tex]") {
   const auto doc = scan_tex(
-      "\\[ a = b \\]\n$$ c = d $$\n\\begin{align*} e &= f \\end{align*}\n\\begin{equation} g = h \\end{equation}\n"
+      "\\[ a = b \\]\n$$ c = d $$\n\\begin{align*} e &= f \\end{align*}\n\\begin{equation} g = h "
+      "\\end{equation}\n"
       "\\begin{gather} i = j \\end{gather}\ninline $k = l$ is not a display\n");
   REQUIRE(doc.displays.size() == 5);
   CHECK(doc.displays[0].environment == "\\[");
@@ -117,13 +118,15 @@ TEST_CASE("tex displays: directives, frames and the header", "[tex]") {
 }
 
 TEST_CASE("tex displays: an unclosed display or group ends at the end of the file", "[tex]") {
-  for (const std::string src : {"\\[ a = b", "$$ a = ", "\\begin{align} a &= {b", "\\begin{frame}{x", "\\frametitle{"}) {
+  for (const std::string src :
+       {"\\[ a = b", "$$ a = ", "\\begin{align} a &= {b", "\\begin{frame}{x", "\\frametitle{"}) {
     INFO(src);
     CHECK_NOTHROW(scan_tex(src));
   }
 }
 
-TEST_CASE("tex displays: a 'by' on a continuation line cites its step; one far from any is stray", "[tex]") {
+TEST_CASE("tex displays: a 'by' on a continuation line cites its step; one far from any is stray",
+          "[tex]") {
   const auto doc = scan_tex(
       "\\begin{multline*} a = b \\\\\n"
       "  + c % derivcheck: by first\n"
@@ -140,7 +143,8 @@ TEST_CASE("tex displays: a 'by' on a continuation line cites its step; one far f
   CHECK_THAT(doc.stray[1].message, Catch::Contains("not followed by a display"));
 }
 
-TEST_CASE("tex displays: split, aligned, eqnarray and alignat rows are the display's rows", "[tex]") {
+TEST_CASE("tex displays: split, aligned, eqnarray and alignat rows are the display's rows",
+          "[tex]") {
   const auto doc = scan_tex(
       "\\begin{equation}\\begin{split} a &= b \\\\ &= c \\end{split}\\end{equation}\n"
       "\\[ \\begin{aligned}[t] a &= b \\\\ &= c \\end{aligned} \\]\n"
@@ -157,7 +161,8 @@ TEST_CASE("tex displays: split, aligned, eqnarray and alignat rows are the displ
   }
 }
 
-TEST_CASE("tex displays: a row with a left side of its own is a new equation, not a continuation", "[tex]") {
+TEST_CASE("tex displays: a row with a left side of its own is a new equation, not a continuation",
+          "[tex]") {
   const auto doc = scan_tex(
       "% derivcheck: name pair\n"
       "\\begin{align*}\n"

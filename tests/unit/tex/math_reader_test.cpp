@@ -65,7 +65,8 @@ TEST_CASE("tex reader: every expression of the table reads as reviewed", "[tex][
 
 TEST_CASE("tex reader: a refused expression's offset is inside it", "[tex]") {
   const auto v = vocabulary();
-  for (const std::string tex : {"\\sin\\theta a", "z", "(a", "a^2^3", "\\foo{a}", "x^23", "{}", "a)"}) {
+  for (const std::string tex :
+       {"\\sin\\theta a", "z", "(a", "a^2^3", "\\foo{a}", "x^23", "{}", "a)"}) {
     INFO(tex);
     try {
       tex::read_math(tex, v);

@@ -45,7 +45,9 @@ TEST_CASE("the twin agrees with every verdict of the corpus", "[twin-guard]") {
 
 TEST_CASE("catastrophic cancellation in doubles is no disagreement", "[twin-guard]") {
   // issue 10, section 3: proved exactly, and the doubles lose every digit of q0^2 + |v|^2
-  const auto r = run("real q0\nvector v\nclaim c:\n  norm2((10^9 + q0, v)) - 10^18 - 2*10^9*q0 = q0^2 + dot(v, v)\nend\n");
+  const auto r =
+      run("real q0\nvector v\nclaim c:\n  norm2((10^9 + q0, v)) - 10^18 - 2*10^9*q0 = q0^2 + "
+          "dot(v, v)\nend\n");
   const auto& s = only_step(r);
   CHECK(s.verdict() == Verdict::proved);
   for (const auto& e : r.internal_errors) UNSCOPED_INFO(e);
