@@ -29,7 +29,7 @@ std::string join_value(const core::Type& t, const std::vector<std::string>& c) {
   return s + "]";
 }
 
-TextPrinter::TextPrinter(const sema::Program& program) : program_(program) {}
+TextPrinter::TextPrinter(const sema::Program& program) : order_(program) {}
 
 std::vector<std::string> TextPrinter::components(const core::Value& v) const {
   std::vector<std::string> out;
@@ -39,18 +39,6 @@ std::vector<std::string> TextPrinter::components(const core::Value& v) const {
 
 std::string TextPrinter::print(const core::Value& v) const {
   return join_value(v.type, components(v));
-}
-
-int TextPrinter::rank(const GiNaC::ex& atom) const {
-  if (is_a<GiNaC::symbol>(atom)) {
-    int i = 0;
-    for (const auto& s : program_.symbols) {
-      if (atom.is_equal(s.symbol)) return i;
-      ++i;
-    }
-    return i;  // an undeclared symbol: after the declared ones
-  }
-  return int(program_.symbols.size()) + 1;  // sqrt(...), sin(...): after every symbol
 }
 
 namespace {
@@ -97,83 +85,43 @@ std::string TextPrinter::print_atom(const GiNaC::ex& e) const {
   return to_text(e);
 }
 
-/// One term of an expanded polynomial as the console prints it.
-struct TextPrinter::TermText {
-  GiNaC::numeric coeff = 1;
-  std::vector<std::pair<int, long>> key;  // (rank, exponent) sorted by rank: the term order
-  long degree = 0;
-  std::string factors;  // "q1^2*q2", factors in rank order
-};
-
-TextPrinter::TermText TextPrinter::term_text(const GiNaC::ex& t) const {
-  TermText tt;
-  std::vector<std::pair<int, std::string>> fs;  // (rank, text)
-  auto factor = [&](const GiNaC::ex& f) {
-    if (is_a<GiNaC::numeric>(f)) {
-      tt.coeff *= GiNaC::ex_to<GiNaC::numeric>(f);
-      return;
-    }
-    GiNaC::ex base = f;
-    long n = 1;
-    if (is_a<GiNaC::power>(f) && is_a<GiNaC::symbol>(f.op(0)) && is_a<GiNaC::numeric>(f.op(1)) &&
-        GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_pos_integer()) {
-      base = f.op(0);
-      n = GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_long();
-    }
-    const int r = rank(base);
-    const bool symbol = is_a<GiNaC::symbol>(base);
-    fs.push_back(
-        {r, symbol ? to_text(base) + (n > 1 ? "^" + std::to_string(n) : "") : print_atom(f)});
-    tt.key.push_back({r, symbol ? n : 1});
-    if (symbol) tt.degree += n;
-  };
-  if (is_a<GiNaC::mul>(t)) {
-    for (size_t i = 0; i < t.nops(); ++i) factor(t.op(i));
-  } else {
-    factor(t);
-  }
-  std::stable_sort(fs.begin(), fs.end());
-  std::sort(tt.key.begin(), tt.key.end());
-  for (const auto& f : fs) tt.factors += (tt.factors.empty() ? "" : "*") + f.second;
-  return tt;
+// One factor atom^exp of a term: q1^2, sin(t)^2, (x^(1/3))^2.
+std::string TextPrinter::print_factor(const Monomial::Factor& f) const {
+  std::string atom = print_atom(f.atom);
+  if (f.exp == 1) return atom;
+  const bool simple = is_a<GiNaC::symbol>(f.atom) || is_a<GiNaC::function>(f.atom) ||
+                      is_a<GiNaC::constant>(f.atom) ||
+                      (is_a<GiNaC::power>(f.atom) && atom.rfind("sqrt(", 0) == 0);
+  if (!simple) atom = "(" + atom + ")";
+  atom += "^";
+  atom += std::to_string(f.exp);
+  return atom;
 }
 
-// declared order first (more of an earlier symbol first), then higher degree first; constants last
-bool TextPrinter::term_order(const TermText& a, const TermText& b) {
-  const std::size_t n = std::min(a.key.size(), b.key.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (a.key[i].first != b.key[i].first) return a.key[i].first < b.key[i].first;
-    if (a.key[i].second != b.key[i].second) return a.key[i].second > b.key[i].second;
+// A term without its sign: 2*q1^2*q2, q1, 1/2.
+std::string TextPrinter::print_term(const Monomial& t) const {
+  const GiNaC::numeric mag = t.coeff.is_negative() ? -t.coeff : t.coeff;
+  std::string factors;
+  for (const auto& f : t.factors) {
+    if (!factors.empty()) factors += "*";
+    factors += print_factor(f);
   }
-  if (a.key.size() != b.key.size()) return a.key.size() > b.key.size();
-  return a.factors < b.factors;
+  if (factors.empty()) return to_text(mag);
+  if (mag.is_equal(1)) return factors;
+  std::string body = to_text(mag);
+  body += "*";
+  body += factors;
+  return body;
 }
 
+// The terms in the one order of every printer (check/monomial_order.h).
 std::string TextPrinter::print_polynomial(const GiNaC::ex& poly) const {
-  std::vector<TermText> terms;
-  const GiNaC::ex p = GiNaC::expand(poly);
-  if (is_a<GiNaC::add>(p)) {
-    for (size_t i = 0; i < p.nops(); ++i) terms.push_back(term_text(p.op(i)));
-  } else {
-    terms.push_back(term_text(p));
-  }
-  std::stable_sort(terms.begin(), terms.end(), term_order);
+  const auto terms = order_.terms(GiNaC::expand(poly));
   std::string out;
   for (std::size_t i = 0; i < terms.size(); ++i) {
-    const auto& t = terms[i];
-    const bool neg = t.coeff.is_negative();
-    const GiNaC::numeric mag = neg ? -t.coeff : t.coeff;
-    std::string body;
-    if (t.factors.empty())
-      body = to_text(mag);
-    else if (mag.is_equal(1))
-      body = t.factors;
-    else
-      body = to_text(mag) + "*" + t.factors;
-    if (i == 0)
-      out += (neg ? "-" : "") + body;
-    else
-      out += (neg ? " - " : " + ") + body;
+    const bool neg = terms[i].coeff.is_negative();
+    out += i == 0 ? (neg ? "-" : "") : (neg ? " - " : " + ");
+    out += print_term(terms[i]);
   }
   return out.empty() ? "0" : out;
 }

@@ -1,13 +1,15 @@
 #pragma once
 // Printing exact expressions and points for reports (plain text). Polynomials are printed with
-// their terms in a stable order, the one the file declared its symbols in (then by degree),
-// so the same input always prints the same way and reads like the slides: q0^2 + q1^2 - ...
+// their terms in the one order of every printer (check/monomial_order.h: by degree, then the
+// order the file declared its symbols in), so the same input always prints the same way, the
+// same as on the slides: q0^2 + q1^2 - ...
 #include <ginac/ginac.h>
 
 #include <string>
 #include <vector>
 
 #include "check/form.h"
+#include "check/monomial_order.h"
 #include "check/result.h"
 #include "check/sampler.h"
 #include "core/value.h"
@@ -28,13 +30,11 @@ class TextPrinter {
 
  private:
   std::string print_polynomial(const GiNaC::ex& e) const;
-  struct TermText;
-  TermText term_text(const GiNaC::ex& term) const;
-  static bool term_order(const TermText& a, const TermText& b);
+  std::string print_term(const Monomial& t) const;
+  std::string print_factor(const Monomial::Factor& f) const;
   std::string print_atom(const GiNaC::ex& e) const;
-  int rank(const GiNaC::ex& atom) const;
 
-  const sema::Program& program_;
+  MonomialOrder order_;
 };
 
 /// GiNaC's own printing, for values outside any program.

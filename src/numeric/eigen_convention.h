@@ -14,6 +14,18 @@ inline Eigen::Quaterniond to_eigen(const std::array<double, 4>& wxyz) {
   return Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
 }
 
+/// (w, v) -> Eigen::Quaterniond: a scalar and a vector part.
+inline Eigen::Quaterniond to_eigen(double w, const Eigen::Vector3d& v) {
+  return to_eigen({w, v.x(), v.y(), v.z()});
+}
+
+/// S(x), the cross-product matrix: S(x) y = x × y.
+inline Eigen::Matrix3d skew(const Eigen::Vector3d& x) {
+  Eigen::Matrix3d s;
+  s << 0, -x.z(), x.y(), x.z(), 0, -x.x(), -x.y(), x.x(), 0;
+  return s;
+}
+
 /// Eigen::Quaterniond -> (w, x, y, z). coeffs() stores (x, y, z, w).
 inline std::array<double, 4> from_eigen(const Eigen::Quaterniond& q) {
   const auto& c = q.coeffs();

@@ -17,16 +17,6 @@ Eigen::Vector3d as_vector(const NumValue& v) {
 
 NumValue from_vector(const Eigen::Vector3d& x) { return NumValue::matrix(Mat(x)); }
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& x) {
-  Eigen::Matrix3d s;
-  s << 0, -x.z(), x.y(), x.z(), 0, -x.x(), -x.y(), x.x(), 0;
-  return s;
-}
-
-Eigen::Quaterniond quat(double w, const Eigen::Vector3d& v) {
-  return to_eigen({w, v.x(), v.y(), v.z()});
-}
-
 NumValue scaled(double s, const NumValue& v) {
   if (v.type.is_quaternion()) return NumValue::quaternion(Eigen::Quaterniond(v.q.coeffs() * s));
   return NumValue::matrix(v.m * s);
@@ -70,7 +60,7 @@ class Evaluator {
           for (unsigned j = 0; j < t.type.cols; ++j) m(i, j) = sc(a[i * t.type.cols + j]);
         return NumValue::matrix(m);
       }
-      case Op::pair: return NumValue::quaternion(quat(sc(a[0]), as_vector(eval(*a[1]))));
+      case Op::pair: return NumValue::quaternion(to_eigen(sc(a[0]), as_vector(eval(*a[1]))));
       case Op::add: return combine(eval(*a[0]), eval(*a[1]), 1);
       case Op::sub: return combine(eval(*a[0]), eval(*a[1]), -1);
       case Op::neg: return scaled(-1, eval(*a[0]));
@@ -94,8 +84,8 @@ class Evaluator {
         if (x.type.is_quaternion()) return NumValue::quaternion(x.q.normalized());
         return NumValue::matrix(x.m.normalized());
       }
-      case Op::pure: return NumValue::quaternion(quat(0, as_vector(eval(*a[0]))));
-      case Op::promote: return NumValue::quaternion(quat(sc(a[0]), Eigen::Vector3d::Zero()));
+      case Op::pure: return NumValue::quaternion(to_eigen(0, as_vector(eval(*a[0]))));
+      case Op::promote: return NumValue::quaternion(to_eigen(sc(a[0]), Eigen::Vector3d::Zero()));
       case Op::conj: return NumValue::quaternion(eval(*a[0]).q.conjugate());
       case Op::inv: return NumValue::quaternion(eval(*a[0]).q.inverse());
       case Op::re: return NumValue::scalar(eval(*a[0]).q.w());
@@ -153,11 +143,11 @@ class Evaluator {
     const double r = q.vec().norm(), ew = std::exp(q.w());
     const Eigen::Vector3d v =
         r == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(q.vec() * (std::sin(r) / r));
-    return quat(ew * std::cos(r), ew * v);
+    return to_eigen(ew * std::cos(r), ew * v);
   }
   static Eigen::Quaterniond quaternion_log(const Eigen::Quaterniond& q) {
     const double nq = q.norm(), r = q.vec().norm();
-    return quat(std::log(nq), q.vec() * (std::acos(q.w() / nq) / r));
+    return to_eigen(std::log(nq), q.vec() * (std::acos(q.w() / nq) / r));
   }
 
   // Column j of M is e evaluated with p = e_j: exact for a linear e (which the exact path has

@@ -18,16 +18,6 @@ namespace {
 constexpr double kNonzero = 1e-3;
 constexpr double kNonnegative = 1e-9;
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& x) {
-  Eigen::Matrix3d s;
-  s << 0, -x.z(), x.y(), x.z(), 0, -x.x(), -x.y(), x.x(), 0;
-  return s;
-}
-
-Eigen::Quaterniond quat(double w, const Eigen::Vector3d& v) {
-  return to_eigen({w, v.x(), v.y(), v.z()});
-}
-
 // The tree walk's value of a 3x3 matrix, aligned as it is inside a NumValue.
 NumValue dynamic(const Eigen::Matrix3d& m) { return NumValue::matrix(Mat(m)); }
 
@@ -234,7 +224,7 @@ void TapeRunner::execute(const Instr& in, unsigned lanes) {
         M(o)[i] = x.m.normalized();
       }
       break;
-    case Code::q_pair: LANES Q(o)[i] = quat(S(in.a)[i], V(in.b)[i]); break;
+    case Code::q_pair: LANES Q(o)[i] = to_eigen(S(in.a)[i], V(in.b)[i]); break;
     case Code::q_add:
       LANES Q(o)[i] = Eigen::Quaterniond(Q(in.a)[i].coeffs() + Q(in.b)[i].coeffs());
       break;
@@ -265,8 +255,8 @@ void TapeRunner::execute(const Instr& in, unsigned lanes) {
         Q(o)[i] = Q(in.a)[i].normalized();
       }
       break;
-    case Code::q_pure: LANES Q(o)[i] = quat(0, V(in.a)[i]); break;
-    case Code::q_promote: LANES Q(o)[i] = quat(S(in.a)[i], Eigen::Vector3d::Zero()); break;
+    case Code::q_pure: LANES Q(o)[i] = to_eigen(0, V(in.a)[i]); break;
+    case Code::q_promote: LANES Q(o)[i] = to_eigen(S(in.a)[i], Eigen::Vector3d::Zero()); break;
     case Code::q_conj: LANES Q(o)[i] = Q(in.a)[i].conjugate(); break;
     case Code::q_inv:
       LANES {

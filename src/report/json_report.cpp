@@ -54,51 +54,53 @@ Json shown(const std::vector<check::ShownCondition>& conditions) {
   return j;
 }
 
+// The fields of more appended to j, in more's order.
+void append(Json& j, Json more) {
+  for (auto& [key, value] : more.items()) j[key] = std::move(value);
+}
+
 Json step(const check::StepResult& s) {
-  Json j;
-  j["index"] = s.index;
-  j["line"] = s.line;
-  j["column"] = s.column;
-  j["lhs_text"] = s.lhs_text;
-  j["rhs_text"] = s.rhs_text;
-  j["verdict"] = std::string(check::verdict_name(s.verdict()));
-  j["type"] = s.type;
-  j["nonzero"] = s.nonzero;
-  j["nonnegative"] = s.nonnegative;
-  j["conditions"] = shown(s.shown_conditions);
-  j["used"] = s.used;
-  j["cited"] = s.cited;
-  j["uncited"] = s.uncited;
-  j["certificate"] = s.certificate;
-  j["counterexample"] = s.counterexample ? Json(*s.counterexample) : Json(nullptr);
-  j["residual"] = s.residual;
-  j["residual_value"] = s.residual_value;
-  j["residual_shown"] = s.residual_shown;
-  j["message"] = s.message;
-  j["hints"] = s.hints;
+  Json j{{"index", s.index},
+         {"line", s.line},
+         {"column", s.column},
+         {"lhs_text", s.lhs_text},
+         {"rhs_text", s.rhs_text},
+         {"verdict", std::string(check::verdict_name(s.verdict()))},
+         {"type", s.type},
+         {"nonzero", s.nonzero},
+         {"nonnegative", s.nonnegative},
+         {"conditions", shown(s.shown_conditions)},
+         {"used", s.used},
+         {"cited", s.cited},
+         {"uncited", s.uncited},
+         {"certificate", s.certificate},
+         {"counterexample", s.counterexample ? Json(*s.counterexample) : Json(nullptr)},
+         {"residual", s.residual},
+         {"residual_value", s.residual_value},
+         {"residual_shown", s.residual_shown},
+         {"message", s.message},
+         {"hints", s.hints}};
   if (!s.instance.empty())
     j["instance"] = s.instance;  // only for a cited instance: older reports stay as they were
-  j["witness"] = s.witness;
-  j["no_admissible_point"] = s.no_admissible_point;
-  j["discharged"] = s.discharged;
-  j["cross_check"] = s.cross_check;
-  j["seconds"] = number(s.seconds);
+  append(j, {{"witness", s.witness},
+             {"no_admissible_point", s.no_admissible_point},
+             {"discharged", s.discharged},
+             {"cross_check", s.cross_check},
+             {"seconds", number(s.seconds)}});
   return j;
 }
 
 Json block(const check::BlockResult& b) {
-  Json j;
-  j["name"] = b.name;
-  j["title"] = b.title;
-  j["kind"] = b.kind;
-  j["line"] = b.line;
-  j["expect"] = b.expect == syntax::Expectation::refuted ? "refuted" : "proved";
-  j["well_typed"] = b.well_typed;
-  j["met"] = b.met;
   Json steps = Json::array();
   for (const auto& s : b.steps) steps.push_back(step(s));
-  j["steps"] = std::move(steps);
-  return j;
+  return Json{{"name", b.name},
+              {"title", b.title},
+              {"kind", b.kind},
+              {"line", b.line},
+              {"expect", b.expect == syntax::Expectation::refuted ? "refuted" : "proved"},
+              {"well_typed", b.well_typed},
+              {"met", b.met},
+              {"steps", std::move(steps)}};
 }
 
 Json file(const check::FileResult& f) {

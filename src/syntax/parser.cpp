@@ -741,25 +741,24 @@ class Parser {
     return e;
   }
 
-  ExprPtr expression() {
-    ExprPtr lhs = term();
-    while (at(Tok::plus) || at(Tok::minus)) {
-      const K k = next().kind == Tok::plus ? K::add : K::sub;
-      ExprPtr rhs = term();
+  // One level of left-associative operators: operand ((a | b) operand)*, built in a loop.
+  ExprPtr left_associative(ExprPtr (Parser::*operand)(), Tok a, K a_kind, Tok b, K b_kind) {
+    ExprPtr lhs = (this->*operand)();
+    while (at(a) || at(b)) {
+      const K k = next().kind == a ? a_kind : b_kind;
+      ExprPtr rhs = (this->*operand)();
       lhs = bounded(Expr::make(k, lhs->span.to(rhs->span), {lhs, rhs}));
     }
     return lhs;
   }
 
-  ExprPtr term() {
-    ExprPtr lhs = unary();
-    while (at(Tok::star) || at(Tok::slash)) {
-      const K k = next().kind == Tok::star ? K::mul : K::div;
-      ExprPtr rhs = unary();
-      lhs = bounded(Expr::make(k, lhs->span.to(rhs->span), {lhs, rhs}));
-    }
-    return lhs;
+  // expression := term (("+" | "-") term)*
+  ExprPtr expression() {
+    return left_associative(&Parser::term, Tok::plus, K::add, Tok::minus, K::sub);
   }
+
+  // term := unary (("*" | "/") unary)*
+  ExprPtr term() { return left_associative(&Parser::unary, Tok::star, K::mul, Tok::slash, K::div); }
 
   // Prefix signs in a loop: a run of them must not recurse once per sign.
   ExprPtr unary() {

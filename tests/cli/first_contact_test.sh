@@ -4,16 +4,14 @@
 # the file's own warnings on every run unless --verbose.
 #   first_contact_test.sh DERIVCHECK SOURCE_DIR
 set -uo pipefail
-bin=$(realpath "$1") src=$(realpath "$2")
-derivcheck=$bin
+derivcheck=$(realpath "$1") src=$(realpath "$2")
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
-work=$tmp
-cd "$work" || exit 2
+cd "$tmp" || exit 2
 
 # .tex and .md: one error each, E503, saying what the file is and what reads .deriv files
 printf '\\documentclass{article}\n\\begin{document}\n$x^2$\n\\end{document}\n' > slides.tex
 printf '# Notes\n\n* $q p \\bar q$\n' > notes.md
-out=$("$bin" check --color=never slides.tex notes.md 2>&1); code=$?
+out=$("$derivcheck" check --color=never slides.tex notes.md 2>&1); code=$?
 [ "$code" -eq 65 ] || fail ".tex/.md: exit $code, expected 65"
 [ "$(grep -c 'error:' <<<"$out")" -eq 2 ] || fail ".tex/.md: expected exactly two errors, got:
 $out"
@@ -22,15 +20,15 @@ grep -q '^slides.tex: error: not a derivation file: this is a LaTeX file; derivc
 grep -q '^notes.md: error: not a derivation file: this is a Markdown file.* \[E503\]$' <<<"$out" || fail ".md: no E503 line: $out"
 grep -q 'E001\|E104' <<<"$out" && fail ".tex/.md were parsed: $out"
 # in the JSON report too, as a file with errors
-"$bin" check slides.tex --report json=report.json >/dev/null 2>&1
+"$derivcheck" check slides.tex --report json=report.json >/dev/null 2>&1
 grep -q '"E503"' report.json || fail "JSON report has no E503"
 
 # E501 says why
-out=$("$bin" check --color=never missing.deriv 2>&1); code=$?
+out=$("$derivcheck" check --color=never missing.deriv 2>&1); code=$?
 [ "$code" -eq 65 ] || fail "missing file: exit $code"
 grep -q '^missing.deriv: error: cannot read file: No such file or directory \[E501\]$' <<<"$out" || fail "missing file: $out"
 printf 'real x\nclaim c:\n  x = x\nend\n\xff\n' > latin1.deriv
-out=$("$bin" check --color=never latin1.deriv 2>&1)
+out=$("$derivcheck" check --color=never latin1.deriv 2>&1)
 grep -q 'cannot read file: not UTF-8 (line 5, column 1) \[E501\]' <<<"$out" || fail "not UTF-8: $out"
 
 # expand: the file's own warnings only with --verbose
@@ -38,14 +36,14 @@ cp "$src/derivations/rotation_unit.deriv" with_warning.deriv
 printf '\nreal a\nclaim uncited "Uses one without citing it":\n  assume one: a^2 = 1\n  a^4 = 1\nend\n' >> with_warning.deriv
 # Captured first: with pipefail, `derivcheck | grep -q` fails when grep exits early and the
 # writer gets SIGPIPE (seen in CI).
-out=$("$bin" check with_warning.deriv 2>&1)
+out=$("$derivcheck" check with_warning.deriv 2>&1)
 grep -q 'W401' <<<"$out" || fail "the fixture has no W401 warning: $out"
 args=(expand with_warning.deriv --expr 'q*pure(p)*conj(q)' --target 'matrix-of p')
-"$bin" "${args[@]}" >/dev/null 2>err.txt; code=$?
+"$derivcheck" "${args[@]}" >/dev/null 2>err.txt; code=$?
 [ "$code" -eq 0 ] || fail "expand: exit $code: $(cat err.txt)"
 grep -q 'W401' err.txt && fail "expand printed the file's warning without --verbose: $(cat err.txt)"
 grep -q '1 warning about the file itself not shown' err.txt || fail "expand does not say a warning was left out: $(cat err.txt)"
-"$bin" "${args[@]}" --verbose >/dev/null 2>err.txt
+"$derivcheck" "${args[@]}" --verbose >/dev/null 2>err.txt
 grep -q 'W401' err.txt || fail "expand --verbose does not print the file's warning: $(cat err.txt)"
 
 finish "first contact"

@@ -26,7 +26,7 @@ derivcheck_unit_test(test_check
           check/recognise_test.cpp check/step_result_test.cpp check/cited_step_test.cpp
   LIBS derivcheck::check)
 derivcheck_unit_test(test_latex
-  SOURCES latex/tex_expr_test.cpp latex/tex_poly_test.cpp latex/rq_test.cpp latex/escape_test.cpp
+  SOURCES latex/tex_expr_test.cpp latex/tex_poly_test.cpp latex/one_order_test.cpp latex/rq_test.cpp latex/escape_test.cpp
           latex/golden_test.cpp latex/emit_test.cpp latex/step_lines_test.cpp latex/raw_tex_test.cpp
   LIBS derivcheck::report)
 derivcheck_unit_test(test_expand

@@ -14,13 +14,6 @@ namespace {
 
 using GiNaC::ex;
 
-// whether e contains no symbol (a constant such as sqrt(2) or pi)
-bool has_no_symbol(const ex& e) {
-  if (GiNaC::is_a<GiNaC::symbol>(e)) return false;
-  for (std::size_t i = 0; i < e.nops(); ++i)
-    if (!has_no_symbol(e.op(i))) return false;
-  return true;
-}
 using GiNaC::ex_to;
 using GiNaC::is_a;
 using GiNaC::numeric;
@@ -47,116 +40,8 @@ std::string tex_number(const numeric& n) {
   return numeral(n);
 }
 
-struct TexPoly::Term {
-  struct Factor {
-    ex atom;
-    long exp = 1;
-    std::size_t rank = 0;   // declared symbol order; other atoms after every symbol
-    std::string key;        // tie-break among other atoms: their TeX
-    bool scalar = true;     // a plain real, the scalar part of a quaternion, or a function
-    bool constant = false;  // no symbol inside (sqrt(2), pi): printed with the coefficient
-  };
-  numeric coeff = 1;
-  std::vector<Factor> factors;
-
-  long degree() const {
-    long d = 0;
-    for (const auto& f : factors) d += f.constant ? 0 : f.exp;
-    return d;
-  }
-  std::size_t variables() const {
-    std::size_t n = 0;
-    for (const auto& f : factors) n += !f.constant;
-    return n;
-  }
-  long scalar_degree() const {
-    long d = 0;
-    for (const auto& f : factors) d += f.scalar ? f.exp : 0;
-    return d;
-  }
-};
-
-// A new factor a^n of a term: its rank in the declared symbol order, whether it is scalar or
-// constant (which the monomial order of tex_poly.h needs).
-void TexPoly::add_factor(Term& t, const ex& a, long n) const {
-  const auto& syms = names_.program().symbols;
-  Term::Factor f{a, n, syms.size() + 1, {}, true};
-  if (is_a<GiNaC::symbol>(a)) {
-    const auto& s = ex_to<GiNaC::symbol>(a);
-    if (const sema::SymbolInfo* info = names_.program().symbol_info(s)) {
-      f.rank = static_cast<std::size_t>(info - syms.data());
-      f.scalar = (info->group_kind == sema::SymbolInfo::Group::none && !is_vector_component(s)) ||
-                 (info->group_kind == sema::SymbolInfo::Group::quaternion &&
-                  info->name.substr(info->group.size()) == "0");
-    } else {
-      f.rank = syms.size();
-      f.key = s.get_name();
-    }
-  } else {
-    bool open = false;
-    f.key = atom(a, open);
-    if (has_no_symbol(a)) f.constant = true, f.rank = 0;
-  }
-  t.factors.push_back(std::move(f));
-}
-
-// The coefficient and factors of one term of an expanded polynomial, factors merged by atom.
-void TexPoly::collect(Term& t, const ex& e) const {
-  if (is_a<numeric>(e)) {
-    t.coeff *= ex_to<numeric>(e);
-    return;
-  }
-  if (is_a<GiNaC::mul>(e)) {
-    for (std::size_t i = 0; i < e.nops(); ++i) collect(t, e.op(i));
-    return;
-  }
-  const bool power = is_a<GiNaC::power>(e) && is_a<numeric>(e.op(1)) &&
-                     ex_to<numeric>(e.op(1)).is_pos_integer() && !is_a<numeric>(e.op(0));
-  const ex a = power ? e.op(0) : e;
-  const long n = power ? ex_to<numeric>(e.op(1)).to_long() : 1;
-  for (auto& f : t.factors)
-    if (f.atom.is_equal(a)) {
-      f.exp += n;
-      return;
-    }
-  add_factor(t, a, n);
-}
-
-namespace {
-
-bool factor_less(const TexPoly::Term::Factor& a, const TexPoly::Term::Factor& b) {
-  if (a.constant != b.constant) return a.constant;
-  return a.rank != b.rank ? a.rank < b.rank : a.key < b.key;
-}
-
-// the monomial order documented in tex_poly.h
-bool term_less(const TexPoly::Term& a, const TexPoly::Term& b) {
-  if (a.degree() != b.degree()) return a.degree() > b.degree();
-  const bool pa = a.variables() == 1, pb = b.variables() == 1;
-  if (pa != pb) return pa;
-  if (!pa && a.scalar_degree() != b.scalar_degree()) return a.scalar_degree() < b.scalar_degree();
-  for (std::size_t i = 0; i < a.factors.size() && i < b.factors.size(); ++i) {
-    const auto &fa = a.factors[i], &fb = b.factors[i];
-    if (factor_less(fa, fb)) return true;
-    if (factor_less(fb, fa)) return false;
-    if (fa.exp != fb.exp) return fa.exp > fb.exp;
-  }
-  if (a.factors.size() != b.factors.size()) return a.factors.size() > b.factors.size();
-  return a.coeff < b.coeff;
-}
-
-}  // namespace
-
-std::vector<TexPoly::Term> TexPoly::terms(const ex& expanded) const {
-  std::vector<Term> out;
-  if (is_a<GiNaC::add>(expanded)) {
-    for (std::size_t i = 0; i < expanded.nops(); ++i) collect(out.emplace_back(), expanded.op(i));
-  } else if (!expanded.is_zero()) {
-    collect(out.emplace_back(), expanded);
-  }
-  for (auto& t : out) std::sort(t.factors.begin(), t.factors.end(), factor_less);
-  std::stable_sort(out.begin(), out.end(), term_less);
-  return out;
+std::vector<check::Monomial> TexPoly::terms(const ex& expanded) const {
+  return order_.terms(expanded);
 }
 
 std::string TexPoly::atom(const ex& a, bool& open_function) const {
@@ -203,7 +88,7 @@ std::string TexPoly::atom(const ex& a, bool& open_function) const {
   return os.str();
 }
 
-std::string TexPoly::term_tex(const Term& t, bool with_sign) const {
+std::string TexPoly::term_tex(const check::Monomial& t, bool with_sign) const {
   std::string body;
   bool open = false;
   for (const auto& f : t.factors) {
@@ -296,23 +181,8 @@ std::pair<ex, ex> fraction(const ex& e, const std::function<bool(const ex&)>& le
 
 }  // namespace
 
-bool TexPoly::is_vector_component(const GiNaC::symbol& s) const {
-  for (const auto& nv : names_.program().names) {
-    if (!nv.declared || !nv.term) continue;
-    const core::Term* v = nv.term.get();
-    if (v->op == core::Op::pair) v = v->args[1].get();  // quaternion (s, v): its vector part
-    if (v->op != core::Op::vector_lit) continue;
-    for (const auto& c : v->args)
-      if (c->op == core::Op::symbol && c->atom.is_equal(s)) return true;
-  }
-  return false;
-}
-
 std::string TexPoly::scalar(const ex& e) const {
-  auto leading_negative = [&](const ex& p) {
-    const auto ts = terms(p);
-    return !ts.empty() && ts[0].coeff.is_negative();
-  };
+  auto leading_negative = [&](const ex& p) { return order_.leads_negative(p); };
   auto [num, den] = fraction(e, leading_negative);
   if (is_a<numeric>(num) && is_a<numeric>(den))
     return tex_number(ex_to<numeric>(num) / ex_to<numeric>(den));
@@ -324,10 +194,7 @@ std::string TexPoly::scalar(const ex& e) const {
 
 std::string TexPoly::value(const core::Value& v) const {
   if (v.type.is_scalar()) return scalar(v.s());
-  auto leading_negative = [&](const ex& p) {
-    const auto ts = terms(p);
-    return !ts.empty() && ts[0].coeff.is_negative();
-  };
+  auto leading_negative = [&](const ex& p) { return order_.leads_negative(p); };
   std::vector<std::pair<ex, ex>> parts;
   for (const auto& c : v.c) parts.push_back(fraction(c, leading_negative));
   // a denominator shared by every non-zero entry goes in front

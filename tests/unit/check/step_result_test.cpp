@@ -9,14 +9,8 @@
 #include "check/result.h"
 #include "core/theorem.h"
 
-using dc::check::StepOutcome;
-using dc::check::StepResult;
-using dc::check::Unproved;
-using dc::check::Verdict;
-using dc::core::Op;
-using dc::core::Term;
-using dc::core::TermPtr;
-using dc::core::Type;
+using dc::check::StepOutcome, dc::check::StepResult, dc::check::Unproved, dc::check::Verdict,
+    dc::core::Op, dc::core::Term, dc::core::TermPtr, dc::core::Type;
 
 namespace {
 

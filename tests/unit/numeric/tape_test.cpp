@@ -19,11 +19,7 @@
 #include "syntax/parser.h"
 
 using namespace dc;
-using core::Op;
-using core::Term;
-using core::TermPtr;
-using core::Type;
-using dc::test::uniform;
+using core::Op, core::Term, core::TermPtr, core::Type, dc::test::uniform;
 
 namespace {
 

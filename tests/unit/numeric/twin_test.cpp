@@ -16,11 +16,7 @@
 #include "numeric/evaluate.h"
 
 using namespace dc;
-using core::Op;
-using core::Term;
-using core::TermPtr;
-using core::Type;
-using dc::test::uniform;
+using core::Op, core::Term, core::TermPtr, core::Type, dc::test::uniform;
 
 namespace {
 

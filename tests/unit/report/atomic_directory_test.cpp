@@ -13,13 +13,9 @@
 namespace {
 
 namespace fs = std::filesystem;
-using dc::report::foreign_entries;
-using dc::report::NamedContents;
-using dc::report::replace_directory_atomically;
-using dc::report::WriteError;
-using dc::test::FileSizeLimit;
-using dc::test::read_file;
-using dc::test::TempDir;
+using dc::report::foreign_entries, dc::report::NamedContents,
+    dc::report::replace_directory_atomically, dc::report::WriteError, dc::test::FileSizeLimit,
+    dc::test::read_file, dc::test::TempDir;
 
 // In these tests an entry is ours if its name ends in .tex.
 bool tex_file(const fs::directory_entry& e) { return e.path().extension() == ".tex"; }
@@ -32,6 +28,12 @@ std::vector<std::string> names_in(const fs::path& dir) {
 }
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+// tmp/out, an existing fragment directory holding these files (name, contents)
+void make_out(const TempDir& tmp, const std::vector<std::pair<std::string, std::string>>& files) {
+  fs::create_directory(tmp / "out");
+  for (const auto& [name, text] : files) write(tmp / "out" / name, text);
+}
 
 mode_t mode_of(const fs::path& p) {
   struct stat st {};
@@ -58,9 +60,7 @@ TEST_CASE("a new fragment directory holds exactly the files, with a new director
 TEST_CASE("an existing fragment directory is replaced whole: stale fragments go, its mode stays",
           "[atomic][dir]") {
   TempDir tmp;
-  fs::create_directory(tmp / "out");
-  write(tmp / "out" / "a.tex", "old a");
-  write(tmp / "out" / "gone.tex", "a block that no longer exists");
+  make_out(tmp, {{"a.tex", "old a"}, {"gone.tex", "a block that no longer exists"}});
   ::chmod((tmp / "out").c_str(), 0750);
   replace_directory_atomically(tmp / "out/", kNew,
                                tex_file);  // a trailing slash names the same directory
@@ -73,10 +73,7 @@ TEST_CASE("an existing fragment directory is replaced whole: stale fragments go,
 TEST_CASE("a write that fails midway leaves the old fragments, all of them, and nothing else",
           "[atomic][dir]") {
   TempDir tmp;
-  fs::create_directory(tmp / "out");
-  write(tmp / "out" / "a.tex", "old a");
-  write(tmp / "out" / "b.tex", "old b");
-  write(tmp / "out" / "c.tex", "old c");
+  make_out(tmp, {{"a.tex", "old a"}, {"b.tex", "old b"}, {"c.tex", "old c"}});
   {
     const FileSizeLimit full_disk(4096);  // a.tex and b.tex fit, c.tex does not
     try {
@@ -103,9 +100,7 @@ TEST_CASE("a write that fails midway leaves the old fragments, all of them, and 
 
 TEST_CASE("a directory with files that are not fragments is not replaced", "[atomic][dir]") {
   TempDir tmp;
-  fs::create_directory(tmp / "out");
-  write(tmp / "out" / "a.tex", "old a");
-  write(tmp / "out" / "slides.pdf", "the user's");
+  make_out(tmp, {{"a.tex", "old a"}, {"slides.pdf", "the user's"}});
   fs::create_directory(tmp / "out" / "images");
   CHECK(foreign_entries(tmp / "out", tex_file) ==
         std::vector<fs::path>{tmp / "out" / "images", tmp / "out" / "slides.pdf"});

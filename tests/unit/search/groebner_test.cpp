@@ -19,15 +19,9 @@
 #include "support/generic.h"
 
 using namespace dc::core;
-using dc::search::Budget;
-using dc::search::groebner_basis;
-using dc::search::ideal_membership;
-using dc::search::Membership;
-using dc::search::MembershipResult;
-using dc::search::Poly;
-using dc::search::PolyRing;
-using GiNaC::ex;
-using GiNaC::symbol;
+using dc::search::Budget, dc::search::groebner_basis, dc::search::ideal_membership,
+    dc::search::Membership, dc::search::MembershipResult, dc::search::Poly, dc::search::PolyRing,
+    GiNaC::ex, GiNaC::symbol;
 
 namespace {
 

@@ -6,12 +6,8 @@
 
 #include "search/polynomial.h"
 
-using dc::search::Poly;
-using dc::search::PolyRing;
-using dc::search::to_ex;
-using dc::search::to_poly;
-using GiNaC::ex;
-using GiNaC::symbol;
+using dc::search::Poly, dc::search::PolyRing, dc::search::to_ex, dc::search::to_poly, GiNaC::ex,
+    GiNaC::symbol;
 
 namespace {
 
