@@ -262,14 +262,11 @@ std::vector<ex> Abstraction::relations() const {
   std::vector<ex> out;
   for (const auto& v : vars_) {
     switch (v.kind) {
-      case AbstractVariable::Kind::root: {
+      case AbstractVariable::Kind::root:
+      case AbstractVariable::Kind::absolute: {  // t^2 = e; t^2 = e^2 for |e|
         const ex n = GiNaC::normal(v.argument);
-        out.push_back(GiNaC::expand(v.var * v.var * n.denom() - n.numer()));
-        break;
-      }
-      case AbstractVariable::Kind::absolute: {
-        const ex n = GiNaC::normal(v.argument);
-        out.push_back(GiNaC::expand(v.var * v.var * n.denom() * n.denom() - n.numer() * n.numer()));
+        const int k = v.kind == AbstractVariable::Kind::root ? 1 : 2;
+        out.push_back(GiNaC::expand(v.var * v.var * pow(n.denom(), k) - pow(n.numer(), k)));
         break;
       }
       case AbstractVariable::Kind::cosine:

@@ -53,9 +53,8 @@ Value add(const Value& a, const Value& b) {
   return r;
 }
 
-Value sub(const Value& a, const Value& b) {
-  return add(a, neg(b));
-}  // a - b is a + (-1) b in GiNaC too
+// a - b is a + (-1) b in GiNaC too
+Value sub(const Value& a, const Value& b) { return add(a, neg(b)); }
 
 Value neg(const Value& a) { return scale(-1, a); }
 
@@ -228,16 +227,10 @@ namespace dc::core::alg {
 
 Value adjugate(const Value& m) {
   require(m.type.is_square() && m.type.rows <= 3, "adjugate");
-  const unsigned n = m.type.rows;
+  if (m.type.rows == 1) return Value::matrix(1, 1, {1});
+  if (m.type.rows == 2)
+    return Value::matrix(2, 2, {m.at(1, 1), -m.at(0, 1), -m.at(1, 0), m.at(0, 0)});
   Value adj = zero(m.type);
-  if (n == 1) {
-    adj.c[0] = 1;
-    return adj;
-  }
-  if (n == 2) {
-    adj.c = {m.at(1, 1), -m.at(0, 1), -m.at(1, 0), m.at(0, 0)};
-    return adj;
-  }
   // adj(M)_ji = the cofactor of M_ij; with cyclic indices the 2x2 minor carries its sign
   for (unsigned i = 0; i < 3; ++i)
     for (unsigned j = 0; j < 3; ++j) {

@@ -33,36 +33,12 @@ bool product(Op op) { return op == Op::matmul || op == Op::hamilton; }
 // An operation above the replaced subterm must be a total function of it that records nothing
 // in the domain: equal arguments, equal values, wherever the other arguments are defined.
 bool total(const Term& t) {
-  switch (t.op) {
-    case Op::vector_lit:
-    case Op::matrix_lit:
-    case Op::pair:
-    case Op::add:
-    case Op::sub:
-    case Op::neg:
-    case Op::scale:
-    case Op::matmul:
-    case Op::hamilton:
-    case Op::transpose:
-    case Op::dot:
-    case Op::cross:
-    case Op::skew:
-    case Op::pure:
-    case Op::promote:
-    case Op::conj:
-    case Op::re:
-    case Op::vec:
-    case Op::norm2:
-    case Op::det:
-    case Op::trace:
-    case Op::sin:
-    case Op::cos:
-    case Op::abs:
-    case Op::exp:
-    case Op::entry: return true;
-    case Op::power: return t.n >= 0;
-    default: return false;
-  }
+  static const std::set<Op> ops = {
+      Op::vector_lit, Op::matrix_lit, Op::pair,      Op::add, Op::sub,   Op::neg,  Op::scale,
+      Op::matmul,     Op::hamilton,   Op::transpose, Op::dot, Op::cross, Op::skew, Op::pure,
+      Op::promote,    Op::conj,       Op::re,        Op::vec, Op::norm2, Op::det,  Op::trace,
+      Op::sin,        Op::cos,        Op::abs,       Op::exp, Op::entry};
+  return ops.count(t.op) || (t.op == Op::power && t.n >= 0);
 }
 
 bool node_like(const Term& a, const Term& b) {
