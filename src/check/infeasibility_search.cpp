@@ -1,7 +1,10 @@
 #include "check/infeasibility_search.h"
 
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
+
+#include "core/symbol_order.h"
 
 namespace dc::check {
 
@@ -73,12 +76,37 @@ struct Search {
   }
 };
 
+// The search's monomial order (the core checks a certificate in any order): the originals by
+// name, then the roots and absolute values by name (y - sqrt(x) then rewrites y as the root),
+// then the system's fresh variables (%w slack, then %r reciprocals, each in the order the core
+// made them), the smallest, so that the basis expresses the originals by them (x - w: x = w).
+std::vector<GiNaC::symbol> search_order(const core::RealSystem& sys) {
+  auto fresh = [](const GiNaC::symbol& v, char kind) {
+    const std::string& n = v.get_name();
+    return n.size() > 1 && n[0] == '%' && n[1] == kind;
+  };
+  std::vector<GiNaC::symbol> found, originals, roots, slack, reciprocals;
+  for (const auto& g : sys.generators()) core::add_symbols(g, found);
+  for (const auto& v : sys.facts().nonnegative) (fresh(v, 'w') ? slack : roots).push_back(v);
+  for (const auto& v : found) {
+    const bool root = std::any_of(roots.begin(), roots.end(),
+                                  [&](const GiNaC::symbol& r) { return r.is_equal(v); });
+    if (fresh(v, 'r')) reciprocals.push_back(v);
+    if (!fresh(v, 'r') && !fresh(v, 'w') && !root) originals.push_back(v);
+  }
+  core::sort_by_name(originals), core::sort_by_name(roots);
+  for (const auto* part : {&roots, &slack, &reciprocals})
+    originals.insert(originals.end(), part->begin(), part->end());
+  return originals;
+}
+
 }  // namespace
 
 std::optional<core::Infeasibility> find_infeasibility(const core::RealSystem& sys,
                                                       const search::Budget& budget, bool cheap) {
   try {
-    Search search{sys.variables(), sys.facts(), budget, cheap};
+    const auto vars = search_order(sys);
+    Search search{vars, sys.facts(), budget, cheap};
     if (auto proof = search.run(sys.generators(), 0)) return core::prove_infeasible(sys, *proof);
   } catch (const std::invalid_argument&) {
     // not polynomial after translation (an atom the abstraction left alone): nothing to say

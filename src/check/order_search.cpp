@@ -1,5 +1,6 @@
 #include "check/order_search.h"
 
+#include "check/premise_search.h"
 #include "search/sum_of_squares.h"
 
 namespace dc::check {
@@ -23,11 +24,12 @@ std::optional<std::pair<GiNaC::ex, std::vector<GiNaC::ex>>> reduce(const GiNaC::
                                                                    const core::Setting& s,
                                                                    const search::Budget& budget) {
   if (s.generators().empty()) return std::nullopt;
-  const auto nf = search::ideal_membership(e, s.generators(), s.variables(), budget);
+  const auto vars = search_variables(s);
+  const auto nf = search::ideal_membership(e, s.generators(), vars, budget);
   if (nf.status == search::Membership::member) return std::make_pair(GiNaC::ex(0), nf.cofactors);
   if (nf.status != search::Membership::not_member) return std::nullopt;
-  const auto part = search::ideal_membership(GiNaC::expand(e - nf.remainder), s.generators(),
-                                             s.variables(), budget);
+  const auto part =
+      search::ideal_membership(GiNaC::expand(e - nf.remainder), s.generators(), vars, budget);
   if (part.status != search::Membership::member) return std::nullopt;
   return std::make_pair(nf.remainder, part.cofactors);
 }

@@ -1,5 +1,6 @@
 #include "check/premise_search.h"
 
+#include "core/symbol_order.h"
 #include "search/factor.h"
 #include "search/sum_of_squares.h"
 
@@ -30,7 +31,7 @@ struct Searcher {
     std::vector<GiNaC::ex> gens = s.generators();
     if (with_lemmas)
       for (const auto& l : lemmas) gens.push_back(l.first);
-    const auto r = search::ideal_membership(f, gens, s.variables(), budget);
+    const auto r = search::ideal_membership(f, gens, vars, budget);
     if (r.status == search::Membership::limit) hit_limit = true;
     if (r.status != search::Membership::member) return std::nullopt;
     ZeroProof p;
@@ -60,6 +61,7 @@ struct Searcher {
   // by the core as a `squares` proof); once per setting, and only after the plain search failed,
   // so that it changes no proof found without it. True if it added lemmas.
   bool squares_derived = false;
+  const std::vector<GiNaC::symbol> vars = search_variables(s);  // the monomial order
   bool derive_square_lemmas() {
     if (squares_derived) return false;
     squares_derived = true;
@@ -158,14 +160,21 @@ struct Searcher {
 
 }  // namespace
 
+std::vector<GiNaC::symbol> search_variables(const core::Setting& setting) {
+  std::vector<GiNaC::symbol> vars;
+  for (const auto& t : setting.targets()) core::add_symbols(t, vars);
+  for (const auto& g : setting.generators()) core::add_symbols(g, vars);
+  core::sort_by_name(vars);
+  return vars;
+}
+
 ProofSearch search_zero_proofs(const core::Setting& setting, const search::Budget& budget) {
   ProofSearch out;
   Searcher searcher{setting, budget, false, {}, false};
   try {
     // premises that contradict each other prove anything: say so instead
     if (!setting.generators().empty()) {
-      const auto one =
-          search::ideal_membership(1, setting.generators(), setting.variables(), budget);
+      const auto one = search::ideal_membership(1, setting.generators(), searcher.vars, budget);
       if (one.status == search::Membership::member) {
         out.inconsistent = true;
         return out;

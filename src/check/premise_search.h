@@ -19,6 +19,10 @@ struct ProofSearch {
   bool inconsistent = false;                           // the premises generate the unit ideal
 };
 
+/// The variables of the setting's polynomials (its targets', then its generators'), by name:
+/// the searches' monomial order follows this list (determinism; the core checks any order).
+std::vector<GiNaC::symbol> search_variables(const core::Setting& setting);
+
 ProofSearch search_zero_proofs(const core::Setting& setting, const search::Budget& budget = {});
 
 }  // namespace dc::check

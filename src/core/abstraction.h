@@ -26,16 +26,8 @@ namespace dc::core {
 struct AbstractVariable {
   GiNaC::symbol var;
   GiNaC::ex atom;  // what it stands for: sqrt(e), abs(e), cos(theta/2), sin(theta/2), ...
-  enum class Kind {
-    root,
-    absolute,
-    cosine,
-    sine,
-    positive_constant,
-    opaque,
-    arccos,
-    exponential
-  } kind;
+  enum class Kind { root, absolute, cosine, sine, positive_constant, opaque, arccos, exponential };
+  Kind kind;
   GiNaC::ex argument;  // e of sqrt/abs; the base angle of cosine/sine
 };
 

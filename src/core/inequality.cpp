@@ -1,7 +1,5 @@
 #include "core/inequality.h"
 
-#include <algorithm>
-
 namespace dc::core {
 
 namespace {
@@ -63,17 +61,7 @@ std::optional<Theorem> prove_order(const Setting& s, const OrderCertificate& c) 
       used.push_back(s.generator_premise()[i]);
   }
   if (!GiNaC::expand(rest).is_zero() || (strict(r) && !positive)) return std::nullopt;
-  Domain cleared = s.statement().domain();  // the denominator d != 0, in the original atoms
-  GiNaC::exmap back;
-  for (const auto& v : s.abstraction().variables()) back[v.var] = v.atom;
-  cleared.require_nonzero(s.denominators()[0].subs(back));
-  Theorem t(s.statement());
-  t.nonzero_ = nonzero_conditions(cleared);
-  t.nonnegative_ = s.statement().domain().nonnegative;
-  std::sort(used.begin(), used.end());
-  used.erase(std::unique(used.begin(), used.end()), used.end());
-  for (int i : used) t.hypotheses_.push_back(s.premises()[std::size_t(i)].name);
-  return t;
+  return Theorem::proved_in(s, std::move(used));
 }
 
 }  // namespace dc::core

@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "core/fraction.h"
-#include "core/symbol_order.h"
 
 namespace dc::core {
 
@@ -20,43 +19,29 @@ GiNaC::ex reciprocal(const GiNaC::ex& e) {
 }
 
 struct Builder {
-  RealSystem& sys;
   std::vector<GiNaC::ex>& gens;
   std::vector<int>& origin;
   std::vector<GiNaC::symbol>& slack_nonnegative;
-  std::vector<GiNaC::symbol>& slack_any;
   std::vector<std::pair<GiNaC::symbol, GiNaC::ex>>& meanings;
   std::size_t fresh_count = 0;
 
   // e (translated) in relation `kind` to 0, as equations; e = n/d with d != 0 where defined, so
-  // e != 0 iff n != 0, and e >= 0 iff n d >= 0
+  // e != 0 iff n != 0 (n r - 1, r = 1/n), e >= 0 iff n d >= 0 (n d - w, w = e, w >= 0) and
+  // e > 0 iff n d > 0 (n d w - 1, w = 1/e, w >= 0)
   void add(Constraint::Kind kind, const GiNaC::ex& translated, int from) {
+    using K = Constraint::Kind;
     const auto [num, den] = lowest_terms(translated);
     const GiNaC::ex n = GiNaC::expand(num), nd = GiNaC::expand(num * den);
-    switch (kind) {
-      case Constraint::Kind::zero: push(n, from); break;
-      case Constraint::Kind::nonzero: {
-        const GiNaC::symbol r = fresh("r", ++fresh_count);
-        slack_any.push_back(r);
-        meanings.push_back({r, reciprocal(n)});
-        push(GiNaC::expand(n * r - 1), from);
-        break;
-      }
-      case Constraint::Kind::nonnegative: {
-        const GiNaC::symbol w = fresh("w", ++fresh_count);
-        slack_nonnegative.push_back(w);
-        meanings.push_back({w, translated});
-        push(GiNaC::expand(nd - w), from);
-        break;
-      }
-      case Constraint::Kind::positive: {
-        const GiNaC::symbol w = fresh("w", ++fresh_count);
-        slack_nonnegative.push_back(w);
-        meanings.push_back({w, reciprocal(translated)});
-        push(GiNaC::expand(nd * w - 1), from);
-        break;
-      }
-    }
+    if (kind == K::zero) return push(n, from);
+    const GiNaC::symbol v = fresh(kind == K::nonzero ? "r" : "w", ++fresh_count);
+    if (kind != K::nonzero) slack_nonnegative.push_back(v);
+    meanings.push_back({v, kind == K::nonzero       ? reciprocal(n)
+                           : kind == K::nonnegative ? translated
+                                                    : reciprocal(translated)});
+    push(GiNaC::expand(kind == K::nonzero       ? n * v - 1
+                       : kind == K::nonnegative ? nd - v
+                                                : nd * v - 1),
+         from);
   }
   void push(const GiNaC::ex& g, int from) {
     gens.push_back(g);
@@ -66,15 +51,11 @@ struct Builder {
 
 Constraint::Kind premise_kind(Premise::Relation r) {
   using R = Premise::Relation;
-  switch (r) {
-    case R::eq: return Constraint::Kind::zero;
-    case R::ne: return Constraint::Kind::nonzero;
-    case R::ge:
-    case R::le: return Constraint::Kind::nonnegative;
-    case R::gt:
-    case R::lt: return Constraint::Kind::positive;
-  }
-  return Constraint::Kind::zero;
+  using K = Constraint::Kind;
+  return r == R::eq                 ? K::zero
+         : r == R::ne               ? K::nonzero
+         : r == R::ge || r == R::le ? K::nonnegative
+                                    : K::positive;
 }
 
 // A premise as constraints: componentwise for =; "not every component zero" for != on a
@@ -98,16 +79,12 @@ void add_premise(Builder& b, const Setting& s, const Premise& p, int index) {
   for (const auto& x : d) b.add(kind, flip ? -x : x, index);
 }
 
-bool contains(const std::vector<GiNaC::symbol>& v, const GiNaC::ex& s) {
-  return std::any_of(v.begin(), v.end(), [&](const GiNaC::symbol& x) { return s.is_equal(x); });
-}
-
 }  // namespace
 
 RealSystem make_real_system(const Setting& setting, const std::vector<Constraint>& extra) {
   RealSystem sys(setting.statement());
-  std::vector<GiNaC::symbol> slack, rabinowitsch;
-  Builder b{sys, sys.generators_, sys.origin_, slack, rabinowitsch, sys.fresh_};
+  std::vector<GiNaC::symbol> slack;
+  Builder b{sys.generators_, sys.origin_, slack, sys.fresh_};
   for (std::size_t i = 0; i < setting.premises().size(); ++i) {
     add_premise(b, setting, setting.premises()[i], int(i));
     sys.premise_names_.push_back(setting.premises()[i].name);
@@ -120,20 +97,6 @@ RealSystem make_real_system(const Setting& setting, const std::vector<Constraint
   sys.facts_.nonnegative = setting.abstraction().nonnegative();
   sys.facts_.nonnegative.insert(sys.facts_.nonnegative.end(), slack.begin(), slack.end());
   sys.facts_.positive = setting.abstraction().positive();
-  // the fresh variables last, the smallest in the monomial order, so that the basis expresses
-  // the originals by them (x - w: x = w >= 0) and the sign argument can see through it
-  std::vector<GiNaC::symbol> fresh_vars = slack;
-  fresh_vars.insert(fresh_vars.end(), rabinowitsch.begin(), rabinowitsch.end());
-  // and before them the roots and absolute values: y - sqrt(x) then rewrites y as the root
-  std::vector<GiNaC::symbol> roots = setting.abstraction().nonnegative();
-  sort_by_name(roots);
-  std::vector<GiNaC::symbol> found;
-  for (const auto& g : sys.generators_) add_symbols(g, found);
-  for (const auto& v : found)
-    if (!contains(fresh_vars, v) && !contains(roots, v)) sys.variables_.push_back(v);
-  sort_by_name(sys.variables_);
-  sys.variables_.insert(sys.variables_.end(), roots.begin(), roots.end());
-  sys.variables_.insert(sys.variables_.end(), fresh_vars.begin(), fresh_vars.end());
   return sys;
 }
 

@@ -38,9 +38,7 @@ struct InfeasibilityProof;
 class RealSystem {
  public:
   const std::vector<GiNaC::ex>& generators() const { return generators_; }
-  const std::vector<GiNaC::symbol>& variables() const { return variables_; }
   const SignFacts& facts() const { return facts_; }
-  const std::vector<Constraint>& extra() const { return extra_; }
   /// What each fresh variable stands for (w = e for e >= 0, w = 1/e for e > 0, r = 1/e for
   /// e != 0), in the translated variables: for printing a certificate.
   const std::vector<std::pair<GiNaC::symbol, GiNaC::ex>>& fresh() const { return fresh_; }
@@ -51,7 +49,6 @@ class RealSystem {
   std::vector<std::pair<GiNaC::symbol, GiNaC::ex>> fresh_;
   std::vector<GiNaC::ex> generators_;
   std::vector<int> origin_;  // premise index, -1 definitional, -2 - k for extra constraint k
-  std::vector<GiNaC::symbol> variables_;
   SignFacts facts_;
   std::vector<Constraint> extra_;
   std::vector<std::string> premise_names_;
@@ -76,12 +73,9 @@ struct InfeasibilityProof {
 /// No real point satisfies the premises it names together with the extra constraints it names.
 class Infeasibility {
  public:
-  const std::vector<std::string>& premises() const {
-    return premises_;
-  }  // whose generators it used
-  const std::vector<Constraint>& constraints() const {
-    return constraints_;
-  }  // the system's extra ones
+  /// Whose generators it used; the system's extra constraints.
+  const std::vector<std::string>& premises() const { return premises_; }
+  const std::vector<Constraint>& constraints() const { return constraints_; }
   const std::vector<std::size_t>& used_constraints() const { return used_; }
   /// The certificate's p: an expression in the system's variables that the system forces to 0
   /// and that is positive term by term.
@@ -100,12 +94,11 @@ class Infeasibility {
                                                        const InfeasibilityProof&);
 };
 
-/// Checks the certificate: p = sum c_i g_i by expansion, and p > 0 term by term (or p >= 0
-/// term by term and `then` checks with p's monomials as generators).
-
 /// The monomials of an expanded polynomial, without their coefficients, in its term order.
 std::vector<GiNaC::ex> monomials_of(const GiNaC::ex& p);
 
+/// Checks the certificate: p = sum c_i g_i by expansion, and p > 0 term by term (or p >= 0
+/// term by term and `then` checks with p's monomials as generators).
 std::optional<Infeasibility> prove_infeasible(const RealSystem& system,
                                               const InfeasibilityProof& proof);
 

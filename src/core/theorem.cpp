@@ -7,7 +7,6 @@
 #include "core/fraction.h"
 #include "core/nonzero_premise.h"
 #include "core/sum_of_squares.h"
-#include "core/symbol_order.h"
 
 namespace dc::core {
 
@@ -52,12 +51,10 @@ bool provably_nonnegative(const GiNaC::ex& u, const Setting& s, std::vector<int>
       used.push_back(s.nonnegative_premise()[i]);
       return true;
     }
-  if (is_a<GiNaC::power>(e) && is_a<GiNaC::numeric>(e.op(1)) &&
-      GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_even())
-    return true;
-  if (is_a<GiNaC::power>(e) && is_a<GiNaC::numeric>(e.op(1)) &&
-      GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_pos_integer())
-    return provably_nonnegative(e.op(0), s, used);
+  if (is_a<GiNaC::power>(e) && is_a<GiNaC::numeric>(e.op(1))) {
+    const GiNaC::numeric& k = GiNaC::ex_to<GiNaC::numeric>(e.op(1));
+    if (k.is_even() || (k.is_pos_integer() && provably_nonnegative(e.op(0), s, used))) return true;
+  }
   if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) {
     std::vector<int> local;
     for (size_t i = 0; i < e.nops(); ++i)
@@ -183,9 +180,6 @@ Setting Setting::build(const Statement& statement, bool claim,
     s.generator_premise_.push_back(-1);
   }
   s.nonnegative_vars_ = s.abstraction_.nonnegative();
-  for (const auto& t : s.targets_) add_symbols(t, s.variables_);
-  for (const auto& g : s.generators_) add_symbols(g, s.variables_);
-  sort_by_name(s.variables_);  // the search's monomial order follows this list
   return s;
 }
 
@@ -197,6 +191,10 @@ std::optional<Theorem> prove_under_premises(const Setting& setting,
   std::vector<int> used;
   for (size_t k = 0; k < proofs.size(); ++k)
     if (!verify_zero(setting.targets()[k], proofs[k], setting, used)) return std::nullopt;
+  return Theorem::proved_in(setting, std::move(used));
+}
+
+Theorem Theorem::proved_in(const Setting& setting, std::vector<int> used) {
   const Domain& domain = setting.statement().domain();
   Domain cleared = domain;
   // the numerators were cleared of these denominators: back in terms of the original atoms

@@ -38,8 +38,6 @@ class Setting {
   const std::vector<int>& nonnegative_premise() const { return nonnegative_premise_; }
   /// Variables that are >= 0 by definition (roots, absolute values).
   const std::vector<GiNaC::symbol>& nonnegative_variables() const { return nonnegative_vars_; }
-  /// Every variable the polynomials may contain: the symbols of the claim, then the new ones.
-  const std::vector<GiNaC::symbol>& variables() const { return variables_; }
   const std::vector<Premise>& premises() const { return premises_; }
   const Abstraction& abstraction() const { return abstraction_; }
   /// What the setting translates: the claim, and the premises it was given from it.
@@ -54,7 +52,7 @@ class Setting {
   mutable Abstraction abstraction_;  // translate() may add variables for atoms seen later
   std::vector<GiNaC::ex> generators_, targets_, denominators_, nonnegative_;
   std::vector<int> generator_premise_, nonnegative_premise_;
-  std::vector<GiNaC::symbol> nonnegative_vars_, variables_;
+  std::vector<GiNaC::symbol> nonnegative_vars_;
   std::vector<Premise> premises_;
   friend Setting make_setting(const Statement&, const std::vector<std::size_t>&);
   friend Setting make_premise_setting(const Statement&, const std::vector<GiNaC::ex>&);
@@ -100,15 +98,18 @@ class Theorem {
   std::vector<GiNaC::ex> nonzero_, nonnegative_;
   std::vector<std::string> hypotheses_;
   std::vector<Discharge> discharges_;
+  // The theorem of the setting's statement once the rule proved its targets: the conditions
+  // are the domain and the denominators the targets were cleared of, the hypotheses the
+  // premises of `used` (indices into setting.premises()). Private: it checks nothing.
+  static Theorem proved_in(const Setting& setting, std::vector<int> used);
 
   friend std::optional<Theorem> prove_equal(const Statement&);
   friend std::optional<Theorem> prove_under_premises(const Setting&, const std::vector<ZeroProof>&);
   friend std::optional<Theorem> discharge(const Theorem&, const Infeasibility&);
-  friend std::optional<Theorem> prove_order(const Setting&,
-                                            const OrderCertificate&);  // core/inequality.h
-  friend std::optional<Theorem> prove_by_cases(const Statement&, const Theorem&,
-                                               const Theorem&);  // core/cases.h
-  friend struct InstanceRule;  // instance.cpp: a claim cited as an instance
+  // core/inequality.h, core/cases.h, instance.cpp (a claim cited as an instance)
+  friend std::optional<Theorem> prove_order(const Setting&, const OrderCertificate&);
+  friend std::optional<Theorem> prove_by_cases(const Statement&, const Theorem&, const Theorem&);
+  friend struct InstanceRule;
   friend Theorem factor_conditions(const Theorem&, const std::vector<std::optional<Factoring>>&);
 };
 

@@ -31,9 +31,8 @@ struct Value {
   }
 
   const GiNaC::ex& s() const { return c.at(0); }  // scalar
-  const GiNaC::ex& at(unsigned r, unsigned col) const {
-    return c.at(r * type.cols + col);
-  }  // matrix
+  // matrix entries
+  const GiNaC::ex& at(unsigned r, unsigned col) const { return c.at(r * type.cols + col); }
   GiNaC::ex& at(unsigned r, unsigned col) { return c.at(r * type.cols + col); }
 };
 

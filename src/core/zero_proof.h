@@ -20,10 +20,9 @@ struct ZeroProof {
   enum class Kind { ideal, factor, sign, squares } kind = Kind::ideal;
   std::vector<GiNaC::ex> cofactors;  // ideal: one per generator (hypotheses first, then relations),
                                      // then one per lemma
-  std::vector<std::pair<GiNaC::ex, std::shared_ptr<const ZeroProof>>>
-      lemmas;                                            // ideal: l_j and its proof
-  GiNaC::ex cofactor;                                    // factor: h
-  GiNaC::ex factor;                                      // factor: f
+  // ideal: l_j and its proof
+  std::vector<std::pair<GiNaC::ex, std::shared_ptr<const ZeroProof>>> lemmas;
+  GiNaC::ex cofactor, factor;                            // factor: h and f
   GiNaC::ex t, u;                                        // sign
   std::vector<std::pair<GiNaC::ex, GiNaC::ex>> squares;  // squares: (c_i, a_i)
   std::size_t which = 0;                                 // squares: k
