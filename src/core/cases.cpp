@@ -37,16 +37,10 @@ const Premise* case_of(const Statement& s, const Theorem& t) {
 
 // A case as f >= 0 or f > 0: f and whether it is strict; nullopt for = and !=.
 std::optional<std::pair<GiNaC::ex, bool>> as_sign(const Premise& p) {
+  if (p.relation == R::eq || p.relation == R::ne) return std::nullopt;
   const GiNaC::ex d = p.lhs.s() - p.rhs.s();
-  switch (p.relation) {
-    case R::ge: return std::make_pair(d, false);
-    case R::gt: return std::make_pair(d, true);
-    case R::le: return std::make_pair(-d, false);
-    case R::lt: return std::make_pair(-d, true);
-    case R::eq:
-    case R::ne: break;
-  }
-  return std::nullopt;
+  const bool below = p.relation == R::le || p.relation == R::lt;  // rhs - lhs
+  return std::make_pair(below ? -d : d, p.relation == R::gt || p.relation == R::lt);
 }
 
 void add_unique(std::vector<GiNaC::ex>& to, const std::vector<GiNaC::ex>& from) {

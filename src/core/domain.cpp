@@ -39,15 +39,13 @@ bool multiplies_back(const GiNaC::ex& c, const Factoring& factors) {
 
 }  // namespace
 
+// a constant needs no condition: a non-zero one holds, and zero is refused by the evaluator
 void Domain::require_nonzero(const GiNaC::ex& e) {
-  if (is_a<GiNaC::numeric>(e))
-    return;  // a non-zero constant needs no condition; zero is caught by the evaluator
-  if (!contains(nonzero, e)) nonzero.push_back(e);
+  if (!is_a<GiNaC::numeric>(e) && !contains(nonzero, e)) nonzero.push_back(e);
 }
 
 void Domain::require_nonnegative(const GiNaC::ex& e) {
-  if (is_a<GiNaC::numeric>(e)) return;
-  if (!contains(nonnegative, e)) nonnegative.push_back(e);
+  if (!is_a<GiNaC::numeric>(e) && !contains(nonnegative, e)) nonnegative.push_back(e);
 }
 
 std::vector<GiNaC::ex> nonzero_conditions(const Domain& d) {

@@ -163,10 +163,7 @@ class Converter {
   bool combine(const ex& e, Fraction& out) {
     const auto* ctx = ring_.ctx;
     const bool sum = is_a<GiNaC::add>(e);
-    if (sum)
-      fmpq_mpoly_zero(out.num.p, ctx);
-    else
-      fmpq_mpoly_one(out.num.p, ctx);
+    sum ? fmpq_mpoly_zero(out.num.p, ctx) : fmpq_mpoly_one(out.num.p, ctx);
     Poly t(ring_);
     for (std::size_t i = 0; i < e.nops(); ++i) {
       const Fraction* f = convert(e.op(i));

@@ -52,26 +52,26 @@ TermSign term_sign(const GiNaC::ex& t, const SignFacts& f) {
   return s;
 }
 
+// every term >= 0, and whether some term is > 0 (then the sum is)
+TermSign sum_sign(const GiNaC::ex& e, const SignFacts& facts) {
+  const GiNaC::ex x = GiNaC::expand(e);
+  if (!is_a<GiNaC::add>(x)) return term_sign(x, facts);
+  TermSign sum{true, false};
+  for (size_t i = 0; i < x.nops() && sum.nonnegative; ++i) {
+    const TermSign s = term_sign(x.op(i), facts);
+    sum = {s.nonnegative, sum.positive || s.positive};
+  }
+  return {sum.nonnegative, sum.nonnegative && sum.positive};
+}
+
 }  // namespace
 
 bool termwise_nonnegative(const GiNaC::ex& e, const SignFacts& facts) {
-  const GiNaC::ex x = GiNaC::expand(e);
-  if (!is_a<GiNaC::add>(x)) return term_sign(x, facts).nonnegative;
-  for (size_t i = 0; i < x.nops(); ++i)
-    if (!term_sign(x.op(i), facts).nonnegative) return false;
-  return true;
+  return sum_sign(e, facts).nonnegative;
 }
 
 bool termwise_positive(const GiNaC::ex& e, const SignFacts& facts) {
-  const GiNaC::ex x = GiNaC::expand(e);
-  if (!is_a<GiNaC::add>(x)) return term_sign(x, facts).positive;
-  bool some_positive = false;
-  for (size_t i = 0; i < x.nops(); ++i) {
-    const TermSign s = term_sign(x.op(i), facts);
-    if (!s.nonnegative) return false;
-    some_positive = some_positive || s.positive;
-  }
-  return some_positive;
+  return sum_sign(e, facts).positive;
 }
 
 }  // namespace dc::core
