@@ -37,9 +37,8 @@ std::optional<numeric> rational_sqrt(const numeric& r) {
 // numerator of g as an expanded polynomial-like expression
 ex numerator(const ex& g) { return GiNaC::expand(GiNaC::numer(GiNaC::normal(g))); }
 
-// sum a*v_i^2 - r over distinct symbols v_i: returns the symbols and r/a
-bool sphere(const ex& g, std::vector<ex>& vars, numeric& radius2) {
-  const ex n = numerator(g);
+// sum a*v_i^2 - r over distinct symbols v_i: returns the symbols and r/a (n: a numerator)
+bool sphere(const ex& n, std::vector<ex>& vars, numeric& radius2) {
   if (!is_a<GiNaC::add>(n)) return false;
   std::optional<numeric> a;
   numeric constant = 0;
@@ -66,9 +65,8 @@ bool sphere(const ex& g, std::vector<ex>& vars, numeric& radius2) {
   return radius2.is_positive();
 }
 
-// sum a_i b_i with a and b disjoint symbol triples: returns the pair
-bool bilinear_dot(const ex& g, std::vector<ex>& a, std::vector<ex>& b) {
-  const ex n = numerator(g);
+// sum a_i b_i with a and b disjoint symbol triples: returns the pair (n: a numerator)
+bool bilinear_dot(const ex& n, std::vector<ex>& a, std::vector<ex>& b) {
   if (!is_a<GiNaC::add>(n) || n.nops() != 3) return false;
   for (size_t i = 0; i < 3; ++i) {
     const ex t = n.op(i);
@@ -113,28 +111,43 @@ ConstrainedSampler::ConstrainedSampler(const sema::Program& program, std::uint64
   // shapes are matched on the solving form, so that |x| = 1 ranks and is solved as norm2(x) = 1
   for (auto& c : conditions) {
     if (c.kind != Condition::Kind::zero) {
-      conditions_.push_back({c, c.e});
+      conditions_.push_back(read_shapes(c, c.e));
       continue;
     }
     // a sum of squares that vanishes, norm2(a - b) = 0: each base does, and each is solved
     const ex form = solving_form(c.e);
     const auto squares = search::sum_of_squares(numerator(form), 40);
-    if (!squares) conditions_.push_back({c, form});
+    if (!squares) conditions_.push_back(read_shapes(c, form));
     for (std::size_t i = 0; squares && i < squares->size(); ++i)
-      conditions_.push_back({c, (*squares)[i].base});
+      conditions_.push_back(read_shapes(c, (*squares)[i].base));
   }
   // spheres first, then orthogonality, then the rest: a condition solved for one symbol locks
   // the others it mentions, so the most constraining shapes must be placed before
   auto rank = [](const Placed& p) {
     if (p.c.kind != Condition::Kind::zero) return 3;
-    std::vector<ex> v, a, b;
-    numeric r2;
-    if (sphere(p.solve, v, r2)) return 0;
-    if (bilinear_dot(p.solve, a, b)) return 1;
+    if (p.sphere) return 0;
+    if (p.dot) return 1;
     return 2;
   };
   std::stable_sort(conditions_.begin(), conditions_.end(),
                    [&](const Placed& x, const Placed& y) { return rank(x) < rank(y); });
+}
+
+ConstrainedSampler::Placed ConstrainedSampler::read_shapes(const Condition& c, const ex& solve) {
+  Placed p{c, solve, {}, {}, {}, {}, {}};
+  SymbolSet s;
+  symbols_in(c.e, s);
+  p.condition_symbols.assign(s.begin(), s.end());
+  if (c.kind != Condition::Kind::zero) return p;
+  s.clear();
+  symbols_in(solve, s);
+  p.symbols.assign(s.begin(), s.end());
+  p.numer = numerator(solve);
+  Sphere sp;
+  if (sphere(p.numer, sp.vars, sp.r2)) p.sphere = std::move(sp);
+  Dot d;
+  if (bilinear_dot(p.numer, d.a, d.b)) p.dot = std::move(d);
+  return p;
 }
 
 numeric ConstrainedSampler::small_rational() {
@@ -155,17 +168,17 @@ void ConstrainedSampler::frame(ExactPoint& p, SymbolSet& locked) {
     return -1;
   };
   bool any_orthogonal = false;
-  for (const auto& [c, form] : conditions_) {
-    if (c.kind != Condition::Kind::zero) continue;
-    std::vector<ex> vars, a, b;
-    numeric r2;
-    if (sphere(form, vars, r2) && vars.size() == 3) {
+  for (const auto& placed : conditions_) {
+    if (placed.c.kind != Condition::Kind::zero) continue;
+    if (placed.sphere && placed.sphere->vars.size() == 3) {
+      const auto& vars = placed.sphere->vars;
       if (group_index(vars) < 0) groups.push_back(vars);
-      radius[GiNaC::ex_to<GiNaC::symbol>(groups[size_t(group_index(vars))][0]).get_name()] = r2;
-    } else if (bilinear_dot(form, a, b)) {
+      radius[GiNaC::ex_to<GiNaC::symbol>(groups[size_t(group_index(vars))][0]).get_name()] =
+          placed.sphere->r2;
+    } else if (placed.dot) {
       any_orthogonal = true;
-      if (group_index(a) < 0) groups.push_back(a);
-      if (group_index(b) < 0) groups.push_back(b);
+      if (group_index(placed.dot->a) < 0) groups.push_back(placed.dot->a);
+      if (group_index(placed.dot->b) < 0) groups.push_back(placed.dot->b);
     }
   }
   if (!any_orthogonal || groups.size() > 3) return;
@@ -200,7 +213,7 @@ void ConstrainedSampler::frame(ExactPoint& p, SymbolSet& locked) {
   }
 }
 
-bool ConstrainedSampler::solve(const ex& g, ExactPoint& p, SymbolSet& locked) {
+bool ConstrainedSampler::solve(const Placed& g, ExactPoint& p, SymbolSet& locked) {
   // GiNaC's degree() and coeff() throw on non-polynomial shapes (a root of the symbol, say):
   // such a condition is simply not solved here, and the attempt moves on
   try {
@@ -210,30 +223,26 @@ bool ConstrainedSampler::solve(const ex& g, ExactPoint& p, SymbolSet& locked) {
   }
 }
 
-bool ConstrainedSampler::solve_shapes(const ex& g, ExactPoint& p, SymbolSet& locked) {
+bool ConstrainedSampler::solve_shapes(const Placed& g, ExactPoint& p, SymbolSet& locked) {
   bool exact = true;
-  if (is_zero_at(g, p, exact) && exact) {
-    symbols_in(g, locked);
-    return true;
-  }
-  SymbolSet syms;
-  symbols_in(g, syms);
+  auto lock = [&] { locked.insert(g.symbols.begin(), g.symbols.end()); };
+  if (is_zero_at(g.solve, p, exact) && exact) return lock(), true;
   std::vector<ex> free;
-  for (const auto& s : syms)
+  for (const auto& s : g.symbols)
     if (!locked.count(s)) free.push_back(s);
   if (free.empty()) return false;
   if (solve_sphere(g, p, locked)) return true;
-  if (solve_trigonometric(g, free, p)) return symbols_in(g, locked), true;
-  if (solve_polynomial(g, free, p)) return symbols_in(g, locked), true;
+  if (solve_trigonometric(g.solve, free, p)) return lock(), true;
+  if (solve_polynomial(g, free, p)) return lock(), true;
   return false;
 }
 
 // A sphere in free symbols: a stereographic rational point,
 // (2a_1, ..., 2a_{m-1}, 1 - sum a^2) / (1 + sum a^2), scaled to the radius.
-bool ConstrainedSampler::solve_sphere(const ex& g, ExactPoint& p, SymbolSet& locked) {
-  std::vector<ex> vars;
-  numeric r2;
-  if (!sphere(g, vars, r2)) return false;
+bool ConstrainedSampler::solve_sphere(const Placed& g, ExactPoint& p, SymbolSet& locked) {
+  if (!g.sphere) return false;
+  const std::vector<ex>& vars = g.sphere->vars;
+  const numeric& r2 = g.sphere->r2;
   for (const auto& v : vars)
     if (locked.count(v)) return false;
   const auto r = rational_sqrt(r2);
@@ -296,8 +305,9 @@ bool ConstrainedSampler::solve_angle(const ex& n, const ex& f, const ex& v, Exac
 }
 
 // Linear or quadratic in one free symbol (with a square discriminant).
-bool ConstrainedSampler::solve_polynomial(const ex& g, const std::vector<ex>& free, ExactPoint& p) {
-  const ex num = numerator(g);
+bool ConstrainedSampler::solve_polynomial(const Placed& g, const std::vector<ex>& free,
+                                          ExactPoint& p) {
+  const ex& num = g.numer;
   for (const auto& v : free) {
     if (!num.is_polynomial(v))
       continue;  // a root of v (|x| = 1 not rewritten): degree() would throw
@@ -333,12 +343,9 @@ std::optional<ExactPoint> ConstrainedSampler::point(unsigned n,
                                                     const std::set<ex, GiNaC::ex_is_less>& angles) {
   std::vector<GiNaC::symbol> all = symbols;
   SymbolSet have(symbols.begin(), symbols.end());
-  for (const auto& placed : conditions_) {
-    SymbolSet s;
-    symbols_in(placed.c.e, s);
-    for (const auto& x : s)
+  for (const auto& placed : conditions_)
+    for (const auto& x : placed.condition_symbols)
       if (have.insert(x).second) all.push_back(GiNaC::ex_to<GiNaC::symbol>(x));
-  }
   const ExactPoint base = base_.point(n, all, angles);
   if (auto p = place(base, {})) return p;
   // none: again with one declared vector or quaternion at 0, where f g = f h holds (solving
@@ -361,8 +368,8 @@ std::optional<ExactPoint> ConstrainedSampler::place(ExactPoint p,
     locked.insert(z);
   }
   frame(p, locked);
-  for (const auto& [c, form] : conditions_)
-    if (c.kind == Condition::Kind::zero && !solve(form, p, locked)) return std::nullopt;
+  for (const auto& placed : conditions_)
+    if (placed.c.kind == Condition::Kind::zero && !solve(placed, p, locked)) return std::nullopt;
   if (!satisfies(p)) return std::nullopt;
   return p;
 }

@@ -43,21 +43,39 @@ class ConstrainedSampler {
   std::optional<ExactPoint> place(ExactPoint p, const std::vector<GiNaC::symbol>& zero);
   std::vector<std::vector<GiNaC::symbol>> groups_among(
       const std::vector<GiNaC::symbol>& symbols) const;
-  bool solve(const GiNaC::ex& g, ExactPoint& p, SymbolSet& locked);
-  bool solve_shapes(const GiNaC::ex& g, ExactPoint& p, SymbolSet& locked);
-  bool solve_sphere(const GiNaC::ex& g, ExactPoint& p, SymbolSet& locked);
+  struct Placed;
+  bool solve(const Placed& g, ExactPoint& p, SymbolSet& locked);
+  bool solve_shapes(const Placed& g, ExactPoint& p, SymbolSet& locked);
+  bool solve_sphere(const Placed& g, ExactPoint& p, SymbolSet& locked);
   bool solve_trigonometric(const GiNaC::ex& g, const std::vector<GiNaC::ex>& free, ExactPoint& p);
   bool solve_angle(const GiNaC::ex& n, const GiNaC::ex& f, const GiNaC::ex& v, ExactPoint& p);
-  bool solve_polynomial(const GiNaC::ex& g, const std::vector<GiNaC::ex>& free, ExactPoint& p);
+  bool solve_polynomial(const Placed& g, const std::vector<GiNaC::ex>& free, ExactPoint& p);
   void frame(ExactPoint& p, SymbolSet& locked);
   GiNaC::numeric small_rational();
 
+  // sum a*v_i^2 - a*r2 over distinct symbols v_i (by name), r2 > 0
+  struct Sphere {
+    std::vector<GiNaC::ex> vars;
+    GiNaC::numeric r2;
+  };
+  // sum a_i b_i over disjoint symbol triples, paired by the names of a
+  struct Dot {
+    std::vector<GiNaC::ex> a, b;
+  };
   // a condition, and the polynomial form the constructions match and solve (premise_shape.h);
-  // points are checked against the condition itself
+  // points are checked against the condition itself. What the constructions read off the form
+  // does not depend on the point: it is read once here, not at every attempt (the cross-check
+  // draws up to 960 attempts under the same conditions).
   struct Placed {
     Condition c;
     GiNaC::ex solve;
+    GiNaC::ex numer;                           // of solve, expanded (zero conditions only)
+    std::optional<Sphere> sphere;              // the shape of numer, if a sphere
+    std::optional<Dot> dot;                    // the shape of numer, if a bilinear dot
+    std::vector<GiNaC::ex> symbols;            // of solve, by name
+    std::vector<GiNaC::ex> condition_symbols;  // of c.e, by name
   };
+  static Placed read_shapes(const Condition& c, const GiNaC::ex& solve);
 
   const sema::Program& program_;
   Sampler base_;
