@@ -29,14 +29,21 @@ constexpr int kTightInverse = 1000000;
 constexpr std::array<long, 3> kRaised = {30, 60, 120};
 
 double to_double(const GiNaC::ex& e) {
+  // parsed once: constructing it from the string was a tenth of a proved step's time
+  static const Num kHuge("1e300");
   const GiNaC::ex f = GiNaC::evalf(e);
   if (!is_a<Num>(f)) return NAN;
   const auto n = GiNaC::ex_to<Num>(f);
   if (!n.is_real()) return NAN;
-  if (GiNaC::abs(n) > Num("1e300"))
-    return n.is_negative() ? -INFINITY : INFINITY;  // CLN would signal
+  if (GiNaC::abs(n) > kHuge) return n.is_negative() ? -INFINITY : INFINITY;  // CLN would signal
   return n.to_double();
 }
+
+// gap / scale as a double, +inf past 1e300 as to_double has it. A double is that already:
+// to_double(Num(x)) is x (CLN keeps the double's format through evalf), so it is not made a
+// GiNaC number at every component of every point.
+double relative_of(double x) { return std::fabs(x) > 1e300 ? INFINITY : x; }
+double relative_of(const Num& x) { return to_double(GiNaC::ex(x)); }
 
 // One side of a comparison: values with error bounds.
 template <class T>
@@ -63,7 +70,7 @@ Compared compare(const Bounded<T>& a, const Bounded<T>& b) {
     const T gap = numeric::Arith<T>::abs(a.v[i] - b.v[i]);
     const T scale = numeric::max_of(
         T(1), numeric::max_of(numeric::Arith<T>::abs(a.v[i]), numeric::Arith<T>::abs(b.v[i])));
-    const double rel = to_double(GiNaC::ex(Num(gap / scale)));
+    const double rel = relative_of(gap / scale);
     c.relative = std::max(c.relative, std::isfinite(rel) ? rel : INFINITY);
     if (gap > a.err[i] + b.err[i]) differ = true;
     if (a.err[i] + b.err[i] > scale / T(kTightInverse)) tight = false;
