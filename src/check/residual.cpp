@@ -23,7 +23,7 @@ void show_residual(StepResult& r, const core::Value& difference, const sema::Pro
   // reading back divides and normalises every component once per candidate: on a residual of
   // thousands of terms (double_angle_twin) that costs more than the step's budget
   if (r.residual_value.size() > 3000) return;
-  if (const FormPtr f = Recogniser(program).value(difference)) {
+  if (const FormPtr f = recogniser_for(program).value(difference)) {
     r.residual_form = f;
     r.residual_shown = printer.print(*f);
   }

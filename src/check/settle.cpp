@@ -211,7 +211,7 @@ Settled settle(const core::Theorem& theorem, const SettleInput& in) {
   for (const auto& c : theorem.nonzero()) d.nonzero(c);
   for (const auto& e : theorem.nonnegative()) d.nonnegative(e);
   if (!d.theorem.nonzero().empty() || !d.theorem.nonnegative().empty()) {
-    const Recogniser recogniser(in.program);
+    const Recogniser& recogniser = recogniser_for(in.program);
     out.shown =
         show_conditions(d.theorem.nonzero(), d.theorem.nonnegative(), recogniser, in.printer,
                         [&](const GiNaC::ex& f) { return factor_implied(d, f); });

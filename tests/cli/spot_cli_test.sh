@@ -3,7 +3,8 @@
 # its one-edit twin without it is not (exit 1), each at the file:line:col of its '=' as check
 # reports it; the output says "numeric" and "not a proof"; the JSON report parses and says the
 # same; the same seed gives the same bytes, another seed other points; on the corpus it agrees
-# with check's verdicts; bad input is 65, an unknown block 2.
+# with check's verdicts; a huge --points stops at the time budget in bounded memory; bad input
+# is 65, an unknown block 2.
 #   spot_cli_test.sh DERIVCHECK SOURCE_DIR
 set -uo pipefail
 derivcheck=$1 src=$2
@@ -63,7 +64,16 @@ for f in "$src"/derivations/*.deriv; do
   [ -z "$verdicts" ] || fail "$(basename "$f"): $verdicts"
 done
 
-# 6. Bad input is 65 with the diagnostic; an unknown block is a usage error.
+# 6. The budgets: a huge --points ends at the step's time budget, in memory that does not grow with
+#    --points (the points are drawn and compared in batches), and says so.
+start=$SECONDS
+out=$( (ulimit -v 1000000; timeout "$run_timeout" "$derivcheck" spot "$unit" --block axis_angle \
+         --points 4000000000 --step-timeout 0.5) 2>&1); rc=$?
+[ $((SECONDS - start)) -le 20 ] || fail "4e9 points under a 0.5 s budget took $((SECONDS - start)) s"
+expect_rc 0 "4e9 points in 1 GB of address space"
+expect_in "the step's time budget ended the sampling" "$out" "the time budget"
+
+# 7. Bad input is 65 with the diagnostic; an unknown block is a usage error.
 printf 'real a\nclaim c:\n  a + = a\nend\n' > "$tmp/bad.deriv"
 run spot "$tmp/bad.deriv"
 expect_rc 65 "a parse error"

@@ -3,6 +3,9 @@
 // tape and the tree walk see the same differences at the same points, and a seed fixes it all.
 #include <catch2/catch.hpp>
 
+#include <sys/resource.h>
+
+#include <chrono>
 #include <cmath>
 
 #include "diag/diagnostic.h"
@@ -37,9 +40,10 @@ struct Block {
   }
   const sema::CheckedStep& step() const { return prog.blocks.at(0).steps.at(0); }
   numeric::SpotResult spot(unsigned points, std::uint64_t seed = 1, bool tree_walk = false,
-                           bool assumptions = true) const {
+                           bool assumptions = true, double seconds = 0) const {
     numeric::SpotOptions o;
     o.points = points;
+    o.seconds = seconds;
     o.seed = seed;
     o.force_tree_walk = tree_walk;
     return numeric::spot_step(*step().lhs, *step().rhs,
@@ -144,4 +148,23 @@ end
   CHECK(r.points == 0);
   CHECK_FALSE(r.within(1e-9));
   CHECK(r.drawn > 0);
+}
+
+// The budgets of a step: time (SpotOptions::seconds) ends the sampling with fewer points, and the
+// memory is the batch's, whatever the number of points asked for.
+TEST_CASE("spot: a huge number of points stops at the time budget, in bounded memory",
+          "[numeric][spot]") {
+  const Block b(kAxisAngle);
+  rusage before{}, after{};
+  getrusage(RUSAGE_SELF, &before);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = b.spot(4000000000u, 1, false, true, 0.2);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  getrusage(RUSAGE_SELF, &after);
+  CHECK(r.out_of_time);
+  CHECK(r.points > 0);
+  CHECK(r.points < 4000000000u);
+  CHECK(r.within(1e-9));
+  CHECK(took < 5);  // the budget plus one batch, on a loaded machine
+  CHECK(after.ru_maxrss - before.ru_maxrss < 65536);  // kB: no allocation per point
 }
