@@ -4,7 +4,7 @@
 #include <map>
 #include <sstream>
 
-#include "core/fraction.h"
+#include "check/canonical_form.h"
 
 namespace dc::check {
 
@@ -128,7 +128,7 @@ std::string TextPrinter::print_polynomial(const GiNaC::ex& poly) const {
 
 std::string TextPrinter::print(const GiNaC::ex& e) const {
   if (is_a<GiNaC::numeric>(e)) return to_text(e);
-  const auto [num, den] = core::lowest_terms(e);
+  const auto [num, den] = canonical_fraction(e);
   const std::string top = print_polynomial(num);
   if (den.is_equal(GiNaC::ex(1))) return top;
   return wrap(top) + "/" + wrap(print_polynomial(den));

@@ -1,7 +1,8 @@
 #include "check/monomial_order.h"
 
+#include "check/canonical_form.h"
+
 #include <algorithm>
-#include <sstream>
 
 namespace dc::check {
 
@@ -36,12 +37,6 @@ bool has_no_symbol(const ex& e) {
   for (std::size_t i = 0; i < e.nops(); ++i)
     if (!has_no_symbol(e.op(i))) return false;
   return true;
-}
-
-std::string ginac_text(const ex& e) {
-  std::ostringstream os;
-  os << e;
-  return os.str();
 }
 
 bool factor_less(const Monomial::Factor& a, const Monomial::Factor& b) {
@@ -96,7 +91,7 @@ void MonomialOrder::add_factor(Monomial& t, const ex& a, long n) const {
       f.key = s.get_name();
     }
   } else {
-    f.key = ginac_text(a);
+    f.key = canonical_key(a);
     if (has_no_symbol(a)) f.constant = true, f.rank = 0;
   }
   t.factors.push_back(std::move(f));

@@ -11,7 +11,8 @@
 //      This is how the slides write 2(q1 q2 - q0 q3): the vector-part product from q q^T first,
 //      the scalar-part term from q S_q last;
 // and within a term the factors are in declared order, constants (sqrt(2), pi) first, other
-// atoms (sin(t), sqrt(x)) after every symbol, ordered among themselves by their GiNaC text.
+// atoms (sin(t), sqrt(x)) after every symbol, ordered among themselves by their canonical_key
+// (check/canonical_form.h: not GiNaC's text, whose operand order moves from run to run).
 // It depends only on the program's declarations, so the same input always prints the same way.
 #include <ginac/ginac.h>
 
@@ -29,14 +30,14 @@ struct Monomial {
     GiNaC::ex atom;         // a symbol, or anything GiNaC holds that is not a sum or product
     long exp = 1;           // a positive integer
     std::size_t rank = 0;   // declared symbol order; other atoms after every symbol
-    std::string key;        // tie-break among atoms of equal rank: their GiNaC text
+    std::string key;        // tie-break among atoms of equal rank: their canonical_key
     bool scalar = true;     // a plain real, the scalar part of a quaternion, or a function
     bool constant = false;  // no symbol inside (sqrt(2), pi): printed with the coefficient
   };
   GiNaC::numeric coeff = 1;
   std::vector<Factor> factors;  // in the order of the factors within a term
 
-  long degree() const;          // of the factors that contain a symbol
+  long degree() const;  // of the factors that contain a symbol
   std::size_t variables() const;
   long scalar_degree() const;
 };

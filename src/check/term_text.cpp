@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "sema/builtins.h"
+#include "syntax/precedence.h"
 
 namespace dc::check {
 
@@ -19,20 +20,22 @@ bool same_value(const core::Term& a, const core::Term& b) {
   return true;
 }
 
-// the precedence of what t prints as: sums 1, products 2, powers and postfix 3, atoms 4
-int level(const core::Term& t) {
+using P = syntax::Precedence;
+
+// the level of what t prints as, in the file language's one table (syntax/precedence.h)
+P precedence(const core::Term& t) {
   switch (t.op) {
     case Op::add:
-    case Op::sub:
-    case Op::neg: return 1;
+    case Op::sub: return P::sum;
     case Op::scale:
     case Op::matmul:
     case Op::hamilton:
-    case Op::div: return 2;
+    case Op::div: return P::product;
+    case Op::neg: return P::unary;
     case Op::power:
     case Op::transpose:
-    case Op::entry: return 3;
-    default: return 4;
+    case Op::entry: return P::postfix;
+    default: return P::primary;
   }
 }
 
@@ -53,20 +56,22 @@ class Writer {
     switch (t.op) {
       case Op::pi: return "pi";
       case Op::identity: return "I3";
-      case Op::add: return text(*a[0]) + " + " + text(*a[1]);
-      case Op::sub: return text(*a[0]) + " - " + operand(*a[1], 2);
-      case Op::neg: return "-" + operand(*a[0], 2);
+      case Op::add: return operand(*a[0], P::sum) + " + " + operand(*a[1], P::product);
+      case Op::sub: return operand(*a[0], P::sum) + " - " + operand(*a[1], P::product);
+      case Op::neg: return "-" + operand(*a[0], P::unary);
       case Op::scale:
       case Op::matmul:
-      case Op::hamilton: return operand(*a[0], 2) + "*" + operand(*a[1], 3);
-      case Op::div: return operand(*a[0], 2) + "/" + operand(*a[1], 3);
+      case Op::hamilton:
+        return operand(*a[0], P::product) + "*" +
+               operand(*a[1], a[1]->op == Op::neg ? P::postfix : P::unary);
+      case Op::div: return operand(*a[0], P::product) + "/" + operand(*a[1], P::postfix);
       case Op::power:
-        return operand(*a[0], 4) + "^" +
+        return operand(*a[0], P::postfix) + "^" +
                (t.n < 0 ? "(" + std::to_string(t.n) + ")" : std::to_string(t.n));
-      case Op::transpose: return operand(*a[0], 4) + "^T";
+      case Op::transpose: return operand(*a[0], P::postfix) + "^T";
       case Op::entry:
-        return operand(*a[0], 4) + "[" + std::to_string(a[0]->type.is_vector() ? t.n + 1 : t.n) +
-               "]";
+        return operand(*a[0], P::primary) + "[" +
+               std::to_string(a[0]->type.is_vector() ? t.n + 1 : t.n) + "]";
       case Op::vector_lit: return "[" + list(a) + "]";
       case Op::pair: return "(" + list(a) + ")";
       case Op::promote: return text(*a[0]);
@@ -84,8 +89,8 @@ class Writer {
  private:
   const sema::Program& program_;
 
-  std::string operand(const core::Term& t, int at_least) {
-    return level(t) < at_least ? "(" + text(t) + ")" : text(t);
+  std::string operand(const core::Term& t, P needed) {
+    return syntax::at_least(text(t), precedence(t), needed);
   }
   std::string list(const std::vector<core::TermPtr>& a) {
     std::string s;

@@ -4,6 +4,7 @@
 #include <functional>
 #include <sstream>
 
+#include "check/canonical_form.h"
 #include "core/algebra.h"
 #include "core/evaluate.h"
 #include "report/latex/tex_text.h"
@@ -171,10 +172,11 @@ std::string TexPoly::named_polynomial(const ex& den) const {
 
 namespace {
 
-// numerator and denominator, expanded, with the denominator's leading term positive
+// numerator and denominator, expanded, with integer coefficients that share no factor (a slide
+// writes (a + b)/2, not (a/2 + b/2)/1), and the denominator's leading term positive
 std::pair<ex, ex> fraction(const ex& e, const std::function<bool(const ex&)>& leading_negative) {
-  const ex nd = GiNaC::normal(e).numer_denom();
-  ex num = GiNaC::expand(nd.op(0)), den = GiNaC::expand(nd.op(1));
+  const auto [n, d] = check::canonical_fraction(e);  // the same fraction in every run
+  auto [num, den] = check::integer_coefficients(n, d);
   if (leading_negative(den)) num = -num, den = -den;
   return {num, den};
 }
