@@ -45,8 +45,12 @@ bool divides(const GiNaC::ex& p, const GiNaC::ex& f, GiNaC::ex& quotient) {
 
 std::vector<OrderCertificate> order_certificates(const core::Setting& s,
                                                  const search::Budget& budget) {
+  return certificates_for(s, core::order_target(s), budget);
+}
+
+std::vector<OrderCertificate> certificates_for(const core::Setting& s, const GiNaC::ex& e,
+                                               const search::Budget& budget) {
   std::vector<OrderCertificate> out;
-  const GiNaC::ex e = core::order_target(s);
   OrderCertificate none;
   none.cofactors.assign(s.generators().size(), 0);
   std::vector<std::pair<GiNaC::ex, OrderCertificate>> starts{{e, none}};
@@ -77,6 +81,40 @@ std::vector<OrderCertificate> order_certificates(const core::Setting& s,
       for (const auto& sq : *squares) times.terms.push_back({sq.weight, sq.base, int(k)});
       out.push_back(times);
     }
+  }
+  return out;
+}
+
+namespace {
+
+// the side's one component, translated, when it is a polynomial (as the core reads it)
+std::optional<GiNaC::ex> side_polynomial(const core::Setting& s, const core::Value& side) {
+  if (side.c.size() != 1) return std::nullopt;
+  const GiNaC::ex e = GiNaC::normal(s.translate(side.c[0]));
+  if (!e.denom().is_equal(GiNaC::ex(1))) return std::nullopt;
+  return GiNaC::expand(e);
+}
+
+}  // namespace
+
+std::vector<core::SquaredSides> squared_certificates(const core::Setting& s,
+                                                     const search::Budget& budget) {
+  using R = core::Premise::Relation;
+  const R r = s.statement().relation();
+  if (r == R::eq || r == R::ne) return {};
+  const bool up = r == R::le || r == R::lt;
+  const auto u = side_polynomial(s, up ? s.statement().lhs() : s.statement().rhs());
+  const auto v = side_polynomial(s, up ? s.statement().rhs() : s.statement().lhs());
+  if (!u || !v) return {};
+  // the larger side's first candidate, if any (the core also accepts a side that is >= 0
+  // term by term without one)
+  core::SquaredSides base;
+  if (const auto c = certificates_for(s, *v, budget); !c.empty()) base.larger = c.front();
+  std::vector<core::SquaredSides> out;
+  for (const auto& c : certificates_for(s, GiNaC::expand(*v * *v - *u * *u), budget)) {
+    core::SquaredSides candidate = base;
+    candidate.squares = c;
+    out.push_back(candidate);
   }
   return out;
 }

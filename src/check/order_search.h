@@ -14,4 +14,15 @@ namespace dc::check {
 std::vector<core::OrderCertificate> order_certificates(const core::Setting& setting,
                                                        const search::Budget& budget = {});
 
+/// The same candidates for any polynomial p of the setting's variables (p >= 0).
+std::vector<core::OrderCertificate> certificates_for(const core::Setting& setting,
+                                                     const GiNaC::ex& p,
+                                                     const search::Budget& budget = {});
+
+/// Candidates for squaring both sides (core::prove_squared_order): the sides' own certificates
+/// when found, and each candidate for larger^2 - smaller^2. Empty for sides that are no
+/// polynomials after translation.
+std::vector<core::SquaredSides> squared_certificates(const core::Setting& setting,
+                                                     const search::Budget& budget = {});
+
 }  // namespace dc::check

@@ -61,6 +61,14 @@ std::optional<core::Theorem> prove_order_step(const core::Statement& statement,
       certificate = certificate_text(setting, c, printer);
       return t;
     }
+  // roots and absolute values on both sides (|dot(a, b)| <= |a| |b|): square them
+  for (const auto& c : squared_certificates(setting))
+    if (auto t = core::prove_squared_order(setting, c)) {
+      certificate = {"both sides >= 0, squared: larger^2 - smaller^2 ="};
+      const auto rows = certificate_text(setting, c.squares, printer);
+      certificate.insert(certificate.end(), rows.begin(), rows.end());
+      return t;
+    }
   return std::nullopt;
 }
 

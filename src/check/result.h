@@ -114,6 +114,7 @@ struct StepResult {
   unsigned index = 0;  // 1-based step of the block
   unsigned line = 0, column = 0;
   std::string lhs_text, rhs_text;        // the source text of the two sides
+  std::string relation = "=";            // between them, as written: "=", "<=", "<", ">=", ">"
   std::vector<std::string> nonzero;      // "q0^2+q1^2+q2^2+q3^2 != 0" conditions of a proof
   std::vector<std::string> nonnegative;  // arguments of sqrt assumed >= 0
   // the same as reports print them: factored, each factor once, without those the assumptions

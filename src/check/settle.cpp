@@ -4,6 +4,7 @@
 
 #include "check/certified_sign.h"
 #include "check/infeasibility_search.h"
+#include "check/inverse_labels.h"
 
 namespace dc::check {
 
@@ -59,7 +60,8 @@ struct Discharger {
   const core::Setting& setting;
   core::Theorem theorem;
   std::vector<std::string> notes;
-  std::vector<GiNaC::ex> discharged_nonzero;  // as the core discharged them
+  std::vector<GiNaC::ex> discharged_nonzero;          // as the core discharged them
+  const std::vector<InverseLabel>* labels = nullptr;  // det(M) of the step's inverses
 
   // without premises only the term-by-term argument (a^2 + 1 != 0), unless relations of roots
   // or angles may decide it (sin^2 + cos^2 != 0)
@@ -82,8 +84,18 @@ struct Discharger {
     if (auto t = core::discharge(theorem, *why)) {
       theorem = *t;
       discharged_nonzero.push_back(c);
-      notes.push_back(in.printer.print(c) + " != 0 (" + reason(*why) + ")");
+      notes.push_back(note(c, *why));
     }
+  }
+
+  // "c != 0 (never fails)"; an inverse's "det(I3 - S(a)) != 0 (never fails: |a|^2 + 1)"
+  std::string note(const GiNaC::ex& c, const core::Infeasibility& why) const {
+    const InverseLabel* l = labels ? label_for(*labels, c) : nullptr;
+    if (!l) return in.printer.print(c) + " != 0 (" + reason(why) + ")";
+    std::string text = l->text + " != 0 (" + reason(why) + ": ";
+    text += in.printer.print(*recogniser_for(in.program).scalar(c));
+    text += ")";
+    return text;
   }
 
   void nonnegative(const GiNaC::ex& d) {
@@ -118,6 +130,16 @@ bool factor_implied(Discharger& d, const GiNaC::ex& f) {
     if (std::find(named.begin(), named.end(), p) == named.end()) return false;
   d.notes.push_back(d.in.printer.print(f) + " != 0 (" + d.reason(*why) + ")");
   return true;
+}
+
+// a shown condition that is an inverse's determinant reads det(M) != 0, M as written
+void label_inverses(std::vector<ShownCondition>& shown, const std::vector<InverseLabel>& labels,
+                    const Recogniser& recogniser, const TextPrinter& printer) {
+  for (const auto& l : labels) {
+    const std::string polynomial = show_condition(l.determinant, true, recogniser, printer).text;
+    for (auto& c : shown)
+      if (c.nonzero && c.text == polynomial) c.text = l.text + " != 0";
+  }
 }
 
 std::vector<Condition> sampler_conditions(const core::Theorem& t,
@@ -207,7 +229,9 @@ Settled settle(const core::Theorem& theorem, const SettleInput& in) {
   if (theorem.nonzero().empty() && theorem.nonnegative().empty() && no_premises) return out;
   const core::Setting setting =
       core::make_premise_setting(theorem.statement(), condition_expressions(theorem));
-  Discharger d{in, setting, theorem, {}, {}};
+  const auto labels =
+      inverse_labels({theorem.lhs_term().get(), theorem.rhs_term().get()}, in.program);
+  Discharger d{in, setting, theorem, {}, {}, &labels};
   for (const auto& c : theorem.nonzero()) d.nonzero(c);
   for (const auto& e : theorem.nonnegative()) d.nonnegative(e);
   if (!d.theorem.nonzero().empty() || !d.theorem.nonnegative().empty()) {
@@ -215,6 +239,7 @@ Settled settle(const core::Theorem& theorem, const SettleInput& in) {
     out.shown =
         show_conditions(d.theorem.nonzero(), d.theorem.nonnegative(), recogniser, in.printer,
                         [&](const GiNaC::ex& f) { return factor_implied(d, f); });
+    label_inverses(out.shown, labels, recogniser, in.printer);
   }
   out.theorem = d.theorem;
   out.discharged = d.notes;

@@ -32,6 +32,7 @@ constexpr const char* kEvidence = "numeric evidence, not a proof";
 struct StepSpot {
   unsigned index = 0, line = 0, column = 0;
   std::string lhs, rhs;
+  std::string relation = "=";            // an inequality is compared as one (compared_terms)
   std::vector<std::string> assumptions;  // in force: the block's and the cited file-level ones
   std::vector<std::string> names;        // of result.symbols
   numeric::SpotResult result;
@@ -67,6 +68,37 @@ numeric::SpotCondition condition_of(const sema::Assumption& a) {
   return {R::eq, a.lhs, a.rhs, a.name};
 }
 
+const char* relation_text(syntax::Relation::Kind r) {
+  using K = syntax::Relation::Kind;
+  switch (r) {
+    case K::le: return "<=";
+    case K::lt: return "<";
+    case K::ge: return ">=";
+    case K::gt: return ">";
+    case K::ne: return "!=";
+    case K::eq: break;
+  }
+  return "=";
+}
+
+// What is compared: an equation's two sides; for an inequality, by how much it fails,
+// max(0, lhs - rhs) = (d + |d|)/2 with d = lhs - rhs for <= and < (rhs - lhs for >= and >),
+// against 0. A strict relation is compared as its non-strict one: at a tolerance, points where
+// the sides are equal cannot be told from points where they nearly are.
+std::pair<core::TermPtr, core::TermPtr> compared_terms(const sema::CheckedStep& st) {
+  using K = syntax::Relation::Kind;
+  if (st.relation == K::eq || st.relation == K::ne) return {st.lhs, st.rhs};
+  const bool up = st.relation == K::le || st.relation == K::lt;
+  const core::Type scalar = st.lhs->type;
+  const auto d =
+      core::Term::make(core::Op::sub, scalar, {up ? st.lhs : st.rhs, up ? st.rhs : st.lhs});
+  const auto both =
+      core::Term::make(core::Op::add, scalar, {d, core::Term::make(core::Op::abs, scalar, {d})});
+  const auto half = core::Term::make(core::Op::number, scalar, {}, GiNaC::numeric(1, 2));
+  return {core::Term::make(core::Op::scale, scalar, {half, both}),
+          core::Term::make(core::Op::number, scalar, {}, 0)};
+}
+
 StepSpot spot(const sema::Program& prog, const diag::SourceFile& src, const sema::CheckedBlock& cb,
               std::size_t block, const sema::CheckedStep& st, const SpotArgs& args) {
   StepSpot s;
@@ -86,7 +118,9 @@ StepSpot spot(const sema::Program& prog, const diag::SourceFile& src, const sema
   o.points = args.points;
   o.seed = step_seed(args.seed, block, st.index);
   o.seconds = args.step_seconds;
-  s.result = numeric::spot_step(*st.lhs, *st.rhs, conditions, o);
+  s.relation = relation_text(st.relation);
+  const auto [lhs, rhs] = compared_terms(st);
+  s.result = numeric::spot_step(*lhs, *rhs, conditions, o);
   // the worst point in declaration order, as check prints its counterexamples
   auto declared = [&](const GiNaC::symbol& sym) {
     for (std::size_t i = 0; i < prog.symbols.size(); ++i)
@@ -140,20 +174,31 @@ std::string counts(const numeric::SpotResult& r) {
   return out;
 }
 
+bool no_point(const numeric::SpotResult& r) { return r.error.empty() && r.points == 0; }
+
+// what an inequality's comparison measures: by how much it fails at a point
+std::string compared(const std::string& relation) {
+  const bool up = relation == "<=" || relation == "<";
+  return up ? "max(0, lhs - rhs) = 0" : "max(0, rhs - lhs) = 0";
+}
+
 // A line like check's verdict lines (report/console.cpp): "step N, " for derivations and chains.
 void print_step(std::ostream& out, const std::string& path, const BlockSpot& b, const StepSpot& s,
                 double tolerance) {
   const auto& r = s.result;
   const bool ok = r.within(tolerance);
-  out << "      " << (ok ? "✓" : "✗") << " ";
+  // a step without an admissible point was not compared: neither a pass nor a difference
+  out << "      " << (ok ? "✓" : no_point(r) ? "-" : "✗") << " ";
   if (b.kind == "derivation" || b.steps_in_block > 1) out << "step " << s.index << ", ";
   out << path << ":" << s.line << ":" << s.column << ": numeric: ";
   if (!r.error.empty()) {
     out << "not checked: " << r.error << "\n";
     return;
   }
+  if (s.relation != "=") out << "lhs " << s.relation << " rhs as " << compared(s.relation) << ", ";
   if (r.points == 0) {
-    out << "no admissible point in " << r.drawn << " draws\n";
+    out << "no admissible point in " << r.drawn
+        << " draws (the assumptions in force are not met by the sampler: not compared)\n";
   } else {
     out << (ok ? "within tolerance" : "DIFFERS") << ", max abs " << number(r.max_abs, 3)
         << ", max rel " << number(r.max_rel, 3) << " at " << counts(r) << "\n";
@@ -181,7 +226,10 @@ Json step_json(const StepSpot& s, double tolerance) {
               {"column", s.column},
               {"lhs", s.lhs},
               {"rhs", s.rhs},
+              {"relation", s.relation},
+              {"compared", s.relation == "=" ? "lhs = rhs" : compared(s.relation)},
               {"within_tolerance", r.within(tolerance)},
+              {"no_admissible_point", no_point(r)},
               {"error", r.error.empty() ? Json(nullptr) : Json(r.error)},
               {"points", r.points},
               {"drawn", r.drawn},
@@ -198,7 +246,7 @@ Json step_json(const StepSpot& s, double tolerance) {
 
 std::string report_json(const std::string& path, const std::vector<BlockSpot>& blocks,
                         const SpotArgs& args, const std::string& version, unsigned within,
-                        unsigned total) {
+                        unsigned total, unsigned unmet) {
   Json j;
   j["format"] = "derivcheck-spot";
   j["version"] = version;
@@ -219,7 +267,10 @@ std::string report_json(const std::string& path, const std::vector<BlockSpot>& b
                       {"steps", steps}});
   }
   j["blocks"] = bs;
-  j["summary"] = Json{{"steps", total}, {"within_tolerance", within}, {"not", total - within}};
+  j["summary"] = Json{{"steps", total},
+                      {"within_tolerance", within},
+                      {"not", total - within - unmet},
+                      {"no_admissible_point", unmet}};
   return j.dump(2) + "\n";
 }
 
@@ -358,15 +409,17 @@ int run_spot(const SpotArgs& args, const std::string& version) {
       << " points per step, seed " << args.seed << ", tolerance " << number(args.tolerance, 3)
       << "\n";
   const std::vector<BlockSpot> blocks = spot_blocks(prog, src, args, out);
-  unsigned within = 0, total = 0;
+  unsigned within = 0, total = 0, unmet = 0;
   for (const auto& b : blocks)
-    for (const auto& st : b.steps) ++total, within += st.result.within(args.tolerance);
+    for (const auto& st : b.steps)
+      ++total, within += st.result.within(args.tolerance), unmet += no_point(st.result);
   out << "summary: " << total << (total == 1 ? " step: " : " steps: ") << within
-      << " within tolerance, " << total - within << " not (" << kEvidence << "; seed " << args.seed
-      << ")\n";
-  if (!write_reports(args, report_json(args.file, blocks, args, version, within, total)))
+      << " within tolerance, " << total - within - unmet << " not";
+  if (unmet > 0) out << ", " << unmet << " without an admissible point (not compared)";
+  out << " (" << kEvidence << "; seed " << args.seed << ")\n";
+  if (!write_reports(args, report_json(args.file, blocks, args, version, within, total, unmet)))
     return bad_input;
-  return within == total && total > 0 ? ok : not_met;
+  return within + unmet == total && within > 0 ? ok : not_met;
 }
 
 }  // namespace dc::cli

@@ -131,8 +131,8 @@ ex Abstraction::variable_for(const ex& atom, AbstractVariable::Kind kind, const 
   for (const auto& v : vars_)
     if (v.atom.is_equal(atom)) return v.var;
   // %t3: a root or an absolute value, %c1 and %s2 cos and sin, %a acos, %e exp, %u the rest
-  constexpr const char* prefix[] = {"t", "t", "c", "s",
-                                    "u", "u", "a", "e"};  // in the order of Kind
+  constexpr const char* prefix[] = {"t", "t", "c", "s", "u",
+                                    "u", "a", "e", "b", "b"};  // in the order of Kind
   GiNaC::symbol v(std::string("%") + prefix[int(kind)] + std::to_string(vars_.size() + 1));
   vars_.push_back({v, atom, kind, argument});
   return v;
@@ -244,8 +244,9 @@ ex Abstraction::translate(const ex& e) {
     if (is_a<GiNaC::add>(e)) return GiNaC::add(parts);
     return GiNaC::mul(parts);
   }
-  // acos(e) in [0, pi]: a variable known to be >= 0; exp(e): one known to be > 0
-  if (name == "acos") return variable_for(e, AbstractVariable::Kind::arccos, e.op(0));
+  // acos(e) in [0, pi], atan(e) in (-pi/2, pi/2); exp(e): a variable known to be > 0
+  if (name == "acos") return arccos(e);
+  if (name == "atan") return arctan(e);
   if (name == "exp") return variable_for(e, AbstractVariable::Kind::exponential, e.op(0));
   if (is_a<GiNaC::constant>(e)) {
     // pi (and GiNaC's other constants, all positive): a variable known to be > 0
@@ -256,6 +257,32 @@ ex Abstraction::translate(const ex& e) {
         0);
   }
   return variable_for(e, AbstractVariable::Kind::opaque, 0);
+}
+
+// acos(e) is in [0, pi] wherever it is defined (-1 <= e <= 1, a condition of the step): the
+// variable a >= 0, and a second variable b >= 0 with b = pi - a
+ex Abstraction::arccos(const ex& e) {
+  const std::size_t before = vars_.size();
+  const ex a = variable_for(e, AbstractVariable::Kind::arccos, e.op(0));
+  if (vars_.size() == before) return a;
+  const ex pi = translate(GiNaC::Pi);
+  const ex b = variable_for(GiNaC::Pi - e, AbstractVariable::Kind::arccos_bound, e.op(0));
+  bounds_.push_back(b - pi + a);
+  return a;
+}
+
+// atan(e) of a real e is in (-pi/2, pi/2) (atan2 is 2 atan(...), so in (-pi, pi)): two
+// variables b1 = pi/2 - a > 0 and b2 = pi/2 + a > 0
+ex Abstraction::arctan(const ex& e) {
+  const std::size_t before = vars_.size();
+  const ex a = variable_for(e, AbstractVariable::Kind::opaque, 0);
+  if (vars_.size() == before) return a;
+  const ex pi = translate(GiNaC::Pi);
+  const ex b1 = variable_for(GiNaC::Pi / 2 - e, AbstractVariable::Kind::arctan_bound, e.op(0));
+  const ex b2 = variable_for(GiNaC::Pi / 2 + e, AbstractVariable::Kind::arctan_bound, e.op(0));
+  bounds_.push_back(2 * b1 - pi + 2 * a);
+  bounds_.push_back(2 * b2 - pi - 2 * a);
+  return a;
 }
 
 std::vector<ex> Abstraction::relations() const {
@@ -286,6 +313,7 @@ std::vector<ex> Abstraction::relations() const {
     }
   }
   out.insert(out.end(), known_values_.begin(), known_values_.end());
+  out.insert(out.end(), bounds_.begin(), bounds_.end());
   return out;
 }
 
@@ -299,11 +327,12 @@ std::vector<GiNaC::symbol> Abstraction::of_kinds(
 
 std::vector<GiNaC::symbol> Abstraction::nonnegative() const {
   using K = AbstractVariable::Kind;
-  return of_kinds({K::root, K::absolute, K::arccos});
+  return of_kinds({K::root, K::absolute, K::arccos, K::arccos_bound, K::arctan_bound});
 }
 
 std::vector<GiNaC::symbol> Abstraction::positive() const {
-  return of_kinds({AbstractVariable::Kind::positive_constant, AbstractVariable::Kind::exponential});
+  using K = AbstractVariable::Kind;
+  return of_kinds({K::positive_constant, K::exponential, K::arctan_bound});
 }
 
 }  // namespace dc::core

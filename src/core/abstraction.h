@@ -4,7 +4,8 @@
 // satisfy by definition:
 //   sqrt(e) -> t   with  t^2 = e,  t >= 0        abs(e) -> t  with  t^2 = e^2,  t >= 0
 //   sin/cos(n phi) -> polynomials in c = cos(phi), s = sin(phi)   with  c^2 + s^2 = 1
-//   acos(e) -> a  with  a >= 0;   exp(e) -> u  with  u > 0
+//   acos(e) -> a  with  a >= 0  and  b = pi - a >= 0;   exp(e) -> u  with  u > 0
+//   atan(e) -> a  with  b1 = pi/2 - a > 0  and  b2 = pi/2 + a > 0  (atan2's range, issue 14)
 //   cos/sin of an inverse function's angle: c = the value GiNaC gives (cos(acos x) = x)
 // where phi is one base angle per angle symbol: the largest common divisor of the multiples
 // the symbol occurs with (theta and theta/2 give phi = theta/2, so cos(theta) = c^2 - s^2).
@@ -34,7 +35,9 @@ struct AbstractVariable {
     positive_constant,
     opaque,
     arccos,
-    exponential
+    exponential,
+    arccos_bound,  // pi - acos(e) >= 0
+    arctan_bound   // pi/2 - atan(e) > 0 and pi/2 + atan(e) > 0
   } kind;
   GiNaC::ex argument;  // e of sqrt/abs; the base angle of cosine/sine
 };
@@ -55,9 +58,10 @@ class Abstraction {
   const std::vector<AbstractVariable>& variables() const { return vars_; }
   /// Polynomials that vanish by the definition of the new variables.
   std::vector<GiNaC::ex> relations() const;
-  /// The new variables that are >= 0 by definition (roots and absolute values).
+  /// The new variables that are >= 0 by definition (roots, absolute values, acos and the
+  /// bounds of acos and atan).
   std::vector<GiNaC::symbol> nonnegative() const;
-  /// The new variables that are > 0 by definition (pi).
+  /// The new variables that are > 0 by definition (pi, exp, the bounds of atan).
   std::vector<GiNaC::symbol> positive() const;
   /// True if the expression needed no new variables.
   bool trivial() const { return vars_.empty(); }
@@ -69,6 +73,8 @@ class Abstraction {
   GiNaC::ex variable_for(const GiNaC::ex& atom, AbstractVariable::Kind kind,
                          const GiNaC::ex& argument);
   std::pair<GiNaC::ex, GiNaC::ex> cos_sin_of_base(const GiNaC::ex& base);  // (c, s) variables
+  GiNaC::ex arccos(const GiNaC::ex& e);  // acos(e), with pi - acos(e) >= 0
+  GiNaC::ex arctan(const GiNaC::ex& e);  // atan(e), with pi/2 -+ atan(e) > 0
   std::vector<GiNaC::symbol> of_kinds(std::initializer_list<AbstractVariable::Kind> kinds) const;
 
   std::vector<AbstractVariable> vars_;
@@ -77,6 +83,8 @@ class Abstraction {
   // sin(acos x) = sqrt(1 - x^2)), numerators after translation
   std::vector<GiNaC::ex> known_values_;
   void record_known_value(const GiNaC::ex& var, const GiNaC::ex& atom);
+  // b - (pi - a) for acos's bound b; 2 b1 - (pi - 2 a) and 2 b2 - (pi + 2 a) for atan's
+  std::vector<GiNaC::ex> bounds_;
 };
 
 }  // namespace dc::core

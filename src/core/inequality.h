@@ -31,6 +31,20 @@ struct OrderCertificate {
 /// checks; nullopt otherwise, and for a statement that is an equation.
 std::optional<Theorem> prove_order(const Setting& setting, const OrderCertificate& certificate);
 
+/// Squaring both sides (issue 14): u <= v follows from v >= 0 and v^2 - u^2 >= 0 (then
+/// v >= |u| >= u), and u < v from v >= 0 and v^2 - u^2 > 0 (v > |u|). u and v are the smaller
+/// and the larger side (lhs and rhs for <= and <, rhs and lhs for >= and >), each translated
+/// to a polynomial; v >= 0 by its certificate, or term by term (a positive rational times
+/// variables >= 0 by definition, premises x >= 0 of one symbol x, even powers: |a| |b|,
+/// sqrt(a) sqrt(b), (x + y)/2 where x, y >= 0).
+struct SquaredSides {
+  OrderCertificate larger, squares;
+};
+
+/// The Theorem lhs REL rhs by squaring, when the three parts check; nullopt otherwise (and for
+/// sides that do not translate to polynomials). The conditions are the statement's domain's.
+std::optional<Theorem> prove_squared_order(const Setting& setting, const SquaredSides& c);
+
 /// e's numerator times its denominator, as prove_order checks it: the polynomial whose sign is
 /// the inequality's (for the search, which must propose a certificate for exactly this).
 GiNaC::ex order_target(const Setting& setting);

@@ -80,6 +80,7 @@ struct Discharge {
 
 class Infeasibility;
 struct OrderCertificate;
+struct SquaredSides;
 
 class Theorem {
  public:
@@ -106,6 +107,7 @@ class Theorem {
   friend std::optional<Theorem> discharge(const Theorem&, const Infeasibility&);
   friend std::optional<Theorem> prove_order(const Setting&,
                                             const OrderCertificate&);  // core/inequality.h
+  friend std::optional<Theorem> prove_squared_order(const Setting&, const SquaredSides&);
   friend std::optional<Theorem> prove_by_cases(const Statement&, const Theorem&,
                                                const Theorem&);  // core/cases.h
   friend struct InstanceRule;  // instance.cpp: a claim cited as an instance

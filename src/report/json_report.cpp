@@ -61,6 +61,7 @@ Json step(const check::StepResult& s) {
   j["column"] = s.column;
   j["lhs_text"] = s.lhs_text;
   j["rhs_text"] = s.rhs_text;
+  j["relation"] = s.relation;
   j["verdict"] = std::string(check::verdict_name(s.verdict()));
   j["type"] = s.type;
   j["nonzero"] = s.nonzero;

@@ -133,7 +133,9 @@ const check::StepResult* failing_step(const check::BlockResult& b) {
 std::string step_details(const std::string& path, const check::StepResult& s) {
   std::string t = step_name(path, s) + ": " + std::string(check::verdict_name(s.verdict()));
   if (s.counterexample && !s.counterexample->exact) t += " (numerically)";
-  t += "\n  claimed: " + s.lhs_text + " = " + s.rhs_text + "\n";
+  t += "\n  claimed: " + s.lhs_text;
+  t += " " + s.relation + " ";  // an inequality's relation, not '='
+  t += s.rhs_text + "\n";
   if (!s.cited.empty()) t += "  cited: " + join(s.cited, ", ") + "\n";
   if (!s.instance.empty()) t += "  instance: " + s.instance + "\n";
   if (s.counterexample) {

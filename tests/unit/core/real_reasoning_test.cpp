@@ -231,3 +231,70 @@ TEST_CASE("instantiate refuses a proved inequality as the claim cited",
   CHECK_FALSE(instantiate(*inequality, "amgm", {}, lhs, rhs, {}, {}, why));
   CHECK(why.find("inequality") != std::string::npos);
 }
+
+TEST_CASE("prove_squared_order: |x| <= sqrt(x^2 + y^2) by squaring, and what it refuses",
+          "[core][real][order]") {
+  symbol x("x"), y("y");
+  const TermPtr lhs = op(Op::abs, {sym(x)});
+  const TermPtr root = op(Op::sqrt, {op(Op::add, {square(x), square(y)})});
+  const Setting s = make_setting(state_order(lhs, R::le, root, {}, {}), {});
+  // v^2 - u^2 = y^2 plus the root's relation t^2 - (x^2 + y^2) minus the absolute value's
+  // t^2 - x^2 (the one without y)
+  SquaredSides c;
+  c.squares.terms.push_back({1, y, -1});
+  for (const auto& g : s.generators()) c.squares.cofactors.push_back(g.has(y) ? 1 : -1);
+  const auto t = prove_squared_order(s, c);
+  REQUIRE(t);
+  CHECK(t->statement().relation() == R::le);
+  CHECK(t->lhs_term() == lhs);
+  SquaredSides wrong = c;  // a wrong coefficient
+  wrong.squares.terms[0].weight = 2;
+  CHECK_FALSE(prove_squared_order(s, wrong));
+  // the larger side must be >= 0: |x| <= -sqrt(x^2 + y^2) has the same squares
+  const Setting negative = make_setting(state_order(lhs, R::le, op(Op::neg, {root}), {}, {}), {});
+  SquaredSides same;
+  same.squares.terms.push_back({1, y, -1});
+  for (const auto& g : negative.generators()) same.squares.cofactors.push_back(g.has(y) ? 1 : -1);
+  CHECK_FALSE(prove_squared_order(negative, same));
+  // 1 <= -2 squares to 4 - 1 = 3 >= 0, but -2 is not >= 0
+  SquaredSides three;
+  three.squares.terms.push_back({3, 1, -1});
+  CHECK_FALSE(
+      prove_squared_order(make_setting(state_order(num(1), R::le, num(-2), {}, {}), {}), three));
+  CHECK_FALSE(
+      prove_squared_order(make_setting(state_order(num(-2), R::ge, num(1), {}, {}), {}), three));
+  // the strict relation needs v^2 - u^2 > 0: y^2 is not
+  const Setting strict = make_setting(state_order(lhs, R::lt, root, {}, {}), {});
+  SquaredSides strict_c;
+  strict_c.squares.terms.push_back({1, y, -1});
+  for (const auto& g : strict.generators()) strict_c.squares.cofactors.push_back(g.has(y) ? 1 : -1);
+  CHECK_FALSE(prove_squared_order(strict, strict_c));
+  // and an equation is not proved by it
+  CHECK_FALSE(prove_squared_order(make_setting(state(lhs, root, {}, {}), {}), c));
+}
+
+TEST_CASE("acos(x) <= pi and -pi/2 < atan(x) < pi/2 are definitional bounds of the abstraction",
+          "[core][real][order]") {
+  symbol x("x");
+  // pi - acos(x) >= 0: the bound variable b with the relation b - (pi - a)
+  const TermPtr acos = op(Op::acos, {sym(x)});
+  const TermPtr pi = Term::make(Op::pi, Type::scalar());
+  const Setting s = make_setting(state_order(acos, R::le, pi, {}, {}), {});
+  const auto& vars = s.abstraction().variables();
+  int bound = -1;
+  for (std::size_t i = 0; i < s.nonnegative_variables().size(); ++i)
+    for (const auto& v : vars)
+      if (v.var == s.nonnegative_variables()[i] && v.kind == AbstractVariable::Kind::arccos_bound)
+        bound = int(i);
+  REQUIRE(bound >= 0);
+  OrderCertificate c;
+  c.terms.push_back({1, 1, int(s.nonnegative().size()) + bound});
+  for (const auto& g : s.generators())
+    c.cofactors.push_back(g.has(s.nonnegative_variables()[std::size_t(bound)]) ? -1 : 0);
+  CHECK(prove_order(s, c));
+  // the same bound does not give acos(x) < pi (acos(-1) = pi), nor acos(x) <= pi/2
+  CHECK_FALSE(prove_order(make_setting(state_order(acos, R::lt, pi, {}, {}), {}), c));
+  const TermPtr half_pi =
+      op(Op::scale, {Term::make(Op::number, Type::scalar(), {}, ex(1) / 2), pi});
+  CHECK_FALSE(prove_order(make_setting(state_order(acos, R::le, half_pi, {}, {}), {}), c));
+}

@@ -137,6 +137,7 @@ TEST_CASE("the JSON report carries the facts of each block and step", "[json]") 
   CHECK(proved["column"] == 11);  // the step's '='
   CHECK(proved["lhs_text"] == "(a+b)^2");
   CHECK(proved["rhs_text"] == "a^2 + 2*a*b + b^2");
+  CHECK(proved["relation"] == "=");  // an inequality's would be "<=" etc. (issue 14)
   CHECK(proved["counterexample"].is_null());
   CHECK(proved["cross_check"]["agrees"] == true);
   CHECK(proved["cross_check"]["points"].get<unsigned>() > 0);
