@@ -63,13 +63,15 @@ std::vector<OrderCertificate> certificates_for(const core::Setting& s, const GiN
   } catch (const std::invalid_argument&) {
     // not polynomial after translation: no reduction
   }
-  const std::size_t factors = s.nonnegative().size() + s.nonnegative_variables().size();
+  // the factors as core::prove_order numbers them: premises, variables >= 0, variables > 0
+  std::vector<GiNaC::ex> fs(s.nonnegative().begin(), s.nonnegative().end());
+  fs.insert(fs.end(), s.nonnegative_variables().begin(), s.nonnegative_variables().end());
+  const auto positive = s.abstraction().positive();
+  fs.insert(fs.end(), positive.begin(), positive.end());
   for (const auto& [p, base] : starts) {
     if (auto c = with_squares(p, base)) out.push_back(*c);
-    for (std::size_t k = 0; k < factors; ++k) {  // p - f_k: one premise or root taken away
-      const GiNaC::ex f = k < s.nonnegative().size()
-                              ? s.nonnegative()[k]
-                              : GiNaC::ex(s.nonnegative_variables()[k - s.nonnegative().size()]);
+    for (std::size_t k = 0; k < fs.size(); ++k) {  // p - f_k: one premise or root taken away
+      const GiNaC::ex& f = fs[k];
       OrderCertificate more = base;
       more.terms.push_back({1, 1, int(k)});
       if (auto c = with_squares(p - f, more)) out.push_back(*c);
@@ -90,9 +92,9 @@ namespace {
 // the side's one component, translated, when it is a polynomial (as the core reads it)
 std::optional<GiNaC::ex> side_polynomial(const core::Setting& s, const core::Value& side) {
   if (side.c.size() != 1) return std::nullopt;
-  const GiNaC::ex e = GiNaC::normal(s.translate(side.c[0]));
-  if (!e.denom().is_equal(GiNaC::ex(1))) return std::nullopt;
-  return GiNaC::expand(e);
+  const GiNaC::ex e = GiNaC::expand(s.translate(side.c[0]));
+  if (!e.info(GiNaC::info_flags::rational_polynomial)) return std::nullopt;
+  return e;
 }
 
 }  // namespace

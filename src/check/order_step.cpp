@@ -13,7 +13,9 @@ namespace {
 std::string factor_label(const core::Setting& s, int k, const TextPrinter& printer) {
   const std::size_t i = std::size_t(k), n = s.nonnegative().size();
   if (i < n) return s.premises()[std::size_t(s.nonnegative_premise()[i])].name;
-  return printer.print(s.nonnegative_variables()[i - n]);
+  if (i - n < s.nonnegative_variables().size())
+    return printer.print(s.nonnegative_variables()[i - n]);
+  return printer.print(s.abstraction().positive().at(i - n - s.nonnegative_variables().size()));
 }
 
 std::vector<std::string> certificate_text(const core::Setting& s, const core::OrderCertificate& c,

@@ -132,14 +132,29 @@ bool factor_implied(Discharger& d, const GiNaC::ex& f) {
   return true;
 }
 
-// a shown condition that is an inverse's determinant reads det(M) != 0, M as written
+// The factors of an inverse's determinant among the shown conditions become one det(M) != 0, M
+// as written (the same set of points: the factors not shown never vanish or are implied, and
+// det(M) != 0 implies each factor's). Its form (what LaTeX prints) stays a polynomial.
 void label_inverses(std::vector<ShownCondition>& shown, const std::vector<InverseLabel>& labels,
                     const Recogniser& recogniser, const TextPrinter& printer) {
   for (const auto& l : labels) {
-    const std::string polynomial = show_condition(l.determinant, true, recogniser, printer).text;
-    for (auto& c : shown)
-      if (c.nonzero && c.text == polynomial) c.text = l.text + " != 0";
+    std::vector<std::string> factors;
+    for (const auto& f : condition_factors({l.determinant}))
+      factors.push_back(show_condition(f, true, recogniser, printer).text);
+    const auto of_det = [&](const ShownCondition& c) {
+      return c.nonzero && std::find(factors.begin(), factors.end(), c.text) != factors.end();
+    };
+    const auto n = std::count_if(shown.begin(), shown.end(), of_det);
+    if (n == 0) continue;
+    // one factor (s for det(s*I3) = s^3) keeps its form, for LaTeX; several are the polynomial
+    ShownCondition c = n == 1 ? *std::find_if(shown.begin(), shown.end(), of_det)
+                              : show_condition(l.determinant, true, recogniser, printer);
+    shown.erase(std::remove_if(shown.begin(), shown.end(), of_det), shown.end());
+    c.text = l.text + " != 0";
+    shown.push_back(c);
   }
+  std::sort(shown.begin(), shown.end(),
+            [](const ShownCondition& a, const ShownCondition& b) { return a.text < b.text; });
 }
 
 std::vector<Condition> sampler_conditions(const core::Theorem& t,

@@ -15,9 +15,11 @@
 #include "diag/codes.h"
 #include "diag/render.h"
 #include "expand/block_expander.h"
+#include "core/evaluate.h"
 #include "numeric/spot.h"
 #include "report/atomic_file.h"
 #include "report/output_file.h"
+#include "search/sum_of_squares.h"
 #include "sema/elaborate.h"
 #include "syntax/parser.h"
 
@@ -32,7 +34,8 @@ constexpr const char* kEvidence = "numeric evidence, not a proof";
 struct StepSpot {
   unsigned index = 0, line = 0, column = 0;
   std::string lhs, rhs;
-  std::string relation = "=";            // an inequality is compared as one (compared_terms)
+  std::string relation = "=";  // an inequality is compared as one (compared_terms)
+  std::string singular;        // an assumption the sampler cannot meet (singular_assumption)
   std::vector<std::string> assumptions;  // in force: the block's and the cited file-level ones
   std::vector<std::string> names;        // of result.symbols
   numeric::SpotResult result;
@@ -99,6 +102,27 @@ std::pair<core::TermPtr, core::TermPtr> compared_terms(const sema::CheckedStep& 
           core::Term::make(core::Op::number, scalar, {}, 0)};
 }
 
+// An equation that sets a sum of squares to zero (norm2(p) = 0, x^2 + y^2 = 2*x*y) has only
+// singular solutions: the sampler's Gauss-Newton steps meet it only to about the square root of
+// its tolerance (|p| ~ 1e-7), and a conclusion such as p = 0 then differs by as much. A step
+// under one is not compared: the assumption's name, or "".
+std::string singular_assumption(const std::vector<sema::Assumption>& premises) {
+  for (const auto& a : premises) {
+    if (a.relation != syntax::Relation::Kind::eq) continue;
+    try {
+      core::Domain domain;
+      const core::Value l = core::evaluate(*a.lhs, domain), r = core::evaluate(*a.rhs, domain);
+      if (l.c.size() != 1 || r.c.size() != 1) continue;
+      const GiNaC::ex d = GiNaC::expand(l.c[0] - r.c[0]);
+      if (is_a<GiNaC::numeric>(d)) continue;
+      if (search::sum_of_squares(d) || search::sum_of_squares(GiNaC::expand(-d))) return a.name;
+    } catch (const std::exception&) {
+      // not evaluated exactly (a size limit): sampled as before
+    }
+  }
+  return "";
+}
+
 StepSpot spot(const sema::Program& prog, const diag::SourceFile& src, const sema::CheckedBlock& cb,
               std::size_t block, const sema::CheckedStep& st, const SpotArgs& args) {
   StepSpot s;
@@ -119,8 +143,9 @@ StepSpot spot(const sema::Program& prog, const diag::SourceFile& src, const sema
   o.seed = step_seed(args.seed, block, st.index);
   o.seconds = args.step_seconds;
   s.relation = relation_text(st.relation);
+  s.singular = singular_assumption(check::premises_in_force(prog, cb, st));
   const auto [lhs, rhs] = compared_terms(st);
-  s.result = numeric::spot_step(*lhs, *rhs, conditions, o);
+  if (s.singular.empty()) s.result = numeric::spot_step(*lhs, *rhs, conditions, o);
   // the worst point in declaration order, as check prints its counterexamples
   auto declared = [&](const GiNaC::symbol& sym) {
     for (std::size_t i = 0; i < prog.symbols.size(); ++i)
@@ -196,7 +221,11 @@ void print_step(std::ostream& out, const std::string& path, const BlockSpot& b, 
     return;
   }
   if (s.relation != "=") out << "lhs " << s.relation << " rhs as " << compared(s.relation) << ", ";
-  if (r.points == 0) {
+  if (!s.singular.empty()) {
+    out << "no admissible point: assumption " << s.singular
+        << " sets a sum of squares to zero, whose points the sampler meets only approximately "
+           "(not compared)\n";
+  } else if (r.points == 0) {
     out << "no admissible point in " << r.drawn
         << " draws (the assumptions in force are not met by the sampler: not compared)\n";
   } else {
@@ -230,6 +259,7 @@ Json step_json(const StepSpot& s, double tolerance) {
               {"compared", s.relation == "=" ? "lhs = rhs" : compared(s.relation)},
               {"within_tolerance", r.within(tolerance)},
               {"no_admissible_point", no_point(r)},
+              {"singular_assumption", s.singular.empty() ? Json(nullptr) : Json(s.singular)},
               {"error", r.error.empty() ? Json(nullptr) : Json(r.error)},
               {"points", r.points},
               {"drawn", r.drawn},

@@ -130,9 +130,11 @@ Abstraction::Abstraction(const std::vector<ex>& all) {
 ex Abstraction::variable_for(const ex& atom, AbstractVariable::Kind kind, const ex& argument) {
   for (const auto& v : vars_)
     if (v.atom.is_equal(atom)) return v.var;
-  // %t3: a root or an absolute value, %c1 and %s2 cos and sin, %a acos, %e exp, %u the rest
+  // %t3: a root or an absolute value, %c1 and %s2 cos and sin, %a acos, %e exp, %v a bound, %u the rest
+  // the bounds of acos and atan (%v) sort after the variables they bound, so that a normal form
+  // modulo their relations writes pi - acos(e) as the bound, not the reverse
   constexpr const char* prefix[] = {"t", "t", "c", "s", "u",
-                                    "u", "a", "e", "b", "b"};  // in the order of Kind
+                                    "u", "a", "e", "v", "v"};  // in the order of Kind
   GiNaC::symbol v(std::string("%") + prefix[int(kind)] + std::to_string(vars_.size() + 1));
   vars_.push_back({v, atom, kind, argument});
   return v;

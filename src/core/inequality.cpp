@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/positivity.h"
+
 namespace dc::core {
 
 namespace {
@@ -26,11 +28,17 @@ std::optional<std::pair<GiNaC::ex, bool>> factor_of(const Setting& s, int k,
     used.push_back(premise);
     return std::make_pair(s.nonnegative()[i], strict(s.premises()[std::size_t(premise)].relation));
   }
-  if (i - n >= s.nonnegative_variables().size()) return std::nullopt;
-  const GiNaC::symbol& v = s.nonnegative_variables()[i - n];
-  const auto positive = s.abstraction().positive();  // pi/2 -+ atan(e) > 0 by definition
-  return std::make_pair(GiNaC::ex(v),
-                        std::find(positive.begin(), positive.end(), v) != positive.end());
+  // then the variables >= 0 by definition, then those > 0 (pi, exp(e), pi/2 -+ atan(e))
+  const auto& nonneg = s.nonnegative_variables();
+  const auto positive = s.abstraction().positive();
+  const auto is_positive = [&](const GiNaC::ex& v) {
+    return std::any_of(positive.begin(), positive.end(), [&](const auto& p) { return v == p; });
+  };
+  if (i - n < nonneg.size())
+    return std::make_pair(GiNaC::ex(nonneg[i - n]), is_positive(nonneg[i - n]));
+  if (i - n - nonneg.size() < positive.size())
+    return std::make_pair(GiNaC::ex(positive[i - n - nonneg.size()]), true);
+  return std::nullopt;
 }
 
 // p >= 0 (p > 0 when strict) by the certificate: p = sum_k w_k b_k^2 f_k + sum_i h_i g_i
@@ -60,56 +68,28 @@ bool certifies(const Setting& s, const GiNaC::ex& p, const OrderCertificate& c, 
   return true;
 }
 
-// p >= 0 term by term: every term of its expansion a positive rational times a product of
-// variables >= 0 by definition, of premises' expressions that are one symbol (x for x >= 0),
-// and of even powers
-bool termwise_nonnegative(const Setting& s, const GiNaC::ex& p, std::vector<int>& used) {
-  const GiNaC::ex e = GiNaC::expand(p);
-  if (e.is_zero()) return true;
-  std::vector<int> local;
-  const auto atom_ok = [&](const GiNaC::ex& x) {
-    if (is_a<GiNaC::numeric>(x)) return nonnegative_rational(x);
-    GiNaC::ex base = x;
-    if (is_a<GiNaC::power>(x)) {
-      if (!is_a<GiNaC::numeric>(x.op(1))) return false;
-      const auto& k = GiNaC::ex_to<GiNaC::numeric>(x.op(1));
-      if (k.is_even()) return true;
-      if (!k.is_pos_integer()) return false;
-      base = x.op(0);
+// v >= 0 term by term (core/positivity.h): roots, absolute values and the other variables >= 0
+// by definition; failing that, also the premises x >= 0 of one symbol x (all named as used)
+bool termwise_nonnegative(const Setting& s, const GiNaC::ex& v, std::vector<int>& used) {
+  SignFacts facts{s.nonnegative_variables(), s.abstraction().positive()};
+  if (termwise_nonnegative(v, facts)) return true;
+  std::vector<int> premises;
+  for (std::size_t i = 0; i < s.nonnegative().size(); ++i)
+    if (is_a<GiNaC::symbol>(s.nonnegative()[i])) {
+      facts.nonnegative.push_back(GiNaC::ex_to<GiNaC::symbol>(s.nonnegative()[i]));
+      premises.push_back(s.nonnegative_premise()[i]);
     }
-    for (const auto& v : s.nonnegative_variables())
-      if (base.is_equal(v)) return true;
-    for (std::size_t i = 0; i < s.nonnegative().size(); ++i)
-      if (is_a<GiNaC::symbol>(base) && base.is_equal(s.nonnegative()[i])) {
-        local.push_back(s.nonnegative_premise()[i]);
-        return true;
-      }
-    return false;
-  };
-  const auto term_ok = [&](const GiNaC::ex& t) {
-    if (!is_a<GiNaC::mul>(t)) return atom_ok(t);
-    for (std::size_t i = 0; i < t.nops(); ++i)
-      if (!atom_ok(t.op(i))) return false;
-    return true;
-  };
-  if (is_a<GiNaC::add>(e)) {
-    for (std::size_t i = 0; i < e.nops(); ++i)
-      if (!term_ok(e.op(i))) return false;
-  } else if (!term_ok(e)) {
-    return false;
-  }
-  used.insert(used.end(), local.begin(), local.end());
+  if (premises.empty() || !termwise_nonnegative(v, facts)) return false;
+  used.insert(used.end(), premises.begin(), premises.end());
   return true;
 }
 
-// the side's one component, translated: a polynomial, or nullopt
+// the side's one component, translated: a polynomial with rational coefficients, or nullopt
 std::optional<GiNaC::ex> polynomial_side(const Setting& s, const Value& side) {
   if (side.c.size() != 1) return std::nullopt;
-  const GiNaC::ex e = GiNaC::normal(s.translate(side.c[0]));
-  if (!e.denom().is_equal(GiNaC::ex(1)) ||
-      !GiNaC::expand(e).info(GiNaC::info_flags::rational_polynomial))
-    return std::nullopt;
-  return GiNaC::expand(e);
+  const GiNaC::ex e = GiNaC::expand(s.translate(side.c[0]));
+  if (!e.info(GiNaC::info_flags::rational_polynomial)) return std::nullopt;
+  return e;
 }
 
 // the names of the premises used, once each, in the order of the premises

@@ -5,7 +5,8 @@
 //   n d = sum_k w_k b_k^2 f_k + sum_i h_i g_i
 // by expansion: w_k >= 0 rational, b_k polynomials with rational coefficients, f_k = 1, a
 // premise's expression that is >= 0 (or > 0), or a variable >= 0 by definition (a root, an
-// absolute value), g_i the setting's generators (which vanish), h_i any polynomials.
+// absolute value, acos and its bound), or a variable > 0 by definition (pi, exp(e), the bounds
+// of atan), g_i the setting's generators (which vanish), h_i any polynomials.
 //
 // Why this is sound: at a real point where the premises hold and the sides are defined, every
 // term w_k b_k^2 f_k is >= 0 and every g_i is 0, so n d >= 0, and e = n d / d^2 >= 0 where
@@ -20,7 +21,8 @@ namespace dc::core {
 struct OrderCertificate {
   struct Term {
     GiNaC::ex weight, base;
-    // -1: f = 1; 0 .. n-1: setting.nonnegative()[factor]; n ..: setting.nonnegative_variables()[factor - n]
+    // -1: f = 1; 0 .. n-1: setting.nonnegative()[factor]; n .. n+m-1:
+    // setting.nonnegative_variables()[factor - n]; then abstraction().positive()[factor - n - m]
     int factor = -1;
   };
   std::vector<Term> terms;

@@ -53,15 +53,27 @@ run spot "$unit" --points 300 --seed 8
 # 5. On the whole corpus spot sees what check decides: every step of an accepted block within
 #    tolerance, a difference in every one-edit twin (expect refuted).
 for f in "$src"/derivations/*.deriv; do
-  # issue 14's inequalities and real reasoning: spot compares equations only, and its sampler
-  # places no point on a premise such as norm2(p) = 0 (both left for later: notes of "real")
-  case "$(basename "$f")" in inequalities.deriv | real_reasoning.deriv) continue ;; esac
+  # an inequality is compared by how much it fails; a step whose premises the sampler cannot
+  # meet (norm2(p) = 0) is marked "-", not compared, and is neither a pass nor a difference
   run spot "$f" --points 500
+  # (a twin all of whose steps are "-" was not compared, and shows nothing either way)
   verdicts=$(awk '/^  (claim|derivation) / { twin = /expect refuted/; if (twin) seen[$2] = 0; name = $2 }
-                  /numeric: / { if (twin && /✗/) seen[name] = 1; if (!twin && !/✓/) print "a step of " name " is not within tolerance" }
-                  END { for (n in seen) if (!seen[n]) print "twin " n " shows no difference" }' <<<"$out")
+                  /numeric: / { if (twin && /✗/) seen[name] = 1; if (twin && /✓/) agreed[name] = 1
+                                if (twin && /^      - /) skipped[name] = 1
+                                if (!twin && /✗/) print "a step of " name " is not within tolerance" }
+                  END { for (n in seen) if (!seen[n] && (agreed[n] || !skipped[n])) print "twin " n " shows no difference" }' <<<"$out")
   [ -z "$verdicts" ] || fail "$(basename "$f"): $verdicts"
 done
+
+# 5b. An inequality is compared by how much it fails, and says so; a premise that sets a sum of
+#     squares to zero is not met by the sampler: that step is not compared, and not a failure.
+run spot "$src/derivations/inequalities.deriv" --block cauchy_schwarz --block cauchy_schwarz_twin --points 200
+expect_in "numeric: lhs <= rhs as max(0, lhs - rhs) = 0, within tolerance" "$out" "an inequality"
+expect_in "numeric: lhs >= rhs as max(0, rhs - lhs) = 0, DIFFERS" "$out" "an inequality's twin"
+run spot "$src/derivations/real_reasoning.deriv" --block null_quaternion --block cancel_scalar --points 200
+expect_rc 0 "a step without an admissible point"
+expect_in "no admissible point: assumption null sets a sum of squares to zero" "$out" "norm2(p) = 0"
+expect_in "1 without an admissible point (not compared)" "$out" "the summary"
 
 # 6. Bad input is 65 with the diagnostic; an unknown block is a usage error.
 printf 'real a\nclaim c:\n  a + = a\nend\n' > "$tmp/bad.deriv"

@@ -57,9 +57,9 @@ TEST_CASE("inv(M) and M^-1: proved where det M != 0", "[issue14]") {
   const auto r = run("vector a\nclaim c:\n  inv(I3 - S(a))*(I3 - S(a)) = I3\nend\n");
   const auto& s = first_step(r);
   CHECK(s.verdict() == Verdict::proved);
-  // the condition det(I3 - S(a)) != 0 is 1 + |a|^2 != 0, discharged: it never fails
+  // the condition det(I3 - S(a)) != 0, in the user's terms, is 1 + |a|^2 != 0: it never fails
   REQUIRE(s.discharged.size() == 1);
-  CHECK(s.discharged[0] == "a1^2 + a2^2 + a3^2 + 1 != 0 (never fails)");
+  CHECK(s.discharged[0] == "det(I3 - S(a)) != 0 (never fails: |a|^2 + 1)");
   CHECK(verdict("vector a\nclaim c:\n  (I3 - S(a))^-1 = inv(I3 - S(a))\nend\n") == Verdict::proved);
   CHECK(verdict("vector a\nclaim c:\n  (I3 - S(a))^-2 = inv(I3 - S(a))*inv(I3 - S(a))\nend\n") ==
         Verdict::proved);
@@ -67,6 +67,30 @@ TEST_CASE("inv(M) and M^-1: proved where det M != 0", "[issue14]") {
   CHECK(has_code(run("vector a\nclaim c:\n  inv(a*a^T) = I3\nend\n"),
                  "E301"));  // det is identically 0
   CHECK(has_code(run("vector a\nclaim c:\n  inv(a^T) = a\nend\n"), "E204"));
+}
+
+TEST_CASE("an inverse's condition is shown as det(M) != 0, with M as written", "[issue14]") {
+  const auto r = run("real s\nclaim c:\n  inv(s*I3)*(s*I3) = I3\nend\n");
+  const auto& s = first_step(r);
+  CHECK(s.verdict() == Verdict::proved);
+  REQUIRE(s.shown_conditions.size() == 1);
+  CHECK(s.shown_conditions[0].text == "det(s*I3) != 0");
+  CHECK(s.nonzero == std::vector<std::string>{"s != 0"});  // the exact list: the core's
+  // two inverses, each its own label; the factors of both determinants are covered by them
+  const auto two =
+      run("real s, t\nvector a\nclaim c:\n  inv(s*I3)*inv(t*I3 + S(a)) = "
+          "inv((t*I3 + S(a))*(s*I3))\nend\n");
+  const auto& st = first_step(two);
+  CHECK(st.verdict() == Verdict::proved);
+  REQUIRE(st.shown_conditions.size() == 2);
+  CHECK(st.shown_conditions[0].text == "det(s*I3) != 0");
+  CHECK(st.shown_conditions[1].text == "det(t*I3 + S(a)) != 0");
+}
+
+TEST_CASE("a step's result carries its relation, as written", "[issue14]") {
+  CHECK(first_step(run("real x\nclaim c:\n  x^2 >= 0\nend\n")).relation == ">=");
+  CHECK(first_step(run("real x\nclaim c:\n  x^2 + 1 > 0\nend\n")).relation == ">");
+  CHECK(first_step(run("real x\nclaim c:\n  x = x\nend\n")).relation == "=");
 }
 
 TEST_CASE("a conjunction's equations are steps with their own verdicts", "[issue14]") {
