@@ -65,11 +65,10 @@ TEST_CASE("norms at Pythagorean points refute exactly", "[check]") {
 }
 
 TEST_CASE("what is neither proved nor refuted is unknown, and unknown is not a pass", "[check]") {
-  // true (the mean is at least the geometric mean), but its certificate needs squares of roots
-  // the claim does not contain; x^2 + y^2 = 0 => x = 0, the example before issue 14, is proved now
-  const auto r =
-      run("real x, y\nclaim c:\n  assume a: x >= 0\n  assume b: y >= 0\n  sqrt(x*y) <= (x + y)/2 "
-          "by a, b\nend\n");
+  // true (the triangle inequality), but squaring both sides leaves |a| |b| >= dot(a, b), which
+  // needs a second squaring; x^2 + y^2 = 0 => x = 0 and sqrt(x y) <= (x + y)/2, the examples
+  // before, are proved now
+  const auto r = run("vector a, b\nclaim c:\n  norm(a + b) <= norm(a) + norm(b)\nend\n");
   CHECK(first_step(r).verdict() == Verdict::unknown);
   CHECK_FALSE(r.blocks[0].met);
 }
