@@ -24,3 +24,11 @@ set_tests_properties("structure: every include is downward in the layering"
                      "structure: every C++ file is formatted as .clang-format says"
                      "structure: the format test reports an unformatted file"
                      PROPERTIES LABELS structure SKIP_RETURN_CODE 77)
+add_test(NAME "structure: no Catch2 test name holds a semicolon"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_names_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties("structure: no Catch2 test name holds a semicolon" PROPERTIES LABELS structure)
+# the test's own negative case: the fixture's name with a semicolon must be reported
+add_test(NAME "structure: the test-name test reports a semicolon"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_names_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/semicolon_name)
+set_tests_properties("structure: the test-name test reports a semicolon" PROPERTIES LABELS structure
+                     PASS_REGULAR_EXPRESSION "name_test.cpp:4:TEST_CASE")

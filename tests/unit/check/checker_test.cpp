@@ -93,7 +93,7 @@ TEST_CASE("every step is checked, so one run reports every wrong line", "[check]
   CHECK(r.blocks[0].steps[2].verdict() == Verdict::refuted);
 }
 
-TEST_CASE("a scalar meets a quaternion as (s, 0); 0 is the zero of any shape", "[check][sema]") {
+TEST_CASE("a scalar meets a quaternion as (s, 0), 0 is the zero of any shape", "[check][sema]") {
   const auto r =
       run("vector x, z\nclaim a:\n  pure(x)^2 = -|x|^2\nend\nclaim b:\n  cross(x, x) = 0\nend\n");
   REQUIRE(r.blocks.size() == 2);

@@ -24,7 +24,7 @@ std::string write(const TempDir& dir, const std::string& name, const std::string
 
 }  // namespace
 
-TEST_CASE("a regular UTF-8 file is read whole; a leading byte order mark is dropped", "[input]") {
+TEST_CASE("a regular UTF-8 file is read whole, a leading byte order mark is dropped", "[input]") {
   TempDir dir;
   const auto in =
       read_input(write(dir, "a.deriv", "real a\n# \xC3\xA9\xE2\x80\xA0\xF0\x9F\x98\x80\n"), kLimit);

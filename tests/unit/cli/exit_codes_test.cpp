@@ -42,7 +42,7 @@ int code(const check::RunResult& run, bool strict = false) {
 
 }  // namespace
 
-TEST_CASE("exit 0 when every block meets its expectation; 65 when there is no file", "[exit]") {
+TEST_CASE("exit 0 when every block meets its expectation, 65 when there is no file", "[exit]") {
   CHECK(code(run_of({block({Verdict::proved, Verdict::proved})})) == 0);
   CHECK(code(run_of({block({Verdict::proved, Verdict::refuted}, syntax::Expectation::refuted)})) ==
         0);

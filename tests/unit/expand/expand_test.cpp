@@ -160,7 +160,7 @@ TEST_CASE("rules: a x a = 0 and a.(a x b) = 0", "[expand][rules]") {
   rule("dot(x, cross(x, y)) + dot(y, cross(x, y)) + a", "a");
 }
 
-TEST_CASE("rules: a x b = -b x a combines like terms; dot is symmetric", "[expand][rules]") {
+TEST_CASE("rules: a x b = -b x a combines like terms, dot is symmetric", "[expand][rules]") {
   rule("cross(x, y) + cross(y, x)", "0");
   rule("cross(x, y) - cross(y, x)", "2*cross(x, y)");
   rule("dot(x, y) - dot(y, x) + dot(x, y)", "dot(x, y)");

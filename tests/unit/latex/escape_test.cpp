@@ -34,7 +34,7 @@ TEST_CASE("a notation for a function applied to a name needs a one-argument buil
   CHECK(fr.diagnostics[1].code == dc::diag::Code::unknown_name);
 }
 
-TEST_CASE("tables list earlier blocks; unknown rows are E212", "[latex][table]") {
+TEST_CASE("tables list earlier blocks, unknown rows are E212", "[latex][table]") {
   dc::check::CheckOptions opt;
   const auto fr =
       dc::check::check_source("t.deriv",

@@ -85,7 +85,7 @@ TEST_CASE("lengths for --width", "[latex][lines]") {
   CHECK_FALSE(parse_tex_length("1e9pt"));
 }
 
-TEST_CASE("the author's \\\\ in a step reaches the printer; the checker ignores it",
+TEST_CASE("the author's \\\\ in a step reaches the printer, the checker ignores it",
           "[latex][lines]") {
   const auto fr =
       dc::test::check_text("real a, b\nclaim c:\n  (a + b)^2 = a^2 + 2*a*b \\\\ + b^2\nend\n");

@@ -20,7 +20,7 @@ TEST_CASE("the bound follows cancellation", "[ball]") {
   CHECK(small.rad < 1e-14);
 }
 
-TEST_CASE("no inverse of a ball around 0; roots of negative balls are not numbers", "[ball]") {
+TEST_CASE("no inverse of a ball around 0, roots of negative balls are not numbers", "[ball]") {
   using B = Ball<double>;
   CHECK_FALSE(inverse(B{1e-20, 1e-19, true}).ok);
   CHECK(inverse(B{2, 1e-10, true}).ok);

@@ -126,7 +126,7 @@ TEST_CASE("spot: the tape and the tree walk give the same result at the same poi
   }
 }
 
-TEST_CASE("spot: a seed fixes the points; assumptions that never hold give no point",
+TEST_CASE("spot: a seed fixes the points, assumptions that never hold give no point",
           "[numeric][spot]") {
   const Block b(kAxisAngle);
   const auto a = b.spot(500, 11, false, false), again = b.spot(500, 11, false, false),

@@ -63,7 +63,7 @@ TEST_CASE("a character device is written into, not replaced", "[output]") {
   CHECK(type_of("/dev/null") == S_IFCHR);
 }
 
-TEST_CASE("a link to an open descriptor is written through, appending; the link stays",
+TEST_CASE("a link to an open descriptor is written through, appending, the link stays",
           "[output]") {
   // what /dev/stdout is when stdout is redirected to a file: a link to /proc/self/fd/1, whose
   // target is a regular file; a rename would replace the link

@@ -119,7 +119,7 @@ TEST_CASE("exp of a quaternion: the closed form, with v != 0 recorded", "[issue1
   CHECK(verdict("real w\nclaim e:\n  exp(quat(w, 0, 0, 0)) = w\nend\n") == Verdict::refuted);
 }
 
-TEST_CASE("acos: cos(acos(c)) = c on [-1, 1]; acos(cos(t)) = t is refuted outside [0, pi]",
+TEST_CASE("acos: cos(acos(c)) = c on [-1, 1], acos(cos(t)) = t is refuted outside [0, pi]",
           "[issue14]") {
   CHECK(verdict("real c\nclaim a:\n  assume lo: -1 <= c\n  assume hi: c <= 1\n  cos(acos(c)) = "
                 "c\nend\n") == Verdict::proved);

@@ -25,15 +25,17 @@ bool has_code(const check::FileResult& r, const std::string& code) {
 
 }  // namespace
 
-TEST_CASE("a premise x != 0 cancels a factor; without it the cancellation is refuted",
+TEST_CASE("a premise x != 0 cancels a factor, without it the cancellation is refuted",
           "[issue14][real]") {
   CHECK(verdict(
             "real x, y, z\nclaim c:\n  assume nz: x != 0\n  assume h: x*y = x*z\n  y = z\nend\n") ==
         Verdict::proved);
   CHECK(verdict("real x, y, z\nclaim c:\n  assume h: x*y = x*z\n  y = z\nend\n") ==
         Verdict::refuted);
-  const auto& s = first_step(run(
-      "quaternion p, g, h\nclaim c:\n  assume nz: p != 0\n  assume e: p*g = p*h\n  g = h\nend\n"));
+  // the result is kept: first_step returns a reference into it (a temporary would dangle)
+  const auto cancelled = run(
+      "quaternion p, g, h\nclaim c:\n  assume nz: p != 0\n  assume e: p*g = p*h\n  g = h\nend\n");
+  const auto& s = first_step(cancelled);
   CHECK(s.verdict() == Verdict::proved);
   std::vector<std::string> used = s.used;
   std::sort(used.begin(), used.end());

@@ -52,7 +52,7 @@ TEST_CASE("precedence: unary minus binds looser than ^, products before sums", "
   CHECK(lhs.args[1]->args[1]->kind == K::transpose);
 }
 
-TEST_CASE("a derivation is a chain of lines starting with '='; brackets continue lines",
+TEST_CASE("a derivation is a chain of lines starting with '=', brackets continue lines",
           "[parser]") {
   auto p = parse(
       "real a\nderivation d \"t\":\n    (a,\n     [a, a, a])\n  = (a, [a,\n        a, a]) by x\n  "

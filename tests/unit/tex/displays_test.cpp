@@ -125,7 +125,7 @@ TEST_CASE("tex displays: an unclosed display or group ends at the end of the fil
   }
 }
 
-TEST_CASE("tex displays: a 'by' on a continuation line cites its step; one far from any is stray",
+TEST_CASE("tex displays: a 'by' on a continuation line cites its step, one far from any is stray",
           "[tex]") {
   const auto doc = scan_tex(
       "\\begin{multline*} a = b \\\\\n"
