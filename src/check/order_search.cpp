@@ -47,8 +47,12 @@ bool divides(const GiNaC::ex& p, const GiNaC::ex& f, GiNaC::ex& quotient) {
 
 std::vector<OrderCertificate> order_certificates(const core::Setting& s,
                                                  const search::Budget& budget) {
+  return certificates_for(s, core::order_target(s), budget);
+}
+
+std::vector<OrderCertificate> certificates_for(const core::Setting& s, const GiNaC::ex& e,
+                                               const search::Budget& budget) {
   std::vector<OrderCertificate> out;
-  const GiNaC::ex e = core::order_target(s);
   OrderCertificate none;
   none.cofactors.assign(s.generators().size(), 0);
   std::vector<std::pair<GiNaC::ex, OrderCertificate>> starts{{e, none}};
@@ -61,13 +65,15 @@ std::vector<OrderCertificate> order_certificates(const core::Setting& s,
   } catch (const std::invalid_argument&) {
     // not polynomial after translation: no reduction
   }
-  const std::size_t factors = s.nonnegative().size() + s.nonnegative_variables().size();
+  // the factors as core::prove_order numbers them: premises, variables >= 0, variables > 0
+  std::vector<GiNaC::ex> fs(s.nonnegative().begin(), s.nonnegative().end());
+  fs.insert(fs.end(), s.nonnegative_variables().begin(), s.nonnegative_variables().end());
+  const auto positive = s.abstraction().positive();
+  fs.insert(fs.end(), positive.begin(), positive.end());
   for (const auto& [p, base] : starts) {
     if (auto c = with_squares(p, base)) out.push_back(*c);
-    for (std::size_t k = 0; k < factors; ++k) {  // p - f_k: one premise or root taken away
-      const GiNaC::ex f = k < s.nonnegative().size()
-                              ? s.nonnegative()[k]
-                              : GiNaC::ex(s.nonnegative_variables()[k - s.nonnegative().size()]);
+    for (std::size_t k = 0; k < fs.size(); ++k) {  // p - f_k: one premise or root taken away
+      const GiNaC::ex& f = fs[k];
       OrderCertificate more = base;
       more.terms.push_back({1, 1, int(k)});
       if (auto c = with_squares(p - f, more)) out.push_back(*c);
@@ -79,6 +85,40 @@ std::vector<OrderCertificate> order_certificates(const core::Setting& s,
       for (const auto& sq : *squares) times.terms.push_back({sq.weight, sq.base, int(k)});
       out.push_back(times);
     }
+  }
+  return out;
+}
+
+namespace {
+
+// the side's one component, translated, when it is a polynomial (as the core reads it)
+std::optional<GiNaC::ex> side_polynomial(const core::Setting& s, const core::Value& side) {
+  if (side.c.size() != 1) return std::nullopt;
+  const GiNaC::ex e = GiNaC::expand(s.translate(side.c[0]));
+  if (!e.info(GiNaC::info_flags::rational_polynomial)) return std::nullopt;
+  return e;
+}
+
+}  // namespace
+
+std::vector<core::SquaredSides> squared_certificates(const core::Setting& s,
+                                                     const search::Budget& budget) {
+  using R = core::Premise::Relation;
+  const R r = s.statement().relation();
+  if (r == R::eq || r == R::ne) return {};
+  const bool up = r == R::le || r == R::lt;
+  const auto u = side_polynomial(s, up ? s.statement().lhs() : s.statement().rhs());
+  const auto v = side_polynomial(s, up ? s.statement().rhs() : s.statement().lhs());
+  if (!u || !v) return {};
+  // the larger side's first candidate, if any (the core also accepts a side that is >= 0
+  // term by term without one)
+  core::SquaredSides base;
+  if (const auto c = certificates_for(s, *v, budget); !c.empty()) base.larger = c.front();
+  std::vector<core::SquaredSides> out;
+  for (const auto& c : certificates_for(s, GiNaC::expand(*v * *v - *u * *u), budget)) {
+    core::SquaredSides candidate = base;
+    candidate.squares = c;
+    out.push_back(candidate);
   }
   return out;
 }

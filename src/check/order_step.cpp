@@ -13,7 +13,9 @@ namespace {
 std::string factor_label(const core::Setting& s, int k, const TextPrinter& printer) {
   const std::size_t i = std::size_t(k), n = s.nonnegative().size();
   if (i < n) return s.premises()[std::size_t(s.nonnegative_premise()[i])].name;
-  return printer.print(s.nonnegative_variables()[i - n]);
+  if (i - n < s.nonnegative_variables().size())
+    return printer.print(s.nonnegative_variables()[i - n]);
+  return printer.print(s.abstraction().positive().at(i - n - s.nonnegative_variables().size()));
 }
 
 std::vector<std::string> certificate_text(const core::Setting& s, const core::OrderCertificate& c,
@@ -59,6 +61,14 @@ std::optional<core::Theorem> prove_order_step(const core::Statement& statement,
   for (const auto& c : order_certificates(setting))
     if (auto t = core::prove_order(setting, c)) {
       certificate = certificate_text(setting, c, printer);
+      return t;
+    }
+  // roots and absolute values on both sides (|dot(a, b)| <= |a| |b|): square them
+  for (const auto& c : squared_certificates(setting))
+    if (auto t = core::prove_squared_order(setting, c)) {
+      certificate = {"both sides >= 0, squared: larger^2 - smaller^2 ="};
+      const auto rows = certificate_text(setting, c.squares, printer);
+      certificate.insert(certificate.end(), rows.begin(), rows.end());
       return t;
     }
   return std::nullopt;

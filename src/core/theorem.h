@@ -78,6 +78,7 @@ struct Discharge {
 
 class Infeasibility;
 struct OrderCertificate;
+struct SquaredSides;
 
 class Theorem {
  public:
@@ -108,6 +109,7 @@ class Theorem {
   friend std::optional<Theorem> discharge(const Theorem&, const Infeasibility&);
   // core/inequality.h, core/cases.h, instance.cpp (a claim cited as an instance)
   friend std::optional<Theorem> prove_order(const Setting&, const OrderCertificate&);
+  friend std::optional<Theorem> prove_squared_order(const Setting&, const SquaredSides&);
   friend std::optional<Theorem> prove_by_cases(const Statement&, const Theorem&, const Theorem&);
   friend struct InstanceRule;
   friend Theorem factor_conditions(const Theorem&, const std::vector<std::optional<Factoring>>&);

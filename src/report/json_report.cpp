@@ -65,6 +65,7 @@ Json step(const check::StepResult& s) {
          {"column", s.column},
          {"lhs_text", s.lhs_text},
          {"rhs_text", s.rhs_text},
+         {"relation", s.relation},
          {"verdict", std::string(check::verdict_name(s.verdict()))},
          {"type", s.type},
          {"nonzero", s.nonzero},
