@@ -12,6 +12,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "core/flint_numbers.h"
 #include "core/symbol_order.h"
 
 namespace dc::core {
@@ -62,29 +63,6 @@ struct Fraction {
   explicit Fraction(const Ring& r) : num(r), den(r) {}
   Poly num, den;
 };
-
-bool fits_long(const numeric& n) { return n >= numeric(LONG_MIN) && n <= numeric(LONG_MAX); }
-
-// n must be rational
-void set_fmpq(fmpq* out, const numeric& n) {
-  const numeric num = n.numer(), den = n.denom();
-  if (fits_long(num) && fits_long(den)) {
-    fmpq_set_si(out, num.to_long(), static_cast<ulong>(den.to_long()));
-    return;
-  }
-  std::ostringstream os;
-  os << num << '/' << den;  // GiNaC prints exact integers in plain decimal
-  if (fmpq_set_str(out, os.str().c_str(), 10) != 0)
-    throw std::logic_error("fraction: FLINT cannot read " + os.str());
-}
-
-numeric to_numeric(const fmpz* z) {
-  if (fmpz_fits_si(z)) return numeric(fmpz_get_si(z));
-  char* s = fmpz_get_str(nullptr, 10, z);
-  const numeric n(s);
-  flint_free(s);
-  return n;
-}
 
 // The symbols of e, appended to out; false if e is not a rational function with rational
 // coefficients in symbols. Each distinct node once: the expressions are DAGs with much sharing.
@@ -263,6 +241,31 @@ ex numerator(const ex& e) {
       if (auto n = to_ex(f->num, *ring)) return *n;
   }
   return GiNaC::expand(GiNaC::normal(e).numer());
+}
+
+// core/flint_numbers.h
+bool fits_long(const GiNaC::numeric& n) {
+  return n >= GiNaC::numeric(LONG_MIN) && n <= GiNaC::numeric(LONG_MAX);
+}
+
+void set_fmpq(fmpq* out, const GiNaC::numeric& n) {
+  const GiNaC::numeric num = n.numer(), den = n.denom();
+  if (fits_long(num) && fits_long(den)) {
+    fmpq_set_si(out, num.to_long(), static_cast<ulong>(den.to_long()));
+    return;
+  }
+  std::ostringstream os;
+  os << num << '/' << den;  // GiNaC prints exact integers in plain decimal
+  if (fmpq_set_str(out, os.str().c_str(), 10) != 0)
+    throw std::logic_error("FLINT cannot read the number " + os.str());
+}
+
+GiNaC::numeric to_numeric(const fmpz* z) {
+  if (fmpz_fits_si(z)) return GiNaC::numeric(fmpz_get_si(z));
+  char* s = fmpz_get_str(nullptr, 10, z);
+  const GiNaC::numeric n(s);
+  flint_free(s);
+  return n;
 }
 
 }  // namespace dc::core

@@ -1,5 +1,7 @@
 #include "search/polynomial.h"
 
+#include "core/flint_numbers.h"
+
 #include <climits>
 #include <memory>
 #include <sstream>
@@ -8,12 +10,11 @@
 
 namespace dc::search {
 
-namespace {
+using core::fits_long;
+using core::set_fmpq;
+using core::to_numeric;
 
-// FLINT strings are allocated with flint_malloc and must be released with flint_free.
-struct FlintFree {
-  void operator()(char* s) const { flint_free(s); }
-};
+namespace {
 
 // An exponent vector as fmpz, in the pointer-array form FLINT's *_exp_fmpz functions take.
 struct Exponents {
@@ -31,29 +32,6 @@ struct Exponents {
   std::vector<fmpz> values;
   std::vector<fmpz*> ptrs;
 };
-
-bool fits_long(const GiNaC::numeric& n) {
-  return n >= GiNaC::numeric(LONG_MIN) && n <= GiNaC::numeric(LONG_MAX);
-}
-
-// n must be rational.
-void set_fmpq(fmpq* out, const GiNaC::numeric& n) {
-  const GiNaC::numeric num = n.numer(), den = n.denom();
-  if (fits_long(num) && fits_long(den)) {
-    fmpq_set_si(out, num.to_long(), static_cast<ulong>(den.to_long()));
-    return;
-  }
-  std::ostringstream os;
-  os << num << '/' << den;  // GiNaC prints exact integers in plain decimal
-  if (fmpq_set_str(out, os.str().c_str(), 10) != 0)
-    throw std::logic_error("to_poly: FLINT could not parse the coefficient " + os.str());
-}
-
-GiNaC::numeric to_numeric(const fmpz* z) {
-  if (fmpz_fits_si(z)) return GiNaC::numeric(fmpz_get_si(z));
-  const std::unique_ptr<char, FlintFree> s(fmpz_get_str(nullptr, 10, z));
-  return GiNaC::numeric(s.get());
-}
 
 // Builds e into out, walking GiNaC's tree; false (out unspecified) when e is not a polynomial.
 bool build(const GiNaC::ex& e, const PolyRing& ring, Poly& out) {
