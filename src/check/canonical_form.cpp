@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include "core/fraction.h"
@@ -79,7 +80,12 @@ class Abstraction {
   /// the first power at most (v^2 = b): GiNaC merges sqrt(b)*sqrt(b) into b but not b/sqrt(b),
   /// so equal values can come as A*sqrt(b)/B or A*b/(B*sqrt(b)); this is one form for both.
   std::pair<ex, ex> rationalised(ex num, ex den) const {
+    using GiNaC::info_flags;
     for (const auto& [v, b] : roots_) {
+      // only where all three are polynomials over the rationals (sqrt(x/y): the radicand is not)
+      if (!b.info(info_flags::rational_polynomial) || !num.info(info_flags::rational_polynomial) ||
+          !den.info(info_flags::rational_polynomial))
+        continue;
       const GiNaC::symbol& x = GiNaC::ex_to<GiNaC::symbol>(v);
       const ex relation = GiNaC::pow(v, 2) - b;
       const ex d = GiNaC::rem(GiNaC::expand(den), relation, x);
@@ -156,7 +162,12 @@ std::pair<ex, ex> canonical_fraction(const ex& e) {
   if (!has_atoms(e)) return core::lowest_terms(e);
   Abstraction a;
   const auto [n, d] = core::lowest_terms(a.abstract(e));
-  const auto [num, den] = a.rationalised(n, d);
+  std::pair<ex, ex> nd{n, d};
+  try {
+    nd = a.rationalised(n, d);
+  } catch (const std::exception&) {  // a printer never fails: the fraction as FLINT gave it
+  }
+  const auto& [num, den] = nd;
   return integer_coefficients(a.restore(num), a.restore(den));
 }
 
