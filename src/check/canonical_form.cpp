@@ -7,45 +7,12 @@
 #include <vector>
 
 #include "core/fraction.h"
+#include "core/symbol_order.h"
 
 namespace dc::check {
 
 using GiNaC::ex;
 using GiNaC::is_a;
-
-namespace {
-
-std::string ginac_text(const ex& e) {
-  std::ostringstream os;
-  os << e;
-  return os.str();
-}
-
-// the keys of e's operands, sorted when their order is GiNaC's (sums and products)
-std::string operand_keys(const ex& e, bool sorted) {
-  std::vector<std::string> keys;
-  for (std::size_t i = 0; i < e.nops(); ++i) keys.push_back(canonical_key(e.op(i)));
-  if (sorted) std::sort(keys.begin(), keys.end());
-  std::string s;
-  for (const auto& k : keys) {
-    if (!s.empty()) s += ",";
-    s += k;
-  }
-  return s;
-}
-
-}  // namespace
-
-std::string canonical_key(const ex& e) {
-  if (is_a<GiNaC::symbol>(e) || is_a<GiNaC::numeric>(e) || is_a<GiNaC::constant>(e))
-    return ginac_text(e);
-  if (is_a<GiNaC::add>(e)) return "+(" + operand_keys(e, true) + ")";
-  if (is_a<GiNaC::mul>(e)) return "*(" + operand_keys(e, true) + ")";
-  if (is_a<GiNaC::power>(e)) return "^(" + operand_keys(e, false) + ")";
-  if (is_a<GiNaC::function>(e))
-    return GiNaC::ex_to<GiNaC::function>(e).get_name() + "(" + operand_keys(e, false) + ")";
-  return ginac_text(e);  // nothing else occurs in derivcheck's values
-}
 
 namespace {
 
@@ -119,7 +86,7 @@ class Abstraction {
     for (const auto& [a, v] : atoms_)
       if (a.is_equal(atom)) return v;
     // the key sorts the variable in FLINT's ring (by name) the same way in every run
-    const GiNaC::symbol v("\x01" + canonical_key(atom));
+    const GiNaC::symbol v("\x01" + core::canonical_key(atom));
     atoms_.emplace_back(atom, v);
     back_[v] = atom;
     return v;
@@ -140,26 +107,8 @@ std::pair<ex, ex> integer_coefficients(const ex& num, const ex& den) {
   return {GiNaC::expand(n / c), GiNaC::expand(d / c)};
 }
 
-namespace {
-
-// whether e holds anything but symbols and rational numbers under sums, products and integer
-// powers (then FLINT's lowest terms are canonical as they are)
-bool has_atoms(const ex& e) {
-  if (is_a<GiNaC::symbol>(e)) return false;
-  if (is_a<GiNaC::numeric>(e)) return !GiNaC::ex_to<GiNaC::numeric>(e).is_rational();
-  if (is_a<GiNaC::power>(e))
-    return !(is_a<GiNaC::numeric>(e.op(1)) && GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer()) ||
-           has_atoms(e.op(0));
-  if (!is_a<GiNaC::add>(e) && !is_a<GiNaC::mul>(e)) return true;
-  for (std::size_t i = 0; i < e.nops(); ++i)
-    if (has_atoms(e.op(i))) return true;
-  return false;
-}
-
-}  // namespace
-
 std::pair<ex, ex> canonical_fraction(const ex& e) {
-  if (!has_atoms(e)) return core::lowest_terms(e);
+  if (!core::has_atoms(e)) return core::lowest_terms(e);
   Abstraction a;
   const auto [n, d] = core::lowest_terms(a.abstract(e));
   std::pair<ex, ex> nd{n, d};

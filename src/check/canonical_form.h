@@ -10,11 +10,13 @@
 #include <string>
 #include <utility>
 
+#include "core/symbol_order.h"
+
 namespace dc::check {
 
-/// A text for e that does not depend on GiNaC's operand order: the operands of sums and products
-/// sorted by their own keys. Equal expressions (is_equal) get equal keys in every run.
-std::string canonical_key(const GiNaC::ex& e);
+/// core::canonical_key (core/symbol_order.h): a text for e that GiNaC's operand order does not
+/// change; equal expressions get equal keys in every run.
+using core::canonical_key;
 
 /// e as num/den in lowest terms, the same fraction in every run: the atoms that are not
 /// polynomial (functions, roots, constants) stand for variables named by their canonical_key,

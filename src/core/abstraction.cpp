@@ -1,5 +1,7 @@
 #include "core/abstraction.h"
 
+#include "core/symbol_order.h"
+
 #include <algorithm>
 #include <initializer_list>
 
@@ -188,6 +190,9 @@ ex Abstraction::translate_trig(bool sine, const ex& arg) {
     const auto [c, s] = cos_sin_of_base(rest);  // pi/7, sqrt(2): a base angle of its own
     C = c, S = s;
   }
+  std::sort(terms.begin(), terms.end(), [](const auto& a, const auto& b) {  // the same every run
+    return canonical_key(a.first) < canonical_key(b.first);
+  });
   for (const auto& [atom, k] : terms) {
     const auto it = angle_base_.find(atom);
     // an atom the constructor did not see (built later): it is its own base
@@ -202,6 +207,20 @@ ex Abstraction::translate_trig(bool sine, const ex& arg) {
     C = GiNaC::expand(C2), S = GiNaC::expand(S2);
   }
   return sine ? S : C;
+}
+
+// a sum or product: its operands translated; those that make variables are met in an order that
+// is the same in every run (the variables are numbered as they are made, and GiNaC's operand
+// order moves between runs)
+ex Abstraction::translate_operands(const ex& e) {
+  std::vector<std::pair<std::string, size_t>> order;
+  for (size_t i = 0; i < e.nops(); ++i)
+    order.push_back({has_atoms(e.op(i)) ? canonical_key(e.op(i)) : std::string(), i});
+  std::sort(order.begin(), order.end());
+  GiNaC::exvector parts(e.nops());
+  for (const auto& [key, i] : order) parts[i] = translate(e.op(i));
+  if (is_a<GiNaC::add>(e)) return GiNaC::add(parts);
+  return GiNaC::mul(parts);
 }
 
 ex Abstraction::translate(const ex& e) {
@@ -240,12 +259,7 @@ ex Abstraction::translate(const ex& e) {
     }
     return variable_for(GiNaC::pow(base, x), AbstractVariable::Kind::opaque, 0);
   }
-  if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) {
-    GiNaC::exvector parts;
-    for (size_t i = 0; i < e.nops(); ++i) parts.push_back(translate(e.op(i)));
-    if (is_a<GiNaC::add>(e)) return GiNaC::add(parts);
-    return GiNaC::mul(parts);
-  }
+  if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) return translate_operands(e);
   // acos(e) in [0, pi], atan(e) in (-pi/2, pi/2); exp(e): a variable known to be > 0
   if (name == "acos") return arccos(e);
   if (name == "atan") return arctan(e);

@@ -68,6 +68,7 @@ class Abstraction {
 
  private:
   GiNaC::ex translate_trig(bool sine, const GiNaC::ex& arg);
+  GiNaC::ex translate_operands(const GiNaC::ex& e);
   std::pair<GiNaC::ex, GiNaC::ex> multiple_angle(const GiNaC::numeric& n, const GiNaC::ex& c,
                                                  const GiNaC::ex& s);
   GiNaC::ex variable_for(const GiNaC::ex& atom, AbstractVariable::Kind kind,

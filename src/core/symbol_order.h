@@ -7,6 +7,7 @@
 // the Groebner search) would differ between runs of the same file and seed.
 #include <ginac/ginac.h>
 
+#include <string>
 #include <vector>
 
 namespace dc::core {
@@ -24,5 +25,14 @@ void add_symbol(const GiNaC::ex& s, std::vector<GiNaC::symbol>& out);
 
 /// Appends every symbol of e that out does not hold yet.
 void add_symbols(const GiNaC::ex& e, std::vector<GiNaC::symbol>& out);
+
+/// A text for e that does not depend on GiNaC's operand order: the operands of sums and products
+/// sorted by their own keys. Equal expressions (is_equal) get equal keys in every run; what is
+/// numbered in the order it is met (abstraction variables, printed atoms) is met in this order.
+std::string canonical_key(const GiNaC::ex& e);
+
+/// Whether e holds anything but symbols and rational numbers under sums, products and integer
+/// powers: roots, functions, constants.
+bool has_atoms(const GiNaC::ex& e);
 
 }  // namespace dc::core
