@@ -1,8 +1,5 @@
 #include "check/canonical_form.h"
 
-#include <algorithm>
-#include <map>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -16,9 +13,10 @@ using GiNaC::is_a;
 
 namespace {
 
-// Replaces the atoms of e that are not polynomial by variables named after their keys: a root
+// Replaces the atoms of e that are not polynomial by variables named after their keys (a
+// printer's counterpart of core::Abstraction, which has its own names and defining relations): a root
 // b^(p/q) becomes v^p with v standing for b^(1/q), so that sqrt(s) and 1/sqrt(s) share one.
-class Abstraction {
+class AtomVariables {
  public:
   ex abstract(const ex& e) {
     if (is_a<GiNaC::symbol>(e) || is_a<GiNaC::numeric>(e)) return e;
@@ -109,7 +107,7 @@ std::pair<ex, ex> integer_coefficients(const ex& num, const ex& den) {
 
 std::pair<ex, ex> canonical_fraction(const ex& e) {
   if (!core::has_atoms(e)) return core::lowest_terms(e);
-  Abstraction a;
+  AtomVariables a;
   const auto [n, d] = core::lowest_terms(a.abstract(e));
   std::pair<ex, ex> nd{n, d};
   try {
