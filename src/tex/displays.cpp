@@ -216,12 +216,14 @@ struct Row {
 };
 
 // The body split at top-level \\ (not inside braces or a nested environment such as bmatrix).
-std::vector<Row> rows_of(const Tokens& tokens, const Tokens& with_numbering) {
+// `tokens` has no end token (the filters above may drop any token, so nothing here relies on
+// one): the last row ends at `body_end`.
+std::vector<Row> rows_of(const Tokens& tokens, const Tokens& with_numbering,
+                         std::uint32_t body_end) {
   std::vector<Row> rows(1);
   int braces = 0, environments = 0;
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const auto& t = tokens[i];
-    if (t.kind == Kind::end) break;
     if (t.is("{")) ++braces;
     if (t.is("}")) --braces;
     if (t.is("\\begin")) ++environments;
@@ -240,7 +242,7 @@ std::vector<Row> rows_of(const Tokens& tokens, const Tokens& with_numbering) {
     if (top && t.is("&")) continue;
     rows.back().tokens.push_back(t);
   }
-  rows.back().end = tokens.back().offset;  // the end token: the end of the body
+  rows.back().end = body_end;
   // a row's own \tag (dropped from its tokens): an annotation must not add a second one
   for (const auto& t : with_numbering)
     if (t.is("\\tag"))
@@ -393,11 +395,12 @@ std::vector<Display> build_chains(Display d, const std::string& code, std::uint3
                                   std::uint32_t body_end) {
   Tokens tokens = lex_math(std::string_view(code).substr(body_begin, body_end - body_begin));
   for (auto& t : tokens) t.offset += body_begin;
+  if (!tokens.empty() && tokens.back().kind == Kind::end) tokens.pop_back();  // see rows_of
   d.chain_begin = body_begin;
   ChainBuilder chain{{std::move(d)}, {}};
   const Tokens inner =
       without_inner_alignments(tokens, chain.parts.front().environment.rfind("alignat", 0) == 0);
-  for (const auto& r : rows_of(without_numbering(inner), inner)) chain.row(r);
+  for (const auto& r : rows_of(without_numbering(inner), inner, body_end)) chain.row(r);
   if (chain.d().relations.empty())
     chain.fail(body_begin, "no '=' in this display: nothing to check");
   else

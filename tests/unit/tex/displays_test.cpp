@@ -125,6 +125,29 @@ TEST_CASE("tex displays: an unclosed display or group ends at the end of the fil
   }
 }
 
+// The fuzzer's find (CI, stop 21): \label, \tag, \intertext, an alignat's column count or an
+// aligned's [t] with nothing after it took the body's last token, and the rows were cut from an
+// empty list (undefined behaviour; a crash in the release build). Each display now ends where
+// its body ends, whatever the filters drop.
+TEST_CASE("tex displays: a display whose numbering or alignment takes its whole body", "[tex]") {
+  for (const std::string src :
+       {"\\begin{alignat}\\end{alignat}", "\\begin{alignat*}{\\end{alignat*}", "\\[\\label\\]",
+        "\\[\\tag*\\]", "\\[ \\tag{ \\]", "\\[\\intertext\\]", "\\[\\intertext{a = b\\]",
+        "\\begin{equation}\\begin{aligned}[t\\end{equation}", "\\[\\begin{aligned}\\]",
+        "\\[\\\\[\\]", "\\begin{align}\\nonumber\\pause\\end{align}"}) {
+    INFO(src);
+    const auto doc = scan_tex(src);
+    REQUIRE(doc.displays.size() == 1);
+    CHECK_THAT(doc.displays[0].not_understood, Catch::Contains("no '='"));
+    CHECK(doc.displays[0].end <= src.size());
+  }
+  // and where something is left, the display's one equation ends at the body's end
+  const std::string tagged = "\\[ a = b \\tag{1 \\]";
+  const auto doc = scan_tex(tagged);
+  REQUIRE(doc.displays.size() == 1);
+  CHECK(doc.displays[0].not_understood.empty());
+}
+
 TEST_CASE("tex displays: a 'by' on a continuation line cites its step, one far from any is stray",
           "[tex]") {
   const auto doc = scan_tex(
