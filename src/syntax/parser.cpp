@@ -133,6 +133,12 @@ class Parser {
     next();
     return {std::string(t.text), t.span};
   }
+  // NAME { "," NAME }
+  std::vector<Name> names(std::string_view what = "a name") {
+    std::vector<Name> out{name(what)};
+    while (accept(Tok::comma)) out.push_back(name(what));
+    return out;
+  }
   void skip_newlines() {
     while (toks_[pos_].kind == Tok::newline) ++pos_;
   }
@@ -161,6 +167,13 @@ class Parser {
     }
   }
   Span from(Span begin) const { return begin.to(last_); }
+  // A one-line statement ends here: its span runs from its keyword, and the line must end.
+  template <class Node>
+  Node finished(Node node, Span keyword) {
+    node.span = from(keyword);
+    end_of_line();
+    return node;
+  }
 
   // ---- statements ----
   // One method per statement, each under its production (docs/language.md, "Grammar").
@@ -198,8 +211,7 @@ class Parser {
     d.kind = w == "real"     ? Declaration::Kind::real
              : w == "vector" ? Declaration::Kind::vector
                              : Declaration::Kind::quaternion;
-    d.names.push_back(name());
-    while (accept(Tok::comma)) d.names.push_back(name());
+    d.names = names();
     if (accept(Tok::equals)) {
       if (d.names.size() != 1)
         fail(Code::unexpected_token, last_, "only a single name can be given a value",
@@ -209,39 +221,28 @@ class Parser {
              {"use 'let NAME = expr' for an abbreviation"});
       d.init = expression();
     }
-    d.span = from(kw.span);
-    end_of_line();
-    return d;
+    return finished(std::move(d), kw.span);
   }
 
   // "let" NAME "=" expr
   Let let(const Token& kw) {
-    Let l;
-    l.name = name();
+    Let l{name(), nullptr, {}};
     expect(Tok::equals);
     l.value = expression();
-    l.span = from(kw.span);
-    end_of_line();
-    return l;
+    return finished(std::move(l), kw.span);
   }
 
   // "def" NAME "(" [ NAME { "," NAME } ] ")" "=" expr
   Def def(const Token& kw) {
-    Def d;
-    d.name = name();
+    Def d{name(), {}, nullptr, {}};
     expect(Tok::lparen);
     ++depth_;
-    if (!at(Tok::rparen)) {
-      d.params.push_back(name("a parameter name"));
-      while (accept(Tok::comma)) d.params.push_back(name("a parameter name"));
-    }
+    if (!at(Tok::rparen)) d.params = names("a parameter name");
     expect(Tok::rparen);
     --depth_;
     expect(Tok::equals);
     d.body = expression();
-    d.span = from(kw.span);
-    end_of_line();
-    return d;
+    return finished(std::move(d), kw.span);
   }
 
   // "notation" NAME STRING | "notation" NAME "(" NAME ")" STRING
@@ -259,9 +260,7 @@ class Parser {
     const Token& s = expect(Tok::string, "a string with the LaTeX for the name");
     n.tex = string_value(s.text);
     n.tex_span = s.span;
-    n.span = from(kw.span);
-    end_of_line();
-    return n;
+    return finished(std::move(n), kw.span);
   }
 
   // "emit" NAME STRING "=" expr
@@ -273,9 +272,7 @@ class Parser {
     e.title_span = s.span;
     expect(Tok::equals);
     e.value = expression();
-    e.span = from(kw.span);
-    end_of_line();
-    return e;
+    return finished(std::move(e), kw.span);
   }
 
   // "table" NAME [ STRING ] ":" NAME { "," NAME }
@@ -284,11 +281,8 @@ class Parser {
     t.name = name("the table's name");
     optional_title(t.title, t.title_parts);
     expect(Tok::colon, "':' after the table's name and title");
-    t.rows.push_back(name("the name of a claim or derivation"));
-    while (accept(Tok::comma)) t.rows.push_back(name("the name of a claim or derivation"));
-    t.span = from(kw.span);
-    end_of_line();
-    return t;
+    t.rows = names("the name of a claim or derivation");
+    return finished(std::move(t), kw.span);
   }
 
   // expand NAME ["title"] ':' NEWLINE EXPR ['towards' 'matrix_of' NAME] NEWLINE 'end'

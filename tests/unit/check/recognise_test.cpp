@@ -20,14 +20,20 @@ struct Read {
   bool vocabulary = false;
 };
 
-// the value of `emit e "e" = expr` after the declarations, read back
-Read read(const std::string& decls, const std::string& expr) {
-  const FileResult fr = dc::test::run(decls + "\nemit e \"e\" = " + expr + "\n");
+// the file `decls` + `emit e "e" = expr`, checked: it must be good input with one emit
+FileResult emitted(const std::string& decls, const std::string& expr) {
+  FileResult fr = dc::test::run(decls + "\nemit e \"e\" = " + expr + "\n");
   std::string diagnostics;
   for (const auto& d : fr.rendered_diagnostics) diagnostics += d;
   INFO(diagnostics);
   REQUIRE_FALSE(fr.bad_input);
   REQUIRE(fr.emits.size() == 1);
+  return fr;
+}
+
+// the value of `emit e "e" = expr` after the declarations, read back
+Read read(const std::string& decls, const std::string& expr) {
+  const FileResult fr = emitted(decls, expr);
   const auto& prog = fr.parsed->program;
   const dc::core::Value& v = fr.emits[0].value;
   const Recogniser r(prog);
@@ -38,13 +44,22 @@ Read read(const std::string& decls, const std::string& expr) {
   return {TextPrinter(prog).print(*f), Recogniser::uses_vocabulary(*f)};
 }
 
+// One row of a table of readings: after `declarations`, `expression` reads back as `text`.
+struct Reading {
+  const char* declarations;
+  const char* expression;
+  const char* text;
+};
+
+void check_readings(std::initializer_list<Reading> table) {
+  for (const Reading& row : table) {
+    INFO(row.declarations << " | " << row.expression);
+    CHECK(read(row.declarations, row.expression).text == row.text);
+  }
+}
+
 std::vector<std::string> shown(const std::string& decls, const std::string& expr) {
-  const FileResult fr = dc::test::run(decls + "\nemit e \"e\" = " + expr + "\n");
-  std::string diagnostics;
-  for (const auto& d : fr.rendered_diagnostics) diagnostics += d;
-  INFO(diagnostics);
-  REQUIRE_FALSE(fr.bad_input);
-  REQUIRE(fr.emits.size() == 1);
+  const FileResult fr = emitted(decls, expr);
   std::vector<std::string> out;
   for (const auto& c : fr.emits[0].shown_conditions) out.push_back(c.text);
   return out;
@@ -53,16 +68,17 @@ std::vector<std::string> shown(const std::string& decls, const std::string& expr
 }  // namespace
 
 TEST_CASE("scalars: invariants of the declared vectors and quaternions", "[check][recognise]") {
-  CHECK(read("quaternion q", "norm2(q) - 1").text == "|q|^2 - 1");
-  CHECK(read("quaternion q", "1 - norm2(q)").text == "1 - |q|^2");
-  CHECK(read("vector m, n", "dot(m, n) + 1").text == "dot(m, n) + 1");
-  CHECK(read("vector n, m", "norm2(cross(n, m))").text == "|cross(n, m)|^2");
-  CHECK(read("vector x, y", "-2*dot(x, y)").text == "-2*dot(x, y)");
-  // |x|^2 |y|^2 shares six of its nine terms with |x × y|^2: only the whole match counts
-  CHECK(read("vector x, y", "norm2(x)*norm2(y) - 1").text == "|x|^2*|y|^2 - 1");
-  CHECK(read("real q0\nvector v\nquaternion q = (q0, v)", "q0^2 - norm2(v)").text ==
-        "q0^2 - |v|^2");
-  CHECK(read("quaternion q", "(norm2(q) - 1)/norm2(q)").text == "(|q|^2 - 1)/|q|^2");
+  check_readings({
+      {"quaternion q", "norm2(q) - 1", "|q|^2 - 1"},
+      {"quaternion q", "1 - norm2(q)", "1 - |q|^2"},
+      {"vector m, n", "dot(m, n) + 1", "dot(m, n) + 1"},
+      {"vector n, m", "norm2(cross(n, m))", "|cross(n, m)|^2"},
+      {"vector x, y", "-2*dot(x, y)", "-2*dot(x, y)"},
+      // |x|^2 |y|^2 shares six of its nine terms with |x × y|^2: only the whole match counts
+      {"vector x, y", "norm2(x)*norm2(y) - 1", "|x|^2*|y|^2 - 1"},
+      {"real q0\nvector v\nquaternion q = (q0, v)", "q0^2 - norm2(v)", "q0^2 - |v|^2"},
+      {"quaternion q", "(norm2(q) - 1)/norm2(q)", "(|q|^2 - 1)/|q|^2"},
+  });
 }
 
 // a quaternion whose components can be written in the file
@@ -84,13 +100,15 @@ TEST_CASE("scalars: a one-term change is not read as the invariant", "[check][re
 
 TEST_CASE("values: a scalar times I3, S(x), x x^T, a vector, a cross product, pure(x)",
           "[check][recognise]") {
-  CHECK(read("quaternion q", "((norm2(q) - 1)/norm2(q))*I3").text == "((|q|^2 - 1)/|q|^2)*I3");
-  CHECK(read("vector x", "2*norm2(x)*I3").text == "2*|x|^2*I3");
-  CHECK(read("real lam\nvector x", "lam*S(x)").text == "lam*S(x)");
-  CHECK(read("real lam\nvector x", "lam*x*x^T").text == "lam*x*x^T");
-  CHECK(read("vector x, y", "2*cross(x, y)").text == "2*cross(x, y)");
-  CHECK(read("quaternion q\nvector p", "(norm2(q) - 1)*pure(p)").text == "(|q|^2 - 1)*pure(p)");
-  CHECK(read("vector x, y", "(-2*dot(x, y), [0, 0, 0])").text == "(-2*dot(x, y), [0, 0, 0])");
+  check_readings({
+      {"quaternion q", "((norm2(q) - 1)/norm2(q))*I3", "((|q|^2 - 1)/|q|^2)*I3"},
+      {"vector x", "2*norm2(x)*I3", "2*|x|^2*I3"},
+      {"real lam\nvector x", "lam*S(x)", "lam*S(x)"},
+      {"real lam\nvector x", "lam*x*x^T", "lam*x*x^T"},
+      {"vector x, y", "2*cross(x, y)", "2*cross(x, y)"},
+      {"quaternion q\nvector p", "(norm2(q) - 1)*pure(p)", "(|q|^2 - 1)*pure(p)"},
+      {"vector x, y", "(-2*dot(x, y), [0, 0, 0])", "(-2*dot(x, y), [0, 0, 0])"},
+  });
 }
 
 TEST_CASE("values: a one-entry change falls back to the components", "[check][recognise]") {

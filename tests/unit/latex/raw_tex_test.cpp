@@ -25,14 +25,17 @@ struct Refused {
   const char* message;  // a part of the message
 };
 
-void check_refused(const Refused& r) {
-  INFO("TeX: " << r.tex);
-  const auto p = check_raw_tex(r.tex);
-  REQUIRE(p);
-  INFO("message: " << p->message);
-  CHECK(p->offset == r.offset);
-  CHECK(p->length == r.length);
-  CHECK(p->message.find(r.message) != std::string::npos);
+// Each row is refused, at its offset and length, with a message that says why.
+void check_refused(std::initializer_list<Refused> table) {
+  for (const Refused& r : table) {
+    INFO("TeX: " << r.tex);
+    const auto p = check_raw_tex(r.tex);
+    REQUIRE(p);
+    INFO("message: " << p->message);
+    CHECK(p->offset == r.offset);
+    CHECK(p->length == r.length);
+    CHECK(p->message.find(r.message) != std::string::npos);
+  }
 }
 
 }  // namespace
@@ -76,104 +79,98 @@ TEST_CASE("raw TeX: every allowlisted command is accepted in each of its documen
 
 TEST_CASE("raw TeX: ways to read files, run code or loop are refused at the command",
           "[latex][raw][injection]") {
-  for (const Refused& r : std::initializer_list<Refused>{
-           {"\\newread\\r\\UseName{openin}\\r=FILE \\UseName{read}\\r to\\z", 0, 8,
-            "'\\newread' is not one of"},
-           {"\\UseName{input}{/etc/passwd}", 0, 8, "'\\UseName' is not one of"},
-           {"\\text{\\UseName{input}{FILE}}", 6, 8, "may hold only plain text"},
-           {"\\text{\\input{FILE}}", 6, 6, "may hold only plain text"},
-           {"\\csname input\\endcsname{FILE}", 0, 7, "'\\csname'"},
-           {"\\input{FILE}", 0, 6, "'\\input'"},
-           {"\\include{FILE}", 0, 8, "'\\include'"},
-           {"x\\openin1=FILE", 1, 7, "'\\openin'"},
-           {"\\immediate\\write18{id}", 0, 10, "'\\immediate'"},
-           {"\\write18{id}", 0, 6, "'\\write'"},
-           {"\\directlua{os.execute('id')}", 0, 10, "'\\directlua'"},
-           {"\\def\\x{\\x}\\x", 0, 4, "'\\def'"},
-           {"\\let\\x\\input", 0, 4, "'\\let'"},
-           {"\\newcommand\\x{y}", 0, 11, "'\\newcommand'"},
-           {"\\expandafter\\x", 0, 12, "'\\expandafter'"},
-           {"\\loop\\iftrue\\repeat", 0, 5, "'\\loop'"},
-           {"\\catcode`\\@=11", 0, 8, "'\\catcode'"},
-           {"\\scantokens{x}", 0, 11, "'\\scantokens'"},
-           {"\\everyeof{x}", 0, 9, "'\\everyeof'"},
-           {"\\pdffiledump length 10{FILE}", 0, 12, "'\\pdffiledump'"},
-           {"\\usepackage{x}", 0, 11, "'\\usepackage'"},
-           {"\\makeatletter", 0, 13, "'\\makeatletter'"},
-           {"\\ExplSyntaxOn", 0, 13, "'\\ExplSyntaxOn'"},
-           {"\\verb|x|", 0, 5, "'\\verb'"},
-           {"\\special{x}", 0, 8, "'\\special'"},
-           {"\\includegraphics{x}", 0, 16, "'\\includegraphics'"},
-           {"\\mathbf{q}\\input", 10, 6, "'\\input'"},
-           {"\\frac{\\input{x}}{2}", 6, 6, "'\\input'"},
-           {"\\alphax", 0, 7, "'\\alphax'"},  // a control word runs to the last letter
-       })
-    check_refused(r);
+  check_refused({
+      {"\\newread\\r\\UseName{openin}\\r=FILE \\UseName{read}\\r to\\z", 0, 8,
+       "'\\newread' is not one of"},
+      {"\\UseName{input}{/etc/passwd}", 0, 8, "'\\UseName' is not one of"},
+      {"\\text{\\UseName{input}{FILE}}", 6, 8, "may hold only plain text"},
+      {"\\text{\\input{FILE}}", 6, 6, "may hold only plain text"},
+      {"\\csname input\\endcsname{FILE}", 0, 7, "'\\csname'"},
+      {"\\input{FILE}", 0, 6, "'\\input'"},
+      {"\\include{FILE}", 0, 8, "'\\include'"},
+      {"x\\openin1=FILE", 1, 7, "'\\openin'"},
+      {"\\immediate\\write18{id}", 0, 10, "'\\immediate'"},
+      {"\\write18{id}", 0, 6, "'\\write'"},
+      {"\\directlua{os.execute('id')}", 0, 10, "'\\directlua'"},
+      {"\\def\\x{\\x}\\x", 0, 4, "'\\def'"},
+      {"\\let\\x\\input", 0, 4, "'\\let'"},
+      {"\\newcommand\\x{y}", 0, 11, "'\\newcommand'"},
+      {"\\expandafter\\x", 0, 12, "'\\expandafter'"},
+      {"\\loop\\iftrue\\repeat", 0, 5, "'\\loop'"},
+      {"\\catcode`\\@=11", 0, 8, "'\\catcode'"},
+      {"\\scantokens{x}", 0, 11, "'\\scantokens'"},
+      {"\\everyeof{x}", 0, 9, "'\\everyeof'"},
+      {"\\pdffiledump length 10{FILE}", 0, 12, "'\\pdffiledump'"},
+      {"\\usepackage{x}", 0, 11, "'\\usepackage'"},
+      {"\\makeatletter", 0, 13, "'\\makeatletter'"},
+      {"\\ExplSyntaxOn", 0, 13, "'\\ExplSyntaxOn'"},
+      {"\\verb|x|", 0, 5, "'\\verb'"},
+      {"\\special{x}", 0, 8, "'\\special'"},
+      {"\\includegraphics{x}", 0, 16, "'\\includegraphics'"},
+      {"\\mathbf{q}\\input", 10, 6, "'\\input'"},
+      {"\\frac{\\input{x}}{2}", 6, 6, "'\\input'"},
+      {"\\alphax", 0, 7, "'\\alphax'"},  // a control word runs to the last letter
+  });
 }
 
-TEST_CASE("raw TeX: catcode tricks and characters that break the document are refused",
-          "[latex][raw][injection]") {
-  for (const Refused& r : std::initializer_list<Refused>{
-           {"^^5cinput{FILE}", 0, 2, "'^^' spells a character"},
-           {"x^^41", 1, 2, "'^^'"},
-           {"\\mathbf{^^7b}", 8, 2, "'^^'"},
-           {"x%", 1, 1, "'%' would comment out"},
-           {"#1", 0, 1, "'#'"},
-           {"$x$", 0, 1, "'$' is not allowed"},
-           {"a&b", 1, 1, "'&' would break the alignment"},
-           {"a~b", 1, 1, "'~'"},
-           {"a\"b", 1, 1, "'\"' is not allowed"},
-           {"a@b", 1, 1, "'@' is not allowed"},
-           {"a\\\\b", 1, 2, "'\\\\' (a line break)"},
-           {"\\mathbf{q", 7, 1, "unbalanced '{'"},
-           {"q}", 1, 1, "unbalanced '}'"},
-           {"x\\", 1, 1, "lone backslash"},
-           {"", 0, 0, "empty TeX string"},
-           {"  ", 0, 2, "empty TeX string"},
-           {"\xCE\xB1", 0, 2, "non-ASCII"},
-           {"a\x01", 1, 1, "control character"},
-           {"a\tb", 1, 1, "control character"},
-           {"\\%", 0, 2, "'\\%' is not one of"},
-       })
-    check_refused(r);
-}
-
-TEST_CASE("raw TeX: math that TeX would stop on is refused", "[latex][raw]") {
-  for (const Refused& r : std::initializer_list<Refused>{
-           {"x^2^3", 3, 1, "a second superscript"},
-           {"^2", 0, 1, "a superscript at the start has no base"},
-           {" 'x", 1, 1,
-            "a prime at the start has no base"},  // ' ' after a' would be a double superscript
-           {"_1", 0, 1, "a subscript at the start"},
-           {"x'  ", 2, 2, "a space after the final prime"},
-           {"x_1 _2", 4, 1, "a second subscript"},
-           {"x^2'", 3, 1, "a prime after a superscript"},
-           {"x' '", 3, 1, "a prime after a superscript"},
-           {"x'^2^3", 4, 1, "a second superscript"},
-           {"x^", 1, 1, "'^' needs an argument"},
-           {"x^}", 2, 1, "needs an argument before this '}'"},
-           {"\\frac{a}", 0, 5, "'\\frac' needs an argument"},
-           {"\\mathbf", 0, 7, "needs an argument"},
-           {"\\mathbf^2", 7, 1, "needs an argument before this '^'"},
-           {"x^\\sin", 2, 4, "'\\sin' after '^' must be in braces"},
-           {"x_\\text{max}", 2, 5, "'\\text' after '_' must be in braces"},
-           {"\\frac\\sqrt{x}{2}", 5, 5, "must be in braces"},
-           {"\\sqrt\\sum", 5, 4, "the argument '\\sum' of '\\sqrt' must be in braces"},
-           {"\\bar\\,", 4, 2, "must be in braces"},
-           {"\\left( x", 0, 5, "'\\left' without a matching '\\right'"},
-           {"x \\right)", 2, 6, "'\\right' without a '\\left'"},
-           {"{\\left( x } \\right)", 10, 1, "closes the group before the '\\right'"},
-           {"\\left< x \\right>", 5, 1, "not a delimiter"},
-           {"\\left\\alpha", 5, 6, "not a delimiter"},
-           {"\\sqrt[3", 5, 1, "never closed with ']'"},
-           {"\\sqrt[\\sqrt[3]{x}]{y}", 11, 1, "inside another \\sqrt's index"},
-           {"\\sqrt[\\left( x \\right]]{y}", 21, 1, "would end the optional argument"},
-           {"\\text x", 0, 5, "\\text needs its text in braces"},
-           {"\\text{a}b{", 9, 1, "unbalanced '{'"},
-           {"\\text{x < y}", 8, 1, "may hold only plain text"},
-           {"\\text{a_b}", 7, 1, "may hold only plain text"},
-       })
-    check_refused(r);
+TEST_CASE(
+    "raw TeX: catcode tricks, characters that break the document and math TeX stops on are refused",
+    "[latex][raw][injection]") {
+  check_refused({
+      {"^^5cinput{FILE}", 0, 2, "'^^' spells a character"},
+      {"x^^41", 1, 2, "'^^'"},
+      {"\\mathbf{^^7b}", 8, 2, "'^^'"},
+      {"x%", 1, 1, "'%' would comment out"},
+      {"#1", 0, 1, "'#'"},
+      {"$x$", 0, 1, "'$' is not allowed"},
+      {"a&b", 1, 1, "'&' would break the alignment"},
+      {"a~b", 1, 1, "'~'"},
+      {"a\"b", 1, 1, "'\"' is not allowed"},
+      {"a@b", 1, 1, "'@' is not allowed"},
+      {"a\\\\b", 1, 2, "'\\\\' (a line break)"},
+      {"\\mathbf{q", 7, 1, "unbalanced '{'"},
+      {"q}", 1, 1, "unbalanced '}'"},
+      {"x\\", 1, 1, "lone backslash"},
+      {"", 0, 0, "empty TeX string"},
+      {"  ", 0, 2, "empty TeX string"},
+      {"\xCE\xB1", 0, 2, "non-ASCII"},
+      {"a\x01", 1, 1, "control character"},
+      {"a\tb", 1, 1, "control character"},
+      {"\\%", 0, 2, "'\\%' is not one of"},
+      // math that TeX would stop on
+      {"x^2^3", 3, 1, "a second superscript"},
+      {"^2", 0, 1, "a superscript at the start has no base"},
+      {" 'x", 1, 1,
+       "a prime at the start has no base"},  // ' ' after a' would be a double superscript
+      {"_1", 0, 1, "a subscript at the start"},
+      {"x'  ", 2, 2, "a space after the final prime"},
+      {"x_1 _2", 4, 1, "a second subscript"},
+      {"x^2'", 3, 1, "a prime after a superscript"},
+      {"x' '", 3, 1, "a prime after a superscript"},
+      {"x'^2^3", 4, 1, "a second superscript"},
+      {"x^", 1, 1, "'^' needs an argument"},
+      {"x^}", 2, 1, "needs an argument before this '}'"},
+      {"\\frac{a}", 0, 5, "'\\frac' needs an argument"},
+      {"\\mathbf", 0, 7, "needs an argument"},
+      {"\\mathbf^2", 7, 1, "needs an argument before this '^'"},
+      {"x^\\sin", 2, 4, "'\\sin' after '^' must be in braces"},
+      {"x_\\text{max}", 2, 5, "'\\text' after '_' must be in braces"},
+      {"\\frac\\sqrt{x}{2}", 5, 5, "must be in braces"},
+      {"\\sqrt\\sum", 5, 4, "the argument '\\sum' of '\\sqrt' must be in braces"},
+      {"\\bar\\,", 4, 2, "must be in braces"},
+      {"\\left( x", 0, 5, "'\\left' without a matching '\\right'"},
+      {"x \\right)", 2, 6, "'\\right' without a '\\left'"},
+      {"{\\left( x } \\right)", 10, 1, "closes the group before the '\\right'"},
+      {"\\left< x \\right>", 5, 1, "not a delimiter"},
+      {"\\left\\alpha", 5, 6, "not a delimiter"},
+      {"\\sqrt[3", 5, 1, "never closed with ']'"},
+      {"\\sqrt[\\sqrt[3]{x}]{y}", 11, 1, "inside another \\sqrt's index"},
+      {"\\sqrt[\\left( x \\right]]{y}", 21, 1, "would end the optional argument"},
+      {"\\text x", 0, 5, "\\text needs its text in braces"},
+      {"\\text{a}b{", 9, 1, "unbalanced '{'"},
+      {"\\text{x < y}", 8, 1, "may hold only plain text"},
+      {"\\text{a_b}", 7, 1, "may hold only plain text"},
+  });
 }
 
 TEST_CASE("raw TeX: --unsafe-tex trusts the TeX but keeps the document intact", "[latex][raw]") {

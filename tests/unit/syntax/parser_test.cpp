@@ -22,7 +22,9 @@ std::unique_ptr<Parsed> parse(const std::string& text) {
   return p;
 }
 
+// The file's one block; the file must have parsed without an error.
 const syntax::Block& only_block(const Parsed& p) {
+  REQUIRE_FALSE(p.sink.has_errors());
   for (const auto& item : p.file.items)
     if (const auto* b = std::get_if<syntax::Block>(&item)) return *b;
   FAIL("no block");
@@ -43,7 +45,6 @@ TEST_CASE("numbers are exact decimals", "[lexer]") {
 
 TEST_CASE("precedence: unary minus binds looser than ^, products before sums", "[parser]") {
   auto p = parse("real a, b\nclaim c:\n  -a^2 + a*b^T = 0\nend\n");
-  REQUIRE_FALSE(p->sink.has_errors());
   const auto& lhs = *only_block(*p).steps[0].expr;
   REQUIRE(lhs.kind == K::add);
   CHECK(lhs.args[0]->kind == K::neg);
@@ -54,10 +55,15 @@ TEST_CASE("precedence: unary minus binds looser than ^, products before sums", "
 
 TEST_CASE("a derivation is a chain of lines starting with '=', brackets continue lines",
           "[parser]") {
-  auto p = parse(
-      "real a\nderivation d \"t\":\n    (a,\n     [a, a, a])\n  = (a, [a,\n        a, a]) by x\n  "
-      "= a\nend\n");
-  REQUIRE_FALSE(p->sink.has_errors());
+  auto p = parse(R"(real a
+derivation d "t":
+    (a,
+     [a, a, a])
+  = (a, [a,
+        a, a]) by x
+  = a
+end
+)");
   const auto& b = only_block(*p);
   CHECK(b.title == "t");
   REQUIRE(b.steps.size() == 3);
@@ -71,7 +77,6 @@ TEST_CASE("[[...]] is a matrix, [..] a vector, (s, v) a pair, ( e ) a group, |e|
   auto p = parse(
       "real a\nclaim c:\n  [[a,a,a],[a,a,a],[a,a,a]] = [a, a, a] + (a, [a,a,a]) + (a) + "
       "|a|\nend\n");
-  REQUIRE_FALSE(p->sink.has_errors());
   const auto& b = only_block(*p);
   CHECK(b.steps[0].expr->kind == K::matrix);
   const auto& r = *b.steps[1].expr;  // ((( v + pair) + group) + bars)
@@ -84,7 +89,6 @@ TEST_CASE("[[...]] is a matrix, [..] a vector, (s, v) a pair, ( e ) a group, |e|
 TEST_CASE("expect and assume lines inside a block", "[parser]") {
   auto p = parse(
       "quaternion q\nclaim c:\n  expect refuted\n  assume unit: norm2(q) = 1\n  q = q\nend\n");
-  REQUIRE_FALSE(p->sink.has_errors());
   const auto& b = only_block(*p);
   REQUIRE(b.expect);
   CHECK(*b.expect == syntax::Expectation::refuted);
@@ -215,7 +219,6 @@ TEST_CASE("arbitrary bytes never crash the front end", "[parser][fuzz]") {
 TEST_CASE("each step records the '=' before it, where its verdict is reported", "[parser]") {
   const auto p = parse(
       "real a\nderivation d:\n    a + a\n  = 2*a\n  =  a*2\nend\nclaim c:\n  a*a = a^2\nend\n");
-  REQUIRE_FALSE(p->sink.has_errors());
   const auto& d = only_block(*p);
   REQUIRE(d.steps.size() == 3);
   CHECK(d.steps[0].equals.end == d.steps[0].equals.begin);  // the chain's start has none
@@ -264,7 +267,6 @@ TEST_CASE("syntax errors carry the hint for the usual slip", "[parser][hints]") 
 TEST_CASE("an index follows what it indexes: x[1], M[2, 3], (M*x)[2], binding tighter than ^",
           "[parser][issue14]") {
   auto p = parse("vector x\nclaim c:\n  x[1]^2 + cross(x, x)[2] = (x*x^T)[2, 3]\nend\n");
-  REQUIRE_FALSE(p->sink.has_errors());
   const auto& b = only_block(*p);
   const auto& lhs = *b.steps[0].expr;
   REQUIRE(lhs.kind == K::add);
@@ -290,7 +292,6 @@ TEST_CASE("three indices are refused", "[parser][issue14]") {
 
 TEST_CASE("a conjunction: each 'and' starts an equation of its own", "[parser][issue14]") {
   auto p = parse("real a, b\nclaim c:\n  a = a and b = b = b by h\n  and a*b = b*a\nend\n");
-  REQUIRE_FALSE(p->sink.has_errors());
   const auto& b = only_block(*p);
   REQUIRE(b.steps.size() == 7);
   CHECK_FALSE(b.steps[1].starts_chain);

@@ -15,39 +15,49 @@ std::string text_of(const dc::tex::Expression& e) {
   return out;
 }
 
+// The displays of `src`, which must be `count` of them.
+std::vector<dc::tex::Display> displays_of(const std::string& src, std::size_t count) {
+  INFO(src);
+  auto doc = scan_tex(src);
+  REQUIRE(doc.displays.size() == count);
+  return std::move(doc.displays);
+}
+
 }  // namespace
 
 TEST_CASE("tex displays: the environments and delimiters that are displays", "[tex]") {
-  const auto doc = scan_tex(
-      "\\[ a = b \\]\n$$ c = d $$\n\\begin{align*} e &= f \\end{align*}\n\\begin{equation} g = h "
-      "\\end{equation}\n"
-      "\\begin{gather} i = j \\end{gather}\ninline $k = l$ is not a display\n");
-  REQUIRE(doc.displays.size() == 5);
-  CHECK(doc.displays[0].environment == "\\[");
-  CHECK(doc.displays[1].environment == "$$");
-  CHECK(doc.displays[2].environment == "align*");
-  CHECK(text_of(doc.displays[2].expressions[0]) == "e");
-  CHECK(text_of(doc.displays[4].expressions[1]) == "j");
+  const auto ds = displays_of(R"(\[ a = b \]
+$$ c = d $$
+\begin{align*} e &= f \end{align*}
+\begin{equation} g = h \end{equation}
+\begin{gather} i = j \end{gather}
+inline $k = l$ is not a display
+)",
+                              5);
+  CHECK(ds[0].environment == "\\[");
+  CHECK(ds[1].environment == "$$");
+  CHECK(ds[2].environment == "align*");
+  CHECK(text_of(ds[2].expressions[0]) == "e");
+  CHECK(text_of(ds[4].expressions[1]) == "j");
 }
 
 TEST_CASE("tex displays: comments are never read, \\% is not a comment", "[tex]") {
-  const auto doc = scan_tex("% \\[ a = b \\]\n\\[ c = d \\] % = e\n\\[ 50\\% = f \\]\n");
-  REQUIRE(doc.displays.size() == 2);
-  CHECK(text_of(doc.displays[0].expressions[1]) == "d");
-  CHECK(text_of(doc.displays[1].expressions[0]) == "50\\%");
+  const auto ds = displays_of("% \\[ a = b \\]\n\\[ c = d \\] % = e\n\\[ 50\\% = f \\]\n", 2);
+  CHECK(text_of(ds[0].expressions[1]) == "d");
+  CHECK(text_of(ds[1].expressions[0]) == "50\\%");
 }
 
 TEST_CASE("tex displays: rows, continuations, gaps and marks", "[tex]") {
-  const auto doc = scan_tex(
+  const auto ds = displays_of(
       "\\begin{align*}\n"
       "  a &= b + c \\\\\n"
       "    &\\quad + d \\\\[2pt]\n"
       "  &\\;\\vdots \\\\\n"
       "  &\\stackrel{*}{=} e, \\label{eq:x} \\\\\n"
       "  &\\overset{(1)}{=} f . \\nonumber\n"
-      "\\end{align*}\n");
-  REQUIRE(doc.displays.size() == 1);
-  const auto& d = doc.displays[0];
+      "\\end{align*}\n",
+      1);
+  const auto& d = ds[0];
   CHECK(d.not_understood.empty());
   REQUIRE(d.expressions.size() == 4);
   CHECK(text_of(d.expressions[1]) == "b+c\\quad+d");  // the continuation joins its line
@@ -60,26 +70,24 @@ TEST_CASE("tex displays: rows, continuations, gaps and marks", "[tex]") {
 }
 
 TEST_CASE("tex displays: a comma before a continuation row is the expression's", "[tex]") {
-  const auto doc = scan_tex("\\begin{align*} a &= (b, \\\\ &\\qquad c), \\\\ &= d. \\end{align*}");
-  REQUIRE(doc.displays.size() == 1);
-  REQUIRE(doc.displays[0].expressions.size() == 3);
-  CHECK(text_of(doc.displays[0].expressions[1]) == "(b,\\qquadc)");
-  CHECK(text_of(doc.displays[0].expressions[2]) == "d");
+  const auto ds =
+      displays_of("\\begin{align*} a &= (b, \\\\ &\\qquad c), \\\\ &= d. \\end{align*}", 1);
+  REQUIRE(ds[0].expressions.size() == 3);
+  CHECK(text_of(ds[0].expressions[1]) == "(b,\\qquadc)");
+  CHECK(text_of(ds[0].expressions[2]) == "d");
 }
 
 TEST_CASE("tex displays: a matrix's rows and columns are not the display's", "[tex]") {
-  const auto doc = scan_tex("\\[ M = \\begin{bmatrix} a & b \\\\ c & d \\end{bmatrix} \\]");
-  REQUIRE(doc.displays.size() == 1);
-  REQUIRE(doc.displays[0].expressions.size() == 2);
-  CHECK(text_of(doc.displays[0].expressions[1]).find("\\\\") != std::string::npos);
+  const auto ds = displays_of("\\[ M = \\begin{bmatrix} a & b \\\\ c & d \\end{bmatrix} \\]", 1);
+  REQUIRE(ds[0].expressions.size() == 2);
+  CHECK(text_of(ds[0].expressions[1]).find("\\\\") != std::string::npos);
 }
 
 TEST_CASE("tex displays: what cannot be a chain says why", "[tex]") {
-  const auto doc = scan_tex("\\[ a \\le b \\]\n\\[ a + b \\]\n\\[ = b \\]\n");
-  REQUIRE(doc.displays.size() == 3);
-  CHECK_THAT(doc.displays[0].not_understood, Catch::Contains("\\le"));
-  CHECK_THAT(doc.displays[1].not_understood, Catch::Contains("no '='"));
-  CHECK_THAT(doc.displays[2].not_understood, Catch::Contains("missing"));
+  const auto ds = displays_of("\\[ a \\le b \\]\n\\[ a + b \\]\n\\[ = b \\]\n", 3);
+  CHECK_THAT(ds[0].not_understood, Catch::Contains("\\le"));
+  CHECK_THAT(ds[1].not_understood, Catch::Contains("no '='"));
+  CHECK_THAT(ds[2].not_understood, Catch::Contains("missing"));
   // dots at the end are not punctuation: the claim `a = b` is not what the slide says
   const auto dots = scan_tex("\\[ a = b + c \\cdots \\]");
   CHECK(text_of(dots.displays[0].expressions[1]) == "b+c\\cdots");
@@ -168,15 +176,15 @@ TEST_CASE("tex displays: a 'by' on a continuation line cites its step, one far f
 
 TEST_CASE("tex displays: split, aligned, eqnarray and alignat rows are the display's rows",
           "[tex]") {
-  const auto doc = scan_tex(
+  const auto ds = displays_of(
       "\\begin{equation}\\begin{split} a &= b \\\\ &= c \\end{split}\\end{equation}\n"
       "\\[ \\begin{aligned}[t] a &= b \\\\ &= c \\end{aligned} \\]\n"
       "\\begin{eqnarray} a &=& b \\\\ &=& c \\end{eqnarray}\n"
       "\\begin{alignat}{2} a &= b &\\quad& \\\\ &= c \\end{alignat}\n"
       "\\begin{align} a &= b \\pause \\\\ &= c \\end{align}\n"
-      "\\begin{align*} a &= b \\intertext{and so} &= c \\end{align*}\n");
-  REQUIRE(doc.displays.size() == 6);
-  for (const auto& d : doc.displays) {
+      "\\begin{align*} a &= b \\intertext{and so} &= c \\end{align*}\n",
+      6);
+  for (const auto& d : ds) {
     INFO(d.environment);
     CHECK(d.not_understood.empty());
     REQUIRE(d.expressions.size() == 3);
@@ -186,22 +194,22 @@ TEST_CASE("tex displays: split, aligned, eqnarray and alignat rows are the displ
 
 TEST_CASE("tex displays: a row with a left side of its own is a new equation, not a continuation",
           "[tex]") {
-  const auto doc = scan_tex(
-      "% derivcheck: name pair\n"
-      "\\begin{align*}\n"
-      "  a &= b \\\\\n"
-      "    &= c \\\\\n"
-      "  d &= e \\\\\n"
-      "    &+ f \\\\\n"
-      "  + g &= h\n"
-      "\\end{align*}\n");
-  REQUIRE(doc.displays.size() == 2);
-  CHECK(doc.displays[0].name == "pair");
-  CHECK(doc.displays[1].name == "pair_2");
-  CHECK(doc.displays[0].relations.size() == 2);
-  REQUIRE(doc.displays[1].expressions.size() == 3);
-  CHECK(text_of(doc.displays[1].expressions[0]) == "d");
-  CHECK(text_of(doc.displays[1].expressions[1]) == "e+f+g");  // rows that start with + continue
-  CHECK(doc.displays[1].part == 1);
-  CHECK(doc.displays[0].begin == doc.displays[1].begin);
+  const auto ds = displays_of(R"(% derivcheck: name pair
+\begin{align*}
+  a &= b \\
+    &= c \\
+  d &= e \\
+    &+ f \\
+  + g &= h
+\end{align*}
+)",
+                              2);
+  CHECK(ds[0].name == "pair");
+  CHECK(ds[1].name == "pair_2");
+  CHECK(ds[0].relations.size() == 2);
+  REQUIRE(ds[1].expressions.size() == 3);
+  CHECK(text_of(ds[1].expressions[0]) == "d");
+  CHECK(text_of(ds[1].expressions[1]) == "e+f+g");  // rows that start with + continue
+  CHECK(ds[1].part == 1);
+  CHECK(ds[0].begin == ds[1].begin);
 }
