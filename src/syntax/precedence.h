@@ -1,15 +1,18 @@
 #pragma once
-// How tightly the file language's operators bind, loosest first: the levels of the grammar
-// (docs/language.md: expression -> term -> unary -> postfix -> primary). One table for every
-// printer of the file language, so that the same tree prints with the same parentheses whether
-// it is a syntax tree (expand/print.cpp) or a typed term (check/term_text.cpp).
+// How tightly printed operators bind, loosest first: the levels of the grammar (docs/language.md:
+// expression -> term -> unary -> postfix -> primary). One table for every printer of expressions:
+// the file language's, of a syntax tree (expand/print.cpp) and of a typed term
+// (check/term_text.cpp), and LaTeX's (report/latex/tex_expr.cpp). Each back end says only where
+// its forms sit: LaTeX's `\cdot` and `\times` (dot and cross) are the `infix` level, which the
+// file language, where they are calls, never prints, and its `\frac` is postfix, because the
+// fraction bar delimits it where the file language's `/` is a product.
 #include <string>
 
 #include "syntax/ast.h"
 
 namespace dc::syntax {
 
-enum class Precedence { sum = 1, product = 2, unary = 3, postfix = 4, primary = 5 };
+enum class Precedence { sum = 1, infix = 2, product = 3, unary = 4, postfix = 5, primary = 6 };
 
 inline Precedence precedence(Expr::Kind k) {
   using K = Expr::Kind;

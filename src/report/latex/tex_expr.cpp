@@ -4,6 +4,7 @@
 
 #include "report/latex/tex_text.h"
 #include "sema/builtins.h"
+#include "syntax/precedence.h"
 
 namespace dc::report::latex {
 
@@ -12,12 +13,16 @@ namespace {
 using syntax::Expr;
 using K = syntax::Expr::Kind;
 
-// binding strength, loosest first
-enum Prec { sum = 1, infix = 2, product = 3, postfix = 4, atom = 5 };
+// binding strength: the one table of every expression printer (syntax/precedence.h); LaTeX
+// prints no unary level (a leading minus is a product's, and Printed says it leads)
+using syntax::Precedence;
+constexpr Precedence sum = Precedence::sum, infix = Precedence::infix,
+                     product = Precedence::product, postfix = Precedence::postfix,
+                     primary = Precedence::primary;
 
 struct Printed {
   std::string tex;
-  int prec = atom;
+  Precedence prec = primary;
   bool leading_minus = false;  // the text starts with a unary minus
   bool open_function =
       false;  // \sin\theta, \det M: a juxtaposed factor after it needs a thin space
@@ -58,7 +63,7 @@ class Printer {
       case K::neg: {
         Printed a = print(*e.args[0]);
         if (a.prec < infix || a.leading_minus) a = wrap(a);
-        return {"-" + a.tex, a.prec < product ? a.prec : int(product), true};
+        return {"-" + a.tex, std::min(a.prec, product), true};
       }
       case K::add:
       case K::sub: {
@@ -164,7 +169,7 @@ class Printer {
   // the base of a superscript: parenthesised unless an atom; braced when it has a superscript
   // of its own (a notation such as "x^*")
   static std::string script_base(const Printed& p) {
-    if (p.prec < atom) return parens(p.tex);
+    if (p.prec < primary) return parens(p.tex);
     if (has_top_level(p.tex, '^')) return "{" + p.tex + "}";
     return p.tex;
   }
@@ -213,7 +218,7 @@ class Printer {
       at += (i > 1 && !short_indices ? "," : "") + bare(*e.args[i]).tex;
     const Printed base = print(*e.args[0]);
     std::string b = script_base(base);
-    if (base.prec == atom && has_top_level(b, '_')) b = parens(b);
+    if (base.prec == primary && has_top_level(b, '_')) b = parens(b);
     return {b + "_" + braced(at), postfix};
   }
 
@@ -225,12 +230,12 @@ class Printer {
     std::string head = "\\" + call_expr.text;
     if (!exponent.empty()) head += "^" + braced(exponent);
     if (a.prec >= postfix && !a.leading_minus &&
-        (a.prec == atom || a.tex.rfind("\\frac", 0) == 0)) {
+        (a.prec == primary || a.tex.rfind("\\frac", 0) == 0)) {
       Printed p{juxtapose(head, a.tex), product};
       p.open_function = true;
       return p;
     }
-    return {head + parens(a.tex), atom};
+    return {head + parens(a.tex), primary};
   }
 
   const Expr* name_argument(const Expr& call_expr) {
@@ -258,7 +263,7 @@ class Printer {
       case Op::cross: return infix_op(*e.args[0], *e.args[1], "\\times");
       case Op::skew: {
         const Printed a = arg(0);
-        if (a.prec == atom && !has_top_level(a.tex, '_') && !is_tall(a.tex))
+        if (a.prec == primary && !has_top_level(a.tex, '_') && !is_tall(a.tex))
           return {"S_{" + a.tex + "}"};
         return {"S" + parens(a.tex)};
       }
@@ -279,7 +284,7 @@ class Printer {
       case Op::trace: {
         const Printed a = arg(0);
         const std::string head = b->op == Op::det ? "\\det" : "\\operatorname{tr}";
-        if (a.prec == atom && !is_tall(a.tex)) {
+        if (a.prec == primary && !is_tall(a.tex)) {
           Printed p{juxtapose(head, a.tex), product};
           p.open_function = true;
           return p;
@@ -288,7 +293,7 @@ class Printer {
       }
       case Op::pair:
         return {parens(list(e.args))};  // quat(w, x, y, z): (w, x, y, z)
-      // postfix, not atom: cos(acos(c)) prints \cos(\arccos(c)), not \cos\arccos(c)
+      // postfix, not primary: cos(acos(c)) prints \cos(\arccos(c)), not \cos\arccos(c)
       case Op::exp: return {"\\exp" + parens(arg(0).tex), postfix};
       case Op::log: return {"\\log" + parens(arg(0).tex), postfix};
       case Op::acos: return {"\\arccos" + parens(arg(0).tex), postfix};
