@@ -118,4 +118,11 @@ std::pair<ex, ex> canonical_fraction(const ex& e) {
   return integer_coefficients(a.restore(num), a.restore(den));
 }
 
+std::pair<ex, ex> printed_fraction(const ex& e, const MonomialOrder& order) {
+  const auto [n, d] = canonical_fraction(e);
+  auto [num, den] = integer_coefficients(n, d);
+  if (order.leads_negative(den)) num = -num, den = -den;
+  return {num, den};
+}
+
 }  // namespace dc::check

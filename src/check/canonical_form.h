@@ -10,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "check/monomial_order.h"
 #include "core/symbol_order.h"
 
 namespace dc::check {
@@ -27,5 +28,10 @@ std::pair<GiNaC::ex, GiNaC::ex> canonical_fraction(const GiNaC::ex& e);
 
 /// num/den, expanded, with integer coefficients that share no factor: (a + b)/2, not (a/2 + b/2)/1.
 std::pair<GiNaC::ex, GiNaC::ex> integer_coefficients(const GiNaC::ex& num, const GiNaC::ex& den);
+
+/// The fraction every printer shows (console and LaTeX alike): canonical_fraction with integer
+/// coefficients that share no factor (a slide writes (a + b)/2, not (a/2 + b/2)/1), and the
+/// denominator's leading term, in the one term order, positive.
+std::pair<GiNaC::ex, GiNaC::ex> printed_fraction(const GiNaC::ex& e, const MonomialOrder& order);
 
 }  // namespace dc::check

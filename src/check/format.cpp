@@ -59,6 +59,18 @@ bool needs_parens(const std::string& s) {
 
 std::string wrap(const std::string& s) { return needs_parens(s) ? "(" + s + ")" : s; }
 
+// whether s is one factor: no sum, product or quotient outside brackets
+bool one_factor(const std::string& s) {
+  if (needs_parens(s)) return false;
+  int depth = 0;
+  for (const char c : s) {
+    if (c == '(' || c == '[') ++depth;
+    if (c == ')' || c == ']') --depth;
+    if (depth == 0 && (c == '*' || c == '/')) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::string TextPrinter::print_atom(const GiNaC::ex& e) const {
@@ -126,12 +138,15 @@ std::string TextPrinter::print_polynomial(const GiNaC::ex& poly) const {
   return out.empty() ? "0" : out;
 }
 
+// num/den in the fraction every printer shows (check/canonical_form.h). The denominator is
+// bracketed unless it is one factor: x/(y*t), not x/y*t, which reads as (x/y)*t.
 std::string TextPrinter::print(const GiNaC::ex& e) const {
   if (is_a<GiNaC::numeric>(e)) return to_text(e);
-  const auto [num, den] = canonical_fraction(e);
+  const auto [num, den] = printed_fraction(e, order_);
   const std::string top = print_polynomial(num);
   if (den.is_equal(GiNaC::ex(1))) return top;
-  return wrap(top) + "/" + wrap(print_polynomial(den));
+  const std::string bottom = print_polynomial(den);
+  return wrap(top) + "/" + (one_factor(bottom) ? bottom : "(" + bottom + ")");
 }
 
 namespace {

@@ -24,7 +24,7 @@ derivcheck_unit_test(test_syntax
 derivcheck_unit_test(test_check
   SOURCES check/checker_test.cpp check/read_input_test.cpp check/isolation_test.cpp check/numeric_soundness_test.cpp
           check/recognise_test.cpp check/step_result_test.cpp check/cited_step_test.cpp
-          check/canonical_form_test.cpp
+          check/canonical_form_test.cpp check/text_printer_test.cpp
   LIBS derivcheck::check)
 derivcheck_unit_test(test_latex
   SOURCES latex/tex_expr_test.cpp latex/tex_poly_test.cpp latex/one_order_test.cpp latex/rq_test.cpp latex/escape_test.cpp

@@ -170,35 +170,20 @@ std::string TexPoly::named_polynomial(const ex& den) const {
   return polynomial(den);
 }
 
-namespace {
-
-// numerator and denominator, expanded, with integer coefficients that share no factor (a slide
-// writes (a + b)/2, not (a/2 + b/2)/1), and the denominator's leading term positive
-std::pair<ex, ex> fraction(const ex& e, const std::function<bool(const ex&)>& leading_negative) {
-  const auto [n, d] = check::canonical_fraction(e);  // the same fraction in every run
-  auto [num, den] = check::integer_coefficients(n, d);
-  if (leading_negative(den)) num = -num, den = -den;
-  return {num, den};
-}
-
-}  // namespace
-
 std::string TexPoly::scalar(const ex& e) const {
-  auto leading_negative = [&](const ex& p) { return order_.leads_negative(p); };
-  auto [num, den] = fraction(e, leading_negative);
+  auto [num, den] = check::printed_fraction(e, order_);
   if (is_a<numeric>(num) && is_a<numeric>(den))
     return tex_number(ex_to<numeric>(num) / ex_to<numeric>(den));
   if (den.is_equal(1)) return polynomial(num);
   std::string sign;
-  if (terms(num).size() == 1 && leading_negative(num)) sign = "-", num = -num;
+  if (terms(num).size() == 1 && order_.leads_negative(num)) sign = "-", num = -num;
   return sign + "\\frac{" + polynomial(num) + "}{" + named_polynomial(den) + "}";
 }
 
 std::string TexPoly::value(const core::Value& v) const {
   if (v.type.is_scalar()) return scalar(v.s());
-  auto leading_negative = [&](const ex& p) { return order_.leads_negative(p); };
   std::vector<std::pair<ex, ex>> parts;
-  for (const auto& c : v.c) parts.push_back(fraction(c, leading_negative));
+  for (const auto& c : v.c) parts.push_back(check::printed_fraction(c, order_));
   // a denominator shared by every non-zero entry goes in front
   const ex* shared = nullptr;
   bool same = true;
