@@ -65,8 +65,8 @@ class Writer {
         return operand(*a[0], P::product) + "*" +
                operand(*a[1], a[1]->op == Op::neg ? P::postfix : P::unary);
       case Op::div: return operand(*a[0], P::product) + "/" + operand(*a[1], P::postfix);
-      case Op::power:
-        return operand(*a[0], P::postfix) + "^" +
+      case Op::power:  // (a^2)^3: the grammar refuses a^2^3
+        return operand(*a[0], a[0]->op == Op::power ? P::primary : P::postfix) + "^" +
                (t.n < 0 ? "(" + std::to_string(t.n) + ")" : std::to_string(t.n));
       case Op::transpose: return operand(*a[0], P::postfix) + "^T";
       case Op::entry:

@@ -41,7 +41,9 @@ std::string print_expr(const syntax::Expr& e) {
       // the exponent is a primary, or '-' primary
       const std::string exp =
           x.kind == K::neg ? "-" + at_least(*x.args[0], P::primary) : at_least(x, P::primary);
-      return at_least(*e.args[0], P::postfix) + "^" + exp;
+      // (a^2)^3: the grammar refuses a^2^3
+      const syntax::Expr& base = *e.args[0];
+      return at_least(base, base.kind == K::power ? P::primary : P::postfix) + "^" + exp;
     }
     case K::transpose: return at_least(*e.args[0], P::postfix) + "^T";
     case K::vector: return "[" + list(e.args) + "]";

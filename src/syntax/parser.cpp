@@ -767,12 +767,15 @@ class Parser {
     return e;
   }
 
+  // postfix := primary { "[" index "]" | "^T" | "^" exponent }, no power right after a power
   ExprPtr postfix() {
     ExprPtr e = primary();
+    bool after_power = false;
     while (true) {
       // x[1], M[2, 3]: an index needs its '[' right after what it indexes, as a call its '('
       if (at(Tok::lbracket) && peek().span.begin == last_.end) {
         e = bounded(index(e));
+        after_power = false;
         continue;
       }
       if (!at(Tok::caret)) break;
@@ -780,8 +783,15 @@ class Parser {
       if (at_word("T")) {
         next();
         e = bounded(Expr::make(K::transpose, from(e->span), {e}));
+        after_power = false;
         continue;
       }
+      // a^b^c is (a^b)^c to some readers and a^(b^c) to most (2^3^2: 64 or 512): refused
+      if (after_power)
+        fail(Code::unexpected_token, last_,
+             "a power of a power: a^b^c could be (a^b)^c or a^(b^c), which differ",
+             {"write the parentheses: (a^b)^c or a^(b^c)"});
+      after_power = true;
       ExprPtr exponent;
       if (at(Tok::minus)) {
         const Span b = next().span;

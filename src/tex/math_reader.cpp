@@ -416,10 +416,13 @@ class Reader {
       return {"(-" + wrap(f) + ")", true, f.shape};
     }
     Piece p = primary();
-    while (at("^")) {
+    if (at("^")) {
       const MathToken& hat = take();
       p = superscript(p, hat, argument("'^'"));
     }
+    // TeX stops on a second superscript ("Double superscript"); reading 2^3^2 as (2^3)^2 would
+    // check 64 where a reader may mean 2^(3^2) = 512
+    if (at("^")) fail(peek(), "a second superscript", {"group it: {2^3}^2, or 2^{3^2}"});
     if (at("'"))
       fail(peek(), "primes are not understood: give the primed symbol a name and a notation");
     if (at("_")) fail(peek(), "a subscript here is not understood (only names take subscripts)");

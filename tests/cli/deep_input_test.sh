@@ -32,12 +32,14 @@ check parens201 65 "parens201.deriv:3:203: $too_deep" "real a" "$(repeat '(' 201
 check parens10000 65 "$too_deep" "real a" "$(repeat '(' 10000)a$(repeat ')' 10000)" a
 # chains of postfix operators: 10,000 refused; 2,999 (the longest allowed) checked, not crashed
 check transpose10000 65 "transpose10000.deriv:3:3: $too_long" "real a" "[[1,2,3],[4,5,6],[7,8,9]]$(repeat '^T' 10000)" "[[1,2,3],[4,5,6],[7,8,9]]"
-check power10000 65 "power10000.deriv:3:3: $too_long" "real a" "a$(repeat '^1' 10000)" a
-check power9200 65 "$too_long" "real x" "x$(repeat '^1' 9200)" x
+# (a power of a power, a^2^3, is refused: powers chain between transposes, A^T^1^T^1...)
+check power10000 65 "power10000.deriv:3:3: $too_long" "real a" "a$(repeat '^T^1' 5000)" a
+check power9200 65 "$too_long" "real x" "x$(repeat '^T^1' 4600)" x
 check signs10000 65 "$too_long" "real a" "$(repeat '-' 10000)a" a
 check transpose2998 0 "✓ claim c" "real a
 let A = [[a,2,3],[4,5,6],[7,8,9]]" "A$(repeat '^T' 2998)" A
-check power2999 0 "✓ claim c" "real a" "a$(repeat '^1' 2999)" a
+check power2999 0 "✓ claim c" "real a
+let A = [[a,2,3],[4,5,6],[7,8,9]]" "A$(repeat '^T^1' 1499)^T" A
 check signs2998 0 "✓ claim c" "real a" "$(repeat '-' 2998)a" a
 
 [ "$fails" = 0 ] || { echo "$fails failures" >&2; exit 1; }

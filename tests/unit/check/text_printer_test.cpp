@@ -11,8 +11,7 @@ namespace {
 // whether `a` and `b` are the same value, after the declarations (one program: one set of
 // symbols)
 bool same_value(const std::string& decls, const std::string& a, const std::string& b) {
-  const auto fr =
-      dc::test::run(decls + "\nemit a \"a\" = " + a + "\nemit b \"b\" = " + b + "\n");
+  const auto fr = dc::test::run(decls + "\nemit a \"a\" = " + a + "\nemit b \"b\" = " + b + "\n");
   REQUIRE_FALSE(fr.bad_input);
   REQUIRE(fr.emits.size() == 2);
   return GiNaC::normal(fr.emits[0].value.s() - fr.emits[1].value.s()).is_zero();
@@ -26,8 +25,7 @@ std::string printed(const std::string& decls, const std::string& expr) {
 
 }  // namespace
 
-TEST_CASE("console text: a value printed and read back is the same value",
-          "[check][format]") {
+TEST_CASE("console text: a value printed and read back is the same value", "[check][format]") {
   const std::string decls = "real x, y, t";
   for (const std::string expr :
        {"x/(y*t)", "(x + 1)/(2*y)", "-x/(y*t)", "x/(y^2*t)", "1/(x*y) + 1", "sqrt(x)/(y*t)",

@@ -120,6 +120,7 @@ TEST_CASE("printer: print, parse, print is a fixed point with minimal parenthese
                               "a*(-b)",
                               "a^2",
                               "(-a)^2",
+                              "(a^2)^3",
                               "-a^2",
                               "x^T",
                               "(x*y^T)^T",

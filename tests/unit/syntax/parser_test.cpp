@@ -180,8 +180,9 @@ TEST_CASE("chains of postfix operators and signs count toward the height limit",
     return s;
   };
   std::string signs(10000, '-');
+  // a power of a power is refused (a^b^c), so powers chain between transposes: a^T^1^T^1...
   for (const std::string& lhs :
-       {chain("^T", 10000), chain("^1", 10000), signs + "a", chain("^-1", 10000)}) {
+       {chain("^T", 10000), chain("^T^1", 5000), signs + "a", chain("^T^-1", 5000)}) {
     INFO(lhs.substr(0, 12) << "...");
     auto p = parse_claim(lhs);
     REQUIRE(p->sink.error_count() == 1);
@@ -192,8 +193,25 @@ TEST_CASE("chains of postfix operators and signs count toward the height limit",
   }
   // up to the limit they parse
   CHECK_FALSE(parse_claim(chain("^T", 2999))->sink.has_errors());
-  CHECK_FALSE(parse_claim(chain("^1", 2999))->sink.has_errors());
+  CHECK_FALSE(parse_claim(chain("^T^1", 1499) + "^T")->sink.has_errors());
   CHECK_FALSE(parse_claim(std::string(2999, '-') + "a")->sink.has_errors());
+}
+
+TEST_CASE("a power of a power is refused at its second '^': 2^3^2 is 64 or 512", "[parser]") {
+  for (const std::string lhs : {"2^3^2", "a^2^3", "a^-1^2", "a^(2)^3", "|a|^2^2"}) {
+    INFO(lhs);
+    auto p = parse_claim(lhs);
+    REQUIRE(p->sink.error_count() == 1);
+    const auto& d = p->sink.all()[0];
+    CHECK(d.message == "a power of a power: a^b^c could be (a^b)^c or a^(b^c), which differ");
+    CHECK(p->src.text().substr(d.span.begin, 1) == "^");
+    CHECK(p->src.location(d.span.begin).column == 3 + lhs.rfind('^'));
+  }
+  // bracketed, or with a transpose or an index between, there is one reading
+  for (const std::string lhs : {"(2^3)^2", "2^(3^2)", "a^T^2", "a^2^T", "(a^2)^T^3", "x[1]^2"}) {
+    INFO(lhs);
+    CHECK_FALSE(parse_claim(lhs)->sink.has_errors());
+  }
 }
 
 TEST_CASE("arbitrary bytes never crash the front end", "[parser][fuzz]") {
