@@ -74,6 +74,7 @@ bool one_factor(const std::string& s) {
 }  // namespace
 
 std::string TextPrinter::print_atom(const GiNaC::ex& e) const {
+  if (e.is_equal(GiNaC::Pi)) return "pi";  // the file language's name, not GiNaC's "Pi"
   if (is_a<GiNaC::symbol>(e) || is_a<GiNaC::numeric>(e) || is_a<GiNaC::constant>(e))
     return to_text(e);
   if (is_a<GiNaC::power>(e)) {
@@ -212,11 +213,11 @@ std::vector<Assignment> describe_point(const ExactPoint& p, const sema::Program&
   std::vector<Assignment> out;
   std::map<std::string, std::vector<std::pair<std::string, std::string>>> groups;
   std::vector<std::string> order;
-  // a sum such as Pi - acos(38/51) in the TextPrinter's reproducible order of terms (GiNaC's
-  // changes from run to run); numbers, roots and products GiNaC prints the same every time
+  // a coordinate as every value is printed (pi - acos(38/51), 3*pi/11: the TextPrinter's
+  // reproducible order of terms, and the file language's pi); numbers as GiNaC prints them
   const TextPrinter printer(program);
   auto value_text = [&](const GiNaC::ex& v) {
-    return is_a<GiNaC::add>(v) ? printer.print(v) : to_text(v);
+    return is_a<GiNaC::numeric>(v) ? to_text(v) : printer.print(v);
   };
   for (const auto& info : program.symbols) {
     auto it = p.find(info.symbol);

@@ -8,13 +8,12 @@
 
 namespace {
 
-// whether `a` and `b` are the same value, after the declarations (one program: one set of
-// symbols)
+// whether the checker proves `a = b` after the declarations (GiNaC's normal() alone does not
+// see that x/(y*sqrt(x/y)) is sqrt(x/y))
 bool same_value(const std::string& decls, const std::string& a, const std::string& b) {
-  const auto fr = dc::test::run(decls + "\nemit a \"a\" = " + a + "\nemit b \"b\" = " + b + "\n");
+  const auto fr = dc::test::run(decls + "\nclaim c:\n  " + a + " = " + b + "\nend\n");
   REQUIRE_FALSE(fr.bad_input);
-  REQUIRE(fr.emits.size() == 2);
-  return GiNaC::normal(fr.emits[0].value.s() - fr.emits[1].value.s()).is_zero();
+  return dc::test::first_step(fr).verdict() == dc::check::Verdict::proved;
 }
 
 std::string printed(const std::string& decls, const std::string& expr) {
@@ -30,7 +29,8 @@ TEST_CASE("console text: a value printed and read back is the same value", "[che
   for (const std::string expr :
        {"x/(y*t)", "(x + 1)/(2*y)", "-x/(y*t)", "x/(y^2*t)", "1/(x*y) + 1", "sqrt(x)/(y*t)",
         "x*y/(t*(x + 1))", "(x - y)/(x*y*t)", "x/(2*y)", "2/(3*x)", "-(x + y)/(t*x)",
-        "sqrt(x*y)/(t + 1)", "x^2/y^3", "(x + sqrt(y))/(x*sqrt(t))"}) {
+        "sqrt(x*y)/(t + 1)", "x^2/y^3", "(x + sqrt(y))/(x*sqrt(t))", "pi/2 + x", "3*pi/(11*x)",
+        "cos(x/(2*y))", "sqrt(x/(y*t))"}) {
     const std::string text = printed(decls, expr);
     INFO(expr << " printed as " << text);
     CHECK(same_value(decls, expr, text));
@@ -41,4 +41,5 @@ TEST_CASE("console text: a product in a denominator is bracketed", "[check][form
   CHECK(printed("real x, y, t", "x/(y*t)") == "x/(y*t)");
   CHECK(printed("real x, y", "x/(2*y)") == "x/(2*y)");
   CHECK(printed("real x, y", "x/y^2") == "x/y^2");
+  CHECK(printed("real x", "3*pi/11 + 0*x") == "3*pi/11");  // the file language's pi
 }

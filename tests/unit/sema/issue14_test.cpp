@@ -129,14 +129,20 @@ TEST_CASE("acos: cos(acos(c)) = c on [-1, 1], acos(cos(t)) = t is refuted outsid
   REQUIRE(s.counterexample);
   CHECK(s.counterexample->exact);
   REQUIRE(s.counterexample->point.size() == 1);
-  std::string text = s.counterexample->point[0].value;  // "4/3*Pi", "-1/3*Pi", "7/2", "-3"
-  double factor = 1;
-  if (const auto pi = text.find("*Pi"); pi != std::string::npos)
-    text.erase(pi), factor = 3.141592653589793;
-  const auto slash = text.find('/');
-  const double t = factor * (slash == std::string::npos ? std::stod(text)
-                                                        : std::stod(text.substr(0, slash)) /
-                                                              std::stod(text.substr(slash + 1)));
+  // a product and quotient of numbers and pi: "4*pi/3", "-pi/3", "7/2", "-3"
+  std::string text = s.counterexample->point[0].value;
+  double t = 1;
+  if (text[0] == '-') t = -1, text.erase(0, 1);
+  char op = '*';
+  for (std::size_t i = 0;;) {
+    const std::size_t j = text.find_first_of("*/", i);
+    const std::string factor = text.substr(i, j == std::string::npos ? j : j - i);
+    const double x = factor == "pi" ? 3.141592653589793 : std::stod(factor);
+    t = op == '*' ? t * x : t / x;
+    if (j == std::string::npos) break;
+    op = text[j], i = j + 1;
+  }
+  INFO(s.counterexample->point[0].value);
   CHECK((t < 0 || t > 3.1416));
 }
 
