@@ -15,7 +15,7 @@
 #include "diag/codes.h"
 #include "diag/render.h"
 #include "expand/block_expander.h"
-#include "expand/print.h"
+#include "syntax/print.h"
 #include "sema/elaborate.h"
 #include "syntax/parser.h"
 
@@ -336,7 +336,7 @@ void collect_diagnostics(FileResult& fr, const diag::Sink& sink, const diag::Sou
 
 std::string step_text(const diag::SourceFile& src, const sema::CheckedBlock& cb,
                       const syntax::Step& step) {
-  if (cb.generated) return expand::print_expr(*step.expr);
+  if (cb.generated) return syntax::print_expr(*step.expr);
   return one_line(src.slice(step.expr->span));
 }
 

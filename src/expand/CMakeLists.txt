@@ -2,7 +2,7 @@
 # The rewriting sits below check: check_source hands it `expand` blocks through sema's
 # Expander interface (sema/expansion.h).
 add_library(derivcheck_expand build.cpp polynomial.cpp vector_algebra.cpp matrix_form.cpp rules.cpp product_rule.cpp
-                              print.cpp expand.cpp block_expander.cpp)
+                              expand.cpp block_expander.cpp)
 add_library(derivcheck::expand ALIAS derivcheck_expand)
 target_link_libraries(derivcheck_expand PUBLIC derivcheck::sema)
 derivcheck_target_settings(derivcheck_expand)

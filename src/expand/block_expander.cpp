@@ -1,7 +1,7 @@
 #include "expand/block_expander.h"
 
 #include "expand/expand.h"
-#include "expand/print.h"
+#include "syntax/print.h"
 #include "sema/type_name.h"
 
 namespace dc::expand {

@@ -4,7 +4,7 @@
 
 #include "diag/render.h"
 #include "expand/matrix_form.h"
-#include "expand/print.h"
+#include "syntax/print.h"
 #include "expand/product_rule.h"
 #include "expand/rules.h"
 #include "expand/vector_algebra.h"

@@ -4,7 +4,7 @@
 #include <map>
 
 #include "expand/error.h"
-#include "expand/print.h"
+#include "syntax/print.h"
 
 namespace dc::expand {
 

@@ -1,7 +1,7 @@
 #include "expand/product_rule.h"
 
 #include "expand/error.h"
-#include "expand/print.h"
+#include "syntax/print.h"
 
 namespace dc::expand {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "expand/error.h"
-#include "expand/print.h"
+#include "syntax/print.h"
 #include "sema/elaborate.h"
 
 namespace dc::expand {

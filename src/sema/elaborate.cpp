@@ -12,6 +12,7 @@
 #include "sema/raw_tex.h"
 #include "sema/type_name.h"
 #include "syntax/parser.h"
+#include "syntax/print.h"
 
 namespace dc::sema {
 
@@ -456,20 +457,28 @@ class Elaborator {
     return out;
   }
 
-  // The claim's equations as written, with each replaced name written over by its replacement
-  // (in parentheses unless it is a name): the instance a message shows.
+  // The claim's equations with each replaced name replaced by its expression, printed with the
+  // parentheses the grammar needs (syntax/print.h): the instance a message shows.
   std::vector<std::string> expected_equations(const syntax::Instance& inst,
                                               const CheckedBlock& claim) const {
-    std::map<std::string, std::string> by;
-    for (const auto& r : inst.replacements) {
-      const std::string text = one_line(src_.slice(r.expr->span));
-      by[r.symbol.text] = r.expr->kind == K::name ? text : "(" + text + ")";
-    }
+    std::map<std::string, syntax::ExprPtr> by;
+    for (const auto& r : inst.replacements) by[r.symbol.text] = r.expr;
     std::vector<std::string> out;
     for (const auto& st : claim.steps)
-      out.push_back(rename(one_line(src_.slice(st.from->expr->span)), by) + " = " +
-                    rename(one_line(src_.slice(st.to->expr->span)), by));
+      out.push_back(syntax::print_expr(*substituted(st.from->expr, by)) + " = " +
+                    syntax::print_expr(*substituted(st.to->expr, by)));
     return out;
+  }
+
+  // e with every name that `by` maps replaced by its expression (a new tree; e is the claim's)
+  static syntax::ExprPtr substituted(const syntax::ExprPtr& e,
+                                     const std::map<std::string, syntax::ExprPtr>& by) {
+    if (e->kind == K::name)
+      if (const auto it = by.find(e->text); it != by.end()) return it->second;
+    if (e->args.empty()) return e;
+    std::vector<syntax::ExprPtr> args;
+    for (const auto& a : e->args) args.push_back(substituted(a, by));
+    return syntax::Expr::make(e->kind, e->span, std::move(args), e->text);
   }
 
   // the source text on one line, without the author's \\ line breaks
@@ -481,27 +490,6 @@ class Elaborator {
       out += space ? ' ' : c;
     }
     while (!out.empty() && out.back() == ' ') out.pop_back();
-    return out;
-  }
-
-  // every whole identifier of `text` that `by` maps, replaced
-  static std::string rename(const std::string& text, const std::map<std::string, std::string>& by) {
-    std::string out;
-    auto ident = [](char c, bool first) {
-      return std::isalpha(static_cast<unsigned char>(c)) || c == '_' ||
-             (!first && std::isdigit(static_cast<unsigned char>(c)));
-    };
-    for (std::size_t i = 0; i < text.size();) {
-      if (!ident(text[i], true) || (i > 0 && ident(text[i - 1], false))) {
-        out += text[i++];
-        continue;
-      }
-      std::size_t j = i;
-      while (j < text.size() && ident(text[j], false)) ++j;
-      const auto it = by.find(text.substr(i, j - i));
-      out += it == by.end() ? text.substr(i, j - i) : it->second;
-      i = j;
-    }
     return out;
   }
 

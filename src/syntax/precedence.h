@@ -1,7 +1,7 @@
 #pragma once
 // How tightly printed operators bind, loosest first: the levels of the grammar (docs/language.md:
 // expression -> term -> unary -> postfix -> primary). One table for every printer of expressions:
-// the file language's, of a syntax tree (expand/print.cpp) and of a typed term
+// the file language's, of a syntax tree (syntax/print.cpp) and of a typed term
 // (check/term_text.cpp), and LaTeX's (report/latex/tex_expr.cpp). Each back end says only where
 // its forms sit: LaTeX's `\cdot` and `\times` (dot and cross) are the `infix` level, which the
 // file language, where they are calls, never prints, and its `\frac` is postfix, because the

@@ -62,6 +62,22 @@ TEST_CASE(
   CHECK(r.bad_input);
 }
 
+TEST_CASE("the instance a message shows has the parentheses it needs, and no others",
+          "[check][instance]") {
+  // h := q2*q3 inside g*h needs them; numbers and names do not
+  const auto r =
+      test::run(kCompose +
+                "derivation d:\n    R(q1*q2*q3)\n  = R(q1*q2)*R(q3) by compose[g := q1, h := "
+                "q2*q3]\nend\n"
+                "real t, x, y\nclaim sq:\n  (x - y)^2 = x^2 - 2*x*y + y^2\nend\n"
+                "derivation e:\n    (t - 1)^2\n  = t^2 - 2*t + 1 by sq[x := t, y := 1]\nend\n"
+                "derivation f:\n    (t - (x + 1))^2\n  = t^2 by sq[x := t, y := x + 1]\nend\n");
+  CHECK(step(r, 1, 0).instance_error.find("R(q1*(q2*q3)) = R(q1)*R(q2*q3)") != std::string::npos);
+  CHECK(step(r, 3, 0).instance_error.find("(t - 1)^2 = t^2 - 2*t*1 + 1^2") != std::string::npos);
+  const std::string f = step(r, 4, 0).hints.empty() ? "" : step(r, 4, 0).hints[0];
+  CHECK(f.find("(t - (x + 1))^2 = t^2 - 2*t*(x + 1) + (x + 1)^2") != std::string::npos);
+}
+
 TEST_CASE("a false step citing an instance is refuted with a counterexample", "[check][instance]") {
   const auto r = test::run(kCompose +
                            "derivation d:\n  expect refuted\n    R(q1*q2)\n  = R(q2)*R(q1) by "

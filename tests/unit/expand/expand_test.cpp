@@ -9,7 +9,7 @@
 
 #include "check/check_file.h"
 #include "expand/command.h"
-#include "expand/print.h"
+#include "syntax/print.h"
 #include "support/golden.h"
 
 namespace {
@@ -98,7 +98,7 @@ void rule(const std::string& input, const std::string& expected, const std::stri
 }
 
 std::string reprint(const std::string& text) {
-  return dc::expand::print_expr(*dc::expand::parse_expression(text));
+  return dc::syntax::print_expr(*dc::expand::parse_expression(text));
 }
 
 dc::expand::Outcome expand(const std::string& file, const std::string& expr,

@@ -6,8 +6,8 @@
 
 #include "syntax/ast.h"
 
-namespace dc::expand {
+namespace dc::syntax {
 
 std::string print_expr(const syntax::Expr& e);
 
-}  // namespace dc::expand
+}  // namespace dc::syntax

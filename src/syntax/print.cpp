@@ -1,14 +1,14 @@
-#include "expand/print.h"
+#include "syntax/print.h"
 
 #include "syntax/precedence.h"
 
-namespace dc::expand {
+namespace dc::syntax {
 
 namespace {
 
-using K = syntax::Expr::Kind;
+using K = Expr::Kind;
 
-using P = syntax::Precedence;
+using P = Precedence;
 
 // e's text, in parentheses if it binds looser than p (syntax/precedence.h)
 std::string at_least(const syntax::Expr& e, P p) {
@@ -59,4 +59,4 @@ std::string print_expr(const syntax::Expr& e) {
   return {};
 }
 
-}  // namespace dc::expand
+}  // namespace dc::syntax
