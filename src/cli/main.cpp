@@ -12,6 +12,7 @@
 #include "cli/exit_codes.h"
 #include "cli/inputs.h"
 #include "cli/large_stack.h"
+#include "cli/number_checks.h"
 #include "cli/report_request.h"
 #include "cli/spot_command.h"
 #include "diag/codes.h"
@@ -188,7 +189,7 @@ int run_tex(const std::vector<std::string>& paths, const dc::check::CheckOptions
 void add_max_input_bytes(CLI::App& cmd, dc::check::CheckOptions& options) {
   cmd.add_option("--max-input-bytes", options.max_input_bytes,
                  "refuse input files larger than this (E501; default 4194304, 4 MiB)")
-      ->check(CLI::PositiveNumber);
+      ->check(dc::cli::kPositive);
 }
 
 // What is typeset and how it is laid out: the options `latex` shares with nothing else.
@@ -457,10 +458,10 @@ void add_budget_options(CLI::App* cmd, dc::check::CheckOptions& options, double&
   cmd->add_option(
          "--step-timeout", options.budget.seconds,
          "wall-clock budget of one step, in seconds (default 10); past it the step is 'limit'")
-      ->check(CLI::PositiveNumber);
+      ->check(dc::cli::kPositive);
   cmd->add_option("--step-memory", memory_mib,
                   "memory budget of one step, in MiB (default 2048); past it the step is 'limit'")
-      ->check(CLI::PositiveNumber);
+      ->check(dc::cli::kPositive);
   cmd->add_flag_function(
       "--in-process", [&options](std::int64_t) { options.budget.isolate = false; },
       "check every step in this process, without the budgets (for a debugger)");

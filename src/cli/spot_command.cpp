@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/number_checks.h"
 #include "check/check_file.h"
 #include "check/read_input.h"
 #include "cli/exit_codes.h"
@@ -318,15 +319,15 @@ CLI::App* add_spot_command(CLI::App& app, SpotArgs& args) {
                                       "Eigen twin at N random points where its assumptions hold");
   spot->add_option("file", args.file, "the .deriv file")->required();
   spot->add_option("--points", args.points, "admissible points per step (default 1000)")
-      ->check(CLI::PositiveNumber);
+      ->check(dc::cli::kPositive);
   spot->add_option("--seed", args.seed, "seed of the points (the same seed gives the same output)");
   spot->add_option("--block", args.blocks, "only this block (repeatable)");
   spot->add_option("--tolerance", args.tolerance,
                    "largest relative difference |a - b| / max(1, |a|, |b|) accepted (default 1e-9)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(dc::cli::kNonNegative);
   spot->add_option("--step-timeout", args.step_seconds,
                    "time budget of one step's points, in seconds (default 10)")
-      ->check(CLI::PositiveNumber);
+      ->check(dc::cli::kPositive);
   spot->add_option("--report", args.reports,
                    "also write a report: json=FILE, FILE - for standard output")
       ->type_name("json=FILE")
@@ -339,7 +340,7 @@ CLI::App* add_spot_command(CLI::App& app, SpotArgs& args) {
           ""));
   spot->add_option("--max-input-bytes", args.max_input_bytes,
                    "refuse input files larger than this (E501; default 4 MiB)")
-      ->check(CLI::PositiveNumber);
+      ->check(dc::cli::kPositive);
   spot->footer(
       "Prints per step the largest absolute and relative difference of the two sides and the "
       "worst\n"

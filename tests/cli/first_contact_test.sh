@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # What a new user runs into first: a .tex or .md file given to `check` (one E503 error, not a
-# wall of E001), a file that cannot be read (E501 says why), and `expand`, which does not repeat
-# the file's own warnings on every run unless --verbose.
+# wall of E001), a file that cannot be read (E501 says why), `expand`, which does not repeat
+# the file's own warnings on every run unless --verbose, and a bad option value.
 #   first_contact_test.sh DERIVCHECK SOURCE_DIR
 set -uo pipefail
 derivcheck=$(realpath "$1") src=$(realpath "$2")
@@ -45,5 +45,19 @@ grep -q 'W401' err.txt && fail "expand printed the file's warning without --verb
 grep -q '1 warning about the file itself not shown' err.txt || fail "expand does not say a warning was left out: $(cat err.txt)"
 "$derivcheck" "${args[@]}" --verbose >/dev/null 2>err.txt
 grep -q 'W401' err.txt || fail "expand --verbose does not print the file's warning: $(cat err.txt)"
+
+# a bad option value says what is wanted (CLI11's own check printed the range it tests, with the
+# largest double written out in 309 digits)
+printf 'real x\nclaim c:\n  x = x\nend\n' > ok.deriv
+for bad in "check ok.deriv --step-timeout 0" "check ok.deriv --step-memory -1" \
+           "check ok.deriv --max-input-bytes 0" "spot ok.deriv --points 0"; do
+  # shellcheck disable=SC2086
+  run $bad
+  expect_rc 2 "$bad"
+  expect_in "must be greater than 0, not" "$err" "$bad"
+  [ "${#err}" -lt 200 ] || fail "$bad: a long message: $err"
+done
+run spot ok.deriv --tolerance -1
+expect_in "--tolerance: must be 0 or more, not -1" "$err" "spot --tolerance -1"
 
 finish "first contact"
