@@ -4,6 +4,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "check/premise_products.h"
 #include "core/symbol_order.h"
 
 namespace dc::check {
@@ -108,6 +109,8 @@ std::optional<core::Infeasibility> find_infeasibility(const core::RealSystem& sy
     const auto vars = search_order(sys);
     Search search{vars, sys.facts(), budget, cheap};
     if (auto proof = search.run(sys.generators(), 0)) return core::prove_infeasible(sys, *proof);
+    // tried after the basis, so that it changes no certificate found without it
+    if (auto proof = premise_product_certificate(sys)) return core::prove_infeasible(sys, *proof);
   } catch (const std::invalid_argument&) {
     // not polynomial after translation (an atom the abstraction left alone): nothing to say
   }
