@@ -18,6 +18,7 @@ add_library(derivcheck_report
   latex/step_lines.cpp
   latex/beamer_document.cpp
   latex/tex_form.cpp
+  latex/tex_source_condition.cpp
   latex/latex_document.cpp)
 add_library(derivcheck::report ALIAS derivcheck_report)
 target_link_libraries(derivcheck_report PUBLIC derivcheck::check

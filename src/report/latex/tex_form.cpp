@@ -1,6 +1,7 @@
 #include "report/latex/tex_form.h"
 
 #include "report/latex/escape.h"
+#include "report/latex/tex_source_condition.h"
 #include "report/latex/tex_text.h"
 
 namespace dc::report::latex {
@@ -108,6 +109,7 @@ std::string elided_condition(const check::ShownCondition& c) {
 std::string tex_condition(const check::ShownCondition& c, const TexNames& names,
                           const TexPoly& poly) {
   if (c.text.size() > kConditionWidth) return "\\text{" + elided_condition(c) + "}";
+  if (auto det = tex_source_condition(c, names)) return *det;  // det(M) != 0, M as written
   std::string lhs;
   try {
     lhs = tex_form(*check::resolve_leaves(*c.lhs, names.program()), names, poly);
