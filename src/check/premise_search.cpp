@@ -1,5 +1,8 @@
 #include "check/premise_search.h"
 
+#include <algorithm>
+
+#include "core/fraction.h"
 #include "core/symbol_order.h"
 #include "search/factor.h"
 #include "search/sum_of_squares.h"
@@ -55,6 +58,61 @@ struct Searcher {
         lemmas.push_back({GiNaC::expand(t - u), std::make_shared<const ZeroProof>(*p)});
         break;
       }
+  }
+
+  // f(a) = f(u), a congruence (core/zero_proof.h), for a statement's atom acos(a), log(a) or
+  // exp(a) where a - u vanishes, u the plain argument of another such atom or 0, 1, -1:
+  // acos(q0/|q|) = acos(q0) and log(|q|) = 0 where |q| = 1 (by the sign lemma |q| = 1). One
+  // lemma per atom, after the sign lemmas, which it may use.
+  void derive_congruences() {
+    std::vector<std::pair<GiNaC::ex, GiNaC::ex>> atoms;  // (variable, atom), copied: translating
+                                                         // below may add variables
+    const auto& made = s.abstraction().variables();
+    for (std::size_t i = 0; i < std::min(s.built_variables(), made.size()); ++i)
+      if (is_a<GiNaC::function>(made[i].atom) && made[i].atom.nops() == 1 &&
+          name_of(made[i].atom) != "")
+        atoms.push_back({made[i].var, made[i].atom});
+    const bool limit_before = hit_limit;
+    for (const auto& [var, atom] : atoms) {
+      std::vector<GiNaC::ex> us;
+      for (const auto& [other, b] : atoms)
+        if (name_of(b) == name_of(atom) && !b.is_equal(atom) && plain(b.op(0)))
+          us.push_back(b.op(0));
+      for (int k : {0, 1, -1}) us.push_back(k);
+      for (const auto& u : us)
+        if (congruence(var, atom, u)) break;
+    }
+    hit_limit = limit_before;  // a candidate that ran out of budget says nothing about the step
+  }
+
+  static std::string name_of(const GiNaC::ex& atom) {
+    const std::string n = GiNaC::ex_to<GiNaC::function>(atom).get_name();
+    return n == "acos" || n == "log" || n == "exp" ? n : "";
+  }
+
+  // a polynomial with rational coefficients in the file's symbols (the core's test)
+  static bool plain(const GiNaC::ex& u) {
+    if (!u.info(GiNaC::info_flags::rational_polynomial)) return false;
+    std::vector<GiNaC::symbol> symbols;
+    core::add_symbols(u, symbols);
+    return std::none_of(symbols.begin(), symbols.end(),
+                        [](const GiNaC::symbol& x) { return x.get_name()[0] == '%'; });
+  }
+
+  bool congruence(const GiNaC::ex& var, const GiNaC::ex& atom, const GiNaC::ex& u) {
+    const GiNaC::ex d = GiNaC::expand(core::lowest_terms(s.translate(atom.op(0) - u)).first);
+    if (d.is_zero()) return false;
+    auto sub = ideal(d, !lemmas.empty());
+    if (!sub) return false;
+    const GiNaC::ex image = GiNaC::function(GiNaC::ex_to<GiNaC::function>(atom).get_serial(), u);
+    const auto [n, den] = core::lowest_terms(s.translate(image));
+    ZeroProof p;
+    p.kind = ZeroProof::Kind::congruence;
+    p.t = var;
+    p.u = u;
+    p.sub = std::make_shared<const ZeroProof>(*sub);
+    lemmas.push_back({GiNaC::expand(var * den - n), std::make_shared<const ZeroProof>(p)});
+    return true;
   }
 
   // a_i = 0 for every square of a premise sum_i c_i a_i^2 = 0 (the reals' positivity, checked
@@ -185,6 +243,7 @@ ProofSearch search_zero_proofs(const core::Setting& setting, const search::Budge
     for (const auto& t : setting.targets()) {
       if (!derived && !setting.nonnegative_variables().empty() && !GiNaC::expand(t).is_zero()) {
         searcher.derive_lemmas();
+        if (!setting.premises().empty()) searcher.derive_congruences();
         derived = true;
       }
       auto p = searcher.prove(t);

@@ -264,6 +264,11 @@ ex Abstraction::translate(const ex& e) {
   if (name == "acos") return arccos(e);
   if (name == "atan") return arctan(e);
   if (name == "exp") return variable_for(e, AbstractVariable::Kind::exponential, e.op(0));
+  if (name == "log") {  // its argument's atoms now, as acos's (below)
+    const ex v = variable_for(e, AbstractVariable::Kind::opaque, 0);
+    translate(e.op(0));
+    return v;
+  }
   if (is_a<GiNaC::constant>(e)) {
     // pi (and GiNaC's other constants, all positive): a variable known to be > 0
     const GiNaC::ex v = GiNaC::evalf(e);
@@ -284,6 +289,9 @@ ex Abstraction::arccos(const ex& e) {
   const ex pi = translate(GiNaC::Pi);
   const ex b = variable_for(GiNaC::Pi - e, AbstractVariable::Kind::arccos_bound, e.op(0));
   bounds_.push_back(b - pi + a);
+  // the atoms of the argument get their variables and relations now (|q| in acos(q0/|q|)), so
+  // that a congruence (zero_proof.h) can show the argument equal to another
+  translate(e.op(0));
   return a;
 }
 

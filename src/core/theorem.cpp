@@ -7,6 +7,7 @@
 #include "core/fraction.h"
 #include "core/nonzero_premise.h"
 #include "core/sum_of_squares.h"
+#include "core/symbol_order.h"
 
 namespace dc::core {
 
@@ -65,6 +66,43 @@ bool provably_nonnegative(const GiNaC::ex& u, const Setting& s, std::vector<int>
   return false;
 }
 
+// u is a polynomial with rational coefficients in the file's symbols (no variable of the
+// core's, whose names start with %): defined everywhere
+bool plain_polynomial(const GiNaC::ex& u) {
+  if (!u.info(GiNaC::info_flags::rational_polynomial)) return false;
+  std::vector<GiNaC::symbol> symbols;
+  add_symbols(u, symbols);
+  return std::none_of(symbols.begin(), symbols.end(),
+                      [](const GiNaC::symbol& x) { return x.get_name()[0] == '%'; });
+}
+
+// For a congruence proof: t - f(u) translated, with f(u) = n/d in lowest terms as t d - n, and
+// the numerator of a - u translated, where t is the variable of a statement's atom f(a), f a
+// function of one argument or a power with a numeric exponent, and u a plain polynomial or a
+// statement's atom. u is then defined where the statement is, and a - u has a's and u's
+// denominators, which do not vanish there: a = u where the numerator vanishes.
+std::optional<std::pair<GiNaC::ex, GiNaC::ex>> congruent(const ZeroProof& proof, const Setting& s) {
+  const auto& vars = s.abstraction().variables();
+  const std::size_t built = std::min(s.built_variables(), vars.size());
+  bool defined = plain_polynomial(proof.u);
+  for (std::size_t i = 0; i < built; ++i) defined = defined || vars[i].atom.is_equal(proof.u);
+  for (std::size_t i = 0; defined && i < built; ++i) {
+    if (!proof.t.is_equal(vars[i].var)) continue;
+    const GiNaC::ex f = vars[i].atom;  // a copy: translate() below may add variables
+    GiNaC::ex image;
+    if (is_a<GiNaC::function>(f) && f.nops() == 1)
+      image = GiNaC::function(GiNaC::ex_to<GiNaC::function>(f).get_serial(), proof.u);
+    else if (is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)))
+      image = GiNaC::pow(proof.u, f.op(1));
+    else
+      return std::nullopt;
+    const auto [n, d] = lowest_terms(s.translate(image));
+    const GiNaC::ex difference = lowest_terms(s.translate(f.op(0) - proof.u)).first;
+    return std::make_pair(GiNaC::expand(proof.t * d - n), GiNaC::expand(difference));
+  }
+  return std::nullopt;
+}
+
 // Checks that p vanishes on the premises' real solutions, per the proof. Records the
 // premises it relied on.
 bool verify_zero(const GiNaC::ex& p, const ZeroProof& proof, const Setting& s,
@@ -111,6 +149,12 @@ bool verify_zero(const GiNaC::ex& p, const ZeroProof& proof, const Setting& s,
     case ZeroProof::Kind::squares: {
       const auto sum = square_sum_for(p, proof);
       return sum && proof.sub && verify_zero(*sum, *proof.sub, s, used, depth + 1);
+    }
+    case ZeroProof::Kind::congruence: {
+      const auto c = proof.sub ? congruent(proof, s) : std::nullopt;
+      if (!c || (!GiNaC::expand(p - c->first).is_zero() && !GiNaC::expand(p + c->first).is_zero()))
+        return false;
+      return verify_zero(c->second, *proof.sub, s, used, depth + 1);
     }
   }
   return false;
@@ -180,6 +224,7 @@ Setting Setting::build(const Statement& statement, bool claim,
     s.generator_premise_.push_back(-1);
   }
   s.nonnegative_vars_ = s.abstraction_.nonnegative();
+  s.built_variables_ = s.abstraction_.variables().size();
   return s;
 }
 

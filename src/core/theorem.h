@@ -44,6 +44,9 @@ class Setting {
   const Statement& statement() const { return statement_; }
   /// Translates another expression built from the same atoms (e.g. a candidate condition).
   GiNaC::ex translate(const GiNaC::ex& e) const;
+  /// How many of the abstraction's variables the build made: the atoms of the statement, which
+  /// are defined wherever it is (translate() may add others).
+  std::size_t built_variables() const { return built_variables_; }
 
  private:
   Setting(Statement s, const std::vector<GiNaC::ex>& all)
@@ -54,6 +57,7 @@ class Setting {
   std::vector<int> generator_premise_, nonnegative_premise_;
   std::vector<GiNaC::symbol> nonnegative_vars_;
   std::vector<Premise> premises_;
+  std::size_t built_variables_ = 0;
   friend Setting make_setting(const Statement&, const std::vector<std::size_t>&);
   friend Setting make_premise_setting(const Statement&, const std::vector<GiNaC::ex>&);
   static Setting build(const Statement& s, bool claim, const std::vector<std::size_t>& premises,

@@ -9,6 +9,10 @@
 //           (then (t - u)(t + u) = 0 with t + u >= 0, and t + u = 0 forces t = u = 0)
 //   squares p = +-a_k, and sum_i c_i a_i^2 vanishes with every c_i > 0 (over the reals each
 //           a_i does then: core/sum_of_squares.h)
+//   congruence  p = +-(t - f(u)), t the variable of an atom f(a) (a function of one argument,
+//           or a power with a numeric exponent), u a rational number or another atom's
+//           argument, and the numerator of a - u (translated) vanishes: then a = u, so
+//           f(a) = f(u) (acos(q0/|q|) = acos(q0) where |q| = 1; GiNaC evaluates f(u): log(1) = 0)
 #include <ginac/ginac.h>
 
 #include <memory>
@@ -17,17 +21,18 @@
 namespace dc::core {
 
 struct ZeroProof {
-  enum class Kind { ideal, factor, sign, squares } kind = Kind::ideal;
+  enum class Kind { ideal, factor, sign, squares, congruence } kind = Kind::ideal;
   std::vector<GiNaC::ex> cofactors;  // ideal: one per generator (hypotheses first, then relations),
                                      // then one per lemma
   // ideal: l_j and its proof
   std::vector<std::pair<GiNaC::ex, std::shared_ptr<const ZeroProof>>> lemmas;
   GiNaC::ex cofactor, factor;                            // factor: h and f
-  GiNaC::ex t, u;                                        // sign
+  GiNaC::ex t, u;                                        // sign; congruence (u: the new argument)
   std::vector<std::pair<GiNaC::ex, GiNaC::ex>> squares;  // squares: (c_i, a_i)
   std::size_t which = 0;                                 // squares: k
   std::shared_ptr<const ZeroProof> sub;  // factor: proof for f; sign: proof for t^2 - u^2;
-                                         // squares: proof for sum_i c_i a_i^2
+                                         // squares: proof for sum_i c_i a_i^2;
+                                         // congruence: proof for the numerator of a - u
 };
 
 }  // namespace dc::core
