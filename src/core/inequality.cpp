@@ -92,6 +92,24 @@ std::optional<GiNaC::ex> polynomial_side(const Setting& s, const Value& side) {
   return e;
 }
 
+// v >= |u| (> |u| when strict), so v >= u: v >= 0, and v^2 - u^2 = w (v' - u') + C with C >= 0
+// by the certificate and, when there is an inner part, v' >= u' by squaring again (w >= 0)
+bool squared(const Setting& s, const GiNaC::ex& u, const GiNaC::ex& v, const SquaredSides& c,
+             bool strict, std::vector<int>& used, int depth = 0) {
+  if (depth > 4) return false;
+  if (!termwise_nonnegative(s, v, used) && !certifies(s, v, c.larger, false, used)) return false;
+  GiNaC::ex d = GiNaC::expand(v * v - u * u);
+  if (const auto& in = c.inner) {
+    const GiNaC::ex iu = GiNaC::expand(in->u), iv = GiNaC::expand(in->v);
+    if (!nonnegative_rational(in->weight) || !iu.info(GiNaC::info_flags::rational_polynomial) ||
+        !iv.info(GiNaC::info_flags::rational_polynomial) ||
+        !squared(s, iu, iv, in->sides, false, used, depth + 1))
+      return false;
+    d = GiNaC::expand(d - in->weight * (iv - iu));
+  }
+  return certifies(s, d, c.squares, strict, used);
+}
+
 // the names of the premises used, once each, in the order of the premises
 std::vector<std::string> names_of(const Setting& s, std::vector<int> used) {
   std::sort(used.begin(), used.end());
@@ -125,10 +143,7 @@ std::optional<Theorem> prove_squared_order(const Setting& s, const SquaredSides&
   const auto v = polynomial_side(s, up ? s.statement().rhs() : s.statement().lhs());
   if (!u || !v) return std::nullopt;
   std::vector<int> used;
-  if (!termwise_nonnegative(s, *v, used) && !certifies(s, *v, c.larger, false, used))
-    return std::nullopt;
-  if (!certifies(s, GiNaC::expand(*v * *v - *u * *u), c.squares, strict(r), used))
-    return std::nullopt;
+  if (!squared(s, *u, *v, c, strict(r), used)) return std::nullopt;
   Theorem t(s.statement());
   t.nonzero_ = nonzero_conditions(s.statement().domain());
   t.nonnegative_ = s.statement().domain().nonnegative;

@@ -12,6 +12,7 @@
 // term w_k b_k^2 f_k is >= 0 and every g_i is 0, so n d >= 0, and e = n d / d^2 >= 0 where
 // d != 0 (a condition of the Theorem). For a strict relation one term must be > 0 everywhere:
 // w_k > 0 and b_k a nonzero constant, with f_k = 1 or a strict premise (e > 0).
+#include <memory>
 #include <optional>
 
 #include "core/theorem.h"
@@ -39,8 +40,19 @@ std::optional<Theorem> prove_order(const Setting& setting, const OrderCertificat
 /// to a polynomial; v >= 0 by its certificate, or term by term (a positive rational times
 /// variables >= 0 by definition, premises x >= 0 of one symbol x, even powers: |a| |b|,
 /// sqrt(a) sqrt(b), (x + y)/2 where x, y >= 0).
+///
+/// Squaring again (the triangle inequality): with `inner`, `squares` certifies
+/// v^2 - u^2 - w (v' - u') >= 0 instead, w >= 0 rational, and v' >= u' by squaring, as `inner`
+/// shows for the polynomials u', v' (|a + b|^2 <= (|a| + |b|)^2 needs |a| |b| >= dot(a, b)).
 struct SquaredSides {
   OrderCertificate larger, squares;
+  struct Inner;
+  std::shared_ptr<const Inner> inner;
+};
+
+struct SquaredSides::Inner {
+  GiNaC::ex u, v, weight;
+  SquaredSides sides;
 };
 
 /// The Theorem lhs REL rhs by squaring, when the three parts check; nullopt otherwise (and for
