@@ -62,8 +62,9 @@ struct Searcher {
 
   // f(a) = f(u), a congruence (core/zero_proof.h), for a statement's atom acos(a), log(a) or
   // exp(a) where a - u vanishes, u the plain argument of another such atom or 0, 1, -1:
-  // acos(q0/|q|) = acos(q0) and log(|q|) = 0 where |q| = 1 (by the sign lemma |q| = 1). One
-  // lemma per atom, after the sign lemmas, which it may use.
+  // acos(q0/|q|) = acos(q0) and log(|q|) = 0 where |q| = 1 (by the sign lemma |q| = 1); and for
+  // cos(a), sin(a) with u an acos atom (exp(log(q)): cos(|V|) = cos(acos(q0/|q|)), |V| the
+  // angle of log(q)). One lemma per atom, after the sign lemmas, which it may use.
   void derive_congruences() {
     std::vector<std::pair<GiNaC::ex, GiNaC::ex>> atoms;  // (variable, atom), copied: translating
                                                          // below may add variables
@@ -75,10 +76,14 @@ struct Searcher {
     const bool limit_before = hit_limit;
     for (const auto& [var, atom] : atoms) {
       std::vector<GiNaC::ex> us;
-      for (const auto& [other, b] : atoms)
-        if (name_of(b) == name_of(atom) && !b.is_equal(atom) && plain(b.op(0)))
+      const bool trig = name_of(atom) == "cos" || name_of(atom) == "sin";
+      for (const auto& [other, b] : atoms) {
+        if (trig && name_of(b) == "acos") us.push_back(b);  // cos(|V|) = cos(acos(x))
+        if (!trig && name_of(b) == name_of(atom) && !b.is_equal(atom) && plain(b.op(0)))
           us.push_back(b.op(0));
-      for (int k : {0, 1, -1}) us.push_back(k);
+      }
+      if (!trig)
+        for (int k : {0, 1, -1}) us.push_back(k);
       for (const auto& u : us)
         if (congruence(var, atom, u)) break;
     }
@@ -87,7 +92,7 @@ struct Searcher {
 
   static std::string name_of(const GiNaC::ex& atom) {
     const std::string n = GiNaC::ex_to<GiNaC::function>(atom).get_name();
-    return n == "acos" || n == "log" || n == "exp" ? n : "";
+    return n == "acos" || n == "log" || n == "exp" || n == "cos" || n == "sin" ? n : "";
   }
 
   // a polynomial with rational coefficients in the file's symbols (the core's test)

@@ -289,9 +289,11 @@ ex Abstraction::arccos(const ex& e) {
   const ex pi = translate(GiNaC::Pi);
   const ex b = variable_for(GiNaC::Pi - e, AbstractVariable::Kind::arccos_bound, e.op(0));
   bounds_.push_back(b - pi + a);
-  // the atoms of the argument get their variables and relations now (|q| in acos(q0/|q|)), so
-  // that a congruence (zero_proof.h) can show the argument equal to another
+  // the atoms of the argument get their variables and relations now (|q| in acos(q0/|q|)), and
+  // so do cos and sin of the angle (known values x and sqrt(1 - x^2)), so that a congruence
+  // (zero_proof.h) can show the argument equal to another, or an angle equal to this one
   translate(e.op(0));
+  cos_sin_of_base(e);
   return a;
 }
 

@@ -245,7 +245,13 @@ Theorem Theorem::proved_in(const Setting& setting, std::vector<int> used) {
   // the numerators were cleared of these denominators: back in terms of the original atoms
   GiNaC::exmap back;
   for (const auto& v : setting.abstraction().variables()) back[v.var] = v.atom;
-  for (const auto& d : setting.denominators()) cleared.require_nonzero(d.subs(back));
+  for (const auto& d : setting.denominators()) {
+    // atoms may hold variables (sqrt(%a4^2) for |V| = sqrt(acos(x)^2)): until none is left
+    GiNaC::ex e = d, next = d.subs(back);
+    for (std::size_t k = 0; k < back.size() && !next.is_equal(e); ++k)
+      e = next, next = e.subs(back);
+    cleared.require_nonzero(next);
+  }
   Theorem t(setting.statement());
   t.nonzero_ = nonzero_conditions(cleared);
   t.nonnegative_ = domain.nonnegative;
