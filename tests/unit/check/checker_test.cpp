@@ -65,10 +65,11 @@ TEST_CASE("norms at Pythagorean points refute exactly", "[check]") {
 }
 
 TEST_CASE("what is neither proved nor refuted is unknown, and unknown is not a pass", "[check]") {
-  // true (the triangle inequality), but squaring both sides leaves |a| |b| >= dot(a, b), which
-  // needs a second squaring; x^2 + y^2 = 0 => x = 0 and sqrt(x y) <= (x + y)/2, the examples
-  // before, are proved now
-  const auto r = run("vector a, b\nclaim c:\n  norm(a + b) <= norm(a) + norm(b)\nend\n");
+  // true for t in [0, pi], but there is no rule for acos of cos; the triangle inequality,
+  // x^2 + y^2 = 0 => x = 0 and sqrt(x y) <= (x + y)/2, the examples before, are proved now
+  const auto r =
+      run("real t\nclaim c:\n  assume lo: 0 <= t\n  assume hi: t <= pi\n  acos(cos(t)) = t by lo, "
+          "hi\nend\n");
   CHECK(first_step(r).verdict() == Verdict::unknown);
   CHECK_FALSE(r.blocks[0].met);
 }
