@@ -98,8 +98,38 @@ std::vector<ex> coefficients(const ex& poly, const GiNaC::lst& unknowns) {
   return out;
 }
 
-// lambda >= 0 with -X = sum lambda_m m(e): a single product first, then all of them together
-// (free unknowns set to 0); the weights, one per product, or nullopt.
+// lambda >= 0 with -X = sum lambda_m m(e) over the products `use` (indices into ms), by GiNaC's
+// lsolve with the free unknowns set to 0; one weight per product of ms, or nullopt
+std::optional<std::vector<ex>> solve_over(const ex& minus_x, const std::vector<Factor>& f,
+                                          const std::vector<std::pair<int, int>>& ms,
+                                          const std::vector<std::size_t>& use) {
+  GiNaC::lst unknowns;
+  ex sum = 0;
+  for (std::size_t k : use) {
+    std::string name = "%lambda";
+    name += std::to_string(k);
+    const GiNaC::symbol l(name);
+    unknowns.append(l);
+    sum += l * product_of(f, ms[k], false);
+  }
+  GiNaC::lst equations;
+  for (const auto& c : coefficients(minus_x - sum, unknowns)) equations.append(c == 0);
+  const ex solved = GiNaC::lsolve(equations, unknowns);
+  if (!is_a<GiNaC::lst>(solved) || solved.nops() != unknowns.nops()) return std::nullopt;
+  GiNaC::exmap free;
+  for (const auto& u : unknowns) free[u] = 0;
+  std::vector<ex> w(ms.size(), 0);
+  for (std::size_t i = 0; i < use.size(); ++i) {
+    const ex value = solved.op(i).rhs().subs(free);
+    if (!is_a<GiNaC::numeric>(value) || GiNaC::ex_to<GiNaC::numeric>(value).is_negative())
+      return std::nullopt;
+    w[use[i]] = value;
+  }
+  return w;
+}
+
+// lambda >= 0 with -X = sum lambda_m m(e): a single product, then all of them together, then
+// each pair (when there are few: (1 - c^2) + (c - 2)(c + 2) = -3 is a pair of 9)
 std::optional<std::vector<ex>> weights(const ex& minus_x, const std::vector<Factor>& f,
                                        const std::vector<std::pair<int, int>>& ms) {
   for (std::size_t k = 0; k < ms.size(); ++k) {
@@ -113,29 +143,35 @@ std::optional<std::vector<ex>> weights(const ex& minus_x, const std::vector<Fact
       return w;
     }
   }
-  GiNaC::lst unknowns;
-  ex sum = 0;
+  std::vector<std::size_t> all(ms.size());
+  for (std::size_t k = 0; k < ms.size(); ++k) all[k] = k;
+  if (auto w = solve_over(minus_x, f, ms, all)) return w;
+  for (std::size_t i = 0; ms.size() <= 20 && i < ms.size(); ++i)
+    for (std::size_t j = i + 1; j < ms.size(); ++j)
+      if (auto w = solve_over(minus_x, f, ms, {i, j})) return w;
+  return std::nullopt;
+}
+
+// p = 1 + v sum_k lambda_k m_k(w), with its cofactors: `positive` (the generator X v - 1 whose
+// -X the products give; -1 when they give -1 and v is 1) with -1, and the products' own
+// w_a w_b - e_a e_b = -w_a (e_b - w_b) - e_b (e_a - w_a), w_a - e_a = -(e_a - w_a)
+core::InfeasibilityProof proof_of(const core::RealSystem& sys, const std::vector<Factor>& f,
+                                  const std::vector<std::pair<int, int>>& ms,
+                                  const std::vector<ex>& w, const ex& v, int positive) {
+  core::InfeasibilityProof proof{1, std::vector<ex>(sys.generators().size(), 0), nullptr};
+  if (positive >= 0) proof.cofactors[std::size_t(positive)] = -1;
+  auto& c = proof.cofactors;
   for (std::size_t k = 0; k < ms.size(); ++k) {
-    std::string name = "%lambda";
-    name += std::to_string(k);
-    const GiNaC::symbol l(name);
-    unknowns.append(l);
-    sum += l * product_of(f, ms[k], false);
+    const auto [a, b] = ms[k];
+    proof.p += v * w[k] * product_of(f, ms[k], true);
+    if (b >= 0 && f[std::size_t(b)].generator >= 0)
+      c[std::size_t(f[std::size_t(b)].generator)] -= v * w[k] * f[std::size_t(a)].w;
+    if (a >= 0 && f[std::size_t(a)].generator >= 0)
+      c[std::size_t(f[std::size_t(a)].generator)] -=
+          v * w[k] * (b >= 0 ? f[std::size_t(b)].e : ex(1));
   }
-  GiNaC::lst equations;
-  for (const auto& c : coefficients(minus_x - sum, unknowns)) equations.append(c == 0);
-  const ex solved = GiNaC::lsolve(equations, unknowns);
-  if (!is_a<GiNaC::lst>(solved) || solved.nops() != unknowns.nops()) return std::nullopt;
-  GiNaC::exmap free;
-  for (const auto& u : unknowns) free[u] = 0;
-  std::vector<ex> w;
-  for (const auto& s : solved) {
-    const ex value = s.rhs().subs(free);
-    if (!is_a<GiNaC::numeric>(value) || GiNaC::ex_to<GiNaC::numeric>(value).is_negative())
-      return std::nullopt;
-    w.push_back(value);
-  }
-  return w;
+  proof.p = GiNaC::expand(proof.p);
+  return proof;
 }
 
 }  // namespace
@@ -150,25 +186,14 @@ std::optional<core::InfeasibilityProof> premise_product_certificate(const core::
       for (std::size_t i = 0; i < g.size(); ++i) {
         const auto part = linear_part(GiNaC::expand(g[i]), v);  // g = X v - 1
         if (!part || !part->second.is_equal(ex(-1)) || is_a<GiNaC::numeric>(part->first)) continue;
-        const auto w = weights(GiNaC::expand(-part->first), f, ms);
-        if (!w) continue;
-        core::InfeasibilityProof proof{1, std::vector<ex>(g.size(), 0), nullptr};
-        proof.cofactors[i] = -1;
-        for (std::size_t k = 0; k < ms.size(); ++k) {
-          const auto [a, b] = ms[k];
-          proof.p += v * (*w)[k] * product_of(f, ms[k], true);
-          // w_a w_b - e_a e_b = -w_a (e_b - w_b) - e_b (e_a - w_a); w_a - e_a = -(e_a - w_a)
-          if (b >= 0 && f[std::size_t(b)].generator >= 0)
-            proof.cofactors[std::size_t(f[std::size_t(b)].generator)] -=
-                v * (*w)[k] * f[std::size_t(a)].w;
-          if (a >= 0 && f[std::size_t(a)].generator >= 0)
-            proof.cofactors[std::size_t(f[std::size_t(a)].generator)] -=
-                v * (*w)[k] * (b >= 0 ? f[std::size_t(b)].e : ex(1));
-        }
-        proof.p = GiNaC::expand(proof.p);
-        return proof;
+        if (const auto w = weights(GiNaC::expand(-part->first), f, ms))
+          return proof_of(sys, f, ms, *w, v, int(i));
       }
     }
+    // the products alone give -1: (1 - c^2) + (c - 2)(c + 2) = -3 where c >= 2 and the
+    // condition of acos(c) is 1 - c^2 >= 0 (a proof whose conditions never hold)
+    const std::vector<std::pair<int, int>> proper(ms.begin() + 1, ms.end());
+    if (const auto w = weights(ex(-1), f, proper)) return proof_of(sys, f, proper, *w, 1, -1);
   } catch (const std::exception&) {
     // a coefficient GiNaC cannot solve for: no certificate of this kind
   }
