@@ -356,6 +356,7 @@ std::optional<ExactPoint> ConstrainedSampler::point(unsigned n,
   for (const auto& group : groups_among(all)) {
     if ((found = place(base, group))) break;
   }
+  if (!found) found = place_identified(base);
   rng_ = after;
   return found;
 }
@@ -367,11 +368,88 @@ std::optional<ExactPoint> ConstrainedSampler::place(ExactPoint p,
     p[z] = 0;
     locked.insert(z);
   }
+  return place_locked(std::move(p), std::move(locked));
+}
+
+// f g = f h (or g f = h f, x y = x z) with f != 0: solving one symbol at a time solves the
+// first component for one symbol and locks the rest, so the other components never hold (the
+// cross-check of the cancellation laws made all its 960 attempts in vain). At h = g every
+// component holds at once, whatever f is.
+std::optional<ExactPoint> ConstrainedSampler::place_identified(const ExactPoint& base) {
+  for (const auto& [from, to] : identifications()) {
+    ExactPoint p = base;
+    SymbolSet locked;
+    for (std::size_t k = 0; k < to.size(); ++k) {
+      const auto it = p.find(from[k]);
+      if (it == p.end()) break;
+      p[to[k]] = it->second;
+      locked.insert(from[k]), locked.insert(to[k]);
+    }
+    if (locked.size() != 2 * to.size()) continue;
+    if (auto placed = place_locked(std::move(p), std::move(locked))) return placed;
+  }
+  return std::nullopt;
+}
+
+std::optional<ExactPoint> ConstrainedSampler::place_locked(ExactPoint p, SymbolSet locked) {
   frame(p, locked);
   for (const auto& placed : conditions_)
     if (placed.c.kind == Condition::Kind::zero && !solve(placed, p, locked)) return std::nullopt;
   if (!satisfies(p)) return std::nullopt;
   return p;
+}
+
+// The declared reals, vectors and quaternions all of whose components the equations mention, by
+// kind and name (a reproducible order), as lists of components in the order of declaration.
+std::vector<std::pair<int, std::vector<GiNaC::symbol>>> ConstrainedSampler::units_of_equations()
+    const {
+  SymbolSet mentioned;
+  for (const auto& placed : conditions_)
+    if (placed.c.kind == Condition::Kind::zero)
+      mentioned.insert(placed.condition_symbols.begin(), placed.condition_symbols.end());
+  std::map<std::pair<int, std::string>, std::vector<GiNaC::symbol>> units;
+  std::map<std::pair<int, std::string>, bool> whole;
+  for (const auto& info : program_.symbols) {
+    const std::pair<int, std::string> key{int(info.group_kind),
+                                          info.group.empty() ? info.name : info.group};
+    units[key].push_back(info.symbol);
+    whole.try_emplace(key, true);
+    if (!mentioned.count(info.symbol)) whole[key] = false;
+  }
+  std::vector<std::pair<int, std::vector<GiNaC::symbol>>> out;
+  for (auto& [key, members] : units)
+    if (whole[key]) out.emplace_back(key.first, std::move(members));
+  return out;
+}
+
+// Pairs of units of one kind and size (`to` the later by name) such that an equation mentioning
+// both is an identity once `to` takes `from`'s values: read off the equations, not the point,
+// so once per sampler, and only when an attempt needs it.
+const std::vector<ConstrainedSampler::Identification>& ConstrainedSampler::identifications() {
+  if (identifications_) return *identifications_;
+  identifications_.emplace();
+  const auto units = units_of_equations();
+  auto mentions = [](const Placed& c, const std::vector<GiNaC::symbol>& u) {
+    for (const auto& s : c.condition_symbols)
+      for (const auto& x : u)
+        if (s.is_equal(x)) return true;
+    return false;
+  };
+  for (std::size_t i = 0; i < units.size(); ++i)
+    for (std::size_t j = i + 1; j < units.size(); ++j) {
+      const auto &from = units[i].second, &to = units[j].second;
+      if (units[i].first != units[j].first || from.size() != to.size()) continue;
+      GiNaC::exmap same;
+      for (std::size_t k = 0; k < to.size(); ++k) same[to[k]] = from[k];
+      for (const auto& c : conditions_) {
+        if (c.c.kind != Condition::Kind::zero || !mentions(c, from) || !mentions(c, to)) continue;
+        if (GiNaC::expand(c.numer.subs(same)).is_zero()) {
+          identifications_->push_back({from, to});
+          break;
+        }
+      }
+    }
+  return *identifications_;
 }
 
 // the components of each declared vector and quaternion among the symbols, by the group's name

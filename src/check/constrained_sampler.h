@@ -41,6 +41,12 @@ class ConstrainedSampler {
 
  private:
   std::optional<ExactPoint> place(ExactPoint p, const std::vector<GiNaC::symbol>& zero);
+  std::optional<ExactPoint> place_locked(ExactPoint p, SymbolSet locked);
+  std::optional<ExactPoint> place_identified(const ExactPoint& base);
+  // (from, to): giving `to`'s components `from`'s values makes some equation an identity
+  using Identification = std::pair<std::vector<GiNaC::symbol>, std::vector<GiNaC::symbol>>;
+  const std::vector<Identification>& identifications();
+  std::vector<std::pair<int, std::vector<GiNaC::symbol>>> units_of_equations() const;
   std::vector<std::vector<GiNaC::symbol>> groups_among(
       const std::vector<GiNaC::symbol>& symbols) const;
   struct Placed;
@@ -81,6 +87,7 @@ class ConstrainedSampler {
   Sampler base_;
   std::mt19937_64 rng_;
   std::vector<Placed> conditions_;
+  std::optional<std::vector<Identification>> identifications_;  // found at the first need
 };
 
 /// The value of an exact expression at a point is zero (decided exactly where possible).

@@ -40,6 +40,10 @@ TEST_CASE("a premise x != 0 cancels a factor, without it the cancellation is ref
   std::vector<std::string> used = s.used;
   std::sort(used.begin(), used.end());
   CHECK(used == std::vector<std::string>{"e", "nz"});
+  // the cross-check compares at points of its own where p g = p h and p != 0 hold (h = g), not
+  // only at the settle phase's witness after every draw failed
+  CHECK(s.cross_check.points > 1);
+  CHECK(s.cross_check.agrees);
 }
 
 TEST_CASE("a sum of squares that vanishes gives each base, a difference of squares does not",
