@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "core/side_cache.h"
+
 namespace dc::core {
 
 namespace {
@@ -19,8 +21,8 @@ Statement state(const TermPtr& lhs, const TermPtr& rhs, const std::vector<Premis
   auto d = std::make_shared<Statement::Data>();
   d->lhs_term = lhs;
   d->rhs_term = rhs;
-  d->lhs = evaluate(*lhs, d->domain, limits);
-  d->rhs = evaluate(*rhs, d->domain, limits);
+  d->lhs = evaluate_side(lhs, d->domain, limits);
+  d->rhs = evaluate_side(rhs, d->domain, limits);
   for (const auto& p : premises) d->premises.push_back(evaluate_premise(p, d->domain, limits));
   return Statement(std::move(d));
 }

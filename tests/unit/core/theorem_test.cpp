@@ -162,3 +162,31 @@ TEST_CASE("discharge returns a new theorem that records the discharge, only for 
   REQUIRE(other);
   CHECK_FALSE(discharge(*other, *why));
 }
+
+TEST_CASE("a side state evaluated for the last statement gives the same value and domain again",
+          "[core][theorem]") {
+  symbol x("x"), y("y"), z("z");
+  // step n: x = (x*y)/y, step n + 1: (x*y)/y = (x*z)/z: the shared side is taken from the cache
+  const TermPtr shared = op(Op::div, {op(Op::scale, {sym(x), sym(y)}), sym(y)});
+  const TermPtr next = op(Op::div, {op(Op::scale, {sym(x), sym(z)}), sym(z)});
+  const Statement first = state(sym(x), shared, {}, {});
+  const Statement second = state(shared, next, {}, {});
+  Domain fresh;
+  const Value again = evaluate(*shared, fresh, {});
+  CHECK((second.lhs().s() - again.s()).is_zero());
+  // the divisors in the order evaluating into the statement's domain would give them: y, then z
+  REQUIRE(second.domain().nonzero.size() == 2);
+  CHECK(second.domain().nonzero[0].is_equal(y));
+  CHECK(second.domain().nonzero[1].is_equal(z));
+  REQUIRE(first.domain().nonzero.size() == 1);
+  CHECK(first.domain().nonzero[0].is_equal(y));
+  // the same side with a divisor already in the domain is not recorded twice
+  const Statement third = state(next, op(Op::div, {sym(z), sym(z)}), {}, {});
+  CHECK(third.domain().nonzero.size() == 1);
+  // other limits are another evaluation: a power past them is refused, not taken from the cache
+  const TermPtr big = pow(op(Op::add, {sym(x), sym(y)}), 50);
+  (void)state(big, big, {}, {});
+  Limits tight;
+  tight.max_symbolic_exponent = 10;
+  CHECK_THROWS_AS(state(big, big, {}, tight), LimitError);
+}
