@@ -127,6 +127,11 @@ std::vector<GiNaC::ex> point_differences(const Step& step) {
   for (std::size_t i = 0; i < lhs.c.size(); ++i) diffs.push_back(lhs.c[i] - rhs.c[i]);
   std::vector<GiNaC::ex> everything = diffs;  // the premises' angles take part in the base angles
   for (const auto& c : step.conditions) everything.push_back(c.e);
+  // no sin, cos or root anywhere (a rational function, as in most steps): there is nothing to
+  // rewrite, and the translation would only rebuild the same expressions
+  if (std::none_of(everything.begin(), everything.end(),
+                   [](const GiNaC::ex& e) { return core::has_atoms(e); }))
+    return diffs;
   core::Abstraction trig(everything);
   GiNaC::exmap back;
   std::vector<GiNaC::ex> translated;
