@@ -99,6 +99,30 @@ SpotSampler::SpotSampler(std::vector<GiNaC::symbol> symbols,
       }
   check_.emplace(*tape_, 1);
   if (!newton_vars_.empty()) jacobian_.emplace(*tape_, unsigned(2 * newton_vars_.size() + 1));
+  spheres_only_ = only_squared_spheres(conditions);
+}
+
+// Every condition is |x|^2 = r (or dot(x, x) = r) that place_sphere constructs: each point it
+// places is on the spheres to a few units in the last place, far inside the test's 1e-10, and a
+// side |x|^2 has nothing the domain test could flag (no division, no root), so admissible()
+// would accept every point: it is not run (it was a seventh of a spot step of the axis-angle
+// claim). The constant sides are tested once here, at any point: their value and the domain
+// test of their divisions do not depend on it.
+bool SpotSampler::only_squared_spheres(const std::vector<SpotCondition>& conditions) {
+  if (!solved_.empty() || !orthogonal_.empty() || spheres_.size() != conditions.size())
+    return false;
+  for (const auto& c : conditions) {
+    const core::Term* f = constant_value(*c.rhs) ? c.lhs.get() : c.rhs.get();
+    const bool square =
+        f->op == Op::norm2 || (f->op == Op::dot && f->args[0].get() == f->args[1].get());
+    if (!square) return false;
+  }
+  for (const auto& s : spheres_)
+    if (!(s.radius < 1e100)) return false;  // |x|^2 would overflow: let the test refuse it
+  std::vector<double> x(symbols_.size(), 0.0);
+  load(*check_, x, 0);
+  check_->run(1);
+  return !check_->outside(0);
 }
 
 // An equation of a shape with a direct construction: a sphere, or orthogonality. The symbols
@@ -141,7 +165,7 @@ bool SpotSampler::next(std::vector<double>& x) {
   for (const auto& o : orthogonal_)
     if (!orthogonalise(o, x)) return false;
   if (!solved_.empty() && !newton(x)) return false;
-  return !tape_ || admissible(x);
+  return !tape_ || spheres_only_ || admissible(x);
 }
 
 // A uniform direction, scaled to the radius: Marsaglia's constructions from points of the unit

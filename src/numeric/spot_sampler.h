@@ -50,6 +50,7 @@ class SpotSampler {
   bool orthogonalise(const Orthogonal& o, std::vector<double>& x);
   bool newton(std::vector<double>& x);
   bool admissible(const std::vector<double>& x);
+  bool only_squared_spheres(const std::vector<SpotCondition>& conditions);
   void load(TapeRunner& r, const std::vector<double>& x, unsigned lane);
 
   std::vector<GiNaC::symbol> symbols_;
@@ -61,6 +62,7 @@ class SpotSampler {
   std::vector<int> solved_;       // conditions left to Gauss-Newton
   std::vector<int> newton_vars_;  // their free symbols
   std::optional<TapeRunner> check_, jacobian_;
+  bool spheres_only_ = false;  // every condition a sphere place_sphere constructs: no test
   Xoshiro256 rng_;
 };
 
