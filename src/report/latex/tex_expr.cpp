@@ -50,6 +50,23 @@ bool ends_with_overline(std::string_view x) {
   return false;
 }
 
+// whether x is scripted by a '_' of its own (S_a, a notation "q_0"), not one inside its
+// braces, parentheses or brackets ((w, k_1, k_2, k_3) is not: its index needs no second pair)
+bool has_own_subscript(std::string_view x) {
+  int depth = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const char c = x[i];
+    if (c == '\\') {
+      ++i;
+      continue;
+    }
+    if (c == '{' || c == '(' || c == '[') ++depth;
+    if (c == '}' || c == ')' || c == ']') --depth;
+    if (c == '_' && depth == 0) return true;
+  }
+  return false;
+}
+
 class Printer {
  public:
   Printer(const TexNames& names, ParenStyle parens, const std::vector<std::uint32_t>& breaks)
@@ -218,7 +235,7 @@ class Printer {
       at += (i > 1 && !short_indices ? "," : "") + bare(*e.args[i]).tex;
     const Printed base = print(*e.args[0]);
     std::string b = script_base(base);
-    if (base.prec == primary && has_top_level(b, '_')) b = parens(b);
+    if (base.prec == primary && has_own_subscript(b)) b = parens(b);
     return {b + "_" + braced(at), postfix};
   }
 

@@ -151,6 +151,8 @@ TEST_CASE("vectors, matrices, pairs", "[latex][expr]") {
   CHECK(tex_of(d, "[[a, 0, 0], [0, 1, 0], [0, 0, 1]]") ==
         "\\begin{bmatrix} a & 0 & 0 \\\\ 0 & 1 & 0 \\\\ 0 & 0 & 1 \\end{bmatrix}");
   CHECK(tex_of(d, "(a, [1, 2, 3])") == "(a, [1, 2, 3]^{\\mathsf{T}})");
+  // an entry of a literal: one pair of parentheses, not two
+  CHECK(tex_of("real w, k1, k2, k3\n", "quat(w, k1, k2, k3)[2]") == "(w, k_1, k_2, k_3)_2");
   CHECK(tex_of(d, "det([[a, 0, 0], [0, 1, 0], [0, 0, 1]])")
             .rfind("\\det\\left(\\begin{bmatrix}", 0) == 0);
 }
