@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/cases.h"
+#include "syntax/print.h"
 
 namespace dc::check {
 
@@ -20,22 +21,10 @@ sema::Assumption complement(const sema::Assumption& a) {
   return c;
 }
 
-const char* relation_text(RK r) {
-  switch (r) {
-    case RK::ge: return ">=";
-    case RK::gt: return ">";
-    case RK::le: return "<=";
-    case RK::lt: return "<";
-    case RK::eq: return "=";
-    case RK::ne: return "!=";
-  }
-  return "?";
-}
-
 // "in the first case (>=)": the split's own relation, then its complement
 std::string case_name(std::size_t i, const sema::Assumption& c) {
   std::string s = i == 0 ? "in the first case (" : "in the second case (";
-  s += relation_text(c.relation);
+  s += syntax::relation_text(c.relation);
   s += ")";
   return s;
 }

@@ -227,20 +227,6 @@ void verdict_diagnostics(FileContext& cx, const sema::CheckedStep& st, const Ste
                                     std::to_string(cx.options.seed) + ")");
 }
 
-// the step's relation as the source writes it, for the reports (an inequality is no equation)
-const char* relation_text(syntax::Relation::Kind r) {
-  using RK = syntax::Relation::Kind;
-  switch (r) {
-    case RK::le: return "<=";
-    case RK::lt: return "<";
-    case RK::ge: return ">=";
-    case RK::gt: return ">";
-    case RK::ne: return "!=";
-    case RK::eq: break;
-  }
-  return "=";
-}
-
 // A step's result: the checker's outcome with its place in the file, its text and citations.
 StepResult step_result(FileContext& cx, const sema::CheckedBlock& cb, const sema::CheckedStep& st,
                        StepOutcome& outcome, std::vector<std::string>& contradictions) {
@@ -253,7 +239,7 @@ StepResult step_result(FileContext& cx, const sema::CheckedBlock& cb, const sema
   r.column = loc.column;
   r.lhs_text = step_text(cx.src, cb, *st.from);
   r.rhs_text = step_text(cx.src, cb, *st.to);
-  r.relation = relation_text(st.relation);
+  r.relation = syntax::relation_text(st.relation);
   r.cited = names(st.to->by);
   if (!r.instance_error.empty()) instance_diagnostic(cx, st, r);
   if (r.verdict() == Verdict::proved)

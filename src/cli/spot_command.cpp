@@ -23,6 +23,7 @@
 #include "search/sum_of_squares.h"
 #include "sema/elaborate.h"
 #include "syntax/parser.h"
+#include "syntax/print.h"
 
 namespace dc::cli {
 
@@ -70,19 +71,6 @@ numeric::SpotCondition condition_of(const sema::Assumption& a) {
     case K::le: return {R::ge, a.rhs, a.lhs, a.name};
   }
   return {R::eq, a.lhs, a.rhs, a.name};
-}
-
-const char* relation_text(syntax::Relation::Kind r) {
-  using K = syntax::Relation::Kind;
-  switch (r) {
-    case K::le: return "<=";
-    case K::lt: return "<";
-    case K::ge: return ">=";
-    case K::gt: return ">";
-    case K::ne: return "!=";
-    case K::eq: break;
-  }
-  return "=";
 }
 
 // What is compared: an equation's two sides; for an inequality, by how much it fails,
@@ -143,7 +131,7 @@ StepSpot spot(const sema::Program& prog, const diag::SourceFile& src, const sema
   o.points = args.points;
   o.seed = step_seed(args.seed, block, st.index);
   o.seconds = args.step_seconds;
-  s.relation = relation_text(st.relation);
+  s.relation = syntax::relation_text(st.relation);
   s.singular = singular_assumption(check::premises_in_force(prog, cb, st));
   const auto [lhs, rhs] = compared_terms(st);
   if (s.singular.empty()) s.result = numeric::spot_step(*lhs, *rhs, conditions, o);

@@ -59,4 +59,17 @@ std::string print_expr(const syntax::Expr& e) {
   return {};
 }
 
+const char* relation_text(Relation::Kind k) {
+  using RK = Relation::Kind;
+  switch (k) {
+    case RK::eq: return "=";
+    case RK::ne: return "!=";
+    case RK::lt: return "<";
+    case RK::le: return "<=";
+    case RK::gt: return ">";
+    case RK::ge: return ">=";
+  }
+  return "=";
+}
+
 }  // namespace dc::syntax

@@ -10,4 +10,7 @@ namespace dc::syntax {
 
 std::string print_expr(const syntax::Expr& e);
 
+/// A relation as the file language writes it: "=", "!=", "<", "<=", ">", ">=".
+const char* relation_text(Relation::Kind k);
+
 }  // namespace dc::syntax
